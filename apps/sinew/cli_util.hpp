@@ -1,0 +1,36 @@
+// Helpers shared by the subcommands: argument parsing and the `sinew pose` JSON shape.
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <nlohmann/json.hpp>
+
+#include "sinew/import/asset.hpp"
+
+namespace sinew::cli {
+
+// "0,0.5,1.25" -> {0, 0.5, 1.25}. Every element must be a finite decimal number.
+Result<std::vector<double>> parse_time_list(std::string_view text);
+
+// The joints `sinew pose` reports (shared/golden/CONTRACT.md): the skins' joints, or every joint
+// with --all-nodes; parent = nearest reported ancestor or -1.
+struct ReportedJoints {
+  std::vector<JointIndex> joints;  // skeleton joint per reported joint
+  std::vector<int> parents;        // index into `joints`, or -1
+};
+ReportedJoints reported_joints(const Asset& asset, bool all_nodes);
+
+// [{"name","parent","node"}...] for the reported joints.
+nlohmann::json joints_json(const Asset& asset, const ReportedJoints& reported);
+// [[16 column-major numbers] ...] of the reported joints' model matrices.
+nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints& reported);
+// [[x,y,z] ...] every vertex of every skinned mesh, skinned on the CPU over all influence sets.
+nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model);
+
+// Prints `message` to stderr prefixed with "sinew <command>: " and returns 1.
+int fail(std::string_view command, std::string_view message);
+
+}  // namespace sinew::cli

@@ -1,0 +1,30 @@
+// sinew: the command-line program (inspect, pose, bench, render, view, graph).
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sinew: skeletal animation toolkit (import, sample, blend, skin, render)"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  sinew::cli::register_inspect(app, exit_code);
+  sinew::cli::register_pose(app, exit_code);
+  sinew::cli::register_bench(app, exit_code);
+#ifdef SINEW_HAVE_RENDER
+  sinew::cli::register_render(app, exit_code);
+  sinew::cli::register_view(app, exit_code);
+#endif
+#ifdef SINEW_HAVE_GRAPH
+  sinew::cli::register_graph(app, exit_code);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "sinew: " << e.what() << "\n";
+    return 1;
+  }
+  return exit_code;
+}

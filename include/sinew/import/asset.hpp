@@ -1,0 +1,53 @@
+// Asset: everything imported from one file, in Sinew's conventions (seconds, parents-first
+// joints, unit quaternions), whichever importer produced it.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sinew/runtime/clip.hpp"
+#include "sinew/runtime/mesh.hpp"
+#include "sinew/runtime/result.hpp"
+#include "sinew/runtime/skeleton.hpp"
+#include "sinew/runtime/skin.hpp"
+
+namespace sinew {
+
+struct ImportOptions {
+  // glTF: make every node of the file a skeleton joint (for files that animate plain nodes).
+  // Otherwise the skeleton holds the skins' joints, their ancestors, and the ancestors of meshes.
+  bool all_nodes = false;
+};
+
+struct Asset {
+  std::filesystem::path source;  // the file it came from
+  Skeleton skeleton;
+  // Per skeleton joint: the glTF node it stands for, or -1 (non-glTF formats).
+  std::vector<int> joint_node;
+  // Per skeleton joint: true when some skin lists it (false for non-joint ancestors kept so that
+  // their transforms count).
+  std::vector<bool> is_skin_joint;
+  std::vector<Skin> skins;
+  std::vector<Clip> clips;  // names as in the file; empty when unnamed (shown as "#N")
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Image> images;
+  std::vector<std::string> warnings;  // things skipped or repaired, each naming the item
+
+  // The clip the `--clip` contract names: the first clip whose name equals `name`, else "#N" for
+  // clip index N. Empty when none matches.
+  std::optional<std::size_t> find_clip(std::string_view name) const;
+  // The clip's name, or "#N" when it has none.
+  std::string clip_label(std::size_t clip) const;
+};
+
+// Imports by extension: .gltf/.glb through tinygltf, everything else through Assimp. Errors name
+// the file and what is wrong with it.
+Result<Asset> import_asset(const std::filesystem::path& file, const ImportOptions& options = {});
+Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions& options = {});
+Result<Asset> import_with_assimp(const std::filesystem::path& file, const ImportOptions& options = {});
+
+}  // namespace sinew

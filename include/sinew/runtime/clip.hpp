@@ -1,0 +1,102 @@
+// Clip: keyframed tracks for joints (translation, rotation, scale) and morph weights.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "sinew/runtime/result.hpp"
+#include "sinew/runtime/skeleton.hpp"
+
+namespace sinew {
+
+// How values between two keys are found (glTF 2.0 §3.11).
+enum class Interpolation : std::uint8_t {
+  kStep,         // hold the value of the last key at or before the time
+  kLinear,       // lerp (translation, scale, weights) or shortest-path slerp (rotation)
+  kCubicSpline,  // Hermite; each key stores (in-tangent, value, out-tangent)
+};
+
+enum class TrackTarget : std::uint8_t { kTranslation, kRotation, kScale };
+
+// One animated property of one joint. Key times are seconds since clip start, strictly
+// increasing. Values hold one element per key, or three (in, value, out) for kCubicSpline.
+struct JointTrack {
+  JointIndex joint = kNoJoint;
+  TrackTarget target = TrackTarget::kTranslation;
+  Interpolation interpolation = Interpolation::kLinear;
+  std::uint32_t key_count = 0;
+  std::uint32_t times_offset = 0;   // into Clip::times()
+  std::uint32_t values_offset = 0;  // into Clip::vec3_values() or Clip::quat_values(), in elements
+};
+
+// Morph-target weights of one mesh: `weight_count` weights per key (times three for cubic).
+struct WeightsTrack {
+  std::uint32_t mesh = 0;  // the importer's index of the morphed mesh
+  std::uint32_t weight_count = 0;
+  Interpolation interpolation = Interpolation::kLinear;
+  std::uint32_t key_count = 0;
+  std::uint32_t times_offset = 0;
+  std::uint32_t values_offset = 0;  // into Clip::weight_values(), in floats
+};
+
+// Immutable animation clip. Tracks are sorted by (joint, target); unanimated joint properties keep
+// the skeleton's rest values when sampled. Build it with ClipBuilder.
+class Clip {
+ public:
+  const std::string& name() const { return name_; }
+  // Largest key time over all tracks (weights included), in seconds. Clip time 0 is time 0, not
+  // the first key.
+  float duration_s() const { return duration_s_; }
+  std::span<const JointTrack> joint_tracks() const { return joint_tracks_; }
+  std::span<const WeightsTrack> weights_tracks() const { return weights_tracks_; }
+  std::span<const float> times() const { return times_; }
+  std::span<const glm::vec3> vec3_values() const { return vec3_values_; }
+  std::span<const glm::quat> quat_values() const { return quat_values_; }
+  std::span<const float> weight_values() const { return weight_values_; }
+  // Number of keys over all tracks (for tools).
+  std::size_t key_count() const;
+
+ private:
+  friend class ClipBuilder;
+  std::string name_;
+  float duration_s_ = 0.0f;
+  std::vector<JointTrack> joint_tracks_;
+  std::vector<WeightsTrack> weights_tracks_;
+  std::vector<float> times_;
+  std::vector<glm::vec3> vec3_values_;
+  std::vector<glm::quat> quat_values_;
+  std::vector<float> weight_values_;
+};
+
+// Assembles a Clip and checks it: finite values, increasing times, one track per joint property,
+// value counts matching the interpolation. Quaternion keys are normalised (tangents are not).
+class ClipBuilder {
+ public:
+  explicit ClipBuilder(std::string name);
+
+  void add_translation(JointIndex joint, Interpolation interp, std::span<const float> times_s,
+                       std::span<const glm::vec3> values);
+  void add_scale(JointIndex joint, Interpolation interp, std::span<const float> times_s,
+                 std::span<const glm::vec3> values);
+  void add_rotation(JointIndex joint, Interpolation interp, std::span<const float> times_s,
+                    std::span<const glm::quat> values);
+  void add_weights(std::uint32_t mesh, std::uint32_t weight_count, Interpolation interp,
+                   std::span<const float> times_s, std::span<const float> values);
+
+  // Fails with a message naming the clip, track and key at fault. `joint_count` bounds joints.
+  Result<Clip> build(std::size_t joint_count) &&;
+
+ private:
+  void add_vec3(TrackTarget target, JointIndex joint, Interpolation interp,
+                std::span<const float> times_s, std::span<const glm::vec3> values);
+  void add_times(JointTrack& track, std::span<const float> times_s);
+  Clip clip_;
+  std::string first_error_;
+};
+
+}  // namespace sinew

@@ -1,0 +1,15 @@
+# sinew::runtime: the embeddable core. C++20 standard library and GLM only: no GL, no importers,
+# no files (tests/runtime/runtime_isolation_test.cmake checks the link line).
+add_library(sinew_runtime STATIC
+  transform.cpp
+  skeleton.cpp
+  clip.cpp
+  sampler.cpp
+  pose_ops.cpp
+  skin.cpp
+  mesh.cpp)
+add_library(sinew::runtime ALIAS sinew_runtime)
+target_include_directories(sinew_runtime PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(sinew_runtime PUBLIC glm::glm)
+target_compile_definitions(sinew_runtime PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+sinew_set_warnings(sinew_runtime)

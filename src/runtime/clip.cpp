@@ -1,0 +1,169 @@
+#include "sinew/runtime/clip.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <tuple>
+
+namespace sinew {
+namespace {
+
+const char* target_name(TrackTarget t) {
+  switch (t) {
+    case TrackTarget::kTranslation: return "translation";
+    case TrackTarget::kRotation: return "rotation";
+    case TrackTarget::kScale: return "scale";
+  }
+  return "?";
+}
+
+std::size_t values_per_key(Interpolation interp) {
+  return interp == Interpolation::kCubicSpline ? 3 : 1;
+}
+
+bool finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+bool finite(const glm::quat& q) {
+  return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
+}
+
+}  // namespace
+
+std::size_t Clip::key_count() const {
+  std::size_t n = 0;
+  for (const JointTrack& t : joint_tracks_) n += t.key_count;
+  for (const WeightsTrack& t : weights_tracks_) n += t.key_count;
+  return n;
+}
+
+ClipBuilder::ClipBuilder(std::string name) { clip_.name_ = std::move(name); }
+
+void ClipBuilder::add_times(JointTrack& track, std::span<const float> times_s) {
+  track.key_count = static_cast<std::uint32_t>(times_s.size());
+  track.times_offset = static_cast<std::uint32_t>(clip_.times_.size());
+  clip_.times_.insert(clip_.times_.end(), times_s.begin(), times_s.end());
+}
+
+namespace {
+
+// Checks key times and value count; returns an empty string when they are fine.
+std::string check_keys(std::span<const float> times_s, std::size_t value_count,
+                       std::size_t values_expected_per_key) {
+  if (times_s.empty()) return "has no keys";
+  for (std::size_t k = 0; k < times_s.size(); ++k) {
+    if (!std::isfinite(times_s[k])) return "key " + std::to_string(k) + " has a non-finite time";
+    if (k > 0 && times_s[k] < times_s[k - 1]) {
+      return "key times decrease at key " + std::to_string(k) + " (" +
+             std::to_string(times_s[k - 1]) + " s then " + std::to_string(times_s[k]) + " s)";
+    }
+  }
+  if (value_count != times_s.size() * values_expected_per_key) {
+    return "has " + std::to_string(times_s.size()) + " key times but " +
+           std::to_string(value_count) + " values (expected " +
+           std::to_string(times_s.size() * values_expected_per_key) + ")";
+  }
+  return {};
+}
+
+}  // namespace
+
+void ClipBuilder::add_vec3(TrackTarget target, JointIndex joint, Interpolation interp,
+                           std::span<const float> times_s, std::span<const glm::vec3> values) {
+  JointTrack t{joint, target, interp, 0, 0, static_cast<std::uint32_t>(clip_.vec3_values_.size())};
+  std::string err = check_keys(times_s, values.size(), values_per_key(interp));
+  for (std::size_t i = 0; err.empty() && i < values.size(); ++i) {
+    if (!finite(values[i])) err = "value " + std::to_string(i) + " is not finite";
+  }
+  if (!err.empty() && first_error_.empty()) {
+    first_error_ = "joint " + std::to_string(joint) + " " + target_name(target) + " track " + err;
+  }
+  add_times(t, times_s);
+  clip_.vec3_values_.insert(clip_.vec3_values_.end(), values.begin(), values.end());
+  clip_.joint_tracks_.push_back(t);
+}
+
+void ClipBuilder::add_translation(JointIndex joint, Interpolation interp,
+                                  std::span<const float> times_s,
+                                  std::span<const glm::vec3> values) {
+  add_vec3(TrackTarget::kTranslation, joint, interp, times_s, values);
+}
+
+void ClipBuilder::add_scale(JointIndex joint, Interpolation interp, std::span<const float> times_s,
+                            std::span<const glm::vec3> values) {
+  add_vec3(TrackTarget::kScale, joint, interp, times_s, values);
+}
+
+void ClipBuilder::add_rotation(JointIndex joint, Interpolation interp,
+                               std::span<const float> times_s, std::span<const glm::quat> values) {
+  JointTrack t{joint, TrackTarget::kRotation, interp, 0, 0,
+               static_cast<std::uint32_t>(clip_.quat_values_.size())};
+  std::string err = check_keys(times_s, values.size(), values_per_key(interp));
+  const std::size_t stride = values_per_key(interp);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    glm::quat q = values[i];
+    if (!finite(q)) {
+      if (err.empty()) err = "value " + std::to_string(i) + " is not finite";
+    } else if (stride == 1 || i % 3 == 1) {
+      const float len = glm::length(q);
+      if (len < 1e-8f) {
+        if (err.empty()) err = "value " + std::to_string(i) + " is a zero quaternion";
+      } else {
+        q /= len;
+      }
+    }
+    clip_.quat_values_.push_back(q);
+  }
+  if (!err.empty() && first_error_.empty()) {
+    first_error_ = "joint " + std::to_string(joint) + " rotation track " + err;
+  }
+  add_times(t, times_s);
+  clip_.joint_tracks_.push_back(t);
+}
+
+void ClipBuilder::add_weights(std::uint32_t mesh, std::uint32_t weight_count, Interpolation interp,
+                              std::span<const float> times_s, std::span<const float> values) {
+  WeightsTrack t{mesh, weight_count, interp, static_cast<std::uint32_t>(times_s.size()),
+                 static_cast<std::uint32_t>(clip_.times_.size()),
+                 static_cast<std::uint32_t>(clip_.weight_values_.size())};
+  std::string err =
+      weight_count == 0 ? "has no weights per key"
+                        : check_keys(times_s, values.size(), values_per_key(interp) * weight_count);
+  for (std::size_t i = 0; err.empty() && i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) err = "value " + std::to_string(i) + " is not finite";
+  }
+  if (!err.empty() && first_error_.empty()) {
+    first_error_ = "mesh " + std::to_string(mesh) + " weights track " + err;
+  }
+  clip_.times_.insert(clip_.times_.end(), times_s.begin(), times_s.end());
+  clip_.weight_values_.insert(clip_.weight_values_.end(), values.begin(), values.end());
+  clip_.weights_tracks_.push_back(t);
+}
+
+Result<Clip> ClipBuilder::build(std::size_t joint_count) && {
+  const std::string where = "clip '" + clip_.name_ + "': ";
+  if (!first_error_.empty()) return Error{where + first_error_};
+  auto key = [](const JointTrack& t) { return std::tuple(t.joint, t.target); };
+  std::sort(clip_.joint_tracks_.begin(), clip_.joint_tracks_.end(),
+            [&](const JointTrack& a, const JointTrack& b) { return key(a) < key(b); });
+  float duration = 0.0f;
+  for (std::size_t i = 0; i < clip_.joint_tracks_.size(); ++i) {
+    const JointTrack& t = clip_.joint_tracks_[i];
+    if (t.joint < 0 || static_cast<std::size_t>(t.joint) >= joint_count) {
+      return Error{where + "track targets joint " + std::to_string(t.joint) + " of a " +
+                   std::to_string(joint_count) + "-joint skeleton"};
+    }
+    if (i > 0 && key(clip_.joint_tracks_[i - 1]) == key(t)) {
+      return Error{where + "joint " + std::to_string(t.joint) + " has two " +
+                   target_name(t.target) + " tracks"};
+    }
+    duration = std::max(duration, clip_.times_[t.times_offset + t.key_count - 1]);
+  }
+  for (const WeightsTrack& t : clip_.weights_tracks_) {
+    duration = std::max(duration, clip_.times_[t.times_offset + t.key_count - 1]);
+  }
+  clip_.duration_s_ = duration;
+  return std::move(clip_);
+}
+
+}  // namespace sinew

@@ -1,0 +1,87 @@
+#include "sinew/runtime/pose_ops.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace sinew {
+namespace {
+
+inline float dot4(const glm::quat& a, const glm::quat& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+}
+
+inline glm::quat normalized(const glm::quat& q) {
+  const float len2 = dot4(q, q);
+  if (len2 <= 0.0f) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  const float inv = 1.0f / std::sqrt(len2);
+  return glm::quat(q.w * inv, q.x * inv, q.y * inv, q.z * inv);
+}
+
+// parent * TRS(local) for an affine parent, column by column.
+inline void compose(const glm::mat4& parent, const Transform& local, glm::mat4& out) {
+  const glm::mat4 l = matrix_from_transform(local);
+  for (int c = 0; c < 3; ++c) {
+    out[c] = parent[0] * l[c].x + parent[1] * l[c].y + parent[2] * l[c].z;
+  }
+  out[3] = parent[0] * l[3].x + parent[1] * l[3].y + parent[2] * l[3].z + parent[3];
+}
+
+}  // namespace
+
+void blend_two(std::span<const Transform> a, std::span<const Transform> b, float weight_b,
+               std::span<Transform> out) {
+  assert(a.size() == b.size() && a.size() == out.size());
+  const float wa = 1.0f - weight_b;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Transform& ta = a[i];
+    const Transform& tb = b[i];
+    const float wb = dot4(ta.rotation, tb.rotation) < 0.0f ? -weight_b : weight_b;
+    const glm::quat q(wa * ta.rotation.w + wb * tb.rotation.w, wa * ta.rotation.x + wb * tb.rotation.x,
+                      wa * ta.rotation.y + wb * tb.rotation.y, wa * ta.rotation.z + wb * tb.rotation.z);
+    out[i].translation = ta.translation * wa + tb.translation * weight_b;
+    out[i].scale = ta.scale * wa + tb.scale * weight_b;
+    out[i].rotation = normalized(q);
+  }
+}
+
+void blend_weighted(std::span<const WeightedPose> poses, std::span<Transform> out) {
+  assert(!poses.empty());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Transform& first = poses[0].local[i];
+    glm::vec3 translation(0.0f), scale(0.0f);
+    glm::quat rotation(0.0f, 0.0f, 0.0f, 0.0f);
+    float total = 0.0f;
+    for (const WeightedPose& p : poses) {
+      assert(p.local.size() == out.size());
+      const float w = p.joint_weights.empty() ? p.weight : p.weight * p.joint_weights[i];
+      if (w <= 0.0f) continue;
+      const Transform& t = p.local[i];
+      const float wq = dot4(first.rotation, t.rotation) < 0.0f ? -w : w;
+      translation += t.translation * w;
+      scale += t.scale * w;
+      rotation = glm::quat(rotation.w + wq * t.rotation.w, rotation.x + wq * t.rotation.x,
+                           rotation.y + wq * t.rotation.y, rotation.z + wq * t.rotation.z);
+      total += w;
+    }
+    if (total <= 0.0f) {
+      out[i] = first;
+      continue;
+    }
+    const float inv = 1.0f / total;
+    out[i].translation = translation * inv;
+    out[i].scale = scale * inv;
+    out[i].rotation = normalized(rotation);
+  }
+}
+
+void local_to_model(std::span<const JointIndex> parents, std::span<const Transform> local,
+                    std::span<glm::mat4> out_model, const glm::mat4& model_from_root) {
+  assert(parents.size() == local.size() && local.size() == out_model.size());
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    const JointIndex p = parents[i];
+    const glm::mat4& parent = p == kNoJoint ? model_from_root : out_model[static_cast<std::size_t>(p)];
+    compose(parent, local[i], out_model[i]);
+  }
+}
+
+}  // namespace sinew

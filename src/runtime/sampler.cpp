@@ -1,0 +1,198 @@
+#include "sinew/runtime/sampler.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cstring>
+
+namespace sinew {
+namespace {
+
+// Eberly's series for sin(t*theta)/sin(theta) in powers of (cos(theta) - 1), eight terms, the last
+// one corrected (mu) so the truncation error stays below float epsilon on [0, 90] degrees.
+constexpr int kSlerpTerms = 8;
+constexpr float kSlerpMu = 1.85298109240830f;
+struct SlerpCoefficients {
+  float u[kSlerpTerms];
+  float v[kSlerpTerms];
+};
+constexpr SlerpCoefficients make_slerp_coefficients() {
+  SlerpCoefficients c{};
+  for (int i = 1; i <= kSlerpTerms; ++i) {
+    const float fi = static_cast<float>(i);
+    c.u[i - 1] = 1.0f / (fi * (2.0f * fi + 1.0f));
+    c.v[i - 1] = fi / (2.0f * fi + 1.0f);
+  }
+  c.u[kSlerpTerms - 1] *= kSlerpMu;
+  c.v[kSlerpTerms - 1] *= kSlerpMu;
+  return c;
+}
+constexpr SlerpCoefficients kSlerp = make_slerp_coefficients();
+
+// sin(t * theta) / sin(theta) where cos(theta) = x + 1.
+inline float slerp_weight(float t, float x_minus_1) {
+  const float t2 = t * t;
+  float c = 0.0f;
+  for (int i = kSlerpTerms - 1; i >= 0; --i) c = (kSlerp.u[i] * t2 - kSlerp.v[i]) * x_minus_1 * (1.0f + c);
+  return t * (1.0f + c);
+}
+
+// Finds k with times[k] <= t < times[k + 1], starting from the cached k. Expects
+// times[0] <= t < times[n - 1], n >= 2.
+inline std::uint32_t find_interval(const float* times, std::uint32_t n, float t,
+                                   std::uint32_t cached) {
+  std::uint32_t k = cached < n - 1 ? cached : 0;
+  if (t < times[k]) {
+    // Moved backwards: binary search the keys before the cached one.
+    k = static_cast<std::uint32_t>(std::upper_bound(times, times + k, t) - times) - 1;
+    return k;
+  }
+  // Forward playback: usually zero or one step; jump by binary search when far ahead.
+  if (t >= times[k + 1]) {
+    ++k;
+    if (t >= times[k + 1]) {
+      k = static_cast<std::uint32_t>(std::upper_bound(times + k + 1, times + n, t) - times) - 1;
+    }
+  }
+  return k;
+}
+
+struct Segment {
+  std::uint32_t k;  // first key of the interval, or the clamped key when `alpha` is unused
+  float alpha;      // 0..1 position inside the interval
+  float dt;         // interval length in seconds (0 when clamped)
+  bool clamped;     // before the first or after the last key: take key k as it is
+};
+
+inline Segment locate(const float* times, std::uint32_t n, float t, std::uint32_t& cursor) {
+  if (n == 1 || t <= times[0]) return {0, 0.0f, 0.0f, true};
+  if (t >= times[n - 1]) return {n - 1, 0.0f, 0.0f, true};
+  const std::uint32_t k = find_interval(times, n, t, cursor);
+  cursor = k;
+  const float dt = times[k + 1] - times[k];
+  const float alpha = dt > 0.0f ? (t - times[k]) / dt : 1.0f;
+  return {k, alpha, dt, false};
+}
+
+template <typename V>
+inline V hermite(const V* keys, std::uint32_t k, float s, float dt) {
+  // keys are (in-tangent, value, out-tangent) per key.
+  const V& p0 = keys[3 * k + 1];
+  const V& m0 = keys[3 * k + 2];
+  const V& m1 = keys[3 * (k + 1)];
+  const V& p1 = keys[3 * (k + 1) + 1];
+  const float s2 = s * s, s3 = s2 * s;
+  return (2.0f * s3 - 3.0f * s2 + 1.0f) * p0 + (s3 - 2.0f * s2 + s) * dt * m0 +
+         (-2.0f * s3 + 3.0f * s2) * p1 + (s3 - s2) * dt * m1;
+}
+
+inline glm::vec3 sample_vec3(const JointTrack& track, const Segment& seg, const glm::vec3* values) {
+  if (track.interpolation == Interpolation::kCubicSpline) {
+    if (seg.clamped) return values[3 * seg.k + 1];
+    return hermite(values, seg.k, seg.alpha, seg.dt);
+  }
+  if (seg.clamped || track.interpolation == Interpolation::kStep) return values[seg.k];
+  const glm::vec3& a = values[seg.k];
+  const glm::vec3& b = values[seg.k + 1];
+  return a + (b - a) * seg.alpha;
+}
+
+inline glm::quat sample_quat(const JointTrack& track, const Segment& seg, const glm::quat* values) {
+  if (track.interpolation == Interpolation::kCubicSpline) {
+    if (seg.clamped) return values[3 * seg.k + 1];
+    return glm::normalize(hermite(values, seg.k, seg.alpha, seg.dt));
+  }
+  if (seg.clamped || track.interpolation == Interpolation::kStep) return values[seg.k];
+  return slerp_shortest(values[seg.k], values[seg.k + 1], seg.alpha);
+}
+
+}  // namespace
+
+glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b_in, float t) {
+  float cos_theta = a.x * b_in.x + a.y * b_in.y + a.z * b_in.z + a.w * b_in.w;
+  glm::quat b = b_in;
+  if (cos_theta < 0.0f) {
+    cos_theta = -cos_theta;
+    b = -b;
+  }
+  cos_theta = std::min(cos_theta, 1.0f);
+  const float x_minus_1 = cos_theta - 1.0f;
+  const float wa = slerp_weight(1.0f - t, x_minus_1);
+  const float wb = slerp_weight(t, x_minus_1);
+  glm::quat q(wa * a.w + wb * b.w, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z);
+  // The series keeps |q| within float rounding of 1; renormalise so errors never accumulate.
+  const float len2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
+  const float inv = 1.0f / std::sqrt(len2);
+  return glm::quat(q.w * inv, q.x * inv, q.y * inv, q.z * inv);
+}
+
+void SamplingCache::reset(const Clip& clip) {
+  clip_ = &clip;
+  cursors_.assign(clip.joint_tracks().size(), 0);
+}
+
+void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float time_s,
+                 SamplingCache& cache, std::span<Transform> out_local) {
+  assert(rest_local.size() == out_local.size());
+  if (cache.clip_ != &clip) cache.reset(clip);  // first use or another clip: one-time sizing
+  if (rest_local.data() != out_local.data()) {
+    std::memcpy(static_cast<void*>(out_local.data()), rest_local.data(),
+                rest_local.size_bytes());
+  }
+  const float t = std::clamp(time_s, 0.0f, clip.duration_s());
+  const float* times = clip.times().data();
+  const glm::vec3* vec3_values = clip.vec3_values().data();
+  const glm::quat* quat_values = clip.quat_values().data();
+  const std::span<const JointTrack> tracks = clip.joint_tracks();
+  std::uint32_t* cursors = cache.cursors_.data();
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const JointTrack& track = tracks[i];
+    assert(static_cast<std::size_t>(track.joint) < out_local.size());
+    const Segment seg = locate(times + track.times_offset, track.key_count, t, cursors[i]);
+    Transform& out = out_local[static_cast<std::size_t>(track.joint)];
+    switch (track.target) {
+      case TrackTarget::kTranslation:
+        out.translation = sample_vec3(track, seg, vec3_values + track.values_offset);
+        break;
+      case TrackTarget::kScale:
+        out.scale = sample_vec3(track, seg, vec3_values + track.values_offset);
+        break;
+      case TrackTarget::kRotation:
+        out.rotation = sample_quat(track, seg, quat_values + track.values_offset);
+        break;
+    }
+  }
+}
+
+void sample_weights(const Clip& clip, float time_s, std::span<float> out_weights) {
+  const float t = std::clamp(time_s, 0.0f, clip.duration_s());
+  std::size_t out = 0;
+  for (const WeightsTrack& track : clip.weights_tracks()) {
+    const float* times = clip.times().data() + track.times_offset;
+    const float* values = clip.weight_values().data() + track.values_offset;
+    std::uint32_t cursor = 0;
+    const Segment seg = locate(times, track.key_count, t, cursor);
+    const std::uint32_t w = track.weight_count;
+    for (std::uint32_t c = 0; c < w && out < out_weights.size(); ++c, ++out) {
+      if (track.interpolation == Interpolation::kCubicSpline) {
+        // Per weight: keys laid out as [in * w, value * w, out * w] per key.
+        auto at = [&](std::uint32_t key, std::uint32_t part) { return values[(3 * key + part) * w + c]; };
+        if (seg.clamped) {
+          out_weights[out] = at(seg.k, 1);
+        } else {
+          const float s = seg.alpha, s2 = s * s, s3 = s2 * s;
+          out_weights[out] = (2 * s3 - 3 * s2 + 1) * at(seg.k, 1) +
+                             (s3 - 2 * s2 + s) * seg.dt * at(seg.k, 2) +
+                             (-2 * s3 + 3 * s2) * at(seg.k + 1, 1) +
+                             (s3 - s2) * seg.dt * at(seg.k + 1, 0);
+        }
+      } else if (seg.clamped || track.interpolation == Interpolation::kStep) {
+        out_weights[out] = values[seg.k * w + c];
+      } else {
+        const float a = values[seg.k * w + c], b = values[(seg.k + 1) * w + c];
+        out_weights[out] = a + (b - a) * seg.alpha;
+      }
+    }
+  }
+}
+
+}  // namespace sinew
