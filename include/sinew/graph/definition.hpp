@@ -1,0 +1,121 @@
+// Definition: a validated, immutable animation graph, shareable by any number of characters
+// (wrap it in a shared_ptr). Named blends and machines of the GraphDesc are expanded into a tree
+// of nodes, so every node has exactly one parent and owns its runtime state in an Instance.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sinew/graph/desc.hpp"
+#include "sinew/graph/expression.hpp"
+#include "sinew/runtime/result.hpp"
+
+namespace sinew::graph {
+
+using NodeIndex = std::uint32_t;
+using ParamIndex = std::uint16_t;
+inline constexpr std::uint32_t kAnyStateIndex = 0xFFFFFFFFu;
+inline constexpr std::size_t kMaxNodes = 4096;
+
+enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine };
+
+// A node of the expanded tree: its kind and its index into that kind's array.
+struct Node {
+  NodeKind kind = NodeKind::kClip;
+  std::uint32_t index = 0;
+};
+
+struct ClipNode {
+  std::string clip;       // clip name (or "#N"), resolved against an asset by bind()
+  std::string json_path;  // where the clip was named, for errors
+  PlayMode mode = PlayMode::kLoop;
+  double speed = 1.0;         // clip seconds per graph second
+  double start_time_s = 0.0;  // clip time on entry
+};
+
+struct BlendNode {
+  std::string name;
+  ParamIndex parameter = 0;  // a float or int parameter
+  double min = 0.0;          // parameter value where `to` has weight 0
+  double max = 1.0;          // parameter value where `to` has weight 1
+  NodeIndex from = 0;
+  NodeIndex to = 0;
+};
+
+struct StateNode {
+  std::string name;
+  NodeIndex node = 0;
+  // Transitions to check from this state, in check order: indices into Definition::transitions().
+  std::uint32_t first_candidate = 0;  // into Definition::candidates()
+  std::uint32_t candidate_count = 0;
+};
+
+struct TransitionNode {
+  std::uint32_t from = kAnyStateIndex;  // state index within the machine, or kAnyStateIndex
+  std::uint32_t to = 0;                 // state index within the machine
+  Expression condition;
+  double duration_s = 0.0;
+  Curve curve = Curve::kLinear;
+  double exit_time = -1.0;  // normalized time gate; < 0 = none
+  int priority = 0;
+  bool allow_self = false;
+  bool interruptible = true;
+  FadeSource source = FadeSource::kFreeze;
+};
+
+struct MachineNode {
+  std::string name;
+  std::uint32_t first_state = 0;  // into Definition::states()
+  std::uint32_t state_count = 0;
+  std::uint32_t initial = 0;      // state index within the machine
+};
+
+class Definition {
+ public:
+  // The file it was loaded from (or a name given to compile), for messages.
+  const std::string& source() const { return source_; }
+  // The asset path as written in the graph (relative to the graph file).
+  const std::string& asset() const { return asset_; }
+
+  std::span<const ParamDesc> parameters() const { return parameters_; }
+  std::optional<ParamIndex> find_parameter(std::string_view name) const;
+
+  // Node 0 is the root.
+  std::span<const Node> nodes() const { return nodes_; }
+  std::span<const ClipNode> clips() const { return clips_; }
+  std::span<const BlendNode> blends() const { return blends_; }
+  std::span<const MachineNode> machines() const { return machines_; }
+  std::span<const StateNode> states() const { return states_; }
+  std::span<const TransitionNode> transitions() const { return transitions_; }
+  std::span<const std::uint32_t> candidates() const { return candidates_; }
+
+  const StateNode& state(const MachineNode& machine, std::uint32_t state_index) const {
+    return states_[machine.first_state + state_index];
+  }
+
+ private:
+  friend class Compiler;
+  std::string source_;
+  std::string asset_;
+  std::vector<ParamDesc> parameters_;
+  std::vector<Node> nodes_;
+  std::vector<ClipNode> clips_;
+  std::vector<BlendNode> blends_;
+  std::vector<MachineNode> machines_;
+  std::vector<StateNode> states_;
+  std::vector<TransitionNode> transitions_;
+  std::vector<std::uint32_t> candidates_;
+};
+
+// Validates `desc` and expands it. Errors read "<source>: <json pointer>: <what>", e.g.
+// "robot.json: /machines/0/transitions/3/when: column 7: unknown parameter 'sped'".
+// Checks: names unique and known (parameters, blends, machines, states), types (blend
+// parameters are numbers, conditions are true/false), expressions parse, every state is
+// reachable from the initial one, and no blend or machine contains itself.
+Result<Definition> compile(const GraphDesc& desc, std::string source);
+
+}  // namespace sinew::graph

@@ -1,0 +1,119 @@
+// GraphDesc: a graph as authored, before validation. The JSON loader fills one from a file and
+// GraphBuilder fills one from code; `compile` (definition.hpp) turns either into the same
+// immutable Definition. Field for field this mirrors docs/graph-format.md, so error paths of
+// code-built graphs read like JSON pointers into the equivalent file.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sinew/graph/player.hpp"
+
+namespace sinew::graph {
+
+enum class ParamType : std::uint8_t { kFloat, kInt, kBool, kTrigger };
+
+struct ParamDesc {
+  std::string name;
+  ParamType type = ParamType::kFloat;
+  // Initial value: the number for float/int (int: whole numbers only), 0 or 1 for bool/trigger.
+  double default_value = 0.0;
+};
+
+// What a state or a blend input plays: a clip, a named blend or a named state machine.
+struct MotionDesc {
+  enum class Kind : std::uint8_t { kClip, kBlend, kMachine };
+  Kind kind = Kind::kClip;
+  std::string name;  // clip name in the asset, or the blend's / machine's name
+  // Clip only:
+  PlayMode mode = PlayMode::kLoop;
+  double speed = 1.0;         // clip seconds per graph second; negative plays backwards
+  double start_time_s = 0.0;  // clip time when the motion is entered
+};
+
+// Blend of two motions by a float/int parameter: weight of `to` =
+// clamp((param - min) / (max - min), 0, 1); `from` gets 1 - weight.
+struct BlendDesc {
+  std::string name;
+  std::string parameter;
+  double min = 0.0;
+  double max = 1.0;
+  MotionDesc from;
+  MotionDesc to;
+};
+
+struct StateDesc {
+  std::string name;
+  MotionDesc motion;
+};
+
+enum class Curve : std::uint8_t { kLinear, kSmoothstep };
+
+// Where a crossfade takes the outgoing pose from.
+enum class FadeSource : std::uint8_t {
+  kFreeze,  // the pose at the moment of the switch, held still (the thesis's crossfade)
+  kPlay,    // the source state keeps playing during the fade
+};
+
+inline constexpr const char* kAnyState = "*";
+
+struct TransitionDesc {
+  std::vector<std::string> from;  // state names; "*" = any state
+  std::string to;
+  std::string condition;          // expression (docs/graph-format.md); empty = always true
+  double duration_s = 0.0;        // crossfade length in graph seconds; 0 = cut
+  Curve curve = Curve::kLinear;
+  std::optional<double> exit_time;  // normalized time of the source state that gates it
+  int priority = 0;                 // lower is checked first; ties keep file order
+  bool allow_self = false;          // "*" only: may re-enter the state it leaves
+  bool interruptible = true;        // other transitions may cut in while this one fades
+  FadeSource source = FadeSource::kFreeze;
+};
+
+struct MachineDesc {
+  std::string name;
+  std::string initial;  // state name; empty = the first state
+  std::vector<StateDesc> states;
+  std::vector<TransitionDesc> transitions;
+};
+
+struct GraphDesc {
+  std::string asset;  // path of the asset file, relative to the graph file (may be empty)
+  std::vector<ParamDesc> parameters;
+  std::vector<BlendDesc> blends;
+  std::vector<MachineDesc> machines;
+  MotionDesc root;  // what the graph outputs; usually a machine
+};
+
+// Motion references, for code that builds graphs.
+MotionDesc clip_motion(std::string clip, PlayMode mode = PlayMode::kLoop, double speed = 1.0,
+                       double start_time_s = 0.0);
+MotionDesc blend_motion(std::string blend);
+MotionDesc machine_motion(std::string machine);
+
+// Fluent helpers over GraphDesc. References returned stay valid until the next add of the
+// same kind.
+class GraphBuilder {
+ public:
+  GraphBuilder& parameter(std::string name, ParamType type, double default_value = 0.0);
+  GraphBuilder& asset(std::string path);
+  GraphBuilder& root(MotionDesc motion);
+  BlendDesc& blend(std::string name, std::string parameter, double min, double max, MotionDesc from,
+                   MotionDesc to);
+  MachineDesc& machine(std::string name);
+
+  const GraphDesc& desc() const { return desc_; }
+  GraphDesc take() && { return std::move(desc_); }
+
+ private:
+  GraphDesc desc_;
+};
+
+// Adds a state / transition to a machine being built.
+StateDesc& add_state(MachineDesc& machine, std::string name, MotionDesc motion);
+TransitionDesc& add_transition(MachineDesc& machine, std::string from, std::string to,
+                               std::string condition, double duration_s = 0.0);
+
+}  // namespace sinew::graph

@@ -1,0 +1,18 @@
+# sinew::graph: animation player, graph definition (JSON + builder), per-character instance.
+# Depends on the runtime and nlohmann-json only.
+find_package(nlohmann_json REQUIRED)
+
+add_library(sinew_graph STATIC
+  player.cpp
+  desc.cpp
+  expression.cpp
+  compile.cpp
+  load_json.cpp
+  binding.cpp
+  instance.cpp
+  instance_update.cpp
+  instance_evaluate.cpp)
+add_library(sinew::graph ALIAS sinew_graph)
+target_include_directories(sinew_graph PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(sinew_graph PUBLIC sinew::runtime PRIVATE nlohmann_json::nlohmann_json)
+sinew_set_warnings(sinew_graph)

@@ -1,0 +1,74 @@
+#include "sinew/graph/desc.hpp"
+
+#include <utility>
+
+namespace sinew::graph {
+
+MotionDesc clip_motion(std::string clip, PlayMode mode, double speed, double start_time_s) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kClip;
+  m.name = std::move(clip);
+  m.mode = mode;
+  m.speed = speed;
+  m.start_time_s = start_time_s;
+  return m;
+}
+
+MotionDesc blend_motion(std::string blend) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kBlend;
+  m.name = std::move(blend);
+  return m;
+}
+
+MotionDesc machine_motion(std::string machine) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kMachine;
+  m.name = std::move(machine);
+  return m;
+}
+
+GraphBuilder& GraphBuilder::parameter(std::string name, ParamType type, double default_value) {
+  desc_.parameters.push_back({std::move(name), type, default_value});
+  return *this;
+}
+
+GraphBuilder& GraphBuilder::asset(std::string path) {
+  desc_.asset = std::move(path);
+  return *this;
+}
+
+GraphBuilder& GraphBuilder::root(MotionDesc motion) {
+  desc_.root = std::move(motion);
+  return *this;
+}
+
+BlendDesc& GraphBuilder::blend(std::string name, std::string parameter, double min, double max,
+                               MotionDesc from, MotionDesc to) {
+  desc_.blends.push_back(
+      {std::move(name), std::move(parameter), min, max, std::move(from), std::move(to)});
+  return desc_.blends.back();
+}
+
+MachineDesc& GraphBuilder::machine(std::string name) {
+  MachineDesc& m = desc_.machines.emplace_back();
+  m.name = std::move(name);
+  return m;
+}
+
+StateDesc& add_state(MachineDesc& machine, std::string name, MotionDesc motion) {
+  machine.states.push_back({std::move(name), std::move(motion)});
+  return machine.states.back();
+}
+
+TransitionDesc& add_transition(MachineDesc& machine, std::string from, std::string to,
+                               std::string condition, double duration_s) {
+  TransitionDesc& t = machine.transitions.emplace_back();
+  t.from.push_back(std::move(from));
+  t.to = std::move(to);
+  t.condition = std::move(condition);
+  t.duration_s = duration_s;
+  return t;
+}
+
+}  // namespace sinew::graph

@@ -1,0 +1,68 @@
+#include "sinew/graph/player.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinew::graph {
+
+void Player::reset(double duration_s, PlayMode mode, double speed, double start_time_s) {
+  duration_s_ = std::max(0.0, duration_s);
+  mode_ = mode;
+  speed_ = speed;
+  time_s_ = std::clamp(start_time_s, 0.0, duration_s_);
+  loop_count_ = 0;
+  finished_ = false;
+  reflected_ = false;
+}
+
+double Player::normalized_time() const {
+  return duration_s_ > 0.0 ? time_s_ / duration_s_ : 0.0;
+}
+
+PlayerEvents Player::advance(double dt_s) {
+  PlayerEvents events;
+  if (finished_) return events;
+  const double step_s = dt_s * speed_;
+  if (mode_ == PlayMode::kOnce) {
+    time_s_ += step_s;
+    if (time_s_ >= duration_s_ && speed_ > 0.0) {
+      time_s_ = duration_s_;
+      finished_ = events.finished = true;
+    } else if (time_s_ <= 0.0 && speed_ < 0.0) {
+      time_s_ = 0.0;
+      finished_ = events.finished = true;
+    }
+    time_s_ = std::clamp(time_s_, 0.0, duration_s_);
+    return events;
+  }
+  if (duration_s_ <= 0.0) return events;  // nothing to wrap over: stays at 0
+
+  if (mode_ == PlayMode::kLoop) {
+    const double t = time_s_ + step_s;
+    const double cycles = std::floor(t / duration_s_);
+    time_s_ = t - cycles * duration_s_;
+    if (time_s_ >= duration_s_) time_s_ = 0.0;  // rounding can land exactly on the end
+    events.looped = static_cast<std::uint32_t>(std::fabs(cycles));
+    loop_count_ += events.looped;
+    return events;
+  }
+
+  // Ping-pong: unfold onto a line of period 2 * duration, forwards then backwards.
+  const double period_s = 2.0 * duration_s_;
+  const double unfolded_now = reflected_ ? period_s - time_s_ : time_s_;
+  const double t = unfolded_now + step_s;
+  const double cycles = std::floor(t / period_s);
+  double phase_s = t - cycles * period_s;
+  if (phase_s >= period_s) phase_s = 0.0;
+  const bool now_reflected = phase_s > duration_s_;
+  time_s_ = now_reflected ? period_s - phase_s : phase_s;
+  // Every multiple of duration_s crossed on the unfolded line is one bounce.
+  const double crossed = std::floor(t / duration_s_) - std::floor(unfolded_now / duration_s_);
+  const auto bounces = static_cast<std::uint32_t>(std::fabs(crossed));
+  events.looped = bounces;
+  loop_count_ += bounces;
+  reflected_ = now_reflected;
+  return events;
+}
+
+}  // namespace sinew::graph
