@@ -1,0 +1,21 @@
+// Internal: the Assimp importer with the knobs its tests turn. Not installed; the public entry
+// point is sinew::import_with_assimp in sinew/import/asset.hpp.
+#pragma once
+
+#include <filesystem>
+
+#include "sinew/import/asset.hpp"
+
+namespace sinew::assimp_detail {
+
+struct Settings {
+  // AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS. false (the default): Assimp bakes FBX pivots, offsets and
+  // pre/post rotations into one node and one channel. true: Assimp makes `Name_$AssimpFbx$_*` helper
+  // nodes, which the importer folds back into the real node (tests compare the two).
+  bool preserve_fbx_pivots = false;
+};
+
+Result<Asset> import_with_assimp(const std::filesystem::path& file, const ImportOptions& options,
+                                 const Settings& settings);
+
+}  // namespace sinew::assimp_detail
