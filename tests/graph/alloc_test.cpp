@@ -1,0 +1,67 @@
+// Proves that update + evaluate never allocate, by counting global operator new in this binary.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "sinew/runtime/pose_ops.hpp"
+#include "test_rig.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace sinew::graph::test {
+namespace {
+
+TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
+  // A graph using every node kind, interruption and both fade sources.
+  GraphBuilder g;
+  g.parameter("speed", ParamType::kFloat).parameter("hit", ParamType::kTrigger);
+  g.blend("ab", "speed", 0.0, 2.0, clip_motion("A"), clip_motion("B"));
+  MachineDesc& inner = g.machine("inner");
+  add_state(inner, "c", clip_motion("C", PlayMode::kPingPong));
+  add_state(inner, "a", clip_motion("A", PlayMode::kOnce));
+  add_transition(inner, "c", "a", "state_time > 0.3", 0.2).source = FadeSource::kPlay;
+  add_transition(inner, "a", "c", "finished", 0.2);
+  MachineDesc& m = g.machine("m");
+  add_state(m, "move", blend_motion("ab"));
+  add_state(m, "sub", machine_motion("inner"));
+  add_transition(m, "move", "sub", "hit", 0.3);
+  add_transition(m, "sub", "move", "hit", 0.3);
+  g.root(machine_motion("m"));
+  const Rig rig = make_rig();
+  const auto binding = bind_or_die(g.desc(), rig);
+  ASSERT_NE(binding, nullptr);
+
+  const long before_create = g_allocations.load();
+  Instance instance(binding);
+  const long creation = g_allocations.load() - before_create;
+  // One block, plus the caches vector and each clip node's SamplingCache cursors.
+  EXPECT_EQ(creation, 1 + 1 + static_cast<long>(instance.definition().clips().size()));
+
+  std::vector<Transform> local(rig.skeleton.joint_count());
+  std::vector<glm::mat4> model(rig.skeleton.joint_count());
+  const long before_frames = g_allocations.load();
+  for (int frame = 0; frame < 2000; ++frame) {
+    instance.set_number(0, (frame % 300) / 100.0);
+    if (frame % 37 == 0) instance.fire(1);
+    instance.update(1.0 / 60.0);
+    instance.evaluate(local);
+    local_to_model(rig.skeleton.parents(), local, model);
+  }
+  EXPECT_EQ(g_allocations.load() - before_frames, 0);
+}
+
+}  // namespace
+}  // namespace sinew::graph::test
