@@ -1,0 +1,73 @@
+// sinew view FILE [--clip NAME] [--frames N --screenshot PATH]: the interactive viewer.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli_util.hpp"
+#include "commands.hpp"
+#include "sinew/import/asset.hpp"
+#include "sinew/render/viewer.hpp"
+
+namespace sinew::cli {
+namespace {
+
+constexpr std::string_view kCommand = "view";
+
+struct ViewArgs {
+  std::string file;
+  std::string clip;
+  int frames = 0;
+  std::string screenshot;
+  std::string size = "1280x720";
+};
+
+int run_view(const ViewArgs& args) {
+  int width_px = 0;
+  int height_px = 0;
+  char tail = 0;
+  if (std::sscanf(args.size.c_str(), "%dx%d%c", &width_px, &height_px, &tail) != 2 || width_px <= 0 ||
+      height_px <= 0) {
+    return fail(kCommand, "--size wants WxH in pixels, got '" + args.size + "'");
+  }
+  if (!args.screenshot.empty() && args.frames <= 0) return fail(kCommand, "--screenshot needs --frames N");
+  auto asset = import_asset(args.file);
+  if (!asset) return fail(kCommand, asset.error().message);
+  for (const std::string& warning : asset->warnings) std::cerr << "sinew view: warning: " << warning << "\n";
+
+  render::ViewerScene scene;
+  scene.title = std::filesystem::path(args.file).filename().string();
+  scene.model = {&asset->skeleton, asset->skins, asset->meshes, asset->materials, asset->images};
+  scene.clips = asset->clips;
+  for (std::size_t c = 0; c < asset->clips.size(); ++c) scene.clip_labels.push_back(asset->clip_label(c));
+  render::ViewerOptions options;
+  if (!args.clip.empty()) {
+    options.clip = asset->find_clip(args.clip);
+    if (!options.clip) return fail(kCommand, args.file + ": no clip '" + args.clip + "'");
+  }
+  options.frames = args.frames;
+  options.screenshot = args.screenshot;
+  options.width_px = width_px;
+  options.height_px = height_px;
+  auto result = render::run_viewer(scene, options);
+  if (!result) return fail(kCommand, result.error().message);
+  if (!args.screenshot.empty()) std::cout << args.screenshot << "\n";
+  return *result;
+}
+
+}  // namespace
+
+void register_view(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* command = app.add_subcommand(
+      "view", "Open a window on a character: clips, time line, skeleton, joint transforms");
+  command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file")->required()->check(CLI::ExistingFile);
+  command->add_option("--clip", args->clip, "clip name or #N to start with");
+  command->add_option("--frames", args->frames, "run N frames at 1/60 s steps, then exit")->check(CLI::Range(1, 1000000));
+  command->add_option("--screenshot", args->screenshot, "PNG of the last frame (with --frames)");
+  command->add_option("--size", args->size, "window WxH in pixels (default 1280x720)");
+  command->callback([args, &exit_code] { exit_code = run_view(*args); });
+}
+
+}  // namespace sinew::cli

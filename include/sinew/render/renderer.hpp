@@ -1,0 +1,89 @@
+// Renderer: draws RenderModels (GPU or CPU linear blend skinning), debug lines and points into the
+// framebuffer bound on the current GL 3.3 context. One renderer serves the headless and window
+// contexts alike.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "sinew/render/debug_draw.hpp"
+#include "sinew/render/model_desc.hpp"
+#include "sinew/render/render_model.hpp"
+#include "sinew/runtime/result.hpp"
+
+namespace sinew::render {
+
+struct RendererOptions {
+  // The largest skin whose palette goes in a uniform block; the context's
+  // GL_MAX_UNIFORM_BLOCK_SIZE may lower it. Bigger skins read their palette from a texture
+  // buffer. 0 sends every skin through the texture buffer (tests use it).
+  std::size_t max_uniform_palette_joints = 1024;
+};
+
+// What the context allows, in joints (one 4x4 float matrix each).
+struct RendererLimits {
+  std::size_t uniform_palette_joints = 0;  // uniform block capacity
+  std::size_t texture_palette_joints = 0;  // texture buffer capacity
+};
+
+enum class SkinningMode : std::uint8_t {
+  kGpu,  // palette to the vertex shader, four strongest influences per vertex
+  kCpu,  // sinew::skin_vertices over every influence set, drawn unskinned
+};
+
+struct DrawOptions {
+  SkinningMode skinning = SkinningMode::kGpu;
+  bool wireframe = false;
+};
+
+// Counts since begin_frame, for tests and timing reports.
+struct FrameStats {
+  std::size_t draw_calls = 0;
+  std::size_t uniform_palette_uploads = 0;
+  std::size_t texture_palette_uploads = 0;
+  std::size_t skipped_meshes = 0;  // pose did not cover the mesh's joints, or a skin too big
+};
+
+class Renderer {
+ public:
+  // Compiles the shaders and makes the fallback textures on the current context.
+  static Result<Renderer> create(const RendererOptions& options = {});
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  ~Renderer();
+
+  const RendererLimits& limits() const;
+
+  // Copies `model` to the GPU. Never fails: what cannot be used (a missing image, a joint index
+  // outside its skin, a bad submesh range) is replaced by something visible and listed in
+  // RenderModel::warnings().
+  RenderModel upload(const ModelDesc& model) const;
+
+  // Sets the viewport, clears colour and depth of the bound framebuffer, and fixes the camera
+  // for the draws until the next begin_frame.
+  void begin_frame(int width_px, int height_px, const glm::mat4& clip_from_world,
+                   const glm::vec3& clear_color_linear = {0.06f, 0.07f, 0.09f});
+
+  // Draws every mesh of `model` posed by `model_from_joint` (one matrix per skeleton joint, model
+  // space) and placed by `world_from_model`.
+  void draw_model(RenderModel& model, std::span<const glm::mat4> model_from_joint,
+                  const glm::mat4& world_from_model, const DrawOptions& options = {});
+
+  // Lines (as quads `line_width_px` wide) and points; `on_top` ignores depth (overlays).
+  void draw_debug(const DebugDraw& draw, bool on_top, float line_width_px = 2.0f,
+                  float point_size_px = 7.0f);
+
+  const FrameStats& stats() const;
+
+ private:
+  struct State;
+  explicit Renderer(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace sinew::render

@@ -1,0 +1,23 @@
+// Turning a runtime Mesh into MeshBuffers: validation and repair, then one VAO/VBO/EBO.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "sinew/render/render_model.hpp"
+#include "sinew/runtime/mesh.hpp"
+
+namespace sinew::render::detail {
+
+// `skin_joint_count` is the size of the mesh's skin (0 when the mesh is rigid or its skin is
+// missing); `material_count` the number of model materials (others fall back to the default).
+// Repairs are appended to `warnings`, each naming the mesh.
+MeshBuffers upload_mesh(const Mesh& mesh, std::size_t skin_joint_count, std::size_t material_count,
+                        std::vector<std::string>& warnings);
+
+// Area-weighted vertex normals of a triangle list (for meshes that come without normals).
+std::vector<glm::vec3> smooth_normals(const std::vector<glm::vec3>& positions,
+                                      const std::vector<std::uint32_t>& indices);
+
+}  // namespace sinew::render::detail

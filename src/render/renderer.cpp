@@ -1,0 +1,367 @@
+#include "sinew/render/renderer.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "mesh_upload.hpp"
+#include "palette_buffer.hpp"
+#include "shader_program.hpp"
+#include "shader_sources.hpp"
+#include "texture_upload.hpp"
+
+namespace sinew::render {
+namespace {
+
+struct MeshProgram {
+  GlObject program;
+  int world_from_model = -1;
+  int clip_from_world = -1;
+  int skinned = -1;
+  int base_color_factor = -1;
+};
+
+struct DebugProgram {
+  GlObject program;
+  int clip_from_world = -1;
+  int viewport_px = -1;
+  int width_px = -1;
+};
+
+Result<MeshProgram> build_mesh_program(bool palette_in_uniform_block, std::size_t uniform_joints) {
+  detail::ShaderSources sources{
+      palette_in_uniform_block ? "mesh shader (uniform block palette)"
+                               : "mesh shader (texture buffer palette)",
+      detail::kMeshVertexShader, {}, detail::kMeshFragmentShader, {}};
+  if (palette_in_uniform_block) {
+    sources.defines = "#define PALETTE_IN_UNIFORM_BLOCK\n#define PALETTE_JOINTS " +
+                      std::to_string(std::max<std::size_t>(uniform_joints, 1)) + "\n";
+  }
+  auto program = detail::build_program(sources);
+  if (!program) return program.error();
+  MeshProgram mesh{std::move(*program)};
+  const GlObject& p = mesh.program;
+  mesh.world_from_model = detail::uniform_location(p, "u_world_from_model");
+  mesh.clip_from_world = detail::uniform_location(p, "u_clip_from_world");
+  mesh.skinned = detail::uniform_location(p, "u_skinned");
+  mesh.base_color_factor = detail::uniform_location(p, "u_base_color_factor");
+  glUseProgram(p.get());
+  glUniform1i(detail::uniform_location(p, "u_base_color_texture"), detail::kBaseColorTextureUnit);
+  if (palette_in_uniform_block) {
+    const GLuint block = glGetUniformBlockIndex(p.get(), "Palette");
+    if (block != GL_INVALID_INDEX) glUniformBlockBinding(p.get(), block, detail::kPaletteBlockBinding);
+  } else {
+    glUniform1i(detail::uniform_location(p, "u_palette_texels"), detail::kPaletteTextureUnit);
+  }
+  // A key light from the upper front left, a sky/ground ambient.
+  const glm::vec3 towards_light = glm::normalize(glm::vec3(0.45f, 0.8f, 0.55f));
+  glUniform3fv(detail::uniform_location(p, "u_light_direction_world"), 1, glm::value_ptr(towards_light));
+  glUniform3f(detail::uniform_location(p, "u_light_color"), 0.85f, 0.82f, 0.78f);
+  glUniform3f(detail::uniform_location(p, "u_sky_color"), 0.38f, 0.40f, 0.45f);
+  glUniform3f(detail::uniform_location(p, "u_ground_color"), 0.16f, 0.14f, 0.13f);
+  glUseProgram(0);
+  return mesh;
+}
+
+Result<DebugProgram> build_debug_program(bool lines) {
+  auto program = detail::build_program(
+      {lines ? "debug line shader" : "debug point shader", detail::kDebugVertexShader,
+       lines ? detail::kDebugLineGeometryShader : detail::kDebugPointGeometryShader,
+       detail::kDebugFragmentShader, {}});
+  if (!program) return program.error();
+  DebugProgram debug{std::move(*program)};
+  debug.clip_from_world = detail::uniform_location(debug.program, "u_clip_from_world");
+  debug.viewport_px = detail::uniform_location(debug.program, "u_viewport_px");
+  debug.width_px = detail::uniform_location(debug.program, "u_width_px");
+  return debug;
+}
+
+float srgb_from_linear(float c) {
+  c = std::clamp(c, 0.0f, 1.0f);
+  return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+std::size_t query_limit(GLenum name) {
+  GLint value = 0;
+  glGetIntegerv(name, &value);
+  return value > 0 ? static_cast<std::size_t>(value) : 0;
+}
+
+}  // namespace
+
+struct Renderer::State {
+  RendererLimits limits;
+  MeshProgram uniform_palette_program;
+  MeshProgram texture_palette_program;
+  DebugProgram line_program;
+  DebugProgram point_program;
+  detail::PaletteBuffer palette_buffer;
+  GlObject white_texture;
+  GlObject missing_texture;
+  GlObject debug_vertex_array;
+  GlObject debug_vertex_buffer;
+  glm::mat4 clip_from_world{1.0f};
+  glm::vec2 viewport_px{1.0f};
+  FrameStats stats;
+
+  void draw_mesh(RenderModel& model, MeshBuffers& mesh, std::span<const glm::mat4> model_from_joint,
+                 const glm::mat4& world_from_model, SkinningMode skinning);
+  void draw_submeshes(const RenderModel& model, const MeshBuffers& mesh);
+};
+
+Renderer::Renderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+Renderer::~Renderer() = default;
+
+Result<Renderer> Renderer::create(const RendererOptions& options) {
+  auto state = std::make_unique<State>();
+  state->limits.uniform_palette_joints =
+      std::min(options.max_uniform_palette_joints,
+               query_limit(GL_MAX_UNIFORM_BLOCK_SIZE) / sizeof(glm::mat4));
+  state->limits.texture_palette_joints = query_limit(GL_MAX_TEXTURE_BUFFER_SIZE) / 4;
+
+  auto uniform_program = build_mesh_program(true, state->limits.uniform_palette_joints);
+  if (!uniform_program) return uniform_program.error();
+  state->uniform_palette_program = std::move(*uniform_program);
+  auto texture_program = build_mesh_program(false, 0);
+  if (!texture_program) return texture_program.error();
+  state->texture_palette_program = std::move(*texture_program);
+  auto line_program = build_debug_program(true);
+  if (!line_program) return line_program.error();
+  state->line_program = std::move(*line_program);
+  auto point_program = build_debug_program(false);
+  if (!point_program) return point_program.error();
+  state->point_program = std::move(*point_program);
+
+  state->palette_buffer.create(state->limits.uniform_palette_joints);
+  state->white_texture = detail::make_white_texture();
+  state->missing_texture = detail::make_missing_texture();
+
+  state->debug_vertex_array = GlObject::generate(GlKind::kVertexArray);
+  state->debug_vertex_buffer = GlObject::generate(GlKind::kBuffer);
+  glBindVertexArray(state->debug_vertex_array.get());
+  glBindBuffer(GL_ARRAY_BUFFER, state->debug_vertex_buffer.get());
+  const auto stride = static_cast<GLsizei>(sizeof(DebugVertex));
+  glEnableVertexAttribArray(detail::kDebugPositionAttribute);
+  glVertexAttribPointer(detail::kDebugPositionAttribute, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(DebugVertex, position_world)));
+  glEnableVertexAttribArray(detail::kDebugColorAttribute);
+  glVertexAttribPointer(detail::kDebugColorAttribute, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(DebugVertex, color_linear)));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  return Renderer(std::move(state));
+}
+
+const RendererLimits& Renderer::limits() const { return state_->limits; }
+const FrameStats& Renderer::stats() const { return state_->stats; }
+
+RenderModel Renderer::upload(const ModelDesc& desc) const {
+  RenderModel model;
+  model.skins_.assign(desc.skins.begin(), desc.skins.end());
+  model.palettes_.resize(model.skins_.size());
+  for (std::size_t s = 0; s < model.skins_.size(); ++s) {
+    model.palettes_[s].resize(model.skins_[s].joints.size());
+  }
+
+  model.textures_.resize(desc.images.size());
+  std::vector<bool> image_tried(desc.images.size(), false);
+  for (const Material& material : desc.materials) {
+    MaterialState state{material.base_color_factor, state_->white_texture.get(), material.double_sided};
+    const int image = material.base_color_texture;
+    const std::string label = "material '" + material.name + "'";
+    if (image >= static_cast<int>(desc.images.size())) {
+      model.warnings_.push_back(label + ": base colour image " + std::to_string(image) +
+                                " does not exist (" + std::to_string(desc.images.size()) +
+                                " images); drawn with the missing-texture checker");
+      state.texture = state_->missing_texture.get();
+    } else if (image >= 0) {
+      const auto index = static_cast<std::size_t>(image);
+      if (!image_tried[index]) {
+        image_tried[index] = true;
+        std::string problem;
+        model.textures_[index] = detail::upload_srgb_texture(desc.images[index], problem);
+        if (!model.textures_[index]) {
+          model.warnings_.push_back("image '" + desc.images[index].name + "' (" + label +
+                                    ") is unusable: " + problem +
+                                    "; drawn with the missing-texture checker");
+        }
+      }
+      state.texture = model.textures_[index] ? model.textures_[index].get()
+                                             : state_->missing_texture.get();
+    }
+    model.materials_.push_back(state);
+  }
+  model.materials_.push_back({glm::vec4(0.8f, 0.8f, 0.8f, 1.0f), state_->white_texture.get(), false});
+
+  for (const Mesh& mesh : desc.meshes) {
+    std::size_t skin_joint_count = 0;
+    if (mesh.skin >= static_cast<int>(model.skins_.size())) {
+      model.warnings_.push_back("mesh '" + mesh.name + "': skin " + std::to_string(mesh.skin) +
+                                " does not exist; drawn unskinned");
+    } else if (mesh.skin >= 0) {
+      skin_joint_count = model.skins_[static_cast<std::size_t>(mesh.skin)].joints.size();
+    }
+    model.meshes_.push_back(
+        detail::upload_mesh(mesh, skin_joint_count, desc.materials.size(), model.warnings_));
+  }
+  return model;
+}
+
+void Renderer::begin_frame(int width_px, int height_px, const glm::mat4& clip_from_world,
+                           const glm::vec3& clear_color_linear) {
+  state_->stats = {};
+  state_->clip_from_world = clip_from_world;
+  state_->viewport_px = glm::vec2(static_cast<float>(width_px), static_cast<float>(height_px));
+  glViewport(0, 0, width_px, height_px);
+  glClearColor(srgb_from_linear(clear_color_linear.x), srgb_from_linear(clear_color_linear.y),
+               srgb_from_linear(clear_color_linear.z), 1.0f);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void Renderer::draw_model(RenderModel& model, std::span<const glm::mat4> model_from_joint,
+                          const glm::mat4& world_from_model, const DrawOptions& options) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
+  if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  for (MeshBuffers& mesh : model.meshes_) {
+    state_->draw_mesh(model, mesh, model_from_joint, world_from_model, options.skinning);
+  }
+  if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+void Renderer::State::draw_mesh(RenderModel& model, MeshBuffers& mesh,
+                                std::span<const glm::mat4> model_from_joint,
+                                const glm::mat4& world_from_model, SkinningMode skinning) {
+  const MeshProgram* program = &uniform_palette_program;
+  bool skinned_on_gpu = false;
+  glm::mat4 world_from_mesh = world_from_model;
+  if (mesh.skin >= 0) {
+    const auto skin_index = static_cast<std::size_t>(mesh.skin);
+    const Skin& skin = model.skins_[skin_index];
+    const bool pose_covers_skin = std::all_of(skin.joints.begin(), skin.joints.end(), [&](JointIndex j) {
+      return j >= 0 && static_cast<std::size_t>(j) < model_from_joint.size();
+    });
+    if (!pose_covers_skin || skin.inverse_bind.size() != skin.joints.size()) {
+      ++stats.skipped_meshes;
+      return;
+    }
+    std::vector<glm::mat4>& palette = model.palettes_[skin_index];
+    compute_skinning_palette(skin, model_from_joint, palette);
+    if (skinning == SkinningMode::kCpu) {
+      mesh.skinned_positions.resize(mesh.vertex_count);
+      mesh.skinned_normals.resize(mesh.vertex_count);
+      skin_vertices(mesh.bind_positions, mesh.bind_normals, mesh.influences, palette,
+                    mesh.skinned_positions, mesh.skinned_normals);
+      glBindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer.get());
+      const auto block_bytes = static_cast<GLsizeiptr>(mesh.vertex_count * sizeof(glm::vec3));
+      glBufferSubData(GL_ARRAY_BUFFER, 0, block_bytes, mesh.skinned_positions.data());
+      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(mesh.normals_offset_bytes), block_bytes,
+                      mesh.skinned_normals.data());
+      mesh.buffer_holds_bind_pose = false;
+    } else {
+      if (!mesh.buffer_holds_bind_pose) {
+        glBindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer.get());
+        const auto block_bytes = static_cast<GLsizeiptr>(mesh.vertex_count * sizeof(glm::vec3));
+        glBufferSubData(GL_ARRAY_BUFFER, 0, block_bytes, mesh.bind_positions.data());
+        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(mesh.normals_offset_bytes),
+                        block_bytes, mesh.bind_normals.data());
+        mesh.buffer_holds_bind_pose = true;
+      }
+      if (palette.size() <= limits.uniform_palette_joints) {
+        palette_buffer.upload_uniform(palette);
+        ++stats.uniform_palette_uploads;
+      } else if (palette.size() <= limits.texture_palette_joints) {
+        palette_buffer.upload_texture(palette);
+        ++stats.texture_palette_uploads;
+        program = &texture_palette_program;
+      } else {
+        ++stats.skipped_meshes;
+        return;
+      }
+      skinned_on_gpu = true;
+    }
+  } else if (mesh.rigid_joint != kNoJoint &&
+             static_cast<std::size_t>(mesh.rigid_joint) < model_from_joint.size()) {
+    world_from_mesh = world_from_model * model_from_joint[static_cast<std::size_t>(mesh.rigid_joint)];
+  }
+  glUseProgram(program->program.get());
+  glUniformMatrix4fv(program->clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
+  glUniformMatrix4fv(program->world_from_model, 1, GL_FALSE, glm::value_ptr(world_from_mesh));
+  glUniform1i(program->skinned, skinned_on_gpu ? 1 : 0);
+  glBindVertexArray(mesh.vertex_array.get());
+  for (const Submesh& submesh : mesh.submeshes) {
+    if (submesh.index_count == 0) continue;
+    const std::size_t material_index =
+        submesh.material >= 0 ? static_cast<std::size_t>(submesh.material) : model.materials_.size() - 1;
+    const MaterialState& material = model.materials_[material_index];
+    glUniform4fv(program->base_color_factor, 1, glm::value_ptr(material.base_color_factor));
+    glActiveTexture(GL_TEXTURE0 + detail::kBaseColorTextureUnit);
+    glBindTexture(GL_TEXTURE_2D, material.texture);
+    if (material.double_sided) {
+      glDisable(GL_CULL_FACE);
+    } else {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+    }
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(submesh.index_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(submesh.first_index) *
+                                                 sizeof(std::uint32_t)));
+    ++stats.draw_calls;
+  }
+}
+
+void Renderer::draw_debug(const DebugDraw& draw, bool on_top, float line_width_px,
+                          float point_size_px) {
+  if (draw.empty()) return;
+  if (on_top) {
+    glDisable(GL_DEPTH_TEST);
+  } else {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+  }
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBindVertexArray(state_->debug_vertex_array.get());
+  glBindBuffer(GL_ARRAY_BUFFER, state_->debug_vertex_buffer.get());
+  const auto draw_batch = [&](const DebugProgram& program, std::span<const DebugVertex> vertices,
+                              GLenum mode, float width_px) {
+    if (vertices.empty()) return;
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size_bytes()), vertices.data(),
+                 GL_STREAM_DRAW);
+    glUseProgram(program.program.get());
+    glUniformMatrix4fv(program.clip_from_world, 1, GL_FALSE, glm::value_ptr(state_->clip_from_world));
+    glUniform2fv(program.viewport_px, 1, glm::value_ptr(state_->viewport_px));
+    glUniform1f(program.width_px, width_px);
+    glDrawArrays(mode, 0, static_cast<GLsizei>(vertices.size()));
+    ++state_->stats.draw_calls;
+  };
+  draw_batch(state_->line_program, draw.line_vertices(), GL_LINES, line_width_px);
+  draw_batch(state_->point_program, draw.point_vertices(), GL_POINTS, point_size_px);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+}
+
+std::size_t RenderModel::draw_count() const {
+  std::size_t count = 0;
+  for (const MeshBuffers& mesh : meshes_) count += mesh.submeshes.size();
+  return count;
+}
+
+}  // namespace sinew::render

@@ -1,0 +1,148 @@
+#include "shader_sources.hpp"
+
+namespace sinew::render::detail {
+
+const std::string_view kMeshVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position_model;
+layout(location = 1) in vec3 a_normal_model;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in uvec4 a_joints;
+layout(location = 4) in vec4 a_weights;
+
+uniform mat4 u_world_from_model;
+uniform mat4 u_clip_from_world;
+uniform bool u_skinned;
+
+#ifdef PALETTE_IN_UNIFORM_BLOCK
+layout(std140) uniform Palette { mat4 u_palette[PALETTE_JOINTS]; };
+mat4 palette_matrix(uint joint) { return u_palette[joint]; }
+#else
+uniform samplerBuffer u_palette_texels;  // four RGBA32F texels (columns) per joint
+mat4 palette_matrix(uint joint) {
+  int first = int(joint) * 4;
+  return mat4(texelFetch(u_palette_texels, first), texelFetch(u_palette_texels, first + 1),
+              texelFetch(u_palette_texels, first + 2), texelFetch(u_palette_texels, first + 3));
+}
+#endif
+
+out vec3 v_normal_world;
+out vec2 v_uv;
+
+void main() {
+  mat4 skin_from_bind = mat4(1.0);
+  if (u_skinned) {
+    skin_from_bind = a_weights.x * palette_matrix(a_joints.x) +
+                     a_weights.y * palette_matrix(a_joints.y) +
+                     a_weights.z * palette_matrix(a_joints.z) +
+                     a_weights.w * palette_matrix(a_joints.w);
+  }
+  mat4 world_from_bind = u_world_from_model * skin_from_bind;
+  v_normal_world = mat3(world_from_bind) * a_normal_model;
+  v_uv = a_uv;
+  gl_Position = u_clip_from_world * (world_from_bind * vec4(a_position_model, 1.0));
+}
+)";
+
+const std::string_view kMeshFragmentShader = R"(#version 330 core
+in vec3 v_normal_world;
+in vec2 v_uv;
+
+uniform vec4 u_base_color_factor;  // linear
+uniform sampler2D u_base_color_texture;  // sRGB storage, sampled as linear
+uniform vec3 u_light_direction_world;  // towards the light, unit length
+uniform vec3 u_light_color;
+uniform vec3 u_sky_color;
+uniform vec3 u_ground_color;
+
+out vec4 o_color;
+
+vec3 srgb_from_linear(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+void main() {
+  vec4 base = u_base_color_factor * texture(u_base_color_texture, v_uv);
+  vec3 n = v_normal_world;
+  float n_length = length(n);
+  n = n_length > 1e-8 ? n / n_length : vec3(0.0, 1.0, 0.0);
+  if (!gl_FrontFacing) n = -n;
+  float diffuse = max(dot(n, u_light_direction_world), 0.0);
+  vec3 ambient = mix(u_ground_color, u_sky_color, n.y * 0.5 + 0.5);
+  vec3 lit = base.rgb * (ambient + diffuse * u_light_color);
+  o_color = vec4(srgb_from_linear(lit), 1.0);
+}
+)";
+
+const std::string_view kDebugVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position_world;
+layout(location = 1) in vec4 a_color;
+uniform mat4 u_clip_from_world;
+out vec4 g_color;
+void main() {
+  g_color = a_color;
+  gl_Position = u_clip_from_world * vec4(a_position_world, 1.0);
+}
+)";
+
+// A line segment becomes a quad `u_width_px` wide in screen space. Segments behind the eye are
+// dropped; segments crossing the near plane are clipped to it first.
+const std::string_view kDebugLineGeometryShader = R"(#version 330 core
+layout(lines) in;
+layout(triangle_strip, max_vertices = 4) out;
+uniform vec2 u_viewport_px;
+uniform float u_width_px;
+in vec4 g_color[];
+out vec4 f_color;
+void main() {
+  vec4 a = gl_in[0].gl_Position;
+  vec4 b = gl_in[1].gl_Position;
+  const float near_w = 1e-4;
+  if (a.w < near_w && b.w < near_w) return;
+  if (a.w < near_w) a = mix(a, b, (near_w - a.w) / (b.w - a.w));
+  if (b.w < near_w) b = mix(b, a, (near_w - b.w) / (a.w - b.w));
+  vec2 a_px = a.xy / a.w * u_viewport_px * 0.5;
+  vec2 b_px = b.xy / b.w * u_viewport_px * 0.5;
+  vec2 along = b_px - a_px;
+  float along_length = length(along);
+  vec2 side = along_length > 1e-6 ? vec2(-along.y, along.x) / along_length : vec2(1.0, 0.0);
+  vec2 offset_ndc = side * u_width_px / u_viewport_px;
+  f_color = g_color[0]; gl_Position = vec4(a.xy + offset_ndc * a.w, a.zw); EmitVertex();
+  f_color = g_color[0]; gl_Position = vec4(a.xy - offset_ndc * a.w, a.zw); EmitVertex();
+  f_color = g_color[1]; gl_Position = vec4(b.xy + offset_ndc * b.w, b.zw); EmitVertex();
+  f_color = g_color[1]; gl_Position = vec4(b.xy - offset_ndc * b.w, b.zw); EmitVertex();
+  EndPrimitive();
+}
+)";
+
+// A point becomes a square `u_width_px` wide (gl_PointSize has a small limit on some drivers).
+const std::string_view kDebugPointGeometryShader = R"(#version 330 core
+layout(points) in;
+layout(triangle_strip, max_vertices = 4) out;
+uniform vec2 u_viewport_px;
+uniform float u_width_px;
+in vec4 g_color[];
+out vec4 f_color;
+void main() {
+  vec4 p = gl_in[0].gl_Position;
+  if (p.w <= 1e-4) return;
+  vec2 half_ndc = vec2(u_width_px) / u_viewport_px * p.w;
+  f_color = g_color[0]; gl_Position = p + vec4(-half_ndc.x, -half_ndc.y, 0.0, 0.0); EmitVertex();
+  f_color = g_color[0]; gl_Position = p + vec4(half_ndc.x, -half_ndc.y, 0.0, 0.0); EmitVertex();
+  f_color = g_color[0]; gl_Position = p + vec4(-half_ndc.x, half_ndc.y, 0.0, 0.0); EmitVertex();
+  f_color = g_color[0]; gl_Position = p + vec4(half_ndc.x, half_ndc.y, 0.0, 0.0); EmitVertex();
+  EndPrimitive();
+}
+)";
+
+const std::string_view kDebugFragmentShader = R"(#version 330 core
+in vec4 f_color;  // linear
+out vec4 o_color;
+vec3 srgb_from_linear(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+void main() { o_color = vec4(srgb_from_linear(f_color.rgb), f_color.a); }
+)";
+
+}  // namespace sinew::render::detail

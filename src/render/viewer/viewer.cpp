@@ -1,0 +1,198 @@
+#include "sinew/render/viewer.hpp"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "sinew/render/context.hpp"
+#include "sinew/render/framing.hpp"
+#include "sinew/render/gl_debug.hpp"
+#include "sinew/render/image_file.hpp"
+#include "sinew/render/offscreen_target.hpp"
+#include "sinew/render/pose_evaluator.hpp"
+#include "viewer_panel.hpp"
+#include "viewer_state.hpp"
+
+namespace sinew::render {
+namespace {
+
+using detail::ViewerState;
+
+// Mouse and keys the panel did not take: left drag orbits, scroll zooms, keys toggle.
+struct InputState {
+  ViewerState* state = nullptr;
+  double last_x = 0.0;
+  double last_y = 0.0;
+  bool dragging = false;
+};
+
+void on_scroll(GLFWwindow* window, double /*dx*/, double dy) {
+  auto* input = static_cast<InputState*>(glfwGetWindowUserPointer(window));
+  if (ImGui::GetIO().WantCaptureMouse) return;
+  input->state->camera.distance *= static_cast<float>(std::pow(0.9, dy));
+}
+
+void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
+  auto* input = static_cast<InputState*>(glfwGetWindowUserPointer(window));
+  if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+  ViewerState& state = *input->state;
+  switch (key) {
+    case GLFW_KEY_SPACE: state.playback.playing = !state.playback.playing; break;
+    case GLFW_KEY_K: state.show_skeleton = !state.show_skeleton; break;
+    case GLFW_KEY_W: state.wireframe = !state.wireframe; break;
+    case GLFW_KEY_L: state.playback.loop = !state.playback.loop; break;
+    case GLFW_KEY_F: state.camera = state.framed_camera; break;
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    default: break;
+  }
+}
+
+void orbit_with_mouse(GLFWwindow* window, InputState& input) {
+  double x = 0.0;
+  double y = 0.0;
+  glfwGetCursorPos(window, &x, &y);
+  const bool pressed = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  if (pressed && !input.dragging && !ImGui::GetIO().WantCaptureMouse) input.dragging = true;
+  if (!pressed) input.dragging = false;
+  if (input.dragging) {
+    OrbitCamera& camera = input.state->camera;
+    camera.yaw_deg -= static_cast<float>(x - input.last_x) * 0.4f;
+    camera.pitch_deg = std::clamp(camera.pitch_deg + static_cast<float>(y - input.last_y) * 0.4f, -89.0f, 89.0f);
+  }
+  input.last_x = x;
+  input.last_y = y;
+}
+
+// Frames the camera on the bounds of the whole clip (the grid sits under them).
+void frame_clip(const ViewerScene& scene, ViewerState& state, float aspect) {
+  const Clip* clip = state.clip ? &scene.clips[*state.clip] : nullptr;
+  state.clip_bounds = animated_bounds(scene.model, clip);
+  state.framed_camera = frame_bounds(state.clip_bounds, aspect);
+  state.camera = state.framed_camera;
+}
+
+// ImGui context and backends, shut down in reverse order.
+struct ImGuiSession {
+  explicit ImGuiSession(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~ImGuiSession() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  ImGuiSession(const ImGuiSession&) = delete;
+  ImGuiSession& operator=(const ImGuiSession&) = delete;
+};
+
+}  // namespace
+
+Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
+  if (scene.model.skeleton == nullptr) return Error{"the viewer needs a skeleton"};
+  auto context = WindowContext::create("sinew view: " + scene.title, options.width_px, options.height_px);
+  if (!context) return context.error();
+  auto renderer = Renderer::create();
+  if (!renderer) return renderer.error();
+  RenderModel model = renderer->upload(scene.model);
+  for (const std::string& warning : model.warnings()) std::fprintf(stderr, "sinew view: warning: %s\n", warning.c_str());
+
+  ViewerState state;
+  if (!scene.clips.empty()) state.clip = std::min(options.clip.value_or(0), scene.clips.size() - 1);
+  int width_px = 0;
+  int height_px = 0;
+  context->framebuffer_size(width_px, height_px);
+  frame_clip(scene, state, static_cast<float>(width_px) / static_cast<float>(std::max(height_px, 1)));
+
+  InputState input;
+  input.state = &state;
+  GLFWwindow* window = context->window();
+  glfwSetWindowUserPointer(window, &input);
+  glfwSetScrollCallback(window, on_scroll);
+  glfwSetKeyCallback(window, on_key);
+  ImGuiSession imgui(window);  // after our callbacks, so the backend chains to them
+
+  PoseEvaluator pose(*scene.model.skeleton);
+  Result<OffscreenTarget> target = Error{"not created"};
+  DebugDraw debug;
+  double frame_ms = 0.0;
+  auto last = std::chrono::steady_clock::now();
+  for (int frame = 0; !context->should_close(); ++frame) {
+    if (options.frames > 0 && frame >= options.frames) break;
+    glfwPollEvents();
+    const auto now = std::chrono::steady_clock::now();
+    frame_ms = std::chrono::duration<double, std::milli>(now - last).count();
+    last = now;
+    const double dt_s = options.frames > 0 ? 1.0 / 60.0 : std::min(frame_ms / 1000.0, 0.1);
+
+    context->framebuffer_size(width_px, height_px);
+    if (width_px <= 0 || height_px <= 0) continue;  // minimised
+    if (!target || target->width() != width_px || target->height() != height_px) {
+      target = OffscreenTarget::create(width_px, height_px);
+      if (!target) return target.error();
+    }
+    const float aspect = static_cast<float>(width_px) / static_cast<float>(height_px);
+    if (state.reframe_requested) {
+      frame_clip(scene, state, aspect);
+      state.reframe_requested = false;
+    }
+    orbit_with_mouse(window, input);
+
+    const Clip* clip = state.clip ? &scene.clips[*state.clip] : nullptr;
+    if (clip != nullptr) {
+      state.playback.advance(dt_s, clip->duration_s());
+      pose.evaluate(*clip, static_cast<float>(state.playback.time_s));
+    } else {
+      pose.evaluate_rest();
+    }
+
+    target->bind();
+    renderer->begin_frame(width_px, height_px, state.camera.clip_from_world(aspect));
+    const Bounds bounds = posed_bounds(scene.model, pose.model_from_joint());
+    debug.clear();
+    if (state.show_grid) add_ground_grid(debug, state.clip_bounds);
+    if (state.show_bounds) add_bounds(debug, bounds);
+    renderer->draw_debug(debug, false, 1.5f);
+    renderer->draw_model(model, pose.model_from_joint(), glm::mat4(1.0f), {state.skinning, state.wireframe});
+    if (state.show_skeleton) {
+      debug.clear();
+      SkeletonStyle style;
+      style.selected = state.selected_joint;
+      add_skeleton(debug, *scene.model.skeleton, pose.model_from_joint(), glm::mat4(1.0f), style);
+      renderer->draw_debug(debug, true, 2.5f, 7.0f);
+    }
+    const FrameStats stats = renderer->stats();
+    target->blit_to(0, width_px, height_px);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    detail::draw_viewer_panel(state, scene, pose, stats, frame_ms);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    const bool last_frame = options.frames > 0 && frame + 1 == options.frames;
+    if (last_frame && !options.screenshot.empty()) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+      glReadBuffer(GL_BACK);
+      if (auto error = write_png(options.screenshot, read_framebuffer_pixels(width_px, height_px))) return *error;
+    }
+    context->swap_buffers();
+  }
+  check_gl_errors("the viewer's last frame");
+  return 0;
+}
+
+}  // namespace sinew::render
