@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+find_package(nlohmann_json REQUIRED)
 
 # sinew_add_test(name SOURCES... LIBS...): one gtest executable, each test registered with ctest.
 function(sinew_add_test name)
@@ -10,7 +11,11 @@ function(sinew_add_test name)
     SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SINEW_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
+  target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   sinew_set_warnings(${name})
+  # Tests mix float results with double references on purpose.
+  target_compile_options(${name} PRIVATE -Wno-double-promotion -Wno-conversion)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

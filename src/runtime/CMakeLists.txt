@@ -13,3 +13,9 @@ target_include_directories(sinew_runtime PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(sinew_runtime PUBLIC glm::glm)
 target_compile_definitions(sinew_runtime PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 sinew_set_warnings(sinew_runtime)
+
+# The runtime links GLM and nothing else; keep it that way.
+get_target_property(sinew_runtime_links sinew_runtime LINK_LIBRARIES)
+if(NOT sinew_runtime_links STREQUAL "glm::glm")
+  message(FATAL_ERROR "sinew::runtime may depend on GLM only; it links: ${sinew_runtime_links}")
+endif()

@@ -146,7 +146,7 @@ Result<Clip> ClipBuilder::build(std::size_t joint_count) && {
   auto key = [](const JointTrack& t) { return std::tuple(t.joint, t.target); };
   std::sort(clip_.joint_tracks_.begin(), clip_.joint_tracks_.end(),
             [&](const JointTrack& a, const JointTrack& b) { return key(a) < key(b); });
-  float duration = 0.0f;
+  float duration = min_duration_s_;
   for (std::size_t i = 0; i < clip_.joint_tracks_.size(); ++i) {
     const JointTrack& t = clip_.joint_tracks_[i];
     if (t.joint < 0 || static_cast<std::size_t>(t.joint) >= joint_count) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstring>
 
 namespace sinew {
@@ -27,6 +28,9 @@ constexpr SlerpCoefficients make_slerp_coefficients() {
   return c;
 }
 constexpr SlerpCoefficients kSlerp = make_slerp_coefficients();
+// Below this cosine of the half-angle (rotations more than 120 degrees apart) the series error
+// grows past 1e-5 rad; the trigonometric form takes over.
+constexpr float kSeriesMinCos = 0.5f;
 
 // sin(t * theta) / sin(theta) where cos(theta) = x + 1.
 inline float slerp_weight(float t, float x_minus_1) {
@@ -115,9 +119,19 @@ glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b_in, float t) {
     b = -b;
   }
   cos_theta = std::min(cos_theta, 1.0f);
-  const float x_minus_1 = cos_theta - 1.0f;
-  const float wa = slerp_weight(1.0f - t, x_minus_1);
-  const float wb = slerp_weight(t, x_minus_1);
+  float wa, wb;
+  if (cos_theta >= kSeriesMinCos) {
+    const float x_minus_1 = cos_theta - 1.0f;
+    wa = slerp_weight(1.0f - t, x_minus_1);
+    wb = slerp_weight(t, x_minus_1);
+  } else {
+    // Keys more than 120 degrees apart (rare between neighbouring keys): the series loses
+    // precision there, so take the trigonometric form.
+    const float theta = std::acos(cos_theta);
+    const float inv_sin = 1.0f / std::sin(theta);
+    wa = std::sin((1.0f - t) * theta) * inv_sin;
+    wb = std::sin(t * theta) * inv_sin;
+  }
   glm::quat q(wa * a.w + wb * b.w, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z);
   // The series keeps |q| within float rounding of 1; renormalise so errors never accumulate.
   const float len2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;

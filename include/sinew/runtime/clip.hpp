@@ -88,6 +88,10 @@ class ClipBuilder {
   void add_weights(std::uint32_t mesh, std::uint32_t weight_count, Interpolation interp,
                    std::span<const float> times_s, std::span<const float> values);
 
+  // Makes the duration at least `duration_s` (for keys on properties the skeleton does not keep,
+  // which still count toward the clip's length).
+  void extend_duration(float duration_s) { min_duration_s_ = duration_s > min_duration_s_ ? duration_s : min_duration_s_; }
+
   // Fails with a message naming the clip, track and key at fault. `joint_count` bounds joints.
   Result<Clip> build(std::size_t joint_count) &&;
 
@@ -97,6 +101,7 @@ class ClipBuilder {
   void add_times(JointTrack& track, std::span<const float> times_s);
   Clip clip_;
   std::string first_error_;
+  float min_duration_s_ = 0.0f;
 };
 
 }  // namespace sinew

@@ -1,0 +1,98 @@
+#include "cli_util.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <string>
+
+#include "sinew/runtime/pose_ops.hpp"
+#include "sinew/runtime/skin.hpp"
+
+namespace sinew::cli {
+
+Result<std::vector<double>> parse_time_list(std::string_view text) {
+  std::vector<double> times;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string_view item = text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
+    double value = 0.0;
+    const char* end = item.data() + item.size();
+    auto [ptr, ec] = std::from_chars(item.data(), end, value);
+    if (item.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
+      return Error{"--time: '" + std::string(item) + "' is not a finite decimal number (in '" + std::string(text) + "')"};
+    }
+    times.push_back(value);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return times;
+}
+
+ReportedJoints reported_joints(const Asset& asset, bool all_nodes) {
+  const Skeleton& s = asset.skeleton;
+  ReportedJoints r;
+  std::vector<int> report_index(s.joint_count(), -1);
+  for (std::size_t j = 0; j < s.joint_count(); ++j) {
+    if (!all_nodes && !asset.is_skin_joint[j]) continue;
+    int parent = -1;
+    for (JointIndex p = s.parents()[j]; p != kNoJoint; p = s.parents()[static_cast<std::size_t>(p)]) {
+      if (report_index[static_cast<std::size_t>(p)] >= 0) {
+        parent = report_index[static_cast<std::size_t>(p)];
+        break;
+      }
+    }
+    report_index[j] = static_cast<int>(r.joints.size());
+    r.joints.push_back(static_cast<JointIndex>(j));
+    r.parents.push_back(parent);
+  }
+  return r;
+}
+
+nlohmann::json joints_json(const Asset& asset, const ReportedJoints& reported) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < reported.joints.size(); ++i) {
+    const auto j = static_cast<std::size_t>(reported.joints[i]);
+    const int node = asset.joint_node.empty() ? -1 : asset.joint_node[j];
+    out.push_back({{"name", asset.skeleton.names()[j]},
+                   {"parent", reported.parents[i]},
+                   {"node", node >= 0 ? nlohmann::json(node) : nlohmann::json(nullptr)}});
+  }
+  return out;
+}
+
+nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints& reported) {
+  nlohmann::json out = nlohmann::json::array();
+  for (JointIndex j : reported.joints) {
+    const glm::mat4& m = model[static_cast<std::size_t>(j)];
+    nlohmann::json values = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) values.push_back(m[c][r]);
+    }
+    out.push_back(std::move(values));
+  }
+  return out;
+}
+
+nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model) {
+  nlohmann::json out = nlohmann::json::array();
+  std::vector<glm::mat4> palette;
+  std::vector<glm::vec3> skinned;
+  for (const Mesh& mesh : asset.meshes) {
+    if (mesh.skin < 0) continue;
+    const Skin& skin = asset.skins[static_cast<std::size_t>(mesh.skin)];
+    palette.resize(skin.joints.size());
+    compute_skinning_palette(skin, model, palette);
+    skinned.resize(mesh.positions.size());
+    skin_vertices(mesh.positions, {}, mesh.influences, palette, skinned, {});
+    for (const glm::vec3& v : skinned) out.push_back({v.x, v.y, v.z});
+  }
+  return out;
+}
+
+int fail(std::string_view command, std::string_view message) {
+  std::cerr << "sinew " << command << ": " << message << "\n";
+  return 1;
+}
+
+}  // namespace sinew::cli

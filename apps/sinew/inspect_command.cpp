@@ -1,0 +1,131 @@
+// sinew inspect FILE [--json]: skeleton tree, clips, meshes, materials, textures.
+#include <iostream>
+#include <string>
+
+#include "cli_util.hpp"
+#include "commands.hpp"
+
+namespace sinew::cli {
+namespace {
+
+struct InspectArgs {
+  std::string file;
+  bool json = false;
+  bool all_nodes = false;
+};
+
+std::size_t vertex_count(const Asset& a) {
+  std::size_t n = 0;
+  for (const Mesh& m : a.meshes) n += m.positions.size();
+  return n;
+}
+
+nlohmann::json inspect_json(const Asset& a) {
+  const Skeleton& s = a.skeleton;
+  nlohmann::json joints = nlohmann::json::array();
+  for (std::size_t j = 0; j < s.joint_count(); ++j) {
+    const int node = a.joint_node.empty() ? -1 : a.joint_node[j];
+    joints.push_back({{"index", j}, {"name", s.names()[j]}, {"parent", s.parents()[j]},
+                      {"node", node >= 0 ? nlohmann::json(node) : nlohmann::json(nullptr)},
+                      {"skin_joint", static_cast<bool>(a.is_skin_joint[j])}});
+  }
+  nlohmann::json clips = nlohmann::json::array();
+  for (std::size_t c = 0; c < a.clips.size(); ++c) {
+    const Clip& clip = a.clips[c];
+    clips.push_back({{"name", a.clip_label(c)}, {"duration", clip.duration_s()},
+                     {"joint_tracks", clip.joint_tracks().size()},
+                     {"weights_tracks", clip.weights_tracks().size()}, {"keys", clip.key_count()}});
+  }
+  nlohmann::json meshes = nlohmann::json::array();
+  for (const Mesh& m : a.meshes) {
+    std::size_t max_influences = 0;
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      std::size_t n = 0;
+      for (const InfluenceSet& set : m.influences) {
+        for (int c = 0; c < 4; ++c) n += set.weights[v][c] > 0.0f ? 1 : 0;
+      }
+      max_influences = std::max(max_influences, n);
+    }
+    nlohmann::json subs = nlohmann::json::array();
+    for (const Submesh& sm : m.submeshes) subs.push_back({{"triangles", sm.index_count / 3}, {"material", sm.material}});
+    meshes.push_back({{"name", m.name}, {"vertices", m.positions.size()}, {"triangles", m.indices.size() / 3},
+                      {"skin", m.skin}, {"influence_sets", m.influences.size()},
+                      {"max_influences_per_vertex", max_influences}, {"submeshes", subs}});
+  }
+  nlohmann::json skins = nlohmann::json::array();
+  for (const Skin& sk : a.skins) skins.push_back({{"name", sk.name}, {"joints", sk.joints.size()}});
+  nlohmann::json materials = nlohmann::json::array();
+  for (const Material& m : a.materials) {
+    const auto& f = m.base_color_factor;
+    materials.push_back({{"name", m.name}, {"base_color_factor", {f.x, f.y, f.z, f.w}},
+                         {"base_color_texture", m.base_color_texture}});
+  }
+  nlohmann::json images = nlohmann::json::array();
+  for (const Image& im : a.images) images.push_back({{"name", im.name}, {"width", im.width}, {"height", im.height}});
+  return {{"file", a.source.string()}, {"joints", joints}, {"skins", skins}, {"clips", clips},
+          {"meshes", meshes}, {"vertices", vertex_count(a)}, {"materials", materials},
+          {"textures", images}, {"warnings", a.warnings}};
+}
+
+void print_tree(const Asset& a, JointIndex j, int depth) {
+  const Skeleton& s = a.skeleton;
+  const std::string& name = s.names()[static_cast<std::size_t>(j)];
+  std::cout << "  " << std::string(static_cast<std::size_t>(depth) * 2, ' ') << "[" << j << "] "
+            << (name.empty() ? "(unnamed)" : name) << (a.is_skin_joint[static_cast<std::size_t>(j)] ? "" : "  (not a skin joint)")
+            << "\n";
+  for (JointIndex c : s.children(j)) print_tree(a, c, depth + 1);
+}
+
+void print_text(const Asset& a) {
+  std::cout << a.source.string() << "\n";
+  std::cout << "skeleton: " << a.skeleton.joint_count() << " joints, " << a.skins.size() << " skin(s)\n";
+  for (JointIndex r : a.skeleton.roots()) print_tree(a, r, 0);
+  std::cout << "clips: " << a.clips.size() << "\n";
+  for (std::size_t c = 0; c < a.clips.size(); ++c) {
+    std::cout << "  " << a.clip_label(c) << ": " << a.clips[c].duration_s() << " s, "
+              << a.clips[c].joint_tracks().size() << " joint tracks, " << a.clips[c].weights_tracks().size()
+              << " weights tracks, " << a.clips[c].key_count() << " keys\n";
+  }
+  std::cout << "meshes: " << a.meshes.size() << " (" << vertex_count(a) << " vertices)\n";
+  for (const Mesh& m : a.meshes) {
+    std::cout << "  " << (m.name.empty() ? "(unnamed)" : m.name) << ": " << m.positions.size() << " vertices, "
+              << m.indices.size() / 3 << " triangles, " << m.submeshes.size() << " submesh(es), "
+              << (m.skin >= 0 ? "skin " + std::to_string(m.skin) + ", " + std::to_string(m.influences.size()) + " influence set(s)"
+                              : std::string("rigid")) << "\n";
+  }
+  std::cout << "materials: " << a.materials.size() << "\n";
+  for (const Material& m : a.materials) {
+    std::cout << "  " << (m.name.empty() ? "(unnamed)" : m.name) << ": base colour (" << m.base_color_factor.x << ", "
+              << m.base_color_factor.y << ", " << m.base_color_factor.z << ", " << m.base_color_factor.w << ")"
+              << (m.base_color_texture >= 0 ? ", texture " + std::to_string(m.base_color_texture) : std::string()) << "\n";
+  }
+  std::cout << "textures: " << a.images.size() << "\n";
+  for (const Image& im : a.images) std::cout << "  " << im.name << ": " << im.width << "x" << im.height << "\n";
+  for (const std::string& w : a.warnings) std::cout << "warning: " << w << "\n";
+}
+
+int run_inspect(const InspectArgs& args) {
+  ImportOptions options;
+  options.all_nodes = args.all_nodes;
+  auto asset = import_asset(args.file, options);
+  if (!asset) return fail("inspect", asset.error().message);
+  if (args.json) {
+    std::cout << inspect_json(*asset).dump(2) << "\n";
+  } else {
+    print_text(*asset);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_inspect(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<InspectArgs>();
+  CLI::App* cmd = app.add_subcommand("inspect", "Describe a model: skeleton tree, clips, meshes, materials, textures");
+  cmd->add_option("FILE", args->file, "Model file (.glb, .gltf, .fbx, .dae, .bvh, ...)")->required();
+  cmd->add_flag("--json", args->json, "Print JSON instead of text");
+  cmd->add_flag("--all-nodes", args->all_nodes, "glTF: make every node a joint");
+  cmd->callback([args, &exit_code] { exit_code = run_inspect(*args); });
+}
+
+}  // namespace sinew::cli

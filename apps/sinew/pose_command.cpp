@@ -1,0 +1,74 @@
+// sinew pose FILE --clip NAME --time T1,T2,... --json [--vertices] [--all-nodes]
+// The contract of shared/golden/CONTRACT.md (a copy lives in tests/data/golden/).
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+#include "commands.hpp"
+#include "sinew/runtime/pose_ops.hpp"
+#include "sinew/runtime/sampler.hpp"
+
+namespace sinew::cli {
+namespace {
+
+struct PoseArgs {
+  std::string file;
+  std::string clip;
+  std::string times;
+  bool json = false;
+  bool vertices = false;
+  bool all_nodes = false;
+};
+
+int run_pose(const PoseArgs& args) {
+  if (!args.json) return fail("pose", "only --json output is supported; pass --json");
+  auto times = parse_time_list(args.times);
+  if (!times) return fail("pose", times.error().message);
+  ImportOptions options;
+  options.all_nodes = args.all_nodes;
+  auto asset = import_asset(args.file, options);
+  if (!asset) return fail("pose", asset.error().message);
+  const auto clip_index = asset->find_clip(args.clip);
+  if (!clip_index) {
+    std::string known;
+    for (std::size_t i = 0; i < asset->clips.size(); ++i) known += (i ? ", " : "") + asset->clip_label(i);
+    return fail("pose", args.file + ": no clip named '" + args.clip + "' (clips: " + (known.empty() ? "none" : known) + ")");
+  }
+  const Clip& clip = asset->clips[*clip_index];
+  const Skeleton& skeleton = asset->skeleton;
+  const ReportedJoints reported = reported_joints(*asset, args.all_nodes);
+
+  nlohmann::json doc;
+  doc["joints"] = joints_json(*asset, reported);
+  doc["clip"] = {{"name", asset->clip_label(*clip_index)}, {"duration", static_cast<double>(clip.duration_s())}};
+  doc["samples"] = nlohmann::json::array();
+  std::vector<Transform> local(skeleton.joint_count());
+  std::vector<glm::mat4> model(skeleton.joint_count());
+  SamplingCache cache(clip);
+  for (double t : *times) {
+    sample_clip(clip, skeleton.rest_local(), static_cast<float>(t), cache, local);
+    local_to_model(skeleton.parents(), local, model);
+    nlohmann::json sample = {{"time", t}, {"model", model_json(model, reported)}};
+    if (args.vertices) sample["vertices"] = skinned_vertices_json(*asset, model);
+    doc["samples"].push_back(std::move(sample));
+  }
+  std::cout << doc.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_pose(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PoseArgs>();
+  CLI::App* cmd = app.add_subcommand("pose", "Print model-space joint matrices (and skinned vertices) of a clip at given times");
+  cmd->add_option("FILE", args->file, "Model file (.glb, .gltf, .fbx, .dae, .bvh, ...)")->required();
+  cmd->add_option("--clip", args->clip, "Clip name, or #N for clip index N")->required();
+  cmd->add_option("--time", args->times, "Comma-separated times in seconds (clamped to the clip)")->required();
+  cmd->add_flag("--json", args->json, "Print JSON (the only format)");
+  cmd->add_flag("--vertices", args->vertices, "Add every skinned vertex to each sample");
+  cmd->add_flag("--all-nodes", args->all_nodes, "Report every node instead of the skins' joints");
+  cmd->callback([args, &exit_code] { exit_code = run_pose(*args); });
+}
+
+}  // namespace sinew::cli

@@ -1,0 +1,203 @@
+#include "gltf_accessor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+namespace sinew::gltf {
+namespace {
+
+int component_size(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;
+  }
+}
+
+// One component at `p` as a double, dequantised when `normalized` (glTF 2.0 §3.11, "Animations",
+// and the accessor rules: max(c / (2^(n-1) - 1), -1) for signed, c / (2^n - 1) for unsigned).
+double read_component(const unsigned char* p, int component_type, bool normalized) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      std::int8_t v;
+      std::memcpy(&v, p, 1);
+      return normalized ? std::max(v / 127.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+      std::uint8_t v;
+      std::memcpy(&v, p, 1);
+      return normalized ? v / 255.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? std::max(v / 32767.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? v / 65535.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return normalized ? v / 4294967295.0 : v;
+    }
+    default: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+  }
+}
+
+// A contiguous view of `count` elements of `element_size` bytes, `stride` apart, checked.
+struct ByteView {
+  const unsigned char* data = nullptr;
+  std::size_t stride = 0;
+};
+
+Result<ByteView> view_bytes(const tinygltf::Model& model, int buffer_view, std::size_t byte_offset,
+                            std::size_t count, std::size_t element_size, std::size_t default_stride,
+                            const std::string& where) {
+  if (buffer_view < 0 || static_cast<std::size_t>(buffer_view) >= model.bufferViews.size()) {
+    return Error{where + ": bufferView " + std::to_string(buffer_view) + " does not exist (" +
+                 std::to_string(model.bufferViews.size()) + " buffer views)"};
+  }
+  const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(buffer_view)];
+  if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model.buffers.size()) {
+    return Error{where + ": bufferViews[" + std::to_string(buffer_view) + "] names buffer " +
+                 std::to_string(bv.buffer) + ", which does not exist"};
+  }
+  const tinygltf::Buffer& buffer = model.buffers[static_cast<std::size_t>(bv.buffer)];
+  if (bv.byteOffset + bv.byteLength > buffer.data.size()) {
+    return Error{where + ": bufferViews[" + std::to_string(buffer_view) + "] (offset " +
+                 std::to_string(bv.byteOffset) + ", length " + std::to_string(bv.byteLength) +
+                 ") runs past the end of buffers[" + std::to_string(bv.buffer) + "] (" +
+                 std::to_string(buffer.data.size()) + " bytes)"};
+  }
+  const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : default_stride;
+  if (stride < element_size && count > 1) {
+    return Error{where + ": byteStride " + std::to_string(stride) + " is smaller than the element (" +
+                 std::to_string(element_size) + " bytes)"};
+  }
+  const std::size_t needed = count == 0 ? 0 : byte_offset + stride * (count - 1) + element_size;
+  if (needed > bv.byteLength) {
+    return Error{where + ": needs " + std::to_string(needed) + " bytes of bufferViews[" +
+                 std::to_string(buffer_view) + "], which has " + std::to_string(bv.byteLength)};
+  }
+  return ByteView{buffer.data.data() + bv.byteOffset + byte_offset, stride};
+}
+
+template <typename T, typename Convert>
+Result<std::vector<T>> read_accessor(const tinygltf::Model& model, int index, int expected_components,
+                                     const std::string& what, Convert convert) {
+  const std::string where = what + ": accessors[" + std::to_string(index) + "]";
+  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
+    return Error{what + ": accessor " + std::to_string(index) + " does not exist (" +
+                 std::to_string(model.accessors.size()) + " accessors)"};
+  }
+  const tinygltf::Accessor& acc = model.accessors[static_cast<std::size_t>(index)];
+  const int components = component_count(acc.type);
+  const int csize = component_size(acc.componentType);
+  if (components == 0 || csize == 0) return Error{where + ": unsupported type or componentType"};
+  if (expected_components != 0 && components != expected_components) {
+    return Error{where + ": has " + std::to_string(components) + " components, expected " +
+                 std::to_string(expected_components)};
+  }
+  const std::size_t count = acc.count;
+  const std::size_t n = static_cast<std::size_t>(components);
+  std::vector<T> out(count * n, T{});
+  // Matrices of 1- and 2-byte components pad each column to 4 bytes (glTF 2.0 §3.6.2.4).
+  const bool padded_columns = (acc.type == TINYGLTF_TYPE_MAT2 && csize == 1) ||
+                              ((acc.type == TINYGLTF_TYPE_MAT3) && csize <= 2);
+  const std::size_t rows = acc.type == TINYGLTF_TYPE_MAT2 ? 2 : acc.type == TINYGLTF_TYPE_MAT3 ? 3 : n;
+  const std::size_t column_bytes = padded_columns ? (rows * static_cast<std::size_t>(csize) + 3) / 4 * 4
+                                                  : rows * static_cast<std::size_t>(csize);
+  const std::size_t columns = padded_columns ? n / rows : 1;
+  const std::size_t element_size = padded_columns ? column_bytes * columns : n * static_cast<std::size_t>(csize);
+  auto read_element = [&](const unsigned char* p, T* dst) {
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t offset = padded_columns ? (c / rows) * column_bytes + (c % rows) * static_cast<std::size_t>(csize)
+                                                : c * static_cast<std::size_t>(csize);
+      dst[c] = convert(read_component(p + offset, acc.componentType,
+                                       acc.normalized && std::is_floating_point_v<T>));
+    }
+  };
+  if (acc.bufferView >= 0) {
+    auto bytes = view_bytes(model, acc.bufferView, acc.byteOffset, count, element_size, element_size, where);
+    if (!bytes) return bytes.error();
+    for (std::size_t i = 0; i < count; ++i) read_element(bytes->data + i * bytes->stride, &out[i * n]);
+  }
+  if (acc.sparse.isSparse) {
+    const auto& sp = acc.sparse;
+    const std::size_t sparse_count = static_cast<std::size_t>(sp.count);
+    if (sp.count < 0 || sparse_count > count) {
+      return Error{where + ": sparse count " + std::to_string(sp.count) + " exceeds count " + std::to_string(count)};
+    }
+    const int isize = component_size(sp.indices.componentType);
+    if (isize == 0 || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+        sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+        sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT) {
+      return Error{where + ": sparse indices must be unsigned integers"};
+    }
+    auto idx = view_bytes(model, sp.indices.bufferView, static_cast<std::size_t>(sp.indices.byteOffset), sparse_count,
+                          static_cast<std::size_t>(isize), static_cast<std::size_t>(isize), where + " sparse indices");
+    if (!idx) return idx.error();
+    auto vals = view_bytes(model, sp.values.bufferView, static_cast<std::size_t>(sp.values.byteOffset), sparse_count,
+                           element_size, element_size, where + " sparse values");
+    if (!vals) return vals.error();
+    for (std::size_t s = 0; s < sparse_count; ++s) {
+      const auto target = static_cast<std::size_t>(read_component(idx->data + s * static_cast<std::size_t>(isize),
+                                                                  sp.indices.componentType, false));
+      if (target >= count) {
+        return Error{where + ": sparse index " + std::to_string(target) + " is out of range (count " +
+                     std::to_string(count) + ")"};
+      }
+      read_element(vals->data + s * element_size, &out[target * n]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int component_count(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+    case TINYGLTF_TYPE_MAT2: return 4;
+    case TINYGLTF_TYPE_MAT3: return 9;
+    case TINYGLTF_TYPE_MAT4: return 16;
+    default: return 0;
+  }
+}
+
+Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, int expected_components,
+                                       const std::string& what) {
+  return read_accessor<float>(model, index, expected_components, what,
+                              [](double v) { return static_cast<float>(v); });
+}
+
+Result<std::vector<std::uint32_t>> read_uints(const tinygltf::Model& model, int index, int expected_components,
+                                              const std::string& what) {
+  if (index >= 0 && static_cast<std::size_t>(index) < model.accessors.size()) {
+    const int ct = model.accessors[static_cast<std::size_t>(index)].componentType;
+    if (ct == TINYGLTF_COMPONENT_TYPE_FLOAT || ct == TINYGLTF_COMPONENT_TYPE_BYTE ||
+        ct == TINYGLTF_COMPONENT_TYPE_SHORT) {
+      return Error{what + ": accessors[" + std::to_string(index) + "] must have an unsigned integer componentType"};
+    }
+  }
+  return read_accessor<std::uint32_t>(model, index, expected_components, what,
+                                      [](double v) { return static_cast<std::uint32_t>(v); });
+}
+
+}  // namespace sinew::gltf

@@ -1,0 +1,545 @@
+// glTF 2.0 (.gltf / .glb) import through tinygltf, to the letter of the spec: node hierarchy with
+// non-joint ancestors, node matrices, skins, animations (STEP / LINEAR / CUBICSPLINE, quantised
+// outputs), meshes with one submesh per primitive, materials and images (decoded with stb_image).
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gltf_accessor.hpp"
+#include "image_decode.hpp"
+#include "sinew/import/asset.hpp"
+
+namespace sinew {
+namespace {
+
+using gltf::read_floats;
+using gltf::read_uints;
+
+std::string index_name(const char* array, std::size_t i, const std::string& name) {
+  std::string s = std::string(array) + "[" + std::to_string(i) + "]";
+  if (!name.empty()) s += " '" + name + "'";
+  return s;
+}
+
+// Checks the GLB container (glTF 2.0 §4.4) before tinygltf parses it, so that a truncated or
+// foreign file gets a precise message.
+std::optional<std::string> check_glb(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "cannot open the file";
+  std::vector<unsigned char> head(20, 0);
+  in.read(reinterpret_cast<char*>(head.data()), 20);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  auto u32 = [&](std::size_t o) {
+    std::uint32_t v;
+    std::memcpy(&v, head.data() + o, 4);
+    return v;
+  };
+  if (got < 12) return "is too short to be a GLB file (" + std::to_string(size) + " bytes)";
+  if (std::memcmp(head.data(), "glTF", 4) != 0) return "is not a GLB file (wrong magic; expected 'glTF')";
+  if (u32(4) != 2) return "is GLB version " + std::to_string(u32(4)) + "; only version 2 is supported";
+  if (u32(8) > size) {
+    return "is truncated: the GLB header says " + std::to_string(u32(8)) + " bytes, the file has " +
+           std::to_string(size);
+  }
+  if (got < 20) return "is truncated: no JSON chunk";
+  if (u32(16) != 0x4E4F534Au) return "has no JSON chunk first (corrupt GLB)";
+  if (20ull + u32(12) > u32(8)) return "is truncated: the JSON chunk runs past the end of the file";
+  return std::nullopt;
+}
+
+// tinygltf image callback: keep the encoded bytes; decoding happens in decode_images so that a
+// broken image is a warning, not a failed import.
+bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+  image->image.assign(bytes, bytes + size);
+  image->width = image->height = -1;
+  return true;
+}
+
+Result<tinygltf::Model> load_model(const std::filesystem::path& file) {
+  const std::string path = file.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return Error{path + ": no such file"};
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool binary = ext == ".glb";
+  if (binary) {
+    if (auto problem = check_glb(file)) return Error{path + ": " + *problem};
+  }
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&keep_encoded_image, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                         : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    for (char& c : err) if (c == '\n') c = ';';
+    return Error{path + ": not a valid glTF 2.0 file: " + (err.empty() ? std::string("parse failed") : err)};
+  }
+  static const char* kSupported[] = {"KHR_mesh_quantization", "KHR_materials_unlit",
+                                     "KHR_texture_transform", "KHR_materials_emissive_strength"};
+  for (const std::string& required : model.extensionsRequired) {
+    if (std::find(std::begin(kSupported), std::end(kSupported), required) == std::end(kSupported)) {
+      return Error{path + ": requires extension " + required + ", which Sinew does not support"};
+    }
+  }
+  return model;
+}
+
+// parents[n] = the node whose children list n, or -1. Rejects shared children and cycles.
+Result<std::vector<int>> node_parents(const tinygltf::Model& model, const std::string& path) {
+  const std::size_t n = model.nodes.size();
+  std::vector<int> parents(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c : model.nodes[i].children) {
+      if (c < 0 || static_cast<std::size_t>(c) >= n) {
+        return Error{path + ": nodes[" + std::to_string(i) + "].children names node " + std::to_string(c) +
+                     ", which does not exist"};
+      }
+      if (parents[static_cast<std::size_t>(c)] != -1 || static_cast<std::size_t>(c) == i) {
+        return Error{path + ": node " + std::to_string(c) + " has more than one parent (the node hierarchy must be a forest)"};
+      }
+      parents[static_cast<std::size_t>(c)] = static_cast<int>(i);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t steps = 0;
+    for (int p = parents[i]; p != -1; p = parents[static_cast<std::size_t>(p)]) {
+      if (++steps > n) return Error{path + ": the node hierarchy has a cycle through node " + std::to_string(i)};
+    }
+  }
+  return parents;
+}
+
+Result<Transform> node_local(const tinygltf::Node& node, std::size_t index, const std::string& path) {
+  const std::string where = path + ": " + index_name("nodes", index, node.name);
+  auto all_finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  };
+  if (node.matrix.size() == 16) {
+    if (!all_finite(node.matrix)) return Error{where + ".matrix has a non-finite element"};
+    glm::dmat4 m = glm::make_mat4(node.matrix.data());
+    return transform_from_matrix(glm::mat4(m));
+  }
+  Transform t;
+  if (!node.translation.empty()) {
+    if (node.translation.size() != 3 || !all_finite(node.translation)) return Error{where + ".translation is not 3 finite numbers"};
+    t.translation = glm::vec3(glm::make_vec3(node.translation.data()));
+  }
+  if (!node.rotation.empty()) {
+    if (node.rotation.size() != 4 || !all_finite(node.rotation)) return Error{where + ".rotation is not 4 finite numbers"};
+    const auto& r = node.rotation;
+    glm::dquat q(r[3], r[0], r[1], r[2]);
+    const double len = glm::length(q);
+    if (len < 1e-12) return Error{where + ".rotation is a zero quaternion"};
+    t.rotation = glm::quat(q / len);
+  }
+  if (!node.scale.empty()) {
+    if (node.scale.size() != 3 || !all_finite(node.scale)) return Error{where + ".scale is not 3 finite numbers"};
+    t.scale = glm::vec3(glm::make_vec3(node.scale.data()));
+  }
+  return t;
+}
+
+struct NodeMap {
+  std::vector<int> parents;                // per glTF node
+  std::vector<JointIndex> joint_of_node;   // per glTF node: skeleton joint or kNoJoint
+};
+
+// Chooses the nodes that become joints and orders them parents-first (preorder over the forest).
+std::vector<int> select_nodes(const tinygltf::Model& model, const std::vector<int>& parents, bool all_nodes) {
+  const std::size_t n = model.nodes.size();
+  std::vector<char> keep(n, all_nodes ? 1 : 0);
+  auto keep_with_ancestors = [&](int node) {
+    for (int p = node; p != -1 && !keep[static_cast<std::size_t>(p)]; p = parents[static_cast<std::size_t>(p)]) {
+      keep[static_cast<std::size_t>(p)] = 1;
+    }
+  };
+  for (const tinygltf::Skin& skin : model.skins) {
+    for (int j : skin.joints) {
+      if (j >= 0 && static_cast<std::size_t>(j) < n) keep_with_ancestors(j);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const tinygltf::Node& node = model.nodes[i];
+    if (node.mesh >= 0 && node.skin < 0) keep_with_ancestors(static_cast<int>(i));
+  }
+  std::vector<int> order;
+  std::vector<int> stack;
+  for (std::size_t r = n; r-- > 0;) {
+    if (parents[r] == -1) stack.push_back(static_cast<int>(r));
+  }
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    if (!keep[static_cast<std::size_t>(node)]) continue;  // no kept descendants either
+    order.push_back(node);
+    const auto& children = model.nodes[static_cast<std::size_t>(node)].children;
+    for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
+  }
+  return order;
+}
+
+Result<Interpolation> interpolation_of(const std::string& s, const std::string& where) {
+  if (s.empty() || s == "LINEAR") return Interpolation::kLinear;
+  if (s == "STEP") return Interpolation::kStep;
+  if (s == "CUBICSPLINE") return Interpolation::kCubicSpline;
+  return Error{where + ": unknown interpolation '" + s + "'"};
+}
+
+std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
+                                  Asset& asset) {
+  for (std::size_t a = 0; a < model.animations.size(); ++a) {
+    const tinygltf::Animation& anim = model.animations[a];
+    const std::string anim_where = path + ": " + index_name("animations", a, anim.name);
+    ClipBuilder builder(anim.name);
+    for (std::size_t c = 0; c < anim.channels.size(); ++c) {
+      const tinygltf::AnimationChannel& ch = anim.channels[c];
+      const std::string where = anim_where + ".channels[" + std::to_string(c) + "]";
+      if (ch.target_node < 0) continue;  // targets something other than a node (extension)
+      if (static_cast<std::size_t>(ch.target_node) >= model.nodes.size()) {
+        return Error{where + ": target node " + std::to_string(ch.target_node) + " does not exist"};
+      }
+      if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= anim.samplers.size()) {
+        return Error{where + ": sampler " + std::to_string(ch.sampler) + " does not exist"};
+      }
+      const tinygltf::AnimationSampler& sampler = anim.samplers[static_cast<std::size_t>(ch.sampler)];
+      auto interp = interpolation_of(sampler.interpolation, where);
+      if (!interp) return interp.error();
+      auto times = read_floats(model, sampler.input, 1, where + " input");
+      if (!times) return times.error();
+      if (times->empty()) return Error{where + ": sampler input has no keys"};
+      for (std::size_t k = 0; k < times->size(); ++k) {
+        if (!std::isfinite((*times)[k])) return Error{where + ": key time " + std::to_string(k) + " is not finite"};
+        if (k > 0 && (*times)[k] < (*times)[k - 1]) {
+          return Error{where + ": key times decrease at key " + std::to_string(k)};
+        }
+      }
+      builder.extend_duration(times->back());
+      const std::size_t per_key = *interp == Interpolation::kCubicSpline ? 3 : 1;
+      const JointIndex joint = map.joint_of_node[static_cast<std::size_t>(ch.target_node)];
+      if (ch.target_path == "weights") {
+        auto values = read_floats(model, sampler.output, 1, where + " output");
+        if (!values) return values.error();
+        const std::size_t keys = times->size() * per_key;
+        if (values->size() % keys != 0 || values->empty()) {
+          return Error{where + ": weights output has " + std::to_string(values->size()) +
+                       " values, not a multiple of " + std::to_string(keys)};
+        }
+        for (float v : *values) {
+          if (!std::isfinite(v)) return Error{where + ": a weights value is not finite"};
+        }
+        builder.add_weights(static_cast<std::uint32_t>(ch.target_node), static_cast<std::uint32_t>(values->size() / keys),
+                            *interp, *times, *values);
+        continue;
+      }
+      if (joint == kNoJoint) continue;  // the node is not part of the skeleton
+      const bool is_rotation = ch.target_path == "rotation";
+      if (!is_rotation && ch.target_path != "translation" && ch.target_path != "scale") {
+        return Error{where + ": unknown target path '" + ch.target_path + "'"};
+      }
+      auto values = read_floats(model, sampler.output, is_rotation ? 4 : 3, where + " output");
+      if (!values) return values.error();
+      const std::size_t count = values->size() / (is_rotation ? 4 : 3);
+      if (count != times->size() * per_key) {
+        return Error{where + ": output has " + std::to_string(count) + " values for " +
+                     std::to_string(times->size()) + " keys (" + sampler.interpolation + ")"};
+      }
+      for (std::size_t i = 0; i < values->size(); ++i) {
+        if (!std::isfinite((*values)[i])) {
+          return Error{where + ": " + ch.target_path + " value " + std::to_string(i / (is_rotation ? 4 : 3)) + " is not finite"};
+        }
+      }
+      if (is_rotation) {
+        std::vector<glm::quat> q(count);
+        for (std::size_t i = 0; i < count; ++i) {
+          const float* v = &(*values)[4 * i];
+          q[i] = glm::quat(v[3], v[0], v[1], v[2]);
+        }
+        builder.add_rotation(joint, *interp, *times, q);
+      } else {
+        std::vector<glm::vec3> v(count);
+        for (std::size_t i = 0; i < count; ++i) v[i] = glm::make_vec3(&(*values)[3 * i]);
+        if (ch.target_path == "translation") {
+          builder.add_translation(joint, *interp, *times, v);
+        } else {
+          builder.add_scale(joint, *interp, *times, v);
+        }
+      }
+    }
+    auto clip = std::move(builder).build(asset.skeleton.joint_count());
+    if (!clip) return Error{anim_where + ": " + clip.error().message};
+    asset.clips.push_back(std::move(clip.value()));
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> import_skins(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
+                                  Asset& asset) {
+  for (std::size_t s = 0; s < model.skins.size(); ++s) {
+    const tinygltf::Skin& gskin = model.skins[s];
+    const std::string where = path + ": " + index_name("skins", s, gskin.name);
+    Skin skin;
+    skin.name = gskin.name;
+    for (int j : gskin.joints) {
+      if (j < 0 || static_cast<std::size_t>(j) >= model.nodes.size()) {
+        return Error{where + ": joint node " + std::to_string(j) + " does not exist"};
+      }
+      skin.joints.push_back(map.joint_of_node[static_cast<std::size_t>(j)]);
+    }
+    skin.inverse_bind.assign(skin.joints.size(), glm::mat4(1.0f));
+    if (gskin.inverseBindMatrices >= 0) {
+      auto m = read_floats(model, gskin.inverseBindMatrices, 16, where + " inverseBindMatrices");
+      if (!m) return m.error();
+      if (m->size() < 16 * skin.joints.size()) {
+        return Error{where + ": inverseBindMatrices has " + std::to_string(m->size() / 16) + " matrices for " +
+                     std::to_string(skin.joints.size()) + " joints"};
+      }
+      for (std::size_t k = 0; k < skin.joints.size(); ++k) {
+        for (std::size_t e = 0; e < 16; ++e) {
+          if (!std::isfinite((*m)[16 * k + e])) return Error{where + ": inverse bind matrix " + std::to_string(k) + " is not finite"};
+        }
+        skin.inverse_bind[k] = glm::make_mat4(&(*m)[16 * k]);
+      }
+    }
+    asset.skins.push_back(std::move(skin));
+  }
+  return std::nullopt;
+}
+
+// Triangle list indices for a primitive mode, or empty for points and lines.
+std::vector<std::uint32_t> triangle_list(int mode, const std::vector<std::uint32_t>& idx) {
+  std::vector<std::uint32_t> out;
+  if (mode == TINYGLTF_MODE_TRIANGLES || mode == -1) {
+    out.assign(idx.begin(), idx.end() - static_cast<std::ptrdiff_t>(idx.size() % 3));
+  } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+    for (std::size_t i = 2; i < idx.size(); ++i) {
+      if (i % 2 == 0) out.insert(out.end(), {idx[i - 2], idx[i - 1], idx[i]});
+      else out.insert(out.end(), {idx[i - 1], idx[i - 2], idx[i]});
+    }
+  } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+    for (std::size_t i = 2; i < idx.size(); ++i) out.insert(out.end(), {idx[0], idx[i - 1], idx[i]});
+  }
+  return out;
+}
+
+std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                                      const std::string& where, std::size_t skin_joint_count, Mesh& mesh) {
+  auto attr = [&](const char* name) {
+    auto it = prim.attributes.find(name);
+    return it == prim.attributes.end() ? -1 : it->second;
+  };
+  if (attr("POSITION") < 0) return Error{where + ": has no POSITION attribute"};
+  auto positions = read_floats(model, attr("POSITION"), 3, where + " POSITION");
+  if (!positions) return positions.error();
+  const std::size_t count = positions->size() / 3;
+  const std::size_t base = mesh.positions.size();
+  for (std::size_t v = 0; v < count; ++v) mesh.positions.push_back(glm::make_vec3(&(*positions)[3 * v]));
+  auto fill = [&](const char* name, int comps, auto& dst, auto make) -> std::optional<Error> {
+    dst.resize(base);
+    if (attr(name) >= 0) {
+      auto data = read_floats(model, attr(name), comps, where + " " + name);
+      if (!data) return data.error();
+      if (data->size() != count * static_cast<std::size_t>(comps)) {
+        return Error{where + ": " + name + " has a different count than POSITION"};
+      }
+      for (std::size_t v = 0; v < count; ++v) dst.push_back(make(&(*data)[static_cast<std::size_t>(comps) * v]));
+    } else {
+      dst.resize(base + count);
+    }
+    return std::nullopt;
+  };
+  if (auto e = fill("NORMAL", 3, mesh.normals, [](const float* p) { return glm::make_vec3(p); })) return e;
+  if (auto e = fill("TEXCOORD_0", 2, mesh.uv0, [](const float* p) { return glm::make_vec2(p); })) return e;
+  for (std::size_t set = 0;; ++set) {
+    const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
+    if (attr(jn.c_str()) < 0 || attr(wn.c_str()) < 0) break;
+    auto joints = read_uints(model, attr(jn.c_str()), 4, where + " " + jn);
+    if (!joints) return joints.error();
+    auto weights = read_floats(model, attr(wn.c_str()), 4, where + " " + wn);
+    if (!weights) return weights.error();
+    if (joints->size() != 4 * count || weights->size() != 4 * count) {
+      return Error{where + ": " + jn + "/" + wn + " count differs from POSITION"};
+    }
+    if (mesh.influences.size() <= set) {
+      mesh.influences.resize(set + 1);
+    }
+    InfluenceSet& is = mesh.influences[set];
+    is.joints.resize(base, glm::u16vec4(0));
+    is.weights.resize(base, glm::vec4(0.0f));
+    for (std::size_t v = 0; v < count; ++v) {
+      glm::u16vec4 j;
+      glm::vec4 w = glm::make_vec4(&(*weights)[4 * v]);
+      for (int c = 0; c < 4; ++c) {
+        const std::uint32_t ji = (*joints)[4 * v + static_cast<std::size_t>(c)];
+        if (!std::isfinite(w[c])) return Error{where + ": " + wn + " of vertex " + std::to_string(v) + " is not finite"};
+        if (ji >= skin_joint_count) {
+          if (w[c] != 0.0f) {
+            return Error{where + ": " + jn + " of vertex " + std::to_string(v) + " is joint " + std::to_string(ji) +
+                         " but the skin has " + std::to_string(skin_joint_count) + " joints"};
+          }
+          j[c] = 0;
+        } else {
+          j[c] = static_cast<std::uint16_t>(ji);
+        }
+      }
+      is.joints.push_back(j);
+      is.weights.push_back(w);
+    }
+  }
+  for (InfluenceSet& is : mesh.influences) {  // sets this primitive lacks: zero weights
+    is.joints.resize(base + count, glm::u16vec4(0));
+    is.weights.resize(base + count, glm::vec4(0.0f));
+  }
+  std::vector<std::uint32_t> idx;
+  if (prim.indices >= 0) {
+    auto data = read_uints(model, prim.indices, 1, where + " indices");
+    if (!data) return data.error();
+    idx = std::move(data.value());
+    for (std::uint32_t i : idx) {
+      if (i >= count) return Error{where + ": index " + std::to_string(i) + " is out of range (" + std::to_string(count) + " vertices)"};
+    }
+  } else {
+    idx.resize(count);
+    for (std::size_t i = 0; i < count; ++i) idx[i] = static_cast<std::uint32_t>(i);
+  }
+  std::vector<std::uint32_t> tris = triangle_list(prim.mode, idx);
+  Submesh sub{static_cast<std::uint32_t>(mesh.indices.size()), static_cast<std::uint32_t>(tris.size()), prim.material};
+  for (std::uint32_t i : tris) mesh.indices.push_back(static_cast<std::uint32_t>(base) + i);
+  if (sub.index_count > 0) mesh.submeshes.push_back(sub);
+  return std::nullopt;
+}
+
+std::optional<Error> import_meshes(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
+                                   Asset& asset) {
+  for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+    const tinygltf::Node& node = model.nodes[n];
+    if (node.mesh < 0) continue;
+    const std::string node_where = path + ": " + index_name("nodes", n, node.name);
+    if (static_cast<std::size_t>(node.mesh) >= model.meshes.size()) {
+      return Error{node_where + ": mesh " + std::to_string(node.mesh) + " does not exist"};
+    }
+    if (node.skin >= 0 && static_cast<std::size_t>(node.skin) >= model.skins.size()) {
+      return Error{node_where + ": skin " + std::to_string(node.skin) + " does not exist"};
+    }
+    const tinygltf::Mesh& gmesh = model.meshes[static_cast<std::size_t>(node.mesh)];
+    Mesh mesh;
+    mesh.name = gmesh.name.empty() ? node.name : gmesh.name;
+    mesh.skin = node.skin;
+    mesh.rigid_joint = node.skin >= 0 ? kNoJoint : map.joint_of_node[n];
+    const std::size_t skin_joints = node.skin >= 0 ? model.skins[static_cast<std::size_t>(node.skin)].joints.size() : 0;
+    for (std::size_t p = 0; p < gmesh.primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = gmesh.primitives[p];
+      if (prim.material >= 0 && static_cast<std::size_t>(prim.material) >= model.materials.size()) {
+        return Error{node_where + ": primitive " + std::to_string(p) + " names material " + std::to_string(prim.material) + ", which does not exist"};
+      }
+      const std::string where = path + ": " + index_name("meshes", static_cast<std::size_t>(node.mesh), gmesh.name) +
+                                ".primitives[" + std::to_string(p) + "]";
+      if (auto e = append_primitive(model, prim, where, node.skin >= 0 ? skin_joints : 65536, mesh)) return e;
+    }
+    if (node.skin >= 0 && mesh.influences.empty()) {
+      asset.warnings.push_back(node_where + ": has a skin but no JOINTS_0/WEIGHTS_0; drawn unskinned");
+      mesh.skin = -1;
+      mesh.rigid_joint = map.joint_of_node[n];
+    }
+    asset.meshes.push_back(std::move(mesh));
+  }
+  return std::nullopt;
+}
+
+void import_materials(const tinygltf::Model& model, const std::string& path, Asset& asset) {
+  for (std::size_t i = 0; i < model.images.size(); ++i) {
+    const tinygltf::Image& gimage = model.images[i];
+    const std::string label = index_name("images", i, gimage.uri.empty() ? gimage.name : gimage.uri);
+    Image image;
+    image.name = gimage.uri.empty() ? (gimage.name.empty() ? label : gimage.name) : gimage.uri;
+    if (gimage.image.empty()) {
+      asset.warnings.push_back(path + ": " + label + ": image data missing (file not found?); drawn with the fallback texture");
+    } else if (auto decoded = decode_image(gimage.image.data(), gimage.image.size())) {
+      image.width = decoded->width;
+      image.height = decoded->height;
+      image.rgba8 = std::move(decoded->rgba8);
+    } else {
+      asset.warnings.push_back(path + ": " + label + ": cannot decode (" + decoded.error().message +
+                               "); drawn with the fallback texture");
+    }
+    asset.images.push_back(std::move(image));
+  }
+  for (std::size_t i = 0; i < model.materials.size(); ++i) {
+    const tinygltf::Material& gm = model.materials[i];
+    Material m;
+    m.name = gm.name;
+    const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
+    if (f.size() == 4) m.base_color_factor = glm::vec4(glm::make_vec4(f.data()));
+    const int tex = gm.pbrMetallicRoughness.baseColorTexture.index;
+    if (tex >= 0 && static_cast<std::size_t>(tex) < model.textures.size()) {
+      const int source = model.textures[static_cast<std::size_t>(tex)].source;
+      if (source >= 0 && static_cast<std::size_t>(source) < asset.images.size()) m.base_color_texture = source;
+      else asset.warnings.push_back(path + ": " + index_name("materials", i, gm.name) + ": base colour texture has no image");
+    } else if (tex >= 0) {
+      asset.warnings.push_back(path + ": " + index_name("materials", i, gm.name) + ": texture " + std::to_string(tex) + " does not exist");
+    }
+    m.double_sided = gm.doubleSided;
+    asset.materials.push_back(std::move(m));
+  }
+}
+
+}  // namespace
+
+Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions& options) {
+  const std::string path = file.string();
+  auto model = load_model(file);
+  if (!model) return model.error();
+  auto parents = node_parents(*model, path);
+  if (!parents) return parents.error();
+
+  Asset asset;
+  asset.source = file;
+  NodeMap map;
+  map.parents = std::move(parents.value());
+  map.joint_of_node.assign(model->nodes.size(), kNoJoint);
+  const std::vector<int> order = select_nodes(*model, map.parents, options.all_nodes);
+  if (order.size() > kMaxJoints) return Error{path + ": too many nodes for one skeleton"};
+  std::vector<JointIndex> joint_parents;
+  std::vector<std::string> names;
+  std::vector<Transform> rest;
+  for (int node : order) {
+    const auto n = static_cast<std::size_t>(node);
+    map.joint_of_node[n] = static_cast<JointIndex>(joint_parents.size());
+    const int p = map.parents[n];
+    joint_parents.push_back(p == -1 ? kNoJoint : map.joint_of_node[static_cast<std::size_t>(p)]);
+    names.push_back(model->nodes[n].name);
+    auto local = node_local(model->nodes[n], n, path);
+    if (!local) return local.error();
+    rest.push_back(*local);
+    asset.joint_node.push_back(node);
+  }
+  auto skeleton = Skeleton::create(std::move(joint_parents), std::move(names), std::move(rest));
+  if (!skeleton) return Error{path + ": " + skeleton.error().message};
+  asset.skeleton = std::move(skeleton.value());
+  asset.is_skin_joint.assign(order.size(), false);
+  for (const tinygltf::Skin& skin : model->skins) {
+    for (int j : skin.joints) {
+      if (j >= 0 && static_cast<std::size_t>(j) < model->nodes.size()) {
+        asset.is_skin_joint[static_cast<std::size_t>(map.joint_of_node[static_cast<std::size_t>(j)])] = true;
+      }
+    }
+  }
+  if (auto e = import_skins(*model, map, path, asset)) return *e;
+  if (auto e = import_clips(*model, map, path, asset)) return *e;
+  if (auto e = import_meshes(*model, map, path, asset)) return *e;
+  import_materials(*model, path, asset);
+  return asset;
+}
+
+}  // namespace sinew

@@ -1,0 +1,10 @@
+add_library(sinew_test_cli STATIC pose_compare.cpp run_cli.cpp)
+target_link_libraries(sinew_test_cli PUBLIC nlohmann_json::nlohmann_json)
+target_compile_definitions(sinew_test_cli PUBLIC SINEW_CLI="$<TARGET_FILE:sinew>")
+target_include_directories(sinew_test_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+sinew_set_warnings(sinew_test_cli)
+
+sinew_add_test(golden_pose_test SOURCES golden_pose_test.cpp LIBS sinew_test_cli)
+sinew_add_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS sinew_test_cli)
+add_dependencies(golden_pose_test sinew)
+add_dependencies(cli_errors_test sinew)

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "sinew/runtime/clip.hpp"
+
+namespace sinew {
+namespace {
+
+const std::vector<float> kTimes = {0.0f, 0.5f, 2.0f};
+const std::vector<glm::vec3> kValues = {glm::vec3(0), glm::vec3(1), glm::vec3(2)};
+
+TEST(ClipBuilder, DurationIsTheLastKeyOverAllTracks) {
+  ClipBuilder b("walk");
+  b.add_translation(0, Interpolation::kLinear, kTimes, kValues);
+  const std::vector<float> later = {0.25f, 3.5f};
+  const std::vector<float> weights = {0, 1, 1, 0};
+  b.add_weights(7, 2, Interpolation::kStep, later, weights);
+  auto clip = std::move(b).build(1);
+  ASSERT_TRUE(clip) << clip.error().message;
+  EXPECT_FLOAT_EQ(clip->duration_s(), 3.5f);
+  EXPECT_EQ(clip->key_count(), 5u);
+  EXPECT_EQ(clip->name(), "walk");
+}
+
+TEST(ClipBuilder, ExtendDurationCountsKeysOfDroppedProperties) {
+  ClipBuilder b("c");
+  b.add_translation(0, Interpolation::kLinear, kTimes, kValues);
+  b.extend_duration(4.0f);
+  EXPECT_FLOAT_EQ(std::move(b).build(1)->duration_s(), 4.0f);
+}
+
+TEST(ClipBuilder, TracksAreSortedByJointThenTarget) {
+  ClipBuilder b("c");
+  const std::vector<glm::quat> q = {glm::quat(1, 0, 0, 0)};
+  const std::vector<float> t = {0.0f};
+  const std::vector<glm::vec3> v = {glm::vec3(0)};
+  b.add_scale(2, Interpolation::kLinear, t, v);
+  b.add_rotation(0, Interpolation::kLinear, t, q);
+  b.add_translation(2, Interpolation::kLinear, t, v);
+  auto clip = std::move(b).build(3);
+  ASSERT_TRUE(clip);
+  const auto tr = clip->joint_tracks();
+  EXPECT_EQ(tr[0].joint, 0);
+  EXPECT_EQ(tr[1].target, TrackTarget::kTranslation);
+  EXPECT_EQ(tr[2].target, TrackTarget::kScale);
+}
+
+TEST(ClipBuilder, RotationKeysAreNormalised) {
+  ClipBuilder b("c");
+  const std::vector<float> t = {0.0f};
+  const std::vector<glm::quat> q = {glm::quat(0.707f, 0, 0, 0.707f)};
+  b.add_rotation(0, Interpolation::kLinear, t, q);
+  auto clip = std::move(b).build(1);
+  EXPECT_NEAR(glm::length(clip->quat_values()[0]), 1.0f, 1e-7f);
+}
+
+struct BadCase {
+  const char* what;
+  std::function<void(ClipBuilder&)> add;
+  const char* message;
+};
+
+TEST(ClipBuilder, RejectsBadTracksWithAMessageNamingThem) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<BadCase> cases = {
+      {"no keys", [](ClipBuilder& b) { b.add_translation(0, Interpolation::kLinear, {}, {}); }, "has no keys"},
+      {"decreasing", [](ClipBuilder& b) {
+         const std::vector<float> t = {0.0f, 1.0f, 0.5f};
+         b.add_translation(0, Interpolation::kLinear, t, kValues);
+       }, "decrease at key 2"},
+      {"nan time", [&](ClipBuilder& b) {
+         const std::vector<float> t = {0.0f, nan, 1.0f};
+         b.add_scale(0, Interpolation::kLinear, t, kValues);
+       }, "scale track key 1 has a non-finite time"},
+      {"nan value", [&](ClipBuilder& b) {
+         const std::vector<glm::vec3> v = {glm::vec3(0), glm::vec3(nan), glm::vec3(1)};
+         b.add_translation(0, Interpolation::kLinear, kTimes, v);
+       }, "value 1 is not finite"},
+      {"cubic count", [](ClipBuilder& b) { b.add_translation(0, Interpolation::kCubicSpline, kTimes, kValues); },
+       "expected 9"},
+      {"zero quat", [](ClipBuilder& b) {
+         const std::vector<float> t = {0.0f};
+         const std::vector<glm::quat> q = {glm::quat(0, 0, 0, 0)};
+         b.add_rotation(0, Interpolation::kLinear, t, q);
+       }, "zero quaternion"},
+      {"joint range", [](ClipBuilder& b) { b.add_translation(5, Interpolation::kLinear, kTimes, kValues); },
+       "targets joint 5 of a 1-joint"},
+      {"duplicate", [](ClipBuilder& b) {
+         b.add_translation(0, Interpolation::kLinear, kTimes, kValues);
+         b.add_translation(0, Interpolation::kStep, kTimes, kValues);
+       }, "two translation tracks"},
+  };
+  for (const BadCase& c : cases) {
+    ClipBuilder b("bad");
+    c.add(b);
+    auto clip = std::move(b).build(1);
+    ASSERT_FALSE(clip) << c.what;
+    EXPECT_NE(clip.error().message.find("clip 'bad'"), std::string::npos) << clip.error().message;
+    EXPECT_NE(clip.error().message.find(c.message), std::string::npos) << c.what << ": " << clip.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace sinew

@@ -1,0 +1,137 @@
+// Sampling per glTF 2.0 §3.11 / Appendix C, with values computed by hand.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sinew/runtime/sampler.hpp"
+#include "test_math.hpp"
+
+namespace sinew {
+namespace {
+
+using test::axis_angle;
+using test::kFloatTol;
+
+const std::vector<Transform> kRest(2);
+
+Clip make_clip(const std::function<void(ClipBuilder&)>& add, std::size_t joints = 2) {
+  ClipBuilder b("test");
+  add(b);
+  auto clip = std::move(b).build(joints);
+  EXPECT_TRUE(clip) << clip.error().message;
+  return std::move(clip.value());
+}
+
+std::vector<Transform> sample(const Clip& clip, float t) {
+  SamplingCache cache(clip);
+  std::vector<Transform> out(kRest.size());
+  sample_clip(clip, kRest, t, cache, out);
+  return out;
+}
+
+const std::vector<float> kTimes = {1.0f, 2.0f, 4.0f};
+const std::vector<glm::vec3> kPoints = {glm::vec3(0, 0, 0), glm::vec3(10, 0, 0), glm::vec3(10, 20, 0)};
+
+TEST(Sampler, LinearTranslationLerpsAndClampsAtBothEnds) {
+  const Clip clip = make_clip([](ClipBuilder& b) { b.add_translation(1, Interpolation::kLinear, kTimes, kPoints); });
+  EXPECT_FLOAT_EQ(clip.duration_s(), 4.0f);
+  EXPECT_EQ(sample(clip, 0.0f)[1].translation, glm::vec3(0));    // before the first key (t=1)
+  EXPECT_EQ(sample(clip, -3.0f)[1].translation, glm::vec3(0));   // clamped time
+  EXPECT_NEAR(sample(clip, 1.25f)[1].translation.x, 2.5f, kFloatTol);
+  EXPECT_NEAR(sample(clip, 3.0f)[1].translation.y, 10.0f, kFloatTol);  // halfway 2..4
+  EXPECT_EQ(sample(clip, 9.0f)[1].translation, glm::vec3(10, 20, 0));
+  // Joint 0 is not animated: keeps the rest pose.
+  EXPECT_EQ(sample(clip, 1.5f)[0].translation, glm::vec3(0));
+}
+
+TEST(Sampler, StepHoldsTheLastKeyAtOrBeforeTheTime) {
+  const Clip clip = make_clip([](ClipBuilder& b) { b.add_scale(0, Interpolation::kStep, kTimes, kPoints); });
+  EXPECT_EQ(sample(clip, 1.999f)[0].scale, kPoints[0]);
+  EXPECT_EQ(sample(clip, 2.0f)[0].scale, kPoints[1]);
+  EXPECT_EQ(sample(clip, 3.99f)[0].scale, kPoints[1]);
+  EXPECT_EQ(sample(clip, 4.0f)[0].scale, kPoints[2]);
+}
+
+TEST(Sampler, CubicSplineIsHermiteWithTangentsScaledByTheInterval) {
+  // Two keys 2 s apart: p0 = 0, p1 = 1, out-tangent of key 0 m0 = 1 /s, in-tangent of key 1
+  // m1 = -1 /s. At s = 0.5: h00 = 0.5, h10 = 0.125, h01 = 0.5, h11 = -0.125, dt = 2:
+  // p = 0.5*0 + 0.125*2*1 + 0.5*1 + (-0.125)*2*(-1) = 1.0.
+  const std::vector<float> times = {0.0f, 2.0f};
+  const std::vector<glm::vec3> keys = {glm::vec3(9), glm::vec3(0), glm::vec3(1),    // in, value, out
+                                       glm::vec3(-1), glm::vec3(1), glm::vec3(9)};
+  const Clip clip = make_clip([&](ClipBuilder& b) { b.add_translation(0, Interpolation::kCubicSpline, times, keys); });
+  EXPECT_NEAR(sample(clip, 1.0f)[0].translation.x, 1.0f, kFloatTol);
+  // s = 0.25: h00 = 0.84375, h10 = 0.140625, h01 = 0.15625, h11 = -0.046875
+  // p = 0.140625*2 + 0.15625 + 0.046875*2 = 0.53125
+  EXPECT_NEAR(sample(clip, 0.5f)[0].translation.x, 0.53125f, kFloatTol);
+  EXPECT_EQ(sample(clip, 5.0f)[0].translation, glm::vec3(1));  // the value, not a tangent
+  EXPECT_EQ(sample(clip, 0.0f)[0].translation, glm::vec3(0));
+}
+
+TEST(Sampler, LinearRotationSlerpsAlongTheShortestPath) {
+  // Keys 10 deg and 350 deg about z, the second stored with a flipped sign: the short way
+  // passes through 0 deg, not through 180 deg.
+  const std::vector<float> times = {0.0f, 1.0f};
+  const glm::quat a = axis_angle(static_cast<float>(10 * test::kPi / 180), 0, 0, 1);
+  const glm::quat b = -axis_angle(static_cast<float>(350 * test::kPi / 180), 0, 0, 1);
+  const std::vector<glm::quat> keys = {a, b};
+  const Clip clip = make_clip([&](ClipBuilder& bb) { bb.add_rotation(0, Interpolation::kLinear, times, keys); });
+  const glm::quat mid = sample(clip, 0.5f)[0].rotation;
+  EXPECT_LT(test::rotation_between(mid, glm::quat(1, 0, 0, 0)), 1e-6);
+  const glm::quat quarter = sample(clip, 0.25f)[0].rotation;  // 5 deg
+  EXPECT_NEAR(test::rotation_between(quarter, axis_angle(static_cast<float>(5 * test::kPi / 180), 0, 0, 1)), 0.0, 1e-6);
+}
+
+TEST(Sampler, SlerpMatchesTheTrigonometricFormulaToFloatPrecision) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::quat a = glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng)));
+    const glm::quat b = glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng)));
+    const float t = (u(rng) + 1.0f) / 2.0f;
+    const glm::dquat da(a), db0(b);
+    const glm::dquat db = glm::dot(da, db0) < 0 ? -db0 : db0;
+    const double theta = std::acos(std::min(1.0, glm::dot(da, db)));
+    const glm::dquat expected = theta < 1e-9 ? da : (std::sin((1 - t) * theta) * da + std::sin(t * theta) * db) / std::sin(theta);
+    worst = std::max(worst, test::rotation_between(slerp_shortest(a, b, t), glm::quat(expected)));
+  }
+  // Random pairs reach 180 deg apart; float precision is ~1e-7 rad per operation.
+  EXPECT_LT(worst, 2e-6) << "radians";
+}
+
+TEST(Sampler, ForwardCursorAndRandomAccessAgree) {
+  std::vector<float> times;
+  std::vector<glm::vec3> values;
+  for (int k = 0; k < 50; ++k) {
+    times.push_back(0.1f * static_cast<float>(k));
+    values.emplace_back(static_cast<float>(k * k), 0, 0);
+  }
+  const Clip clip = make_clip([&](ClipBuilder& b) { b.add_translation(0, Interpolation::kLinear, times, values); });
+  SamplingCache forward(clip);
+  std::vector<Transform> a(2), b(2);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-0.5f, 5.5f);
+  float t = 0.0f;
+  for (int i = 0; i < 500; ++i) {
+    // Mostly forward small steps, sometimes a jump back or far ahead.
+    t = (i % 17 == 0) ? u(rng) : t + 0.013f;
+    sample_clip(clip, kRest, t, forward, a);
+    SamplingCache fresh(clip);
+    sample_clip(clip, kRest, t, fresh, b);
+    ASSERT_EQ(a[0].translation, b[0].translation) << "t=" << t;
+  }
+}
+
+TEST(Sampler, MorphWeights) {
+  const std::vector<float> times = {0.0f, 1.0f};
+  const std::vector<float> w = {0.0f, 1.0f, 1.0f, 0.0f};  // two weights per key
+  const Clip clip = make_clip([&](ClipBuilder& b) { b.add_weights(3, 2, Interpolation::kLinear, times, w); });
+  float out[2];
+  sample_weights(clip, 0.25f, out);
+  EXPECT_NEAR(out[0], 0.25f, kFloatTol);
+  EXPECT_NEAR(out[1], 0.75f, kFloatTol);
+}
+
+}  // namespace
+}  // namespace sinew
