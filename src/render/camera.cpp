@@ -30,19 +30,53 @@ glm::mat4 OrbitCamera::clip_from_view(float aspect_width_over_height) const {
   return glm::perspective(glm::radians(fov_y_deg), aspect_width_over_height, near_plane, far_plane);
 }
 
+namespace {
+
+// True when every corner of `bounds` lies in front of the camera and inside `fill` (0..1) of the
+// normalised device square.
+bool corners_fit(const OrbitCamera& camera, const Bounds& bounds, float aspect, float fill) {
+  const glm::mat4 clip_from_world = camera.clip_from_world(aspect);
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p((corner & 1) ? bounds.max.x : bounds.min.x, (corner & 2) ? bounds.max.y : bounds.min.y,
+                      (corner & 4) ? bounds.max.z : bounds.min.z);
+    const glm::vec4 clip = clip_from_world * glm::vec4(p, 1.0f);
+    if (clip.w <= 0.0f) return false;
+    if (std::abs(clip.x / clip.w) > fill || std::abs(clip.y / clip.w) > fill) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 OrbitCamera frame_bounds(const Bounds& bounds, float aspect_width_over_height, float yaw_deg,
                          float pitch_deg, float margin) {
   OrbitCamera camera;
   camera.yaw_deg = yaw_deg;
   camera.pitch_deg = pitch_deg;
-  const bool empty = bounds.empty();
-  camera.target_world = empty ? glm::vec3(0.0f) : bounds.center();
-  const float radius = std::max(empty ? 0.866f : bounds.radius(), 1e-4f);
-  // The sphere fits when its tangent cone's half angle is the narrower half field of view.
+  Bounds framed = bounds;
+  if (framed.empty()) {
+    framed.extend(glm::vec3(-0.5f));
+    framed.extend(glm::vec3(0.5f));
+  }
+  camera.target_world = framed.center();
+  // The bounding sphere always fits at this distance; the box usually fits closer. Bisect for
+  // the closest distance at which all eight corners project inside 1/margin of the view.
+  const float radius = std::max(framed.radius(), 1e-4f);
   const float half_fov_y = glm::radians(camera.fov_y_deg) * 0.5f;
   const float half_fov_x = std::atan(std::tan(half_fov_y) * aspect_width_over_height);
-  const float half_fov = std::min(half_fov_y, half_fov_x);
-  camera.distance = margin * radius / std::sin(half_fov);
+  const float sphere_distance = margin * radius / std::sin(std::min(half_fov_y, half_fov_x));
+  const float fill = 1.0f / margin;
+  float near_distance = radius * 0.5f;
+  float far_distance = sphere_distance;
+  for (int step = 0; step < 32; ++step) {
+    camera.distance = 0.5f * (near_distance + far_distance);
+    if (corners_fit(camera, framed, aspect_width_over_height, fill)) {
+      far_distance = camera.distance;
+    } else {
+      near_distance = camera.distance;
+    }
+  }
+  camera.distance = far_distance;
   return camera;
 }
 

@@ -47,7 +47,7 @@ void add_grid(DebugDraw& draw, const glm::vec3& center_world, float half_extent,
   const float cz = std::round(center_world.z / spacing) * spacing;
   for (int i = -steps; i <= steps; ++i) {
     const float offset = static_cast<float>(i) * spacing;
-    const glm::vec4 color = i == 0 ? color_linear * glm::vec4(1.6f, 1.6f, 1.6f, 1.0f) : color_linear;
+    const glm::vec4 color = i == 0 ? color_linear * glm::vec4(2.0f, 2.0f, 2.0f, 1.0f) : color_linear;
     draw.line({cx + offset, height_world, cz - extent}, {cx + offset, height_world, cz + extent}, color);
     draw.line({cx - extent, height_world, cz + offset}, {cx + extent, height_world, cz + offset}, color);
   }
@@ -70,7 +70,7 @@ void add_bounds(DebugDraw& draw, const Bounds& bounds_world, const glm::vec4& co
 void add_ground_grid(DebugDraw& draw, const Bounds& bounds_world) {
   if (bounds_world.empty()) return;
   const glm::vec3 size = bounds_world.size();
-  const float half_extent = std::max({size.x, size.z, size.y * 0.5f}) * 1.2f;
+  const float half_extent = std::max({size.x, size.z, size.y * 0.5f}) * 0.9f;
   // 1, 2 or 5 times a power of ten, about a tenth of the extent.
   const float raw = std::max(half_extent / 5.0f, 1e-6f);
   const float decade = std::pow(10.0f, std::floor(std::log10(raw)));

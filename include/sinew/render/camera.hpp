@@ -26,10 +26,10 @@ struct OrbitCamera {
   }
 };
 
-// A camera at `yaw_deg`/`pitch_deg` aimed at the centre of `bounds`, far enough that the bounding
-// sphere fits the narrower field of view with `margin` (1 = touching). Empty bounds frame a unit
-// box at the origin.
+// A camera at `yaw_deg`/`pitch_deg` aimed at the centre of `bounds`, as close as it can be with
+// every corner of the box inside 1/`margin` of the view (1 = touching the edges). Empty bounds
+// frame a unit box at the origin.
 OrbitCamera frame_bounds(const Bounds& bounds, float aspect_width_over_height,
-                         float yaw_deg = 30.0f, float pitch_deg = 15.0f, float margin = 1.1f);
+                         float yaw_deg = 30.0f, float pitch_deg = 15.0f, float margin = 1.15f);
 
 }  // namespace sinew::render

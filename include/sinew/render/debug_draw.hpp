@@ -49,7 +49,7 @@ void add_skeleton(DebugDraw& draw, const Skeleton& skeleton,
 // A square grid in the plane y = `height_world` around `center_world`: lines every `spacing`
 // world units out to `half_extent` on each side.
 void add_grid(DebugDraw& draw, const glm::vec3& center_world, float half_extent, float spacing,
-              float height_world, const glm::vec4& color_linear = {0.35f, 0.35f, 0.38f, 1.0f});
+              float height_world, const glm::vec4& color_linear = {0.09f, 0.095f, 0.11f, 1.0f});
 
 // The twelve edges of `bounds_world`.
 void add_bounds(DebugDraw& draw, const Bounds& bounds_world,
