@@ -372,6 +372,46 @@ TEST(AssimpImportFbx, PivotHelpersFoldToAssimpsBaking) {
   }
 }
 
+// An animated pivot helper (what Assimp makes of animated FBX pivots) folded into its real node:
+// written as BVH, whose joint names may be anything, so the helper's channel is real data (Assimp
+// reads BVH positions only from joints with rotation channels too).
+TEST(AssimpImportFbx, AnimatedPivotHelperIsComposedIntoTheRealNode) {
+  const auto file = temp_dir("helper") / "helper.bvh";
+  std::ofstream(file) << R"(HIERARCHY
+ROOT A_$AssimpFbx$_Translation
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+  JOINT A
+  {
+    OFFSET 0 1 0
+    CHANNELS 3 Zrotation Yrotation Xrotation
+    End Site
+    {
+      OFFSET 0 1 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.5
+1 2 3 0 0 0 0 0 0
+4 5 6 0 0 0 90 0 0
+)";
+  Asset a = load(file);
+  ASSERT_EQ(a.skeleton.joint_count(), 2u);  // A and its End Site; the helper is folded away
+  const JointIndex joint = a.skeleton.find("A");
+  ASSERT_EQ(joint, 0);
+  EXPECT_EQ(a.skeleton.parents()[0], kNoJoint);
+  ASSERT_EQ(a.clips.size(), 1u);
+  // End = translation(t) + offset(0,1,0) + Rz(angle(t)) * (0,1,0).
+  const std::pair<float, glm::vec3> expected[] = {{0.0f, {1, 4, 3}}, {0.25f, {2.5f - std::sqrt(0.5f), 4.5f + std::sqrt(0.5f), 4.5f}}, {0.5f, {3, 6, 6}}};
+  for (const auto& [t, end] : expected) {
+    const auto model = model_at(a, &a.clips[0], t);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(model[1][3][c], end[c], 1e-4f) << "t=" << t;
+  }
+}
+
 TEST(AssimpImportFbx, AnimationWithSkeleton) {
   const auto file = kAssets / "AssimpAnimationWithSkeleton" / "animation_with_skeleton.fbx";
   Asset a = load(file);
@@ -399,6 +439,76 @@ TEST(AssimpImportFbx, AnimationWithSkeleton) {
   Asset every = load(file, all);
   EXPECT_EQ(every.skeleton.joint_count(), 21u);  // + Light, Camera
 }
+
+// ---- Cross-check with the glTF path ----------------------------------------------------------
+
+// Assimp also reads glTF: its joints, clips and skinned vertices must agree with tinygltf's import
+// of the same file, which follows the spec to the letter (the golden-pose tests check it).
+void cross_check_with_gltf(const std::filesystem::path& file) {
+  Asset viaAssimp = load(file);
+  auto viaGltf = import_gltf(file);
+  ASSERT_TRUE(viaGltf.ok()) << viaGltf.error().message;
+  ASSERT_EQ(viaAssimp.clips.size(), viaGltf->clips.size());
+  ASSERT_FALSE(viaAssimp.meshes.empty());
+  ASSERT_EQ(viaAssimp.images.size(), viaGltf->images.size());
+  for (std::size_t i = 0; i < viaAssimp.images.size(); ++i) {  // embedded "*N" textures decoded
+    EXPECT_EQ(viaAssimp.images[i].width, viaGltf->images[i].width);
+    EXPECT_EQ(viaAssimp.images[i].rgba8, viaGltf->images[i].rgba8);
+  }
+  for (std::size_t c = 0; c < viaAssimp.clips.size(); ++c) {
+    EXPECT_NEAR(viaAssimp.clips[c].duration_s(), viaGltf->clips[c].duration_s(), 1e-4f);
+    for (int step = 0; step <= 4; ++step) {
+      const float t = viaGltf->clips[c].duration_s() * static_cast<float>(step) / 4.0f;
+      const auto ma = model_at(viaAssimp, &viaAssimp.clips[c], t);
+      const auto mg = model_at(*viaGltf, &viaGltf->clips[c], t);
+      for (std::size_t j = 0; j < viaGltf->skeleton.joint_count(); ++j) {
+        const JointIndex ja = viaAssimp.skeleton.find(viaGltf->skeleton.names()[j]);
+        ASSERT_NE(ja, kNoJoint) << viaGltf->skeleton.names()[j];
+        for (int col = 0; col < 4; ++col) {
+          for (int row = 0; row < 3; ++row) {
+            EXPECT_NEAR(ma[static_cast<std::size_t>(ja)][col][row], mg[j][col][row], 1e-3f)
+                << file << " clip " << c << " t=" << t << " joint " << viaGltf->skeleton.names()[j];
+          }
+        }
+      }
+      // Skinned vertices: every Assimp vertex (joined, reordered) is one of the glTF path's.
+      auto skinned = [&](const Asset& a, const std::vector<glm::mat4>& model) {
+        std::vector<glm::vec3> all;
+        for (const Mesh& mesh : a.meshes) {
+          if (mesh.skin < 0) continue;
+          const Skin& skin = a.skins[static_cast<std::size_t>(mesh.skin)];
+          std::vector<glm::mat4> palette(skin.joints.size());
+          compute_skinning_palette(skin, model, palette);
+          std::vector<glm::vec3> out(mesh.positions.size());
+          if (mesh.influences.size() == 1) {
+            skin_vertices(mesh.positions, {}, mesh.influences, palette, out, {});
+          } else {  // the glTF path keeps every set; limit like Assimp's path for comparison
+            const InfluenceSet four = strongest_four_influences(mesh.influences, mesh.positions.size());
+            skin_vertices(mesh.positions, {}, std::span(&four, 1), palette, out, {});
+          }
+          all.insert(all.end(), out.begin(), out.end());
+        }
+        return all;
+      };
+      const auto va = skinned(viaAssimp, ma);
+      const auto vg = skinned(*viaGltf, mg);
+      ASSERT_FALSE(va.empty());
+      ASSERT_FALSE(vg.empty());
+      const float tolerance = kRelativeTolerance * bbox_diagonal(vg);
+      float worst = 0.0f;
+      for (const glm::vec3& p : va) {
+        float best = INFINITY;
+        for (const glm::vec3& q : vg) best = std::min(best, glm::length(p - q));
+        worst = std::max(worst, best);
+      }
+      EXPECT_LT(worst, tolerance) << file << " clip " << c << " t=" << t;
+    }
+  }
+}
+
+TEST(AssimpImportGltfCrossCheck, Fox) { cross_check_with_gltf(kAssets / "Fox" / "Fox.glb"); }
+
+TEST(AssimpImportGltfCrossCheck, CesiumMan) { cross_check_with_gltf(kAssets / "CesiumMan" / "CesiumMan.glb"); }
 
 // ---- COLLADA -------------------------------------------------------------------------------
 
