@@ -1,5 +1,220 @@
-// sinew graph: being written (this placeholder is replaced in the next commit).
+// sinew graph run GRAPH --script SCRIPT --fps F --duration S [--trace] [--pose-times T1,...]
+//                       [--render OUT]
+// Runs an animation graph headless at a fixed frame rate. Frame k is at t = k / fps seconds
+// (k = 0 .. floor(duration * fps)): script events with time <= t are applied, then the instance
+// is updated by the frame step (0 for frame 0) and, with --trace, one JSON line is printed.
+// --pose-times prints, after the trace, one JSON line in the `sinew pose` shape with the model
+// pose at each requested time; a time between two frames is reached by a sub-step from the
+// frame before it on a copy of the instance, so the run itself is not changed.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
 #include "commands.hpp"
+#include "sinew/graph/binding.hpp"
+#include "sinew/graph/instance.hpp"
+#include "sinew/graph/load.hpp"
+#include "sinew/graph/script.hpp"
+#include "sinew/graph/trace.hpp"
+#include "sinew/runtime/pose_ops.hpp"
+
 namespace sinew::cli {
-void register_graph(CLI::App& app, int& exit_code) { (void)app; (void)exit_code; }
+namespace {
+
+constexpr const char* kCommand = "graph run";
+// Pose times this close to a frame time are taken at that frame.
+constexpr double kFrameTimeTolerance_s = 1e-9;
+
+struct GraphRunArgs {
+  std::string graph;
+  std::string script;
+  double fps = 60.0;
+  double duration_s = 0.0;
+  bool trace = false;
+  std::string pose_times;
+  std::string render;
+};
+
+Result<std::string> read_text(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{file + ": cannot open"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The pose-times part: model matrices at the requested times plus what the graph was doing.
+class PoseSampler {
+ public:
+  PoseSampler(const Asset& asset, std::shared_ptr<const graph::Binding> binding, std::vector<double> times)
+      : asset_(asset), reported_(reported_joints(asset, false)), scratch_(binding), times_(std::move(times)),
+        local_(asset.skeleton.joint_count()), model_(asset.skeleton.joint_count()),
+        clip_weights_(binding->definition().clips().size()) {
+    std::sort(times_.begin(), times_.end());
+    samples_ = nlohmann::json::array();
+  }
+
+  // Samples every requested time in (t_before, t_before + dt_s), given the instance as it was
+  // at t_before (before this frame's events and update).
+  void between(const graph::Instance& at_before, const graph::Script& script, std::size_t next_event,
+               double t_before, double dt_s) {
+    while (next_ < times_.size() && times_[next_] < t_before + dt_s - kFrameTimeTolerance_s) {
+      const double t = times_[next_];
+      scratch_.copy_state_from(at_before);
+      graph::apply_script(script, next_event, t, scratch_);
+      scratch_.update(std::max(0.0, t - t_before));
+      add(t, scratch_);
+      ++next_;
+    }
+  }
+
+  // Samples every requested time that equals the frame time `t_s` (after the frame's update).
+  void at_frame(double t_s, graph::Instance& instance) {
+    while (next_ < times_.size() && times_[next_] <= t_s + kFrameTimeTolerance_s) add(times_[next_++], instance);
+  }
+
+  bool done() const { return next_ == times_.size(); }
+  double last_time_s() const { return times_.empty() ? 0.0 : times_.back(); }
+
+  nlohmann::json document(const std::string& graph_file, double duration_s) const {
+    nlohmann::json doc;
+    doc["joints"] = joints_json(asset_, reported_);
+    doc["clip"] = {{"name", "graph:" + graph_file}, {"duration", duration_s}};
+    doc["samples"] = samples_;
+    return doc;
+  }
+
+ private:
+  void add(double t_s, graph::Instance& instance) {
+    instance.evaluate(local_);
+    local_to_model(asset_.skeleton.parents(), local_, model_);
+    nlohmann::json sample = {{"time", t_s}, {"model", model_json(model_, reported_)}};
+    // Extra keys (allowed by the pose contract): what was blended, for independent checks.
+    const float frozen = instance.clip_weights(clip_weights_);
+    nlohmann::json clips = nlohmann::json::array();
+    for (std::size_t i = 0; i < clip_weights_.size(); ++i) {
+      if (clip_weights_[i] <= 0.0f) continue;
+      clips.push_back({{"clip", asset_.clip_label(instance.binding().asset_clip_index(i))},
+                       {"time", instance.clip(i).player.time_s()},
+                       {"weight", graph::shortest_double(clip_weights_[i])}});
+    }
+    sample["graph"] = {{"trace", graph::trace_json(t_s, instance)},
+                       {"clips", std::move(clips)},
+                       {"frozen_weight", graph::shortest_double(frozen)}};
+    samples_.push_back(std::move(sample));
+  }
+
+  const Asset& asset_;
+  ReportedJoints reported_;
+  graph::Instance scratch_;
+  std::vector<double> times_;
+  std::size_t next_ = 0;
+  std::vector<Transform> local_;
+  std::vector<glm::mat4> model_;
+  std::vector<float> clip_weights_;
+  nlohmann::json samples_;
+};
+
+int run_graph(const GraphRunArgs& args) {
+  if (!args.render.empty()) {
+#ifdef SINEW_HAVE_RENDER
+    return fail(kCommand, "--render is not wired into `graph run` yet; use --trace/--pose-times");
+#else
+    return fail(kCommand, "--render needs the renderer, and this sinew was built without it "
+                          "(configure with -DSINEW_BUILD_RENDER=ON)");
+#endif
+  }
+  if (!(args.fps > 0.0) || !std::isfinite(args.fps)) return fail(kCommand, "--fps must be a number > 0");
+  if (!(args.duration_s >= 0.0) || !std::isfinite(args.duration_s)) {
+    return fail(kCommand, "--duration must be a number of seconds >= 0");
+  }
+  std::vector<double> pose_times;
+  if (!args.pose_times.empty()) {
+    auto parsed = parse_time_list(args.pose_times);
+    if (!parsed) return fail(kCommand, parsed.error().message);
+    pose_times = std::move(parsed).value();
+    for (const double t : pose_times) {
+      if (t < 0.0) return fail(kCommand, "--pose-times must be >= 0");
+    }
+  }
+
+  auto definition = graph::load_definition(args.graph);
+  if (!definition) return fail(kCommand, definition.error().message);
+  auto shared_definition = std::make_shared<const graph::Definition>(std::move(definition).value());
+  if (shared_definition->asset().empty()) return fail(kCommand, args.graph + ": /asset: the graph names no asset");
+  const std::filesystem::path asset_path =
+      std::filesystem::path(args.graph).parent_path() / shared_definition->asset();
+  auto asset = import_asset(asset_path);
+  if (!asset) return fail(kCommand, asset.error().message);
+  auto binding = graph::Binding::bind(shared_definition, asset->skeleton, asset->clips);
+  if (!binding) return fail(kCommand, binding.error().message);
+  auto shared_binding = std::make_shared<const graph::Binding>(std::move(binding).value());
+
+  graph::Script script;
+  if (!args.script.empty()) {
+    auto text = read_text(args.script);
+    if (!text) return fail(kCommand, text.error().message);
+    auto parsed = graph::parse_script(*text, args.script, *shared_definition);
+    if (!parsed) return fail(kCommand, parsed.error().message);
+    script = std::move(parsed).value();
+  }
+
+  graph::Instance instance(shared_binding);
+  PoseSampler poses(*asset, shared_binding, pose_times);
+  const double run_s = std::max(args.duration_s, poses.last_time_s());
+  const auto last_frame = static_cast<long>(std::floor(run_s * args.fps + kFrameTimeTolerance_s));
+  std::size_t next_event = 0;
+  std::string last_state;
+  nlohmann::ordered_json states = nlohmann::ordered_json::array();
+  double t_before = 0.0;
+  for (long frame = 0; frame <= last_frame; ++frame) {
+    const double t = static_cast<double>(frame) / args.fps;
+    const double dt_s = t - t_before;
+    if (frame > 0) poses.between(instance, script, next_event, t_before, dt_s);
+    next_event = graph::apply_script(script, next_event, t, instance);
+    instance.update(dt_s);
+    poses.at_frame(t, instance);
+    const nlohmann::ordered_json line = graph::trace_json(t, instance);
+    if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) std::cout << line.dump() << "\n";
+    if (line["state"] != last_state) {
+      last_state = line["state"].get<std::string>();
+      states.push_back({{"t", t}, {"state", last_state}});
+    }
+    t_before = t;
+  }
+  if (!pose_times.empty()) {
+    std::cout << poses.document(args.graph, args.duration_s).dump() << "\n";
+  } else if (!args.trace) {
+    nlohmann::ordered_json summary;
+    summary["frames"] = last_frame + 1;
+    summary["states"] = std::move(states);
+    std::cout << summary.dump() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_graph(CLI::App& app, int& exit_code) {
+  CLI::App* graph_cmd = app.add_subcommand("graph", "Animation graphs: run one headless");
+  graph_cmd->require_subcommand(1);
+  auto args = std::make_shared<GraphRunArgs>();
+  CLI::App* run = graph_cmd->add_subcommand("run", "Run a graph at a fixed frame rate with a parameter script");
+  run->add_option("GRAPH", args->graph, "Graph file (.json, docs/graph-format.md)")->required();
+  run->add_option("--script", args->script, "Parameter script: {\"events\":[{\"t\":1,\"set\":{...}},{\"t\":2,\"fire\":\"x\"}]}");
+  run->add_option("--fps", args->fps, "Frames per second of the run (default 60)");
+  run->add_option("--duration", args->duration_s, "Seconds to run")->required();
+  run->add_flag("--trace", args->trace, "Print one JSON line per frame (state, status, transition, params)");
+  run->add_option("--pose-times", args->pose_times, "Comma-separated seconds: print the model pose at each");
+  run->add_option("--render", args->render, "Write a GIF/MP4 of the run (needs the renderer)");
+  run->callback([args, &exit_code] { exit_code = run_graph(*args); });
+}
+
 }  // namespace sinew::cli

@@ -11,8 +11,10 @@ add_library(sinew_graph STATIC
   binding.cpp
   instance.cpp
   instance_update.cpp
-  instance_evaluate.cpp)
+  instance_evaluate.cpp
+  script.cpp
+  trace.cpp)
 add_library(sinew::graph ALIAS sinew_graph)
 target_include_directories(sinew_graph PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(sinew_graph PUBLIC sinew::runtime PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json)
 sinew_set_warnings(sinew_graph)

@@ -14,6 +14,7 @@ namespace {
 enum class Type : std::uint8_t { kNumber, kBool };
 
 const char* type_name(Type t) { return t == Type::kNumber ? "a number" : "true/false"; }
+const char* operand_name(Type t) { return t == Type::kNumber ? "number" : "true/false"; }
 
 struct Fail {
   std::size_t offset;  // 0-based byte offset in the text
@@ -71,7 +72,7 @@ class Parser {
     if (operand_type && (lhs != *operand_type || rhs != *operand_type)) {
       const Type bad = lhs != *operand_type ? lhs : rhs;
       return fail_type(op_pos, "type mismatch: '" + std::string(spelling) + "' needs " +
-                                   type_name(*operand_type) + " operands, got " + type_name(bad));
+                                   operand_name(*operand_type) + " operands, got " + type_name(bad));
     }
     if (!operand_type && lhs != rhs) {
       return fail_type(op_pos, "type mismatch: '" + std::string(spelling) + "' compares " +
@@ -201,7 +202,8 @@ class Parser {
     const auto [end, ec] = std::from_chars(first, last, value);
     if (ec != std::errc() || end == first) return fail_type(at, "malformed number");
     pos_ += static_cast<std::size_t>(end - first);
-    if (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_')) {
+    if (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_' ||
+                                 text_[pos_] == '.')) {
       return fail_type(at, "malformed number");
     }
     emit(OpCode::kNumber, 1, 0, value);

@@ -73,6 +73,14 @@ void Instance::reset() {
   enter(0);
 }
 
+void Instance::copy_state_from(const Instance& other) {
+  assert(other.binding_ == binding_);
+  std::copy(other.params_.begin(), other.params_.end(), params_.begin());
+  std::copy(other.clips_.begin(), other.clips_.end(), clips_.begin());
+  std::copy(other.machines_.begin(), other.machines_.end(), machines_.begin());
+  std::copy(other.poses_.begin(), other.poses_.end(), poses_.begin());
+}
+
 void Instance::set_number(ParamIndex param, double value) {
   const ParamType type = definition().parameters()[param].type;
   assert(std::isfinite(value));
@@ -120,7 +128,9 @@ void Instance::add_clip_weights(NodeIndex node, float weight, std::span<float> o
       const MachineRuntime& rt = machines_[n.index];
       add_clip_weights(def.state(machine, rt.current).node, weight * rt.weight, out, frozen);
       if (rt.transition == kNoIndex) return;
-      if (rt.from_snapshot) {
+      if (rt.snapshot_is_from_state) {
+        add_clip_weights(def.state(machine, rt.from).node, weight * (1.0f - rt.weight), out, frozen);
+      } else if (rt.from_snapshot) {
         frozen += weight * (1.0f - rt.weight);
       } else {
         add_clip_weights(def.state(machine, rt.play_source).node, weight * (1.0f - rt.weight), out, frozen);

@@ -76,6 +76,7 @@ void Instance::update_machine(std::uint32_t machine_index, double dt_s) {
       rt.transition = kNoIndex;
       rt.play_source = kNoIndex;
       rt.from_snapshot = false;
+      rt.snapshot_is_from_state = false;
       rt.weight = 1.0f;
       rt.status = MachineStatus::kFinished;
     } else {
@@ -149,6 +150,7 @@ void Instance::fire_transition(std::uint32_t machine_index, std::uint32_t transi
     rt.transition = kNoIndex;
     rt.play_source = kNoIndex;
     rt.from_snapshot = false;
+    rt.snapshot_is_from_state = false;
     rt.weight = 1.0f;
     rt.status = MachineStatus::kFinished;
     return;
@@ -156,6 +158,7 @@ void Instance::fire_transition(std::uint32_t machine_index, std::uint32_t transi
   rt.transition = transition;
   rt.play_source = play ? rt.from : kNoIndex;
   rt.from_snapshot = !play;
+  rt.snapshot_is_from_state = !play && !mid_fade && rt.from != rt.current;
   rt.fade_elapsed_s = 0.0;
   rt.fade_duration_s = tr.duration_s;
   rt.weight = 0.0f;

@@ -68,6 +68,11 @@ TEST(Machine, CrossfadeFromTheFrozenPoseAtTheSwitch) {
   t = root_translation(instance);
   EXPECT_NEAR(t.x, 0.6f * 0.4f + 0.4f * 0.2f, kPoseTolerance);  // a frozen at 0.4
   EXPECT_NEAR(t.y, 0.6f * kHeightA + 0.4f * kHeightB, kPoseTolerance);
+  std::vector<float> weights(3);
+  EXPECT_FLOAT_EQ(instance.clip_weights(weights), 0.0f);  // the snapshot is a's own pose
+  EXPECT_NEAR(weights[0], 0.6f, 1e-6f);
+  EXPECT_NEAR(weights[1], 0.4f, 1e-6f);
+  EXPECT_NEAR(instance.clip(0).player.time_s(), 0.4, 1e-12);  // a's clock stopped at the switch
 
   step(instance, 3);  // 0.5 s: the fade completes
   EXPECT_EQ(instance.machine(0).status, MachineStatus::kFinished);

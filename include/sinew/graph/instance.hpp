@@ -46,6 +46,9 @@ struct MachineRuntime {
   std::uint32_t transition = kNoIndex;   // active transition (index into Definition::transitions())
   MachineStatus status = MachineStatus::kNormal;
   bool from_snapshot = false;          // the fade's source is the snapshot pose
+  // The snapshot is the `from` state's own pose at the switch (not a mid-fade blend, not a
+  // self-transition): its clocks stopped then, so tools can read its clips' frozen times.
+  bool snapshot_is_from_state = false;
   double state_time_s = 0.0;           // graph seconds since `current` was entered
   double fade_elapsed_s = 0.0;         // graph seconds since the active transition fired
   double fade_duration_s = 0.0;
@@ -86,12 +89,16 @@ class Instance {
   void evaluate(std::span<Transform> out_local);
   // Back to the initial state of every machine, clips at their start times, default parameters.
   void reset();
+  // Copies the whole playback state of `other`, an instance of the same Binding (for tools that
+  // look ahead, e.g. the pose between two frames). No allocation.
+  void copy_state_from(const Instance& other);
 
   // For tools: runtime state per machine / clip node (indices into Definition::machines()/clips()).
   const MachineRuntime& machine(std::size_t machine_index) const { return machines_[machine_index]; }
   const ClipRuntime& clip(std::size_t clip_index) const { return clips_[clip_index]; }
-  // Weight of each clip node in the current output pose (summing with the returned frozen weight
-  // to 1): `out` has Definition::clips().size() entries. Returns the weight of snapshot poses.
+  // Weight of each clip node in the current output pose, `out` having Definition::clips().size()
+  // entries. A snapshot of a plain state counts for that state's clips (at their frozen times);
+  // the returned weight is the rest: snapshots of blended poses (after interruptions).
   float clip_weights(std::span<float> out) const;
   // Weight of `to` in blend node `blend_index` for the current parameters.
   float blend_weight(std::size_t blend_index) const;

@@ -1,0 +1,229 @@
+// `sinew graph run` on examples/robot-locomotion.json: state sequence, transition frames and
+// durations at 30/60/144 fps, mid-crossfade poses against an independent blend of the clips,
+// byte-identical reruns, and malformed graphs failing with file + JSON path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sinew/import/asset.hpp"
+#include "sinew/runtime/pose_ops.hpp"
+#include "sinew/runtime/sampler.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kSource = SINEW_SOURCE_DIR;
+const std::string kGraph = kSource + "/examples/robot-locomotion.json";
+const std::string kScript = kSource + "/examples/scripts/robot-demo.json";
+constexpr double kCrossfade_s = 0.2;  // every transition of the example
+constexpr float kMatrixTolerance = 2e-5f;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs the sinew binary with `args` (paths without spaces or quotes) through the shell.
+CliRun run_sinew(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("graph_cli_test_" + std::to_string(::getpid()) + ".err");
+  const std::string command = std::string("\"") + SINEW_CLI + "\" " + args + " 2>\"" + err_file.string() + "\"";
+  CliRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  std::ostringstream text;
+  text << err.rdbuf();
+  run.err = text.str();
+  fs::remove(err_file);
+  return run;
+}
+
+std::vector<json> trace_lines(const std::string& out) {
+  std::vector<json> lines;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
+  return lines;
+}
+
+struct Switch {
+  std::string to;
+  double t_s;  // first frame of the new state
+  int fade_frames;
+};
+
+std::vector<Switch> switches(const std::vector<json>& lines) {
+  std::vector<Switch> out;
+  std::string state;
+  for (const json& line : lines) {
+    if (line["state"] != state) {
+      state = line["state"].get<std::string>();
+      out.push_back({state, line["t"].get<double>(), 0});
+    }
+    if (line["status"] == "transitioning") ++out.back().fade_frames;
+  }
+  return out;
+}
+
+class GraphRunAtFps : public ::testing::TestWithParam<int> {};
+
+TEST_P(GraphRunAtFps, StateSequenceTransitionFramesAndDurations) {
+  const int fps = GetParam();
+  const CliRun run = run_sinew("graph run " + kGraph + " --script " + kScript + " --fps " + std::to_string(fps) +
+                            " --duration 10 --trace");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::vector<json> lines = trace_lines(run.out);
+  ASSERT_EQ(lines.size(), static_cast<std::size_t>(10 * fps + 1));
+  EXPECT_EQ(lines.front()["t"], 0.0);
+  EXPECT_EQ(lines.front()["status"], "normal");
+  EXPECT_TRUE(lines.front()["transition"].is_null());
+
+  // Script: speed 1.5 at 1 s, 3 at 3 s, jump at 4.2 s, speed 0 at 6 s, wave at 7 s.
+  // Jump (0.708 s) and Wave (1.833 s) are once-clips left when they finish.
+  const double jump_s = 0.708333313465, wave_s = 1.833333373070;  // float32 key times
+  const std::vector<Switch> expected = {{"idle", 0.0, 0},   {"walk", 1.0, 0},          {"run", 3.0, 0},
+                                        {"jump", 4.2, 0},   {"run", 4.2 + jump_s, 0},  {"idle", 6.0, 0},
+                                        {"wave", 7.0, 0},   {"idle", 7.0 + wave_s, 0}};
+  const std::vector<Switch> actual = switches(lines);
+  ASSERT_EQ(actual.size(), expected.size()) << run.out.substr(0, 2000);
+  const double frame_s = 1.0 / fps;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(actual[i].to, expected[i].to) << i;
+    // A switch happens in the first frame at or after its cause: within one frame after it.
+    EXPECT_GE(actual[i].t_s, expected[i].t_s - 1e-6) << actual[i].to << " at " << fps << " fps";
+    EXPECT_LT(actual[i].t_s, expected[i].t_s + frame_s + 1e-6) << actual[i].to << " at " << fps << " fps";
+    if (i == 0) continue;
+    // The fade covers kCrossfade_s: frames with status "transitioning", then one "finished".
+    EXPECT_NEAR(actual[i].fade_frames * frame_s, kCrossfade_s, frame_s + 1e-9) << actual[i].to;
+  }
+  // During a fade the weight is elapsed / duration (linear curve).
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (lines[k]["status"] != "transitioning") continue;
+    std::size_t start = k;
+    while (start > 0 && lines[start]["transition"]["weight"].get<double>() > 0.0) --start;
+    const double elapsed_s = lines[k]["t"].get<double>() - lines[start]["t"].get<double>();
+    EXPECT_NEAR(lines[k]["transition"]["weight"].get<double>(), elapsed_s / kCrossfade_s, 1e-5);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Fps, GraphRunAtFps, ::testing::Values(30, 60, 144));
+
+TEST(GraphRun, RepeatedRunsAreByteIdentical) {
+  const std::string args = "graph run " + kGraph + " --script " + kScript +
+                           " --fps 60 --duration 8 --trace --pose-times 1.05,4.3,6.1";
+  const CliRun first = run_sinew(args);
+  const CliRun second = run_sinew(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_FALSE(first.out.empty());
+  EXPECT_EQ(first.out, second.out);
+}
+
+// The pose at t in the idle -> walk fade (switch at 1.0 s) must be the blend of Idle frozen at
+// 1.0 s and Walking at t - 1.0 s with weight (t - 1.0) / 0.2, computed here from the clips.
+TEST(GraphRun, MidCrossfadePoseIsTheBlendOfBothStates) {
+  const auto asset = sinew::import_asset(kSource + "/assets/RobotExpressive/RobotExpressive.glb");
+  ASSERT_TRUE(asset.ok()) << asset.error().message;
+  const sinew::Clip& idle = asset->clips[*asset->find_clip("Idle")];
+  const sinew::Clip& walk = asset->clips[*asset->find_clip("Walking")];
+  const sinew::Skeleton& skeleton = asset->skeleton;
+
+  for (const int fps : {30, 144}) {
+    const CliRun run = run_sinew("graph run " + kGraph + " --script " + kScript + " --fps " + std::to_string(fps) +
+                              " --duration 2 --pose-times 1.05,1.1,1.15");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json doc = json::parse(run.out);
+    ASSERT_EQ(doc["samples"].size(), 3u);
+    for (const json& sample : doc["samples"]) {
+      const double t = sample["time"].get<double>();
+      const auto weight = static_cast<float>((t - 1.0) / kCrossfade_s);
+      std::vector<sinew::Transform> a(skeleton.joint_count()), b(skeleton.joint_count());
+      sinew::SamplingCache ca(idle), cb(walk);
+      sinew::sample_clip(idle, skeleton.rest_local(), 1.0f, ca, a);
+      sinew::sample_clip(walk, skeleton.rest_local(), static_cast<float>(t - 1.0), cb, b);
+      sinew::blend_two(a, b, weight, a);
+      std::vector<glm::mat4> model(skeleton.joint_count());
+      sinew::local_to_model(skeleton.parents(), a, model);
+
+      const json& joints = doc["joints"];
+      for (std::size_t j = 0; j < joints.size(); ++j) {
+        const int node = joints[j]["node"].get<int>();
+        std::size_t s = 0;
+        while (s < asset->joint_node.size() && asset->joint_node[s] != node) ++s;
+        ASSERT_LT(s, asset->joint_node.size());
+        const float* expected = &model[s][0][0];
+        for (int e = 0; e < 16; ++e) {
+          ASSERT_NEAR(sample["model"][j][e].get<float>(), expected[e], kMatrixTolerance)
+              << "t=" << t << " fps=" << fps << " joint " << joints[j]["name"] << " element " << e;
+        }
+      }
+    }
+  }
+}
+
+// Writes `text` to a temporary graph file next to the example (so its asset path resolves).
+std::string write_graph(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "sinew_graph_cli_test";
+  fs::create_directories(dir);
+  const fs::path file = dir / name;
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+TEST(GraphRun, MalformedGraphsFailWithFileAndJsonPath) {
+  std::ifstream in(kGraph);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string graph = text.str();
+  const std::string asset_abs = kSource + "/assets/RobotExpressive/RobotExpressive.glb";
+  graph.replace(graph.find("../assets/RobotExpressive/RobotExpressive.glb"),
+                std::string("../assets/RobotExpressive/RobotExpressive.glb").size(), asset_abs);
+
+  struct Case {
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases = {
+      {R"("clip": "Walking")", R"("clip": "Wlk")", "/machines/0/states/1/clip: unknown clip 'Wlk'"},
+      {R"("when": "speed > 2.0")", R"("when": "speed >> 2.0")", "/machines/0/transitions/1/when: column 8:"},
+      {R"("when": "speed > 0.1")", R"("when": "sped > 0.1")",
+       "/machines/0/transitions/2/when: column 1: unknown parameter 'sped'"},
+      {R"({"name": "punch", "clip": "Punch", "mode": "once"})", R"({"name": "punch", "machine": "locomotion"})",
+       "/machines/0/states/5/machine: sub-graph cycle"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    std::string bad = graph;
+    const std::size_t at = bad.find(cases[i].from);
+    ASSERT_NE(at, std::string::npos) << cases[i].from;
+    bad.replace(at, cases[i].from.size(), cases[i].to);
+    const std::string file = write_graph("bad" + std::to_string(i) + ".json", bad);
+    const CliRun run = run_sinew("graph run " + file + " --fps 30 --duration 1");
+    EXPECT_NE(run.exit_code, 0) << cases[i].to;
+    EXPECT_NE(run.err.find(file + ": " + cases[i].message), std::string::npos) << run.err;
+  }
+}
+
+TEST(GraphRun, ScriptErrorsAndRenderWithoutRenderer) {
+  const std::string script = write_graph("bad-script.json", R"({"events": [{"t": 1, "set": {"sped": 1}}]})");
+  CliRun run = run_sinew("graph run " + kGraph + " --script " + script + " --fps 30 --duration 1");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find(script + ": /events/0/set/sped: unknown parameter 'sped'"), std::string::npos) << run.err;
+  run = run_sinew("graph run " + kGraph + " --fps 30 --duration 1 --render out.gif");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("--render"), std::string::npos) << run.err;
+}
+
+}  // namespace
