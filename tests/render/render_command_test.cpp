@@ -1,0 +1,221 @@
+// `sinew render` on the shared assets, headless (no DISPLAY): the Fox GPU-vs-CPU contract, golden
+// images, every skinned asset without GL errors, broken textures in files, animation outputs.
+//
+// Goldens live in tests/render/golden/. Regenerate them (after a deliberate change, and look at
+// them) with:  SINEW_UPDATE_GOLDEN=1 ctest --test-dir build/dev -R RenderGolden
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "mini_gltf.hpp"
+#include "run_program.hpp"
+#include "sinew/render/image_file.hpp"
+
+namespace sinew::render::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// GPU vs CPU skinning (issue contract): <= 0.5% of pixels differ by more than 1 per channel.
+constexpr double kSkinningPathsMaxDifferingFraction = 0.005;
+constexpr int kSkinningPathsChannelTolerance = 1;
+// Goldens: llvmpipe is deterministic, so this only absorbs rounding differences between LLVM
+// versions and CPU vector widths: <= 0.1% of pixels may differ by more than 3 per channel.
+constexpr double kGoldenMaxDifferingFraction = 0.001;
+constexpr int kGoldenChannelTolerance = 3;
+
+fs::path out_dir() {
+  const fs::path dir = fs::path(::testing::TempDir()) / "sinew_render_command_test";
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string asset(const std::string& relative) { return std::string(SINEW_ASSETS_DIR) + "/" + relative; }
+
+double coverage(const Image& image) {
+  return static_cast<double>(count_pixels_unlike(image, corner_color(image))) /
+         (static_cast<double>(image.width) * image.height);
+}
+
+Image render_to_image(const std::vector<std::string>& args, const std::string& out_name) {
+  const fs::path out = out_dir() / out_name;
+  std::vector<std::string> full = {"render"};
+  full.insert(full.end(), args.begin(), args.end());
+  full.insert(full.end(), {"--out", out.string(), "--gl-debug"});
+  const ProgramResult result = run_sinew(full);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err.find("GL error"), std::string::npos) << result.err;
+  auto image = read_image_file(out);
+  EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error().message);
+  return image.ok() ? *image : Image{};
+}
+
+TEST(RenderCommand, FoxRunGpuAndCpuSkinningAgree) {
+  const Image gpu = render_to_image({asset("Fox/Fox.glb"), "--clip", "Run", "--time", "0.4"}, "fox_gpu.png");
+  const Image cpu = render_to_image({asset("Fox/Fox.glb"), "--clip", "Run", "--time", "0.4", "--skinning", "cpu"},
+                                    "fox_cpu.png");
+  // A plausible part of the frame: the framed fox, not an empty or flooded picture.
+  EXPECT_GT(coverage(gpu), 0.08);
+  EXPECT_LT(coverage(gpu), 0.9);
+  const ImageDifference difference = compare_images(gpu, cpu, kSkinningPathsChannelTolerance);
+  EXPECT_TRUE(difference.same_size);
+  EXPECT_LE(difference.differing_fraction(), kSkinningPathsMaxDifferingFraction)
+      << difference.differing_pixels << " pixels differ, max delta " << difference.max_channel_delta;
+}
+
+struct GoldenCase {
+  const char* name;  // golden file stem
+  std::vector<std::string> args;
+};
+
+class RenderGolden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(RenderGolden, MatchesTheStoredPicture) {
+  const GoldenCase& c = GetParam();
+  std::vector<std::string> args = c.args;
+  args[0] = asset(args[0]);
+  args.insert(args.end(), {"--size", "480x270"});
+  const Image image = render_to_image(args, std::string(c.name) + ".png");
+  const fs::path golden = fs::path(SINEW_SOURCE_DIR) / "tests/render/golden" / (std::string(c.name) + ".png");
+  if (std::getenv("SINEW_UPDATE_GOLDEN") != nullptr) {
+    ASSERT_FALSE(write_png(golden, image).has_value());
+    GTEST_SKIP() << "wrote " << golden;
+  }
+  auto expected = read_image_file(golden);
+  ASSERT_TRUE(expected.ok()) << expected.error().message << " (regenerate with SINEW_UPDATE_GOLDEN=1)";
+  const ImageDifference difference = compare_images(image, *expected, kGoldenChannelTolerance);
+  EXPECT_TRUE(difference.same_size);
+  EXPECT_LE(difference.differing_fraction(), kGoldenMaxDifferingFraction)
+      << difference.differing_pixels << " pixels differ from " << golden << ", max delta "
+      << difference.max_channel_delta;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Assets, RenderGolden,
+    ::testing::Values(GoldenCase{"fox_run_0.4", {"Fox/Fox.glb", "--clip", "Run", "--time", "0.4"}},
+                      GoldenCase{"cesiumman_0.5", {"CesiumMan/CesiumMan.glb", "--time", "0.5", "--camera", "20,10"}},
+                      GoldenCase{"riggedfigure_0.6_skeleton",
+                                 {"RiggedFigure/RiggedFigure.glb", "--time", "0.6", "--skeleton", "--camera", "35,15"}}),
+    [](const ::testing::TestParamInfo<GoldenCase>& param_info) {
+      std::string name = param_info.param.name;
+      for (char& ch : name) {
+        if (ch == '.') ch = '_';
+      }
+      return name;
+    });
+
+class RenderEveryAsset : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RenderEveryAsset, DrawsWithoutGlErrors) {
+  std::string stem = fs::path(GetParam()).stem().string();
+  const Image image = render_to_image({asset(GetParam()), "--size", "320x240", "--time", "0.3"}, stem + ".png");
+  EXPECT_GT(coverage(image), 0.02) << GetParam() << " is (almost) not in the picture";
+}
+
+INSTANTIATE_TEST_SUITE_P(Skinned, RenderEveryAsset,
+                         ::testing::Values("Fox/Fox.glb", "CesiumMan/CesiumMan.glb", "RiggedSimple/RiggedSimple.glb",
+                                           "RiggedFigure/RiggedFigure.glb", "SimpleSkin/SimpleSkin.gltf",
+                                           "RobotExpressive/RobotExpressive.glb", "Greenman/greenman.glb",
+                                           "AssimpAnimationWithSkeleton/animation_with_skeleton.fbx",
+                                           "PabLocomotion/skeleton.fbx", "Stormtrooper/stormtrooper.dae",
+                                           // library_animation_clips.dae is left out: Assimp 5.2
+                                           // cannot parse it (an import limitation, not drawing).
+                                           // not skinned: rigid node animation
+                                           "BoxAnimated/BoxAnimated.glb"),
+                         [](const ::testing::TestParamInfo<const char*>& param_info) {
+                           std::string name = fs::path(param_info.param).stem().string();
+                           for (char& ch : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           }
+                           return name;
+                         });
+
+// A textured quad whose image is `image_uri` next to the file.
+fs::path write_textured_quad(const std::string& file_name, const std::string& image_uri) {
+  sinew::test::MiniGltf g;
+  auto& j = g.json();
+  const int positions = g.add_floats({-1, 0, 0, 1, 0, 0, 1, 2, 0, -1, 2, 0}, "VEC3");
+  const int uvs = g.add_floats({0, 1, 1, 1, 1, 0, 0, 0}, "VEC2");
+  const int indices = g.add_ints<std::uint16_t>({0, 1, 2, 0, 2, 3}, 5123, "SCALAR");
+  j["meshes"] = {{{"name", "quad"},
+                  {"primitives", {{{"attributes", {{"POSITION", positions}, {"TEXCOORD_0", uvs}}},
+                                   {"indices", indices},
+                                   {"material", 0}}}}}};
+  j["materials"] = {{{"name", "painted"},
+                     {"doubleSided", true},
+                     {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  j["textures"] = {{{"source", 0}}};
+  j["images"] = {{{"uri", image_uri}}};
+  j["scenes"][0]["nodes"] = {g.add_node({{"name", "quad"}, {"mesh", 0}})};
+  return g.write_gltf(out_dir() / file_name);
+}
+
+std::size_t magenta_pixels(const Image& image) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 3 < image.rgba8.size(); i += 4) {
+    if (image.rgba8[i] > 120 && image.rgba8[i + 2] > 120 && image.rgba8[i + 1] < 40) ++count;
+  }
+  return count;
+}
+
+TEST(RenderCommand, MissingAndCorruptTextureFilesRenderTheCheckerWithAWarning) {
+  std::ofstream(out_dir() / "corrupt.png", std::ios::binary) << "\x89PNG\r\n\x1a\nthis is not a png";
+  for (const char* uri : {"missing.png", "corrupt.png"}) {
+    const fs::path file = write_textured_quad(std::string("quad_") + uri + ".gltf", uri);
+    const fs::path out = out_dir() / (std::string("quad_") + uri);
+    const ProgramResult result =
+        run_sinew({"render", file.string(), "--out", out.string(), "--size", "200x200", "--gl-debug", "--camera", "0,0"});
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_NE(result.err.find(uri), std::string::npos) << "no warning naming " << uri << ":\n" << result.err;
+    auto image = read_image_file(out);
+    ASSERT_TRUE(image.ok());
+    EXPECT_GT(magenta_pixels(*image), 2000u) << uri;
+  }
+}
+
+TEST(RenderCommand, AnimationToGifAndNumberedPngs) {
+  const fs::path gif = out_dir() / "fox_walk.gif";
+  fs::remove(gif);
+  ProgramResult result = run_sinew({"render", asset("Fox/Fox.glb"), "--clip", "Walk", "--frames", "6", "--fps", "10",
+                                    "--size", "160x120", "--out", gif.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  ASSERT_TRUE(fs::exists(gif));
+  std::ifstream gif_file(gif, std::ios::binary);
+  std::string magic(6, '\0');
+  gif_file.read(magic.data(), 6);
+  EXPECT_EQ(magic, "GIF89a");
+
+  const fs::path folder = out_dir() / "fox_walk_frames";
+  fs::remove_all(folder);
+  result = run_sinew({"render", asset("Fox/Fox.glb"), "--clip", "Walk", "--frames", "3", "--fps", "10", "--size",
+                      "160x120", "--out", folder.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  auto first = read_image_file(folder / "frame_0000.png");
+  auto last = read_image_file(folder / "frame_0002.png");
+  ASSERT_TRUE(first.ok() && last.ok());
+  EXPECT_FALSE(fs::exists(folder / "frame_0003.png"));
+  EXPECT_GT(compare_images(*first, *last, 8).differing_pixels, 50u) << "the fox did not move";
+}
+
+TEST(RenderCommand, BadArgumentsFailWithAMessage) {
+  const std::string fox = asset("Fox/Fox.glb");
+  const std::string out = (out_dir() / "never.png").string();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"render", fox, "--clip", "Gallop", "--out", out},
+        {"render", fox, "--size", "100", "--out", out},
+        {"render", fox, "--skinning", "magic", "--out", out},
+        {"render", fox, "--camera", "1", "--out", out},
+        {"render", fox, "--frames", "4", "--out", out}}) {
+    const ProgramResult result = run_sinew(args);
+    EXPECT_NE(result.exit_code, 0) << args[2];
+    EXPECT_NE(result.err.find("sinew render: "), std::string::npos) << result.err;
+  }
+}
+
+}  // namespace
+}  // namespace sinew::render::test

@@ -1,0 +1,21 @@
+// Runs a program (found on PATH) with arguments, no shell, capturing stdout, stderr and status.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sinew::render::test {
+
+struct ProgramResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// argv[0] is the program. The child runs without DISPLAY unless `keep_display`.
+ProgramResult run_program(const std::vector<std::string>& argv, bool keep_display = false);
+
+// `sinew` built with the tests, with `args`.
+ProgramResult run_sinew(const std::vector<std::string>& args);
+
+}  // namespace sinew::render::test
