@@ -129,7 +129,8 @@ struct JointMap {
 
 // Which nodes become joints: bones, animated nodes and mesh nodes with their ancestors, and the
 // nodes below bones or animated nodes (FBX Nub / _end nodes, BVH End Sites, attachments), so that
-// the last bone of each chain has an end. Helpers never become joints.
+// the last bone of each chain has an end. With ImportOptions::all_nodes, every node (lights and
+// cameras too). Helpers never become joints.
 std::vector<char> select_nodes(const aiScene& scene, const NodeTable& table, bool all_nodes) {
   const std::size_t n = table.nodes.size();
   std::vector<char> keep(n, all_nodes ? 1 : 0);

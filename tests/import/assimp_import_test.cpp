@@ -440,6 +440,36 @@ TEST(AssimpImportFbx, AnimationWithSkeleton) {
   EXPECT_EQ(every.skeleton.joint_count(), 21u);  // + Light, Camera
 }
 
+// ---- Static formats ----------------------------------------------------------------------------
+
+TEST(AssimpImportObj, StaticMeshIsRigidOnItsNodeAndMissingTextureWarns) {
+  const auto dir = temp_dir("obj");
+  std::ofstream(dir / "tri.mtl") << "newmtl red\nKd 1 0 0\nmap_Kd textures/missing.png\n";
+  std::ofstream(dir / "tri.obj") << "mtllib tri.mtl\no Tri\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                    "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl red\nf 1/1 2/2 4/4 3/3\n";
+  Asset a = load(dir / "tri.obj");
+  ASSERT_EQ(a.meshes.size(), 1u);
+  const Mesh& mesh = a.meshes[0];
+  EXPECT_EQ(mesh.skin, -1);
+  ASSERT_NE(mesh.rigid_joint, kNoJoint);
+  EXPECT_EQ(mesh.indices.size(), 6u);  // the quad, triangulated
+  EXPECT_EQ(mesh.normals.size(), mesh.positions.size());  // generated
+  ASSERT_EQ(mesh.uv0.size(), mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {  // v flipped to a top-left origin
+    EXPECT_NEAR(mesh.uv0[v].x, mesh.positions[v].x, 1e-6f);
+    EXPECT_NEAR(mesh.uv0[v].y, 1.0f - mesh.positions[v].y, 1e-6f);
+  }
+  ASSERT_EQ(mesh.submeshes.size(), 1u);
+  const int m = mesh.submeshes[0].material;
+  ASSERT_GE(m, 0);
+  EXPECT_EQ(a.materials[static_cast<std::size_t>(m)].base_color_factor, glm::vec4(1, 0, 0, 1));
+  const int image = a.materials[static_cast<std::size_t>(m)].base_color_texture;
+  ASSERT_GE(image, 0);
+  EXPECT_EQ(a.images[static_cast<std::size_t>(image)].width, 0);
+  EXPECT_TRUE(has_warning(a, "missing.png"));
+  EXPECT_TRUE(a.clips.empty());
+}
+
 // ---- Cross-check with the glTF path ----------------------------------------------------------
 
 // Assimp also reads glTF: its joints, clips and skinned vertices must agree with tinygltf's import
@@ -455,6 +485,22 @@ void cross_check_with_gltf(const std::filesystem::path& file) {
     EXPECT_EQ(viaAssimp.images[i].width, viaGltf->images[i].width);
     EXPECT_EQ(viaAssimp.images[i].rgba8, viaGltf->images[i].rgba8);
   }
+  // UVs keep glTF's top-left origin (aiProcess_FlipUVs undoes Assimp's flip): every Assimp vertex
+  // has a glTF vertex with the same bind position and UV.
+  std::size_t unmatched_uv = 0;
+  for (const Mesh& ma : viaAssimp.meshes) {
+    for (std::size_t v = 0; v < ma.positions.size(); ++v) {
+      bool found = false;
+      for (const Mesh& mg : viaGltf->meshes) {
+        for (std::size_t w = 0; w < mg.positions.size() && !found; ++w) {
+          found = glm::length(ma.positions[v] - mg.positions[w]) < 1e-5f && !mg.uv0.empty() &&
+                  glm::length(ma.uv0[v] - mg.uv0[w]) < 1e-5f;
+        }
+      }
+      unmatched_uv += found ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(unmatched_uv, 0u) << file;
   for (std::size_t c = 0; c < viaAssimp.clips.size(); ++c) {
     EXPECT_NEAR(viaAssimp.clips[c].duration_s(), viaGltf->clips[c].duration_s(), 1e-4f);
     for (int step = 0; step <= 4; ++step) {
