@@ -19,8 +19,10 @@ function(sinew_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Each test folder is added when its module is part of this build.
 foreach(dir runtime import graph render scene apps)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND
+     (dir MATCHES "^(runtime|import|apps)$" OR TARGET sinew::${dir}))
     add_subdirectory(${dir})
   endif()
 endforeach()

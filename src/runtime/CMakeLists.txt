@@ -19,3 +19,7 @@ get_target_property(sinew_runtime_links sinew_runtime LINK_LIBRARIES)
 if(NOT sinew_runtime_links STREQUAL "glm::glm")
   message(FATAL_ERROR "sinew::runtime may depend on GLM only; it links: ${sinew_runtime_links}")
 endif()
+
+# The per-frame kernels are written for the optimiser: -O3 lets GCC vectorise the 4-wide column
+# arithmetic of local_to_model and the palette (callgrind figures in bench/README.md).
+target_compile_options(sinew_runtime PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

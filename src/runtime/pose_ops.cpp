@@ -1,5 +1,7 @@
 #include "sinew/runtime/pose_ops.hpp"
 
+#include "simd4.hpp"
+
 #include <cassert>
 #include <cmath>
 
@@ -17,13 +19,30 @@ inline glm::quat normalized(const glm::quat& q) {
   return glm::quat(q.w * inv, q.x * inv, q.y * inv, q.z * inv);
 }
 
-// parent * TRS(local) for an affine parent, column by column.
+// out = parent * TRS(local), for an affine parent: the rotation-scale columns of the local matrix
+// taken straight from the quaternion, then three (four) 4-wide multiply-adds per column.
 inline void compose(const glm::mat4& parent, const Transform& local, glm::mat4& out) {
-  const glm::mat4 l = matrix_from_transform(local);
-  for (int c = 0; c < 3; ++c) {
-    out[c] = parent[0] * l[c].x + parent[1] * l[c].y + parent[2] * l[c].z;
-  }
-  out[3] = parent[0] * l[3].x + parent[1] * l[3].y + parent[2] * l[3].z + parent[3];
+  using simd::f4;
+  using simd::splat;
+  const glm::quat& q = local.rotation;
+  const glm::vec3& s = local.scale;
+  const float xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const float xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+  const float wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  const f4 p0 = simd::load(&parent[0].x), p1 = simd::load(&parent[1].x);
+  const f4 p2 = simd::load(&parent[2].x), p3 = simd::load(&parent[3].x);
+  const f4 c0 = p0 * splat((1.0f - 2.0f * (yy + zz)) * s.x) + p1 * splat(2.0f * (xy + wz) * s.x) +
+                p2 * splat(2.0f * (xz - wy) * s.x);
+  const f4 c1 = p0 * splat(2.0f * (xy - wz) * s.y) + p1 * splat((1.0f - 2.0f * (xx + zz)) * s.y) +
+                p2 * splat(2.0f * (yz + wx) * s.y);
+  const f4 c2 = p0 * splat(2.0f * (xz + wy) * s.z) + p1 * splat(2.0f * (yz - wx) * s.z) +
+                p2 * splat((1.0f - 2.0f * (xx + yy)) * s.z);
+  const glm::vec3& t = local.translation;
+  const f4 c3 = p0 * splat(t.x) + p1 * splat(t.y) + p2 * splat(t.z) + p3;
+  simd::store(&out[0].x, c0);
+  simd::store(&out[1].x, c1);
+  simd::store(&out[2].x, c2);
+  simd::store(&out[3].x, c3);
 }
 
 }  // namespace

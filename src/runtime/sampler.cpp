@@ -1,5 +1,7 @@
 #include "sinew/runtime/sampler.hpp"
 
+#include "simd4.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -31,14 +33,8 @@ constexpr SlerpCoefficients kSlerp = make_slerp_coefficients();
 // Below this cosine of the half-angle (rotations more than 120 degrees apart) the series error
 // grows past 1e-5 rad; the trigonometric form takes over.
 constexpr float kSeriesMinCos = 0.5f;
-
-// sin(t * theta) / sin(theta) where cos(theta) = x + 1.
-inline float slerp_weight(float t, float x_minus_1) {
-  const float t2 = t * t;
-  float c = 0.0f;
-  for (int i = kSlerpTerms - 1; i >= 0; --i) c = (kSlerp.u[i] * t2 - kSlerp.v[i]) * x_minus_1 * (1.0f + c);
-  return t * (1.0f + c);
-}
+// Above this cosine (cos 15 degrees: rotations up to 30 degrees apart) three terms suffice.
+constexpr float kShortSeriesMinCos = 0.9659258f;
 
 // Finds k with times[k] <= t < times[k + 1], starting from the cached k. Expects
 // times[0] <= t < times[n - 1], n >= 2.
@@ -68,9 +64,15 @@ struct Segment {
 };
 
 inline Segment locate(const float* times, std::uint32_t n, float t, std::uint32_t& cursor) {
+  // Fast path of forward playback: still inside the cached interval.
+  std::uint32_t k = cursor;
+  if (k + 1 < n && times[k] <= t && t < times[k + 1]) {
+    const float dt = times[k + 1] - times[k];
+    return {k, (t - times[k]) / dt, dt, false};
+  }
   if (n == 1 || t <= times[0]) return {0, 0.0f, 0.0f, true};
   if (t >= times[n - 1]) return {n - 1, 0.0f, 0.0f, true};
-  const std::uint32_t k = find_interval(times, n, t, cursor);
+  k = find_interval(times, n, t, cursor);
   cursor = k;
   const float dt = times[k + 1] - times[k];
   const float alpha = dt > 0.0f ? (t - times[k]) / dt : 1.0f;
@@ -100,30 +102,59 @@ inline glm::vec3 sample_vec3(const JointTrack& track, const Segment& seg, const 
   return a + (b - a) * seg.alpha;
 }
 
+inline glm::quat slerp_inline(const glm::quat& a, const glm::quat& b, float t);
+
 inline glm::quat sample_quat(const JointTrack& track, const Segment& seg, const glm::quat* values) {
   if (track.interpolation == Interpolation::kCubicSpline) {
     if (seg.clamped) return values[3 * seg.k + 1];
     return glm::normalize(hermite(values, seg.k, seg.alpha, seg.dt));
   }
   if (seg.clamped || track.interpolation == Interpolation::kStep) return values[seg.k];
-  return slerp_shortest(values[seg.k], values[seg.k + 1], seg.alpha);
+  return slerp_inline(values[seg.k], values[seg.k + 1], seg.alpha);
 }
 
 }  // namespace
 
-glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b_in, float t) {
-  float cos_theta = a.x * b_in.x + a.y * b_in.y + a.z * b_in.z + a.w * b_in.w;
-  glm::quat b = b_in;
+namespace {
+
+inline glm::quat slerp_inline(const glm::quat& a, const glm::quat& b, float t) {
+  using simd::f4;
+  const f4 qa = simd::load(&a.x);
+  f4 qb = simd::load(&b.x);
+  float cos_theta = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
   if (cos_theta < 0.0f) {
     cos_theta = -cos_theta;
-    b = -b;
+    qb = -qb;
   }
   cos_theta = std::min(cos_theta, 1.0f);
   float wa, wb;
-  if (cos_theta >= kSeriesMinCos) {
+  if (cos_theta >= kShortSeriesMinCos) {
+    // Keys up to 30 degrees apart (nearly every pair of neighbouring keys): three terms of the
+    // series are exact to 1e-8.
     const float x_minus_1 = cos_theta - 1.0f;
-    wa = slerp_weight(1.0f - t, x_minus_1);
-    wb = slerp_weight(t, x_minus_1);
+    const float ta = 1.0f - t, ta2 = ta * ta, tb2 = t * t;
+    constexpr float u1 = 1.0f / 3.0f, v1 = 1.0f / 3.0f, u2 = 1.0f / 10.0f, v2 = 2.0f / 5.0f;
+    constexpr float u3 = 1.0f / 21.0f, v3 = 3.0f / 7.0f;
+    float ca = (u3 * ta2 - v3) * x_minus_1;
+    float cb = (u3 * tb2 - v3) * x_minus_1;
+    ca = (u2 * ta2 - v2) * x_minus_1 * (1.0f + ca);
+    cb = (u2 * tb2 - v2) * x_minus_1 * (1.0f + cb);
+    ca = (u1 * ta2 - v1) * x_minus_1 * (1.0f + ca);
+    cb = (u1 * tb2 - v1) * x_minus_1 * (1.0f + cb);
+    wa = ta * (1.0f + ca);
+    wb = t * (1.0f + cb);
+  } else if (cos_theta >= kSeriesMinCos) {
+    // Both weights at once: lane 0 for (1 - t), lane 1 for t.
+    const f4 x_minus_1 = simd::splat(cos_theta - 1.0f);
+    const f4 tt = f4{1.0f - t, t, 0.0f, 0.0f};
+    const f4 t2 = tt * tt;
+    f4 c = simd::splat(0.0f);
+    for (int i = kSlerpTerms - 1; i >= 0; --i) {
+      c = (simd::splat(kSlerp.u[i]) * t2 - simd::splat(kSlerp.v[i])) * x_minus_1 * (1.0f + c);
+    }
+    const f4 w = tt * (1.0f + c);
+    wa = w[0];
+    wb = w[1];
   } else {
     // Keys more than 120 degrees apart (rare between neighbouring keys): the series loses
     // precision there, so take the trigonometric form.
@@ -132,12 +163,17 @@ glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b_in, float t) {
     wa = std::sin((1.0f - t) * theta) * inv_sin;
     wb = std::sin(t * theta) * inv_sin;
   }
-  glm::quat q(wa * a.w + wb * b.w, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z);
-  // The series keeps |q| within float rounding of 1; renormalise so errors never accumulate.
-  const float len2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
-  const float inv = 1.0f / std::sqrt(len2);
-  return glm::quat(q.w * inv, q.x * inv, q.y * inv, q.z * inv);
+  // The weights keep |q| within float rounding of 1; renormalise so errors never accumulate.
+  glm::quat out;
+  simd::store(&out.x, qa * wa + qb * wb);
+  const float inv_len = 1.0f / std::sqrt(out.x * out.x + out.y * out.y + out.z * out.z + out.w * out.w);
+  simd::store(&out.x, simd::load(&out.x) * inv_len);
+  return out;
 }
+
+}  // namespace
+
+glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b, float t) { return slerp_inline(a, b, t); }
 
 void SamplingCache::reset(const Clip& clip) {
   clip_ = &clip;
