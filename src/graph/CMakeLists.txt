@@ -18,3 +18,15 @@ add_library(sinew::graph ALIAS sinew_graph)
 target_include_directories(sinew_graph PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json)
 sinew_set_warnings(sinew_graph)
+
+# graph_bench (optional): ns per character-frame of the demo graph. Needs Google Benchmark and
+# the importer (for the RobotExpressive asset); never run by ctest.
+if(SINEW_BUILD_BENCH AND TARGET sinew::import)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(graph_bench ${PROJECT_SOURCE_DIR}/bench/graph_bench.cpp)
+    target_link_libraries(graph_bench PRIVATE sinew::graph sinew::import benchmark::benchmark)
+    target_compile_definitions(graph_bench PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    sinew_set_warnings(graph_bench)
+  endif()
+endif()
