@@ -21,6 +21,7 @@ struct ViewArgs {
   int frames = 0;
   std::string screenshot;
   std::string size = "1280x720";
+  std::string joint;
 };
 
 int run_view(const ViewArgs& args) {
@@ -48,6 +49,7 @@ int run_view(const ViewArgs& args) {
   }
   options.frames = args.frames;
   options.screenshot = args.screenshot;
+  options.selected_joint = args.joint;
   options.width_px = width_px;
   options.height_px = height_px;
   auto result = render::run_viewer(scene, options);
@@ -67,6 +69,7 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--frames", args->frames, "run N frames at 1/60 s steps, then exit")->check(CLI::Range(1, 1000000));
   command->add_option("--screenshot", args->screenshot, "PNG of the last frame (with --frames)");
   command->add_option("--size", args->size, "window WxH in pixels (default 1280x720)");
+  command->add_option("--joint", args->joint, "joint to select in the tree at start");
   command->callback([args, &exit_code] { exit_code = run_view(*args); });
 }
 

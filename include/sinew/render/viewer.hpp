@@ -27,6 +27,7 @@ struct ViewerOptions {
   // > 0: run this many frames with a fixed step of 1/60 s, then close (tests, screenshots).
   int frames = 0;
   std::filesystem::path screenshot;  // written after the last frame when not empty
+  std::string selected_joint;        // joint name to select in the tree at start (may be empty)
   int width_px = 1280;
   int height_px = 720;
 };

@@ -110,6 +110,10 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
   for (const std::string& warning : model.warnings()) std::fprintf(stderr, "sinew view: warning: %s\n", warning.c_str());
 
   ViewerState state;
+  if (!options.selected_joint.empty()) {
+    state.selected_joint = scene.model.skeleton->find(options.selected_joint);
+    if (state.selected_joint == kNoJoint) return Error{"no joint named '" + options.selected_joint + "'"};
+  }
   if (!scene.clips.empty()) state.clip = std::min(options.clip.value_or(0), scene.clips.size() - 1);
   int width_px = 0;
   int height_px = 0;

@@ -113,7 +113,7 @@ void draw_selected_joint(const ViewerState& state, const PoseEvaluator& pose) {
 void draw_viewer_panel(ViewerState& state, const ViewerScene& scene, const PoseEvaluator& pose,
                        const FrameStats& stats, double frame_ms) {
   ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(380.0f, 640.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(440.0f, 660.0f), ImGuiCond_FirstUseEver);
   ImGui::Begin("sinew view");
   ImGui::Text("%s", scene.title.c_str());
   ImGui::Text("%.2f ms/frame, %zu draws", frame_ms, stats.draw_calls);

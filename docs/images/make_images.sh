@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Regenerates the pictures in docs/images/ with `sinew render` and `sinew view` themselves.
+#   docs/images/make_images.sh [path/to/sinew]      (default: build/dev/apps/sinew/sinew)
+# Needs ffmpeg (GIF), ImageMagick `montage` (contact sheet) and xvfb-run (viewer screenshot).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+sinew="${1:-$root/build/dev/apps/sinew/sinew}"
+out="$root/docs/images"
+assets="$root/assets"
+sheet="$(mktemp -d)"
+trap 'rm -rf "$sheet"' EXIT
+unset DISPLAY  # sinew render is headless (EGL); only the viewer gets a display, from xvfb-run
+
+"$sinew" render "$assets/Fox/Fox.glb" --clip Run --frames 28 --fps 24 --size 480x270 --camera 70,12 --out "$out/fox-run.gif"
+"$sinew" render "$assets/CesiumMan/CesiumMan.glb" --time 0.5 --size 960x540 --camera 20,10 --out "$out/cesiumman.png"
+"$sinew" render "$assets/Fox/Fox.glb" --clip Run --time 0.4 --size 960x540 --skeleton --camera 70,20 \
+  --out "$out/fox-skeleton.png"
+"$sinew" render "$assets/RobotExpressive/RobotExpressive.glb" --clip Wave --time 0.9 --size 960x540 --skeleton \
+  --camera 25,10 --out "$out/robot-skeleton.png"
+"$sinew" render "$assets/Fox/Fox.glb" --clip Run --time 0.2 --size 960x540 --crowd 100 --out "$out/fox-crowd-100.png"
+xvfb-run -a -s "-screen 0 1280x720x24" "$sinew" view "$assets/CesiumMan/CesiumMan.glb" --frames 40 \
+  --joint Skeleton_arm_joint_L__3_ --screenshot "$out/viewer.png"
+
+# Contact sheet: every skinned glTF, FBX and DAE of assets/ (plus rigid BoxAnimated), one frame each.
+labels=()
+for file in Fox/Fox.glb CesiumMan/CesiumMan.glb RiggedSimple/RiggedSimple.glb RiggedFigure/RiggedFigure.glb \
+            SimpleSkin/SimpleSkin.gltf RobotExpressive/RobotExpressive.glb Greenman/greenman.glb \
+            AssimpAnimationWithSkeleton/animation_with_skeleton.fbx PabLocomotion/skeleton.fbx \
+            Stormtrooper/stormtrooper.dae BoxAnimated/BoxAnimated.glb; do
+  name="$(basename "$file")"
+  "$sinew" render "$assets/$file" --time 0.3 --size 400x300 --skeleton --out "$sheet/$name.png" >/dev/null
+  labels+=(-label "$name" "$sheet/$name.png")
+done
+montage "${labels[@]}" -tile 4x -geometry +3+3 -background '#1b1d22' -fill '#e0e0e0' -pointsize 14 \
+  "$out/contact-sheet.png"
+echo "pictures written to $out"
