@@ -65,6 +65,13 @@ class Compiler {
     def_.parameters_ = desc_.parameters;
     for (std::size_t b = 0; b < desc_.blends.size(); ++b) check_blend(b);
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) prepared_.push_back(prepare_machine(m));
+    // Cycles are errors even in blends and machines the root does not use.
+    for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
+      check_acyclic(machine_motion(desc_.machines[m].name), "/machines/" + std::to_string(m));
+    }
+    for (std::size_t b = 0; b < desc_.blends.size(); ++b) {
+      check_acyclic(blend_motion(desc_.blends[b].name), "/blends/" + std::to_string(b));
+    }
     expand(desc_.root, "/root");
     return std::move(def_);
   }
@@ -257,6 +264,28 @@ class Compiler {
     open_.push_back(&m);
   }
 
+  // Walks the blends/machines reachable from `m` by name; each is walked once (`acyclic_`).
+  void check_acyclic(const MotionDesc& m, const std::string& base) {
+    if (m.kind == MotionDesc::Kind::kClip) return;
+    const std::string key = std::string(motion_key(m.kind)) + ":" + m.name;
+    if (std::find(acyclic_.begin(), acyclic_.end(), key) != acyclic_.end()) return;
+    enter(m, base + "/" + motion_key(m.kind));
+    if (m.kind == MotionDesc::Kind::kBlend) {
+      const std::uint32_t b = *find_named(desc_.blends, m.name);
+      const std::string path = "/blends/" + std::to_string(b);
+      check_acyclic(desc_.blends[b].from, path + "/from");
+      check_acyclic(desc_.blends[b].to, path + "/to");
+    } else {
+      const std::uint32_t mi = *find_named(desc_.machines, m.name);
+      const auto& states = desc_.machines[mi].states;
+      for (std::size_t s = 0; s < states.size(); ++s) {
+        check_acyclic(states[s].motion, "/machines/" + std::to_string(mi) + "/states/" + std::to_string(s));
+      }
+    }
+    open_.pop_back();
+    acyclic_.push_back(key);
+  }
+
   NodeIndex expand(const MotionDesc& m, const std::string& base) {
     const std::string path = base + "/" + motion_key(m.kind);
     check_motion(m, base);
@@ -321,7 +350,8 @@ class Compiler {
   const GraphDesc& desc_;
   Definition def_;
   std::vector<PreparedMachine> prepared_;
-  std::vector<const MotionDesc*> open_;  // blends/machines being expanded, outermost first
+  std::vector<const MotionDesc*> open_;  // blends/machines being walked, outermost first
+  std::vector<std::string> acyclic_;     // "blend:name" / "machine:name" known free of cycles
 };
 
 Result<Definition> compile(const GraphDesc& desc, std::string source) {

@@ -173,3 +173,63 @@ TEST(GraphLoad, MissingFile) {
 
 }  // namespace
 }  // namespace sinew::graph::test
+
+namespace sinew::graph::test {
+namespace {
+
+TEST(GraphLoad, CycleInAnUnusedMachineIsStillAnError) {
+  const std::string text = R"({"format": "sinew-graph", "version": 1,
+    "machines": [
+      {"name": "main", "states": [{"name": "a", "clip": "A"}]},
+      {"name": "loop", "states": [{"name": "x", "machine": "loop"}]}],
+    "root": {"machine": "main"}})";
+  EXPECT_EQ(load_error(text),
+            "examples/x.json: /machines/1/states/0/machine: sub-graph cycle: machine 'loop' contains itself "
+            "('loop' -> 'loop')");
+}
+
+// The same graph from JSON and from GraphBuilder: same expanded nodes, same playback.
+TEST(GraphLoad, BuilderAndJsonBuildTheSameGraph) {
+  const std::string json_text = R"({"format": "sinew-graph", "version": 1,
+    "parameters": [{"name": "speed", "type": "float", "default": 0.5}, {"name": "hit", "type": "trigger"}],
+    "blends": [{"name": "ab", "parameter": "speed", "range": [0, 1], "from": {"clip": "A"}, "to": {"clip": "B", "speed": 2}}],
+    "machines": [{"name": "m", "initial": "move",
+      "states": [{"name": "move", "blend": "ab"}, {"name": "c", "clip": "C", "mode": "once"}],
+      "transitions": [{"from": "*", "to": "c", "when": "hit", "duration": 0.3, "curve": "smoothstep"},
+                      {"from": "c", "to": "move", "when": "finished", "duration": 0.2, "exit_time": 0.5}]}],
+    "root": {"machine": "m"}})";
+  Result<GraphDesc> from_json = parse_graph_json(json_text, "x.json");
+  ASSERT_TRUE(from_json.ok()) << from_json.error().message;
+
+  GraphBuilder g;
+  g.parameter("speed", ParamType::kFloat, 0.5).parameter("hit", ParamType::kTrigger);
+  g.blend("ab", "speed", 0.0, 1.0, clip_motion("A"), clip_motion("B", PlayMode::kLoop, 2.0));
+  MachineDesc& m = g.machine("m");
+  m.initial = "move";
+  add_state(m, "move", blend_motion("ab"));
+  add_state(m, "c", clip_motion("C", PlayMode::kOnce));
+  add_transition(m, "*", "c", "hit", 0.3).curve = Curve::kSmoothstep;
+  add_transition(m, "c", "move", "finished", 0.2).exit_time = 0.5;
+  g.root(machine_motion("m"));
+
+  const Rig rig = make_rig();
+  Instance a(bind_or_die(*from_json, rig));
+  Instance b(bind_or_die(g.desc(), rig));
+  ASSERT_EQ(a.definition().nodes().size(), b.definition().nodes().size());
+  ASSERT_EQ(a.definition().transitions().size(), b.definition().transitions().size());
+  for (int frame = 0; frame < 120; ++frame) {
+    if (frame == 10) {
+      a.fire(1);
+      b.fire(1);
+    }
+    a.update(1.0 / 60.0);
+    b.update(1.0 / 60.0);
+    const glm::vec3 ta = root_translation(a), tb = root_translation(b);
+    ASSERT_EQ(ta, tb) << frame;
+    ASSERT_EQ(a.machine(0).current, b.machine(0).current) << frame;
+  }
+  EXPECT_EQ(state_name(a), "move");  // c (0.5 s) finished and faded back
+}
+
+}  // namespace
+}  // namespace sinew::graph::test
