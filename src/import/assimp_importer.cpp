@@ -708,7 +708,11 @@ Result<Asset> import_once(const std::filesystem::path& file, const ImportOptions
   if (scene != nullptr) scene = importer.ApplyPostProcessing(kPostProcess);
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();
-    for (char& c : why) if (c == '\n') c = ' ';
+    for (char& c : why) {  // Assimp quotes the bad bytes it met; keep the message printable ASCII
+      const auto u = static_cast<unsigned char>(c);
+      if (u == '\n' || u == '\r' || u == '\t') c = ' ';
+      else if (u < 0x20 || u >= 0x7f) c = '?';
+    }
     return Error{path + ": Assimp could not import it: " + (why.empty() ? std::string("unknown error") : why)};
   }
   if (scene->mRootNode == nullptr) return Error{path + ": Assimp found no nodes in it (empty scene)"};
