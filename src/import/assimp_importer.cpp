@@ -25,6 +25,12 @@
 //   gives 0 (Assimp's own fallback, aiAnimation docs). Key times stay relative to time 0.
 // - Duration: the last key, at least mDuration ticks (an FBX take can outlast its keys); for BVH
 //   one frame time longer than the last key, i.e. frames x frame time as the file counts it.
+// - Skins: vertices stay in the aiMesh's space and inverse_bind = aiBone::mOffsetMatrix, so
+//   palette * vertex is in model space (for COLLADA the bind shape matrix is in the offsets, and a
+//   skinned mesh lands where its skin says, not where its node is). The rest pose is the nodes'
+//   transforms, the pose the file was saved in, which can differ from the bind pose the offsets
+//   hold (PabLocomotion skeleton.fbx has 30 finger joints curled). Vertices with no weight get the
+//   mesh node as an extra skin joint with an identity inverse bind, so they stay rigid with it.
 // - Units and axes are the file's, after Assimp's up-axis handling in the root node (FBX
 //   PabLocomotion is in centimetres).
 #include "assimp_importer.hpp"
@@ -41,10 +47,9 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
-
-#include <glm/gtc/type_ptr.hpp>
 
 #include "image_decode.hpp"
 #include "sinew/runtime/sampler.hpp"

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "../../src/import/assimp_importer.hpp"
 #include "sinew/import/asset.hpp"
