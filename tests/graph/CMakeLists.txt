@@ -12,3 +12,15 @@ if(TARGET sinew AND TARGET sinew::import)
   target_compile_definitions(graph_cli_tests PRIVATE SINEW_CLI="$<TARGET_FILE:sinew>")
   add_dependencies(graph_cli_tests sinew)
 endif()
+
+# docs/graph.schema.json accepts the examples and rejects shape errors (needs python3-jsonschema).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema"
+                  RESULT_VARIABLE sinew_no_jsonschema OUTPUT_QUIET ERROR_QUIET)
+  if(sinew_no_jsonschema EQUAL 0)
+    add_test(NAME graph_schema_accepts_examples
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
+                     ${PROJECT_SOURCE_DIR}/docs/graph.schema.json ${PROJECT_SOURCE_DIR}/examples/robot-locomotion.json)
+  endif()
+endif()

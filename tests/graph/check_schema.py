@@ -1,0 +1,43 @@
+"""Checks docs/graph.schema.json: it is a valid 2020-12 schema, accepts the given graphs and
+rejects shape errors the loader rejects too. Usage: check_schema.py SCHEMA GRAPH..."""
+import copy
+import json
+import sys
+
+import jsonschema
+
+
+def main() -> int:
+    schema = json.load(open(sys.argv[1]))
+    jsonschema.Draft202012Validator.check_schema(schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    failures = 0
+    for path in sys.argv[2:]:
+        graph = json.load(open(path))
+        for error in validator.iter_errors(graph):
+            print(f"{path}: /{'/'.join(map(str, error.absolute_path))}: {error.message}")
+            failures += 1
+        bad_cases = {
+            "unknown key": lambda g: g["machines"][0]["transitions"][0].update({"durration": 0.2}),
+            "bad curve": lambda g: g["machines"][0]["transitions"][0].update({"curve": "cubic"}),
+            "two motions": lambda g: g["machines"][0]["states"][0].update({"machine": "x"}),
+            "negative duration": lambda g: g["machines"][0]["transitions"][0].update({"duration": -1}),
+            "bool default for float": lambda g: g["parameters"][0].update({"type": "float", "default": True}),
+            "mode on a machine": lambda g: g["machines"][0]["states"][0].update(
+                {"clip": None, "machine": "x", "mode": "once"}),
+        }
+        for name, spoil in bad_cases.items():
+            bad = copy.deepcopy(graph)
+            spoil(bad)
+            state = bad["machines"][0]["states"][0]
+            if state.get("clip") is None and "clip" in state:
+                del state["clip"]
+            if validator.is_valid(bad):
+                print(f"{path}: schema accepts a graph with {name}")
+                failures += 1
+    print("schema check:", "FAIL" if failures else "PASS")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
