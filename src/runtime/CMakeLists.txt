@@ -20,6 +20,16 @@ if(NOT sinew_runtime_links STREQUAL "glm::glm")
   message(FATAL_ERROR "sinew::runtime may depend on GLM only; it links: ${sinew_runtime_links}")
 endif()
 
-# The per-frame kernels are written for the optimiser: -O3 lets GCC vectorise the 4-wide column
-# arithmetic of local_to_model and the palette (callgrind figures in bench/README.md).
+# The per-frame kernels are written for the optimiser (callgrind figures in bench/README.md):
+# -O3, and on x86-64 the v3 level (AVX2, FMA: every x86-64 CPU since 2015) unless
+# SINEW_X86_64_LEVEL says otherwise ("v1" for any x86-64, "v2", "v4", or "" for the compiler's
+# default).
 target_compile_options(sinew_runtime PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(SINEW_X86_64_LEVEL "v3" CACHE STRING "x86-64 micro-architecture level of the runtime (v1..v4, empty = compiler default)")
+  if(SINEW_X86_64_LEVEL STREQUAL "v1")
+    target_compile_options(sinew_runtime PRIVATE -march=x86-64)
+  elseif(SINEW_X86_64_LEVEL)
+    target_compile_options(sinew_runtime PRIVATE -march=x86-64-${SINEW_X86_64_LEVEL})
+  endif()
+endif()

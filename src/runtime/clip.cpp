@@ -110,6 +110,12 @@ void ClipBuilder::add_rotation(JointIndex joint, Interpolation interp,
         if (err.empty()) err = "value " + std::to_string(i) + " is a zero quaternion";
       } else {
         q /= len;
+        // LINEAR keys take the hemisphere of their predecessor (q and -q are one rotation), so
+        // that sampling takes the shortest path without a sign test.
+        if (interp == Interpolation::kLinear && i > 0) {
+          const glm::quat& prev = clip_.quat_values_.back();
+          if (prev.x * q.x + prev.y * q.y + prev.z * q.z + prev.w * q.w < 0.0f) q = -q;
+        }
       }
     }
     clip_.quat_values_.push_back(q);

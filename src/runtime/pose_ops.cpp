@@ -96,10 +96,14 @@ void blend_weighted(std::span<const WeightedPose> poses, std::span<Transform> ou
 void local_to_model(std::span<const JointIndex> parents, std::span<const Transform> local,
                     std::span<glm::mat4> out_model, const glm::mat4& model_from_root) {
   assert(parents.size() == local.size() && local.size() == out_model.size());
-  for (std::size_t i = 0; i < local.size(); ++i) {
-    const JointIndex p = parents[i];
-    const glm::mat4& parent = p == kNoJoint ? model_from_root : out_model[static_cast<std::size_t>(p)];
-    compose(parent, local[i], out_model[i]);
+  const std::size_t n = local.size();
+  const JointIndex* __restrict parent_of = parents.data();
+  const Transform* __restrict in = local.data();
+  glm::mat4* __restrict out = out_model.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const JointIndex p = parent_of[i];
+    const glm::mat4& parent = p == kNoJoint ? model_from_root : out[static_cast<std::size_t>(p)];
+    compose(parent, in[i], out[i]);
   }
 }
 

@@ -102,7 +102,7 @@ inline glm::vec3 sample_vec3(const JointTrack& track, const Segment& seg, const 
   return a + (b - a) * seg.alpha;
 }
 
-inline glm::quat slerp_inline(const glm::quat& a, const glm::quat& b, float t);
+inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t);
 
 inline glm::quat sample_quat(const JointTrack& track, const Segment& seg, const glm::quat* values) {
   if (track.interpolation == Interpolation::kCubicSpline) {
@@ -110,23 +110,19 @@ inline glm::quat sample_quat(const JointTrack& track, const Segment& seg, const 
     return glm::normalize(hermite(values, seg.k, seg.alpha, seg.dt));
   }
   if (seg.clamped || track.interpolation == Interpolation::kStep) return values[seg.k];
-  return slerp_inline(values[seg.k], values[seg.k + 1], seg.alpha);
+  return slerp_aligned(values[seg.k], values[seg.k + 1], seg.alpha);  // keys aligned at build
 }
 
 }  // namespace
 
 namespace {
 
-inline glm::quat slerp_inline(const glm::quat& a, const glm::quat& b, float t) {
+// Slerp of unit quaternions with dot(a, b) >= 0.
+inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) {
   using simd::f4;
   const f4 qa = simd::load(&a.x);
-  f4 qb = simd::load(&b.x);
-  float cos_theta = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
-  if (cos_theta < 0.0f) {
-    cos_theta = -cos_theta;
-    qb = -qb;
-  }
-  cos_theta = std::min(cos_theta, 1.0f);
+  const f4 qb = simd::load(&b.x);
+  const float cos_theta = std::min(a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w, 1.0f);
   float wa, wb;
   if (cos_theta >= kShortSeriesMinCos) {
     // Keys up to 30 degrees apart (nearly every pair of neighbouring keys): three terms of the
@@ -141,9 +137,12 @@ inline glm::quat slerp_inline(const glm::quat& a, const glm::quat& b, float t) {
     cb = (u2 * tb2 - v2) * x_minus_1 * (1.0f + cb);
     ca = (u1 * ta2 - v1) * x_minus_1 * (1.0f + ca);
     cb = (u1 * tb2 - v1) * x_minus_1 * (1.0f + cb);
-    wa = ta * (1.0f + ca);
-    wb = t * (1.0f + cb);
-  } else if (cos_theta >= kSeriesMinCos) {
+    // Unit length to float rounding already: no renormalisation needed.
+    glm::quat out;
+    simd::store(&out.x, qa * (ta * (1.0f + ca)) + qb * (t * (1.0f + cb)));
+    return out;
+  }
+  if (cos_theta >= kSeriesMinCos) {
     // Both weights at once: lane 0 for (1 - t), lane 1 for t.
     const f4 x_minus_1 = simd::splat(cos_theta - 1.0f);
     const f4 tt = f4{1.0f - t, t, 0.0f, 0.0f};
@@ -163,7 +162,7 @@ inline glm::quat slerp_inline(const glm::quat& a, const glm::quat& b, float t) {
     wa = std::sin((1.0f - t) * theta) * inv_sin;
     wb = std::sin(t * theta) * inv_sin;
   }
-  // The weights keep |q| within float rounding of 1; renormalise so errors never accumulate.
+  // The 8-term series and the trigonometric form round more: renormalise.
   glm::quat out;
   simd::store(&out.x, qa * wa + qb * wb);
   const float inv_len = 1.0f / std::sqrt(out.x * out.x + out.y * out.y + out.z * out.z + out.w * out.w);
@@ -173,7 +172,10 @@ inline glm::quat slerp_inline(const glm::quat& a, const glm::quat& b, float t) {
 
 }  // namespace
 
-glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b, float t) { return slerp_inline(a, b, t); }
+glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b, float t) {
+  const float d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+  return slerp_aligned(a, d < 0.0f ? -b : b, t);
+}
 
 void SamplingCache::reset(const Clip& clip) {
   clip_ = &clip;
@@ -197,6 +199,18 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     const JointTrack& track = tracks[i];
     assert(static_cast<std::size_t>(track.joint) < out_local.size());
+    // Fast path, nearly every track of forward playback: a LINEAR rotation still inside its
+    // cached interval. Its keys are hemisphere-aligned by ClipBuilder, so no sign test.
+    if (track.target == TrackTarget::kRotation && track.interpolation == Interpolation::kLinear) {
+      const float* kt = times + track.times_offset;
+      const std::uint32_t k = cursors[i];
+      if (k + 1 < track.key_count && kt[k] <= t && t < kt[k + 1]) {
+        const glm::quat* q = quat_values + track.values_offset + k;
+        out_local[static_cast<std::size_t>(track.joint)].rotation =
+            slerp_aligned(q[0], q[1], (t - kt[k]) / (kt[k + 1] - kt[k]));
+        continue;
+      }
+    }
     const Segment seg = locate(times + track.times_offset, track.key_count, t, cursors[i]);
     Transform& out = out_local[static_cast<std::size_t>(track.joint)];
     switch (track.target) {

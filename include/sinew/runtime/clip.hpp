@@ -74,7 +74,8 @@ class Clip {
 };
 
 // Assembles a Clip and checks it: finite values, increasing times, one track per joint property,
-// value counts matching the interpolation. Quaternion keys are normalised (tangents are not).
+// value counts matching the interpolation. Quaternion keys are normalised (tangents are not), and
+// LINEAR rotation keys are sign-aligned with the key before them (the same rotations).
 class ClipBuilder {
  public:
   explicit ClipBuilder(std::string name);
