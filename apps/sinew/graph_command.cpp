@@ -1,3 +1,4 @@
+// sinew graph check GRAPH
 // sinew graph run GRAPH --script SCRIPT --fps F --duration S [--trace] [--pose-times T1,...]
 //                       [--render OUT]
 // Runs an animation graph headless at a fixed frame rate. Frame k is at t = k / fps seconds
@@ -48,6 +49,75 @@ Result<std::string> read_text(const std::string& file) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// A graph bound to the asset it names. The asset is heap-held: the binding points into it.
+struct LoadedGraph {
+  std::unique_ptr<Asset> asset;
+  std::shared_ptr<const graph::Binding> binding;
+};
+
+Result<LoadedGraph> load_bound_graph(const std::string& graph_file) {
+  auto definition = graph::load_definition(graph_file);
+  if (!definition) return definition.error();
+  auto shared = std::make_shared<const graph::Definition>(std::move(definition).value());
+  if (shared->asset().empty()) return Error{graph_file + ": /asset: the graph names no asset"};
+  const std::filesystem::path asset_path = std::filesystem::path(graph_file).parent_path() / shared->asset();
+  auto asset = import_asset(asset_path);
+  if (!asset) return asset.error();
+  LoadedGraph loaded;
+  loaded.asset = std::make_unique<Asset>(std::move(asset).value());
+  auto binding = graph::Binding::bind(shared, loaded.asset->skeleton, loaded.asset->clips);
+  if (!binding) return binding.error();
+  loaded.binding = std::make_shared<const graph::Binding>(std::move(binding).value());
+  return loaded;
+}
+
+const char* type_name(graph::ParamType type) {
+  switch (type) {
+    case graph::ParamType::kFloat: return "float";
+    case graph::ParamType::kInt: return "int";
+    case graph::ParamType::kBool: return "bool";
+    case graph::ParamType::kTrigger: return "trigger";
+  }
+  return "float";
+}
+
+// sinew graph check GRAPH: validates and binds, then prints the expanded graph as one JSON line.
+int check_graph(const std::string& graph_file) {
+  auto loaded = load_bound_graph(graph_file);
+  if (!loaded) return fail("graph check", loaded.error().message);
+  const graph::Binding& binding = *loaded->binding;
+  const graph::Definition& def = binding.definition();
+  nlohmann::ordered_json doc;
+  doc["graph"] = graph_file;
+  doc["asset"] = def.asset();
+  nlohmann::ordered_json params = nlohmann::ordered_json::array();
+  for (const graph::ParamDesc& p : def.parameters()) {
+    nlohmann::ordered_json entry = {{"name", p.name}, {"type", type_name(p.type)}};
+    if (p.type == graph::ParamType::kFloat) entry["default"] = p.default_value;
+    if (p.type == graph::ParamType::kInt) entry["default"] = static_cast<long long>(p.default_value);
+    if (p.type == graph::ParamType::kBool || p.type == graph::ParamType::kTrigger) entry["default"] = p.default_value != 0.0;
+    params.push_back(std::move(entry));
+  }
+  doc["parameters"] = std::move(params);
+  nlohmann::ordered_json machines = nlohmann::ordered_json::array();
+  for (const graph::MachineNode& m : def.machines()) {
+    nlohmann::ordered_json states = nlohmann::ordered_json::array();
+    for (std::uint32_t s = 0; s < m.state_count; ++s) states.push_back(def.state(m, s).name);
+    machines.push_back({{"name", m.name}, {"initial", def.state(m, m.initial).name}, {"states", std::move(states)}});
+  }
+  doc["machines"] = std::move(machines);
+  nlohmann::ordered_json clips = nlohmann::ordered_json::array();
+  for (std::size_t c = 0; c < def.clips().size(); ++c) {
+    clips.push_back({{"clip", def.clips()[c].clip},
+                     {"duration", static_cast<double>(binding.clip(c).duration_s())}});
+  }
+  doc["clips"] = std::move(clips);
+  doc["nodes"] = def.nodes().size();
+  doc["transitions"] = def.transitions().size();
+  std::cout << doc.dump() << "\n";
+  return 0;
 }
 
 // The pose-times part: model matrices at the requested times plus what the graph was doing.
@@ -145,29 +215,23 @@ int run_graph(const GraphRunArgs& args) {
     }
   }
 
-  auto definition = graph::load_definition(args.graph);
-  if (!definition) return fail(kCommand, definition.error().message);
-  auto shared_definition = std::make_shared<const graph::Definition>(std::move(definition).value());
-  if (shared_definition->asset().empty()) return fail(kCommand, args.graph + ": /asset: the graph names no asset");
-  const std::filesystem::path asset_path =
-      std::filesystem::path(args.graph).parent_path() / shared_definition->asset();
-  auto asset = import_asset(asset_path);
-  if (!asset) return fail(kCommand, asset.error().message);
-  auto binding = graph::Binding::bind(shared_definition, asset->skeleton, asset->clips);
-  if (!binding) return fail(kCommand, binding.error().message);
-  auto shared_binding = std::make_shared<const graph::Binding>(std::move(binding).value());
+  auto loaded = load_bound_graph(args.graph);
+  if (!loaded) return fail(kCommand, loaded.error().message);
+  const Asset& asset = *loaded->asset;
+  const auto& shared_binding = loaded->binding;
+  const graph::Definition& definition = shared_binding->definition();
 
   graph::Script script;
   if (!args.script.empty()) {
     auto text = read_text(args.script);
     if (!text) return fail(kCommand, text.error().message);
-    auto parsed = graph::parse_script(*text, args.script, *shared_definition);
+    auto parsed = graph::parse_script(*text, args.script, definition);
     if (!parsed) return fail(kCommand, parsed.error().message);
     script = std::move(parsed).value();
   }
 
   graph::Instance instance(shared_binding);
-  PoseSampler poses(*asset, shared_binding, pose_times);
+  PoseSampler poses(asset, shared_binding, pose_times);
   const double run_s = std::max(args.duration_s, poses.last_time_s());
   const auto last_frame = static_cast<long>(std::floor(run_s * args.fps + kFrameTimeTolerance_s));
   std::size_t next_event = 0;
@@ -203,8 +267,12 @@ int run_graph(const GraphRunArgs& args) {
 }  // namespace
 
 void register_graph(CLI::App& app, int& exit_code) {
-  CLI::App* graph_cmd = app.add_subcommand("graph", "Animation graphs: run one headless");
+  CLI::App* graph_cmd = app.add_subcommand("graph", "Animation graphs: check one, run one headless");
   graph_cmd->require_subcommand(1);
+  auto check_file = std::make_shared<std::string>();
+  CLI::App* check = graph_cmd->add_subcommand("check", "Validate a graph against its asset and print its structure");
+  check->add_option("GRAPH", *check_file, "Graph file (.json)")->required();
+  check->callback([check_file, &exit_code] { exit_code = check_graph(*check_file); });
   auto args = std::make_shared<GraphRunArgs>();
   CLI::App* run = graph_cmd->add_subcommand("run", "Run a graph at a fixed frame rate with a parameter script");
   run->add_option("GRAPH", args->graph, "Graph file (.json, docs/graph-format.md)")->required();

@@ -216,6 +216,24 @@ TEST(GraphRun, MalformedGraphsFailWithFileAndJsonPath) {
   }
 }
 
+TEST(GraphCheck, PrintsTheBoundGraphOrTheError) {
+  CliRun run = run_sinew("graph check " + kGraph);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json doc = json::parse(run.out);
+  EXPECT_EQ(doc["machines"][0]["name"], "locomotion");
+  EXPECT_EQ(doc["machines"][0]["states"],
+            json::parse(R"(["idle", "walk", "run", "jump", "wave", "punch"])"));
+  EXPECT_EQ(doc["parameters"][0]["name"], "speed");
+
+  const std::string file = write_graph("unreachable.json", R"({"format": "sinew-graph", "version": 1,
+    "asset": ")" + kSource + R"(/assets/RobotExpressive/RobotExpressive.glb",
+    "machines": [{"name": "m", "states": [{"name": "a", "clip": "Idle"}, {"name": "b", "clip": "Walking"}]}],
+    "root": {"machine": "m"}})");
+  run = run_sinew("graph check " + file);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find(file + ": /machines/0/states/1: state 'b' is unreachable"), std::string::npos) << run.err;
+}
+
 TEST(GraphRun, ScriptErrorsAndRenderWithoutRenderer) {
   const std::string script = write_graph("bad-script.json", R"({"events": [{"t": 1, "set": {"sped": 1}}]})");
   CliRun run = run_sinew("graph run " + kGraph + " --script " + script + " --fps 30 --duration 1");
