@@ -21,6 +21,7 @@ if(Python3_Interpreter_FOUND)
   if(sinew_no_jsonschema EQUAL 0)
     add_test(NAME graph_schema_accepts_examples
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
-                     ${PROJECT_SOURCE_DIR}/docs/graph.schema.json ${PROJECT_SOURCE_DIR}/examples/robot-locomotion.json)
+                     ${PROJECT_SOURCE_DIR}/docs/graph.schema.json ${PROJECT_SOURCE_DIR}/examples/robot-locomotion.json
+                     ${PROJECT_SOURCE_DIR}/examples/robot-nested.json)
   endif()
 endif()

@@ -216,6 +216,19 @@ TEST(GraphRun, MalformedGraphsFailWithFileAndJsonPath) {
   }
 }
 
+// Nested machine + blend: the trace's state is the path through the machines.
+TEST(GraphRun, NestedExampleReportsStatePaths) {
+  const CliRun run = run_sinew("graph run " + kSource + "/examples/robot-nested.json --script " + kSource +
+                               "/examples/scripts/robot-nested-demo.json --fps 60 --duration 6 --trace");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::vector<std::string> sequence;
+  for (const Switch& s : switches(trace_lines(run.out))) sequence.push_back(s.to);
+  // Jump returns to "ground", which restarts at its initial state "idle", then moves on.
+  const std::vector<std::string> expected = {"ground/idle", "ground/move", "jump", "ground/idle", "ground/move",
+                                             "ground/idle"};
+  EXPECT_EQ(sequence, expected);
+}
+
 TEST(GraphCheck, PrintsTheBoundGraphOrTheError) {
   CliRun run = run_sinew("graph check " + kGraph);
   ASSERT_EQ(run.exit_code, 0) << run.err;
