@@ -185,7 +185,8 @@ int run_render(const RenderArgs& args) {
       renderer->draw_model(model, pose.model_from_joint(), placements[i], draw_options);
       if (args.skeleton) render::add_skeleton(debug, asset->skeleton, pose.model_from_joint(), placements[i]);
     }
-    if (args.skeleton) renderer->draw_debug(debug, true, std::max(2.0f, height_px / 300.0f), std::max(6.0f, height_px / 100.0f));
+    if (args.skeleton) renderer->draw_debug(debug, true, std::max(2.0f, static_cast<float>(height_px) / 300.0f),
+                                        std::max(6.0f, static_cast<float>(height_px) / 100.0f));
     render::finish_gl_work();
     const auto drawn = Clock::now();
     const Image pixels = target->read_pixels();
