@@ -1,13 +1,20 @@
-// sinew view FILE [--clip NAME] [--frames N --screenshot PATH]: the interactive viewer.
+// sinew view FILE [--clip NAME] [--frames N --screenshot PATH] [--fallback-out PATH]: the
+// interactive viewer, or without a display a headless render of the clip to a file.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "sinew/import/asset.hpp"
+#include "sinew/render/frame_writer.hpp"
+#include "sinew/render/offline_render.hpp"
 #include "sinew/render/viewer.hpp"
 
 namespace sinew::cli {
@@ -22,7 +29,32 @@ struct ViewArgs {
   std::string screenshot;
   std::string size = "1280x720";
   std::string joint;
+  std::string fallback_out;
 };
+
+bool display_available() {
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (x11 != nullptr && *x11 != '\0') || (wayland != nullptr && *wayland != '\0');
+}
+
+// No window possible: the clip (one loop at 24 fps, at most 10 s) to `out` instead, headless.
+int render_instead(const Asset& asset, std::optional<std::size_t> clip, const std::string& out,
+                   const std::string& why) {
+  render::OfflineRenderSpec spec;
+  if (!asset.clips.empty()) spec.clip = &asset.clips[clip.value_or(0)];
+  if (spec.clip != nullptr && render::frame_format_for(out) != render::FrameFormat::kPng) {
+    spec.fps = 24.0;
+    spec.frames = std::clamp(static_cast<int>(std::lround(static_cast<double>(spec.clip->duration_s()) * spec.fps)), 1, 240);
+  }
+  spec.width_px = 640;
+  spec.height_px = 360;
+  auto report = render::render_offline({&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images}, spec, out);
+  if (!report) return fail(kCommand, why + "; rendering to " + out + " failed too: " + report.error().message);
+  std::cerr << "sinew view: " << why << "; rendered to a file instead\n";
+  std::cout << out << "\n";
+  return 0;
+}
 
 int run_view(const ViewArgs& args) {
   int width_px = 0;
@@ -52,7 +84,13 @@ int run_view(const ViewArgs& args) {
   options.selected_joint = args.joint;
   options.width_px = width_px;
   options.height_px = height_px;
+  if (!args.fallback_out.empty() && !display_available()) {
+    return render_instead(*asset, options.clip, args.fallback_out, "no display (DISPLAY and WAYLAND_DISPLAY unset)");
+  }
   auto result = render::run_viewer(scene, options);
+  if (!result && !args.fallback_out.empty()) {
+    return render_instead(*asset, options.clip, args.fallback_out, result.error().message);
+  }
   if (!result) return fail(kCommand, result.error().message);
   if (!args.screenshot.empty()) std::cout << args.screenshot << "\n";
   return *result;
@@ -70,6 +108,8 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--screenshot", args->screenshot, "PNG of the last frame (with --frames)");
   command->add_option("--size", args->size, "window WxH in pixels (default 1280x720)");
   command->add_option("--joint", args->joint, "joint to select in the tree at start");
+  command->add_option("--fallback-out", args->fallback_out,
+                      "without a display, render the clip headless to this PNG/GIF/MP4/folder instead");
   command->callback([args, &exit_code] { exit_code = run_view(*args); });
 }
 

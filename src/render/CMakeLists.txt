@@ -33,6 +33,7 @@ add_library(sinew_render STATIC
   frame_writer.cpp
   pose_evaluator.cpp
   framing.cpp
+  offline_render.cpp
   viewer/playback.cpp
   viewer/viewer_panel.cpp
   viewer/viewer.cpp)

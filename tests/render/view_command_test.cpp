@@ -1,5 +1,5 @@
 // `sinew view` under Xvfb: runs 30 frames, writes the window (3D view and ImGui panel) as a PNG,
-// and the fox is in it.
+// and the fox is in it. Without a display: --fallback-out renders to a file instead.
 #include <filesystem>
 #include <string>
 
@@ -39,6 +39,23 @@ TEST(ViewCommand, ScreenshotUnderXvfbShowsTheFox) {
   EXPECT_EQ(image->height, 720);
   // Right of the panel (which covers about the left 400 pixels), the fox fills a good area.
   EXPECT_GT(fox_orange_pixels(*image, 400), 5000u);
+}
+
+TEST(ViewCommand, WithoutADisplayRendersTheClipToTheFallbackFile) {
+  const fs::path gif = fs::path(::testing::TempDir()) / "sinew_view_fallback.gif";
+  fs::remove(gif);
+  const ProgramResult result = run_sinew(
+      {"view", std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb", "--clip", "Walk", "--fallback-out", gif.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, gif.string() + "\n");
+  EXPECT_NE(result.err.find("no display"), std::string::npos) << result.err;
+  EXPECT_GT(fs::file_size(gif), 1000u);
+}
+
+TEST(ViewCommand, WithoutADisplayOrFallbackItFails) {
+  const ProgramResult result = run_sinew({"view", std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb"});
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("sinew view: "), std::string::npos) << result.err;
 }
 
 }  // namespace
