@@ -28,6 +28,37 @@ bool finite(const glm::quat& q) {
   return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
 }
 
+// True when every key of `t` holds the same value (and, for cubic splines, zero tangents).
+bool track_is_constant(const Clip& clip, const JointTrack& t) {
+  const bool cubic = t.interpolation == Interpolation::kCubicSpline;
+  const std::size_t stride = cubic ? 3 : 1;
+  auto check = [&](auto values) {
+    const auto first = values[t.values_offset + (cubic ? 1 : 0)];
+    const decltype(first) zero{};
+    for (std::size_t k = 0; k < t.key_count; ++k) {
+      const std::size_t base = t.values_offset + k * stride;
+      if (values[base + (cubic ? 1 : 0)] != first) return false;
+      if (cubic && (values[base] != zero || values[base + 2] != zero)) return false;
+    }
+    return true;
+  };
+  if (t.target == TrackTarget::kRotation) {
+    if (cubic) {  // a zero tangent quaternion: all components 0
+      for (std::size_t k = 0; k < t.key_count; ++k) {
+        const glm::quat& a = clip.quat_values()[t.values_offset + 3 * k];
+        const glm::quat& b = clip.quat_values()[t.values_offset + 3 * k + 2];
+        if (a.x != 0 || a.y != 0 || a.z != 0 || a.w != 0 || b.x != 0 || b.y != 0 || b.z != 0 || b.w != 0) return false;
+      }
+    }
+    const glm::quat first = clip.quat_values()[t.values_offset + (cubic ? 1 : 0)];
+    for (std::size_t k = 0; k < t.key_count; ++k) {
+      if (clip.quat_values()[t.values_offset + k * stride + (cubic ? 1 : 0)] != first) return false;
+    }
+    return true;
+  }
+  return check(clip.vec3_values());
+}
+
 }  // namespace
 
 std::size_t Clip::key_count() const {
@@ -169,6 +200,10 @@ Result<Clip> ClipBuilder::build(std::size_t joint_count) && {
     duration = std::max(duration, clip_.times_[t.times_offset + t.key_count - 1]);
   }
   clip_.duration_s_ = duration;
+  // Constant tracks first: sampling copies them without searching keys.
+  auto is_constant = [&](const JointTrack& t) { return track_is_constant(clip_, t); };
+  const auto split = std::stable_partition(clip_.joint_tracks_.begin(), clip_.joint_tracks_.end(), is_constant);
+  clip_.constant_track_count_ = static_cast<std::size_t>(split - clip_.joint_tracks_.begin());
   return std::move(clip_);
 }
 

@@ -196,18 +196,35 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
   const glm::quat* quat_values = clip.quat_values().data();
   const std::span<const JointTrack> tracks = clip.joint_tracks();
   std::uint32_t* cursors = cache.cursors_.data();
-  for (std::size_t i = 0; i < tracks.size(); ++i) {
+  const std::size_t constants = clip.constant_track_count();
+  for (std::size_t i = 0; i < constants; ++i) {
+    const JointTrack& track = tracks[i];
+    const std::uint32_t value = track.values_offset + (track.interpolation == Interpolation::kCubicSpline ? 1 : 0);
+    Transform& out = out_local[static_cast<std::size_t>(track.joint)];
+    switch (track.target) {
+      case TrackTarget::kTranslation: out.translation = vec3_values[value]; break;
+      case TrackTarget::kScale: out.scale = vec3_values[value]; break;
+      case TrackTarget::kRotation: out.rotation = quat_values[value]; break;
+    }
+  }
+  for (std::size_t i = constants; i < tracks.size(); ++i) {
     const JointTrack& track = tracks[i];
     assert(static_cast<std::size_t>(track.joint) < out_local.size());
-    // Fast path, nearly every track of forward playback: a LINEAR rotation still inside its
-    // cached interval. Its keys are hemisphere-aligned by ClipBuilder, so no sign test.
-    if (track.target == TrackTarget::kRotation && track.interpolation == Interpolation::kLinear) {
+    // Fast path, nearly every track of forward playback: a LINEAR track still inside its cached
+    // interval. Rotation keys are hemisphere-aligned by ClipBuilder, so slerp needs no sign test.
+    if (track.interpolation == Interpolation::kLinear) {
       const float* kt = times + track.times_offset;
       const std::uint32_t k = cursors[i];
       if (k + 1 < track.key_count && kt[k] <= t && t < kt[k + 1]) {
-        const glm::quat* q = quat_values + track.values_offset + k;
-        out_local[static_cast<std::size_t>(track.joint)].rotation =
-            slerp_aligned(q[0], q[1], (t - kt[k]) / (kt[k + 1] - kt[k]));
+        const float alpha = (t - kt[k]) / (kt[k + 1] - kt[k]);
+        Transform& out = out_local[static_cast<std::size_t>(track.joint)];
+        if (track.target == TrackTarget::kRotation) {
+          const glm::quat* q = quat_values + track.values_offset + k;
+          out.rotation = slerp_aligned(q[0], q[1], alpha);
+        } else {
+          const glm::vec3* v = vec3_values + track.values_offset + k;
+          (track.target == TrackTarget::kTranslation ? out.translation : out.scale) = v[0] + (v[1] - v[0]) * alpha;
+        }
         continue;
       }
     }

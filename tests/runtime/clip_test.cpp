@@ -30,20 +30,24 @@ TEST(ClipBuilder, ExtendDurationCountsKeysOfDroppedProperties) {
   EXPECT_FLOAT_EQ(std::move(b).build(1)->duration_s(), 4.0f);
 }
 
-TEST(ClipBuilder, TracksAreSortedByJointThenTarget) {
+TEST(ClipBuilder, ConstantTracksComeFirstThenTracksSortedByJointThenTarget) {
   ClipBuilder b("c");
-  const std::vector<glm::quat> q = {glm::quat(1, 0, 0, 0)};
-  const std::vector<float> t = {0.0f};
-  const std::vector<glm::vec3> v = {glm::vec3(0)};
+  const std::vector<glm::quat> q = {glm::quat(1, 0, 0, 0), glm::quat(0, 1, 0, 0)};
+  const std::vector<float> t = {0.0f, 1.0f};
+  const std::vector<glm::vec3> v = {glm::vec3(0), glm::vec3(1)};
+  const std::vector<glm::vec3> same = {glm::vec3(2), glm::vec3(2)};
   b.add_scale(2, Interpolation::kLinear, t, v);
   b.add_rotation(0, Interpolation::kLinear, t, q);
   b.add_translation(2, Interpolation::kLinear, t, v);
+  b.add_translation(1, Interpolation::kLinear, t, same);
   auto clip = std::move(b).build(3);
   ASSERT_TRUE(clip);
+  ASSERT_EQ(clip->constant_track_count(), 1u);
   const auto tr = clip->joint_tracks();
-  EXPECT_EQ(tr[0].joint, 0);
-  EXPECT_EQ(tr[1].target, TrackTarget::kTranslation);
-  EXPECT_EQ(tr[2].target, TrackTarget::kScale);
+  EXPECT_EQ(tr[0].joint, 1);
+  EXPECT_EQ(tr[1].joint, 0);
+  EXPECT_EQ(tr[2].target, TrackTarget::kTranslation);
+  EXPECT_EQ(tr[3].target, TrackTarget::kScale);
 }
 
 TEST(ClipBuilder, RotationKeysAreNormalised) {

@@ -123,6 +123,21 @@ TEST(Sampler, ForwardCursorAndRandomAccessAgree) {
   }
 }
 
+TEST(Sampler, ConstantTracksHoldTheirValueNotTheRestPose) {
+  const std::vector<float> times = {0.0f, 1.0f, 2.0f};
+  const std::vector<glm::vec3> same = {glm::vec3(3, 4, 5), glm::vec3(3, 4, 5), glm::vec3(3, 4, 5)};
+  const std::vector<glm::vec3> cubic = {glm::vec3(0), glm::vec3(7), glm::vec3(0), glm::vec3(0), glm::vec3(7), glm::vec3(0)};
+  const std::vector<float> two = {0.0f, 2.0f};
+  const Clip clip = make_clip([&](ClipBuilder& b) {
+    b.add_translation(1, Interpolation::kLinear, times, same);
+    b.add_scale(0, Interpolation::kCubicSpline, two, cubic);
+  });
+  EXPECT_EQ(clip.constant_track_count(), 2u);
+  const auto pose = sample(clip, 1.3f);
+  EXPECT_EQ(pose[1].translation, glm::vec3(3, 4, 5));
+  EXPECT_EQ(pose[0].scale, glm::vec3(7));
+}
+
 TEST(Sampler, MorphWeights) {
   const std::vector<float> times = {0.0f, 1.0f};
   const std::vector<float> w = {0.0f, 1.0f, 1.0f, 0.0f};  // two weights per key
