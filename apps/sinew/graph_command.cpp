@@ -124,34 +124,33 @@ int check_graph(const std::string& graph_file) {
 class PoseSampler {
  public:
   PoseSampler(const Asset& asset, std::shared_ptr<const graph::Binding> binding, std::vector<double> times)
-      : asset_(asset), reported_(reported_joints(asset, false)), scratch_(binding), times_(std::move(times)),
+      : asset_(asset), reported_(reported_joints(asset, false)), scratch_(binding), requested_(std::move(times)),
         local_(asset.skeleton.joint_count()), model_(asset.skeleton.joint_count()),
-        clip_weights_(binding->definition().clips().size()) {
-    std::sort(times_.begin(), times_.end());
-    samples_ = nlohmann::json::array();
+        clip_weights_(binding->definition().clips().size()), samples_(requested_.size()) {
+    for (std::size_t i = 0; i < requested_.size(); ++i) order_.push_back(i);
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](std::size_t a, std::size_t b) { return requested_[a] < requested_[b]; });
   }
 
   // Samples every requested time in (t_before, t_before + dt_s), given the instance as it was
   // at t_before (before this frame's events and update).
   void between(const graph::Instance& at_before, const graph::Script& script, std::size_t next_event,
                double t_before, double dt_s) {
-    while (next_ < times_.size() && times_[next_] < t_before + dt_s - kFrameTimeTolerance_s) {
-      const double t = times_[next_];
+    while (next_ < order_.size() && time(next_) < t_before + dt_s - kFrameTimeTolerance_s) {
+      const double t = time(next_);
       scratch_.copy_state_from(at_before);
       graph::apply_script(script, next_event, t, scratch_);
       scratch_.update(std::max(0.0, t - t_before));
-      add(t, scratch_);
-      ++next_;
+      add(order_[next_++], scratch_);
     }
   }
 
   // Samples every requested time that equals the frame time `t_s` (after the frame's update).
   void at_frame(double t_s, graph::Instance& instance) {
-    while (next_ < times_.size() && times_[next_] <= t_s + kFrameTimeTolerance_s) add(times_[next_++], instance);
+    while (next_ < order_.size() && time(next_) <= t_s + kFrameTimeTolerance_s) add(order_[next_++], instance);
   }
 
-  bool done() const { return next_ == times_.size(); }
-  double last_time_s() const { return times_.empty() ? 0.0 : times_.back(); }
+  double last_time_s() const { return order_.empty() ? 0.0 : time(order_.size() - 1); }
 
   nlohmann::json document(const std::string& graph_file, double duration_s) const {
     nlohmann::json doc;
@@ -162,7 +161,12 @@ class PoseSampler {
   }
 
  private:
-  void add(double t_s, graph::Instance& instance) {
+  // The k-th requested time in increasing order.
+  double time(std::size_t k) const { return requested_[order_[k]]; }
+
+  // Fills sample `index` (in request order) from `instance`, which is at that sample's time.
+  void add(std::size_t index, graph::Instance& instance) {
+    const double t_s = requested_[index];
     instance.evaluate(local_);
     local_to_model(asset_.skeleton.parents(), local_, model_);
     nlohmann::json sample = {{"time", t_s}, {"model", model_json(model_, reported_)}};
@@ -178,18 +182,19 @@ class PoseSampler {
     sample["graph"] = {{"trace", graph::trace_json(t_s, instance)},
                        {"clips", std::move(clips)},
                        {"frozen_weight", graph::shortest_double(frozen)}};
-    samples_.push_back(std::move(sample));
+    samples_[index] = std::move(sample);
   }
 
   const Asset& asset_;
   ReportedJoints reported_;
   graph::Instance scratch_;
-  std::vector<double> times_;
-  std::size_t next_ = 0;
+  std::vector<double> requested_;  // pose times as given, seconds
+  std::vector<std::size_t> order_;  // indices into requested_, by increasing time
+  std::size_t next_ = 0;            // into order_
   std::vector<Transform> local_;
   std::vector<glm::mat4> model_;
   std::vector<float> clip_weights_;
-  nlohmann::json samples_;
+  std::vector<nlohmann::json> samples_;  // in request order
 };
 
 int run_graph(const GraphRunArgs& args) {

@@ -233,3 +233,18 @@ TEST(GraphLoad, BuilderAndJsonBuildTheSameGraph) {
 
 }  // namespace
 }  // namespace sinew::graph::test
+
+namespace sinew::graph::test {
+namespace {
+
+TEST(GraphBind, ClipsByNameOrIndex) {
+  const Rig rig = make_rig();
+  EXPECT_EQ(find_clip_index(rig.clips, "B"), 1);
+  EXPECT_EQ(find_clip_index(rig.clips, "#2"), 2);
+  EXPECT_EQ(find_clip_index(rig.clips, "#3"), -1);
+  EXPECT_EQ(find_clip_index(rig.clips, "#1x"), -1);
+  EXPECT_EQ(find_clip_index(rig.clips, "b"), -1);  // names are case-sensitive
+}
+
+}  // namespace
+}  // namespace sinew::graph::test
