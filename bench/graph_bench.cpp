@@ -150,6 +150,22 @@ void BM_BareClip_Walking(benchmark::State& state) {
 }
 BENCHMARK(BM_BareClip_Walking);
 
+// Baseline without the pose-to-palette work: sample_clip alone.
+void BM_BareClip_Walking_SampleOnly(benchmark::State& state) {
+  const Demo& d = demo();
+  const sinew::Clip& clip = d.asset.clips[*d.asset.find_clip("Walking")];
+  sinew::SamplingCache cache(clip);
+  std::vector<sinew::Transform> local(d.asset.skeleton.joint_count());
+  double t = 0.0;
+  for (auto _ : state) {
+    t += kFrame_s;
+    if (t > static_cast<double>(clip.duration_s())) t = 0.0;
+    sinew::sample_clip(clip, d.asset.skeleton.rest_local(), static_cast<float>(t), cache, local);
+    benchmark::DoNotOptimize(local.data());
+  }
+}
+BENCHMARK(BM_BareClip_Walking_SampleOnly);
+
 }  // namespace
 
 BENCHMARK_MAIN();
