@@ -20,7 +20,7 @@ namespace {
 
 constexpr double kTimeTolerance_s = 1e-9;
 
-TEST(Playback, LoopingWrapsForwardAndBackward) {
+TEST(RenderPlayback, LoopingWrapsForwardAndBackward) {
   Playback playback;
   playback.advance(2.5, 1.0);
   EXPECT_NEAR(playback.time_s, 0.5, kTimeTolerance_s);
@@ -30,7 +30,7 @@ TEST(Playback, LoopingWrapsForwardAndBackward) {
   EXPECT_TRUE(playback.playing);
 }
 
-TEST(Playback, WithoutLoopStopsAtTheEnd) {
+TEST(RenderPlayback, WithoutLoopStopsAtTheEnd) {
   Playback playback;
   playback.loop = false;
   playback.advance(0.0, 1.0);
@@ -43,7 +43,7 @@ TEST(Playback, WithoutLoopStopsAtTheEnd) {
   EXPECT_DOUBLE_EQ(playback.time_s, 1.0);
 }
 
-TEST(Playback, SpeedScalesAndPauseHolds) {
+TEST(RenderPlayback, SpeedScalesAndPauseHolds) {
   Playback playback;
   playback.speed = 0.5;
   playback.advance(0.4, 2.0);
@@ -57,7 +57,7 @@ TEST(Playback, SpeedScalesAndPauseHolds) {
   EXPECT_DOUBLE_EQ(playback.time_s, 0.0);
 }
 
-TEST(Bounds, ExtendTransformAndRadius) {
+TEST(RenderBounds, ExtendTransformAndRadius) {
   Bounds bounds;
   EXPECT_TRUE(bounds.empty());
   bounds.extend(glm::vec3(1.0f, 2.0f, 3.0f));
@@ -71,7 +71,7 @@ TEST(Bounds, ExtendTransformAndRadius) {
   EXPECT_EQ(moved.max, glm::vec3(11.0f, 2.0f, 3.0f));
 }
 
-TEST(Bounds, PosedBoundsFollowTheSkinnedPose) {
+TEST(RenderBounds, PosedBoundsFollowTheSkinnedPose) {
   const TestCharacter chain = make_chain_character(3, 1.0f, glm::vec4(1.0f));
   const Bounds straight = posed_bounds(chain.desc(), bent_chain_pose(chain.skeleton, 0.0f));
   EXPECT_NEAR(straight.max.y, 2.0f, 1e-5f);
@@ -81,7 +81,7 @@ TEST(Bounds, PosedBoundsFollowTheSkinnedPose) {
   EXPECT_LT(bent.min.x, -0.9f);  // to -x (positive rotation about z turns +y to -x)
 }
 
-TEST(Camera, FramedBoundsProjectInsideTheView) {
+TEST(RenderCamera, FramedBoundsProjectInsideTheView) {
   Bounds bounds;
   bounds.extend(glm::vec3(100.0f, -3.0f, 40.0f));
   bounds.extend(glm::vec3(104.0f, 5.0f, 41.0f));
@@ -103,7 +103,7 @@ TEST(Camera, FramedBoundsProjectInsideTheView) {
   }
 }
 
-TEST(Camera, YawZeroLooksFromPlusZ) {
+TEST(RenderCamera, YawZeroLooksFromPlusZ) {
   OrbitCamera camera;
   camera.yaw_deg = 0.0f;
   camera.pitch_deg = 0.0f;
@@ -115,7 +115,7 @@ TEST(Camera, YawZeroLooksFromPlusZ) {
   EXPECT_NEAR(camera.eye_world().x, 4.0f, 1e-5f);
 }
 
-TEST(DebugDraw, GridAndBoundsLineCounts) {
+TEST(RenderDebugDraw, GridAndBoundsLineCounts) {
   DebugDraw draw;
   add_grid(draw, glm::vec3(0.0f), 2.0f, 1.0f, 0.0f);
   EXPECT_EQ(draw.line_vertices().size(), 2u * 2u * 5u);  // five lines each way
@@ -128,7 +128,7 @@ TEST(DebugDraw, GridAndBoundsLineCounts) {
   EXPECT_TRUE(draw.point_vertices().empty());
 }
 
-TEST(ImageCompare, CountsPixelsBeyondTheTolerance) {
+TEST(RenderImageCompare, CountsPixelsBeyondTheTolerance) {
   Image a = solid_image("a", 4, 4, {10, 20, 30, 255});
   Image b = a;
   b.rgba8[0] = 12;   // pixel 0 off by 2
@@ -141,7 +141,7 @@ TEST(ImageCompare, CountsPixelsBeyondTheTolerance) {
   EXPECT_FALSE(compare_images(a, small, 255).same_size);
 }
 
-TEST(FrameWriter, FormatFollowsTheExtension) {
+TEST(RenderFrameWriter, FormatFollowsTheExtension) {
   EXPECT_EQ(frame_format_for("out/fox.png"), FrameFormat::kPng);
   EXPECT_EQ(frame_format_for("fox.gif"), FrameFormat::kGif);
   EXPECT_EQ(frame_format_for("fox.mp4"), FrameFormat::kMp4);
@@ -149,7 +149,7 @@ TEST(FrameWriter, FormatFollowsTheExtension) {
   EXPECT_EQ(frame_format_for("frames"), FrameFormat::kPngSequence);
 }
 
-TEST(FrameWriter, PngHoldsOneFrameAndSequencesNumberTheirs) {
+TEST(RenderFrameWriter, PngHoldsOneFrameAndSequencesNumberTheirs) {
   const auto folder = std::filesystem::path(::testing::TempDir()) / "sinew_frame_writer";
   std::filesystem::remove_all(folder);
   const Image frame = solid_image("f", 8, 6, {1, 2, 3, 255});

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "sinew/render/context.hpp"
 #include "sinew/render/framing.hpp"
 #include "sinew/render/gl_debug.hpp"
@@ -163,7 +165,10 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     }
 
     target->bind();
-    renderer->begin_frame(width_px, height_px, state.camera.clip_from_world(aspect));
+    // Shift the projection so the view centres in the part of the window the panel leaves free.
+    const float free_fraction = std::clamp(state.panel_width_px / static_cast<float>(width_px), 0.0f, 0.5f);
+    const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(free_fraction, 0.0f, 0.0f));
+    renderer->begin_frame(width_px, height_px, shift * state.camera.clip_from_world(aspect));
     const Bounds bounds = posed_bounds(scene.model, pose.model_from_joint());
     debug.clear();
     if (state.show_grid) add_ground_grid(debug, state.clip_bounds);

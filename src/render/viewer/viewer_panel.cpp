@@ -115,6 +115,7 @@ void draw_viewer_panel(ViewerState& state, const ViewerScene& scene, const PoseE
   ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(440.0f, 660.0f), ImGuiCond_FirstUseEver);
   ImGui::Begin("sinew view");
+  state.panel_width_px = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
   ImGui::Text("%s", scene.title.c_str());
   ImGui::Text("%.2f ms/frame, %zu draws", frame_ms, stats.draw_calls);
   if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) draw_clip_list(state, scene);

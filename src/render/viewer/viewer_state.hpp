@@ -24,6 +24,7 @@ struct ViewerState {
   SkinningMode skinning = SkinningMode::kGpu;
   JointIndex selected_joint = kNoJoint;
   bool reframe_requested = false;  // the clip changed: frame its bounds again
+  float panel_width_px = 0.0f;     // the panel's width last frame; the 3D view centres right of it
 };
 
 }  // namespace sinew::render::detail
