@@ -248,3 +248,32 @@ TEST(GraphBind, ClipsByNameOrIndex) {
 
 }  // namespace
 }  // namespace sinew::graph::test
+
+namespace sinew::graph::test {
+namespace {
+
+// The builder example of docs/graph-format.md, verbatim: it must keep compiling and validating.
+TEST(GraphBuilderDocs, ExampleCompiles) {
+  GraphBuilder g;
+  g.parameter("speed", ParamType::kFloat).parameter("jump", ParamType::kTrigger);
+  MachineDesc& m = g.machine("locomotion");
+  add_state(m, "idle", clip_motion("Idle"));
+  add_state(m, "walk", clip_motion("Walking"));
+  add_state(m, "jump", clip_motion("Jump", PlayMode::kOnce));
+  add_transition(m, "idle", "walk", "speed > 0.1", 0.2);
+  add_transition(m, "walk", "idle", "speed <= 0.1", 0.2);
+  add_transition(m, "*", "jump", "jump", 0.2).priority = -1;
+  add_transition(m, "jump", "idle", "finished", 0.2);
+  g.root(machine_motion("locomotion"));
+  Result<Definition> definition = compile(g.desc(), "locomotion (code)");
+  ASSERT_TRUE(definition.ok()) << definition.error().message;
+  EXPECT_EQ(definition->nodes().size(), 4u);  // the machine and three clips
+  EXPECT_EQ(definition->clips()[2].mode, PlayMode::kOnce);
+  // "*" -> jump is checked first from idle and walk, and not from jump itself.
+  const StateNode& idle = definition->states()[0];
+  EXPECT_EQ(definition->transitions()[definition->candidates()[idle.first_candidate]].to, 2u);
+  EXPECT_EQ(definition->states()[2].candidate_count, 1u);
+}
+
+}  // namespace
+}  // namespace sinew::graph::test
