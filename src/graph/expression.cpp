@@ -154,9 +154,19 @@ class Parser {
     return lhs;
   }
 
+  // Operators and parentheses may nest this deep (the parser recurses once per level).
+  static constexpr int kMaxNesting = 64;
+
   std::optional<Type> parse_unary() {
     skip_space();
     const std::size_t at = pos_;
+    if (++nesting_ > kMaxNesting) return fail_type(at, "nested deeper than " + std::to_string(kMaxNesting) + " levels");
+    std::optional<Type> t = parse_unary_nested(at);
+    --nesting_;
+    return t;
+  }
+
+  std::optional<Type> parse_unary_nested(std::size_t at) {
     // '!' but not the start of '!=' (which has no left operand here anyway).
     if (pos_ < text_.size() && text_[pos_] == '!' && text_.substr(pos_, 2) != "!=") {
       ++pos_;
@@ -247,6 +257,7 @@ class Parser {
   std::span<const ParamDesc> params_;
   std::size_t pos_ = 0;
   std::int32_t depth_ = 0;
+  int nesting_ = 0;
   Expression* out_ = nullptr;
   Fail failure_;
   bool failed_ = false;

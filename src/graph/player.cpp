@@ -2,8 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sinew::graph {
+namespace {
+
+// |count| as an event count, saturating (a huge dt_s may cross more than 2^32 ends).
+std::uint32_t event_count(double count) {
+  constexpr double kMax = std::numeric_limits<std::uint32_t>::max();
+  return static_cast<std::uint32_t>(std::min(std::fabs(count), kMax));
+}
+
+}  // namespace
 
 void Player::reset(double duration_s, PlayMode mode, double speed, double start_time_s) {
   duration_s_ = std::max(0.0, duration_s);
@@ -42,7 +52,7 @@ PlayerEvents Player::advance(double dt_s) {
     const double cycles = std::floor(t / duration_s_);
     time_s_ = t - cycles * duration_s_;
     if (time_s_ >= duration_s_) time_s_ = 0.0;  // rounding can land exactly on the end
-    events.looped = static_cast<std::uint32_t>(std::fabs(cycles));
+    events.looped = event_count(cycles);
     loop_count_ += events.looped;
     return events;
   }
@@ -58,7 +68,7 @@ PlayerEvents Player::advance(double dt_s) {
   time_s_ = now_reflected ? period_s - phase_s : phase_s;
   // Every multiple of duration_s crossed on the unfolded line is one bounce.
   const double crossed = std::floor(t / duration_s_) - std::floor(unfolded_now / duration_s_);
-  const auto bounces = static_cast<std::uint32_t>(std::fabs(crossed));
+  const std::uint32_t bounces = event_count(crossed);
   events.looped = bounces;
   loop_count_ += bounces;
   reflected_ = now_reflected;

@@ -73,5 +73,12 @@ TEST(Expression, ErrorsNameTheColumn) {
   EXPECT_EQ(error_of("1.2.3 > speed"), "column 1: malformed number");
 }
 
+TEST(Expression, NestingIsBounded) {
+  const std::string deep = std::string(100, '(') + "speed > 1" + std::string(100, ')');
+  EXPECT_EQ(error_of(deep), "column 65: nested deeper than 64 levels");
+  const std::string fine = std::string(20, '(') + "speed > 1" + std::string(20, ')');
+  EXPECT_TRUE(eval(fine, {2, 0, 0, 0}));
+}
+
 }  // namespace
 }  // namespace sinew::graph

@@ -89,6 +89,15 @@ TEST(Player, EmptyClipStaysAtZero) {
   EXPECT_TRUE(p.advance(0.1).finished);
 }
 
+TEST(Player, HugeStepSaturatesTheEventCount) {
+  Player p;
+  p.reset(1e-3, PlayMode::kLoop, 1.0, 0.0);
+  const PlayerEvents e = p.advance(1e12);  // 1e15 wraps
+  EXPECT_EQ(e.looped, 0xFFFFFFFFu);
+  EXPECT_GE(p.time_s(), 0.0);
+  EXPECT_LT(p.time_s(), 1e-3);
+}
+
 TEST(Player, LongPlayDoesNotDrift) {
   // An hour of 1/60 s steps on a 1 s loop: double time keeps the phase to well under a microsecond.
   Player p;
