@@ -78,6 +78,7 @@ Result<OfflineRenderReport> render_offline(const ModelDesc& model, const Offline
   const DrawOptions draw_options{spec.skinning, false};
   const float line_width_px = std::max(2.0f, static_cast<float>(spec.height_px) / 300.0f);
   const float point_size_px = std::max(6.0f, static_cast<float>(spec.height_px) / 100.0f);
+  const bool draw_skeleton = spec.skeleton || !has_vertices(model);
   DebugDraw debug;
   double draw_ms = 0.0;
   double readback_ms = 0.0;
@@ -98,9 +99,9 @@ Result<OfflineRenderReport> render_offline(const ModelDesc& model, const Offline
         pose.evaluate_rest();
       }
       renderer->draw_model(render_model, pose.model_from_joint(), placements[member], draw_options);
-      if (spec.skeleton) add_skeleton(debug, *model.skeleton, pose.model_from_joint(), placements[member]);
+      if (draw_skeleton) add_skeleton(debug, *model.skeleton, pose.model_from_joint(), placements[member]);
     }
-    if (spec.skeleton) renderer->draw_debug(debug, true, line_width_px, point_size_px);
+    if (draw_skeleton) renderer->draw_debug(debug, true, line_width_px, point_size_px);
     finish_gl_work();
     const auto drawn = Clock::now();
     const Image pixels = target->read_pixels();

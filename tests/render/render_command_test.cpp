@@ -37,6 +37,19 @@ fs::path out_dir() {
 
 std::string asset(const std::string& relative) { return std::string(SINEW_ASSETS_DIR) + "/" + relative; }
 
+// Fox fur as the lit shader draws it: strong orange.
+double fox_orange_fraction(const Image& image) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 3 < image.rgba8.size(); i += 4) {
+    const int r = image.rgba8[i];
+    const int g = image.rgba8[i + 1];
+    const int b = image.rgba8[i + 2];
+    if (r > 150 && g > 60 && g < 160 && b < 70 && r > g + 50) ++count;
+  }
+  return static_cast<double>(count) / (static_cast<double>(image.width) * image.height);
+}
+
+// Pixels unlike the clear colour (render with --no-grid for this to mean "the model").
 double coverage(const Image& image) {
   return static_cast<double>(count_pixels_unlike(image, corner_color(image))) /
          (static_cast<double>(image.width) * image.height);
@@ -60,8 +73,8 @@ TEST(RenderCommand, FoxRunGpuAndCpuSkinningAgree) {
   const Image cpu = render_to_image({asset("Fox/Fox.glb"), "--clip", "Run", "--time", "0.4", "--skinning", "cpu"},
                                     "fox_cpu.png");
   // A plausible part of the frame: the framed fox, not an empty or flooded picture.
-  EXPECT_GT(coverage(gpu), 0.08);
-  EXPECT_LT(coverage(gpu), 0.9);
+  EXPECT_GT(fox_orange_fraction(gpu), 0.03);
+  EXPECT_LT(fox_orange_fraction(gpu), 0.6);
   const ImageDifference difference = compare_images(gpu, cpu, kSkinningPathsChannelTolerance);
   EXPECT_TRUE(difference.same_size);
   EXPECT_LE(difference.differing_fraction(), kSkinningPathsMaxDifferingFraction)
@@ -113,8 +126,9 @@ class RenderEveryAsset : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RenderEveryAsset, DrawsWithoutGlErrors) {
   std::string stem = fs::path(GetParam()).stem().string();
-  const Image image = render_to_image({asset(GetParam()), "--size", "320x240", "--time", "0.3"}, stem + ".png");
-  EXPECT_GT(coverage(image), 0.02) << GetParam() << " is (almost) not in the picture";
+  const Image image =
+      render_to_image({asset(GetParam()), "--size", "320x240", "--time", "0.3", "--no-grid"}, stem + ".png");
+  EXPECT_GT(coverage(image), 0.005) << GetParam() << " is (almost) not in the picture";
 }
 
 INSTANTIATE_TEST_SUITE_P(Skinned, RenderEveryAsset,
@@ -126,7 +140,10 @@ INSTANTIATE_TEST_SUITE_P(Skinned, RenderEveryAsset,
                                            // library_animation_clips.dae is left out: Assimp 5.2
                                            // cannot parse it (an import limitation, not drawing).
                                            // not skinned: rigid node animation
-                                           "BoxAnimated/BoxAnimated.glb"),
+                                           "BoxAnimated/BoxAnimated.glb",
+                                           // no mesh: drawn as the skeleton
+                                           "PabLocomotion/locomotions.fbx", "Pirouette/pirouette.bvh",
+                                           "CMU_01_01/01_01.bvh"),
                          [](const ::testing::TestParamInfo<const char*>& param_info) {
                            std::string name = fs::path(param_info.param).stem().string();
                            for (char& ch : name) {

@@ -8,7 +8,8 @@
 namespace sinew::render {
 
 // The union of posed_bounds at `sample_count` evenly spaced times over [0, duration] of `clip`
-// (the rest pose when `clip` is null). Needs model.skeleton.
+// (the rest pose when `clip` is null). A model without vertices (a BVH file, a skeleton-only FBX)
+// is bounded by its joint positions instead. Needs model.skeleton.
 Bounds animated_bounds(const ModelDesc& model, const Clip* clip, int sample_count = 16);
 
 }  // namespace sinew::render

@@ -18,4 +18,8 @@ struct ModelDesc {
   std::span<const Image> images;        // Material::base_color_texture indexes these
 };
 
+// False for a skeleton without any mesh vertices (a BVH file, a skeleton-only FBX): drawn as its
+// skeleton only.
+bool has_vertices(const ModelDesc& model);
+
 }  // namespace sinew::render

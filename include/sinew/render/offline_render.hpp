@@ -24,7 +24,7 @@ struct OfflineRenderSpec {
   int height_px = 540;
   int samples = 4;             // MSAA samples per pixel
   SkinningMode skinning = SkinningMode::kGpu;
-  bool skeleton = false;
+  bool skeleton = false;  // the overlay; always on for a model without vertices
   bool grid = true;
   bool bounds = false;
   float yaw_deg = 30.0f;
