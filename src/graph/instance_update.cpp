@@ -19,6 +19,16 @@ float fade_weight(Curve curve, double elapsed_s, double duration_s) {
   return static_cast<float>(x);
 }
 
+// No fade any more: the current state has the whole weight. Status kFinished for this update.
+void end_fade(MachineRuntime& rt) {
+  rt.transition = kNoIndex;
+  rt.play_source = kNoIndex;
+  rt.from_snapshot = false;
+  rt.snapshot_is_from_state = false;
+  rt.weight = 1.0f;
+  rt.status = MachineStatus::kFinished;
+}
+
 }  // namespace
 
 void Instance::enter(NodeIndex node) {
@@ -73,12 +83,7 @@ void Instance::update_machine(std::uint32_t machine_index, double dt_s) {
     if (rt.play_source != kNoIndex) update_node(def.state(machine, rt.play_source).node, dt_s);
     rt.fade_elapsed_s += dt_s;
     if (rt.fade_elapsed_s + kFadeEpsilon_s >= rt.fade_duration_s) {
-      rt.transition = kNoIndex;
-      rt.play_source = kNoIndex;
-      rt.from_snapshot = false;
-      rt.snapshot_is_from_state = false;
-      rt.weight = 1.0f;
-      rt.status = MachineStatus::kFinished;
+      end_fade(rt);
     } else {
       rt.weight = fade_weight(def.transitions()[rt.transition].curve, rt.fade_elapsed_s, rt.fade_duration_s);
     }
@@ -147,12 +152,7 @@ void Instance::fire_transition(std::uint32_t machine_index, std::uint32_t transi
   rt.state_time_s = 0.0;
   enter(def.state(machine, tr.to).node);
   if (cut) {
-    rt.transition = kNoIndex;
-    rt.play_source = kNoIndex;
-    rt.from_snapshot = false;
-    rt.snapshot_is_from_state = false;
-    rt.weight = 1.0f;
-    rt.status = MachineStatus::kFinished;
+    end_fade(rt);
     return;
   }
   rt.transition = transition;
