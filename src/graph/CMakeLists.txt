@@ -13,7 +13,8 @@ add_library(sinew_graph STATIC
   instance_update.cpp
   instance_evaluate.cpp
   script.cpp
-  trace.cpp)
+  trace.cpp
+  inspect.cpp)
 add_library(sinew::graph ALIAS sinew_graph)
 target_include_directories(sinew_graph PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json)

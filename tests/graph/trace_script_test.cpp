@@ -1,6 +1,7 @@
-// The exact --trace line shape, nested state paths, and parameter scripts.
+// The exact --trace line shape, nested state paths, parameter scripts and tool views.
 #include <gtest/gtest.h>
 
+#include "sinew/graph/inspect.hpp"
 #include "sinew/graph/script.hpp"
 #include "sinew/graph/trace.hpp"
 #include "test_rig.hpp"
@@ -88,6 +89,47 @@ TEST(Script, ErrorsNameFileAndPath) {
             "s.json: /events/0/set/jump: unknown parameter 'jump'");
   EXPECT_EQ(error(R"({"events": [{"set": {"speed": 1}}]})"), "s.json: /events/0/t: expected a time in seconds");
   EXPECT_EQ(error(R"({"events": [{"t": 1, "sett": {}}]})"), "s.json: /events/0/sett: unknown key 'sett'");
+}
+
+}  // namespace
+}  // namespace sinew::graph::test
+
+
+namespace sinew::graph::test {
+namespace {
+
+TEST(Inspect, MachineViewShowsWeightsPerState) {
+  const Rig rig = make_rig();
+  Instance instance(bind_or_die(two_level_graph(), rig));
+  MachineView top = machine_view(instance, 0);
+  EXPECT_EQ(top.name, "top");
+  ASSERT_EQ(top.states.size(), 2u);
+  EXPECT_TRUE(top.states[0].current);
+  EXPECT_FLOAT_EQ(top.states[0].weight, 1.0f);
+  EXPECT_FALSE(top.transitioning);
+
+  instance.fire(2);
+  instance.update(0.1);  // ground -> air (0.5 s) from the frozen ground pose
+  instance.update(0.2);  // weight 0.4
+  top = machine_view(instance, 0);
+  ASSERT_TRUE(top.transitioning);
+  EXPECT_EQ(top.transition.from, "ground");
+  EXPECT_EQ(top.transition.to, "air");
+  EXPECT_NEAR(top.transition.weight, 0.4f, 1e-6f);
+  EXPECT_NEAR(top.transition.elapsed_s, 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(top.transition.duration_s, 0.5);
+  EXPECT_TRUE(top.transition.from_snapshot);
+  EXPECT_NEAR(top.states[0].weight, 0.6f, 1e-6f);
+  EXPECT_NEAR(top.states[1].weight, 0.4f, 1e-6f);
+  EXPECT_TRUE(top.states[1].current);
+  EXPECT_EQ(top.status, MachineStatus::kTransitioning);
+
+  const std::vector<ParamView> params = param_views(instance);
+  ASSERT_EQ(params.size(), 3u);
+  EXPECT_EQ(params[1].name, "lives");
+  EXPECT_EQ(params[1].type, ParamType::kInt);
+  EXPECT_EQ(params[1].value, 3.0);
+  EXPECT_EQ(params[2].value, 0.0);  // hit was consumed
 }
 
 }  // namespace
