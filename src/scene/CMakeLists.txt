@@ -1,0 +1,15 @@
+# sinew::scene: a world of actors made of components (scene transform, input, animation graph,
+# skeletal mesh) ticking in a defined order. Depends on runtime, graph and render (for the
+# RenderModel a mesh component carries and draw_world); never on import: apps wire assets in.
+add_library(sinew_scene STATIC
+  world.cpp
+  scene_component.cpp
+  input_component.cpp
+  animation_component.cpp
+  skeletal_mesh_component.cpp
+  character.cpp
+  draw.cpp)
+add_library(sinew::scene ALIAS sinew_scene)
+target_include_directories(sinew_scene PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(sinew_scene PUBLIC sinew::runtime sinew::graph sinew::render)
+sinew_set_warnings(sinew_scene)

@@ -1,0 +1,65 @@
+#include "sinew/scene/animation_component.hpp"
+
+#include <cassert>
+#include <utility>
+
+#include "sinew/runtime/pose_ops.hpp"
+
+namespace sinew::scene {
+
+AnimationComponent::AnimationComponent(std::shared_ptr<const graph::Binding> binding)
+    : Component(phase_bit(TickPhase::kAnimationUpdate) | phase_bit(TickPhase::kAnimationEvaluate)),
+      instance_(std::move(binding)) {
+  const Skeleton& skel = skeleton();
+  local_.assign(skel.rest_local().begin(), skel.rest_local().end());
+  model_.resize(skel.joint_count());
+  local_to_model(skel.parents(), local_, model_);
+}
+
+AnimationComponent::~AnimationComponent() = default;
+
+void AnimationComponent::tick(TickPhase phase, double dt_s) {
+  switch (phase) {
+    case TickPhase::kAnimationUpdate:
+      assert(time_scale_ >= 0.0);
+      instance_.update(dt_s * time_scale_);
+      break;
+    case TickPhase::kAnimationEvaluate:
+      instance_.evaluate(local_);
+      local_to_model(skeleton().parents(), local_, model_);
+      break;
+    default:
+      break;
+  }
+}
+
+const graph::MachineNode* AnimationComponent::root_machine() const {
+  const graph::Definition& def = definition();
+  if (def.nodes().empty() || def.nodes()[0].kind != graph::NodeKind::kMachine) return nullptr;
+  return &def.machines()[def.nodes()[0].index];
+}
+
+std::size_t AnimationComponent::root_machine_index() const {
+  assert(root_machine() != nullptr);
+  return definition().nodes()[0].index;
+}
+
+MachineView AnimationComponent::machine_view(std::size_t machine_index) const {
+  const graph::Definition& def = definition();
+  const graph::MachineNode& machine = def.machines()[machine_index];
+  const graph::MachineRuntime& rt = instance_.machine(machine_index);
+  MachineView view;
+  view.machine = machine.name;
+  view.state = def.state(machine, rt.current).name;
+  if (rt.status == graph::MachineStatus::kTransitioning && rt.from != graph::kNoIndex) {
+    view.from = def.state(machine, rt.from).name;
+  }
+  view.status = rt.status;
+  view.weight = rt.weight;
+  view.state_time_s = rt.state_time_s;
+  view.fade_elapsed_s = rt.fade_elapsed_s;
+  view.fade_duration_s = rt.fade_duration_s;
+  return view;
+}
+
+}  // namespace sinew::scene

@@ -1,0 +1,52 @@
+#include "sinew/scene/skeletal_mesh_component.hpp"
+
+#include <cassert>
+
+#include "sinew/runtime/skin.hpp"
+#include "sinew/scene/animation_component.hpp"
+#include "sinew/scene/scene_component.hpp"
+
+namespace sinew::scene {
+
+SkeletalMeshComponent::SkeletalMeshComponent(const AnimationComponent& animation,
+                                             const SceneComponent* scene, const render::ModelDesc& model)
+    : Component(phase_bit(TickPhase::kSkinning)), animation_(&animation), scene_(scene), model_(model) {
+  assert(model.skeleton != nullptr);
+  assert(model.skeleton->joint_count() == animation.skeleton().joint_count());
+  std::size_t total = 0;
+  palette_offsets_.reserve(model.skins.size());
+  for (const Skin& skin : model.skins) {
+    palette_offsets_.push_back(total);
+    total += skin.joints.size();
+  }
+  palettes_.resize(total);
+  tick(TickPhase::kSkinning, 0.0);  // the poses the animation holds now (rest before its first tick)
+}
+
+SkeletalMeshComponent::~SkeletalMeshComponent() = default;
+
+std::span<const glm::mat4> SkeletalMeshComponent::palette(std::size_t skin) const {
+  return std::span<const glm::mat4>(palettes_).subspan(palette_offsets_[skin],
+                                                       model_.skins[skin].joints.size());
+}
+
+std::span<const glm::mat4> SkeletalMeshComponent::model_from_joint() const {
+  return animation_->model_pose();
+}
+
+glm::mat4 SkeletalMeshComponent::world_from_model() const {
+  const glm::mat4 world_from_actor = scene_ != nullptr ? scene_->world_from_actor() : glm::mat4(1.0f);
+  return world_from_actor * matrix_from_transform(actor_from_model_);
+}
+
+void SkeletalMeshComponent::tick(TickPhase phase, double /*dt_s*/) {
+  if (phase != TickPhase::kSkinning) return;
+  const std::span<const glm::mat4> model = animation_->model_pose();
+  for (std::size_t s = 0; s < model_.skins.size(); ++s) {
+    const Skin& skin = model_.skins[s];
+    compute_skinning_palette(skin, model,
+                             std::span<glm::mat4>(palettes_).subspan(palette_offsets_[s], skin.joints.size()));
+  }
+}
+
+}  // namespace sinew::scene
