@@ -13,6 +13,10 @@ std::uint32_t event_count(double count) {
   return static_cast<std::uint32_t>(std::min(std::fabs(count), kMax));
 }
 
+// A once-clip within this much of an end has reached it, so that summed frame steps (0.1 s five
+// times) end on the frame they add up to rather than one later through rounding.
+constexpr double kEndTolerance_s = 1e-9;
+
 }  // namespace
 
 void Player::reset(double duration_s, PlayMode mode, double speed, double start_time_s) {
@@ -35,10 +39,10 @@ PlayerEvents Player::advance(double dt_s) {
   const double step_s = dt_s * speed_;
   if (mode_ == PlayMode::kOnce) {
     time_s_ += step_s;
-    if (time_s_ >= duration_s_ && speed_ > 0.0) {
+    if (time_s_ + kEndTolerance_s >= duration_s_ && speed_ > 0.0) {
       time_s_ = duration_s_;
       finished_ = events.finished = true;
-    } else if (time_s_ <= 0.0 && speed_ < 0.0) {
+    } else if (time_s_ <= kEndTolerance_s && speed_ < 0.0) {
       time_s_ = 0.0;
       finished_ = events.finished = true;
     }

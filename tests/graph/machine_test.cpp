@@ -145,6 +145,37 @@ TEST(Machine, ExitTimeGatesTheTransition) {
   EXPECT_NEAR(instance.machine(0).state_time_s, 0.0, 1e-12);
 }
 
+TEST(Machine, ExitTimeOnALoopIsAPositionInTheCurrentCycle) {
+  GraphBuilder g = abc_builder();
+  add_transition(machine_of(g), "a", "b", "go").exit_time = 0.5;
+  const Rig rig = make_rig();
+  Instance instance(bind_or_die(g.desc(), rig));
+  step(instance, 12);  // a loops: 1.2 s = cycle position 0.2
+  instance.set_bool(0, true);
+  step(instance, 2);  // 0.4: still before the exit time
+  EXPECT_EQ(state_name(instance), "a");
+  step(instance, 1);  // 0.5 (within rounding): fires in the second cycle
+  step(instance, 1);
+  EXPECT_EQ(state_name(instance), "b");
+}
+
+TEST(Machine, BackwardsOnceClipFinishesAtZero) {
+  GraphBuilder g = abc_builder();
+  machine_of(g).states[2].motion = clip_motion("C", PlayMode::kOnce, -1.0, kDurationC);
+  add_transition(machine_of(g), "a", "c", "go");
+  add_transition(machine_of(g), "c", "b", "finished");
+  const Rig rig = make_rig();
+  Instance instance(bind_or_die(g.desc(), rig));
+  instance.set_bool(0, true);
+  step(instance, 1);
+  EXPECT_EQ(state_name(instance), "c");
+  EXPECT_NEAR(root_translation(instance).x, kDurationC, kPoseTolerance);  // starts at its end
+  step(instance, 2);
+  EXPECT_NEAR(root_translation(instance).x, 0.3f, kPoseTolerance);
+  step(instance, 3);  // reaches 0 after 0.5 s
+  EXPECT_EQ(state_name(instance), "b");
+}
+
 TEST(Machine, AnyStateTransitionAndSelfTransitionRule) {
   GraphBuilder g = abc_builder();
   add_transition(machine_of(g), "a", "b", "go");
