@@ -1,0 +1,21 @@
+# sinew::scene tests: no GL needed (the world never touches the renderer).
+
+# Every public header compiles on its own: one generated translation unit per header.
+file(GLOB sinew_scene_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/sinew/scene/*.hpp)
+set(sinew_scene_header_units)
+foreach(header ${sinew_scene_headers})
+  get_filename_component(stem ${header} NAME_WE)
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/header_alone_${stem}.cpp)
+  file(CONFIGURE OUTPUT ${unit} CONTENT "#include \"sinew/scene/${stem}.hpp\"\n")
+  list(APPEND sinew_scene_header_units ${unit})
+endforeach()
+
+sinew_add_test(scene_tests
+  SOURCES world_test.cpp input_test.cpp character_test.cpp ${sinew_scene_header_units}
+  LIBS sinew::scene)
+
+# The thesis's robot through the world (imports the asset: sinew::import in the test only).
+sinew_add_test(scene_robot_tests SOURCES robot_test.cpp LIBS sinew::scene sinew::import)
+
+# Replaces global operator new to count allocations: its own binary.
+sinew_add_test(scene_alloc_tests SOURCES alloc_test.cpp LIBS sinew::scene sinew::import)

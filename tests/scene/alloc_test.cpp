@@ -1,0 +1,72 @@
+// Proves that World::tick never allocates, by counting global operator new in this binary: three
+// robots driven through walks, runs, turns, jumps and gestures for 2000 frames.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "robot_support.hpp"
+#include "sinew/scene/input_component.hpp"
+#include "sinew/scene/world.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+
+void* counted_malloc(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+// Scalar, array and nothrow forms, so that every pair goes through malloc/free.
+void* operator new(std::size_t size) { return counted_malloc(size); }
+void* operator new[](std::size_t size) { return counted_malloc(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace sinew::scene::test {
+namespace {
+
+TEST(SceneAllocation, NoAllocationPerTick) {
+  const Robot robot = load_robot();
+  World world;
+  std::vector<Character> characters;
+  for (int i = 0; i < 3; ++i) {
+    CharacterOptions options;
+    options.world_from_actor.translation = {2.0f * static_cast<float>(i), 0.0f, 0.0f};
+    Result<Character> c = spawn_character(world, "robot", robot.assets(), robot.graph, options);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    characters.push_back(*c);
+  }
+
+  const long before = g_allocations.load();
+  for (int frame = 0; frame < 2000; ++frame) {
+    for (std::size_t i = 0; i < characters.size(); ++i) {
+      const int f = frame + 97 * static_cast<int>(i);
+      InputState keys;
+      keys.forward = f % 600 < 400;
+      keys.run = f % 600 > 200;
+      keys.left = f % 300 < 40;
+      keys.back = f % 600 > 560;
+      keys.jump = f % 250 < 5;
+      keys.action[0] = f % 700 == 650;
+      keys.action[1] = f % 900 == 880;
+      characters[i].input->set_state(keys);
+    }
+    world.tick(1.0 / 60.0);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+}  // namespace
+}  // namespace sinew::scene::test
