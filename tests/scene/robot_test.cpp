@@ -39,15 +39,17 @@ struct Change {
   double t_s;  // end of the tick in which the machine switched to `state`
 };
 
-struct Run {
+struct ScriptRun {
   std::vector<Change> changes;
   double release_s = 0.0;
   double jump_duration_s = 0.0;
   glm::vec3 final_position{0.0f};
   std::size_t jumps_fired = 0;
+  long frames = 0;
+  long palette_frames_checked = 0;
 };
 
-Run run_script(int fps, bool check_palettes) {
+ScriptRun run_script(int fps, bool check_palettes) {
   const Robot& r = robot();
   World world;
   Result<Character> spawned = spawn_character(world, "robot", r.assets(), r.graph);
@@ -56,7 +58,7 @@ Run run_script(int fps, bool check_palettes) {
   const AnimationComponent& anim = *c.animation;
   const std::size_t machine = anim.root_machine_index();
 
-  Run run;
+  ScriptRun run;
   const auto jump_clip = r.asset.find_clip("Jump");
   if (!jump_clip) throw std::runtime_error("no Jump clip");
   run.jump_duration_s = r.asset.clips[*jump_clip].duration_s();
@@ -105,8 +107,10 @@ Run run_script(int fps, bool check_palettes) {
         EXPECT_TRUE(same) << "skin " << s << " frame " << frame;
         if (!same) check_palettes = false;  // one failure is enough
       }
+      ++run.palette_frames_checked;
     }
   }
+  run.frames = frames;
   run.final_position = c.scene->transform().translation;
   run.jumps_fired = c.input->jumps_fired();
   return run;
@@ -116,26 +120,32 @@ class RobotScript : public ::testing::TestWithParam<int> {};
 
 TEST_P(RobotScript, GoesIdleWalkRunJumpRunWalkIdleAtThePredictedFrames) {
   const int fps = GetParam();
-  const Run run = run_script(fps, fps == 60);
+  const ScriptRun run = run_script(fps, fps == 60);
   const double frame_s = 1.0 / fps;
-  // Speed after t seconds of a key is rate * t: the thresholds of the graph (0.1 and 2.0 m/s)
-  // are crossed at these times; the jump fires on the press and ends when its clip finishes.
+  // Keys change at the first frame at or after their script time; the speed after t seconds of
+  // a key is rate * t, so the graph's thresholds (0.1 and 2.0 m/s) are crossed at these times.
+  // The jump fires in the tick of the press and ends when its clip finishes, D seconds later.
+  const double release_s = std::ceil(run.release_s * fps - 1e-9) / fps;
+  const double jump_end_s = kJumpAt_s + frame_s + run.jump_duration_s;
   const std::vector<Change> expected = {
       {"idle", 0.0},
       {"walk", kWalkAt_s + 0.1 / 3.0},
       {"run", kRunAt_s + (2.0 - 1.5) / 3.0},
-      {"jump", kJumpAt_s},
-      {"run", kJumpAt_s + run.jump_duration_s},
-      {"walk", run.release_s + (3.0 - 2.0) / 3.0},
-      {"idle", run.release_s + (3.0 - 0.1) / 3.0},
+      {"jump", kJumpAt_s + frame_s},
+      {"run", jump_end_s},
+      {"walk", release_s + (3.0 - 2.0) / 3.0},
+      {"idle", release_s + (3.0 - 0.1) / 3.0},
   };
   ASSERT_EQ(run.changes.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     SCOPED_TRACE("change " + std::to_string(i) + " to " + expected[i].state);
     EXPECT_EQ(run.changes[i].state, expected[i].state);
-    EXPECT_NEAR(run.changes[i].t_s, expected[i].t_s, frame_s + 1e-9);
+    EXPECT_NEAR(run.changes[i].t_s, expected[i].t_s, frame_s + 1e-6);  // ±1 frame
   }
   EXPECT_EQ(run.jumps_fired, 1u);
+  if (fps == 60) {
+    EXPECT_EQ(run.palette_frames_checked, run.frames);
+  }
   // It walked and ran forward (+Z), never sideways.
   EXPECT_GT(run.final_position.z, 5.0f);
   EXPECT_NEAR(run.final_position.x, 0.0f, 1e-4f);
