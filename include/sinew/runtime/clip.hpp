@@ -44,15 +44,19 @@ struct WeightsTrack {
   std::uint32_t values_offset = 0;  // into Clip::weight_values(), in floats
 };
 
-// Immutable animation clip. Tracks are sorted by (joint, target); unanimated joint properties keep
-// the skeleton's rest values when sampled. Build it with ClipBuilder.
+// Immutable animation clip. Unanimated joint properties keep the skeleton's rest values when
+// sampled. Build it with ClipBuilder.
 class Clip {
  public:
   const std::string& name() const { return name_; }
   // Largest key time over all tracks (weights included), in seconds. Clip time 0 is time 0, not
   // the first key.
   float duration_s() const { return duration_s_; }
+  // All joint tracks: first the constant ones (every key the same value), then the animated
+  // ones, each group sorted by (joint, target).
   std::span<const JointTrack> joint_tracks() const { return joint_tracks_; }
+  // Number of leading constant tracks in joint_tracks(); sampling copies their value directly.
+  std::size_t constant_track_count() const { return constant_track_count_; }
   std::span<const WeightsTrack> weights_tracks() const { return weights_tracks_; }
   std::span<const float> times() const { return times_; }
   std::span<const glm::vec3> vec3_values() const { return vec3_values_; }
@@ -66,6 +70,7 @@ class Clip {
   std::string name_;
   float duration_s_ = 0.0f;
   std::vector<JointTrack> joint_tracks_;
+  std::size_t constant_track_count_ = 0;
   std::vector<WeightsTrack> weights_tracks_;
   std::vector<float> times_;
   std::vector<glm::vec3> vec3_values_;
