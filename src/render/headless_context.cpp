@@ -2,6 +2,8 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <map>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,14 +13,47 @@
 
 namespace sinew::render {
 
+namespace {
+
+// eglGetPlatformDisplayEXT returns the same display to every caller and eglTerminate is not
+// reference counted: terminate only when the last context made on a display goes. Never
+// destroyed, so that contexts held by other statics can still be released at exit.
+struct DisplayUsers {
+  std::mutex mutex;
+  std::map<EGLDisplay, int> count;
+};
+DisplayUsers& display_users() {
+  static auto* users = new DisplayUsers;
+  return *users;
+}
+
+void add_display_user(EGLDisplay display) {
+  DisplayUsers& users = display_users();
+  std::lock_guard lock(users.mutex);
+  ++users.count[display];
+}
+
+void remove_display_user(EGLDisplay display) {
+  DisplayUsers& users = display_users();
+  std::lock_guard lock(users.mutex);
+  if (--users.count[display] == 0) {
+    users.count.erase(display);
+    eglTerminate(display);
+  }
+}
+
+}  // namespace
+
 struct HeadlessContext::State {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
   ~State() {
     if (display == EGL_NO_DISPLAY) return;
-    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (eglGetCurrentContext() == context) {
+      eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
     if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
-    eglTerminate(display);
+    remove_display_user(display);
   }
 };
 
@@ -58,10 +93,12 @@ HeadlessContext::~HeadlessContext() = default;
 
 Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
   auto state = std::make_unique<State>();
-  state->display = open_display();
-  if (state->display == EGL_NO_DISPLAY) {
+  const EGLDisplay display = open_display();
+  if (display == EGL_NO_DISPLAY) {
     return Error{"EGL: no surfaceless platform or device display could be initialised"};
   }
+  add_display_user(display);
+  state->display = display;
   if (!eglBindAPI(EGL_OPENGL_API)) return Error{"EGL: desktop OpenGL is not available"};
 
   // A config only when the display needs one (EGL_KHR_no_config_context is usual on Mesa).

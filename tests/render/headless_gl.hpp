@@ -31,6 +31,8 @@ class HeadlessGlTest : public ::testing::Test {
     check_gl_errors("the test");
     EXPECT_EQ(gl_error_count(), errors_before_) << "GL errors (KHR_debug or glGetError) during the test";
   }
+  // Makes the suite's context current again (after a test made another one current).
+  static bool make_suite_context_current() { return context_ != nullptr && context_->make_current(); }
   static Renderer make_renderer(const RendererOptions& options = {}) {
     auto renderer = Renderer::create(options);
     EXPECT_TRUE(renderer.ok()) << (renderer.ok() ? "" : renderer.error().message);

@@ -228,6 +228,26 @@ TEST_F(RendererTest, PoseWithTooFewJointsSkipsTheSkinnedMesh) {
   EXPECT_EQ(count_pixels_unlike(image, corner_color(image), 0), 0u);
 }
 
+TEST_F(RendererTest, ASecondHeadlessContextComesAndGoesWithoutBreakingTheFirst) {
+  {
+    ContextOptions options;
+    options.debug = true;
+    auto second = HeadlessContext::create(options);
+    ASSERT_TRUE(second.ok()) << second.error().message;
+    Renderer renderer = make_renderer();
+    const TestCharacter box = make_rigid_box_character(kNoJoint);
+    RenderModel model = renderer.upload(box.desc());
+    const std::vector<glm::mat4> pose(2, glm::mat4(1.0f));
+    EXPECT_GT(coverage(render_shot(renderer, model, pose, glm::mat4(1.0f), posed_bounds(box.desc(), pose), {})), 0.05);
+  }
+  ASSERT_TRUE(make_suite_context_current());
+  Renderer renderer = make_renderer();
+  const TestCharacter box = make_rigid_box_character(kNoJoint);
+  RenderModel model = renderer.upload(box.desc());
+  const std::vector<glm::mat4> pose(2, glm::mat4(1.0f));
+  EXPECT_GT(coverage(render_shot(renderer, model, pose, glm::mat4(1.0f), posed_bounds(box.desc(), pose), {})), 0.05);
+}
+
 TEST_F(RendererTest, DebugDrawDrawsLinesAndPointsOverTheModel) {
   Renderer renderer = make_renderer();
   const TestCharacter chain = make_chain_character(5, 0.5f, {0.3f, 0.3f, 0.3f, 1.0f});
