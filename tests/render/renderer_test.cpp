@@ -214,6 +214,32 @@ TEST_F(RendererTest, BadIndicesJointsAndSubmeshesAreRepairedWithWarnings) {
   EXPECT_EQ(renderer.stats().draw_calls, 2u);
 }
 
+TEST_F(RendererTest, WireframeDrawsTheEdgesOnly) {
+  Renderer renderer = make_renderer();
+  const TestCharacter chain = make_chain_character(6, 0.5f, {0.8f, 0.3f, 0.1f, 1.0f});
+  RenderModel model = renderer.upload(chain.desc());
+  const auto pose = bent_chain_pose(chain.skeleton, 20.0f);
+  const Bounds bounds = posed_bounds(chain.desc(), pose);
+  Shot shot;
+  const double filled = coverage(render_shot(renderer, model, pose, glm::mat4(1.0f), bounds, shot));
+  shot.draw.wireframe = true;
+  const double wire = coverage(render_shot(renderer, model, pose, glm::mat4(1.0f), bounds, shot));
+  EXPECT_GT(wire, 0.1 * filled);
+  EXPECT_LT(wire, 0.9 * filled);
+}
+
+TEST_F(RendererTest, MeshNamingAMissingSkinIsDrawnUnskinnedWithAWarning) {
+  Renderer renderer = make_renderer();
+  TestCharacter chain = make_chain_character(3, 0.5f, {0.8f, 0.3f, 0.1f, 1.0f});
+  chain.meshes[0].skin = 3;
+  RenderModel model = renderer.upload(chain.desc());
+  EXPECT_TRUE(any_warning_contains(model, "mesh 'tube': skin 3 does not exist"));
+  const auto pose = bent_chain_pose(chain.skeleton, 30.0f);
+  const Image image = render_shot(renderer, model, pose, glm::mat4(1.0f), posed_bounds(chain.desc(), pose), {});
+  EXPECT_EQ(renderer.stats().uniform_palette_uploads, 0u);
+  EXPECT_GT(coverage(image), kMinCoverage);
+}
+
 TEST_F(RendererTest, PoseWithTooFewJointsSkipsTheSkinnedMesh) {
   Renderer renderer = make_renderer();
   const TestCharacter chain = make_chain_character(4, 0.5f, {0.8f, 0.3f, 0.1f, 1.0f});
