@@ -25,6 +25,11 @@ void PoseEvaluator::evaluate(const Clip& clip, float time_s) {
   update_model();
 }
 
+void PoseEvaluator::set_local(std::span<const Transform> local) {
+  std::copy_n(local.begin(), std::min(local.size(), local_.size()), local_.begin());
+  update_model();
+}
+
 void PoseEvaluator::update_model() { local_to_model(skeleton_->parents(), local_, model_from_joint_); }
 
 }  // namespace sinew::render

@@ -16,3 +16,4 @@ sinew_add_test(render_command_test SOURCES render_command_test.cpp
 sinew_add_test(view_command_test SOURCES view_command_test.cpp LIBS sinew_render_test_run sinew::render)
 add_dependencies(render_command_test sinew)
 add_dependencies(view_command_test sinew)
+sinew_add_test(viewer_driver_test SOURCES viewer_driver_test.cpp LIBS sinew_render_test_run sinew_render_test_support)

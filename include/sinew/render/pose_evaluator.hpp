@@ -21,6 +21,8 @@ class PoseEvaluator {
   void evaluate_rest();
   // `clip` at `time_s` seconds since clip start (clamped to the clip's duration).
   void evaluate(const Clip& clip, float time_s);
+  // A local pose from elsewhere (a graph, a driver): one Transform per joint, parent space.
+  void set_local(std::span<const Transform> local);
 
   std::span<const Transform> local() const { return local_; }  // parent space
   std::span<const glm::mat4> model_from_joint() const { return model_from_joint_; }

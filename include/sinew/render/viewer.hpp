@@ -4,22 +4,46 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+
 #include "sinew/render/model_desc.hpp"
 #include "sinew/runtime/clip.hpp"
 #include "sinew/runtime/result.hpp"
+#include "sinew/runtime/transform.hpp"
 
 namespace sinew::render {
+
+// What a driver gets each frame.
+struct ViewerFrame {
+  double dt_s = 0.0;  // seconds to advance: the frame's step x speed, 0 while paused
+  // Whether a key is held (GLFW key codes, e.g. GLFW_KEY_W); false while the panel has the keyboard.
+  std::function<bool(int glfw_key)> key_down;
+};
+
+// Something other than the clip list poses the character: an animation graph, a scene. With a
+// driver the clip list is replaced by its panel and the viewer's one-letter shortcuts are off (the
+// keys are the driver's); pause and speed still apply, and the camera follows world_from_model.
+struct ViewerDriver {
+  std::string label;  // shown in the panel
+  // Once per frame: write the local pose (parent space, one Transform per skeleton joint; it holds
+  // the previous frame's pose, the rest pose at first) and where the model stands in the world.
+  std::function<void(const ViewerFrame& frame, std::span<Transform> local, glm::mat4& world_from_model)> update;
+  // Optional: extra Dear ImGui widgets inside the viewer's panel (link Dear ImGui to call them).
+  std::function<void()> panel;
+};
 
 struct ViewerScene {
   std::string title;  // window title, e.g. the file name
   ModelDesc model;    // model.skeleton is required
   std::span<const Clip> clips;
   std::vector<std::string> clip_labels;  // one per clip, for the list
+  ViewerDriver driver;  // empty update: the viewer plays the clips itself
 };
 
 struct ViewerOptions {

@@ -31,6 +31,7 @@ using detail::ViewerState;
 // Mouse and keys the panel did not take: left drag orbits, scroll zooms, keys toggle.
 struct InputState {
   ViewerState* state = nullptr;
+  bool driven = false;  // a driver owns the keys: no one-letter shortcuts
   double last_x = 0.0;
   double last_y = 0.0;
   bool dragging = false;
@@ -45,6 +46,8 @@ void on_scroll(GLFWwindow* window, double /*dx*/, double dy) {
 void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
   auto* input = static_cast<InputState*>(glfwGetWindowUserPointer(window));
   if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+  if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  if (input->driven) return;
   ViewerState& state = *input->state;
   switch (key) {
     case GLFW_KEY_SPACE: state.playback.playing = !state.playback.playing; break;
@@ -52,7 +55,6 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mod
     case GLFW_KEY_W: state.wireframe = !state.wireframe; break;
     case GLFW_KEY_L: state.playback.loop = !state.playback.loop; break;
     case GLFW_KEY_F: state.camera = state.framed_camera; break;
-    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
     default: break;
   }
 }
@@ -73,11 +75,14 @@ void orbit_with_mouse(GLFWwindow* window, InputState& input) {
   input.last_y = y;
 }
 
-// Frames the camera on the bounds of the whole clip (the grid sits under them).
+// Frames the camera on the bounds of the whole clip, or of the rest pose for a driver (the grid
+// sits under them).
 void frame_clip(const ViewerScene& scene, ViewerState& state, float aspect) {
   const Clip* clip = state.clip ? &scene.clips[*state.clip] : nullptr;
   state.clip_bounds = animated_bounds(scene.model, clip);
-  state.framed_camera = frame_bounds(state.clip_bounds, aspect);
+  // A driver's poses are unknown ahead (jumps, turns): frame the rest pose with room around it.
+  const float margin = scene.driver.update ? 1.8f : 1.15f;
+  state.framed_camera = frame_bounds(state.clip_bounds, aspect, 30.0f, 15.0f, margin);
   state.camera = state.framed_camera;
 }
 
@@ -124,6 +129,8 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
 
   InputState input;
   input.state = &state;
+  const bool driven = static_cast<bool>(scene.driver.update);
+  input.driven = driven;
   GLFWwindow* window = context->window();
   glfwSetWindowUserPointer(window, &input);
   glfwSetScrollCallback(window, on_scroll);
@@ -131,6 +138,12 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
   ImGuiSession imgui(window);  // after our callbacks, so the backend chains to them
 
   PoseEvaluator pose(*scene.model.skeleton);
+  std::vector<Transform> driven_local(pose.local().begin(), pose.local().end());
+  glm::mat4 world_from_model(1.0f);
+  ViewerFrame driver_frame;
+  driver_frame.key_down = [window](int key) {
+    return !ImGui::GetIO().WantCaptureKeyboard && glfwGetKey(window, key) == GLFW_PRESS;
+  };
   Result<OffscreenTarget> target = Error{"not created"};
   DebugDraw debug;
   double frame_ms = 0.0;
@@ -156,8 +169,14 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     }
     orbit_with_mouse(window, input);
 
-    const Clip* clip = state.clip ? &scene.clips[*state.clip] : nullptr;
-    if (clip != nullptr) {
+    const Clip* clip = state.clip && !driven ? &scene.clips[*state.clip] : nullptr;
+    if (driven) {
+      driver_frame.dt_s = state.playback.playing ? dt_s * state.playback.speed : 0.0;
+      scene.driver.update(driver_frame, driven_local, world_from_model);
+      pose.set_local(driven_local);
+      // Follow the character: the orbit centre moves with its position in the world.
+      state.camera.target_world = state.framed_camera.target_world + glm::vec3(world_from_model[3]);
+    } else if (clip != nullptr) {
       state.playback.advance(dt_s, clip->duration_s());
       pose.evaluate(*clip, static_cast<float>(state.playback.time_s));
     } else {
@@ -169,17 +188,17 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     const float free_fraction = std::clamp(state.panel_width_px / static_cast<float>(width_px), 0.0f, 0.5f);
     const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(free_fraction, 0.0f, 0.0f));
     renderer->begin_frame(width_px, height_px, shift * state.camera.clip_from_world(aspect));
-    const Bounds bounds = posed_bounds(scene.model, pose.model_from_joint());
+    const Bounds bounds = posed_bounds(scene.model, pose.model_from_joint()).transformed(world_from_model);
     debug.clear();
-    if (state.show_grid) add_ground_grid(debug, state.clip_bounds);
+    if (state.show_grid) add_ground_grid(debug, state.clip_bounds.transformed(world_from_model));
     if (state.show_bounds) add_bounds(debug, bounds);
     renderer->draw_debug(debug, false, 1.5f);
-    renderer->draw_model(model, pose.model_from_joint(), glm::mat4(1.0f), {state.skinning, state.wireframe});
+    renderer->draw_model(model, pose.model_from_joint(), world_from_model, {state.skinning, state.wireframe});
     if (state.show_skeleton) {
       debug.clear();
       SkeletonStyle style;
       style.selected = state.selected_joint;
-      add_skeleton(debug, *scene.model.skeleton, pose.model_from_joint(), glm::mat4(1.0f), style);
+      add_skeleton(debug, *scene.model.skeleton, pose.model_from_joint(), world_from_model, style);
       renderer->draw_debug(debug, true, 2.5f, 7.0f);
     }
     const FrameStats stats = renderer->stats();

@@ -48,6 +48,16 @@ void draw_playback(ViewerState& state, const ViewerScene& scene) {
   if (ImGui::SliderFloat("speed", &speed, -2.0f, 3.0f, "%.2fx")) state.playback.speed = speed;
 }
 
+// A driver poses the character: its label, pause and speed (what the driver's dt_s is scaled
+// by), then the driver's own widgets.
+void draw_driver(ViewerState& state, const ViewerDriver& driver) {
+  ImGui::Text("driven by %s", driver.label.empty() ? "the host" : driver.label.c_str());
+  if (ImGui::Button(state.playback.playing ? "Pause" : "Play")) state.playback.playing = !state.playback.playing;
+  auto speed = static_cast<float>(state.playback.speed);
+  if (ImGui::SliderFloat("speed", &speed, 0.0f, 3.0f, "%.2fx")) state.playback.speed = speed;
+  if (driver.panel) driver.panel();
+}
+
 void draw_toggles(ViewerState& state) {
   ImGui::Checkbox("Skeleton", &state.show_skeleton);
   ImGui::SameLine();
@@ -118,8 +128,12 @@ void draw_viewer_panel(ViewerState& state, const ViewerScene& scene, const PoseE
   state.panel_width_px = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
   ImGui::Text("%s", scene.title.c_str());
   ImGui::Text("%.2f ms/frame, %zu draws", frame_ms, stats.draw_calls);
-  if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) draw_clip_list(state, scene);
-  if (ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen)) draw_playback(state, scene);
+  if (scene.driver.update) {
+    if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) draw_driver(state, scene.driver);
+  } else {
+    if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) draw_clip_list(state, scene);
+    if (ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen)) draw_playback(state, scene);
+  }
   if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) draw_toggles(state);
   if (ImGui::CollapsingHeader("Joints", ImGuiTreeNodeFlags_DefaultOpen)) {
     draw_selected_joint(state, pose);
