@@ -9,9 +9,12 @@
 #include <glm/mat4x4.hpp>
 
 #include "sinew/render/model_desc.hpp"
-#include "sinew/render/render_model.hpp"
 #include "sinew/runtime/transform.hpp"
 #include "sinew/scene/component.hpp"
+
+namespace sinew::render {
+class RenderModel;  // render_model.hpp: the GPU copy, made by Renderer::upload
+}  // namespace sinew::render
 
 namespace sinew::scene {
 
