@@ -12,7 +12,7 @@ void Instance::evaluate_node(NodeIndex node, std::span<Transform> out) {
   switch (n.kind) {
     case NodeKind::kClip: {
       const auto time_s = static_cast<float>(clips_[n.index].player.time_s());
-      sample_clip(binding_->clip(n.index), binding_->skeleton().rest_local(), time_s, caches_[n.index], out);
+      sample_clip(binding_->clip(n.index), binding_->skeleton().rest_local(), time_s, cursors_[n.index], out);
       return;
     }
     case NodeKind::kBlend: {

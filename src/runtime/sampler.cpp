@@ -177,15 +177,28 @@ glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b, float t) {
   return slerp_aligned(a, d < 0.0f ? -b : b, t);
 }
 
+SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<std::uint32_t> storage) {
+  assert(storage.size() >= cursor_count(clip));
+  const std::span<std::uint32_t> used = storage.first(cursor_count(clip));
+  std::fill(used.begin(), used.end(), 0u);
+  return {&clip, used};
+}
+
 void SamplingCache::reset(const Clip& clip) {
-  clip_ = &clip;
-  cursors_.assign(clip.joint_tracks().size(), 0);
+  storage_.assign(SamplingCursors::cursor_count(clip), 0);
+  cursors_ = SamplingCursors::bind(clip, storage_);
 }
 
 void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float time_s,
                  SamplingCache& cache, std::span<Transform> out_local) {
+  if (cache.clip() != &clip) cache.reset(clip);  // first use or another clip: one-time sizing
+  sample_clip(clip, rest_local, time_s, cache.cursors(), out_local);
+}
+
+void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float time_s,
+                 SamplingCursors& cache, std::span<Transform> out_local) {
   assert(rest_local.size() == out_local.size());
-  if (cache.clip_ != &clip) cache.reset(clip);  // first use or another clip: one-time sizing
+  assert(cache.clip == &clip && "cursors bound to another clip");
   if (rest_local.data() != out_local.data()) {
     std::memcpy(static_cast<void*>(out_local.data()), rest_local.data(),
                 rest_local.size_bytes());
@@ -195,7 +208,7 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
   const glm::vec3* vec3_values = clip.vec3_values().data();
   const glm::quat* quat_values = clip.quat_values().data();
   const std::span<const JointTrack> tracks = clip.joint_tracks();
-  std::uint32_t* cursors = cache.cursors_.data();
+  std::uint32_t* cursors = cache.cursors.data();
   const std::size_t constants = clip.constant_track_count();
   for (std::size_t i = 0; i < constants; ++i) {
     const JointTrack& track = tracks[i];

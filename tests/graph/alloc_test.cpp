@@ -61,7 +61,7 @@ TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
   Instance instance(binding);
   const long creation = g_allocations.load() - before_create;
   // One block, plus the caches vector and each clip node's SamplingCache cursors.
-  EXPECT_EQ(creation, 1 + 1 + static_cast<long>(instance.definition().clips().size()));
+  EXPECT_EQ(creation, 1);  // the instance's block, cursors included
 
   std::vector<Transform> local(rig.skeleton.joint_count());
   std::vector<glm::mat4> model(rig.skeleton.joint_count());

@@ -63,8 +63,8 @@ struct ClipRuntime {
 
 class Instance {
  public:
-  // Sizes everything from the binding: one allocation for the instance's block, plus the
-  // runtime's SamplingCache cursors (one vector per clip node), all before the first frame.
+  // Sizes everything from the binding: one allocation, the instance's block, which also holds the
+  // sampling cursors of every clip node. Nothing allocates after that.
   explicit Instance(std::shared_ptr<const Binding> binding);
 
   Instance(Instance&&) noexcept = default;
@@ -122,7 +122,7 @@ class Instance {
   std::span<ClipRuntime> clips_;
   std::span<MachineRuntime> machines_;
   std::span<Transform> poses_;  // joint_count transforms per slot (see pose())
-  std::vector<SamplingCache> caches_;  // one per clip node, sized in the constructor
+  std::span<SamplingCursors> cursors_;  // one per clip node, storage in the block
   std::size_t joint_count_ = 0;
 };
 
