@@ -50,7 +50,8 @@ Result<InputBinding> bind_input(const graph::Definition& definition, const Input
     double value;
   } rates[] = {{"walk_speed_mps", map.walk_speed_mps},       {"run_speed_mps", map.run_speed_mps},
                {"acceleration_mps2", map.acceleration_mps2}, {"deceleration_mps2", map.deceleration_mps2},
-               {"brake_mps2", map.brake_mps2},               {"turn_rate_deg_per_s", map.turn_rate_deg_per_s}};
+               {"brake_mps2", map.brake_mps2},               {"turn_rate_deg_per_s", map.turn_rate_deg_per_s},
+               {"travel_per_speed", map.travel_per_speed}};
   for (const auto& rate : rates) {
     if (!rate_ok(rate.value)) {
       return Error{definition.source() + ": input: " + rate.name + " must be finite and >= 0"};
@@ -122,7 +123,7 @@ void InputComponent::tick(TickPhase phase, double dt_s) {
     }
   }
   previous_ = state_;
-  if (scene_ != nullptr) scene_->set_motion(speed_mps_, yaw_rate_rad_per_s_);
+  if (scene_ != nullptr) scene_->set_motion(speed_mps_ * map_.travel_per_speed, yaw_rate_rad_per_s_);
 }
 
 }  // namespace sinew::scene

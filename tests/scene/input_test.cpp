@@ -68,6 +68,15 @@ TEST(InputMapping, ForwardReachesWalkSpeedAtTheDocumentedAcceleration) {
   EXPECT_DOUBLE_EQ(d.c.scene->forward_speed_mps(), map.walk_speed_mps);
 }
 
+TEST(InputMapping, TravelPerSpeedScalesTheMotionNotTheParameter) {
+  InputMap map;
+  map.travel_per_speed = 2.0;
+  Driven d(map);
+  d.hold(forward(), 1.0, 60);
+  EXPECT_DOUBLE_EQ(d.speed_param(), 1.5);
+  EXPECT_DOUBLE_EQ(d.c.scene->forward_speed_mps(), 3.0);
+}
+
 TEST(InputMapping, ShiftReachesRunSpeedAboveTwo) {
   const InputMap map;
   Driven d(map);

@@ -7,8 +7,8 @@
 //   speed moves toward target by at most rate * dt_s, where rate is acceleration_mps2 when
 //   speeding up, brake_mps2 while `back` is held, deceleration_mps2 otherwise. Speed is thus
 //   piecewise linear in time, the same at any frame rate (to within one frame of a key change).
-//   The speed is written to the graph's speed parameter and, with the yaw rate from left/right,
-//   to the SceneComponent's motion. jump and the action buttons fire their triggers once on the
+//   The speed is written to the graph's speed parameter, and speed * travel_per_speed with the yaw
+//   rate from left/right to the SceneComponent's motion. jump and the action buttons fire their triggers once on the
 //   tick they go from released to held; holding does not repeat.
 // The speed starts each tick from the graph parameter's value, so a tool that edits the parameter
 // (or Instance::reset) is followed rather than overwritten.
@@ -49,6 +49,10 @@ struct InputMap {
   double deceleration_mps2 = 3.0;      // slowing down with keys released or when run is let go
   double brake_mps2 = 6.0;             // slowing down while `back` is held
   double turn_rate_deg_per_s = 90.0;   // yaw rate while left or right is held
+  // World units the actor travels per m/s of speed (the scene motion is speed * this). 1 for a
+  // character modelled in metres; RobotExpressive's Walking plants its feet at about 3.3 units/s,
+  // so about 2.2 keeps its walking feet from sliding (docs/scene.md).
+  double travel_per_speed = 1.0;
   std::string speed_parameter = "speed";  // float parameter, m/s; empty = none
   std::string jump_trigger = "jump";      // trigger parameter; empty = none
   std::array<std::string, kActionButtons> action_triggers{};  // trigger names; empty = none
