@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -46,7 +47,7 @@ struct CameraSpec {
 Result<CameraSpec> parse_camera(const std::string& text) {
   CameraSpec spec;
   if (text.empty()) return spec;
-  auto values = parse_time_list(text);
+  auto values = parse_time_list(text);  // any comma-separated finite decimals
   if (!values || values->size() < 2 || values->size() > 3) {
     return Error{"--camera wants yaw,pitch or yaw,pitch,distance (degrees, degrees, world units), got '" + text + "'"};
   }
