@@ -73,16 +73,6 @@ Result<LoadedGraph> load_bound_graph(const std::string& graph_file) {
   return loaded;
 }
 
-const char* type_name(graph::ParamType type) {
-  switch (type) {
-    case graph::ParamType::kFloat: return "float";
-    case graph::ParamType::kInt: return "int";
-    case graph::ParamType::kBool: return "bool";
-    case graph::ParamType::kTrigger: return "trigger";
-  }
-  return "float";
-}
-
 // sinew graph check GRAPH: validates and binds, then prints the expanded graph as one JSON line.
 int check_graph(const std::string& graph_file) {
   auto loaded = load_bound_graph(graph_file);
@@ -94,7 +84,7 @@ int check_graph(const std::string& graph_file) {
   doc["asset"] = def.asset();
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   for (const graph::ParamDesc& p : def.parameters()) {
-    nlohmann::ordered_json entry = {{"name", p.name}, {"type", type_name(p.type)}};
+    nlohmann::ordered_json entry = {{"name", p.name}, {"type", graph::param_type_name(p.type)}};
     if (p.type == graph::ParamType::kFloat) entry["default"] = p.default_value;
     if (p.type == graph::ParamType::kInt) entry["default"] = static_cast<long long>(p.default_value);
     if (p.type == graph::ParamType::kBool || p.type == graph::ParamType::kTrigger) entry["default"] = p.default_value != 0.0;

@@ -4,6 +4,16 @@
 
 namespace sinew::graph {
 
+const char* param_type_name(ParamType type) {
+  switch (type) {
+    case ParamType::kFloat: return "float";
+    case ParamType::kInt: return "int";
+    case ParamType::kBool: return "bool";
+    case ParamType::kTrigger: return "trigger";
+  }
+  return "float";
+}
+
 MotionDesc clip_motion(std::string clip, PlayMode mode, double speed, double start_time_s) {
   MotionDesc m;
   m.kind = MotionDesc::Kind::kClip;

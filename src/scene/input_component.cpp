@@ -13,16 +13,6 @@
 namespace sinew::scene {
 namespace {
 
-const char* type_name(graph::ParamType type) {
-  switch (type) {
-    case graph::ParamType::kFloat: return "float";
-    case graph::ParamType::kInt: return "int";
-    case graph::ParamType::kBool: return "bool";
-    case graph::ParamType::kTrigger: return "trigger";
-  }
-  return "float";
-}
-
 // Resolves `name` as a parameter of `type`; kNoParam for an empty name.
 Result<graph::ParamIndex> resolve(const graph::Definition& def, std::string_view name,
                                   graph::ParamType type) {
@@ -30,12 +20,12 @@ Result<graph::ParamIndex> resolve(const graph::Definition& def, std::string_view
   const std::optional<graph::ParamIndex> index = def.find_parameter(name);
   const std::string where = def.source() + ": input: ";
   if (!index) {
-    return Error{where + "no " + type_name(type) + " parameter '" + std::string(name) + "'"};
+    return Error{where + "no " + graph::param_type_name(type) + " parameter '" + std::string(name) + "'"};
   }
   const graph::ParamType actual = def.parameters()[*index].type;
   if (actual != type) {
-    return Error{where + "'" + std::string(name) + "' is a " + type_name(actual) + ", not a " +
-                 type_name(type)};
+    return Error{where + "'" + std::string(name) + "' is a " + graph::param_type_name(actual) + ", not a " +
+                 graph::param_type_name(type)};
   }
   return *index;
 }

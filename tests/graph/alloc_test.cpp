@@ -9,30 +9,9 @@
 #include "sinew/runtime/pose_ops.hpp"
 #include "test_rig.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
+#include "count_allocations.hpp"
 
-namespace {
-void* counted_malloc(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-// Scalar, array and nothrow forms, so that every pair goes through malloc/free (sanitizers check pairs).
-void* operator new(std::size_t size) { return counted_malloc(size); }
-void* operator new[](std::size_t size) { return counted_malloc(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+using sinew::test::g_allocations;
 
 namespace sinew::graph::test {
 namespace {

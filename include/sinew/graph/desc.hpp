@@ -14,6 +14,8 @@
 namespace sinew::graph {
 
 enum class ParamType : std::uint8_t { kFloat, kInt, kBool, kTrigger };
+// "float", "int", "bool" or "trigger": the spelling of the graph file format.
+const char* param_type_name(ParamType type);
 
 struct ParamDesc {
   std::string name;
