@@ -195,7 +195,7 @@ TEST(RenderCommand, MissingAndCorruptTextureFilesRenderTheCheckerWithAWarning) {
   }
 }
 
-TEST(RenderCommand, AnimationToGifAndNumberedPngs) {
+TEST(RenderCommand, AnimationToGifMp4AndNumberedPngs) {
   const fs::path gif = out_dir() / "fox_walk.gif";
   fs::remove(gif);
   ProgramResult result = run_sinew({"render", asset("Fox/Fox.glb"), "--clip", "Walk", "--frames", "6", "--fps", "10",
@@ -206,6 +206,20 @@ TEST(RenderCommand, AnimationToGifAndNumberedPngs) {
   std::string magic(6, '\0');
   gif_file.read(magic.data(), 6);
   EXPECT_EQ(magic, "GIF89a");
+
+  const fs::path mp4 = out_dir() / "fox_walk.mp4";
+  fs::remove(mp4);
+  result = run_sinew({"render", asset("Fox/Fox.glb"), "--clip", "Walk", "--frames", "6", "--fps", "10", "--size",
+                      "160x120", "--out", mp4.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  std::ifstream mp4_file(mp4, std::ios::binary);
+  std::string box(8, '\0');
+  mp4_file.read(box.data(), 8);
+  EXPECT_EQ(box.substr(4), "ftyp");  // an ISO media file starts with its ftyp box
+  result = run_sinew({"render", asset("Fox/Fox.glb"), "--frames", "2", "--size", "161x120", "--out",
+                      (out_dir() / "odd.mp4").string()});
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("even"), std::string::npos) << result.err;
 
   const fs::path folder = out_dir() / "fox_walk_frames";
   fs::remove_all(folder);
