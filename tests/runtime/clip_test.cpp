@@ -50,6 +50,22 @@ TEST(ClipBuilder, ConstantTracksComeFirstThenTracksSortedByJointThenTarget) {
   EXPECT_EQ(tr[3].target, TrackTarget::kScale);
 }
 
+TEST(ClipBuilder, FlushesComponentsTooSmallToMatterToZero) {
+  // Exporter noise like 3e-25 makes subnormal products (a hundred cycles each on x86).
+  ClipBuilder b("c");
+  const std::vector<float> t = {0.0f, 1.0f};
+  const std::vector<glm::quat> q = {glm::quat(1, 3e-25f, 0, 0), glm::quat(0.9f, 0.1f, -2e-20f, 0)};
+  const std::vector<glm::vec3> v = {glm::vec3(1e-30f, 1e-14f, 2), glm::vec3(0, 0, 0)};
+  b.add_rotation(0, Interpolation::kLinear, t, q);
+  b.add_translation(0, Interpolation::kLinear, t, v);
+  auto clip = std::move(b).build(1);
+  ASSERT_TRUE(clip);
+  EXPECT_EQ(clip->quat_values()[0].x, 0.0f);
+  EXPECT_EQ(clip->quat_values()[1].y, 0.0f);
+  EXPECT_EQ(clip->vec3_values()[0].x, 0.0f);
+  EXPECT_EQ(clip->vec3_values()[0].y, 1e-14f);  // above the threshold: kept
+}
+
 TEST(ClipBuilder, RotationKeysAreNormalised) {
   ClipBuilder b("c");
   const std::vector<float> t = {0.0f};
