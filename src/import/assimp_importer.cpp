@@ -493,7 +493,7 @@ std::optional<Error> import_mesh(const aiScene& scene, const aiMesh& am, int nod
     if (!finite(bone.mOffsetMatrix)) return Error{where + ": bone " + quoted(bone.mName) + " has a non-finite offset matrix"};
     const auto k = static_cast<std::uint16_t>(skin.joints.size());
     skin.joints.push_back(map.joint_of_node[static_cast<std::size_t>(bone_node)]);
-    skin.inverse_bind.push_back(to_glm(bone.mOffsetMatrix));
+    skin.inverse_bind.push_back(flush_tiny(to_glm(bone.mOffsetMatrix)));
     for (unsigned w = 0; w < bone.mNumWeights; ++w) {
       const aiVertexWeight& vw = bone.mWeights[w];
       if (vw.mVertexId >= count) {

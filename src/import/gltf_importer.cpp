@@ -309,7 +309,7 @@ std::optional<Error> import_skins(const tinygltf::Model& model, const NodeMap& m
         for (std::size_t e = 0; e < 16; ++e) {
           if (!std::isfinite((*m)[16 * k + e])) return Error{where + ": inverse bind matrix " + std::to_string(k) + " is not finite"};
         }
-        skin.inverse_bind[k] = glm::make_mat4(&(*m)[16 * k]);
+        skin.inverse_bind[k] = flush_tiny(glm::mat4(glm::make_mat4(&(*m)[16 * k])));
       }
     }
     asset.skins.push_back(std::move(skin));

@@ -21,15 +21,6 @@ std::size_t values_per_key(Interpolation interp) {
   return interp == Interpolation::kCubicSpline ? 3 : 1;
 }
 
-// Key values closer to zero than this are stored as zero. Files carry components like 3e-25 in
-// rotations (exporter noise); their products with each other are subnormal floats, which cost
-// x86 CPUs a hundred cycles per operation and made blending four times slower on the Fox's Run.
-// 1e-15 is far below float precision of any unit-scale value.
-constexpr float kFlushToZero = 1e-15f;
-inline float flushed(float x) { return std::abs(x) < kFlushToZero ? 0.0f : x; }
-inline glm::vec3 flushed(const glm::vec3& v) { return {flushed(v.x), flushed(v.y), flushed(v.z)}; }
-inline glm::quat flushed(const glm::quat& q) { return glm::quat(flushed(q.w), flushed(q.x), flushed(q.y), flushed(q.z)); }
-
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
@@ -119,7 +110,7 @@ void ClipBuilder::add_vec3(TrackTarget target, JointIndex joint, Interpolation i
     first_error_ = "joint " + std::to_string(joint) + " " + target_name(target) + " track " + err;
   }
   add_times(t, times_s);
-  for (const glm::vec3& v : values) clip_.vec3_values_.push_back(flushed(v));
+  for (const glm::vec3& v : values) clip_.vec3_values_.push_back(flush_tiny(v));
   clip_.joint_tracks_.push_back(t);
 }
 
@@ -141,7 +132,7 @@ void ClipBuilder::add_rotation(JointIndex joint, Interpolation interp,
   std::string err = check_keys(times_s, values.size(), values_per_key(interp));
   const std::size_t stride = values_per_key(interp);
   for (std::size_t i = 0; i < values.size(); ++i) {
-    glm::quat q = flushed(values[i]);
+    glm::quat q = flush_tiny(values[i]);
     if (!finite(q)) {
       if (err.empty()) err = "value " + std::to_string(i) + " is not finite";
     } else if (stride == 1 || i % 3 == 1) {
@@ -182,7 +173,7 @@ void ClipBuilder::add_weights(std::uint32_t mesh, std::uint32_t weight_count, In
     first_error_ = "mesh " + std::to_string(mesh) + " weights track " + err;
   }
   clip_.times_.insert(clip_.times_.end(), times_s.begin(), times_s.end());
-  for (float v : values) clip_.weight_values_.push_back(flushed(v));
+  for (float v : values) clip_.weight_values_.push_back(flush_tiny(v));
   clip_.weights_tracks_.push_back(t);
 }
 

@@ -38,6 +38,7 @@ Result<Skeleton> Skeleton::create(std::vector<JointIndex> parents, std::vector<s
   }
   s.parents_ = std::move(parents);
   s.names_ = std::move(names);
+  for (Transform& t : rest_local) t = flush_tiny(t);  // see kFlushToZero
   s.rest_local_ = std::move(rest_local);
   return s;
 }

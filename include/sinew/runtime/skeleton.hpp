@@ -25,6 +25,7 @@ class Skeleton {
   Skeleton() = default;
 
   // Validates and builds. `parents[i]` must be kNoJoint or < i; all spans the same length.
+  // Rest components closer to zero than kFlushToZero are stored as zero.
   static Result<Skeleton> create(std::vector<JointIndex> parents, std::vector<std::string> names,
                                  std::vector<Transform> rest_local);
 
