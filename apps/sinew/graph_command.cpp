@@ -9,19 +9,19 @@
 // frame before it on a copy of the instance, so the run itself is not changed.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "graph_loading.hpp"
+#ifdef SINEW_HAVE_RENDER
+#include "graph_render.hpp"
+#endif
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance.hpp"
-#include "sinew/graph/load.hpp"
 #include "sinew/graph/script.hpp"
 #include "sinew/graph/trace.hpp"
 #include "sinew/runtime/pose_ops.hpp"
@@ -42,36 +42,6 @@ struct GraphRunArgs {
   std::string pose_times;
   std::string render;
 };
-
-Result<std::string> read_text(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Error{file + ": cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// A graph bound to the asset it names. The asset is heap-held: the binding points into it.
-struct LoadedGraph {
-  std::unique_ptr<Asset> asset;
-  std::shared_ptr<const graph::Binding> binding;
-};
-
-Result<LoadedGraph> load_bound_graph(const std::string& graph_file) {
-  auto definition = graph::load_definition(graph_file);
-  if (!definition) return definition.error();
-  auto shared = std::make_shared<const graph::Definition>(std::move(definition).value());
-  if (shared->asset().empty()) return Error{graph_file + ": /asset: the graph names no asset"};
-  const std::filesystem::path asset_path = std::filesystem::path(graph_file).parent_path() / shared->asset();
-  auto asset = import_asset(asset_path);
-  if (!asset) return asset.error();
-  LoadedGraph loaded;
-  loaded.asset = std::make_unique<Asset>(std::move(asset).value());
-  auto binding = graph::Binding::bind(shared, loaded.asset->skeleton, loaded.asset->clips);
-  if (!binding) return binding.error();
-  loaded.binding = std::make_shared<const graph::Binding>(std::move(binding).value());
-  return loaded;
-}
 
 // sinew graph check GRAPH: validates and binds, then prints the expanded graph as one JSON line.
 int check_graph(const std::string& graph_file) {
@@ -188,14 +158,12 @@ class PoseSampler {
 };
 
 int run_graph(const GraphRunArgs& args) {
+#ifndef SINEW_HAVE_RENDER
   if (!args.render.empty()) {
-#ifdef SINEW_HAVE_RENDER
-    return fail(kCommand, "--render is not wired into `graph run` yet; use --trace/--pose-times");
-#else
     return fail(kCommand, "--render needs the renderer, and this sinew was built without it "
                           "(configure with -DSINEW_BUILD_RENDER=ON)");
-#endif
   }
+#endif
   if (!(args.fps > 0.0) || !std::isfinite(args.fps)) return fail(kCommand, "--fps must be a number > 0");
   if (!(args.duration_s >= 0.0) || !std::isfinite(args.duration_s)) {
     return fail(kCommand, "--duration must be a number of seconds >= 0");
@@ -218,12 +186,24 @@ int run_graph(const GraphRunArgs& args) {
 
   graph::Script script;
   if (!args.script.empty()) {
-    auto text = read_text(args.script);
-    if (!text) return fail(kCommand, text.error().message);
-    auto parsed = graph::parse_script(*text, args.script, definition);
+    auto parsed = load_script(args.script, definition);
     if (!parsed) return fail(kCommand, parsed.error().message);
     script = std::move(parsed).value();
   }
+
+#ifdef SINEW_HAVE_RENDER
+  // --render: one picture per frame of the run (up to --duration), the graph's pose each time.
+  std::unique_ptr<GraphFrameRenderer> renderer;
+  std::vector<Transform> render_local(asset.skeleton.joint_count());
+  if (!args.render.empty()) {
+    GraphRenderSpec spec;
+    spec.fps = args.fps;
+    auto opened = GraphFrameRenderer::open(
+        {&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images}, *shared_binding, args.render, spec);
+    if (!opened) return fail(kCommand, opened.error().message);
+    renderer = std::move(opened).value();
+  }
+#endif
 
   graph::Instance instance(shared_binding);
   PoseSampler poses(asset, shared_binding, pose_times);
@@ -242,18 +222,31 @@ int run_graph(const GraphRunArgs& args) {
     poses.at_frame(t, instance);
     const nlohmann::ordered_json line = graph::trace_json(t, instance);
     if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) std::cout << line.dump() << "\n";
+#ifdef SINEW_HAVE_RENDER
+    if (renderer && t <= args.duration_s + kFrameTimeTolerance_s) {
+      instance.evaluate(render_local);
+      if (auto error = renderer->frame(render_local)) return fail(kCommand, args.render + ": " + error->message);
+    }
+#endif
     if (line["state"] != last_state) {
       last_state = line["state"].get<std::string>();
       states.push_back({{"t", t}, {"state", last_state}});
     }
     t_before = t;
   }
+#ifdef SINEW_HAVE_RENDER
+  if (renderer) {
+    if (auto error = renderer->finish()) return fail(kCommand, error->message);
+    std::cerr << "sinew graph run: rendered " << args.render << "\n";
+  }
+#endif
   if (!pose_times.empty()) {
     std::cout << poses.document(args.graph, args.duration_s).dump() << "\n";
   } else if (!args.trace) {
     nlohmann::ordered_json summary;
     summary["frames"] = last_frame + 1;
     summary["states"] = std::move(states);
+    if (!args.render.empty()) summary["render"] = args.render;
     std::cout << summary.dump() << "\n";
   }
   return 0;
@@ -276,7 +269,7 @@ void register_graph(CLI::App& app, int& exit_code) {
   run->add_option("--duration", args->duration_s, "Seconds to run")->required();
   run->add_flag("--trace", args->trace, "Print one JSON line per frame (state, status, transition, params)");
   run->add_option("--pose-times", args->pose_times, "Comma-separated seconds: print the model pose at each");
-  run->add_option("--render", args->render, "Write a GIF/MP4 of the run (needs the renderer)");
+  run->add_option("--render", args->render, "Write the run (frames up to --duration, 640x360) to a GIF, MP4 or PNG folder (needs the renderer)");
   run->callback([args, &exit_code] { exit_code = run_graph(*args); });
 }
 

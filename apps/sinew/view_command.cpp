@@ -1,6 +1,9 @@
 // sinew view FILE [--clip NAME] [--frames N --screenshot PATH] [--fallback-out PATH]: the
 // interactive viewer, or without a display a headless render of the clip to a file.
+// sinew view GRAPH.json [--keys T:KEY,...] [--travel-per-speed X] ...: the same viewer on the
+// graph's character as a keyboard-driven scene actor (view_graph.hpp).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +19,9 @@
 #include "sinew/render/frame_writer.hpp"
 #include "sinew/render/offline_render.hpp"
 #include "sinew/render/viewer.hpp"
+#ifdef SINEW_HAVE_GRAPH_VIEW
+#include "view_graph.hpp"
+#endif
 
 namespace sinew::cli {
 namespace {
@@ -30,7 +36,16 @@ struct ViewArgs {
   std::string size = "1280x720";
   std::string joint;
   std::string fallback_out;
+  std::string keys;               // graphs only
+  double travel_per_speed = 1.0;  // graphs only
 };
+
+// A graph file rather than an asset: by the extension (.json; glTF text files are .gltf).
+bool is_graph_file(const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".json";
+}
 
 bool display_available() {
   const char* x11 = std::getenv("DISPLAY");
@@ -65,6 +80,21 @@ int run_view(const ViewArgs& args) {
     return fail(kCommand, "--size wants WxH in pixels, got '" + args.size + "'");
   }
   if (!args.screenshot.empty() && args.frames <= 0) return fail(kCommand, "--screenshot needs --frames N");
+  if (is_graph_file(args.file)) {
+    if (!args.clip.empty()) return fail(kCommand, "--clip is for asset files; a graph chooses its own clips");
+#ifdef SINEW_HAVE_GRAPH_VIEW
+    render::ViewerOptions options;
+    options.frames = args.frames;
+    options.screenshot = args.screenshot;
+    options.selected_joint = args.joint;
+    options.width_px = width_px;
+    options.height_px = height_px;
+    return run_graph_view({args.file, args.keys, args.travel_per_speed, args.fallback_out}, options);
+#else
+    return fail(kCommand, args.file + ": viewing a graph needs the graph and scene modules, and this sinew was built without them");
+#endif
+  }
+  if (!args.keys.empty()) return fail(kCommand, "--keys is for graph files (.json)");
   auto asset = import_asset(args.file);
   if (!asset) return fail(kCommand, asset.error().message);
   for (const std::string& warning : asset->warnings) std::cerr << "sinew view: warning: " << warning << "\n";
@@ -101,15 +131,28 @@ int run_view(const ViewArgs& args) {
 void register_view(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* command = app.add_subcommand(
-      "view", "Open a window on a character: clips, time line, skeleton, joint transforms");
-  command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file")->required()->check(CLI::ExistingFile);
+      "view",
+      "Open a window on a character: clips, time line, skeleton, joint transforms.\n"
+      "Given an animation graph (a .json file, docs/graph-format.md) it opens the graph's character as a\n"
+      "keyboard-driven actor instead: W/S or Up/Down walk and brake, A/D or Left/Right turn, Shift runs,\n"
+      "Space jumps, 1/2 wave/punch; the panel shows the state machine live and edits the parameters.\n"
+      "With --frames N it prints 'state: NAME', 'speed: M/S' and 'states: NAME@T ...' when it ends.");
+  command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file, or a graph .json")->required()->check(CLI::ExistingFile);
   command->add_option("--clip", args->clip, "clip name or #N to start with");
   command->add_option("--frames", args->frames, "run N frames at 1/60 s steps, then exit")->check(CLI::Range(1, 1000000));
   command->add_option("--screenshot", args->screenshot, "PNG of the last frame (with --frames)");
   command->add_option("--size", args->size, "window WxH in pixels (default 1280x720)");
   command->add_option("--joint", args->joint, "joint to select in the tree at start");
   command->add_option("--fallback-out", args->fallback_out,
-                      "without a display, render the clip headless to this PNG/GIF/MP4/folder instead");
+                      "without a display, render the clip (a graph: the driven run) headless to this "
+                      "PNG/GIF/MP4/folder instead");
+  command->add_option("--keys", args->keys,
+                      "graphs: keys held by script, 'T:KEY' presses and 'T:-KEY' releases at T seconds, "
+                      "comma-separated; KEY is W A S D UP DOWN LEFT RIGHT SHIFT SPACE 1 2 "
+                      "(e.g. --frames 150 --keys 0.1:W,1:SHIFT)");
+  command->add_option("--travel-per-speed", args->travel_per_speed,
+                      "graphs: world units the actor moves per m/s of speed (default 1; about 2.2 keeps "
+                      "RobotExpressive's walking feet planted)");
   command->callback([args, &exit_code] { exit_code = run_view(*args); });
 }
 

@@ -1,0 +1,127 @@
+#include "graph_render.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "sinew/render/camera.hpp"
+#include "sinew/render/context.hpp"
+#include "sinew/render/debug_draw.hpp"
+#include "sinew/render/frame_writer.hpp"
+#include "sinew/render/framing.hpp"
+#include "sinew/render/gl_debug.hpp"
+#include "sinew/render/offscreen_target.hpp"
+#include "sinew/render/pose_evaluator.hpp"
+#include "sinew/render/renderer.hpp"
+
+namespace sinew::cli {
+namespace {
+
+// A grid on the ground under the character that stays put in the world (lines snapped to the
+// spacing), so a character walking away is seen to move over it while the camera follows.
+void add_world_grid(render::DebugDraw& debug, const render::Bounds& model_bounds, const glm::vec3& position) {
+  if (model_bounds.empty()) return;
+  const glm::vec3 size = model_bounds.size();
+  const float extent = std::max({size.x, size.z, size.y * 0.5f});
+  const float raw = std::max(extent / 5.0f, 1e-6f);  // about a fifth of the character's size
+  const float decade = std::pow(10.0f, std::floor(std::log10(raw)));
+  const float mantissa = raw / decade;
+  const float spacing = decade * (mantissa < 2.0f ? 1.0f : mantissa < 5.0f ? 2.0f : 5.0f);
+  const glm::vec3 center = model_bounds.center() + position;
+  const glm::vec3 snapped(std::round(center.x / spacing) * spacing, 0.0f, std::round(center.z / spacing) * spacing);
+  render::add_grid(debug, snapped, 2.0f * extent, spacing, model_bounds.min.y + position.y);
+}
+
+}  // namespace
+
+// Members in construction order: the context first, so it is destroyed last (the GL objects of
+// the others are deleted on it).
+struct GraphFrameRenderer::State {
+  render::HeadlessContext context;
+  render::Renderer renderer;
+  render::OffscreenTarget target;
+  render::RenderModel model;
+  render::FrameWriter writer;
+  render::ModelDesc desc;
+  render::PoseEvaluator pose;
+  render::OrbitCamera camera;
+  render::Bounds bounds;  // model space, every clip of the graph
+  render::DebugDraw debug;
+  GraphRenderSpec spec;
+  std::filesystem::path out;
+  std::size_t errors_before = 0;
+};
+
+GraphFrameRenderer::GraphFrameRenderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
+GraphFrameRenderer::~GraphFrameRenderer() = default;
+
+Result<std::unique_ptr<GraphFrameRenderer>> GraphFrameRenderer::open(const render::ModelDesc& model,
+                                                                     const graph::Binding& binding,
+                                                                     const std::filesystem::path& out,
+                                                                     const GraphRenderSpec& spec) {
+  if (model.skeleton == nullptr) return Error{"rendering needs a skeleton"};
+  if (spec.width_px <= 0 || spec.height_px <= 0 || !(spec.fps > 0.0)) return Error{"rendering needs a size and fps > 0"};
+  const render::FrameFormat format = render::frame_format_for(out);
+  if (format == render::FrameFormat::kPng) {
+    return Error{out.string() + ": a graph run is many frames: write a .gif, .mp4 or a folder, not a .png"};
+  }
+  auto context = render::HeadlessContext::create();
+  if (!context) return context.error();
+  const std::size_t errors_before = render::gl_error_count();
+  auto renderer = render::Renderer::create();
+  if (!renderer) return renderer.error();
+  auto target = render::OffscreenTarget::create(spec.width_px, spec.height_px);
+  if (!target) return target.error();
+  render::RenderModel render_model = renderer->upload(model);
+  auto writer = render::FrameWriter::open(out, format, spec.width_px, spec.height_px, spec.fps);
+  if (!writer) return writer.error();
+
+  render::Bounds bounds;
+  for (std::size_t c = 0; c < binding.definition().clips().size(); ++c) {
+    bounds.extend(render::animated_bounds(model, &binding.clip(c)));
+  }
+  if (bounds.empty()) bounds = render::animated_bounds(model, nullptr);
+  const float aspect = static_cast<float>(spec.width_px) / static_cast<float>(spec.height_px);
+  auto state = std::unique_ptr<State>(new State{std::move(context).value(), std::move(renderer).value(),
+                                                std::move(target).value(), std::move(render_model),
+                                                std::move(writer).value(), model,
+                                                render::PoseEvaluator(*model.skeleton),
+                                                render::frame_bounds(bounds, aspect), bounds, {}, spec, out,
+                                                errors_before});
+  return std::unique_ptr<GraphFrameRenderer>(new GraphFrameRenderer(std::move(state)));
+}
+
+std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local, const glm::mat4& world_from_model) {
+  State& s = *state_;
+  s.pose.set_local(local);
+  const float aspect = static_cast<float>(s.spec.width_px) / static_cast<float>(s.spec.height_px);
+  render::OrbitCamera camera = s.camera;
+  camera.target_world += glm::vec3(world_from_model[3]);
+  s.target.bind();
+  s.renderer.begin_frame(s.spec.width_px, s.spec.height_px, camera.clip_from_world(aspect));
+  s.debug.clear();
+  add_world_grid(s.debug, s.bounds, glm::vec3(world_from_model[3]));
+  s.renderer.draw_debug(s.debug, false, 1.5f);
+  s.renderer.draw_model(s.model, s.pose.model_from_joint(), world_from_model);
+  if (!render::has_vertices(s.desc)) {
+    s.debug.clear();
+    render::add_skeleton(s.debug, *s.desc.skeleton, s.pose.model_from_joint(), world_from_model);
+    s.renderer.draw_debug(s.debug, true, std::max(2.0f, static_cast<float>(s.spec.height_px) / 300.0f),
+                          std::max(6.0f, static_cast<float>(s.spec.height_px) / 100.0f));
+  }
+  return s.writer.write(s.target.read_pixels());
+}
+
+std::optional<Error> GraphFrameRenderer::finish() {
+  State& s = *state_;
+  if (auto error = s.writer.finish()) return error;
+  render::check_gl_errors("rendering the graph");
+  if (render::gl_error_count() > s.errors_before) {
+    return Error{std::to_string(render::gl_error_count() - s.errors_before) + " GL errors while rendering to " +
+                 s.out.string()};
+  }
+  return std::nullopt;
+}
+
+}  // namespace sinew::cli

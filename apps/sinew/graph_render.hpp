@@ -1,0 +1,53 @@
+// Rendering an animation graph's run headless, one frame per graph frame: `sinew graph run
+// --render OUT`. render_offline (sinew/render/offline_render.hpp) plays a clip; a graph pose
+// comes from Instance::evaluate, so this drives the same render pieces (HeadlessContext,
+// Renderer, OffscreenTarget, FrameWriter, framing) with a pose per frame instead.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+
+#include <glm/mat4x4.hpp>
+
+#include "sinew/graph/binding.hpp"
+#include "sinew/render/model_desc.hpp"
+#include "sinew/runtime/result.hpp"
+#include "sinew/runtime/transform.hpp"
+
+namespace sinew::cli {
+
+struct GraphRenderSpec {
+  int width_px = 640;
+  int height_px = 360;
+  double fps = 30.0;
+};
+
+class GraphFrameRenderer {
+ public:
+  // Makes a headless context and opens `out` (.gif, .mp4, a folder of PNGs; format by
+  // render::frame_format_for). The camera is framed once on every clip the graph plays, so the
+  // character stays in view whatever state it is in.
+  static Result<std::unique_ptr<GraphFrameRenderer>> open(const render::ModelDesc& model,
+                                                          const graph::Binding& binding,
+                                                          const std::filesystem::path& out,
+                                                          const GraphRenderSpec& spec);
+  ~GraphFrameRenderer();
+  GraphFrameRenderer(const GraphFrameRenderer&) = delete;
+  GraphFrameRenderer& operator=(const GraphFrameRenderer&) = delete;
+
+  // Draws and writes one frame of the character in `local` (parent space, one per joint), placed
+  // by `world_from_model`; the camera and the grid follow its translation.
+  [[nodiscard]] std::optional<Error> frame(std::span<const Transform> local,
+                                           const glm::mat4& world_from_model = glm::mat4(1.0f));
+  // Finishes the file (waits for ffmpeg); fails on GL errors seen while rendering.
+  [[nodiscard]] std::optional<Error> finish();
+
+ private:
+  struct State;
+  explicit GraphFrameRenderer(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace sinew::cli
