@@ -87,7 +87,7 @@ Result<std::unique_ptr<GraphFrameRenderer>> GraphFrameRenderer::open(const rende
                                                 std::move(target).value(), std::move(render_model),
                                                 std::move(writer).value(), model,
                                                 render::PoseEvaluator(*model.skeleton),
-                                                render::frame_bounds(bounds, aspect), bounds, {}, spec, out,
+                                                render::frame_bounds(bounds, aspect, 30.0f, 15.0f, 1.0f), bounds, {}, spec, out,
                                                 errors_before});
   return std::unique_ptr<GraphFrameRenderer>(new GraphFrameRenderer(std::move(state)));
 }

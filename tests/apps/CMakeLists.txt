@@ -8,3 +8,9 @@ sinew_add_test(golden_pose_test SOURCES golden_pose_test.cpp LIBS sinew_test_cli
 sinew_add_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS sinew_test_cli)
 add_dependencies(golden_pose_test sinew)
 add_dependencies(cli_errors_test sinew)
+
+# `sinew view GRAPH.json` under Xvfb and `sinew graph run --render` (run_program from tests/render).
+if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene AND TARGET sinew_render_test_run)
+  sinew_add_test(view_graph_test SOURCES view_graph_test.cpp LIBS sinew_render_test_run sinew::render)
+  add_dependencies(view_graph_test sinew)
+endif()
