@@ -200,7 +200,7 @@ int run_graph(const GraphRunArgs& args) {
     spec.fps = args.fps;
     auto opened = GraphFrameRenderer::open(
         {&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images}, *shared_binding, args.render, spec);
-    if (!opened) return fail(kCommand, opened.error().message);
+    if (!opened) return fail(kCommand, "--render " + args.render + ": " + opened.error().message);
     renderer = std::move(opened).value();
   }
 #endif

@@ -121,7 +121,7 @@ const ImVec4 kFadingColor{0.95f, 0.8f, 0.35f, 1.0f};
 const ImVec4 kIdleColor{0.6f, 0.6f, 0.6f, 1.0f};
 
 // The character actor and what the viewer's driver does with it each frame. Everything is sized
-// at construction: update() and panel() allocate nothing.
+// by spawn(): update() and panel() allocate nothing.
 class GraphViewDriver {
  public:
   // Spawns the character into the driver's own world. Errors come from spawn_character.
@@ -194,7 +194,7 @@ class GraphViewDriver {
                 robot_.input->jumps_fired());
     if (root_machine_ != graph::kNoIndex) {
       ImGui::Separator();
-      draw_machine(root_machine_, 0);
+      draw_machine(root_machine_, 0, 1.0f);
     }
     ImGui::Separator();
     draw_parameters();
@@ -224,9 +224,10 @@ class GraphViewDriver {
     std::uint32_t state;
   };
 
-  // Every state of machine `machine_index`, the current one highlighted, weights as bars; nested
+  // Every state of machine `machine_index`, the current one highlighted, weights as bars (shares
+  // of the graph's output: a nested machine's are scaled by its state's weight above); nested
   // machines below their state; then the active transition, the status and the times.
-  void draw_machine(std::uint32_t machine_index, int depth) {
+  void draw_machine(std::uint32_t machine_index, int depth, float share) {
     const graph::Instance& instance = robot_.animation->instance();
     const graph::Definition& def = instance.definition();
     const graph::MachineNode& machine = def.machines()[machine_index];
@@ -238,7 +239,8 @@ class GraphViewDriver {
       const graph::StateNode& state = def.state(machine, s);
       float weight = s == rt.current ? rt.weight : 0.0f;
       if (fading && (rt.play_source == s || (rt.snapshot_is_from_state && rt.from == s))) weight += 1.0f - rt.weight;
-      const bool current = s == rt.current;
+      weight *= share;
+      const bool current = s == rt.current && share > 0.0f;
       ImGui::ProgressBar(weight, ImVec2(60.0f, 0.0f), "");
       ImGui::SameLine();
       ImGui::TextColored(current ? kCurrentColor : (weight > 0.0f ? kFadingColor : kIdleColor), "%s %s",
@@ -250,7 +252,7 @@ class GraphViewDriver {
         ImGui::TextDisabled("blend '%s' %.2f", blend.name.c_str(), static_cast<double>(instance.blend_weight(node.index)));
       } else if (node.kind == graph::NodeKind::kMachine && depth < kMaxDepth) {
         ImGui::Indent();
-        draw_machine(node.index, depth + 1);
+        draw_machine(node.index, depth + 1, weight);
         ImGui::Unindent();
       }
     }
@@ -393,21 +395,15 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
   };
   scene.driver.panel = [d] { d->panel(); };
 
-  int exit_code = 0;
-  const bool display = display_available();
-  if (display || args.fallback_out.empty()) {
+  if (display_available() || args.fallback_out.empty()) {
     auto result = render::run_viewer(scene, options);
-    if (!result && args.fallback_out.empty()) return fail(kCommand, result.error().message);
-    if (result) {
-      exit_code = *result;
-    } else {
-      std::cerr << "sinew view: " << result.error().message << "; rendering to " << args.fallback_out << " instead\n";
-    }
     if (result) {
       print_summary(*driver);
       if (!options.screenshot.empty()) std::cout << options.screenshot.string() << "\n";
-      return exit_code;
+      return *result;
     }
+    if (args.fallback_out.empty()) return fail(kCommand, result.error().message);
+    std::cerr << "sinew view: " << result.error().message << "; rendering to " << args.fallback_out << " instead\n";
   } else {
     std::cerr << "sinew view: no display (DISPLAY and WAYLAND_DISPLAY unset); rendering to " << args.fallback_out
               << " instead\n";

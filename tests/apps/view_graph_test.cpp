@@ -193,6 +193,7 @@ TEST(GraphRunRender, APngIsRefusedForAManyFrameRun) {
   const fs::path png = fs::path(::testing::TempDir()) / "sinew_graph_run_render.png";
   const ProgramResult result = run_sinew({"graph", "run", kGraph, "--duration", "1", "--render", png.string()});
   EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("--render " + png.string() + ": "), std::string::npos) << result.err;
   EXPECT_NE(result.err.find(".gif, .mp4 or a folder"), std::string::npos) << result.err;
 }
 

@@ -252,7 +252,9 @@ TEST(GraphRun, ScriptErrorsAndRenderWithoutRenderer) {
   CliRun run = run_sinew("graph run " + kGraph + " --script " + script + " --fps 30 --duration 1");
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find(script + ": /events/0/set/sped: unknown parameter 'sped'"), std::string::npos) << run.err;
-  run = run_sinew("graph run " + kGraph + " --fps 30 --duration 1 --render out.gif");
+  // A .png is refused with a message naming --render, with or without the renderer (with it, a
+  // .gif works: tests/apps/view_graph_test.cpp).
+  run = run_sinew("graph run " + kGraph + " --fps 30 --duration 1 --render out.png");
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find("--render"), std::string::npos) << run.err;
 }
