@@ -190,8 +190,8 @@ class GraphViewDriver {
     } else {
       ImGui::TextDisabled("(keys off: the actor moves at the speed parameter)");
     }
-    ImGui::Text("t %.2f s   speed %.2f m/s   jumps %zu", world_.time_s(), robot_.input->speed_mps(),
-                robot_.input->jumps_fired());
+    const double speed = speed_param_ ? robot_.animation->instance().param(*speed_param_) : 0.0;
+    ImGui::Text("t %.2f s   speed %.2f m/s   jumps %zu", world_.time_s(), speed, robot_.input->jumps_fired());
     if (root_machine_ != graph::kNoIndex) {
       ImGui::Separator();
       draw_machine(root_machine_, 0, 1.0f);
@@ -200,7 +200,6 @@ class GraphViewDriver {
     draw_parameters();
   }
 
-  scene::World& world() { return world_; }
   const scene::Character& robot() const { return robot_; }
 
   // "idle@0 walk@0.517 ..." (root machine states entered, world seconds); "" without a machine.
@@ -283,6 +282,7 @@ class GraphViewDriver {
     graph::Instance& instance = robot_.animation->instance();
     const auto params = instance.definition().parameters();
     ImGui::TextUnformatted("parameters");
+    ImGui::PushID("parameters");  // the viewer's own "speed" slider is in the same window
     for (std::size_t i = 0; i < params.size(); ++i) {
       const graph::ParamDesc& p = params[i];
       const auto index = static_cast<graph::ParamIndex>(i);
@@ -310,6 +310,7 @@ class GraphViewDriver {
           break;
       }
     }
+    ImGui::PopID();
   }
 
   scene::World world_;
