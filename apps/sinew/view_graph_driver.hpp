@@ -49,18 +49,20 @@ struct NamedKey {
   std::string_view name;
   int glfw_key;
 };
-inline constexpr std::array<NamedKey, 12> kNamedKeys{{{"W", GLFW_KEY_W},
-                                               {"A", GLFW_KEY_A},
-                                               {"S", GLFW_KEY_S},
-                                               {"D", GLFW_KEY_D},
-                                               {"UP", GLFW_KEY_UP},
-                                               {"DOWN", GLFW_KEY_DOWN},
-                                               {"LEFT", GLFW_KEY_LEFT},
-                                               {"RIGHT", GLFW_KEY_RIGHT},
-                                               {"SHIFT", GLFW_KEY_LEFT_SHIFT},
-                                               {"SPACE", GLFW_KEY_SPACE},
-                                               {"1", GLFW_KEY_1},
-                                               {"2", GLFW_KEY_2}}};
+inline constexpr std::array<NamedKey, 12> kNamedKeys{{
+    {"W", GLFW_KEY_W},
+    {"A", GLFW_KEY_A},
+    {"S", GLFW_KEY_S},
+    {"D", GLFW_KEY_D},
+    {"UP", GLFW_KEY_UP},
+    {"DOWN", GLFW_KEY_DOWN},
+    {"LEFT", GLFW_KEY_LEFT},
+    {"RIGHT", GLFW_KEY_RIGHT},
+    {"SHIFT", GLFW_KEY_LEFT_SHIFT},
+    {"SPACE", GLFW_KEY_SPACE},
+    {"1", GLFW_KEY_1},
+    {"2", GLFW_KEY_2},
+}};
 
 struct KeyEvent {
   double t_s = 0.0;
