@@ -1,5 +1,6 @@
 #include "cli_util.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -32,9 +33,12 @@ Result<std::vector<double>> parse_time_list(std::string_view text) {
 ReportedJoints reported_joints(const Asset& asset, bool all_nodes) {
   const Skeleton& s = asset.skeleton;
   ReportedJoints r;
+  // A file without skins (BVH, a skeleton-only FBX) reports its whole skeleton.
+  const bool any_skin_joint = std::find(asset.is_skin_joint.begin(), asset.is_skin_joint.end(), true) != asset.is_skin_joint.end();
+  const bool report_all = all_nodes || !any_skin_joint;
   std::vector<int> report_index(s.joint_count(), -1);
   for (std::size_t j = 0; j < s.joint_count(); ++j) {
-    if (!all_nodes && !asset.is_skin_joint[j]) continue;
+    if (!report_all && !asset.is_skin_joint[j]) continue;
     int parent = -1;
     for (JointIndex p = s.parents()[j]; p != kNoJoint; p = s.parents()[static_cast<std::size_t>(p)]) {
       if (report_index[static_cast<std::size_t>(p)] >= 0) {

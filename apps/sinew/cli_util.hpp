@@ -16,7 +16,7 @@ namespace sinew::cli {
 Result<std::vector<double>> parse_time_list(std::string_view text);
 
 // The joints `sinew pose` reports (shared/golden/CONTRACT.md): the skins' joints, or every joint
-// with --all-nodes; parent = nearest reported ancestor or -1.
+// with --all-nodes or when the file has no skin; parent = nearest reported ancestor or -1.
 struct ReportedJoints {
   std::vector<JointIndex> joints;  // skeleton joint per reported joint
   std::vector<int> parents;        // index into `joints`, or -1

@@ -155,6 +155,22 @@ TEST_F(CliErrors, GarbageNonGltf) {
   expect_pose_error(write("garbage.fbx", std::vector<char>(4096, '\x7f')), "Assimp");
 }
 
+TEST(CliPose, FilesWithoutSkinsReportTheirWholeSkeleton) {
+  // pirouette.bvh: 43 joints + 14 end sites, no skin; the root "hip" is at the frame's position.
+  const CliResult r = run_sinew({"pose", std::string(SINEW_ASSETS_DIR) + "/Pirouette/pirouette.bvh", "--clip", "#0",
+                                 "--time", "0", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["joints"].size(), 57u);
+  bool has_hip = false;
+  for (const auto& j : doc["joints"]) {
+    has_hip = has_hip || j["name"] == "hip";
+    EXPECT_TRUE(j["node"].is_null());
+  }
+  EXPECT_TRUE(has_hip);
+  EXPECT_EQ(doc["samples"][0]["model"].size(), 57u);
+}
+
 TEST_F(CliErrors, HelpOnEverySubcommand) {
   for (const char* sub : {"inspect", "pose", "bench"}) {
     const CliResult r = run_sinew({sub, "--help"});
