@@ -19,6 +19,12 @@ function(sinew_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Runs the `sinew` program built alongside (tests of the command line, any module).
+add_library(sinew_test_run STATIC support/run_program.cpp)
+target_compile_definitions(sinew_test_run PUBLIC SINEW_CLI="$<TARGET_FILE:sinew>")
+target_include_directories(sinew_test_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+sinew_set_warnings(sinew_test_run)
+
 # Each test folder is added when its module is part of this build.
 foreach(dir runtime import graph render scene apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND

@@ -1,6 +1,5 @@
-add_library(sinew_test_cli STATIC pose_compare.cpp run_cli.cpp)
-target_link_libraries(sinew_test_cli PUBLIC nlohmann_json::nlohmann_json)
-target_compile_definitions(sinew_test_cli PUBLIC SINEW_CLI="$<TARGET_FILE:sinew>")
+add_library(sinew_test_cli STATIC pose_compare.cpp)
+target_link_libraries(sinew_test_cli PUBLIC nlohmann_json::nlohmann_json sinew_test_run)
 target_include_directories(sinew_test_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 sinew_set_warnings(sinew_test_cli)
 
@@ -9,9 +8,9 @@ sinew_add_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS sinew_test_cli)
 add_dependencies(golden_pose_test sinew)
 add_dependencies(cli_errors_test sinew)
 
-# `sinew view GRAPH.json` under Xvfb and `sinew graph run --render` (run_program from tests/render).
-if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene AND TARGET sinew_render_test_run)
-  sinew_add_test(view_graph_test SOURCES view_graph_test.cpp LIBS sinew_render_test_run sinew::render)
+# `sinew view GRAPH.json` under Xvfb and `sinew graph run --render` (tests/support/run_program).
+if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene )
+  sinew_add_test(view_graph_test SOURCES view_graph_test.cpp LIBS sinew_test_run sinew::render)
   add_dependencies(view_graph_test sinew)
   # The view command's driver (apps/sinew/view_graph_driver.cpp) compiled in, allocations counted.
   sinew_add_test(view_graph_alloc_test

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "mini_gltf.hpp"
-#include "run_cli.hpp"
+#include "run_program.hpp"
 
 namespace sinew::test {
 namespace {
@@ -26,7 +26,7 @@ class CliErrors : public testing::Test {
   // `sinew pose` on `file` must fail, naming the file and containing `what`.
   void expect_pose_error(const fs::path& file, const std::string& what, const std::string& clip = "#0",
                          const std::string& times = "0.5") {
-    const CliResult r = run_sinew({"pose", file.string(), "--clip", clip, "--time", times, "--json"});
+    const ProgramResult r = run_sinew({"pose", file.string(), "--clip", clip, "--time", times, "--json"});
     EXPECT_NE(r.exit_code, 0) << r.out;
     EXPECT_LT(r.exit_code, 128) << "crashed: " << r.err;
     EXPECT_TRUE(r.out.empty()) << "printed a pose despite the error: " << r.out.substr(0, 200);
@@ -49,7 +49,7 @@ class CliErrors : public testing::Test {
 
 TEST_F(CliErrors, GoodMiniFileWorks) {
   const fs::path p = two_joint_skin().write_gltf(dir_ / "good.gltf");
-  const CliResult r = run_sinew({"pose", p.string(), "--clip", "Bend", "--time", "0.5", "--json"});
+  const ProgramResult r = run_sinew({"pose", p.string(), "--clip", "Bend", "--time", "0.5", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"Bend\""), std::string::npos);
 }
@@ -125,7 +125,7 @@ TEST_F(CliErrors, JointIndexOutOfSkin) {
   const std::size_t offset = g.json()["bufferViews"][static_cast<std::size_t>(g.json()["accessors"][joints]["bufferView"])]["byteOffset"];
   g.blob()[offset + 4] = 7;  // vertex 1, weight 1
   const fs::path p = g.write_gltf(dir_ / "joint.gltf");
-  const CliResult r = run_sinew({"pose", p.string(), "--clip", "Bend", "--time", "0", "--json", "--vertices"});
+  const ProgramResult r = run_sinew({"pose", p.string(), "--clip", "Bend", "--time", "0", "--json", "--vertices"});
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("joint 7"), std::string::npos) << r.err;
 }
@@ -145,7 +145,7 @@ TEST_F(CliErrors, UnknownClip) {
 TEST_F(CliErrors, MalformedTimes) {
   const fs::path p = two_joint_skin().write_gltf(dir_ / "times.gltf");
   for (const char* bad : {"abc", "0,,1", "1;2", "nan", "inf", "", "0.5,"}) {
-    const CliResult r = run_sinew({"pose", p.string(), "--clip", "Bend", "--time", bad, "--json"});
+    const ProgramResult r = run_sinew({"pose", p.string(), "--clip", "Bend", "--time", bad, "--json"});
     EXPECT_NE(r.exit_code, 0) << bad;
     EXPECT_NE(r.err.find("--time"), std::string::npos) << bad << ": " << r.err;
   }
@@ -157,7 +157,7 @@ TEST_F(CliErrors, GarbageNonGltf) {
 
 TEST(CliPose, FilesWithoutSkinsReportTheirWholeSkeleton) {
   // pirouette.bvh: 43 joints + 14 end sites, no skin; the root "hip" is at the frame's position.
-  const CliResult r = run_sinew({"pose", std::string(SINEW_ASSETS_DIR) + "/Pirouette/pirouette.bvh", "--clip", "#0",
+  const ProgramResult r = run_sinew({"pose", std::string(SINEW_ASSETS_DIR) + "/Pirouette/pirouette.bvh", "--clip", "#0",
                                  "--time", "0", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
@@ -173,7 +173,7 @@ TEST(CliPose, FilesWithoutSkinsReportTheirWholeSkeleton) {
 
 TEST_F(CliErrors, HelpOnEverySubcommand) {
   for (const char* sub : {"inspect", "pose", "bench"}) {
-    const CliResult r = run_sinew({sub, "--help"});
+    const ProgramResult r = run_sinew({sub, "--help"});
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
   }

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "pose_compare.hpp"
-#include "run_cli.hpp"
+#include "run_program.hpp"
 
 namespace sinew::test {
 namespace {
@@ -57,7 +57,7 @@ TEST_P(GoldenPose, MatchesReference) {
                                    "--time", time_list(c.times), "--json"};
   args.insert(args.end(), c.flags.begin(), c.flags.end());
   if (c.vertices) args.push_back("--vertices");
-  const CliResult r = run_sinew(args);
+  const ProgramResult r = run_sinew(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto actual = nlohmann::json::parse(r.out);
   const auto expected = read_json(std::string(SINEW_TEST_DATA_DIR) + "/golden/" + c.expected_file);

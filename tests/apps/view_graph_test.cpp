@@ -19,9 +19,6 @@ namespace sinew::test {
 namespace {
 
 namespace fs = std::filesystem;
-using render::test::ProgramResult;
-using render::test::run_program;
-using render::test::run_sinew;
 
 const std::string kGraph = std::string(SINEW_SOURCE_DIR) + "/examples/robot-locomotion.json";
 constexpr int kPanelRight = 460;  // the panel covers about the left 450 pixels

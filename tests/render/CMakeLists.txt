@@ -7,13 +7,9 @@ sinew_add_test(render_units_test SOURCES render_units_test.cpp LIBS sinew_render
 sinew_add_test(renderer_test SOURCES renderer_test.cpp LIBS sinew_render_test_support)
 
 # Tests of the `sinew` program: headless renders of the shared assets, and the viewer under Xvfb.
-add_library(sinew_render_test_run STATIC run_program.cpp)
-target_compile_definitions(sinew_render_test_run PUBLIC SINEW_CLI="$<TARGET_FILE:sinew>")
-target_include_directories(sinew_render_test_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-sinew_set_warnings(sinew_render_test_run)
 sinew_add_test(render_command_test SOURCES render_command_test.cpp
-  LIBS sinew_render_test_run sinew::render nlohmann_json::nlohmann_json)
-sinew_add_test(view_command_test SOURCES view_command_test.cpp LIBS sinew_render_test_run sinew::render)
+  LIBS sinew_test_run sinew::render nlohmann_json::nlohmann_json)
+sinew_add_test(view_command_test SOURCES view_command_test.cpp LIBS sinew_test_run sinew::render)
 add_dependencies(render_command_test sinew)
 add_dependencies(view_command_test sinew)
-sinew_add_test(viewer_driver_test SOURCES viewer_driver_test.cpp LIBS sinew_render_test_run sinew_render_test_support)
+sinew_add_test(viewer_driver_test SOURCES viewer_driver_test.cpp LIBS sinew_test_run sinew_render_test_support)

@@ -19,6 +19,10 @@
 namespace sinew::render::test {
 namespace {
 
+using sinew::test::ProgramResult;
+using sinew::test::run_program;
+using sinew::test::run_sinew;
+
 namespace fs = std::filesystem;
 
 // GPU vs CPU skinning (issue contract): <= 0.5% of pixels differ by more than 1 per channel.

@@ -11,6 +11,10 @@
 namespace sinew::render::test {
 namespace {
 
+using sinew::test::ProgramResult;
+using sinew::test::run_program;
+using sinew::test::run_sinew;
+
 namespace fs = std::filesystem;
 
 // Fox fur: strong orange, as the lit shader draws it.

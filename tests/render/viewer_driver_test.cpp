@@ -16,6 +16,10 @@
 namespace sinew::render::test {
 namespace {
 
+using sinew::test::ProgramResult;
+using sinew::test::run_program;
+using sinew::test::run_sinew;
+
 namespace fs = std::filesystem;
 
 constexpr const char* kChildMarker = "SINEW_VIEWER_DRIVER_CHILD";

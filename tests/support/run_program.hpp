@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace sinew::render::test {
+namespace sinew::test {
 
 struct ProgramResult {
   int exit_code = -1;
@@ -15,7 +15,7 @@ struct ProgramResult {
 // argv[0] is the program. The child runs without DISPLAY unless `keep_display`.
 ProgramResult run_program(const std::vector<std::string>& argv, bool keep_display = false);
 
-// `sinew` built with the tests, with `args`.
+// `sinew` built with the tests (SINEW_CLI), with `args`; no DISPLAY.
 ProgramResult run_sinew(const std::vector<std::string>& args);
 
-}  // namespace sinew::render::test
+}  // namespace sinew::test

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace sinew::render::test {
+namespace sinew::test {
 namespace {
 
 std::string slurp_and_remove(const char* path) {
@@ -22,8 +22,8 @@ std::string slurp_and_remove(const char* path) {
 }  // namespace
 
 ProgramResult run_program(const std::vector<std::string>& argv, bool keep_display) {
-  char out_path[] = "/tmp/sinew-render-test-out-XXXXXX";
-  char err_path[] = "/tmp/sinew-render-test-err-XXXXXX";
+  char out_path[] = "/tmp/sinew-test-out-XXXXXX";
+  char err_path[] = "/tmp/sinew-test-err-XXXXXX";
   const int out_fd = mkstemp(out_path);
   const int err_fd = mkstemp(err_path);
   const pid_t pid = fork();
@@ -55,4 +55,4 @@ ProgramResult run_sinew(const std::vector<std::string>& args) {
   return run_program(argv);
 }
 
-}  // namespace sinew::render::test
+}  // namespace sinew::test
