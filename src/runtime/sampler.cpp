@@ -35,6 +35,23 @@ constexpr SlerpCoefficients kSlerp = make_slerp_coefficients();
 constexpr float kSeriesMinCos = 0.5f;
 // Above this cosine (cos 15 degrees: rotations up to 30 degrees apart) three terms suffice.
 constexpr float kShortSeriesMinCos = 0.9659258f;
+// Above this cosine (cos 30 degrees: rotations up to 60 degrees apart) five terms suffice.
+constexpr float kMidSeriesMinCos = 0.8660254f;
+
+// The first N terms of the series (no end correction) for both weights: wa for (1 - t), wb for t.
+template <int N>
+inline void series_weights(float t, float x_minus_1, float& wa, float& wb) {
+  const float ta = 1.0f - t, ta2 = ta * ta, tb2 = t * t;
+  float ca = 0.0f, cb = 0.0f;
+  for (int i = N; i >= 1; --i) {
+    const float fi = static_cast<float>(i);
+    const float u = 1.0f / (fi * (2.0f * fi + 1.0f)), v = fi / (2.0f * fi + 1.0f);
+    ca = (u * ta2 - v) * x_minus_1 * (1.0f + ca);
+    cb = (u * tb2 - v) * x_minus_1 * (1.0f + cb);
+  }
+  wa = ta * (1.0f + ca);
+  wb = t * (1.0f + cb);
+}
 
 // Finds k with times[k] <= t < times[k + 1], starting from the cached k. Expects
 // times[0] <= t < times[n - 1], n >= 2.
@@ -126,20 +143,19 @@ inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) 
   float wa, wb;
   if (cos_theta >= kShortSeriesMinCos) {
     // Keys up to 30 degrees apart (nearly every pair of neighbouring keys): three terms of the
-    // series are exact to 1e-8.
-    const float x_minus_1 = cos_theta - 1.0f;
-    const float ta = 1.0f - t, ta2 = ta * ta, tb2 = t * t;
-    constexpr float u1 = 1.0f / 3.0f, v1 = 1.0f / 3.0f, u2 = 1.0f / 10.0f, v2 = 2.0f / 5.0f;
-    constexpr float u3 = 1.0f / 21.0f, v3 = 3.0f / 7.0f;
-    float ca = (u3 * ta2 - v3) * x_minus_1;
-    float cb = (u3 * tb2 - v3) * x_minus_1;
-    ca = (u2 * ta2 - v2) * x_minus_1 * (1.0f + ca);
-    cb = (u2 * tb2 - v2) * x_minus_1 * (1.0f + cb);
-    ca = (u1 * ta2 - v1) * x_minus_1 * (1.0f + ca);
-    cb = (u1 * tb2 - v1) * x_minus_1 * (1.0f + cb);
-    // Unit length to float rounding already: no renormalisation needed.
+    // series are exact to 1e-8. The result is unit length to float rounding: no renormalising.
+    float wa3, wb3;
+    series_weights<3>(t, cos_theta - 1.0f, wa3, wb3);
     glm::quat out;
-    simd::store(&out.x, qa * (ta * (1.0f + ca)) + qb * (t * (1.0f + cb)));
+    simd::store(&out.x, qa * wa3 + qb * wb3);
+    return out;
+  }
+  if (cos_theta >= kMidSeriesMinCos) {
+    // Up to 60 degrees apart: five terms, exact to 1e-8.
+    float wa5, wb5;
+    series_weights<5>(t, cos_theta - 1.0f, wa5, wb5);
+    glm::quat out;
+    simd::store(&out.x, qa * wa5 + qb * wb5);
     return out;
   }
   if (cos_theta >= kSeriesMinCos) {
@@ -227,8 +243,11 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
     // interval. Rotation keys are hemisphere-aligned by ClipBuilder, so slerp needs no sign test.
     if (track.interpolation == Interpolation::kLinear) {
       const float* kt = times + track.times_offset;
-      const std::uint32_t k = cursors[i];
-      if (k + 1 < track.key_count && kt[k] <= t && t < kt[k + 1]) {
+      std::uint32_t k = cursors[i];
+      const std::uint32_t n = track.key_count;
+      // Forward playback crosses into the next interval every few frames: take that step here.
+      if (k + 2 < n && t >= kt[k + 1] && t < kt[k + 2]) cursors[i] = ++k;
+      if (k + 1 < n && kt[k] <= t && t < kt[k + 1]) {
         const float alpha = (t - kt[k]) / (kt[k + 1] - kt[k]);
         Transform& out = out_local[static_cast<std::size_t>(track.joint)];
         if (track.target == TrackTarget::kRotation) {

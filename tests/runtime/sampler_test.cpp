@@ -100,6 +100,23 @@ TEST(Sampler, SlerpMatchesTheTrigonometricFormulaToFloatPrecision) {
   EXPECT_LT(worst, 2e-6) << "radians";
 }
 
+TEST(Sampler, SlerpIsFloatPreciseAtEveryAngleAndBranch) {
+  // 1..179 degrees crosses every branch: 3 terms (<= 30), 5 terms (<= 60), 8 terms (<= 120),
+  // trigonometric beyond.
+  double worst = 0;
+  for (int deg = 1; deg < 180; deg += 2) {
+    const double theta = deg * test::kPi / 180.0;
+    const glm::quat a = axis_angle(0.3f, 1, 0, 0);
+    const glm::quat b = a * axis_angle(static_cast<float>(theta), 0, 0.6f, 0.8f);
+    for (int i = 0; i <= 16; ++i) {
+      const float t = static_cast<float>(i) / 16.0f;
+      const glm::quat expected = a * axis_angle(static_cast<float>(theta * t), 0, 0.6f, 0.8f);
+      worst = std::max(worst, test::rotation_between(slerp_shortest(a, b, t), expected));
+    }
+  }
+  EXPECT_LT(worst, 1e-6) << "radians";
+}
+
 TEST(Sampler, ForwardCursorAndRandomAccessAgree) {
   std::vector<float> times;
   std::vector<glm::vec3> values;
