@@ -41,13 +41,15 @@ constexpr float kMidSeriesMinCos = 0.8660254f;
 // The first N terms of the series (no end correction) for both weights: wa for (1 - t), wb for t.
 template <int N>
 inline void series_weights(float t, float x_minus_1, float& wa, float& wb) {
+  // u_i = 1 / (i (2i + 1)), v_i = i / (2i + 1), i = 1..8.
+  static constexpr float u[8] = {1.0f / 3, 1.0f / 10, 1.0f / 21, 1.0f / 36, 1.0f / 55, 1.0f / 78, 1.0f / 105, 1.0f / 136};
+  static constexpr float v[8] = {1.0f / 3, 2.0f / 5, 3.0f / 7, 4.0f / 9, 5.0f / 11, 6.0f / 13, 7.0f / 15, 8.0f / 17};
+  static_assert(N >= 1 && N <= 8);
   const float ta = 1.0f - t, ta2 = ta * ta, tb2 = t * t;
   float ca = 0.0f, cb = 0.0f;
-  for (int i = N; i >= 1; --i) {
-    const float fi = static_cast<float>(i);
-    const float u = 1.0f / (fi * (2.0f * fi + 1.0f)), v = fi / (2.0f * fi + 1.0f);
-    ca = (u * ta2 - v) * x_minus_1 * (1.0f + ca);
-    cb = (u * tb2 - v) * x_minus_1 * (1.0f + cb);
+  for (int i = N - 1; i >= 0; --i) {
+    ca = (u[i] * ta2 - v[i]) * x_minus_1 * (1.0f + ca);
+    cb = (u[i] * tb2 - v[i]) * x_minus_1 * (1.0f + cb);
   }
   wa = ta * (1.0f + ca);
   wb = t * (1.0f + cb);
@@ -245,9 +247,14 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
       const float* kt = times + track.times_offset;
       std::uint32_t k = cursors[i];
       const std::uint32_t n = track.key_count;
-      // Forward playback crosses into the next interval every few frames: take that step here.
-      if (k + 2 < n && t >= kt[k + 1] && t < kt[k + 2]) cursors[i] = ++k;
-      if (k + 1 < n && kt[k] <= t && t < kt[k + 1]) {
+      // Still in the cached interval, or (forward playback crosses into the next one every few
+      // frames) in the one after it.
+      bool inside = k + 1 < n && kt[k] <= t && t < kt[k + 1];
+      if (!inside && k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) {
+        cursors[i] = ++k;
+        inside = true;
+      }
+      if (inside) {
         const float alpha = (t - kt[k]) / (kt[k + 1] - kt[k]);
         Transform& out = out_local[static_cast<std::size_t>(track.joint)];
         if (track.target == TrackTarget::kRotation) {
