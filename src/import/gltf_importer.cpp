@@ -86,14 +86,28 @@ Result<tinygltf::Model> load_model(const std::filesystem::path& file) {
     for (char& c : err) if (c == '\n') c = ';';
     return Error{path + ": not a valid glTF 2.0 file: " + (err.empty() ? std::string("parse failed") : err)};
   }
-  static const char* kSupported[] = {"KHR_mesh_quantization", "KHR_materials_unlit",
-                                     "KHR_texture_transform", "KHR_materials_emissive_strength"};
+  // Compressed geometry cannot be read without its decoder: the import would be wrong, not just
+  // plainer. Required extensions of appearance only (materials, textures, lights) are warnings,
+  // given by required_extension_warnings.
+  static const char* kGeometry[] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
   for (const std::string& required : model.extensionsRequired) {
-    if (std::find(std::begin(kSupported), std::end(kSupported), required) == std::end(kSupported)) {
-      return Error{path + ": requires extension " + required + ", which Sinew does not support"};
+    if (std::find(std::begin(kGeometry), std::end(kGeometry), required) != std::end(kGeometry)) {
+      return Error{path + ": requires extension " + required + ", which Sinew does not support (compressed geometry)"};
     }
   }
   return model;
+}
+
+// Required extensions that Sinew ignores without harm to skeletons, clips and meshes.
+std::vector<std::string> required_extension_warnings(const tinygltf::Model& model, const std::string& path) {
+  static const char* kUnderstood[] = {"KHR_mesh_quantization"};
+  std::vector<std::string> warnings;
+  for (const std::string& required : model.extensionsRequired) {
+    if (std::find(std::begin(kUnderstood), std::end(kUnderstood), required) == std::end(kUnderstood)) {
+      warnings.push_back(path + ": requires extension " + required + ", which Sinew ignores (appearance may differ)");
+    }
+  }
+  return warnings;
 }
 
 // parents[n] = the node whose children list n, or -1. Rejects shared children and cycles.
@@ -505,6 +519,7 @@ Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions
 
   Asset asset;
   asset.source = file;
+  asset.warnings = required_extension_warnings(*model, path);
   NodeMap map;
   map.parents = std::move(parents.value());
   map.joint_of_node.assign(model->nodes.size(), kNoJoint);

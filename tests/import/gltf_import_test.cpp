@@ -294,6 +294,16 @@ TEST_F(GltfImport, MissingOrCorruptImagesAreWarningsNotFailures) {
   EXPECT_NE(a.warnings[0].find("missing.png"), std::string::npos) << a.warnings[0];
 }
 
+TEST_F(GltfImport, RequiredAppearanceExtensionsAreWarnings) {
+  MiniGltf g = test::two_joint_skin();
+  g.json()["extensionsRequired"] = {"KHR_materials_pbrSpecularGlossiness"};
+  g.json()["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness"};
+  Asset a = load(g);
+  EXPECT_EQ(a.clips.size(), 1u);
+  ASSERT_FALSE(a.warnings.empty());
+  EXPECT_NE(a.warnings[0].find("KHR_materials_pbrSpecularGlossiness"), std::string::npos) << a.warnings[0];
+}
+
 TEST_F(GltfImport, UnsupportedRequiredExtensionIsAnError) {
   MiniGltf g = test::two_joint_skin();
   g.json()["extensionsRequired"] = {"KHR_draco_mesh_compression"};
