@@ -19,26 +19,29 @@ inline glm::quat normalized(const glm::quat& q) {
   return glm::quat(q.w * inv, q.x * inv, q.y * inv, q.z * inv);
 }
 
-// out = parent * TRS(local), for an affine parent: the rotation-scale columns of the local matrix
-// taken straight from the quaternion, then three (four) 4-wide multiply-adds per column.
+// out = parent * TRS(local), for an affine parent. The rotation matrix's columns come from the
+// quaternion with 4-wide arithmetic: column c = e_c + a * u + b * v, with u and v lane-permuted,
+// sign-flipped copies of 2q (e.g. column 0 = e_0 + y (-2y, 2x, -2w, 0) + z (-2z, 2w, 2x, 0)).
 inline void compose(const glm::mat4& parent, const Transform& local, glm::mat4& out) {
   using simd::f4;
   using simd::splat;
-  const glm::quat& q = local.rotation;
-  const glm::vec3& s = local.scale;
-  const float xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-  const float xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
-  const float wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  const f4 q = simd::load(&local.rotation.x);  // x, y, z, w
+  const f4 q2 = q + q;
+  const f4 x = splat(local.rotation.x), y = splat(local.rotation.y), z = splat(local.rotation.z);
+  const f4 r0 = f4{1, 0, 0, 0} + y * (__builtin_shufflevector(q2, q2, 1, 0, 3, 3) * f4{-1, 1, -1, 0}) +
+                z * (__builtin_shufflevector(q2, q2, 2, 3, 0, 3) * f4{-1, 1, 1, 0});
+  const f4 r1 = f4{0, 1, 0, 0} + x * (__builtin_shufflevector(q2, q2, 1, 0, 3, 3) * f4{1, -1, 1, 0}) +
+                z * (__builtin_shufflevector(q2, q2, 3, 2, 1, 3) * f4{-1, -1, 1, 0});
+  const f4 r2 = f4{0, 0, 1, 0} + x * (__builtin_shufflevector(q2, q2, 2, 3, 0, 3) * f4{1, -1, -1, 0}) +
+                y * (__builtin_shufflevector(q2, q2, 3, 2, 1, 3) * f4{1, 1, -1, 0});
   const f4 p0 = simd::load(&parent[0].x), p1 = simd::load(&parent[1].x);
   const f4 p2 = simd::load(&parent[2].x), p3 = simd::load(&parent[3].x);
-  const f4 c0 = p0 * splat((1.0f - 2.0f * (yy + zz)) * s.x) + p1 * splat(2.0f * (xy + wz) * s.x) +
-                p2 * splat(2.0f * (xz - wy) * s.x);
-  const f4 c1 = p0 * splat(2.0f * (xy - wz) * s.y) + p1 * splat((1.0f - 2.0f * (xx + zz)) * s.y) +
-                p2 * splat(2.0f * (yz + wx) * s.y);
-  const f4 c2 = p0 * splat(2.0f * (xz + wy) * s.z) + p1 * splat(2.0f * (yz - wx) * s.z) +
-                p2 * splat((1.0f - 2.0f * (xx + yy)) * s.z);
+  const glm::vec3& s = local.scale;
+  const f4 c0 = (p0 * r0[0] + p1 * r0[1] + p2 * r0[2]) * s.x;
+  const f4 c1 = (p0 * r1[0] + p1 * r1[1] + p2 * r1[2]) * s.y;
+  const f4 c2 = (p0 * r2[0] + p1 * r2[1] + p2 * r2[2]) * s.z;
   const glm::vec3& t = local.translation;
-  const f4 c3 = p0 * splat(t.x) + p1 * splat(t.y) + p2 * splat(t.z) + p3;
+  const f4 c3 = p0 * t.x + p1 * t.y + p2 * t.z + p3;
   simd::store(&out[0].x, c0);
   simd::store(&out[1].x, c1);
   simd::store(&out[2].x, c2);
