@@ -3,6 +3,7 @@
 #include "simd4.hpp"
 
 #include <cassert>
+#include <cstddef>
 #include <cmath>
 
 namespace sinew {
@@ -52,17 +53,27 @@ inline void compose(const glm::mat4& parent, const Transform& local, glm::mat4& 
 
 void blend_two(std::span<const Transform> a, std::span<const Transform> b, float weight_b,
                std::span<Transform> out) {
+  using simd::f4;
   assert(a.size() == b.size() && a.size() == out.size());
+  // Transform is translation (bytes 0-11), rotation x y z w (12-27), scale (28-39). Translation is
+  // blended as the 4 floats at byte 0 and scale as the 4 at byte 24; the lanes that overlap the
+  // rotation are overwritten by the rotation, stored last.
+  static_assert(sizeof(Transform) == 40 && offsetof(Transform, rotation) == 12 && offsetof(Transform, scale) == 28);
   const float wa = 1.0f - weight_b;
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const Transform& ta = a[i];
-    const Transform& tb = b[i];
-    const float wb = dot4(ta.rotation, tb.rotation) < 0.0f ? -weight_b : weight_b;
-    const glm::quat q(wa * ta.rotation.w + wb * tb.rotation.w, wa * ta.rotation.x + wb * tb.rotation.x,
-                      wa * ta.rotation.y + wb * tb.rotation.y, wa * ta.rotation.z + wb * tb.rotation.z);
-    out[i].translation = ta.translation * wa + tb.translation * weight_b;
-    out[i].scale = ta.scale * wa + tb.scale * weight_b;
-    out[i].rotation = normalized(q);
+    const float* pa = &a[i].translation.x;
+    const float* pb = &b[i].translation.x;
+    const f4 qa = simd::load(pa + 3), qb = simd::load(pb + 3);
+    const f4 t = simd::load(pa) * wa + simd::load(pb) * weight_b;
+    const f4 s = simd::load(pa + 6) * wa + simd::load(pb + 6) * weight_b;
+    const float wb = simd::dot(qa, qb) < 0.0f ? -weight_b : weight_b;
+    f4 q = qa * wa + qb * wb;
+    const float len2 = simd::dot(q, q);
+    q = len2 > 0.0f ? q * (1.0f / std::sqrt(len2)) : f4{0, 0, 0, 1};
+    float* po = &out[i].translation.x;
+    simd::store(po, t);
+    simd::store(po + 6, s);
+    simd::store(po + 3, q);
   }
 }
 
