@@ -249,7 +249,10 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
       const std::uint32_t n = track.key_count;
       // Still in the cached interval, or (forward playback crosses into the next one every few
       // frames) in the one after it.
-      bool inside = k + 1 < n && kt[k] <= t && t < kt[k + 1];
+      // Animated tracks have two keys or more (single-key tracks are constant) and cursors never
+      // rest on the last key, so k + 1 < n holds.
+      assert(k + 1 < n);
+      bool inside = kt[k] <= t && t < kt[k + 1];
       if (!inside && k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) {
         cursors[i] = ++k;
         inside = true;
