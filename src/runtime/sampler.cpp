@@ -10,44 +10,27 @@
 namespace sinew {
 namespace {
 
-// Eberly's series for sin(t*theta)/sin(theta) in powers of (cos(theta) - 1), eight terms, the last
-// one corrected (mu) so the truncation error stays below float epsilon on [0, 90] degrees.
-constexpr int kSlerpTerms = 8;
-constexpr float kSlerpMu = 1.85298109240830f;
-struct SlerpCoefficients {
-  float u[kSlerpTerms];
-  float v[kSlerpTerms];
-};
-constexpr SlerpCoefficients make_slerp_coefficients() {
-  SlerpCoefficients c{};
-  for (int i = 1; i <= kSlerpTerms; ++i) {
-    const float fi = static_cast<float>(i);
-    c.u[i - 1] = 1.0f / (fi * (2.0f * fi + 1.0f));
-    c.v[i - 1] = fi / (2.0f * fi + 1.0f);
-  }
-  c.u[kSlerpTerms - 1] *= kSlerpMu;
-  c.v[kSlerpTerms - 1] *= kSlerpMu;
-  return c;
-}
-constexpr SlerpCoefficients kSlerp = make_slerp_coefficients();
-// Below this cosine of the half-angle (rotations more than 120 degrees apart) the series error
-// grows past 1e-5 rad; the trigonometric form takes over.
-constexpr float kSeriesMinCos = 0.5f;
-// Above this cosine (cos 15 degrees: rotations up to 30 degrees apart) three terms suffice.
-constexpr float kShortSeriesMinCos = 0.9659258f;
-// Above this cosine (cos 30 degrees: rotations up to 60 degrees apart) five terms suffice.
-constexpr float kMidSeriesMinCos = 0.8660254f;
+// Slerp weights without trigonometry: Eberly's series for sin(t theta) / sin(theta) in powers of
+// (cos(theta) - 1) ("A Fast and Accurate Algorithm for Computing SLERP", 2011). How many terms
+// keep the weights exact to 1e-8 depends on the angle between the keys:
+constexpr float kThreeTermsMinCos = 0.9659258f;  // cos 15 deg: keys up to 30 deg apart
+constexpr float kFiveTermsMinCos = 0.8660254f;   // cos 30 deg: up to 60 deg
+constexpr float kEightTermsMinCos = 0.5f;        // cos 60 deg: up to 120 deg (end-corrected)
+// Beyond 120 degrees the series loses precision and the trigonometric form takes over.
 
-// The first N terms of the series (no end correction) for both weights: wa for (1 - t), wb for t.
+// The first N terms for both weights: wa for (1 - t), wb for t. With N = 8 the last term carries
+// Eberly's end correction mu, which keeps the truncation error below float precision to 120 deg.
 template <int N>
 inline void series_weights(float t, float x_minus_1, float& wa, float& wb) {
+  static_assert(N >= 1 && N <= 8);
   // u_i = 1 / (i (2i + 1)), v_i = i / (2i + 1), i = 1..8.
   static constexpr float u[8] = {1.0f / 3, 1.0f / 10, 1.0f / 21, 1.0f / 36, 1.0f / 55, 1.0f / 78, 1.0f / 105, 1.0f / 136};
   static constexpr float v[8] = {1.0f / 3, 2.0f / 5, 3.0f / 7, 4.0f / 9, 5.0f / 11, 6.0f / 13, 7.0f / 15, 8.0f / 17};
-  static_assert(N >= 1 && N <= 8);
+  constexpr float mu = N == 8 ? 1.85298109240830f : 1.0f;
   const float ta = 1.0f - t, ta2 = ta * ta, tb2 = t * t;
-  float ca = 0.0f, cb = 0.0f;
-  for (int i = N - 1; i >= 0; --i) {
+  float ca = (mu * u[N - 1] * ta2 - mu * v[N - 1]) * x_minus_1;
+  float cb = (mu * u[N - 1] * tb2 - mu * v[N - 1]) * x_minus_1;
+  for (int i = N - 2; i >= 0; --i) {
     ca = (u[i] * ta2 - v[i]) * x_minus_1 * (1.0f + ca);
     cb = (u[i] * tb2 - v[i]) * x_minus_1 * (1.0f + cb);
   }
@@ -82,20 +65,35 @@ struct Segment {
   bool clamped;     // before the first or after the last key: take key k as it is
 };
 
-inline Segment locate(const float* times, std::uint32_t n, float t, std::uint32_t& cursor) {
-  // Fast path of forward playback: still inside the cached interval.
-  std::uint32_t k = cursor;
-  if (k + 1 < n && times[k] <= t && t < times[k + 1]) {
-    const float dt = times[k + 1] - times[k];
-    return {k, (t - times[k]) / dt, dt, false};
+// True when t lies in the cached interval [k, k + 1) or in the next one, stepping k into it: all
+// forward playback needs on most frames. Needs n >= 2 and k + 1 < n, which hold for every
+// animated track (single-key tracks are constant) because cursors never rest on the last key.
+inline bool step_cursor(const float* times, std::uint32_t n, float t, std::uint32_t& k) {
+  assert(k + 1 < n);
+  if (times[k] <= t && t < times[k + 1]) return true;
+  if (k + 2 < n && times[k + 1] <= t && t < times[k + 2]) {
+    ++k;
+    return true;
   }
+  return false;
+}
+
+inline Segment interior(const float* times, std::uint32_t k, float t) {
+  const float dt = times[k + 1] - times[k];
+  return {k, dt > 0.0f ? (t - times[k]) / dt : 1.0f, dt, false};
+}
+
+// The segment when step_cursor failed: clamped at either end, or found by search.
+inline Segment locate_by_search(const float* times, std::uint32_t n, float t, std::uint32_t& cursor) {
   if (n == 1 || t <= times[0]) return {0, 0.0f, 0.0f, true};
   if (t >= times[n - 1]) return {n - 1, 0.0f, 0.0f, true};
-  k = find_interval(times, n, t, cursor);
-  cursor = k;
-  const float dt = times[k + 1] - times[k];
-  const float alpha = dt > 0.0f ? (t - times[k]) / dt : 1.0f;
-  return {k, alpha, dt, false};
+  cursor = find_interval(times, n, t, cursor);
+  return interior(times, cursor, t);
+}
+
+inline Segment locate(const float* times, std::uint32_t n, float t, std::uint32_t& cursor) {
+  if (n > 1 && step_cursor(times, n, t, cursor)) return interior(times, cursor, t);
+  return locate_by_search(times, n, t, cursor);
 }
 
 template <typename V>
@@ -142,49 +140,32 @@ inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) 
   const f4 qa = simd::load(&a.x);
   const f4 qb = simd::load(&b.x);
   const float cos_theta = std::min(a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w, 1.0f);
+  const float x_minus_1 = cos_theta - 1.0f;
   float wa, wb;
-  if (cos_theta >= kShortSeriesMinCos) {
-    // Keys up to 30 degrees apart (nearly every pair of neighbouring keys): three terms of the
-    // series are exact to 1e-8. The result is unit length to float rounding: no renormalising.
-    float wa3, wb3;
-    series_weights<3>(t, cos_theta - 1.0f, wa3, wb3);
-    glm::quat out;
-    simd::store(&out.x, qa * wa3 + qb * wb3);
+  glm::quat out;
+  if (cos_theta >= kThreeTermsMinCos) {
+    // Nearly every pair of neighbouring keys. The weights are exact to 1e-8, so the result is
+    // unit length to float rounding: no renormalising (the same for five terms below).
+    series_weights<3>(t, x_minus_1, wa, wb);
+    simd::store(&out.x, qa * wa + qb * wb);
     return out;
   }
-  if (cos_theta >= kMidSeriesMinCos) {
-    // Up to 60 degrees apart: five terms, exact to 1e-8.
-    float wa5, wb5;
-    series_weights<5>(t, cos_theta - 1.0f, wa5, wb5);
-    glm::quat out;
-    simd::store(&out.x, qa * wa5 + qb * wb5);
+  if (cos_theta >= kFiveTermsMinCos) {
+    series_weights<5>(t, x_minus_1, wa, wb);
+    simd::store(&out.x, qa * wa + qb * wb);
     return out;
   }
-  if (cos_theta >= kSeriesMinCos) {
-    // Both weights at once: lane 0 for (1 - t), lane 1 for t.
-    const f4 x_minus_1 = simd::splat(cos_theta - 1.0f);
-    const f4 tt = f4{1.0f - t, t, 0.0f, 0.0f};
-    const f4 t2 = tt * tt;
-    f4 c = simd::splat(0.0f);
-    for (int i = kSlerpTerms - 1; i >= 0; --i) {
-      c = (simd::splat(kSlerp.u[i]) * t2 - simd::splat(kSlerp.v[i])) * x_minus_1 * (1.0f + c);
-    }
-    const f4 w = tt * (1.0f + c);
-    wa = w[0];
-    wb = w[1];
+  if (cos_theta >= kEightTermsMinCos) {
+    series_weights<8>(t, x_minus_1, wa, wb);
   } else {
-    // Keys more than 120 degrees apart (rare between neighbouring keys): the series loses
-    // precision there, so take the trigonometric form.
     const float theta = std::acos(cos_theta);
     const float inv_sin = 1.0f / std::sin(theta);
     wa = std::sin((1.0f - t) * theta) * inv_sin;
     wb = std::sin(t * theta) * inv_sin;
   }
-  // The 8-term series and the trigonometric form round more: renormalise.
-  glm::quat out;
-  simd::store(&out.x, qa * wa + qb * wb);
-  const float inv_len = 1.0f / std::sqrt(out.x * out.x + out.y * out.y + out.z * out.z + out.w * out.w);
-  simd::store(&out.x, simd::load(&out.x) * inv_len);
+  // The end-corrected series and the trigonometric form round more: renormalise.
+  const f4 q = qa * wa + qb * wb;
+  simd::store(&out.x, q * (1.0f / std::sqrt(simd::dot(q, q))));
   return out;
 }
 
@@ -241,23 +222,12 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
   for (std::size_t i = constants; i < tracks.size(); ++i) {
     const JointTrack& track = tracks[i];
     assert(static_cast<std::size_t>(track.joint) < out_local.size());
-    // Fast path, nearly every track of forward playback: a LINEAR track still inside its cached
-    // interval. Rotation keys are hemisphere-aligned by ClipBuilder, so slerp needs no sign test.
+    const float* kt = times + track.times_offset;
+    // Fast path, nearly every track of forward playback: a LINEAR track in its cached interval or
+    // the next. Rotation keys are hemisphere-aligned by ClipBuilder, so slerp needs no sign test.
     if (track.interpolation == Interpolation::kLinear) {
-      const float* kt = times + track.times_offset;
-      std::uint32_t k = cursors[i];
-      const std::uint32_t n = track.key_count;
-      // Still in the cached interval, or (forward playback crosses into the next one every few
-      // frames) in the one after it.
-      // Animated tracks have two keys or more (single-key tracks are constant) and cursors never
-      // rest on the last key, so k + 1 < n holds.
-      assert(k + 1 < n);
-      bool inside = kt[k] <= t && t < kt[k + 1];
-      if (!inside && k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) {
-        cursors[i] = ++k;
-        inside = true;
-      }
-      if (inside) {
+      std::uint32_t& k = cursors[i];
+      if (step_cursor(kt, track.key_count, t, k)) {
         const float alpha = (t - kt[k]) / (kt[k + 1] - kt[k]);
         Transform& out = out_local[static_cast<std::size_t>(track.joint)];
         if (track.target == TrackTarget::kRotation) {
@@ -270,7 +240,9 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
         continue;
       }
     }
-    const Segment seg = locate(times + track.times_offset, track.key_count, t, cursors[i]);
+    const Segment seg = track.interpolation == Interpolation::kLinear
+                            ? locate_by_search(kt, track.key_count, t, cursors[i])  // step_cursor failed
+                            : locate(kt, track.key_count, t, cursors[i]);
     Transform& out = out_local[static_cast<std::size_t>(track.joint)];
     switch (track.target) {
       case TrackTarget::kTranslation:
