@@ -260,33 +260,31 @@ float seconds(const ClipContext& ctx, double ticks) { return static_cast<float>(
 glm::vec3 to_glm(const aiVector3D& v) { return {v.x, v.y, v.z}; }
 glm::quat to_glm(const aiQuaternion& q) { return glm::quat(q.w, q.x, q.y, q.z); }
 
+// Key times in seconds and values in glm of one Assimp key list (aiVectorKey or aiQuatKey).
+template <typename Key>
+auto keys_to_glm(const ClipContext& ctx, const Key* keys, unsigned count, std::vector<float>& times) {
+  times.clear();
+  std::vector<decltype(to_glm(keys[0].mValue))> values;
+  for (unsigned k = 0; k < count; ++k) {
+    times.push_back(seconds(ctx, keys[k].mTime));
+    values.push_back(to_glm(keys[k].mValue));
+  }
+  return values;
+}
+
 // One channel's keys as LINEAR tracks of `joint`, unchanged.
 void add_channel(const ClipContext& ctx, const aiNodeAnim& ch, JointIndex joint, ClipBuilder& builder) {
   std::vector<float> times;
   if (ch.mNumPositionKeys > 0) {
-    std::vector<glm::vec3> values;
-    for (unsigned k = 0; k < ch.mNumPositionKeys; ++k) {
-      times.push_back(seconds(ctx, ch.mPositionKeys[k].mTime));
-      values.push_back(to_glm(ch.mPositionKeys[k].mValue));
-    }
+    const auto values = keys_to_glm(ctx, ch.mPositionKeys, ch.mNumPositionKeys, times);
     builder.add_translation(joint, Interpolation::kLinear, times, values);
   }
   if (ch.mNumRotationKeys > 0) {
-    times.clear();
-    std::vector<glm::quat> values;
-    for (unsigned k = 0; k < ch.mNumRotationKeys; ++k) {
-      times.push_back(seconds(ctx, ch.mRotationKeys[k].mTime));
-      values.push_back(to_glm(ch.mRotationKeys[k].mValue));
-    }
+    const auto values = keys_to_glm(ctx, ch.mRotationKeys, ch.mNumRotationKeys, times);
     builder.add_rotation(joint, Interpolation::kLinear, times, values);
   }
   if (ch.mNumScalingKeys > 0) {
-    times.clear();
-    std::vector<glm::vec3> values;
-    for (unsigned k = 0; k < ch.mNumScalingKeys; ++k) {
-      times.push_back(seconds(ctx, ch.mScalingKeys[k].mTime));
-      values.push_back(to_glm(ch.mScalingKeys[k].mValue));
-    }
+    const auto values = keys_to_glm(ctx, ch.mScalingKeys, ch.mNumScalingKeys, times);
     builder.add_scale(joint, Interpolation::kLinear, times, values);
   }
 }
