@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 namespace sinew::gltf {
@@ -22,36 +23,25 @@ int component_size(int component_type) {
 
 // One component at `p` as a double, dequantised when `normalized` (glTF 2.0 §3.11, "Animations",
 // and the accessor rules: max(c / (2^(n-1) - 1), -1) for signed, c / (2^n - 1) for unsigned).
+template <typename T>
+double read_integer(const unsigned char* p, bool normalized) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  if (!normalized) return v;
+  const double scaled = v / static_cast<double>(std::numeric_limits<T>::max());
+  return std::is_signed_v<T> ? std::max(scaled, -1.0) : scaled;
+}
+
 double read_component(const unsigned char* p, int component_type, bool normalized) {
   switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      std::int8_t v;
-      std::memcpy(&v, p, 1);
-      return normalized ? std::max(v / 127.0, -1.0) : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-      std::uint8_t v;
-      std::memcpy(&v, p, 1);
-      return normalized ? v / 255.0 : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? std::max(v / 32767.0, -1.0) : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? v / 65535.0 : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return normalized ? v / 4294967295.0 : v;
-    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return read_integer<std::int8_t>(p, normalized);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return read_integer<std::uint8_t>(p, normalized);
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return read_integer<std::int16_t>(p, normalized);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return read_integer<std::uint16_t>(p, normalized);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return read_integer<std::uint32_t>(p, normalized);
     default: {
       float v;
-      std::memcpy(&v, p, 4);
+      std::memcpy(&v, p, sizeof v);
       return v;
     }
   }
