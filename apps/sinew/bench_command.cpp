@@ -33,8 +33,8 @@ int run_bench(const BenchArgs& args) {
   const std::string names[2] = {args.clips.substr(0, comma), args.clips.substr(comma + 1)};
   const Clip* clips[2];
   for (int i = 0; i < 2; ++i) {
-    auto index = asset->find_clip(names[i]);
-    if (!index) return fail("bench", args.file + ": no clip named '" + names[i] + "'");
+    const auto index = find_clip_or_error(*asset, names[i]);
+    if (!index) return fail("bench", index.error().message);
     clips[i] = &asset->clips[*index];
   }
   std::vector<BlendCharacter> characters;

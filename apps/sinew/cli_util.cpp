@@ -94,6 +94,14 @@ nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::ma
   return out;
 }
 
+Result<std::size_t> find_clip_or_error(const Asset& asset, std::string_view name) {
+  if (const auto index = asset.find_clip(name)) return *index;
+  std::string known;
+  for (std::size_t i = 0; i < asset.clips.size(); ++i) known += (i ? ", " : "") + asset.clip_label(i);
+  return Error{asset.source.string() + ": no clip named '" + std::string(name) + "' (clips: " +
+               (known.empty() ? "none" : known) + ")"};
+}
+
 int fail(std::string_view command, std::string_view message) {
   std::cerr << "sinew " << command << ": " << message << "\n";
   return 1;

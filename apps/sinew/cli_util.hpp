@@ -30,6 +30,10 @@ nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints
 // [[x,y,z] ...] every vertex of every skinned mesh, skinned on the CPU over all influence sets.
 nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model);
 
+// The clip `name` names (Asset::find_clip: exact name, else "#N"), or an error naming the file,
+// the name asked for and the clips there are.
+Result<std::size_t> find_clip_or_error(const Asset& asset, std::string_view name);
+
 // Prints `message` to stderr prefixed with "sinew <command>: " and returns 1.
 int fail(std::string_view command, std::string_view message);
 

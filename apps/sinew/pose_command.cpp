@@ -29,12 +29,8 @@ int run_pose(const PoseArgs& args) {
   options.all_nodes = args.all_nodes;
   auto asset = import_asset(args.file, options);
   if (!asset) return fail("pose", asset.error().message);
-  const auto clip_index = asset->find_clip(args.clip);
-  if (!clip_index) {
-    std::string known;
-    for (std::size_t i = 0; i < asset->clips.size(); ++i) known += (i ? ", " : "") + asset->clip_label(i);
-    return fail("pose", args.file + ": no clip named '" + args.clip + "' (clips: " + (known.empty() ? "none" : known) + ")");
-  }
+  const auto clip_index = find_clip_or_error(*asset, args.clip);
+  if (!clip_index) return fail("pose", clip_index.error().message);
   const Clip& clip = asset->clips[*clip_index];
   const Skeleton& skeleton = asset->skeleton;
   const ReportedJoints reported = reported_joints(*asset, args.all_nodes);

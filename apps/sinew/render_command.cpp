@@ -90,12 +90,8 @@ int run_render(const RenderArgs& args) {
 
   render::OfflineRenderSpec spec;
   if (!args.clip.empty()) {
-    const auto index = asset->find_clip(args.clip);
-    if (!index) {
-      std::string names;
-      for (std::size_t c = 0; c < asset->clips.size(); ++c) names += (c ? ", " : "") + asset->clip_label(c);
-      return fail(kCommand, args.file + ": no clip '" + args.clip + "' (clips: " + (names.empty() ? "none" : names) + ")");
-    }
+    const auto index = find_clip_or_error(*asset, args.clip);
+    if (!index) return fail(kCommand, index.error().message);
     spec.clip = &asset->clips[*index];
   } else if (!asset->clips.empty()) {
     spec.clip = &asset->clips.front();

@@ -106,8 +106,9 @@ int run_view(const ViewArgs& args) {
   for (std::size_t c = 0; c < asset->clips.size(); ++c) scene.clip_labels.push_back(asset->clip_label(c));
   render::ViewerOptions options;
   if (!args.clip.empty()) {
-    options.clip = asset->find_clip(args.clip);
-    if (!options.clip) return fail(kCommand, args.file + ": no clip '" + args.clip + "'");
+    const auto index = find_clip_or_error(*asset, args.clip);
+    if (!index) return fail(kCommand, index.error().message);
+    options.clip = *index;
   }
   options.frames = args.frames;
   options.screenshot = args.screenshot;

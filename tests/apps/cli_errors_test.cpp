@@ -142,6 +142,14 @@ TEST_F(CliErrors, UnknownClip) {
   expect_pose_error(p, "no clip named '#3'", "#3");
 }
 
+TEST_F(CliErrors, UnknownClipInBenchListsTheClips) {
+  const std::string fox = std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb";
+  const ProgramResult r = run_sinew({"bench", fox, "--clips", "Walk,Trot", "--frames", "1", "--json"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(fox + ": no clip named 'Trot' (clips: Survey, Walk, Run)"), std::string::npos) << r.err;
+}
+
 TEST_F(CliErrors, MalformedTimes) {
   const fs::path p = two_joint_skin().write_gltf(dir_ / "times.gltf");
   for (const char* bad : {"abc", "0,,1", "1;2", "nan", "inf", "", "0.5,"}) {
