@@ -50,16 +50,16 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   const Definition& def = definition();
   joint_count_ = binding_->skeleton().joint_count();
   const std::size_t pose_slots = def.blends().size() + 2 * def.machines().size();
-  std::size_t cursor_total = 0;
-  for (std::size_t i = 0; i < def.clips().size(); ++i) cursor_total += SamplingCursors::cursor_count(binding_->clip(i));
-  std::span<std::uint32_t> cursor_storage;
+  std::size_t cursor_groups = 0;
+  for (std::size_t i = 0; i < def.clips().size(); ++i) cursor_groups += SamplingCursors::group_count(binding_->clip(i));
+  std::span<CursorGroup> cursor_storage;
   const auto carve = [&](BlockCarver& c) {
     params_ = c.take<double>(def.parameters().size());
     clips_ = c.take<ClipRuntime>(def.clips().size());
     machines_ = c.take<MachineRuntime>(def.machines().size());
     poses_ = c.take<Transform>(pose_slots * joint_count_);
     cursors_ = c.take<SamplingCursors>(def.clips().size());
-    cursor_storage = c.take<std::uint32_t>(cursor_total);
+    cursor_storage = c.take<CursorGroup>(cursor_groups);
   };
   BlockCarver measure(nullptr);
   carve(measure);
@@ -69,7 +69,7 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
 
   for (std::size_t i = 0; i < cursors_.size(); ++i) {
     cursors_[i] = SamplingCursors::bind(binding_->clip(i), cursor_storage);
-    cursor_storage = cursor_storage.subspan(cursors_[i].cursors.size());
+    cursor_storage = cursor_storage.subspan(cursors_[i].groups.size());
   }
   reset();
 }

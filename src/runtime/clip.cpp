@@ -200,10 +200,20 @@ Result<Clip> ClipBuilder::build(std::size_t joint_count) && {
     duration = std::max(duration, clip_.times_[t.times_offset + t.key_count - 1]);
   }
   clip_.duration_s_ = duration;
-  // Constant tracks first: sampling copies them without searching keys.
+  // Constant tracks first (sampling copies them without searching keys), then the LINEAR
+  // rotations and the LINEAR translations and scales (sampled four at a time), then the rest.
+  auto& tracks = clip_.joint_tracks_;
   auto is_constant = [&](const JointTrack& t) { return track_is_constant(clip_, t); };
-  const auto split = std::stable_partition(clip_.joint_tracks_.begin(), clip_.joint_tracks_.end(), is_constant);
-  clip_.constant_track_count_ = static_cast<std::size_t>(split - clip_.joint_tracks_.begin());
+  auto is_linear_rotation = [](const JointTrack& t) {
+    return t.interpolation == Interpolation::kLinear && t.target == TrackTarget::kRotation;
+  };
+  auto is_linear = [](const JointTrack& t) { return t.interpolation == Interpolation::kLinear; };
+  const auto constants_end = std::stable_partition(tracks.begin(), tracks.end(), is_constant);
+  const auto rotations_end = std::stable_partition(constants_end, tracks.end(), is_linear_rotation);
+  const auto vec3_end = std::stable_partition(rotations_end, tracks.end(), is_linear);
+  clip_.constant_track_count_ = static_cast<std::size_t>(constants_end - tracks.begin());
+  clip_.linear_rotation_track_count_ = static_cast<std::size_t>(rotations_end - constants_end);
+  clip_.linear_vec3_track_count_ = static_cast<std::size_t>(vec3_end - rotations_end);
   return std::move(clip_);
 }
 

@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace sinew {
 namespace {
@@ -18,24 +19,39 @@ constexpr float kFiveTermsMinCos = 0.8660254f;   // cos 30 deg: up to 60 deg
 constexpr float kEightTermsMinCos = 0.5f;        // cos 60 deg: up to 120 deg (end-corrected)
 // Beyond 120 degrees the series loses precision and the trigonometric form takes over.
 
-// The first N terms for both weights: wa for (1 - t), wb for t. With N = 8 the last term carries
-// Eberly's end correction mu, which keeps the truncation error below float precision to 120 deg.
-template <int N>
-inline void series_weights(float t, float x_minus_1, float& wa, float& wb) {
+// One slerp weight, sin(s theta) / sin(theta) = s (1 + c), from the first N terms of c in powers of
+// x - 1 = cos(theta) - 1: the weight of the first key is the weight at s = 1 - t, of the second
+// at s = t. With N = 8 the last term carries Eberly's end correction mu, which keeps the
+// truncation error below float precision to 120 deg. F is float, or a vector of floats (8 lanes
+// take both weights of four pairs at once).
+template <int N, typename F>
+inline F series_weight(F s, F x_minus_1) {
   static_assert(N >= 1 && N <= 8);
   // u_i = 1 / (i (2i + 1)), v_i = i / (2i + 1), i = 1..8.
   static constexpr float u[8] = {1.0f / 3, 1.0f / 10, 1.0f / 21, 1.0f / 36, 1.0f / 55, 1.0f / 78, 1.0f / 105, 1.0f / 136};
   static constexpr float v[8] = {1.0f / 3, 2.0f / 5, 3.0f / 7, 4.0f / 9, 5.0f / 11, 6.0f / 13, 7.0f / 15, 8.0f / 17};
   constexpr float mu = N == 8 ? 1.85298109240830f : 1.0f;
-  const float ta = 1.0f - t, ta2 = ta * ta, tb2 = t * t;
-  float ca = (mu * u[N - 1] * ta2 - mu * v[N - 1]) * x_minus_1;
-  float cb = (mu * u[N - 1] * tb2 - mu * v[N - 1]) * x_minus_1;
+  const F s2 = s * s;
+  F c = (mu * u[N - 1] * s2 - mu * v[N - 1]) * x_minus_1;
   for (int i = N - 2; i >= 0; --i) {
-    ca = (u[i] * ta2 - v[i]) * x_minus_1 * (1.0f + ca);
-    cb = (u[i] * tb2 - v[i]) * x_minus_1 * (1.0f + cb);
+    const F term = (u[i] * s2 - v[i]) * x_minus_1;
+    c = term * c + term;  // term (1 + c), one fused multiply-add
   }
-  wa = ta * (1.0f + ca);
-  wb = t * (1.0f + cb);
+  return s * c + s;
+}
+
+template <int N>
+inline void series_weights(float t, float x_minus_1, float& wa, float& wb) {
+  wa = series_weight<N>(1.0f - t, x_minus_1);
+  wb = series_weight<N>(t, x_minus_1);
+}
+
+// Both weights of four pairs: the lanes of wa and of wb evaluated as one 8-wide vector.
+template <int N>
+inline void series_weights(simd::f4 t, simd::f4 x_minus_1, simd::f4& wa, simd::f4& wb) {
+  const simd::f8 w = series_weight<N>(simd::concat(1.0f - t, t), simd::concat(x_minus_1, x_minus_1));
+  wa = simd::low(w);
+  wb = simd::high(w);
 }
 
 // Finds k with times[k] <= t < times[k + 1], starting from the cached k. Expects
@@ -65,35 +81,12 @@ struct Segment {
   bool clamped;     // before the first or after the last key: take key k as it is
 };
 
-// True when t lies in the cached interval [k, k + 1) or in the next one, stepping k into it: all
-// forward playback needs on most frames. Needs n >= 2 and k + 1 < n, which hold for every
-// animated track (single-key tracks are constant) because cursors never rest on the last key.
-inline bool step_cursor(const float* times, std::uint32_t n, float t, std::uint32_t& k) {
-  assert(k + 1 < n);
-  if (times[k] <= t && t < times[k + 1]) return true;
-  if (k + 2 < n && times[k + 1] <= t && t < times[k + 2]) {
-    ++k;
-    return true;
-  }
-  return false;
-}
-
-inline Segment interior(const float* times, std::uint32_t k, float t) {
-  const float dt = times[k + 1] - times[k];
-  return {k, dt > 0.0f ? (t - times[k]) / dt : 1.0f, dt, false};
-}
-
-// The segment when step_cursor failed: clamped at either end, or found by search.
-inline Segment locate_by_search(const float* times, std::uint32_t n, float t, std::uint32_t& cursor) {
+inline Segment locate(const float* times, std::uint32_t n, float t, std::uint32_t& cursor) {
   if (n == 1 || t <= times[0]) return {0, 0.0f, 0.0f, true};
   if (t >= times[n - 1]) return {n - 1, 0.0f, 0.0f, true};
-  cursor = find_interval(times, n, t, cursor);
-  return interior(times, cursor, t);
-}
-
-inline Segment locate(const float* times, std::uint32_t n, float t, std::uint32_t& cursor) {
-  if (n > 1 && step_cursor(times, n, t, cursor)) return interior(times, cursor, t);
-  return locate_by_search(times, n, t, cursor);
+  const std::uint32_t k = cursor = find_interval(times, n, t, cursor);
+  const float dt = times[k + 1] - times[k];
+  return {k, dt > 0.0f ? (t - times[k]) / dt : 1.0f, dt, false};
 }
 
 template <typename V>
@@ -108,66 +101,177 @@ inline V hermite(const V* keys, std::uint32_t k, float s, float dt) {
          (-2.0f * s3 + 3.0f * s2) * p1 + (s3 - s2) * dt * m1;
 }
 
-inline glm::vec3 sample_vec3(const JointTrack& track, const Segment& seg, const glm::vec3* values) {
-  if (track.interpolation == Interpolation::kCubicSpline) {
-    if (seg.clamped) return values[3 * seg.k + 1];
-    return hermite(values, seg.k, seg.alpha, seg.dt);
-  }
-  if (seg.clamped || track.interpolation == Interpolation::kStep) return values[seg.k];
-  const glm::vec3& a = values[seg.k];
-  const glm::vec3& b = values[seg.k + 1];
-  return a + (b - a) * seg.alpha;
+// STEP and CUBICSPLINE values (LINEAR tracks go through the lanes).
+template <typename V>
+inline V sample_step_or_cubic(const JointTrack& track, const Segment& seg, const V* values) {
+  if (track.interpolation == Interpolation::kStep) return values[seg.k];
+  if (seg.clamped) return values[3 * seg.k + 1];
+  return hermite(values, seg.k, seg.alpha, seg.dt);
 }
 
-inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t);
+constexpr float kMaxFloat = std::numeric_limits<float>::max();
 
-inline glm::quat sample_quat(const JointTrack& track, const Segment& seg, const glm::quat* values) {
-  if (track.interpolation == Interpolation::kCubicSpline) {
-    if (seg.clamped) return values[3 * seg.k + 1];
-    return glm::normalize(hermite(values, seg.k, seg.alpha, seg.dt));
+// Slerp weights for one pair at any angle: the series up to 120 degrees, trigonometry beyond.
+// Returns true when the result needs renormalising (the end-corrected series and the
+// trigonometric form round more than the 3- and 5-term series).
+inline bool slerp_weights(float t, float x_minus_1, float& wa, float& wb) {
+  const float cos_theta = x_minus_1 + 1.0f;
+  if (cos_theta >= kThreeTermsMinCos) {
+    series_weights<3>(t, x_minus_1, wa, wb);
+    return false;
   }
-  if (seg.clamped || track.interpolation == Interpolation::kStep) return values[seg.k];
-  return slerp_aligned(values[seg.k], values[seg.k + 1], seg.alpha);  // keys aligned at build
+  if (cos_theta >= kFiveTermsMinCos) {
+    series_weights<5>(t, x_minus_1, wa, wb);
+    return false;
+  }
+  if (cos_theta >= kEightTermsMinCos) {
+    series_weights<8>(t, x_minus_1, wa, wb);
+    return true;
+  }
+  const float theta = std::acos(cos_theta);
+  const float inv_sin = 1.0f / std::sin(theta);
+  wa = std::sin((1.0f - t) * theta) * inv_sin;
+  wb = std::sin(t * theta) * inv_sin;
+  return true;
 }
-
-}  // namespace
-
-namespace {
 
 // Slerp of unit quaternions with dot(a, b) >= 0.
 inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) {
   using simd::f4;
-  const f4 qa = simd::load(&a.x);
-  const f4 qb = simd::load(&b.x);
   const float cos_theta = std::min(a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w, 1.0f);
-  const float x_minus_1 = cos_theta - 1.0f;
   float wa, wb;
+  const bool renormalise = slerp_weights(t, cos_theta - 1.0f, wa, wb);
+  f4 q = simd::load(&a.x) * wa + simd::load(&b.x) * wb;
+  if (renormalise) q *= 1.0f / std::sqrt(simd::dot(q, q));
   glm::quat out;
-  if (cos_theta >= kThreeTermsMinCos) {
-    // Nearly every pair of neighbouring keys. The weights are exact to 1e-8, so the result is
-    // unit length to float rounding: no renormalising (the same for five terms below).
-    series_weights<3>(t, x_minus_1, wa, wb);
-    simd::store(&out.x, qa * wa + qb * wb);
-    return out;
-  }
-  if (cos_theta >= kFiveTermsMinCos) {
-    series_weights<5>(t, x_minus_1, wa, wb);
-    simd::store(&out.x, qa * wa + qb * wb);
-    return out;
-  }
-  if (cos_theta >= kEightTermsMinCos) {
-    series_weights<8>(t, x_minus_1, wa, wb);
-  } else {
-    const float theta = std::acos(cos_theta);
-    const float inv_sin = 1.0f / std::sin(theta);
-    wa = std::sin((1.0f - t) * theta) * inv_sin;
-    wb = std::sin(t * theta) * inv_sin;
-  }
-  // The end-corrected series and the trigonometric form round more: renormalise.
-  const f4 q = qa * wa + qb * wb;
-  simd::store(&out.x, q * (1.0f / std::sqrt(simd::dot(q, q))));
+  simd::store(&out.x, q);
   return out;
 }
+
+// Fills lane `lane` of `g` with interval k of `track`: times[k] <= t < times[k + 1].
+inline void fill_interval(CursorGroup& g, int lane, const JointTrack& track, const float* kt,
+                          const glm::quat* quats, std::uint32_t k) {
+  g.lo_s[lane] = g.base_s[lane] = kt[k];
+  g.hi_s[lane] = kt[k + 1];
+  g.inv_dt[lane] = std::min(1.0f / (kt[k + 1] - kt[k]), kMaxFloat);
+  g.key[lane] = k;
+  g.value_index[lane] = track.values_offset + k;
+  if (quats != nullptr) {
+    const simd::f4 a = simd::load(&quats[track.values_offset + k].x);
+    const simd::f4 b = simd::load(&quats[track.values_offset + k + 1].x);
+    g.cos_minus_1[lane] = std::min(simd::dot(a, b), 1.0f) - 1.0f;
+  }
+}
+
+// Points lane `lane` of `g` at the interval of `track` (LINEAR, two keys or more) that holds t,
+// or at its first or last interval with alpha pinned to 0 or 1 when t is outside the keys.
+// `quats` is null for translation and scale tracks.
+inline void refill_lane(CursorGroup& g, int lane, const JointTrack& track, const float* times,
+                        const glm::quat* quats, float t) {
+  const float* kt = times + track.times_offset;
+  const std::uint32_t n = track.key_count;
+  const std::uint32_t k = g.key[lane];
+  // Forward playback: nearly always the next interval.
+  if (k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) [[likely]] {
+    fill_interval(g, lane, track, kt, quats, k + 1);
+    return;
+  }
+  if (t < kt[0]) {
+    g.lo_s[lane] = -kMaxFloat;
+    g.hi_s[lane] = kt[0];
+    g.base_s[lane] = kt[0];
+    g.inv_dt[lane] = 0.0f;  // alpha 0: the first key
+    g.cos_minus_1[lane] = 0.0f;
+    g.key[lane] = 0;
+    g.value_index[lane] = track.values_offset;
+  } else if (t >= kt[n - 1]) {
+    g.lo_s[lane] = kt[n - 1];
+    g.hi_s[lane] = kMaxFloat;
+    g.base_s[lane] = -kMaxFloat;  // (t - base) * 1 is huge: alpha 1, the last key
+    g.inv_dt[lane] = 1.0f;
+    g.cos_minus_1[lane] = 0.0f;
+    g.key[lane] = n - 2;
+    g.value_index[lane] = track.values_offset + n - 2;
+  } else {
+    fill_interval(g, lane, track, kt, quats, find_interval(kt, n, t, k));
+  }
+}
+
+// Brings every lane of `g` whose interval does not hold t up to date; returns alpha per lane.
+inline simd::f4 lane_alphas(CursorGroup& g, const JointTrack* tracks, const float* times,
+                            const glm::quat* quats, float t) {
+  using simd::f4;
+  const f4 tv = simd::splat(t);
+  // Lanes without a track always hold t, so only real tracks refill.
+  unsigned stale = ~simd::mask_bits((tv >= simd::load(g.lo_s)) & (tv < simd::load(g.hi_s))) & 0xFu;
+  while (stale != 0) {
+    const int lane = __builtin_ctz(stale);
+    stale &= stale - 1;
+    refill_lane(g, lane, tracks[lane], times, quats, t);
+  }
+  const f4 alpha = (tv - simd::load(g.base_s)) * simd::load(g.inv_dt);
+  return alpha < 1.0f ? alpha : simd::splat(1.0f);
+}
+
+// LINEAR rotation tracks, four per group: weights 4-wide, then q = wa q0 + wb q1 per lane.
+void sample_rotation_lanes(std::span<const JointTrack> tracks, CursorGroup* groups, const float* times,
+                           const glm::quat* quats, float t, Transform* out) {
+  using simd::f4;
+  for (std::size_t first = 0; first < tracks.size(); first += 4, ++groups) {
+    CursorGroup& g = *groups;
+    const std::size_t lanes = std::min<std::size_t>(4, tracks.size() - first);
+    const JointTrack* lane_tracks = tracks.data() + first;
+    const f4 alpha = lane_alphas(g, lane_tracks, times, quats, t);
+    const f4 x_minus_1 = simd::load(g.cos_minus_1);
+    alignas(16) float wa[4], wb[4];
+    f4 va, vb;
+    if (simd::all(x_minus_1 >= kThreeTermsMinCos - 1.0f)) [[likely]] {
+      series_weights<3>(alpha, x_minus_1, va, vb);  // keys up to 30 deg apart: nearly always
+    } else if (simd::all(x_minus_1 >= kFiveTermsMinCos - 1.0f)) {
+      series_weights<5>(alpha, x_minus_1, va, vb);
+    } else {
+      // Keys more than 60 deg apart in some lane: per lane, renormalised where needed.
+      for (std::size_t lane = 0; lane < lanes; ++lane) {
+        const bool renormalise = slerp_weights(alpha[lane], x_minus_1[lane], wa[lane], wb[lane]);
+        const float* q = &quats[g.value_index[lane]].x;
+        f4 r = simd::load(q) * wa[lane] + simd::load(q + 4) * wb[lane];
+        if (renormalise) r *= 1.0f / std::sqrt(simd::dot(r, r));
+        simd::store(&out[static_cast<std::size_t>(lane_tracks[lane].joint)].rotation.x, r);
+      }
+      continue;
+    }
+    // The 3- and 5-term weights are exact to 1e-8: the results are unit length to float rounding.
+    simd::store(wa, va);
+    simd::store(wb, vb);
+#pragma GCC unroll 4
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      if (lane >= lanes) break;
+      const float* q = &quats[g.value_index[lane]].x;
+      const f4 r = simd::load(q) * wa[lane] + simd::load(q + 4) * wb[lane];
+      simd::store(&out[static_cast<std::size_t>(lane_tracks[lane].joint)].rotation.x, r);
+    }
+  }
+}
+
+// LINEAR translation and scale tracks, four per group.
+void sample_vec3_lanes(std::span<const JointTrack> tracks, CursorGroup* groups, const float* times,
+                       const glm::vec3* values, float t, Transform* out) {
+  for (std::size_t first = 0; first < tracks.size(); first += 4, ++groups) {
+    CursorGroup& g = *groups;
+    const std::size_t lanes = std::min<std::size_t>(4, tracks.size() - first);
+    const JointTrack* lane_tracks = tracks.data() + first;
+    const simd::f4 alpha = lane_alphas(g, lane_tracks, times, nullptr, t);
+    for (std::size_t lane = 0; lane < lanes; ++lane) {
+      const glm::vec3* v = values + g.value_index[lane];
+      const float wb = alpha[lane];
+      const glm::vec3 value = v[0] * (1.0f - wb) + v[1] * wb;  // exact at alpha 0 and 1
+      Transform& o = out[static_cast<std::size_t>(lane_tracks[lane].joint)];
+      (lane_tracks[lane].target == TrackTarget::kTranslation ? o.translation : o.scale) = value;
+    }
+  }
+}
+
+std::size_t groups_for(std::size_t tracks) { return (tracks + 3) / 4; }
 
 }  // namespace
 
@@ -176,15 +280,42 @@ glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b, float t) {
   return slerp_aligned(a, d < 0.0f ? -b : b, t);
 }
 
-SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<std::uint32_t> storage) {
-  assert(storage.size() >= cursor_count(clip));
-  const std::span<std::uint32_t> used = storage.first(cursor_count(clip));
-  std::fill(used.begin(), used.end(), 0u);
+std::size_t SamplingCursors::group_count(const Clip& clip) {
+  const std::size_t animated = clip.joint_tracks().size() - clip.constant_track_count();
+  const std::size_t rotations = clip.linear_rotation_track_count();
+  const std::size_t vec3s = clip.linear_vec3_track_count();
+  return groups_for(rotations) + groups_for(vec3s) + groups_for(animated - rotations - vec3s);
+}
+
+SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<CursorGroup> storage) {
+  assert(storage.size() >= group_count(clip));
+  const std::span<CursorGroup> used = storage.first(group_count(clip));
+  // Every lane empty (lo > hi), so the first sample positions it. Lanes past the last track of a
+  // group never refill and sample at alpha 0.
+  for (CursorGroup& g : used) {
+    for (int lane = 0; lane < 4; ++lane) {
+      g.lo_s[lane] = kMaxFloat;
+      g.hi_s[lane] = -kMaxFloat;
+      g.base_s[lane] = g.inv_dt[lane] = g.cos_minus_1[lane] = 0.0f;
+      g.value_index[lane] = g.key[lane] = 0;
+    }
+  }
+  const auto pad = [&](std::size_t first_group, std::size_t tracks) {
+    for (std::size_t lane = tracks; lane < groups_for(tracks) * 4; ++lane) {
+      CursorGroup& g = used[first_group + lane / 4];
+      g.lo_s[lane % 4] = -kMaxFloat;
+      g.hi_s[lane % 4] = kMaxFloat;
+    }
+  };
+  const std::size_t rotations = clip.linear_rotation_track_count();
+  const std::size_t vec3s = clip.linear_vec3_track_count();
+  pad(0, rotations);
+  pad(groups_for(rotations), vec3s);
   return {&clip, used};
 }
 
 void SamplingCache::reset(const Clip& clip) {
-  storage_.assign(SamplingCursors::cursor_count(clip), 0);
+  storage_.assign(SamplingCursors::group_count(clip), CursorGroup{});
   cursors_ = SamplingCursors::bind(clip, storage_);
 }
 
@@ -195,65 +326,55 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
 }
 
 void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float time_s,
-                 SamplingCursors& cache, std::span<Transform> out_local) {
+                 SamplingCursors& cursors, std::span<Transform> out_local) {
   assert(rest_local.size() == out_local.size());
-  assert(cache.clip == &clip && "cursors bound to another clip");
+  assert(cursors.clip == &clip && "cursors bound to another clip");
   if (rest_local.data() != out_local.data()) {
     std::memcpy(static_cast<void*>(out_local.data()), rest_local.data(),
                 rest_local.size_bytes());
   }
-  const float t = std::clamp(time_s, 0.0f, clip.duration_s());
+  const float t = time_s > 0.0f ? std::min(time_s, clip.duration_s()) : 0.0f;  // NaN -> 0
   const float* times = clip.times().data();
   const glm::vec3* vec3_values = clip.vec3_values().data();
   const glm::quat* quat_values = clip.quat_values().data();
   const std::span<const JointTrack> tracks = clip.joint_tracks();
-  std::uint32_t* cursors = cache.cursors.data();
+  Transform* out = out_local.data();
   const std::size_t constants = clip.constant_track_count();
   for (std::size_t i = 0; i < constants; ++i) {
     const JointTrack& track = tracks[i];
     const std::uint32_t value = track.values_offset + (track.interpolation == Interpolation::kCubicSpline ? 1 : 0);
-    Transform& out = out_local[static_cast<std::size_t>(track.joint)];
+    Transform& o = out[static_cast<std::size_t>(track.joint)];
     switch (track.target) {
-      case TrackTarget::kTranslation: out.translation = vec3_values[value]; break;
-      case TrackTarget::kScale: out.scale = vec3_values[value]; break;
-      case TrackTarget::kRotation: out.rotation = quat_values[value]; break;
+      case TrackTarget::kTranslation: o.translation = vec3_values[value]; break;
+      case TrackTarget::kScale: o.scale = vec3_values[value]; break;
+      case TrackTarget::kRotation: o.rotation = quat_values[value]; break;
     }
   }
-  for (std::size_t i = constants; i < tracks.size(); ++i) {
-    const JointTrack& track = tracks[i];
+  const std::size_t rotations = clip.linear_rotation_track_count();
+  const std::size_t vec3s = clip.linear_vec3_track_count();
+  CursorGroup* groups = cursors.groups.data();
+  sample_rotation_lanes(tracks.subspan(constants, rotations), groups, times, quat_values, t, out);
+  groups += groups_for(rotations);
+  sample_vec3_lanes(tracks.subspan(constants + rotations, vec3s), groups, times, vec3_values, t, out);
+  groups += groups_for(vec3s);
+  const std::span<const JointTrack> rest = tracks.subspan(constants + rotations + vec3s);
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const JointTrack& track = rest[i];
     assert(static_cast<std::size_t>(track.joint) < out_local.size());
-    const float* kt = times + track.times_offset;
-    // Fast path, nearly every track of forward playback: a LINEAR track in its cached interval or
-    // the next. Rotation keys are hemisphere-aligned by ClipBuilder, so slerp needs no sign test.
-    if (track.interpolation == Interpolation::kLinear) {
-      std::uint32_t& k = cursors[i];
-      if (step_cursor(kt, track.key_count, t, k)) {
-        const float alpha = (t - kt[k]) / (kt[k + 1] - kt[k]);
-        Transform& out = out_local[static_cast<std::size_t>(track.joint)];
-        if (track.target == TrackTarget::kRotation) {
-          const glm::quat* q = quat_values + track.values_offset + k;
-          out.rotation = slerp_aligned(q[0], q[1], alpha);
-        } else {
-          const glm::vec3* v = vec3_values + track.values_offset + k;
-          (track.target == TrackTarget::kTranslation ? out.translation : out.scale) = v[0] + (v[1] - v[0]) * alpha;
-        }
-        continue;
-      }
-    }
-    const Segment seg = track.interpolation == Interpolation::kLinear
-                            ? locate_by_search(kt, track.key_count, t, cursors[i])  // step_cursor failed
-                            : locate(kt, track.key_count, t, cursors[i]);
-    Transform& out = out_local[static_cast<std::size_t>(track.joint)];
+    const Segment seg = locate(times + track.times_offset, track.key_count, t, groups[i / 4].key[i % 4]);
+    Transform& o = out[static_cast<std::size_t>(track.joint)];
     switch (track.target) {
       case TrackTarget::kTranslation:
-        out.translation = sample_vec3(track, seg, vec3_values + track.values_offset);
+        o.translation = sample_step_or_cubic(track, seg, vec3_values + track.values_offset);
         break;
       case TrackTarget::kScale:
-        out.scale = sample_vec3(track, seg, vec3_values + track.values_offset);
+        o.scale = sample_step_or_cubic(track, seg, vec3_values + track.values_offset);
         break;
-      case TrackTarget::kRotation:
-        out.rotation = sample_quat(track, seg, quat_values + track.values_offset);
+      case TrackTarget::kRotation: {
+        const glm::quat q = sample_step_or_cubic(track, seg, quat_values + track.values_offset);
+        o.rotation = track.interpolation == Interpolation::kCubicSpline && !seg.clamped ? glm::normalize(q) : q;
         break;
+      }
     }
   }
 }

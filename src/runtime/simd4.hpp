@@ -7,6 +7,12 @@
 namespace sinew::simd {
 
 using f4 = float __attribute__((vector_size(16)));
+using i4 = int __attribute__((vector_size(16)));  // lane masks: comparisons give -1 (true) or 0
+using f8 = float __attribute__((vector_size(32)));  // one AVX register, or two SSE registers
+
+inline f8 concat(f4 low, f4 high) { return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7); }
+inline f4 low(f8 v) { return __builtin_shufflevector(v, v, 0, 1, 2, 3); }
+inline f4 high(f8 v) { return __builtin_shufflevector(v, v, 4, 5, 6, 7); }
 
 inline f4 load(const float* p) {
   f4 v;
@@ -15,6 +21,16 @@ inline f4 load(const float* p) {
 }
 inline void store(float* p, f4 v) { std::memcpy(p, &v, sizeof v); }
 inline f4 splat(float x) { return f4{x, x, x, x}; }
+// Bit i set when lane i of a comparison result is true.
+inline unsigned mask_bits(i4 mask) {
+#if defined(__SSE__)
+  return static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<f4>(mask)));
+#else
+  return (mask[0] ? 1u : 0u) | (mask[1] ? 2u : 0u) | (mask[2] ? 4u : 0u) | (mask[3] ? 8u : 0u);
+#endif
+}
+// True when every lane of a comparison result is true.
+inline bool all(i4 mask) { return mask_bits(mask) == 0xFu; }
 inline float dot(f4 a, f4 b) {
   const f4 m = a * b;
   return (m[0] + m[1]) + (m[2] + m[3]);

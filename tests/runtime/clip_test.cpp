@@ -30,7 +30,7 @@ TEST(ClipBuilder, ExtendDurationCountsKeysOfDroppedProperties) {
   EXPECT_FLOAT_EQ(std::move(b).build(1)->duration_s(), 4.0f);
 }
 
-TEST(ClipBuilder, ConstantTracksComeFirstThenTracksSortedByJointThenTarget) {
+TEST(ClipBuilder, OrdersTracksConstantThenLinearRotationsThenLinearVec3ThenTheRest) {
   ClipBuilder b("c");
   const std::vector<glm::quat> q = {glm::quat(1, 0, 0, 0), glm::quat(0, 1, 0, 0)};
   const std::vector<float> t = {0.0f, 1.0f};
@@ -40,14 +40,24 @@ TEST(ClipBuilder, ConstantTracksComeFirstThenTracksSortedByJointThenTarget) {
   b.add_rotation(0, Interpolation::kLinear, t, q);
   b.add_translation(2, Interpolation::kLinear, t, v);
   b.add_translation(1, Interpolation::kLinear, t, same);
+  b.add_rotation(1, Interpolation::kStep, t, q);
+  b.add_rotation(2, Interpolation::kLinear, t, q);
+  b.add_translation(0, Interpolation::kStep, t, v);
   auto clip = std::move(b).build(3);
-  ASSERT_TRUE(clip);
+  ASSERT_TRUE(clip) << clip.error().message;
   ASSERT_EQ(clip->constant_track_count(), 1u);
+  ASSERT_EQ(clip->linear_rotation_track_count(), 2u);
+  ASSERT_EQ(clip->linear_vec3_track_count(), 2u);
   const auto tr = clip->joint_tracks();
-  EXPECT_EQ(tr[0].joint, 1);
-  EXPECT_EQ(tr[1].joint, 0);
-  EXPECT_EQ(tr[2].target, TrackTarget::kTranslation);
-  EXPECT_EQ(tr[3].target, TrackTarget::kScale);
+  ASSERT_EQ(tr.size(), 7u);
+  EXPECT_EQ(tr[0].joint, 1);  // constant
+  EXPECT_EQ(tr[1].joint, 0);  // LINEAR rotations by joint
+  EXPECT_EQ(tr[2].joint, 2);
+  EXPECT_EQ(tr[3].target, TrackTarget::kTranslation);  // LINEAR translation, then scale of joint 2
+  EXPECT_EQ(tr[4].target, TrackTarget::kScale);
+  EXPECT_EQ(tr[5].interpolation, Interpolation::kStep);  // the rest, by (joint, target)
+  EXPECT_EQ(tr[5].target, TrackTarget::kTranslation);
+  EXPECT_EQ(tr[6].target, TrackTarget::kRotation);
 }
 
 TEST(ClipBuilder, FlushesComponentsTooSmallToMatterToZero) {

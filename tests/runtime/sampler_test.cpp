@@ -155,6 +155,149 @@ TEST(Sampler, ConstantTracksHoldTheirValueNotTheRestPose) {
   EXPECT_EQ(pose[0].scale, glm::vec3(7));
 }
 
+// A double-precision reference for one LINEAR or STEP track: the interval by linear scan, slerp
+// along the shortest path, clamping at both ends (glTF 2.0 Appendix C).
+struct ReferenceTrack {
+  std::vector<float> times;
+  std::vector<glm::dquat> rotations;  // normalised keys
+  std::vector<glm::dvec3> points;
+  bool step = false;
+
+  std::pair<std::size_t, double> locate(float t) const {
+    if (t <= times.front()) return {0, 0.0};
+    if (t >= times.back()) return {times.size() - 1, 0.0};
+    std::size_t k = 0;
+    while (!(times[k] <= t && t < times[k + 1])) ++k;
+    return {k, step ? 0.0 : (double(t) - times[k]) / (double(times[k + 1]) - times[k])};
+  }
+  glm::dquat rotation(float t) const {
+    const auto [k, a] = locate(t);
+    if (a == 0.0) return rotations[k];
+    const glm::dquat p = rotations[k];
+    const glm::dquat q = glm::dot(p, rotations[k + 1]) < 0 ? -rotations[k + 1] : rotations[k + 1];
+    const double theta = std::acos(std::min(1.0, glm::dot(p, q)));
+    if (theta < 1e-12) return p;
+    return (std::sin((1 - a) * theta) * p + std::sin(a * theta) * q) / std::sin(theta);
+  }
+  glm::dvec3 point(float t) const {
+    const auto [k, a] = locate(t);
+    return a == 0.0 ? points[k] : points[k] + (points[k + 1] - points[k]) * a;
+  }
+};
+
+TEST(Sampler, FourWideLanesMatchADoubleReferenceForwardBackwardAndAfterJumps) {
+  // Eleven LINEAR rotation tracks (three groups of four lanes, the last one padded), with key
+  // steps from 1 to 170 degrees (59.9 needs five terms) (every slerp branch, mixed within one group), sign-flipped keys,
+  // first keys after 0 and last keys before the end; five LINEAR translations and a scale; a
+  // STEP rotation. Sampled with one cache through forward playback, a loop, backward steps,
+  // jumps, exact key times and out-of-range times.
+  constexpr int kRotations = 11, kPointTracks = 6, kJoints = 12;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<ReferenceTrack> rotation_refs, point_refs;
+  ReferenceTrack step_ref;
+  ClipBuilder builder("lanes");
+  for (int j = 0; j < kRotations; ++j) {
+    ReferenceTrack ref;
+    const int keys = 2 + (j * 5) % 17;
+    const float first = j % 3 == 0 ? 0.25f : 0.0f;
+    const float step_deg = j == 4 ? 170.0f : j == 7 ? 95.0f : j == 9 ? 59.9f : 1.0f + 3.0f * static_cast<float>(j);
+    glm::quat q = glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng)));
+    std::vector<glm::quat> keys_q;
+    for (int k = 0; k < keys; ++k) {
+      ref.times.push_back(first + 0.1f * static_cast<float>(k) * (1.0f + 0.05f * static_cast<float>(j)));
+      keys_q.push_back(k % 4 == 3 ? -q : q);  // the same rotation with the other sign
+      ref.rotations.emplace_back(glm::normalize(glm::dquat(q)));
+      const glm::vec3 axis = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+      q = glm::normalize(q * axis_angle(static_cast<float>(step_deg * test::kPi / 180), axis.x, axis.y, axis.z));
+    }
+    builder.add_rotation(j, Interpolation::kLinear, ref.times, keys_q);
+    rotation_refs.push_back(std::move(ref));
+  }
+  for (int j = 0; j < kPointTracks; ++j) {
+    ReferenceTrack ref;
+    std::vector<glm::vec3> values;
+    for (int k = 0; k < 3 + j; ++k) {
+      ref.times.push_back(0.05f + 0.23f * static_cast<float>(k));
+      values.emplace_back(10.0f * u(rng), 10.0f * u(rng), 10.0f * u(rng));
+      ref.points.emplace_back(values.back());
+    }
+    if (j < 5) builder.add_translation(j, Interpolation::kLinear, ref.times, values);
+    else builder.add_scale(j, Interpolation::kLinear, ref.times, values);
+    point_refs.push_back(std::move(ref));
+  }
+  step_ref.step = true;
+  std::vector<glm::quat> step_keys;
+  for (int k = 0; k < 4; ++k) {
+    step_ref.times.push_back(0.3f * static_cast<float>(k));
+    step_keys.push_back(glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng))));
+    step_ref.rotations.emplace_back(glm::dquat(step_keys.back()));
+  }
+  builder.add_rotation(kJoints - 1, Interpolation::kStep, step_ref.times, step_keys);
+  auto built = std::move(builder).build(kJoints);
+  ASSERT_TRUE(built) << built.error().message;
+  const Clip& clip = *built;
+  EXPECT_EQ(clip.linear_rotation_track_count(), static_cast<std::size_t>(kRotations));
+  EXPECT_EQ(clip.linear_vec3_track_count(), static_cast<std::size_t>(kPointTracks));
+
+  std::vector<float> times;
+  for (int f = 0; f <= 200; ++f) times.push_back(static_cast<float>(f) / 60.0f);       // forward, past the end
+  for (int f = 0; f <= 100; ++f) times.push_back(static_cast<float>(f) / 60.0f);       // loop back to 0
+  for (int f = 0; f <= 60; ++f) times.push_back(1.5f - static_cast<float>(f) / 45.0f);  // backward
+  for (int f = 0; f < 60; ++f) times.push_back((u(rng) + 1.0f) * 1.2f);               // jumps
+  for (const ReferenceTrack& r : rotation_refs) times.insert(times.end(), r.times.begin(), r.times.end());
+  times.push_back(-1.0f);
+  times.push_back(100.0f);
+
+  const std::vector<Transform> rest(kJoints);
+  std::vector<Transform> pose(kJoints);
+  SamplingCache cache(clip);
+  double worst_rad = 0, worst_point = 0;
+  for (const float t : times) {
+    sample_clip(clip, rest, t, cache, pose);
+    const float tc = std::clamp(t, 0.0f, clip.duration_s());
+    for (int j = 0; j < kRotations; ++j) {
+      const double err = test::rotation_between(pose[j].rotation, glm::quat(rotation_refs[j].rotation(tc)));
+      ASSERT_LT(err, 1e-6) << "joint " << j << " t=" << t;
+      worst_rad = std::max(worst_rad, err);
+    }
+    for (int j = 0; j < kPointTracks; ++j) {
+      const glm::dvec3 expected = point_refs[j].point(tc);
+      const glm::dvec3 got(j < 5 ? pose[j].translation : pose[j].scale);
+      const double err = glm::length(got - expected);
+      ASSERT_LT(err, 1e-5) << "joint " << j << " t=" << t;
+      worst_point = std::max(worst_point, err);
+    }
+    EXPECT_LT(test::rotation_between(pose[kJoints - 1].rotation, glm::quat(step_ref.rotation(tc))), 1e-7) << t;
+  }
+  EXPECT_LT(worst_rad, 5e-7);  // float rounding; a series one tier too short is 2e-6
+  EXPECT_LT(worst_point, 1e-5);
+}
+
+TEST(Sampler, TimesOutsideTheKeysGiveTheEndKeysExactly) {
+  const std::vector<float> times = {0.5f, 1.0f, 1.5f};
+  const std::vector<glm::quat> keys = {axis_angle(0.1f, 1, 0, 0), axis_angle(0.7f, 0, 1, 0), axis_angle(1.3f, 0, 0, 1)};
+  const Clip clip = make_clip([&](ClipBuilder& b) {
+    b.add_rotation(0, Interpolation::kLinear, times, keys);
+    b.add_translation(1, Interpolation::kLinear, times, kPoints);
+  });
+  SamplingCache cache(clip);
+  std::vector<Transform> out(2);
+  for (const float t : {0.0f, 0.2f, 0.5f, 1.5f, 1.0f, 0.1f, 1.5f}) {
+    sample_clip(clip, kRest, t, cache, out);
+    if (t <= 0.5f) {
+      EXPECT_EQ(out[0].rotation, keys[0]) << t;
+      EXPECT_EQ(out[1].translation, kPoints[0]) << t;
+    } else if (t >= 1.5f) {
+      EXPECT_EQ(out[0].rotation, keys[2]) << t;
+      EXPECT_EQ(out[1].translation, kPoints[2]) << t;
+    }
+  }
+  // NaN time reads as 0, not as a NaN pose.
+  sample_clip(clip, kRest, std::nanf(""), cache, out);
+  EXPECT_EQ(out[0].rotation, keys[0]);
+}
+
 TEST(Sampler, MorphWeights) {
   const std::vector<float> times = {0.0f, 1.0f};
   const std::vector<float> w = {0.0f, 1.0f, 1.0f, 0.0f};  // two weights per key

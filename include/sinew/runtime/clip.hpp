@@ -52,11 +52,14 @@ class Clip {
   // Largest key time over all tracks (weights included), in seconds. Clip time 0 is time 0, not
   // the first key.
   float duration_s() const { return duration_s_; }
-  // All joint tracks: first the constant ones (every key the same value), then the animated
-  // ones, each group sorted by (joint, target).
+  // All joint tracks in the order sampling wants them: the constant ones (every key the same
+  // value), then the animated LINEAR rotations, the animated LINEAR translations and scales, and
+  // last the rest (STEP, CUBICSPLINE); each group sorted by (joint, target).
   std::span<const JointTrack> joint_tracks() const { return joint_tracks_; }
-  // Number of leading constant tracks in joint_tracks(); sampling copies their value directly.
+  // Sizes of the first three groups of joint_tracks().
   std::size_t constant_track_count() const { return constant_track_count_; }
+  std::size_t linear_rotation_track_count() const { return linear_rotation_track_count_; }
+  std::size_t linear_vec3_track_count() const { return linear_vec3_track_count_; }
   std::span<const WeightsTrack> weights_tracks() const { return weights_tracks_; }
   std::span<const float> times() const { return times_; }
   std::span<const glm::vec3> vec3_values() const { return vec3_values_; }
@@ -71,6 +74,8 @@ class Clip {
   float duration_s_ = 0.0f;
   std::vector<JointTrack> joint_tracks_;
   std::size_t constant_track_count_ = 0;
+  std::size_t linear_rotation_track_count_ = 0;
+  std::size_t linear_vec3_track_count_ = 0;
   std::vector<WeightsTrack> weights_tracks_;
   std::vector<float> times_;
   std::vector<glm::vec3> vec3_values_;

@@ -10,18 +10,32 @@
 
 namespace sinew {
 
-// Cursors of one clip in caller-owned storage: per joint track, the first key of the interval the
-// track was last sampled in, so that forward playback costs O(1) per track. Random access stays
-// correct (it searches when the time moves backwards or jumps). Trivially copyable: embed it in
-// your own per-character block (the graph Instance does).
+// The sampling state of four joint tracks ("lanes"), laid out for 4-wide evaluation. Per lane:
+// the key interval the track was last sampled in, valid while lo_s <= t < hi_s, with what
+// interpolating inside it needs precomputed, so that forward playback touches the keys only when
+// a track crosses into its next interval. Opaque to callers; only its size matters to them.
+struct alignas(16) CursorGroup {
+  float lo_s[4];                 // the interval holds lo_s <= t < hi_s
+  float hi_s[4];
+  float base_s[4];               // alpha = min((t - base_s) * inv_dt, 1)
+  float inv_dt[4];               // 1 / interval length; 0 (alpha 0) or 1 with -max base (alpha 1) when clamped
+  float cos_minus_1[4];          // rotations: cos(angle between the two keys) - 1; 0 when clamped
+  std::uint32_t value_index[4];  // the interval's first key in Clip::quat_values() / vec3_values()
+  std::uint32_t key[4];          // the interval's first key within the track
+};
+
+// Cursors of one clip in caller-owned storage, so that forward playback costs O(1) per track.
+// Random access stays correct (a track whose interval does not hold the time searches for it).
+// Trivially copyable: embed it in your own per-character block (the graph Instance does).
 struct SamplingCursors {
   const Clip* clip = nullptr;
-  std::span<std::uint32_t> cursors;  // cursor_count(*clip) elements
+  std::span<CursorGroup> groups;  // group_count(*clip) elements
 
-  // Elements of storage `bind` needs for `clip`.
-  static std::size_t cursor_count(const Clip& clip) { return clip.joint_tracks().size(); }
-  // Cursors for `clip` in `storage` (at least cursor_count(clip) elements), all at key 0.
-  static SamplingCursors bind(const Clip& clip, std::span<std::uint32_t> storage);
+  // Elements of storage `bind` needs for `clip`: one group per four tracks of each kind
+  // (LINEAR rotation, LINEAR translation/scale, the rest).
+  static std::size_t group_count(const Clip& clip);
+  // Cursors for `clip` in `storage` (at least group_count(clip) elements), none positioned yet.
+  static SamplingCursors bind(const Clip& clip, std::span<CursorGroup> storage);
 };
 
 // SamplingCursors that own their storage (one allocation at reset, none when sampling).
@@ -45,12 +59,12 @@ class SamplingCache {
 
  private:
   void rebind(const SamplingCache& other) { cursors_ = {other.cursors_.clip, storage_}; }
-  std::vector<std::uint32_t> storage_;
+  std::vector<CursorGroup> storage_;
   SamplingCursors cursors_;
 };
 
 // Writes the local pose of `clip` at `time_s` (seconds since clip start, clamped to
-// [0, duration]) into `out_local`: animated properties from the tracks, the rest from
+// [0, duration]; NaN reads as 0) into `out_local`: animated properties from the tracks, the rest from
 // `rest_local`. Both spans have the skeleton's joint count. No allocation; `cursors` must be bound
 // to `clip`.
 void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float time_s,
