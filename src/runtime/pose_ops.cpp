@@ -20,33 +20,83 @@ inline glm::quat normalized(const glm::quat& q) {
   return glm::quat(q.w * inv, q.x * inv, q.y * inv, q.z * inv);
 }
 
-// out = parent * TRS(local), for an affine parent. The rotation matrix's columns come from the
-// quaternion with 4-wide arithmetic: column c = e_c + a * u + b * v, with u and v lane-permuted,
-// sign-flipped copies of 2q (e.g. column 0 = e_0 + y (-2y, 2x, -2w, 0) + z (-2z, 2w, 2x, 0)).
+// out = parent * TRS(local), for an affine parent, two columns per 8-wide vector. The rotation
+// matrix's columns come from the quaternion: column c = e_c + a * u + b * v, with u and v
+// lane-permuted, sign-flipped copies of 2q (e.g. column 0 = e_0 + y (-2y, 2x, -2w, .) +
+// z (-2z, 2w, 2x, .)); lane 3 of each column is never read. Then [out_0 | out_1] =
+// sum_k [p_k | p_k] * [R_0[k] | R_1[k]] * [s.x | s.y] and [out_2 | out_3] likewise with
+// [R_2 | t], [s.z | 1] and + [0 | p_3].
 inline void compose(const glm::mat4& parent, const Transform& local, glm::mat4& out) {
   using simd::f4;
-  using simd::splat;
+  using simd::f8;
+  static_assert(offsetof(Transform, rotation) == 12 && offsetof(Transform, scale) == 28);
   const f4 q = simd::load(&local.rotation.x);  // x, y, z, w
   const f4 q2 = q + q;
-  const f4 x = splat(local.rotation.x), y = splat(local.rotation.y), z = splat(local.rotation.z);
-  const f4 r0 = f4{1, 0, 0, 0} + y * (__builtin_shufflevector(q2, q2, 1, 0, 3, 3) * f4{-1, 1, -1, 0}) +
-                z * (__builtin_shufflevector(q2, q2, 2, 3, 0, 3) * f4{-1, 1, 1, 0});
-  const f4 r1 = f4{0, 1, 0, 0} + x * (__builtin_shufflevector(q2, q2, 1, 0, 3, 3) * f4{1, -1, 1, 0}) +
-                z * (__builtin_shufflevector(q2, q2, 3, 2, 1, 3) * f4{-1, -1, 1, 0});
-  const f4 r2 = f4{0, 0, 1, 0} + x * (__builtin_shufflevector(q2, q2, 2, 3, 0, 3) * f4{1, -1, -1, 0}) +
-                y * (__builtin_shufflevector(q2, q2, 3, 2, 1, 3) * f4{1, 1, -1, 0});
-  const f4 p0 = simd::load(&parent[0].x), p1 = simd::load(&parent[1].x);
-  const f4 p2 = simd::load(&parent[2].x), p3 = simd::load(&parent[3].x);
-  const glm::vec3& s = local.scale;
-  const f4 c0 = (p0 * r0[0] + p1 * r0[1] + p2 * r0[2]) * s.x;
-  const f4 c1 = (p0 * r1[0] + p1 * r1[1] + p2 * r1[2]) * s.y;
-  const f4 c2 = (p0 * r2[0] + p1 * r2[1] + p2 * r2[2]) * s.z;
-  const glm::vec3& t = local.translation;
-  const f4 c3 = p0 * t.x + p1 * t.y + p2 * t.z + p3;
-  simd::store(&out[0].x, c0);
-  simd::store(&out[1].x, c1);
-  simd::store(&out[2].x, c2);
-  simd::store(&out[3].x, c3);
+  const f8 r01 = f8{1, 0, 0, 0, 0, 1, 0, 0} +
+                 __builtin_shufflevector(q, q, 1, 1, 1, 1, 0, 0, 0, 0) *  // [y | x]
+                     (__builtin_shufflevector(q2, q2, 1, 0, 3, 3, 1, 0, 3, 3) * f8{-1, 1, -1, 0, 1, -1, 1, 0}) +
+                 __builtin_shufflevector(q, q, 2, 2, 2, 2, 2, 2, 2, 2) *  // [z | z]
+                     (__builtin_shufflevector(q2, q2, 2, 3, 0, 3, 3, 2, 1, 3) * f8{-1, 1, 1, 0, -1, -1, 1, 0});
+  const f4 r2 = f4{0, 0, 1, 0} + simd::splat(local.rotation.x) * (__builtin_shufflevector(q2, q2, 2, 3, 0, 3) * f4{1, -1, -1, 0}) +
+                simd::splat(local.rotation.y) * (__builtin_shufflevector(q2, q2, 3, 2, 1, 3) * f4{1, 1, -1, 0});
+  const f8 pp0 = simd::load_dup(&parent[0].x), pp1 = simd::load_dup(&parent[1].x);
+  const f8 pp2 = simd::load_dup(&parent[2].x);
+  const f4 w_scale = simd::load(&local.rotation.w);  // w, s.x, s.y, s.z: inside the Transform
+  const f8 scale_01 = __builtin_shufflevector(w_scale, w_scale, 1, 1, 1, 1, 2, 2, 2, 2);
+  const f8 scale_23 = __builtin_shufflevector(w_scale, f4{1, 1, 1, 1}, 3, 3, 3, 3, 4, 4, 4, 4);
+  const f8 c01 = (pp0 * __builtin_shufflevector(r01, r01, 0, 0, 0, 0, 4, 4, 4, 4) +
+                  pp1 * __builtin_shufflevector(r01, r01, 1, 1, 1, 1, 5, 5, 5, 5) +
+                  pp2 * __builtin_shufflevector(r01, r01, 2, 2, 2, 2, 6, 6, 6, 6)) *
+                 scale_01;
+  const f8 r2t = simd::concat(r2, simd::load(&local.translation.x));  // t.x, t.y, t.z, (rotation.x)
+  const f8 c23 = (pp0 * __builtin_shufflevector(r2t, r2t, 0, 0, 0, 0, 4, 4, 4, 4) +
+                  pp1 * __builtin_shufflevector(r2t, r2t, 1, 1, 1, 1, 5, 5, 5, 5) +
+                  pp2 * __builtin_shufflevector(r2t, r2t, 2, 2, 2, 2, 6, 6, 6, 6)) *
+                     scale_23 +
+                 simd::concat(f4{0, 0, 0, 0}, simd::load(&parent[3].x));
+  simd::store8(&out[0].x, c01);
+  simd::store8(&out[2].x, c23);
+}
+
+}  // namespace
+
+namespace {
+
+// Transform is translation (bytes 0-11), rotation x y z w (12-27), scale (28-39). Translation is
+// blended as the 4 floats at byte 0 and scale as the 4 at byte 24; the lanes that overlap the
+// rotation are overwritten by the rotation, stored last.
+static_assert(sizeof(Transform) == 40 && offsetof(Transform, rotation) == 12 && offsetof(Transform, scale) == 28);
+constexpr std::size_t kFloatsPerTransform = 10;
+
+inline simd::f4 normalized_or_identity(simd::f4 q) {
+  const float len2 = simd::dot(q, q);
+  return len2 > 0.0f ? q * (1.0f / std::sqrt(len2)) : simd::f4{0, 0, 0, 1};
+}
+
+// Two joints at once: joint i in the low half of each 8-wide vector, joint i + 1 in the high half.
+inline void blend_pair(const float* pa, const float* pb, float wa, float wb, float* po) {
+  using simd::f4;
+  using simd::f8;
+  constexpr std::size_t n = kFloatsPerTransform;
+  auto pair = [](const float* p) { return simd::concat(simd::load(p), simd::load(p + n)); };
+  // Per half, the sum of its four lanes in each of them.
+  auto half_dots = [](f8 m) {
+    m += __builtin_shufflevector(m, m, 1, 0, 3, 2, 5, 4, 7, 6);
+    return m + __builtin_shufflevector(m, m, 2, 3, 0, 1, 6, 7, 4, 5);
+  };
+  const f8 qa = pair(pa + 3), qb = pair(pb + 3);
+  const f8 t = pair(pa) * wa + pair(pb) * wb;
+  const f8 s = pair(pa + 6) * wa + pair(pb + 6) * wb;
+  const f8 signed_wb = half_dots(qa * qb) < 0.0f ? simd::splat8(-wb) : simd::splat8(wb);  // hemisphere of a
+  const f8 q = qa * wa + qb * signed_wb;
+  const f8 len2 = half_dots(q * q);
+  const f8 unit = len2 > 0.0f ? q * (1.0f / simd::sqrt(len2)) : f8{0, 0, 0, 1, 0, 0, 0, 1};
+  simd::store(po, simd::low(t));
+  simd::store(po + n, simd::high(t));
+  simd::store(po + 6, simd::low(s));
+  simd::store(po + n + 6, simd::high(s));
+  simd::store(po + 3, simd::low(unit));
+  simd::store(po + n + 3, simd::high(unit));
 }
 
 }  // namespace
@@ -55,25 +105,23 @@ void blend_two(std::span<const Transform> a, std::span<const Transform> b, float
                std::span<Transform> out) {
   using simd::f4;
   assert(a.size() == b.size() && a.size() == out.size());
-  // Transform is translation (bytes 0-11), rotation x y z w (12-27), scale (28-39). Translation is
-  // blended as the 4 floats at byte 0 and scale as the 4 at byte 24; the lanes that overlap the
-  // rotation are overwritten by the rotation, stored last.
-  static_assert(sizeof(Transform) == 40 && offsetof(Transform, rotation) == 12 && offsetof(Transform, scale) == 28);
   const float wa = 1.0f - weight_b;
-  for (std::size_t i = 0; i < out.size(); ++i) {
+  const std::size_t count = out.size();
+  std::size_t i = 0;
+  for (; i + 2 <= count; i += 2) {
+    blend_pair(&a[i].translation.x, &b[i].translation.x, wa, weight_b, &out[i].translation.x);
+  }
+  if (i < count) {
     const float* pa = &a[i].translation.x;
     const float* pb = &b[i].translation.x;
     const f4 qa = simd::load(pa + 3), qb = simd::load(pb + 3);
     const f4 t = simd::load(pa) * wa + simd::load(pb) * weight_b;
     const f4 s = simd::load(pa + 6) * wa + simd::load(pb + 6) * weight_b;
     const float wb = simd::dot(qa, qb) < 0.0f ? -weight_b : weight_b;
-    f4 q = qa * wa + qb * wb;
-    const float len2 = simd::dot(q, q);
-    q = len2 > 0.0f ? q * (1.0f / std::sqrt(len2)) : f4{0, 0, 0, 1};
     float* po = &out[i].translation.x;
     simd::store(po, t);
     simd::store(po + 6, s);
-    simd::store(po + 3, q);
+    simd::store(po + 3, normalized_or_identity(qa * wa + qb * wb));
   }
 }
 

@@ -4,6 +4,10 @@
 
 #include <cstring>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 namespace sinew::simd {
 
 using f4 = float __attribute__((vector_size(16)));
@@ -20,7 +24,32 @@ inline f4 load(const float* p) {
   return v;
 }
 inline void store(float* p, f4 v) { std::memcpy(p, &v, sizeof v); }
+inline f8 load8(const float* p) {
+  f8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store8(float* p, f8 v) { std::memcpy(p, &v, sizeof v); }
+// The four floats at p in both halves (one vbroadcastf128 with AVX).
+inline f8 load_dup(const float* p) {
+#if defined(__AVX__)
+  return reinterpret_cast<f8>(_mm256_broadcast_ps(reinterpret_cast<const __m128*>(p)));
+#else
+  const f4 v = load(p);
+  return concat(v, v);
+#endif
+}
 inline f4 splat(float x) { return f4{x, x, x, x}; }
+inline f8 splat8(float x) { return f8{x, x, x, x, x, x, x, x}; }
+// Lane-wise square root.
+inline f8 sqrt(f8 v) {
+#if defined(__AVX__)
+  return reinterpret_cast<f8>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));
+#else
+  for (int i = 0; i < 8; ++i) v[i] = __builtin_sqrtf(v[i]);
+  return v;
+#endif
+}
 // Bit i set when lane i of a comparison result is true.
 inline unsigned mask_bits(i4 mask) {
 #if defined(__SSE__)

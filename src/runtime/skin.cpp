@@ -15,13 +15,20 @@ void compute_skinning_palette(const Skin& skin, std::span<const glm::mat4> model
   const glm::mat4* __restrict inverse_bind = skin.inverse_bind.data();
   const glm::mat4* __restrict model_data = model.data();
   glm::mat4* __restrict out = out_palette.data();
+  // out = m * ib two columns at a time: [out_c | out_c+1] = sum_r [m_r | m_r] * [ib_c[r] | ib_c+1[r]].
+  using simd::f8;
   for (std::size_t k = 0; k < n; ++k) {
-    const glm::mat4& m = model_data[static_cast<std::size_t>(joints[k])];
-    const glm::mat4& ib = inverse_bind[k];
-    const simd::f4 m0 = simd::load(&m[0].x), m1 = simd::load(&m[1].x);
-    const simd::f4 m2 = simd::load(&m[2].x), m3 = simd::load(&m[3].x);
-    for (int c = 0; c < 4; ++c) {
-      simd::store(&out[k][c].x, m0 * ib[c].x + m1 * ib[c].y + m2 * ib[c].z + m3 * ib[c].w);
+    const float* m = &model_data[static_cast<std::size_t>(joints[k])][0].x;
+    const f8 m0 = simd::load_dup(m);
+    const f8 m1 = simd::load_dup(m + 4);
+    const f8 m2 = simd::load_dup(m + 8);
+    const f8 m3 = simd::load_dup(m + 12);
+    for (int c = 0; c < 4; c += 2) {
+      const f8 ib = simd::load8(&inverse_bind[k][c].x);
+      simd::store8(&out[k][c].x, m0 * __builtin_shufflevector(ib, ib, 0, 0, 0, 0, 4, 4, 4, 4) +
+                                     m1 * __builtin_shufflevector(ib, ib, 1, 1, 1, 1, 5, 5, 5, 5) +
+                                     m2 * __builtin_shufflevector(ib, ib, 2, 2, 2, 2, 6, 6, 6, 6) +
+                                     m3 * __builtin_shufflevector(ib, ib, 3, 3, 3, 3, 7, 7, 7, 7));
     }
   }
 }

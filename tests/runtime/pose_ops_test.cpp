@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "sinew/runtime/pose_ops.hpp"
 #include "test_math.hpp"
 
@@ -77,6 +79,75 @@ TEST(PoseOps, BlendTwoLerpsAndTakesTheShortRotation) {
   const double half = std::atan2(0.25 * std::sin(test::kPi / 4), 0.75 + 0.25 * std::cos(test::kPi / 4));
   EXPECT_NEAR(test::rotation_between(out[0].rotation, glm::quat(1, 0, 0, 0)), 2 * half, 1e-6);
   EXPECT_NEAR(glm::length(out[0].rotation), 1.0f, kFloatTol);
+}
+
+// Random local poses: unit rotations (half of them in the negative hemisphere), non-uniform and
+// negative scales.
+std::vector<Transform> random_pose(std::mt19937& rng, std::size_t n) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<Transform> pose(n);
+  for (Transform& t : pose) {
+    t.translation = {3 * u(rng), 3 * u(rng), 3 * u(rng)};
+    t.rotation = glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng)));
+    t.scale = {0.5f + u(rng), 1.2f + 0.5f * u(rng), u(rng) < -0.5f ? -1.0f : 1.0f};
+  }
+  return pose;
+}
+
+TEST(PoseOps, BlendTwoMatchesTheFormulaOnEveryJointForEvenAndOddCountsAndInPlace) {
+  std::mt19937 rng(5);
+  for (std::size_t n = 1; n <= 7; ++n) {
+    const std::vector<Transform> a = random_pose(rng, n), b = random_pose(rng, n);
+    for (const float w : {0.0f, 0.3f, 1.0f}) {
+      std::vector<Transform> out(n), in_place = a;
+      blend_two(a, b, w, out);
+      blend_two(in_place, b, w, in_place);  // out aliasing a
+      for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 t = a[i].translation * (1 - w) + b[i].translation * w;
+        const glm::vec3 s = a[i].scale * (1 - w) + b[i].scale * w;
+        const glm::quat qb = glm::dot(a[i].rotation, b[i].rotation) < 0 ? -b[i].rotation : b[i].rotation;
+        const glm::quat q = glm::normalize(a[i].rotation * (1 - w) + qb * w);
+        for (const std::vector<Transform>* got : {&out, &in_place}) {
+          const Transform& g = (*got)[i];
+          EXPECT_LT(glm::length(g.translation - t), 1e-6f) << n << " " << i;
+          EXPECT_LT(glm::length(g.scale - s), 1e-6f) << n << " " << i;
+          EXPECT_LT(std::abs(g.rotation.x - q.x) + std::abs(g.rotation.y - q.y) + std::abs(g.rotation.z - q.z) +
+                        std::abs(g.rotation.w - q.w), 1e-6f)
+              << n << " " << i;
+        }
+      }
+    }
+  }
+  // Zero quaternions (no rotation data at all) blend to the identity, not to NaN, in both the
+  // paired and the single-joint path.
+  std::vector<Transform> zero(3), result(3);
+  for (Transform& t : zero) t.rotation = glm::quat(0, 0, 0, 0);
+  blend_two(zero, zero, 0.5f, result);
+  for (const Transform& t : result) EXPECT_EQ(t.rotation, glm::quat(1, 0, 0, 0));
+}
+
+TEST(PoseOps, LocalToModelMatchesTheProductOfTRSMatricesOverARandomHierarchy) {
+  std::mt19937 rng(9);
+  const std::size_t n = 33;
+  const std::vector<Transform> local = random_pose(rng, n);
+  std::vector<JointIndex> parents(n, kNoJoint);
+  for (std::size_t i = 1; i < n; ++i) {
+    parents[i] = i % 11 == 0 ? kNoJoint : static_cast<JointIndex>(std::uniform_int_distribution<std::size_t>(0, i - 1)(rng));
+  }
+  glm::mat4 root = matrix_from_transform(random_pose(rng, 1)[0]);
+  std::vector<glm::mat4> model(n);
+  local_to_model(parents, local, model, root);
+  std::vector<glm::dmat4> expected(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dmat4 parent = parents[i] == kNoJoint ? glm::dmat4(root) : expected[static_cast<std::size_t>(parents[i])];
+    expected[i] = parent * glm::dmat4(matrix_from_transform(local[i]));
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) {
+        const double scale = 1.0 + std::abs(expected[i][c][r]);
+        EXPECT_NEAR(model[i][c][r], expected[i][c][r], 2e-5 * scale) << "joint " << i << " [" << c << "][" << r << "]";
+      }
+    }
+  }
 }
 
 TEST(PoseOps, BlendWeightedNormalisesWeightsAndHonoursMasks) {

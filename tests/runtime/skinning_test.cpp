@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "sinew/runtime/mesh.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/skin.hpp"
@@ -21,6 +23,31 @@ TEST(Skinning, PaletteIsModelTimesInverseBind) {
   std::vector<glm::mat4> palette(1);
   compute_skinning_palette(skin, model, palette);
   EXPECT_EQ(palette[0][3], glm::vec4(5, 0, 0, 1));
+}
+
+TEST(Skinning, PaletteMatchesTheMatrixProductForEveryJointAndAnyInverseBind) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  auto random_matrix = [&] {
+    glm::mat4 m;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m[c][r] = u(rng);
+    return m;
+  };
+  Skin skin;
+  std::vector<glm::mat4> model(9);
+  for (glm::mat4& m : model) m = random_matrix();
+  for (JointIndex j : {8, 0, 3, 3, 5}) {
+    skin.joints.push_back(j);
+    skin.inverse_bind.push_back(random_matrix());  // not affine: every element matters
+  }
+  std::vector<glm::mat4> palette(skin.joints.size());
+  compute_skinning_palette(skin, model, palette);
+  for (std::size_t k = 0; k < palette.size(); ++k) {
+    const glm::mat4 expected = model[static_cast<std::size_t>(skin.joints[k])] * skin.inverse_bind[k];
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) EXPECT_NEAR(palette[k][c][r], expected[c][r], 1e-5f) << k << " [" << c << "][" << r << "]";
+  }
 }
 
 TEST(Skinning, WeightsBlendPalettesOverAllInfluenceSets) {
