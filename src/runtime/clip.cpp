@@ -200,6 +200,7 @@ Result<Clip> ClipBuilder::build(std::size_t joint_count) && {
     duration = std::max(duration, clip_.times_[t.times_offset + t.key_count - 1]);
   }
   clip_.duration_s_ = duration;
+  clip_.vec3_values_.emplace_back(0.0f);  // the padding vec3_values() leaves out
   // Constant tracks first (sampling copies them without searching keys), then the LINEAR
   // rotations and the LINEAR translations and scales (sampled four at a time), then the rest.
   auto& tracks = clip_.joint_tracks_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 
@@ -215,7 +216,7 @@ inline simd::f4 lane_alphas(CursorGroup& g, const JointTrack* tracks, const floa
 
 // LINEAR rotation tracks, four per group: weights 4-wide, then q = wa q0 + wb q1 per lane.
 void sample_rotation_lanes(std::span<const JointTrack> tracks, CursorGroup* groups, const float* times,
-                           const glm::quat* quats, float t, Transform* out) {
+                           const glm::quat* quats, float t, std::byte* out) {
   using simd::f4;
   for (std::size_t first = 0; first < tracks.size(); first += 4, ++groups) {
     CursorGroup& g = *groups;
@@ -236,7 +237,7 @@ void sample_rotation_lanes(std::span<const JointTrack> tracks, CursorGroup* grou
         const float* q = &quats[g.value_index[lane]].x;
         f4 r = simd::load(q) * wa[lane] + simd::load(q + 4) * wb[lane];
         if (renormalise) r *= 1.0f / std::sqrt(simd::dot(r, r));
-        simd::store(&out[static_cast<std::size_t>(lane_tracks[lane].joint)].rotation.x, r);
+        simd::store(reinterpret_cast<float*>(out + g.out_offset[lane]), r);
       }
       continue;
     }
@@ -248,25 +249,30 @@ void sample_rotation_lanes(std::span<const JointTrack> tracks, CursorGroup* grou
       if (lane >= lanes) break;
       const float* q = &quats[g.value_index[lane]].x;
       const f4 r = simd::load(q) * wa[lane] + simd::load(q + 4) * wb[lane];
-      simd::store(&out[static_cast<std::size_t>(lane_tracks[lane].joint)].rotation.x, r);
+      simd::store(reinterpret_cast<float*>(out + g.out_offset[lane]), r);
     }
   }
 }
 
-// LINEAR translation and scale tracks, four per group.
+// LINEAR translation and scale tracks, four per group: v = (1 - alpha) v0 + alpha v1 per lane,
+// exact at alpha 0 and 1.
 void sample_vec3_lanes(std::span<const JointTrack> tracks, CursorGroup* groups, const float* times,
-                       const glm::vec3* values, float t, Transform* out) {
+                       const glm::vec3* values, float t, std::byte* out) {
+  using simd::f4;
   for (std::size_t first = 0; first < tracks.size(); first += 4, ++groups) {
     CursorGroup& g = *groups;
     const std::size_t lanes = std::min<std::size_t>(4, tracks.size() - first);
-    const JointTrack* lane_tracks = tracks.data() + first;
-    const simd::f4 alpha = lane_alphas(g, lane_tracks, times, nullptr, t);
-    for (std::size_t lane = 0; lane < lanes; ++lane) {
-      const glm::vec3* v = values + g.value_index[lane];
-      const float wb = alpha[lane];
-      const glm::vec3 value = v[0] * (1.0f - wb) + v[1] * wb;  // exact at alpha 0 and 1
-      Transform& o = out[static_cast<std::size_t>(lane_tracks[lane].joint)];
-      (lane_tracks[lane].target == TrackTarget::kTranslation ? o.translation : o.scale) = value;
+    const f4 alpha = lane_alphas(g, tracks.data() + first, times, nullptr, t);
+    alignas(16) float wa[4], wb[4];
+    simd::store(wa, 1.0f - alpha);
+    simd::store(wb, alpha);
+#pragma GCC unroll 4
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      if (lane >= lanes) break;
+      const float* v = &values[g.value_index[lane]].x;
+      // 16-byte loads: lane 3 holds the next value's x (the clip pads its vec3 values) and is not stored.
+      const f4 r = simd::load(v) * wa[lane] + simd::load(v + 3) * wb[lane];
+      simd::store3(reinterpret_cast<float*>(out + g.out_offset[lane]), r);
     }
   }
 }
@@ -297,7 +303,7 @@ SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<CursorGroup> s
       g.lo_s[lane] = kMaxFloat;
       g.hi_s[lane] = -kMaxFloat;
       g.base_s[lane] = g.inv_dt[lane] = g.cos_minus_1[lane] = 0.0f;
-      g.value_index[lane] = g.key[lane] = 0;
+      g.value_index[lane] = g.key[lane] = g.out_offset[lane] = 0;
     }
   }
   const auto pad = [&](std::size_t first_group, std::size_t tracks) {
@@ -311,6 +317,16 @@ SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<CursorGroup> s
   const std::size_t vec3s = clip.linear_vec3_track_count();
   pad(0, rotations);
   pad(groups_for(rotations), vec3s);
+  const std::span<const JointTrack> lane_tracks = clip.joint_tracks().subspan(clip.constant_track_count(), rotations + vec3s);
+  for (std::size_t i = 0; i < lane_tracks.size(); ++i) {
+    const std::size_t lane = i < rotations ? i : groups_for(rotations) * 4 + (i - rotations);
+    const JointTrack& track = lane_tracks[i];
+    const std::size_t property = track.target == TrackTarget::kRotation      ? offsetof(Transform, rotation)
+                                 : track.target == TrackTarget::kTranslation ? offsetof(Transform, translation)
+                                                                             : offsetof(Transform, scale);
+    used[lane / 4].out_offset[lane % 4] =
+        static_cast<std::uint32_t>(static_cast<std::size_t>(track.joint) * sizeof(Transform) + property);
+  }
   return {&clip, used};
 }
 
@@ -353,9 +369,10 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
   const std::size_t rotations = clip.linear_rotation_track_count();
   const std::size_t vec3s = clip.linear_vec3_track_count();
   CursorGroup* groups = cursors.groups.data();
-  sample_rotation_lanes(tracks.subspan(constants, rotations), groups, times, quat_values, t, out);
+  std::byte* out_bytes = reinterpret_cast<std::byte*>(out);
+  sample_rotation_lanes(tracks.subspan(constants, rotations), groups, times, quat_values, t, out_bytes);
   groups += groups_for(rotations);
-  sample_vec3_lanes(tracks.subspan(constants + rotations, vec3s), groups, times, vec3_values, t, out);
+  sample_vec3_lanes(tracks.subspan(constants + rotations, vec3s), groups, times, vec3_values, t, out_bytes);
   groups += groups_for(vec3s);
   const std::span<const JointTrack> rest = tracks.subspan(constants + rotations + vec3s);
   for (std::size_t i = 0; i < rest.size(); ++i) {

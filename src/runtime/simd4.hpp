@@ -24,6 +24,8 @@ inline f4 load(const float* p) {
   return v;
 }
 inline void store(float* p, f4 v) { std::memcpy(p, &v, sizeof v); }
+// Lanes 0-2 to three floats (a glm::vec3), leaving p[3] alone.
+inline void store3(float* p, f4 v) { std::memcpy(p, &v, 3 * sizeof(float)); }
 inline f8 load8(const float* p) {
   f8 v;
   std::memcpy(&v, p, sizeof v);

@@ -62,7 +62,9 @@ class Clip {
   std::size_t linear_vec3_track_count() const { return linear_vec3_track_count_; }
   std::span<const WeightsTrack> weights_tracks() const { return weights_tracks_; }
   std::span<const float> times() const { return times_; }
-  std::span<const glm::vec3> vec3_values() const { return vec3_values_; }
+  std::span<const glm::vec3> vec3_values() const {
+    return std::span<const glm::vec3>(vec3_values_).first(vec3_values_.empty() ? 0 : vec3_values_.size() - 1);
+  }
   std::span<const glm::quat> quat_values() const { return quat_values_; }
   std::span<const float> weight_values() const { return weight_values_; }
   // Number of keys over all tracks (for tools).
@@ -78,7 +80,7 @@ class Clip {
   std::size_t linear_vec3_track_count_ = 0;
   std::vector<WeightsTrack> weights_tracks_;
   std::vector<float> times_;
-  std::vector<glm::vec3> vec3_values_;
+  std::vector<glm::vec3> vec3_values_;  // and one zero past the end: 16-byte loads of any value stay inside
   std::vector<glm::quat> quat_values_;
   std::vector<float> weight_values_;
 };

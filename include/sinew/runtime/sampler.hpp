@@ -22,6 +22,7 @@ struct alignas(16) CursorGroup {
   float cos_minus_1[4];          // rotations: cos(angle between the two keys) - 1; 0 when clamped
   std::uint32_t value_index[4];  // the interval's first key in Clip::quat_values() / vec3_values()
   std::uint32_t key[4];          // the interval's first key within the track
+  std::uint32_t out_offset[4];   // where the lane writes: byte offset of the property in the pose
 };
 
 // Cursors of one clip in caller-owned storage, so that forward playback costs O(1) per track.
