@@ -149,69 +149,74 @@ inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) 
   return out;
 }
 
-// Fills lane `lane` of `g` with interval k of `track`: times[k] <= t < times[k + 1].
-inline void fill_interval(CursorGroup& g, int lane, const JointTrack& track, const float* kt,
-                          const glm::quat* quats, std::uint32_t k) {
-  g.lo_s[lane] = g.base_s[lane] = kt[k];
-  g.hi_s[lane] = kt[k + 1];
-  g.inv_dt[lane] = std::min(1.0f / (kt[k + 1] - kt[k]), kMaxFloat);
-  g.key[lane] = k;
-  g.value_index[lane] = track.values_offset + k;
+// The state of one lane: which interval of its track it is in, and what interpolating needs.
+struct LaneFill {
+  float lo_s, hi_s, base_s, inv_dt, cos_minus_1;
+  std::uint32_t key, value_index;
+};
+
+// Interval k of `track`: times[k] <= t < times[k + 1].
+inline LaneFill interval_fill(const JointTrack& track, const float* kt, const glm::quat* quats, std::uint32_t k) {
+  float cos_minus_1 = 0.0f;
   if (quats != nullptr) {
     const simd::f4 a = simd::load(&quats[track.values_offset + k].x);
     const simd::f4 b = simd::load(&quats[track.values_offset + k + 1].x);
-    g.cos_minus_1[lane] = std::min(simd::dot(a, b), 1.0f) - 1.0f;
+    cos_minus_1 = std::min(simd::dot(a, b), 1.0f) - 1.0f;
   }
+  return {kt[k], kt[k + 1], kt[k], std::min(1.0f / (kt[k + 1] - kt[k]), kMaxFloat), cos_minus_1, k, track.values_offset + k};
 }
 
-// Points lane `lane` of `g` at the interval of `track` (LINEAR, two keys or more) that holds t,
-// or at its first or last interval with alpha pinned to 0 or 1 when t is outside the keys.
-// `quats` is null for translation and scale tracks.
-inline void refill_lane(CursorGroup& g, int lane, const JointTrack& track, const float* times,
-                        const glm::quat* quats, float t) {
+// The lane state for `track` (LINEAR, two keys or more) at t, starting from interval `k`: the
+// interval that holds t, or the first or last interval with alpha pinned to 0 or 1 when t is
+// outside the keys. `quats` is null for translation and scale tracks.
+inline LaneFill refill(const JointTrack& track, const float* times, const glm::quat* quats, std::uint32_t k, float t) {
   const float* kt = times + track.times_offset;
   const std::uint32_t n = track.key_count;
-  const std::uint32_t k = g.key[lane];
   // Forward playback: nearly always the next interval.
-  if (k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) [[likely]] {
-    fill_interval(g, lane, track, kt, quats, k + 1);
-    return;
+  if (k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) [[likely]] return interval_fill(track, kt, quats, k + 1);
+  if (t < kt[0]) return {-kMaxFloat, kt[0], kt[0], 0.0f, 0.0f, 0, track.values_offset};  // alpha 0: the first key
+  if (t >= kt[n - 1]) {
+    // (t - base) * 1 is huge: alpha 1, the last key.
+    return {kt[n - 1], kMaxFloat, -kMaxFloat, 1.0f, 0.0f, n - 2, track.values_offset + n - 2};
   }
-  if (t < kt[0]) {
-    g.lo_s[lane] = -kMaxFloat;
-    g.hi_s[lane] = kt[0];
-    g.base_s[lane] = kt[0];
-    g.inv_dt[lane] = 0.0f;  // alpha 0: the first key
-    g.cos_minus_1[lane] = 0.0f;
-    g.key[lane] = 0;
-    g.value_index[lane] = track.values_offset;
-  } else if (t >= kt[n - 1]) {
-    g.lo_s[lane] = kt[n - 1];
-    g.hi_s[lane] = kMaxFloat;
-    g.base_s[lane] = -kMaxFloat;  // (t - base) * 1 is huge: alpha 1, the last key
-    g.inv_dt[lane] = 1.0f;
-    g.cos_minus_1[lane] = 0.0f;
-    g.key[lane] = n - 2;
-    g.value_index[lane] = track.values_offset + n - 2;
-  } else {
-    fill_interval(g, lane, track, kt, quats, find_interval(kt, n, t, k));
-  }
+  return interval_fill(track, kt, quats, find_interval(kt, n, t, k));
 }
 
-// Brings every lane of `g` whose interval does not hold t up to date; returns alpha per lane.
-inline simd::f4 lane_alphas(CursorGroup& g, const JointTrack* tracks, const float* times,
-                            const glm::quat* quats, float t) {
+struct LaneWeights {
+  simd::f4 alpha;        // 0..1 inside each lane's interval
+  simd::f4 x_minus_1;    // cos(angle between the keys) - 1, rotations only
+};
+
+// Brings every lane of `g` whose interval does not hold t up to date. The vectors the frame needs
+// are loaded before any lane is rewritten and patched in registers: reading four floats as one
+// 16-byte load right after storing one of them cannot be forwarded from the store buffer and
+// stalls the load (over 10 cycles on x86), which cost more than the rest of the refill.
+inline LaneWeights lane_weights(CursorGroup& g, const JointTrack* tracks, const float* times,
+                                const glm::quat* quats, float t) {
   using simd::f4;
+  using simd::i4;
   const f4 tv = simd::splat(t);
+  f4 base = simd::load(g.base_s), inv_dt = simd::load(g.inv_dt), x_minus_1 = simd::load(g.cos_minus_1);
   // Lanes without a track always hold t, so only real tracks refill.
   unsigned stale = ~simd::mask_bits((tv >= simd::load(g.lo_s)) & (tv < simd::load(g.hi_s))) & 0xFu;
   while (stale != 0) {
     const int lane = __builtin_ctz(stale);
     stale &= stale - 1;
-    refill_lane(g, lane, tracks[lane], times, quats, t);
+    const LaneFill f = refill(tracks[lane], times, quats, g.key[lane], t);
+    g.lo_s[lane] = f.lo_s;
+    g.hi_s[lane] = f.hi_s;
+    g.base_s[lane] = f.base_s;
+    g.inv_dt[lane] = f.inv_dt;
+    g.cos_minus_1[lane] = f.cos_minus_1;
+    g.key[lane] = f.key;
+    g.value_index[lane] = f.value_index;
+    const i4 here = i4{0, 1, 2, 3} == lane;
+    base = here ? simd::splat(f.base_s) : base;
+    inv_dt = here ? simd::splat(f.inv_dt) : inv_dt;
+    x_minus_1 = here ? simd::splat(f.cos_minus_1) : x_minus_1;
   }
-  const f4 alpha = (tv - simd::load(g.base_s)) * simd::load(g.inv_dt);
-  return alpha < 1.0f ? alpha : simd::splat(1.0f);
+  const f4 alpha = (tv - base) * inv_dt;
+  return {alpha < 1.0f ? alpha : simd::splat(1.0f), x_minus_1};
 }
 
 // LINEAR rotation tracks, four per group: weights 4-wide, then q = wa q0 + wb q1 per lane.
@@ -222,8 +227,7 @@ void sample_rotation_lanes(std::span<const JointTrack> tracks, CursorGroup* grou
     CursorGroup& g = *groups;
     const std::size_t lanes = std::min<std::size_t>(4, tracks.size() - first);
     const JointTrack* lane_tracks = tracks.data() + first;
-    const f4 alpha = lane_alphas(g, lane_tracks, times, quats, t);
-    const f4 x_minus_1 = simd::load(g.cos_minus_1);
+    const auto [alpha, x_minus_1] = lane_weights(g, lane_tracks, times, quats, t);
     alignas(16) float wa[4], wb[4];
     f4 va, vb;
     if (simd::all(x_minus_1 >= kThreeTermsMinCos - 1.0f)) [[likely]] {
@@ -262,7 +266,7 @@ void sample_vec3_lanes(std::span<const JointTrack> tracks, CursorGroup* groups, 
   for (std::size_t first = 0; first < tracks.size(); first += 4, ++groups) {
     CursorGroup& g = *groups;
     const std::size_t lanes = std::min<std::size_t>(4, tracks.size() - first);
-    const f4 alpha = lane_alphas(g, tracks.data() + first, times, nullptr, t);
+    const f4 alpha = lane_weights(g, tracks.data() + first, times, nullptr, t).alpha;
     alignas(16) float wa[4], wb[4];
     simd::store(wa, 1.0f - alpha);
     simd::store(wb, alpha);
