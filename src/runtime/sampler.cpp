@@ -151,7 +151,7 @@ inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) 
 
 // The state of one lane: which interval of its track it is in, and what interpolating needs.
 struct LaneFill {
-  float lo_s, hi_s, base_s, inv_dt, cos_minus_1;
+  float lo_s, hi_s, base_s, dt_s, cos_minus_1;
   std::uint32_t key, value_index;
 };
 
@@ -163,7 +163,7 @@ inline LaneFill interval_fill(const JointTrack& track, const float* kt, const gl
     const simd::f4 b = simd::load(&quats[track.values_offset + k + 1].x);
     cos_minus_1 = std::min(simd::dot(a, b), 1.0f) - 1.0f;
   }
-  return {kt[k], kt[k + 1], kt[k], std::min(1.0f / (kt[k + 1] - kt[k]), kMaxFloat), cos_minus_1, k, track.values_offset + k};
+  return {kt[k], kt[k + 1], kt[k], kt[k + 1] - kt[k], cos_minus_1, k, track.values_offset + k};
 }
 
 // The lane state for `track` (LINEAR, two keys or more) at t, starting from interval `k`: the
@@ -174,11 +174,10 @@ inline LaneFill refill(const JointTrack& track, const float* times, const glm::q
   const std::uint32_t n = track.key_count;
   // Forward playback: nearly always the next interval.
   if (k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) [[likely]] return interval_fill(track, kt, quats, k + 1);
-  if (t < kt[0]) return {-kMaxFloat, kt[0], kt[0], 0.0f, 0.0f, 0, track.values_offset};  // alpha 0: the first key
-  if (t >= kt[n - 1]) {
-    // (t - base) * 1 is huge: alpha 1, the last key.
-    return {kt[n - 1], kMaxFloat, -kMaxFloat, 1.0f, 0.0f, n - 2, track.values_offset + n - 2};
-  }
+  // Outside the keys, (t - base) / 1 is hugely negative or positive: alpha clamps to 0 (the first
+  // key) or 1 (the last).
+  if (t < kt[0]) return {-kMaxFloat, kt[0], kMaxFloat, 1.0f, 0.0f, 0, track.values_offset};
+  if (t >= kt[n - 1]) return {kt[n - 1], kMaxFloat, -kMaxFloat, 1.0f, 0.0f, n - 2, track.values_offset + n - 2};
   return interval_fill(track, kt, quats, find_interval(kt, n, t, k));
 }
 
@@ -196,7 +195,7 @@ inline LaneWeights lane_weights(CursorGroup& g, const JointTrack* tracks, const 
   using simd::f4;
   using simd::i4;
   const f4 tv = simd::splat(t);
-  f4 base = simd::load(g.base_s), inv_dt = simd::load(g.inv_dt), x_minus_1 = simd::load(g.cos_minus_1);
+  f4 base = simd::load(g.base_s), dt = simd::load(g.dt_s), x_minus_1 = simd::load(g.cos_minus_1);
   // Lanes without a track always hold t, so only real tracks refill.
   unsigned stale = ~simd::mask_bits((tv >= simd::load(g.lo_s)) & (tv < simd::load(g.hi_s))) & 0xFu;
   while (stale != 0) {
@@ -206,17 +205,19 @@ inline LaneWeights lane_weights(CursorGroup& g, const JointTrack* tracks, const 
     g.lo_s[lane] = f.lo_s;
     g.hi_s[lane] = f.hi_s;
     g.base_s[lane] = f.base_s;
-    g.inv_dt[lane] = f.inv_dt;
+    g.dt_s[lane] = f.dt_s;
     g.cos_minus_1[lane] = f.cos_minus_1;
     g.key[lane] = f.key;
     g.value_index[lane] = f.value_index;
     const i4 here = i4{0, 1, 2, 3} == lane;
     base = here ? simd::splat(f.base_s) : base;
-    inv_dt = here ? simd::splat(f.inv_dt) : inv_dt;
+    dt = here ? simd::splat(f.dt_s) : dt;
     x_minus_1 = here ? simd::splat(f.cos_minus_1) : x_minus_1;
   }
-  const f4 alpha = (tv - base) * inv_dt;
-  return {alpha < 1.0f ? alpha : simd::splat(1.0f), x_minus_1};
+  // One division for four lanes; clamped to 0..1 (the interval's end rounds, the clamped lanes rely on it).
+  f4 alpha = (tv - base) / dt;
+  alpha = alpha < 1.0f ? alpha : simd::splat(1.0f);
+  return {alpha > 0.0f ? alpha : simd::splat(0.0f), x_minus_1};
 }
 
 // LINEAR rotation tracks, four per group: weights 4-wide, then q = wa q0 + wb q1 per lane.
@@ -306,7 +307,8 @@ SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<CursorGroup> s
     for (int lane = 0; lane < 4; ++lane) {
       g.lo_s[lane] = kMaxFloat;
       g.hi_s[lane] = -kMaxFloat;
-      g.base_s[lane] = g.inv_dt[lane] = g.cos_minus_1[lane] = 0.0f;
+      g.base_s[lane] = g.cos_minus_1[lane] = 0.0f;
+      g.dt_s[lane] = 1.0f;
       g.value_index[lane] = g.key[lane] = g.out_offset[lane] = 0;
     }
   }

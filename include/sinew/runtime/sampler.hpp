@@ -17,8 +17,8 @@ namespace sinew {
 struct alignas(16) CursorGroup {
   float lo_s[4];                 // the interval holds lo_s <= t < hi_s
   float hi_s[4];
-  float base_s[4];               // alpha = min((t - base_s) * inv_dt, 1)
-  float inv_dt[4];               // 1 / interval length; 0 (alpha 0) or 1 with -max base (alpha 1) when clamped
+  float base_s[4];               // alpha = clamp((t - base_s) / dt_s, 0, 1)
+  float dt_s[4];                 // interval length; 1 with a +-max base (alpha 0 or 1) when clamped
   float cos_minus_1[4];          // rotations: cos(angle between the two keys) - 1; 0 when clamped
   std::uint32_t value_index[4];  // the interval's first key in Clip::quat_values() / vec3_values()
   std::uint32_t key[4];          // the interval's first key within the track
