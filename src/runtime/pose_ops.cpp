@@ -24,8 +24,8 @@ inline glm::quat normalized(const glm::quat& q) {
 // matrix's columns come from the quaternion: column c = e_c + a * u + b * v, with u and v
 // lane-permuted, sign-flipped copies of 2q (e.g. column 0 = e_0 + y (-2y, 2x, -2w, .) +
 // z (-2z, 2w, 2x, .)); lane 3 of each column is never read. Then [out_0 | out_1] =
-// sum_k [p_k | p_k] * [R_0[k] | R_1[k]] * [s.x | s.y] and [out_2 | out_3] likewise with
-// [R_2 | t], [s.z | 1] and + [0 | p_3].
+// sum_k [p_k | p_k] * [R_0[k] s.x | R_1[k] s.y] and [out_2 | out_3] = [0 | p_3] +
+// sum_k [p_k | p_k] * [R_2[k] s.z | t[k]].
 inline void compose(const glm::mat4& parent, const Transform& local, glm::mat4& out) {
   using simd::f4;
   using simd::f8;
@@ -44,16 +44,17 @@ inline void compose(const glm::mat4& parent, const Transform& local, glm::mat4& 
   const f4 w_scale = simd::load(&local.rotation.w);  // w, s.x, s.y, s.z: inside the Transform
   const f8 scale_01 = __builtin_shufflevector(w_scale, w_scale, 1, 1, 1, 1, 2, 2, 2, 2);
   const f8 scale_23 = __builtin_shufflevector(w_scale, f4{1, 1, 1, 1}, 3, 3, 3, 3, 4, 4, 4, 4);
-  const f8 c01 = (pp0 * __builtin_shufflevector(r01, r01, 0, 0, 0, 0, 4, 4, 4, 4) +
-                  pp1 * __builtin_shufflevector(r01, r01, 1, 1, 1, 1, 5, 5, 5, 5) +
-                  pp2 * __builtin_shufflevector(r01, r01, 2, 2, 2, 2, 6, 6, 6, 6)) *
-                 scale_01;
-  const f8 r2t = simd::concat(r2, simd::load(&local.translation.x));  // t.x, t.y, t.z, (rotation.x)
-  const f8 c23 = (pp0 * __builtin_shufflevector(r2t, r2t, 0, 0, 0, 0, 4, 4, 4, 4) +
-                  pp1 * __builtin_shufflevector(r2t, r2t, 1, 1, 1, 1, 5, 5, 5, 5) +
-                  pp2 * __builtin_shufflevector(r2t, r2t, 2, 2, 2, 2, 6, 6, 6, 6)) *
-                     scale_23 +
-                 simd::concat(f4{0, 0, 0, 0}, simd::load(&parent[3].x));
+  // Scale the local columns before the product: the chain from the parent's matrix (just
+  // written by the previous joint) to this one's is then three fused multiply-adds.
+  const f8 r01s = r01 * scale_01;
+  const f8 r2ts = simd::concat(r2, simd::load(&local.translation.x)) * scale_23;  // [R_2 s.z | t, (rotation.x)]
+  const f8 c01 = pp0 * __builtin_shufflevector(r01s, r01s, 0, 0, 0, 0, 4, 4, 4, 4) +
+                 pp1 * __builtin_shufflevector(r01s, r01s, 1, 1, 1, 1, 5, 5, 5, 5) +
+                 pp2 * __builtin_shufflevector(r01s, r01s, 2, 2, 2, 2, 6, 6, 6, 6);
+  const f8 c23 = simd::concat(f4{0, 0, 0, 0}, simd::load(&parent[3].x)) +
+                 pp0 * __builtin_shufflevector(r2ts, r2ts, 0, 0, 0, 0, 4, 4, 4, 4) +
+                 pp1 * __builtin_shufflevector(r2ts, r2ts, 1, 1, 1, 1, 5, 5, 5, 5) +
+                 pp2 * __builtin_shufflevector(r2ts, r2ts, 2, 2, 2, 2, 6, 6, 6, 6);
   simd::store8(&out[0].x, c01);
   simd::store8(&out[2].x, c23);
 }
