@@ -3,8 +3,13 @@ include(GoogleTest)
 find_package(nlohmann_json REQUIRED)
 
 # sinew_add_test(name SOURCES... LIBS...): one gtest executable, each test registered with ctest.
+# GL: the test draws through Mesa (directly or through the `sinew` program). Mesa unloads its
+# driver at eglTerminate while the driver's globals still point at a few small blocks, which
+# LeakSanitizer then reports as an indirect leak from an unknown module (112 bytes; a ten-line C
+# program that draws one triangle shows the same). Leak detection is off for these tests only;
+# the other sanitizer checks stay on.
 function(sinew_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -16,7 +21,11 @@ function(sinew_add_test name)
   sinew_set_warnings(${name})
   # Tests mix float results with double references on purpose.
   target_compile_options(${name} PRIVATE -Wno-double-promotion -Wno-conversion)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_GL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # Runs the `sinew` program built alongside (tests of the command line, any module).

@@ -10,10 +10,10 @@ add_dependencies(cli_errors_test sinew)
 
 # `sinew view GRAPH.json` under Xvfb and `sinew graph run --render` (tests/support/run_program).
 if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene )
-  sinew_add_test(view_graph_test SOURCES view_graph_test.cpp LIBS sinew_test_run sinew::render)
+  sinew_add_test(view_graph_test GL SOURCES view_graph_test.cpp LIBS sinew_test_run sinew::render)
   add_dependencies(view_graph_test sinew)
   # The view command's driver (apps/sinew/view_graph_driver.cpp) compiled in, allocations counted.
-  sinew_add_test(view_graph_alloc_test
+  sinew_add_test(view_graph_alloc_test GL
     SOURCES view_graph_alloc_test.cpp ${PROJECT_SOURCE_DIR}/apps/sinew/view_graph_driver.cpp
     LIBS sinew_imgui sinew::scene sinew::import)
   target_include_directories(view_graph_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)

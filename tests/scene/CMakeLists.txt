@@ -21,4 +21,4 @@ sinew_add_test(scene_robot_tests SOURCES robot_test.cpp LIBS sinew::scene sinew:
 sinew_add_test(scene_alloc_tests SOURCES alloc_test.cpp LIBS sinew::scene sinew::import)
 
 # draw_world on a headless EGL context (skipped where none can be made).
-sinew_add_test(scene_draw_tests SOURCES draw_test.cpp LIBS sinew::scene sinew::import)
+sinew_add_test(scene_draw_tests GL SOURCES draw_test.cpp LIBS sinew::scene sinew::import)
