@@ -110,8 +110,14 @@ struct Renderer::State {
   glm::vec2 viewport_px{1.0f};
   FrameStats stats;
 
-  void draw_mesh(RenderModel& model, MeshBuffers& mesh, std::span<const glm::mat4> model_from_joint,
-                 const glm::mat4& world_from_model, SkinningMode skinning);
+  void draw_meshes(RenderModel& model, std::span<const glm::mat4> model_from_joint,
+                   std::span<const std::span<const glm::mat4>> palettes, const glm::mat4& world_from_model,
+                   const DrawOptions& options);
+  // `palette` is the mesh's skin's (empty when the pose cannot skin it); `upload_palette` is false
+  // when the previous mesh of this draw already put the same palette on the GPU.
+  void draw_mesh(const RenderModel& model, MeshBuffers& mesh, std::span<const glm::mat4> model_from_joint,
+                 std::span<const glm::mat4> palette, bool upload_palette, const glm::mat4& world_from_model,
+                 SkinningMode skinning);
   void draw_submeshes(const RenderModel& model, const MeshBuffers& mesh);
 };
 
@@ -167,6 +173,7 @@ RenderModel Renderer::upload(const ModelDesc& desc) const {
   RenderModel model;
   model.skins_.assign(desc.skins.begin(), desc.skins.end());
   model.palettes_.resize(model.skins_.size());
+  model.palette_views_.resize(model.skins_.size());
   for (std::size_t s = 0; s < model.skins_.size(); ++s) {
     model.palettes_[s].resize(model.skins_[s].joints.size());
   }
@@ -230,36 +237,62 @@ void Renderer::begin_frame(int width_px, int height_px, const glm::mat4& clip_fr
 
 void Renderer::draw_model(RenderModel& model, std::span<const glm::mat4> model_from_joint,
                           const glm::mat4& world_from_model, const DrawOptions& options) {
+  // Each skin's palette once, however many meshes share it.
+  for (std::size_t s = 0; s < model.skins_.size(); ++s) {
+    const Skin& skin = model.skins_[s];
+    const bool pose_covers_skin = std::all_of(skin.joints.begin(), skin.joints.end(), [&](JointIndex j) {
+      return j >= 0 && static_cast<std::size_t>(j) < model_from_joint.size();
+    });
+    if (pose_covers_skin && skin.inverse_bind.size() == skin.joints.size()) {
+      compute_skinning_palette(skin, model_from_joint, model.palettes_[s]);
+      model.palette_views_[s] = model.palettes_[s];
+    } else {
+      model.palette_views_[s] = {};
+    }
+  }
+  state_->draw_meshes(model, model_from_joint, model.palette_views_, world_from_model, options);
+}
+
+void Renderer::draw_model(RenderModel& model, std::span<const glm::mat4> model_from_joint,
+                          std::span<const std::span<const glm::mat4>> palettes,
+                          const glm::mat4& world_from_model, const DrawOptions& options) {
+  for (std::size_t s = 0; s < model.skins_.size(); ++s) {
+    const bool usable = s < palettes.size() && palettes[s].size() == model.skins_[s].joints.size();
+    model.palette_views_[s] = usable ? palettes[s] : std::span<const glm::mat4>{};
+  }
+  state_->draw_meshes(model, model_from_joint, model.palette_views_, world_from_model, options);
+}
+
+void Renderer::State::draw_meshes(RenderModel& model, std::span<const glm::mat4> model_from_joint,
+                                  std::span<const std::span<const glm::mat4>> palettes,
+                                  const glm::mat4& world_from_model, const DrawOptions& options) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  int uploaded_skin = -1;
   for (MeshBuffers& mesh : model.meshes_) {
-    state_->draw_mesh(model, mesh, model_from_joint, world_from_model, options.skinning);
+    const std::span<const glm::mat4> palette =
+        mesh.skin >= 0 ? palettes[static_cast<std::size_t>(mesh.skin)] : std::span<const glm::mat4>{};
+    draw_mesh(model, mesh, model_from_joint, palette, mesh.skin != uploaded_skin, world_from_model, options.skinning);
+    if (mesh.skin >= 0 && !palette.empty()) uploaded_skin = mesh.skin;
   }
   if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glBindVertexArray(0);
   glUseProgram(0);
 }
 
-void Renderer::State::draw_mesh(RenderModel& model, MeshBuffers& mesh,
-                                std::span<const glm::mat4> model_from_joint,
-                                const glm::mat4& world_from_model, SkinningMode skinning) {
+void Renderer::State::draw_mesh(const RenderModel& model, MeshBuffers& mesh,
+                                std::span<const glm::mat4> model_from_joint, std::span<const glm::mat4> palette,
+                                bool upload_palette, const glm::mat4& world_from_model, SkinningMode skinning) {
   const MeshProgram* program = &uniform_palette_program;
   bool skinned_on_gpu = false;
   glm::mat4 world_from_mesh = world_from_model;
   if (mesh.skin >= 0) {
-    const auto skin_index = static_cast<std::size_t>(mesh.skin);
-    const Skin& skin = model.skins_[skin_index];
-    const bool pose_covers_skin = std::all_of(skin.joints.begin(), skin.joints.end(), [&](JointIndex j) {
-      return j >= 0 && static_cast<std::size_t>(j) < model_from_joint.size();
-    });
-    if (!pose_covers_skin || skin.inverse_bind.size() != skin.joints.size()) {
+    if (palette.empty()) {
       ++stats.skipped_meshes;
       return;
     }
-    std::vector<glm::mat4>& palette = model.palettes_[skin_index];
-    compute_skinning_palette(skin, model_from_joint, palette);
     if (skinning == SkinningMode::kCpu) {
       mesh.skinned_positions.resize(mesh.vertex_count);
       mesh.skinned_normals.resize(mesh.vertex_count);
@@ -281,11 +314,15 @@ void Renderer::State::draw_mesh(RenderModel& model, MeshBuffers& mesh,
         mesh.buffer_holds_bind_pose = true;
       }
       if (palette.size() <= limits.uniform_palette_joints) {
-        palette_buffer.upload_uniform(palette);
-        ++stats.uniform_palette_uploads;
+        if (upload_palette) {
+          palette_buffer.upload_uniform(palette);
+          ++stats.uniform_palette_uploads;
+        }
       } else if (palette.size() <= limits.texture_palette_joints) {
-        palette_buffer.upload_texture(palette);
-        ++stats.texture_palette_uploads;
+        if (upload_palette) {
+          palette_buffer.upload_texture(palette);
+          ++stats.texture_palette_uploads;
+        }
         program = &texture_palette_program;
       } else {
         ++stats.skipped_meshes;

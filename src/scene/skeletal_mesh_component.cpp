@@ -14,21 +14,18 @@ SkeletalMeshComponent::SkeletalMeshComponent(const AnimationComponent& animation
   assert(model.skeleton != nullptr);
   assert(model.skeleton->joint_count() == animation.skeleton().joint_count());
   std::size_t total = 0;
-  palette_offsets_.reserve(model.skins.size());
+  for (const Skin& skin : model.skins) total += skin.joints.size();
+  palette_storage_.resize(total);
+  palettes_.reserve(model.skins.size());
+  std::size_t offset = 0;
   for (const Skin& skin : model.skins) {
-    palette_offsets_.push_back(total);
-    total += skin.joints.size();
+    palettes_.push_back(std::span<const glm::mat4>(palette_storage_).subspan(offset, skin.joints.size()));
+    offset += skin.joints.size();
   }
-  palettes_.resize(total);
   tick(TickPhase::kSkinning, 0.0);  // the poses the animation holds now (rest before its first tick)
 }
 
 SkeletalMeshComponent::~SkeletalMeshComponent() = default;
-
-std::span<const glm::mat4> SkeletalMeshComponent::palette(std::size_t skin) const {
-  return std::span<const glm::mat4>(palettes_).subspan(palette_offsets_[skin],
-                                                       model_.skins[skin].joints.size());
-}
 
 std::span<const glm::mat4> SkeletalMeshComponent::model_from_joint() const {
   return animation_->model_pose();
@@ -42,10 +39,10 @@ glm::mat4 SkeletalMeshComponent::world_from_model() const {
 void SkeletalMeshComponent::tick(TickPhase phase, double /*dt_s*/) {
   if (phase != TickPhase::kSkinning) return;
   const std::span<const glm::mat4> model = animation_->model_pose();
-  for (std::size_t s = 0; s < model_.skins.size(); ++s) {
-    const Skin& skin = model_.skins[s];
-    compute_skinning_palette(skin, model,
-                             std::span<glm::mat4>(palettes_).subspan(palette_offsets_[s], skin.joints.size()));
+  std::size_t offset = 0;
+  for (const Skin& skin : model_.skins) {
+    compute_skinning_palette(skin, model, std::span<glm::mat4>(palette_storage_).subspan(offset, skin.joints.size()));
+    offset += skin.joints.size();
   }
 }
 

@@ -65,6 +65,45 @@ TEST_F(RendererTest, GpuAndCpuSkinningDrawTheSamePicture) {
   EXPECT_EQ(compare_images(gpu, gpu_again, 0).differing_pixels, 0u);
 }
 
+TEST_F(RendererTest, MeshesSharingASkinComputeAndUploadItsPaletteOnce) {
+  Renderer renderer = make_renderer();
+  TestCharacter chain = make_chain_character(6, 0.5f, {0.8f, 0.3f, 0.1f, 1.0f});
+  chain.meshes.push_back(chain.meshes[0]);  // a second mesh (a submesh split, say) on skin 0
+  chain.meshes.push_back(chain.meshes[0]);
+  RenderModel model = renderer.upload(chain.desc());
+  const auto pose = bent_chain_pose(chain.skeleton, 20.0f);
+  render_shot(renderer, model, pose, glm::mat4(1.0f), posed_bounds(chain.desc(), pose), Shot{});
+  EXPECT_EQ(renderer.stats().draw_calls, 3u);
+  EXPECT_EQ(renderer.stats().uniform_palette_uploads, 1u);
+  EXPECT_EQ(renderer.stats().skipped_meshes, 0u);
+}
+
+TEST_F(RendererTest, PalettesComputedByTheCallerDrawTheSamePicture) {
+  Renderer renderer = make_renderer();
+  const TestCharacter chain = make_chain_character(6, 0.5f, {0.8f, 0.3f, 0.1f, 1.0f});
+  RenderModel model = renderer.upload(chain.desc());
+  const auto pose = bent_chain_pose(chain.skeleton, 25.0f);
+  const Bounds bounds = posed_bounds(chain.desc(), pose);
+  const Image own = render_shot(renderer, model, pose, glm::mat4(1.0f), bounds, Shot{});
+  std::vector<glm::mat4> palette(chain.skins[0].joints.size());
+  compute_skinning_palette(chain.skins[0], pose, palette);
+  const std::span<const glm::mat4> palettes[] = {palette};
+  const Image given = render_shot(renderer, model, pose, glm::mat4(1.0f), bounds, Shot{}, palettes, 1);
+  EXPECT_EQ(renderer.stats().uniform_palette_uploads, 1u);
+  EXPECT_GT(coverage(given), kMinCoverage);
+  EXPECT_EQ(compare_images(own, given, 0).differing_pixels, 0u);
+  // The rest pose's palette (identity) draws something else: the given palette is what is used.
+  const std::vector<glm::mat4> rest_palette(palette.size(), glm::mat4(1.0f));
+  const std::span<const glm::mat4> rest[] = {rest_palette};
+  const Image unbent = render_shot(renderer, model, pose, glm::mat4(1.0f), bounds, Shot{}, rest, 1);
+  EXPECT_GT(compare_images(own, unbent, kChannelTolerance).differing_fraction(), 0.01);
+  // A palette of the wrong size skips the mesh instead of reading past it.
+  const std::span<const glm::mat4> short_palette[] = {std::span<const glm::mat4>(palette).first(2)};
+  render_shot(renderer, model, pose, glm::mat4(1.0f), bounds, Shot{}, short_palette, 1);
+  EXPECT_EQ(renderer.stats().skipped_meshes, 1u);
+  EXPECT_EQ(renderer.stats().draw_calls, 0u);
+}
+
 TEST_F(RendererTest, BendingTheSkeletonMovesTheSkinnedMesh) {
   Renderer renderer = make_renderer();
   const TestCharacter chain = make_chain_character(6, 0.5f, {0.8f, 0.3f, 0.1f, 1.0f});

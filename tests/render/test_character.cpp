@@ -138,13 +138,18 @@ Image solid_image(const char* name, int width, int height, glm::u8vec4 rgba) {
 }
 
 Image render_shot(Renderer& renderer, RenderModel& model, std::span<const glm::mat4> model_from_joint,
-                  const glm::mat4& world_from_model, const Bounds& bounds_world, const Shot& shot) {
+                  const glm::mat4& world_from_model, const Bounds& bounds_world, const Shot& shot,
+                  const std::span<const glm::mat4>* palettes, std::size_t palette_count) {
   auto target = OffscreenTarget::create(shot.width_px, shot.height_px, 4);
   const float aspect = static_cast<float>(shot.width_px) / static_cast<float>(shot.height_px);
   const OrbitCamera camera = frame_bounds(bounds_world, aspect, shot.yaw_deg, shot.pitch_deg);
   target->bind();
   renderer.begin_frame(shot.width_px, shot.height_px, camera.clip_from_world(aspect));
-  renderer.draw_model(model, model_from_joint, world_from_model, shot.draw);
+  if (palettes != nullptr) {
+    renderer.draw_model(model, model_from_joint, std::span(palettes, palette_count), world_from_model, shot.draw);
+  } else {
+    renderer.draw_model(model, model_from_joint, world_from_model, shot.draw);
+  }
   return target->read_pixels();
 }
 

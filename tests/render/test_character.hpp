@@ -51,8 +51,10 @@ struct Shot {
 };
 
 // Draws `model` posed by `model_from_joint` into a fresh 4x MSAA offscreen target framed on
-// `bounds_world`, and reads it back. The headless context must be current.
+// `bounds_world`, and reads it back. The headless context must be current. With `palettes`
+// (`palette_count` of them), the draw takes those instead of computing its own.
 Image render_shot(Renderer& renderer, RenderModel& model, std::span<const glm::mat4> model_from_joint,
-                  const glm::mat4& world_from_model, const Bounds& bounds_world, const Shot& shot);
+                  const glm::mat4& world_from_model, const Bounds& bounds_world, const Shot& shot,
+                  const std::span<const glm::mat4>* palettes = nullptr, std::size_t palette_count = 0);
 
 }  // namespace sinew::render::test

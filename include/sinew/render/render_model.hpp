@@ -59,7 +59,8 @@ class RenderModel {
   std::vector<MaterialState> materials_;  // one per model material, then the default material
   std::vector<GlObject> textures_;         // one per usable image (0 where it was not usable)
   std::vector<Skin> skins_;
-  std::vector<std::vector<glm::mat4>> palettes_;  // per skin, scratch for draw_model
+  std::vector<std::vector<glm::mat4>> palettes_;             // per skin, scratch for draw_model
+  std::vector<std::span<const glm::mat4>> palette_views_;  // per skin, the palette a draw uses
   std::vector<std::string> warnings_;
 };
 

@@ -70,9 +70,16 @@ class Renderer {
                    const glm::vec3& clear_color_linear = {0.06f, 0.07f, 0.09f});
 
   // Draws every mesh of `model` posed by `model_from_joint` (one matrix per skeleton joint, model
-  // space) and placed by `world_from_model`.
+  // space) and placed by `world_from_model`. Each skin's palette is computed and uploaded once.
+  // A skinned mesh whose skin the pose does not cover is skipped (FrameStats::skipped_meshes).
   void draw_model(RenderModel& model, std::span<const glm::mat4> model_from_joint,
                   const glm::mat4& world_from_model, const DrawOptions& options = {});
+  // The same with the skinning palettes already computed, one per skin of the model (what
+  // scene::SkeletalMeshComponent holds after its skinning tick); `model_from_joint` then only
+  // places rigid meshes. A skin whose palette is missing or has the wrong size is skipped.
+  void draw_model(RenderModel& model, std::span<const glm::mat4> model_from_joint,
+                  std::span<const std::span<const glm::mat4>> palettes, const glm::mat4& world_from_model,
+                  const DrawOptions& options = {});
 
   // Lines (as quads `line_width_px` wide) and points; `on_top` ignores depth (overlays).
   void draw_debug(const DebugDraw& draw, bool on_top, float line_width_px = 2.0f,

@@ -39,8 +39,10 @@ class SkeletalMeshComponent final : public Component {
   const AnimationComponent& animation() const { return *animation_; }
 
   // Palettes of the last kSkinning tick (bind pose matrices before the first).
-  std::size_t skin_count() const { return palette_offsets_.size(); }
-  std::span<const glm::mat4> palette(std::size_t skin) const;
+  std::size_t skin_count() const { return palettes_.size(); }
+  std::span<const glm::mat4> palette(std::size_t skin) const { return palettes_[skin]; }
+  // All of them, one span per skin: what draw_world hands to Renderer::draw_model.
+  std::span<const std::span<const glm::mat4>> palettes() const { return palettes_; }
   // The pose the renderer takes (Renderer::draw_model): the animation's model_from_joint.
   std::span<const glm::mat4> model_from_joint() const;
 
@@ -61,8 +63,8 @@ class SkeletalMeshComponent final : public Component {
   const AnimationComponent* animation_;
   const SceneComponent* scene_;
   render::ModelDesc model_;
-  std::vector<glm::mat4> palettes_;          // every skin's palette, back to back
-  std::vector<std::size_t> palette_offsets_;  // per skin, into palettes_
+  std::vector<glm::mat4> palette_storage_;          // every skin's palette, back to back
+  std::vector<std::span<const glm::mat4>> palettes_;  // per skin, into palette_storage_
   Transform actor_from_model_;
   render::RenderModel* render_model_ = nullptr;
   bool visible_ = true;
