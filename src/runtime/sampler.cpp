@@ -220,6 +220,29 @@ inline LaneWeights lane_weights(CursorGroup& g, const JointTrack* tracks, const 
   return {alpha > 0.0f ? alpha : simd::splat(0.0f), x_minus_1};
 }
 
+// Per lane, wa * (first key) + wb * (second key) into the lane's pose property: quaternions
+// (Floats = 4) or vec3s (Floats = 3, read 16 bytes at a time: lane 3 holds the next value's x,
+// which the clip's padding keeps in bounds, and is not stored).
+template <int Floats>
+inline void blend_lane_keys(const CursorGroup& g, std::size_t lanes, const float* values, simd::f4 wa,
+                            simd::f4 wb, std::byte* out) {
+  alignas(16) float wa_lanes[4], wb_lanes[4];
+  simd::store(wa_lanes, wa);
+  simd::store(wb_lanes, wb);
+#pragma GCC unroll 4
+  for (std::size_t lane = 0; lane < 4; ++lane) {
+    if (lane >= lanes) break;
+    const float* key = values + std::size_t{g.value_index[lane]} * Floats;
+    const simd::f4 r = simd::load(key) * wa_lanes[lane] + simd::load(key + Floats) * wb_lanes[lane];
+    float* property = reinterpret_cast<float*>(out + g.out_offset[lane]);
+    if constexpr (Floats == 4) {
+      simd::store(property, r);
+    } else {
+      simd::store3(property, r);
+    }
+  }
+}
+
 // LINEAR rotation tracks, four per group: weights 4-wide, then q = wa q0 + wb q1 per lane.
 void sample_rotation_lanes(std::span<const JointTrack> tracks, CursorGroup* groups, const float* times,
                            const glm::quat* quats, float t, std::byte* out) {
@@ -229,7 +252,6 @@ void sample_rotation_lanes(std::span<const JointTrack> tracks, CursorGroup* grou
     const std::size_t lanes = std::min<std::size_t>(4, tracks.size() - first);
     const JointTrack* lane_tracks = tracks.data() + first;
     const auto [alpha, x_minus_1] = lane_weights(g, lane_tracks, times, quats, t);
-    alignas(16) float wa[4], wb[4];
     f4 va, vb;
     if (simd::all(x_minus_1 >= kThreeTermsMinCos - 1.0f)) [[likely]] {
       series_weights<3>(alpha, x_minus_1, va, vb);  // keys up to 30 deg apart: nearly always
@@ -238,24 +260,17 @@ void sample_rotation_lanes(std::span<const JointTrack> tracks, CursorGroup* grou
     } else {
       // Keys more than 60 deg apart in some lane: per lane, renormalised where needed.
       for (std::size_t lane = 0; lane < lanes; ++lane) {
-        const bool renormalise = slerp_weights(alpha[lane], x_minus_1[lane], wa[lane], wb[lane]);
+        float wa, wb;
+        const bool renormalise = slerp_weights(alpha[lane], x_minus_1[lane], wa, wb);
         const float* q = &quats[g.value_index[lane]].x;
-        f4 r = simd::load(q) * wa[lane] + simd::load(q + 4) * wb[lane];
+        f4 r = simd::load(q) * wa + simd::load(q + 4) * wb;
         if (renormalise) r *= 1.0f / std::sqrt(simd::dot(r, r));
         simd::store(reinterpret_cast<float*>(out + g.out_offset[lane]), r);
       }
       continue;
     }
     // The 3- and 5-term weights are exact to 1e-8: the results are unit length to float rounding.
-    simd::store(wa, va);
-    simd::store(wb, vb);
-#pragma GCC unroll 4
-    for (std::size_t lane = 0; lane < 4; ++lane) {
-      if (lane >= lanes) break;
-      const float* q = &quats[g.value_index[lane]].x;
-      const f4 r = simd::load(q) * wa[lane] + simd::load(q + 4) * wb[lane];
-      simd::store(reinterpret_cast<float*>(out + g.out_offset[lane]), r);
-    }
+    blend_lane_keys<4>(g, lanes, &quats->x, va, vb, out);
   }
 }
 
@@ -268,17 +283,7 @@ void sample_vec3_lanes(std::span<const JointTrack> tracks, CursorGroup* groups, 
     CursorGroup& g = *groups;
     const std::size_t lanes = std::min<std::size_t>(4, tracks.size() - first);
     const f4 alpha = lane_weights(g, tracks.data() + first, times, nullptr, t).alpha;
-    alignas(16) float wa[4], wb[4];
-    simd::store(wa, 1.0f - alpha);
-    simd::store(wb, alpha);
-#pragma GCC unroll 4
-    for (std::size_t lane = 0; lane < 4; ++lane) {
-      if (lane >= lanes) break;
-      const float* v = &values[g.value_index[lane]].x;
-      // 16-byte loads: lane 3 holds the next value's x (the clip pads its vec3 values) and is not stored.
-      const f4 r = simd::load(v) * wa[lane] + simd::load(v + 3) * wb[lane];
-      simd::store3(reinterpret_cast<float*>(out + g.out_offset[lane]), r);
-    }
+    blend_lane_keys<3>(g, lanes, &values->x, 1.0f - alpha, alpha, out);
   }
 }
 
