@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_program.hpp"
+#include "pixel_count.hpp"
 #include "sinew/render/image_file.hpp"
 
 namespace sinew::test {
@@ -32,14 +33,9 @@ ProgramResult view_under_xvfb(const std::vector<std::string>& args) {
 
 // The robot's orange-yellow body as the lit shader draws it, right of the panel.
 std::size_t robot_pixels(const Image& image) {
-  std::size_t count = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = kPanelRight; x < image.width; ++x) {
-      const std::uint8_t* p = &image.rgba8[(static_cast<std::size_t>(y) * image.width + x) * 4];
-      if (p[0] > 170 && p[1] > 100 && p[1] < 210 && p[2] < 90 && p[0] > p[2] + 100) ++count;
-    }
-  }
-  return count;
+  return sinew::test::count_pixels(
+      image, [](const std::uint8_t* p) { return p[0] > 170 && p[1] > 100 && p[1] < 210 && p[2] < 90 && p[0] > p[2] + 100; },
+      kPanelRight);
 }
 
 // Pixels right of the panel whose colour differs by more than 48 in some channel.

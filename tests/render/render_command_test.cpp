@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "mini_gltf.hpp"
+#include "pixel_count.hpp"
 #include "run_program.hpp"
 #include "sinew/render/image_file.hpp"
 
@@ -176,13 +177,7 @@ fs::path write_textured_quad(const std::string& file_name, const std::string& im
   return g.write_gltf(out_dir() / file_name);
 }
 
-std::size_t magenta_pixels(const Image& image) {
-  std::size_t count = 0;
-  for (std::size_t i = 0; i + 3 < image.rgba8.size(); i += 4) {
-    if (image.rgba8[i] > 120 && image.rgba8[i + 2] > 120 && image.rgba8[i + 1] < 40) ++count;
-  }
-  return count;
-}
+std::size_t magenta_pixels(const Image& image) { return sinew::test::count_pixels(image, sinew::test::is_checker_magenta); }
 
 TEST(RenderCommand, MissingAndCorruptTextureFilesRenderTheCheckerWithAWarning) {
   std::ofstream(out_dir() / "corrupt.png", std::ios::binary) << "\x89PNG\r\n\x1a\nthis is not a png";

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "headless_gl.hpp"
+#include "pixel_count.hpp"
 #include "sinew/render/bounds.hpp"
 #include "sinew/render/image_file.hpp"
 #include "sinew/render/offscreen_target.hpp"
@@ -28,13 +29,7 @@ double coverage(const Image& image) {
          (static_cast<double>(image.width) * image.height);
 }
 
-std::size_t magenta_pixels(const Image& image) {
-  std::size_t count = 0;
-  for (std::size_t i = 0; i + 3 < image.rgba8.size(); i += 4) {
-    if (image.rgba8[i] > 120 && image.rgba8[i + 2] > 120 && image.rgba8[i + 1] < 40) ++count;
-  }
-  return count;
-}
+std::size_t magenta_pixels(const Image& image) { return sinew::test::count_pixels(image, sinew::test::is_checker_magenta); }
 
 bool any_warning_contains(const RenderModel& model, const std::string& text) {
   return std::any_of(model.warnings().begin(), model.warnings().end(),

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "run_program.hpp"
+#include "pixel_count.hpp"
 #include "sinew/render/image_file.hpp"
 
 namespace sinew::render::test {
@@ -19,14 +20,9 @@ namespace fs = std::filesystem;
 
 // Fox fur: strong orange, as the lit shader draws it.
 std::size_t fox_orange_pixels(const Image& image, int first_column) {
-  std::size_t count = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = first_column; x < image.width; ++x) {
-      const std::uint8_t* p = &image.rgba8[(static_cast<std::size_t>(y) * image.width + x) * 4];
-      if (p[0] > 150 && p[1] > 60 && p[1] < 160 && p[2] < 70 && p[0] > p[1] + 50) ++count;
-    }
-  }
-  return count;
+  return sinew::test::count_pixels(
+      image, [](const std::uint8_t* p) { return p[0] > 150 && p[1] > 60 && p[1] < 160 && p[2] < 70 && p[0] > p[1] + 50; },
+      first_column);
 }
 
 TEST(ViewCommand, ScreenshotUnderXvfbShowsTheFox) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "run_program.hpp"
+#include "pixel_count.hpp"
 #include "sinew/render/image_file.hpp"
 #include "sinew/render/viewer.hpp"
 #include "test_character.hpp"
@@ -27,14 +28,9 @@ constexpr int kFrames = 12;
 
 // Pixels of the box's colour (0.2, 0.6, 0.9 linear: light blue when lit) in columns [first, last).
 std::size_t blue_pixels(const Image& image, int first_column, int last_column) {
-  std::size_t count = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = first_column; x < last_column; ++x) {
-      const std::uint8_t* p = &image.rgba8[(static_cast<std::size_t>(y) * image.width + x) * 4];
-      if (p[2] > 150 && p[2] > p[0] + 60 && p[1] > p[0] + 30) ++count;
-    }
-  }
-  return count;
+  return sinew::test::count_pixels(
+      image, [](const std::uint8_t* p) { return p[2] > 150 && p[2] > p[0] + 60 && p[1] > p[0] + 30; }, first_column,
+      last_column);
 }
 
 void run_driven_viewer() {
