@@ -152,7 +152,7 @@ inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) 
 // The state of one lane: which interval of its track it is in, and what interpolating needs.
 struct LaneFill {
   float lo_s, hi_s, base_s, dt_s, cos_minus_1;
-  std::uint32_t key, value_index;
+  std::uint32_t value_index;
 };
 
 // Interval k of `track`: times[k] <= t < times[k + 1].
@@ -163,7 +163,7 @@ inline LaneFill interval_fill(const JointTrack& track, const float* kt, const gl
     const simd::f4 b = simd::load(&quats[track.values_offset + k + 1].x);
     cos_minus_1 = std::min(simd::dot(a, b), 1.0f) - 1.0f;
   }
-  return {kt[k], kt[k + 1], kt[k], kt[k + 1] - kt[k], cos_minus_1, k, track.values_offset + k};
+  return {kt[k], kt[k + 1], kt[k], kt[k + 1] - kt[k], cos_minus_1, track.values_offset + k};
 }
 
 // The lane state for `track` (LINEAR, two keys or more) at t, starting from interval `k`: the
@@ -176,8 +176,8 @@ inline LaneFill refill(const JointTrack& track, const float* times, const glm::q
   if (k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) [[likely]] return interval_fill(track, kt, quats, k + 1);
   // Outside the keys, (t - base) / 1 is hugely negative or positive: alpha clamps to 0 (the first
   // key) or 1 (the last).
-  if (t < kt[0]) return {-kMaxFloat, kt[0], kMaxFloat, 1.0f, 0.0f, 0, track.values_offset};
-  if (t >= kt[n - 1]) return {kt[n - 1], kMaxFloat, -kMaxFloat, 1.0f, 0.0f, n - 2, track.values_offset + n - 2};
+  if (t < kt[0]) return {-kMaxFloat, kt[0], kMaxFloat, 1.0f, 0.0f, track.values_offset};
+  if (t >= kt[n - 1]) return {kt[n - 1], kMaxFloat, -kMaxFloat, 1.0f, 0.0f, track.values_offset + n - 2};
   return interval_fill(track, kt, quats, find_interval(kt, n, t, k));
 }
 
@@ -201,13 +201,12 @@ inline LaneWeights lane_weights(CursorGroup& g, const JointTrack* tracks, const 
   while (stale != 0) {
     const int lane = __builtin_ctz(stale);
     stale &= stale - 1;
-    const LaneFill f = refill(tracks[lane], times, quats, g.key[lane], t);
+    const LaneFill f = refill(tracks[lane], times, quats, g.value_index[lane] - tracks[lane].values_offset, t);
     g.lo_s[lane] = f.lo_s;
     g.hi_s[lane] = f.hi_s;
     g.base_s[lane] = f.base_s;
     g.dt_s[lane] = f.dt_s;
     g.cos_minus_1[lane] = f.cos_minus_1;
-    g.key[lane] = f.key;
     g.value_index[lane] = f.value_index;
     const i4 here = i4{0, 1, 2, 3} == lane;
     base = here ? simd::splat(f.base_s) : base;
@@ -314,7 +313,7 @@ SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<CursorGroup> s
       g.hi_s[lane] = -kMaxFloat;
       g.base_s[lane] = g.cos_minus_1[lane] = 0.0f;
       g.dt_s[lane] = 1.0f;
-      g.value_index[lane] = g.key[lane] = g.out_offset[lane] = 0;
+      g.value_index[lane] = g.out_offset[lane] = 0;
     }
   }
   const auto pad = [&](std::size_t first_group, std::size_t tracks) {
@@ -337,6 +336,7 @@ SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<CursorGroup> s
                                                                              : offsetof(Transform, scale);
     used[lane / 4].out_offset[lane % 4] =
         static_cast<std::uint32_t>(static_cast<std::size_t>(track.joint) * sizeof(Transform) + property);
+    used[lane / 4].value_index[lane % 4] = track.values_offset;  // key 0
   }
   return {&clip, used};
 }
@@ -389,7 +389,8 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
   for (std::size_t i = 0; i < rest.size(); ++i) {
     const JointTrack& track = rest[i];
     assert(static_cast<std::size_t>(track.joint) < out_local.size());
-    const Segment seg = locate(times + track.times_offset, track.key_count, t, groups[i / 4].key[i % 4]);
+    // STEP and CUBICSPLINE lanes keep only a cursor: the track's key, in value_index.
+    const Segment seg = locate(times + track.times_offset, track.key_count, t, groups[i / 4].value_index[i % 4]);
     Transform& o = out[static_cast<std::size_t>(track.joint)];
     switch (track.target) {
       case TrackTarget::kTranslation:

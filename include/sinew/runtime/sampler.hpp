@@ -21,7 +21,7 @@ struct alignas(16) CursorGroup {
   float dt_s[4];                 // interval length; 1 with a +-max base (alpha 0 or 1) when clamped
   float cos_minus_1[4];          // rotations: cos(angle between the two keys) - 1; 0 when clamped
   std::uint32_t value_index[4];  // the interval's first key in Clip::quat_values() / vec3_values()
-  std::uint32_t key[4];          // the interval's first key within the track
+                                 // (STEP and CUBICSPLINE tracks: the cursor key within the track)
   std::uint32_t out_offset[4];   // where the lane writes: byte offset of the property in the pose
 };
 
