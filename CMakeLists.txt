@@ -18,6 +18,7 @@ include(cmake/warnings.cmake)
 
 find_package(glm REQUIRED)
 
+add_subdirectory(src/common)
 add_subdirectory(src/runtime)
 add_subdirectory(src/import)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/graph/CMakeLists.txt)

@@ -17,7 +17,7 @@ add_library(sinew_graph STATIC
   inspect.cpp)
 add_library(sinew::graph ALIAS sinew_graph)
 target_include_directories(sinew_graph PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json)
+target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json PRIVATE sinew_json_guard)
 sinew_set_warnings(sinew_graph)
 
 # graph_bench (optional): ns per character-frame of the demo graph. Needs Google Benchmark and

@@ -13,5 +13,5 @@ add_library(sinew_import STATIC
   image_decode.cpp)
 add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)
+target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE sinew_json_guard TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)
 sinew_set_warnings(sinew_import)

@@ -2,6 +2,7 @@
 // joints, unit quaternions), whichever importer produced it.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -16,10 +17,29 @@
 
 namespace sinew {
 
+// What an untrusted file may declare. Each is checked before anything is allocated for it, and
+// exceeding one is an error naming the file, the item and the limit (docs/import-limits.md).
+struct ImportLimits {
+  std::uint64_t max_file_bytes = std::uint64_t{1} << 31;  // the model file and each buffer / image file it names
+  std::size_t max_json_depth = 128;                       // glTF JSON nesting (arrays and objects)
+  std::size_t max_hierarchy_depth = 1024;                 // node nesting: glTF nodes, BVH joints, COLLADA / FBX nodes
+  std::size_t max_nodes = 1'000'000;                      // nodes in one file
+  std::size_t max_joints = kMaxJoints;                    // joints of the skeleton made from it
+  std::size_t max_keys = 10'000'000;                      // keys of one animation track
+  std::uint64_t max_image_pixels = std::uint64_t{1} << 26;  // width x height of one decoded image (8192 x 8192)
+};
+
 struct ImportOptions {
   // glTF: make every node of the file a skeleton joint (for files that animate plain nodes).
   // Otherwise the skeleton holds the skins' joints, their ancestors, and the ancestors of meshes.
   bool all_nodes = false;
+  ImportLimits limits;
+  // Assimp formats (FBX, COLLADA, BVH, OBJ): parse the file first in a child process with the
+  // limits below, so that a crash, an abort or runaway memory inside Assimp becomes an error
+  // naming the file instead of ending this process. Off only for callers that sandbox themselves.
+  bool assimp_in_child_process = true;
+  double assimp_time_limit_seconds = 120.0;
+  std::uint64_t assimp_memory_limit_bytes = std::uint64_t{8} << 30;
 };
 
 struct Asset {

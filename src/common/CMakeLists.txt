@@ -1,0 +1,6 @@
+# Header-only helpers shared by modules that read untrusted text (import, graph). Internal: not
+# part of any public header.
+find_package(nlohmann_json REQUIRED)
+add_library(sinew_json_guard INTERFACE)
+target_include_directories(sinew_json_guard INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sinew_json_guard INTERFACE nlohmann_json::nlohmann_json)
