@@ -61,7 +61,7 @@ int run_bench(const BenchArgs& args) {
                         {"ns_per_frame", per_frame},
                         {"ns_per_character_frame", per_character_frame}};
   if (args.json) {
-    std::cout << out.dump() << "\n";
+    std::cout << dump_json(out) << "\n";
   } else {
     std::cout << args.frames << " frames x " << args.characters << " characters, " << asset->skeleton.joint_count()
               << " joints: " << per_character_frame << " ns per character-frame\n";

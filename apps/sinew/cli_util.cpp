@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "common/utf8.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/skin.hpp"
 
@@ -105,6 +106,33 @@ Result<std::size_t> find_clip_or_error(const Asset& asset, std::string_view name
 int fail(std::string_view command, std::string_view message) {
   std::cerr << "sinew " << command << ": " << message << "\n";
   return 1;
+}
+
+namespace {
+
+nlohmann::json escaped_copy(const nlohmann::json& j) {
+  if (j.is_string()) return utf8::escape_invalid(j.get_ref<const std::string&>());
+  if (j.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& e : j) out.push_back(escaped_copy(e));
+    return out;
+  }
+  if (j.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [key, value] : j.items()) out[utf8::escape_invalid(key)] = escaped_copy(value);
+    return out;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string dump_json(const nlohmann::json& doc, int indent) {
+  try {
+    return doc.dump(indent);
+  } catch (const nlohmann::json::type_error&) {  // 316: invalid UTF-8 somewhere
+    return escaped_copy(doc).dump(indent);
+  }
 }
 
 }  // namespace sinew::cli

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -33,6 +34,11 @@ nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::ma
 // The clip `name` names (Asset::find_clip: exact name, else "#N"), or an error naming the file,
 // the name asked for and the clips there are.
 Result<std::size_t> find_clip_or_error(const Asset& asset, std::string_view name);
+
+// doc.dump(indent), with every string and key that is not valid UTF-8 (a joint name from a file in
+// a legacy code page) written with its invalid bytes as \xNN (common/utf8.hpp) instead of
+// nlohmann's type_error. The importer warns once per file about such names.
+std::string dump_json(const nlohmann::json& doc, int indent = -1);
 
 // Prints `message` to stderr prefixed with "sinew <command>: " and returns 1.
 int fail(std::string_view command, std::string_view message);

@@ -1,6 +1,8 @@
 // sinew inspect FILE [--json]: skeleton tree, clips, meshes, materials, textures.
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -67,19 +69,27 @@ nlohmann::json inspect_json(const Asset& a) {
           {"textures", images}, {"warnings", a.warnings}};
 }
 
-void print_tree(const Asset& a, JointIndex j, int depth) {
+// The joint tree, depth-first with an explicit stack (a hostile file's chain can be as deep as
+// the joint limit).
+void print_tree(const Asset& a) {
   const Skeleton& s = a.skeleton;
-  const std::string& name = s.names()[static_cast<std::size_t>(j)];
-  std::cout << "  " << std::string(static_cast<std::size_t>(depth) * 2, ' ') << "[" << j << "] "
-            << (name.empty() ? "(unnamed)" : name) << (a.is_skin_joint[static_cast<std::size_t>(j)] ? "" : "  (not a skin joint)")
-            << "\n";
-  for (JointIndex c : s.children(j)) print_tree(a, c, depth + 1);
+  std::vector<std::pair<JointIndex, std::size_t>> stack;  // joint, depth
+  for (auto r = s.roots().rbegin(); r != s.roots().rend(); ++r) stack.emplace_back(*r, 0);
+  while (!stack.empty()) {
+    const auto [j, depth] = stack.back();
+    stack.pop_back();
+    const std::string& name = s.names()[static_cast<std::size_t>(j)];
+    std::cout << "  " << std::string(depth * 2, ' ') << "[" << j << "] " << (name.empty() ? "(unnamed)" : name)
+              << (a.is_skin_joint[static_cast<std::size_t>(j)] ? "" : "  (not a skin joint)") << "\n";
+    const auto children = s.children(j);
+    for (auto c = children.rbegin(); c != children.rend(); ++c) stack.emplace_back(*c, depth + 1);
+  }
 }
 
 void print_text(const Asset& a) {
   std::cout << a.source.string() << "\n";
   std::cout << "skeleton: " << a.skeleton.joint_count() << " joints, " << a.skins.size() << " skin(s)\n";
-  for (JointIndex r : a.skeleton.roots()) print_tree(a, r, 0);
+  print_tree(a);
   std::cout << "clips: " << a.clips.size() << "\n";
   for (std::size_t c = 0; c < a.clips.size(); ++c) {
     std::cout << "  " << a.clip_label(c) << ": " << a.clips[c].duration_s() << " s, "
@@ -110,7 +120,7 @@ int run_inspect(const InspectArgs& args) {
   auto asset = import_asset(args.file, options);
   if (!asset) return fail("inspect", asset.error().message);
   if (args.json) {
-    std::cout << inspect_json(*asset).dump(2) << "\n";
+    std::cout << dump_json(inspect_json(*asset), 2) << "\n";
   } else {
     print_text(*asset);
   }

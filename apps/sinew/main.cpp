@@ -23,7 +23,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
-    std::cerr << "sinew: " << e.what() << "\n";
+    // Every input problem is reported by the command with the file and the item; reaching here
+    // means a failure nobody named (tests/hostile asserts that no input gets here).
+    std::cerr << "sinew: internal error (please report it): " << e.what() << "\n";
     return 1;
   }
   return exit_code;

@@ -49,7 +49,7 @@ int run_pose(const PoseArgs& args) {
     if (args.vertices) sample["vertices"] = skinned_vertices_json(*asset, model);
     doc["samples"].push_back(std::move(sample));
   }
-  std::cout << doc.dump() << "\n";
+  std::cout << dump_json(doc) << "\n";
   return 0;
 }
 

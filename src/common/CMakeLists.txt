@@ -4,3 +4,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(sinew_json_guard INTERFACE)
 target_include_directories(sinew_json_guard INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sinew_json_guard INTERFACE nlohmann_json::nlohmann_json)
+
+# UTF-8 validity and escaping of names from files (import warnings, the CLI's JSON output).
+add_library(sinew_text INTERFACE)
+target_include_directories(sinew_text INTERFACE ${PROJECT_SOURCE_DIR}/src)

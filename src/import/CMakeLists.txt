@@ -8,10 +8,11 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(sinew_import STATIC
   asset.cpp
   gltf_accessor.cpp
+  gltf_document.cpp
   gltf_importer.cpp
   assimp_importer.cpp
   image_decode.cpp)
 add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE sinew_json_guard TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)
+target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE sinew_json_guard sinew_text TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)
 sinew_set_warnings(sinew_import)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <type_traits>
 
 namespace sinew::gltf {
@@ -47,47 +48,64 @@ double read_component(const unsigned char* p, int component_type, bool normalize
   }
 }
 
-// A contiguous view of `count` elements of `element_size` bytes, `stride` apart, checked.
+// a * b and a + b on sizes read from the file, or nullopt when they wrap.
+std::optional<std::size_t> mul(std::size_t a, std::size_t b) {
+  std::size_t r;
+  if (__builtin_mul_overflow(a, b, &r)) return std::nullopt;
+  return r;
+}
+std::optional<std::size_t> add(std::size_t a, std::size_t b) {
+  std::size_t r;
+  if (__builtin_add_overflow(a, b, &r)) return std::nullopt;
+  return r;
+}
+
+// A view of `count` elements of `element_size` bytes, `stride` apart, every byte inside its
+// buffer view and buffer (checked without wrap-around: each size comes from the file).
 struct ByteView {
   const unsigned char* data = nullptr;
   std::size_t stride = 0;
 };
 
 Result<ByteView> view_bytes(const tinygltf::Model& model, int buffer_view, std::size_t byte_offset,
-                            std::size_t count, std::size_t element_size, std::size_t default_stride,
-                            const std::string& where) {
+                            std::size_t count, std::size_t element_size, const std::string& where) {
   if (buffer_view < 0 || static_cast<std::size_t>(buffer_view) >= model.bufferViews.size()) {
     return Error{where + ": bufferView " + std::to_string(buffer_view) + " does not exist (" +
                  std::to_string(model.bufferViews.size()) + " buffer views)"};
   }
+  const std::string view_name = "bufferViews[" + std::to_string(buffer_view) + "]";
   const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(buffer_view)];
   if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model.buffers.size()) {
-    return Error{where + ": bufferViews[" + std::to_string(buffer_view) + "] names buffer " +
-                 std::to_string(bv.buffer) + ", which does not exist"};
+    return Error{where + ": " + view_name + " names buffer " + std::to_string(bv.buffer) + ", which does not exist"};
   }
   const tinygltf::Buffer& buffer = model.buffers[static_cast<std::size_t>(bv.buffer)];
-  if (bv.byteOffset + bv.byteLength > buffer.data.size()) {
-    return Error{where + ": bufferViews[" + std::to_string(buffer_view) + "] (offset " +
-                 std::to_string(bv.byteOffset) + ", length " + std::to_string(bv.byteLength) +
-                 ") runs past the end of buffers[" + std::to_string(bv.buffer) + "] (" +
-                 std::to_string(buffer.data.size()) + " bytes)"};
+  const auto view_end = add(bv.byteOffset, bv.byteLength);
+  if (!view_end || *view_end > buffer.data.size()) {
+    return Error{where + ": " + view_name + " (offset " + std::to_string(bv.byteOffset) + ", length " +
+                 std::to_string(bv.byteLength) + ") runs past the end of buffers[" + std::to_string(bv.buffer) +
+                 "] (" + std::to_string(buffer.data.size()) + " bytes)"};
   }
-  const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : default_stride;
+  const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : element_size;
   if (stride < element_size && count > 1) {
     return Error{where + ": byteStride " + std::to_string(stride) + " is smaller than the element (" +
                  std::to_string(element_size) + " bytes)"};
   }
-  const std::size_t needed = count == 0 ? 0 : byte_offset + stride * (count - 1) + element_size;
-  if (needed > bv.byteLength) {
-    return Error{where + ": needs " + std::to_string(needed) + " bytes of bufferViews[" +
-                 std::to_string(buffer_view) + "], which has " + std::to_string(bv.byteLength)};
+  if (count == 0) return ByteView{buffer.data.data() + bv.byteOffset, stride};
+  // byte_offset + stride * (count - 1) + element_size <= byteLength, in steps that cannot wrap.
+  const auto span = mul(stride, count - 1);
+  const auto head = span ? add(*span, byte_offset) : std::nullopt;
+  const auto needed = head ? add(*head, element_size) : std::nullopt;
+  if (!needed || *needed > bv.byteLength) {
+    return Error{where + ": " + std::to_string(count) + " elements of " + std::to_string(element_size) +
+                 " bytes, " + std::to_string(stride) + " apart from offset " + std::to_string(byte_offset) +
+                 ", do not fit in " + view_name + " (" + std::to_string(bv.byteLength) + " bytes)"};
   }
   return ByteView{buffer.data.data() + bv.byteOffset + byte_offset, stride};
 }
 
 template <typename T, typename Convert>
 Result<std::vector<T>> read_accessor(const tinygltf::Model& model, int index, int expected_components,
-                                     const std::string& what, Convert convert) {
+                                     const std::string& what, const ImportLimits& limits, Convert convert) {
   const std::string where = what + ": accessors[" + std::to_string(index) + "]";
   if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
     return Error{what + ": accessor " + std::to_string(index) + " does not exist (" +
@@ -103,7 +121,6 @@ Result<std::vector<T>> read_accessor(const tinygltf::Model& model, int index, in
   }
   const std::size_t count = acc.count;
   const std::size_t n = static_cast<std::size_t>(components);
-  std::vector<T> out(count * n, T{});
   // Matrices of 1- and 2-byte components pad each column to 4 bytes (glTF 2.0 §3.6.2.4).
   const bool padded_columns = (acc.type == TINYGLTF_TYPE_MAT2 && csize == 1) ||
                               ((acc.type == TINYGLTF_TYPE_MAT3) && csize <= 2);
@@ -112,6 +129,50 @@ Result<std::vector<T>> read_accessor(const tinygltf::Model& model, int index, in
                                                   : rows * static_cast<std::size_t>(csize);
   const std::size_t columns = padded_columns ? n / rows : 1;
   const std::size_t element_size = padded_columns ? column_bytes * columns : n * static_cast<std::size_t>(csize);
+
+  // Every check on the file's sizes comes before the allocation: the output is either backed by
+  // bytes of a buffer view (which are in memory already) or, for an accessor without one (zeros,
+  // optionally sparse), bounded by the limit.
+  std::optional<ByteView> dense;
+  if (acc.bufferView >= 0) {
+    auto bytes = view_bytes(model, acc.bufferView, acc.byteOffset, count, element_size, where);
+    if (!bytes) return bytes.error();
+    dense = *bytes;
+  } else if (count > limits.max_elements_without_data) {
+    return Error{where + ": count " + std::to_string(count) + " without a bufferView exceeds the limit of " +
+                 std::to_string(limits.max_elements_without_data) + " elements (ImportLimits::max_elements_without_data)"};
+  }
+  struct SparseViews {
+    std::size_t count;
+    std::size_t index_size;
+    ByteView indices, values;
+  };
+  std::optional<SparseViews> sparse;
+  if (acc.sparse.isSparse) {
+    const auto& sp = acc.sparse;
+    if (sp.count < 0 || static_cast<std::size_t>(sp.count) > count) {
+      return Error{where + ": sparse count " + std::to_string(sp.count) + " exceeds count " + std::to_string(count)};
+    }
+    if (sp.indices.byteOffset < 0 || sp.values.byteOffset < 0) return Error{where + ": sparse byteOffset is negative"};
+    const int isize = component_size(sp.indices.componentType);
+    if (isize == 0 || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+        sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+        sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT) {
+      return Error{where + ": sparse indices must be unsigned integers"};
+    }
+    const auto sparse_count = static_cast<std::size_t>(sp.count);
+    const auto index_size = static_cast<std::size_t>(isize);
+    auto idx = view_bytes(model, sp.indices.bufferView, static_cast<std::size_t>(sp.indices.byteOffset), sparse_count,
+                          index_size, where + " sparse indices");
+    if (!idx) return idx.error();
+    auto vals = view_bytes(model, sp.values.bufferView, static_cast<std::size_t>(sp.values.byteOffset), sparse_count,
+                           element_size, where + " sparse values");
+    if (!vals) return vals.error();
+    // Sparse views are tightly packed (glTF 2.0 §5.1.2: they have no byteStride).
+    sparse = SparseViews{sparse_count, index_size, ByteView{idx->data, index_size}, ByteView{vals->data, element_size}};
+  }
+
+  std::vector<T> out(count * n, T{});  // count * n * sizeof(T) is at most 4x the bytes behind it
   auto read_element = [&](const unsigned char* p, T* dst) {
     for (std::size_t c = 0; c < n; ++c) {
       const std::size_t offset = padded_columns ? (c / rows) * column_bytes + (c % rows) * static_cast<std::size_t>(csize)
@@ -120,37 +181,18 @@ Result<std::vector<T>> read_accessor(const tinygltf::Model& model, int index, in
                                        acc.normalized && std::is_floating_point_v<T>));
     }
   };
-  if (acc.bufferView >= 0) {
-    auto bytes = view_bytes(model, acc.bufferView, acc.byteOffset, count, element_size, element_size, where);
-    if (!bytes) return bytes.error();
-    for (std::size_t i = 0; i < count; ++i) read_element(bytes->data + i * bytes->stride, &out[i * n]);
+  if (dense) {
+    for (std::size_t i = 0; i < count; ++i) read_element(dense->data + i * dense->stride, &out[i * n]);
   }
-  if (acc.sparse.isSparse) {
-    const auto& sp = acc.sparse;
-    const std::size_t sparse_count = static_cast<std::size_t>(sp.count);
-    if (sp.count < 0 || sparse_count > count) {
-      return Error{where + ": sparse count " + std::to_string(sp.count) + " exceeds count " + std::to_string(count)};
-    }
-    const int isize = component_size(sp.indices.componentType);
-    if (isize == 0 || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
-        sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
-        sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT) {
-      return Error{where + ": sparse indices must be unsigned integers"};
-    }
-    auto idx = view_bytes(model, sp.indices.bufferView, static_cast<std::size_t>(sp.indices.byteOffset), sparse_count,
-                          static_cast<std::size_t>(isize), static_cast<std::size_t>(isize), where + " sparse indices");
-    if (!idx) return idx.error();
-    auto vals = view_bytes(model, sp.values.bufferView, static_cast<std::size_t>(sp.values.byteOffset), sparse_count,
-                           element_size, element_size, where + " sparse values");
-    if (!vals) return vals.error();
-    for (std::size_t s = 0; s < sparse_count; ++s) {
-      const auto target = static_cast<std::size_t>(read_component(idx->data + s * static_cast<std::size_t>(isize),
-                                                                  sp.indices.componentType, false));
+  if (sparse) {
+    for (std::size_t s = 0; s < sparse->count; ++s) {
+      const auto target = static_cast<std::size_t>(
+          read_component(sparse->indices.data + s * sparse->index_size, acc.sparse.indices.componentType, false));
       if (target >= count) {
         return Error{where + ": sparse index " + std::to_string(target) + " is out of range (count " +
                      std::to_string(count) + ")"};
       }
-      read_element(vals->data + s * element_size, &out[target * n]);
+      read_element(sparse->values.data + s * element_size, &out[target * n]);
     }
   }
   return out;
@@ -172,13 +214,13 @@ int component_count(int type) {
 }
 
 Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, int expected_components,
-                                       const std::string& what) {
-  return read_accessor<float>(model, index, expected_components, what,
+                                       const std::string& what, const ImportLimits& limits) {
+  return read_accessor<float>(model, index, expected_components, what, limits,
                               [](double v) { return static_cast<float>(v); });
 }
 
 Result<std::vector<std::uint32_t>> read_uints(const tinygltf::Model& model, int index, int expected_components,
-                                              const std::string& what) {
+                                              const std::string& what, const ImportLimits& limits) {
   if (index >= 0 && static_cast<std::size_t>(index) < model.accessors.size()) {
     const int ct = model.accessors[static_cast<std::size_t>(index)].componentType;
     if (ct == TINYGLTF_COMPONENT_TYPE_FLOAT || ct == TINYGLTF_COMPONENT_TYPE_BYTE ||
@@ -186,7 +228,7 @@ Result<std::vector<std::uint32_t>> read_uints(const tinygltf::Model& model, int 
       return Error{what + ": accessors[" + std::to_string(index) + "] must have an unsigned integer componentType"};
     }
   }
-  return read_accessor<std::uint32_t>(model, index, expected_components, what,
+  return read_accessor<std::uint32_t>(model, index, expected_components, what, limits,
                                       [](double v) { return static_cast<std::uint32_t>(v); });
 }
 

@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gltf_accessor.hpp"
+#include "gltf_document.hpp"
 #include "image_decode.hpp"
 #include "sinew/import/asset.hpp"
 
@@ -28,64 +29,11 @@ std::string index_name(const char* array, std::size_t i, const std::string& name
   return s;
 }
 
-// Checks the GLB container (glTF 2.0 §4.4) before tinygltf parses it, so that a truncated or
-// foreign file gets a precise message.
-std::optional<std::string> check_glb(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return "cannot open the file";
-  std::vector<unsigned char> head(20, 0);
-  in.read(reinterpret_cast<char*>(head.data()), 20);
-  const auto got = static_cast<std::size_t>(in.gcount());
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::uint64_t>(in.tellg());
-  auto u32 = [&](std::size_t o) {
-    std::uint32_t v;
-    std::memcpy(&v, head.data() + o, 4);
-    return v;
-  };
-  if (got < 12) return "is too short to be a GLB file (" + std::to_string(size) + " bytes)";
-  if (std::memcmp(head.data(), "glTF", 4) != 0) return "is not a GLB file (wrong magic; expected 'glTF')";
-  if (u32(4) != 2) return "is GLB version " + std::to_string(u32(4)) + "; only version 2 is supported";
-  if (u32(8) > size) {
-    return "is truncated: the GLB header says " + std::to_string(u32(8)) + " bytes, the file has " +
-           std::to_string(size);
-  }
-  if (got < 20) return "is truncated: no JSON chunk";
-  if (u32(16) != 0x4E4F534Au) return "has no JSON chunk first (corrupt GLB)";
-  if (20ull + u32(12) > u32(8)) return "is truncated: the JSON chunk runs past the end of the file";
-  return std::nullopt;
-}
-
-// tinygltf image callback: keep the encoded bytes; decoding happens in decode_images so that a
-// broken image is a warning, not a failed import.
-bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                        const unsigned char* bytes, int size, void*) {
-  image->image.assign(bytes, bytes + size);
-  image->width = image->height = -1;
-  return true;
-}
-
-Result<tinygltf::Model> load_model(const std::filesystem::path& file) {
+Result<tinygltf::Model> load_model(const std::filesystem::path& file, const ImportLimits& limits) {
   const std::string path = file.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) return Error{path + ": no such file"};
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const bool binary = ext == ".glb";
-  if (binary) {
-    if (auto problem = check_glb(file)) return Error{path + ": " + *problem};
-  }
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&keep_encoded_image, nullptr);
-  tinygltf::Model model;
-  std::string err, warn;
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                         : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-  if (!ok) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    for (char& c : err) if (c == '\n') c = ';';
-    return Error{path + ": not a valid glTF 2.0 file: " + (err.empty() ? std::string("parse failed") : err)};
-  }
+  auto loaded = gltf::load_document(file, limits);
+  if (!loaded) return loaded.error();
+  tinygltf::Model model = std::move(loaded.value());
   // Compressed geometry cannot be read without its decoder: the import would be wrong, not just
   // plainer. Required extensions of appearance only (materials, textures, lights) are warnings,
   // given by required_extension_warnings.
@@ -110,9 +58,14 @@ std::vector<std::string> required_extension_warnings(const tinygltf::Model& mode
   return warnings;
 }
 
-// parents[n] = the node whose children list n, or -1. Rejects shared children and cycles.
-Result<std::vector<int>> node_parents(const tinygltf::Model& model, const std::string& path) {
+// parents[n] = the node whose children list n, or -1. Rejects shared children and cycles, and
+// hierarchies deeper than the limit, in time linear in the nodes and their children lists.
+Result<std::vector<int>> node_parents(const tinygltf::Model& model, const std::string& path, const ImportLimits& limits) {
   const std::size_t n = model.nodes.size();
+  if (n > limits.max_nodes) {
+    return Error{path + ": has " + std::to_string(n) + " nodes, over the limit of " + std::to_string(limits.max_nodes) +
+                 " (ImportLimits::max_nodes)"};
+  }
   std::vector<int> parents(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     for (int c : model.nodes[i].children) {
@@ -126,11 +79,38 @@ Result<std::vector<int>> node_parents(const tinygltf::Model& model, const std::s
       parents[static_cast<std::size_t>(c)] = static_cast<int>(i);
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t steps = 0;
-    for (int p = parents[i]; p != -1; p = parents[static_cast<std::size_t>(p)]) {
-      if (++steps > n) return Error{path + ": the node hierarchy has a cycle through node " + std::to_string(i)};
+  // Every node has at most one parent, so the nodes a walk down from the roots does not reach are
+  // exactly those on a cycle or below one.
+  std::vector<std::size_t> depth(n, 0);
+  std::vector<char> reached(n, 0);
+  std::vector<int> stack;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (parents[r] == -1) stack.push_back(static_cast<int>(r));
+  }
+  while (!stack.empty()) {
+    const auto node = static_cast<std::size_t>(stack.back());
+    stack.pop_back();
+    reached[node] = 1;
+    if (depth[node] >= limits.max_hierarchy_depth) {
+      return Error{path + ": nodes[" + std::to_string(node) + "] is nested " + std::to_string(depth[node] + 1) +
+                   " levels deep, over the limit of " + std::to_string(limits.max_hierarchy_depth) +
+                   " (ImportLimits::max_hierarchy_depth)"};
     }
+    for (int c : model.nodes[node].children) {
+      depth[static_cast<std::size_t>(c)] = depth[node] + 1;
+      stack.push_back(c);
+    }
+  }
+  const auto unreached = std::find(reached.begin(), reached.end(), 0);
+  if (unreached != reached.end()) {
+    // Walking up n steps from a node no root reaches ends on the cycle above it.
+    auto node = static_cast<std::size_t>(unreached - reached.begin());
+    for (std::size_t step = 0; step < n; ++step) node = static_cast<std::size_t>(parents[node]);
+    std::size_t lowest = node;
+    for (auto p = static_cast<std::size_t>(parents[node]); p != node; p = static_cast<std::size_t>(parents[p])) {
+      lowest = std::min(lowest, p);
+    }
+    return Error{path + ": the node hierarchy has a cycle through node " + std::to_string(lowest)};
   }
   return parents;
 }
@@ -212,7 +192,7 @@ Result<Interpolation> interpolation_of(const std::string& s, const std::string& 
 }
 
 std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
-                                  Asset& asset) {
+                                  const ImportLimits& limits, Asset& asset) {
   for (std::size_t a = 0; a < model.animations.size(); ++a) {
     const tinygltf::Animation& anim = model.animations[a];
     const std::string anim_where = path + ": " + index_name("animations", a, anim.name);
@@ -230,9 +210,13 @@ std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& m
       const tinygltf::AnimationSampler& sampler = anim.samplers[static_cast<std::size_t>(ch.sampler)];
       auto interp = interpolation_of(sampler.interpolation, where);
       if (!interp) return interp.error();
-      auto times = read_floats(model, sampler.input, 1, where + " input");
+      auto times = read_floats(model, sampler.input, 1, where + " input", limits);
       if (!times) return times.error();
       if (times->empty()) return Error{where + ": sampler input has no keys"};
+      if (times->size() > limits.max_keys) {
+        return Error{where + ": " + std::to_string(times->size()) + " keys, over the limit of " +
+                     std::to_string(limits.max_keys) + " (ImportLimits::max_keys)"};
+      }
       for (std::size_t k = 0; k < times->size(); ++k) {
         if (!std::isfinite((*times)[k])) return Error{where + ": key time " + std::to_string(k) + " is not finite"};
         if (k > 0 && (*times)[k] < (*times)[k - 1]) {
@@ -243,7 +227,7 @@ std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& m
       const std::size_t per_key = *interp == Interpolation::kCubicSpline ? 3 : 1;
       const JointIndex joint = map.joint_of_node[static_cast<std::size_t>(ch.target_node)];
       if (ch.target_path == "weights") {
-        auto values = read_floats(model, sampler.output, 1, where + " output");
+        auto values = read_floats(model, sampler.output, 1, where + " output", limits);
         if (!values) return values.error();
         const std::size_t keys = times->size() * per_key;
         if (values->size() % keys != 0 || values->empty()) {
@@ -262,7 +246,7 @@ std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& m
       if (!is_rotation && ch.target_path != "translation" && ch.target_path != "scale") {
         return Error{where + ": unknown target path '" + ch.target_path + "'"};
       }
-      auto values = read_floats(model, sampler.output, is_rotation ? 4 : 3, where + " output");
+      auto values = read_floats(model, sampler.output, is_rotation ? 4 : 3, where + " output", limits);
       if (!values) return values.error();
       const std::size_t count = values->size() / (is_rotation ? 4 : 3);
       if (count != times->size() * per_key) {
@@ -299,10 +283,14 @@ std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& m
 }
 
 std::optional<Error> import_skins(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
-                                  Asset& asset) {
+                                  const ImportLimits& limits, Asset& asset) {
   for (std::size_t s = 0; s < model.skins.size(); ++s) {
     const tinygltf::Skin& gskin = model.skins[s];
     const std::string where = path + ": " + index_name("skins", s, gskin.name);
+    if (gskin.joints.size() > limits.max_joints) {
+      return Error{where + ": " + std::to_string(gskin.joints.size()) + " joints, over the limit of " +
+                   std::to_string(limits.max_joints) + " (ImportLimits::max_joints)"};
+    }
     Skin skin;
     skin.name = gskin.name;
     for (int j : gskin.joints) {
@@ -313,7 +301,7 @@ std::optional<Error> import_skins(const tinygltf::Model& model, const NodeMap& m
     }
     skin.inverse_bind.assign(skin.joints.size(), glm::mat4(1.0f));
     if (gskin.inverseBindMatrices >= 0) {
-      auto m = read_floats(model, gskin.inverseBindMatrices, 16, where + " inverseBindMatrices");
+      auto m = read_floats(model, gskin.inverseBindMatrices, 16, where + " inverseBindMatrices", limits);
       if (!m) return m.error();
       if (m->size() < 16 * skin.joints.size()) {
         return Error{where + ": inverseBindMatrices has " + std::to_string(m->size() / 16) + " matrices for " +
@@ -348,13 +336,14 @@ std::vector<std::uint32_t> triangle_list(int mode, const std::vector<std::uint32
 }
 
 std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
-                                      const std::string& where, std::size_t skin_joint_count, Mesh& mesh) {
+                                      const std::string& where, std::size_t skin_joint_count,
+                                      const ImportLimits& limits, Mesh& mesh) {
   auto attr = [&](const char* name) {
     auto it = prim.attributes.find(name);
     return it == prim.attributes.end() ? -1 : it->second;
   };
   if (attr("POSITION") < 0) return Error{where + ": has no POSITION attribute"};
-  auto positions = read_floats(model, attr("POSITION"), 3, where + " POSITION");
+  auto positions = read_floats(model, attr("POSITION"), 3, where + " POSITION", limits);
   if (!positions) return positions.error();
   const std::size_t count = positions->size() / 3;
   const std::size_t base = mesh.positions.size();
@@ -362,7 +351,7 @@ std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygl
   auto fill = [&](const char* name, int comps, auto& dst, auto make) -> std::optional<Error> {
     dst.resize(base);
     if (attr(name) >= 0) {
-      auto data = read_floats(model, attr(name), comps, where + " " + name);
+      auto data = read_floats(model, attr(name), comps, where + " " + name, limits);
       if (!data) return data.error();
       if (data->size() != count * static_cast<std::size_t>(comps)) {
         return Error{where + ": " + name + " has a different count than POSITION"};
@@ -378,9 +367,9 @@ std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygl
   for (std::size_t set = 0;; ++set) {
     const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
     if (attr(jn.c_str()) < 0 || attr(wn.c_str()) < 0) break;
-    auto joints = read_uints(model, attr(jn.c_str()), 4, where + " " + jn);
+    auto joints = read_uints(model, attr(jn.c_str()), 4, where + " " + jn, limits);
     if (!joints) return joints.error();
-    auto weights = read_floats(model, attr(wn.c_str()), 4, where + " " + wn);
+    auto weights = read_floats(model, attr(wn.c_str()), 4, where + " " + wn, limits);
     if (!weights) return weights.error();
     if (joints->size() != 4 * count || weights->size() != 4 * count) {
       return Error{where + ": " + jn + "/" + wn + " count differs from POSITION"};
@@ -417,7 +406,7 @@ std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygl
   }
   std::vector<std::uint32_t> idx;
   if (prim.indices >= 0) {
-    auto data = read_uints(model, prim.indices, 1, where + " indices");
+    auto data = read_uints(model, prim.indices, 1, where + " indices", limits);
     if (!data) return data.error();
     idx = std::move(data.value());
     for (std::uint32_t i : idx) {
@@ -435,7 +424,7 @@ std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygl
 }
 
 std::optional<Error> import_meshes(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
-                                   Asset& asset) {
+                                   const ImportLimits& limits, Asset& asset) {
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const tinygltf::Node& node = model.nodes[n];
     if (node.mesh < 0) continue;
@@ -459,7 +448,7 @@ std::optional<Error> import_meshes(const tinygltf::Model& model, const NodeMap& 
       }
       const std::string where = path + ": " + index_name("meshes", static_cast<std::size_t>(node.mesh), gmesh.name) +
                                 ".primitives[" + std::to_string(p) + "]";
-      if (auto e = append_primitive(model, prim, where, node.skin >= 0 ? skin_joints : 65536, mesh)) return e;
+      if (auto e = append_primitive(model, prim, where, node.skin >= 0 ? skin_joints : 65536, limits, mesh)) return e;
     }
     if (node.skin >= 0 && mesh.influences.empty()) {
       asset.warnings.push_back(node_where + ": has a skin but no JOINTS_0/WEIGHTS_0; drawn unskinned");
@@ -471,7 +460,7 @@ std::optional<Error> import_meshes(const tinygltf::Model& model, const NodeMap& 
   return std::nullopt;
 }
 
-void import_materials(const tinygltf::Model& model, const std::string& path, Asset& asset) {
+void import_materials(const tinygltf::Model& model, const std::string& path, const ImportLimits& limits, Asset& asset) {
   for (std::size_t i = 0; i < model.images.size(); ++i) {
     const tinygltf::Image& gimage = model.images[i];
     const std::string label = index_name("images", i, gimage.uri.empty() ? gimage.name : gimage.uri);
@@ -479,7 +468,7 @@ void import_materials(const tinygltf::Model& model, const std::string& path, Ass
     image.name = gimage.uri.empty() ? (gimage.name.empty() ? label : gimage.name) : gimage.uri;
     if (gimage.image.empty()) {
       asset.warnings.push_back(path + ": " + label + ": image data missing (file not found?); drawn with the fallback texture");
-    } else if (auto decoded = decode_image(gimage.image.data(), gimage.image.size())) {
+    } else if (auto decoded = decode_image(gimage.image.data(), gimage.image.size(), limits.max_image_pixels)) {
       image.width = decoded->width;
       image.height = decoded->height;
       image.rgba8 = std::move(decoded->rgba8);
@@ -512,9 +501,9 @@ void import_materials(const tinygltf::Model& model, const std::string& path, Ass
 
 Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions& options) {
   const std::string path = file.string();
-  auto model = load_model(file);
+  auto model = load_model(file, options.limits);
   if (!model) return model.error();
-  auto parents = node_parents(*model, path);
+  auto parents = node_parents(*model, path, options.limits);
   if (!parents) return parents.error();
 
   Asset asset;
@@ -524,7 +513,10 @@ Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions
   map.parents = std::move(parents.value());
   map.joint_of_node.assign(model->nodes.size(), kNoJoint);
   const std::vector<int> order = select_nodes(*model, map.parents, options.all_nodes);
-  if (order.size() > kMaxJoints) return Error{path + ": too many nodes for one skeleton"};
+  if (order.size() > options.limits.max_joints) {
+    return Error{path + ": the skeleton would have " + std::to_string(order.size()) + " joints, over the limit of " +
+                 std::to_string(options.limits.max_joints) + " (ImportLimits::max_joints)"};
+  }
   std::vector<JointIndex> joint_parents;
   std::vector<std::string> names;
   std::vector<Transform> rest;
@@ -550,10 +542,10 @@ Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions
       }
     }
   }
-  if (auto e = import_skins(*model, map, path, asset)) return *e;
-  if (auto e = import_clips(*model, map, path, asset)) return *e;
-  if (auto e = import_meshes(*model, map, path, asset)) return *e;
-  import_materials(*model, path, asset);
+  if (auto e = import_skins(*model, map, path, options.limits, asset)) return *e;
+  if (auto e = import_clips(*model, map, path, options.limits, asset)) return *e;
+  if (auto e = import_meshes(*model, map, path, options.limits, asset)) return *e;
+  import_materials(*model, path, options.limits, asset);
   return asset;
 }
 

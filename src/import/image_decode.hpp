@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sinew/import/asset.hpp"
 #include "sinew/runtime/result.hpp"
 
 namespace sinew {
@@ -15,6 +16,9 @@ struct DecodedImage {
   std::vector<std::uint8_t> rgba8;
 };
 
-Result<DecodedImage> decode_image(const unsigned char* bytes, std::size_t size);
+// Refuses images whose header declares more than `max_pixels` (width x height) before decoding,
+// so a small file cannot make stb_image allocate gigabytes.
+Result<DecodedImage> decode_image(const unsigned char* bytes, std::size_t size,
+                                  std::uint64_t max_pixels = ImportLimits{}.max_image_pixels);
 
 }  // namespace sinew

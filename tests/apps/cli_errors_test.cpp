@@ -73,7 +73,7 @@ TEST_F(CliErrors, WrongMagic) {
 TEST_F(CliErrors, CorruptJsonChunk) {
   auto bytes = fox();
   for (std::size_t i = 20; i < 60; ++i) bytes[i] = '#';
-  expect_pose_error(write("corrupt.glb", bytes), "not a valid glTF");
+  expect_pose_error(write("corrupt.glb", bytes), "corrupt.glb: invalid JSON at byte 1: ");
 }
 
 TEST_F(CliErrors, AccessorPastBufferView) {

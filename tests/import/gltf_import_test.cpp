@@ -206,7 +206,9 @@ TEST_F(GltfImport, SparseAccessorsAndNormalisedRotationOutputs) {
 
 TEST_F(GltfImport, AllNodesMakesEveryNodeAJoint) {
   MiniGltf g = test::two_joint_skin();
-  Asset a = load(g, false, ImportOptions{true});
+  ImportOptions options;
+  options.all_nodes = true;
+  Asset a = load(g, false, options);
   EXPECT_EQ(a.skeleton.joint_count(), 3u);  // root, tip and the mesh node
 }
 
