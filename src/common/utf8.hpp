@@ -46,8 +46,8 @@ inline bool valid(std::string_view s) {
 }
 
 // `s` with each byte that is not part of a well-formed sequence written as the four characters
-// \xNN (upper-case hex), and each backslash that would otherwise read as such an escape doubled,
-// Python's "backslashreplace" convention. Valid UTF-8 without "\x" comes back unchanged.
+// \xNN (upper-case hex), Python's "backslashreplace" convention. Valid UTF-8 comes back unchanged
+// (so escaping twice changes nothing).
 inline std::string escape_invalid(std::string_view s) {
   static const char* kHex = "0123456789ABCDEF";
   std::string out;
@@ -61,7 +61,6 @@ inline std::string escape_invalid(std::string_view s) {
       out += kHex[c & 15];
       ++i;
     } else {
-      if (s[i] == '\\' && i + 1 < s.size() && s[i + 1] == 'x') out += '\\';
       out.append(s.substr(i, n));
       i += n;
     }

@@ -2,10 +2,13 @@
 // a hang or a silent wrong pose. The bad files are generated here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+
+#include <nlohmann/json.hpp>
 
 #include "mini_gltf.hpp"
 #include "run_program.hpp"
@@ -185,6 +188,38 @@ TEST_F(CliErrors, HelpOnEverySubcommand) {
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
   }
+}
+
+// A BVH whose joint names are Latin-1 ("Hüfte", "Knöchel"), not UTF-8: the names stay as they
+// are (clips find them), the import warns once, and the JSON output is valid UTF-8 with the
+// invalid bytes written as \xNN.
+TEST_F(CliErrors, JointNamesThatAreNotUtf8AreEscapedInJsonAndWarnedOnce) {
+  const std::string bvh =
+      "HIERARCHY\nROOT H\xFC" "fte\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
+      "  JOINT Kn\xF6" "chel\n  {\n    OFFSET 0 1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n}\n"
+      "MOTION\nFrames: 2\nFrame Time: 0.5\n0 0 0 0 0 0\n1 0 0 0 90 0\n";
+  const fs::path p = write("latin1.bvh", std::vector<char>(bvh.begin(), bvh.end()));
+  const ProgramResult r = run_sinew({"inspect", p.string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);  // throws on invalid UTF-8
+  std::vector<std::string> names;
+  for (const auto& j : doc["joints"]) names.push_back(j["name"]);
+  EXPECT_NE(std::find(names.begin(), names.end(), "H\\xFCfte"), names.end()) << r.out.substr(0, 400);
+  EXPECT_NE(std::find(names.begin(), names.end(), "Kn\\xF6chel"), names.end());
+  std::size_t utf8_warnings = 0;
+  for (const auto& w : doc["warnings"]) {
+    const std::string text = w;
+    if (text.find("not valid UTF-8") != std::string::npos) {
+      ++utf8_warnings;
+      EXPECT_NE(text.find(p.string() + ": 3 names are not valid UTF-8 (the first: joint 0 'H\\xFCfte'); JSON output writes their invalid bytes as \\xNN"), std::string::npos) << text;
+    }
+  }
+  EXPECT_EQ(utf8_warnings, 1u);
+  // `sinew pose` writes the same names through the same escape.
+  const ProgramResult pose = run_sinew({"pose", p.string(), "--clip", "#0", "--time", "0.5", "--json"});
+  ASSERT_EQ(pose.exit_code, 0) << pose.err;
+  EXPECT_NE(nlohmann::json::parse(pose.out).dump().find("Kn\\\\xF6chel"), std::string::npos) << pose.out.substr(0, 300);
 }
 
 }  // namespace
