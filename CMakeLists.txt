@@ -15,6 +15,7 @@ option(SINEW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SINEW_BUILD_RENDER "Build the OpenGL renderer and the viewer" ON)
 
 include(cmake/warnings.cmake)
+include(cmake/install.cmake)
 
 find_package(glm REQUIRED)
 
@@ -31,6 +32,7 @@ if(SINEW_BUILD_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/CMakeList
   add_subdirectory(src/scene)
 endif()
 add_subdirectory(apps/sinew)
+sinew_install_package()
 
 if(SINEW_BUILD_TESTS)
   enable_testing()

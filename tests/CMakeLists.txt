@@ -41,3 +41,6 @@ foreach(dir runtime import graph render scene apps)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The installed CMake package, used by a project outside the tree (tests/package).
+add_subdirectory(package)

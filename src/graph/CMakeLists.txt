@@ -16,9 +16,10 @@ add_library(sinew_graph STATIC
   trace.cpp
   inspect.cpp)
 add_library(sinew::graph ALIAS sinew_graph)
-target_include_directories(sinew_graph PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json PRIVATE sinew_json_guard)
+target_include_directories(sinew_graph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:sinew_json_guard>)
 sinew_set_warnings(sinew_graph)
+sinew_install_module(sinew_graph graph)
 
 # graph_bench (optional): ns per character-frame of the demo graph. Needs Google Benchmark and
 # the importer (for the RobotExpressive asset); never run by ctest.

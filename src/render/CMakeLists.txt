@@ -38,8 +38,9 @@ add_library(sinew_render STATIC
   viewer/viewer_panel.cpp
   viewer/viewer.cpp)
 add_library(sinew::render ALIAS sinew_render)
-target_include_directories(sinew_render PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(sinew_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sinew_render
   PUBLIC sinew::runtime
   PRIVATE sinew_imgui PkgConfig::EPOXY PkgConfig::STB glfw)
 sinew_set_warnings(sinew_render)
+sinew_install_module(sinew_render render EXTRA_TARGETS sinew_imgui)

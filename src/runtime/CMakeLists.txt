@@ -9,10 +9,11 @@ add_library(sinew_runtime STATIC
   skin.cpp
   mesh.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
-target_include_directories(sinew_runtime PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sinew_runtime PUBLIC glm::glm)
 target_compile_definitions(sinew_runtime PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 sinew_set_warnings(sinew_runtime)
+sinew_install_module(sinew_runtime runtime)
 
 # The runtime links GLM and nothing else; keep it that way.
 get_target_property(sinew_runtime_links sinew_runtime LINK_LIBRARIES)

@@ -10,6 +10,7 @@ add_library(sinew_scene STATIC
   character.cpp
   draw.cpp)
 add_library(sinew::scene ALIAS sinew_scene)
-target_include_directories(sinew_scene PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(sinew_scene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sinew_scene PUBLIC sinew::runtime sinew::graph sinew::render)
 sinew_set_warnings(sinew_scene)
+sinew_install_module(sinew_scene scene)
