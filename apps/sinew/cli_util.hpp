@@ -29,7 +29,11 @@ nlohmann::json joints_json(const Asset& asset, const ReportedJoints& reported);
 // [[16 column-major numbers] ...] of the reported joints' model matrices.
 nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints& reported);
 // [[x,y,z] ...] every vertex of every skinned mesh, skinned on the CPU over all influence sets.
-nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model);
+// With `morph_clip`, each mesh's morph targets are applied first, with the weights that clip gives
+// at `time_s` (Mesh's defaults where it animates none), and rigid meshes are included too, placed
+// by their joint; without, morph targets are ignored (the contract).
+nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model,
+                                     const Clip* morph_clip = nullptr, float time_s = 0.0f);
 
 // The clip `name` names (Asset::find_clip: exact name, else "#N"), or an error naming the file,
 // the name asked for and the clips there are.

@@ -1,4 +1,4 @@
-// sinew pose FILE --clip NAME --time T1,T2,... --json [--vertices] [--all-nodes]
+// sinew pose FILE --clip NAME --time T1,T2,... --json [--vertices [--morph-targets]] [--all-nodes]
 // The contract of shared/golden/CONTRACT.md (a copy lives in tests/data/golden/).
 #include <iostream>
 #include <string>
@@ -18,6 +18,7 @@ struct PoseArgs {
   std::string times;
   bool json = false;
   bool vertices = false;
+  bool morph_targets = false;
   bool all_nodes = false;
 };
 
@@ -46,7 +47,9 @@ int run_pose(const PoseArgs& args) {
     sample_clip(clip, skeleton.rest_local(), static_cast<float>(t), cache, local);
     local_to_model(skeleton.parents(), local, model);
     nlohmann::json sample = {{"time", t}, {"model", model_json(model, reported)}};
-    if (args.vertices) sample["vertices"] = skinned_vertices_json(*asset, model);
+    if (args.vertices) {
+      sample["vertices"] = skinned_vertices_json(*asset, model, args.morph_targets ? &clip : nullptr, static_cast<float>(t));
+    }
     doc["samples"].push_back(std::move(sample));
   }
   std::cout << dump_json(doc) << "\n";
@@ -63,6 +66,8 @@ void register_pose(CLI::App& app, int& exit_code) {
   cmd->add_option("--time", args->times, "Comma-separated times in seconds (clamped to the clip)")->required();
   cmd->add_flag("--json", args->json, "Print JSON (the only format)");
   cmd->add_flag("--vertices", args->vertices, "Add every skinned vertex to each sample");
+  cmd->add_flag("--morph-targets", args->morph_targets,
+                "With --vertices: apply morph targets (weights from the clip, else the mesh's) before skinning");
   cmd->add_flag("--all-nodes", args->all_nodes, "Report every node instead of the skins' joints");
   cmd->callback([args, &exit_code] { exit_code = run_pose(*args); });
 }

@@ -105,7 +105,8 @@ Result<ByteView> view_bytes(const tinygltf::Model& model, int buffer_view, std::
 
 template <typename T, typename Convert>
 Result<std::vector<T>> read_accessor(const tinygltf::Model& model, int index, int expected_components,
-                                     const std::string& what, const ImportLimits& limits, Convert convert) {
+                                     const std::string& what, ReadContext& context, Convert convert) {
+  const ImportLimits& limits = context.limits;
   const std::string where = what + ": accessors[" + std::to_string(index) + "]";
   if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
     return Error{what + ": accessor " + std::to_string(index) + " does not exist (" +
@@ -172,7 +173,15 @@ Result<std::vector<T>> read_accessor(const tinygltf::Model& model, int index, in
     sparse = SparseViews{sparse_count, index_size, ByteView{idx->data, index_size}, ByteView{vals->data, element_size}};
   }
 
-  std::vector<T> out(count * n, T{});  // count * n * sizeof(T) is at most 4x the bytes behind it
+  // count * n * sizeof(T) is at most 4x the bytes behind it; all reads together are bounded.
+  const std::uint64_t out_bytes = static_cast<std::uint64_t>(count) * n * sizeof(T);
+  if (out_bytes > limits.max_decoded_bytes - std::min(context.decoded_bytes, limits.max_decoded_bytes)) {
+    return Error{where + ": decoding it would bring the import's decoded data to " +
+                 std::to_string(context.decoded_bytes + out_bytes) + " bytes, over the limit of " +
+                 std::to_string(limits.max_decoded_bytes) + " (ImportLimits::max_decoded_bytes)"};
+  }
+  context.decoded_bytes += out_bytes;
+  std::vector<T> out(count * n, T{});
   auto read_element = [&](const unsigned char* p, T* dst) {
     for (std::size_t c = 0; c < n; ++c) {
       const std::size_t offset = padded_columns ? (c / rows) * column_bytes + (c % rows) * static_cast<std::size_t>(csize)
@@ -214,13 +223,13 @@ int component_count(int type) {
 }
 
 Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, int expected_components,
-                                       const std::string& what, const ImportLimits& limits) {
-  return read_accessor<float>(model, index, expected_components, what, limits,
+                                       const std::string& what, ReadContext& context) {
+  return read_accessor<float>(model, index, expected_components, what, context,
                               [](double v) { return static_cast<float>(v); });
 }
 
 Result<std::vector<std::uint32_t>> read_uints(const tinygltf::Model& model, int index, int expected_components,
-                                              const std::string& what, const ImportLimits& limits) {
+                                              const std::string& what, ReadContext& context) {
   if (index >= 0 && static_cast<std::size_t>(index) < model.accessors.size()) {
     const int ct = model.accessors[static_cast<std::size_t>(index)].componentType;
     if (ct == TINYGLTF_COMPONENT_TYPE_FLOAT || ct == TINYGLTF_COMPONENT_TYPE_BYTE ||
@@ -228,7 +237,7 @@ Result<std::vector<std::uint32_t>> read_uints(const tinygltf::Model& model, int 
       return Error{what + ": accessors[" + std::to_string(index) + "] must have an unsigned integer componentType"};
     }
   }
-  return read_accessor<std::uint32_t>(model, index, expected_components, what, limits,
+  return read_accessor<std::uint32_t>(model, index, expected_components, what, context,
                                       [](double v) { return static_cast<std::uint32_t>(v); });
 }
 

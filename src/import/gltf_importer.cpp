@@ -192,7 +192,8 @@ Result<Interpolation> interpolation_of(const std::string& s, const std::string& 
 }
 
 std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
-                                  const ImportLimits& limits, Asset& asset) {
+                                  gltf::ReadContext& reads, Asset& asset) {
+  const ImportLimits& limits = reads.limits;
   for (std::size_t a = 0; a < model.animations.size(); ++a) {
     const tinygltf::Animation& anim = model.animations[a];
     const std::string anim_where = path + ": " + index_name("animations", a, anim.name);
@@ -210,7 +211,7 @@ std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& m
       const tinygltf::AnimationSampler& sampler = anim.samplers[static_cast<std::size_t>(ch.sampler)];
       auto interp = interpolation_of(sampler.interpolation, where);
       if (!interp) return interp.error();
-      auto times = read_floats(model, sampler.input, 1, where + " input", limits);
+      auto times = read_floats(model, sampler.input, 1, where + " input", reads);
       if (!times) return times.error();
       if (times->empty()) return Error{where + ": sampler input has no keys"};
       if (times->size() > limits.max_keys) {
@@ -227,7 +228,7 @@ std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& m
       const std::size_t per_key = *interp == Interpolation::kCubicSpline ? 3 : 1;
       const JointIndex joint = map.joint_of_node[static_cast<std::size_t>(ch.target_node)];
       if (ch.target_path == "weights") {
-        auto values = read_floats(model, sampler.output, 1, where + " output", limits);
+        auto values = read_floats(model, sampler.output, 1, where + " output", reads);
         if (!values) return values.error();
         const std::size_t keys = times->size() * per_key;
         if (values->size() % keys != 0 || values->empty()) {
@@ -246,7 +247,7 @@ std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& m
       if (!is_rotation && ch.target_path != "translation" && ch.target_path != "scale") {
         return Error{where + ": unknown target path '" + ch.target_path + "'"};
       }
-      auto values = read_floats(model, sampler.output, is_rotation ? 4 : 3, where + " output", limits);
+      auto values = read_floats(model, sampler.output, is_rotation ? 4 : 3, where + " output", reads);
       if (!values) return values.error();
       const std::size_t count = values->size() / (is_rotation ? 4 : 3);
       if (count != times->size() * per_key) {
@@ -283,7 +284,8 @@ std::optional<Error> import_clips(const tinygltf::Model& model, const NodeMap& m
 }
 
 std::optional<Error> import_skins(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
-                                  const ImportLimits& limits, Asset& asset) {
+                                  gltf::ReadContext& reads, Asset& asset) {
+  const ImportLimits& limits = reads.limits;
   for (std::size_t s = 0; s < model.skins.size(); ++s) {
     const tinygltf::Skin& gskin = model.skins[s];
     const std::string where = path + ": " + index_name("skins", s, gskin.name);
@@ -301,7 +303,7 @@ std::optional<Error> import_skins(const tinygltf::Model& model, const NodeMap& m
     }
     skin.inverse_bind.assign(skin.joints.size(), glm::mat4(1.0f));
     if (gskin.inverseBindMatrices >= 0) {
-      auto m = read_floats(model, gskin.inverseBindMatrices, 16, where + " inverseBindMatrices", limits);
+      auto m = read_floats(model, gskin.inverseBindMatrices, 16, where + " inverseBindMatrices", reads);
       if (!m) return m.error();
       if (m->size() < 16 * skin.joints.size()) {
         return Error{where + ": inverseBindMatrices has " + std::to_string(m->size() / 16) + " matrices for " +
@@ -337,13 +339,13 @@ std::vector<std::uint32_t> triangle_list(int mode, const std::vector<std::uint32
 
 std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
                                       const std::string& where, std::size_t skin_joint_count,
-                                      const ImportLimits& limits, Mesh& mesh) {
+                                      gltf::ReadContext& reads, Mesh& mesh) {
   auto attr = [&](const char* name) {
     auto it = prim.attributes.find(name);
     return it == prim.attributes.end() ? -1 : it->second;
   };
   if (attr("POSITION") < 0) return Error{where + ": has no POSITION attribute"};
-  auto positions = read_floats(model, attr("POSITION"), 3, where + " POSITION", limits);
+  auto positions = read_floats(model, attr("POSITION"), 3, where + " POSITION", reads);
   if (!positions) return positions.error();
   const std::size_t count = positions->size() / 3;
   const std::size_t base = mesh.positions.size();
@@ -351,7 +353,7 @@ std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygl
   auto fill = [&](const char* name, int comps, auto& dst, auto make) -> std::optional<Error> {
     dst.resize(base);
     if (attr(name) >= 0) {
-      auto data = read_floats(model, attr(name), comps, where + " " + name, limits);
+      auto data = read_floats(model, attr(name), comps, where + " " + name, reads);
       if (!data) return data.error();
       if (data->size() != count * static_cast<std::size_t>(comps)) {
         return Error{where + ": " + name + " has a different count than POSITION"};
@@ -363,13 +365,42 @@ std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygl
     return std::nullopt;
   };
   if (auto e = fill("NORMAL", 3, mesh.normals, [](const float* p) { return glm::make_vec3(p); })) return e;
+  // Morph targets (glTF 2.0 §3.7.2.2): every primitive of a mesh has the same number of targets;
+  // a displacement array that some primitive has gets zeros for the primitives without it.
+  if (prim.targets.size() != mesh.morph_targets.size()) {
+    return Error{where + ": has " + std::to_string(prim.targets.size()) + " morph targets, the mesh's first primitive " +
+                 std::to_string(mesh.morph_targets.size()) + " (every primitive must have the same number)"};
+  }
+  for (std::size_t t = 0; t < prim.targets.size(); ++t) {
+    MorphTarget& target = mesh.morph_targets[t];
+    for (const auto& [semantic, accessor] : prim.targets[t]) {
+      const bool is_position = semantic == "POSITION";
+      if (!is_position && semantic != "NORMAL") continue;  // TANGENT: Sinew does not use tangents
+      std::vector<glm::vec3>& deltas = is_position ? target.position_deltas : target.normal_deltas;
+      const std::string what = where + " targets[" + std::to_string(t) + "]." + semantic;
+      auto data = read_floats(model, accessor, 3, what, reads);
+      if (!data) return data.error();
+      if (data->size() != 3 * count) return Error{what + ": has a different count than POSITION"};
+      deltas.resize(base, glm::vec3(0.0f));
+      for (std::size_t v = 0; v < count; ++v) {
+        const glm::vec3 d = glm::make_vec3(&(*data)[3 * v]);
+        if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z)) {
+          return Error{what + ": displacement of vertex " + std::to_string(v) + " is not finite"};
+        }
+        deltas.push_back(d);
+      }
+    }
+    for (std::vector<glm::vec3>* deltas : {&target.position_deltas, &target.normal_deltas}) {
+      if (!deltas->empty()) deltas->resize(base + count, glm::vec3(0.0f));
+    }
+  }
   if (auto e = fill("TEXCOORD_0", 2, mesh.uv0, [](const float* p) { return glm::make_vec2(p); })) return e;
   for (std::size_t set = 0;; ++set) {
     const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
     if (attr(jn.c_str()) < 0 || attr(wn.c_str()) < 0) break;
-    auto joints = read_uints(model, attr(jn.c_str()), 4, where + " " + jn, limits);
+    auto joints = read_uints(model, attr(jn.c_str()), 4, where + " " + jn, reads);
     if (!joints) return joints.error();
-    auto weights = read_floats(model, attr(wn.c_str()), 4, where + " " + wn, limits);
+    auto weights = read_floats(model, attr(wn.c_str()), 4, where + " " + wn, reads);
     if (!weights) return weights.error();
     if (joints->size() != 4 * count || weights->size() != 4 * count) {
       return Error{where + ": " + jn + "/" + wn + " count differs from POSITION"};
@@ -406,7 +437,7 @@ std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygl
   }
   std::vector<std::uint32_t> idx;
   if (prim.indices >= 0) {
-    auto data = read_uints(model, prim.indices, 1, where + " indices", limits);
+    auto data = read_uints(model, prim.indices, 1, where + " indices", reads);
     if (!data) return data.error();
     idx = std::move(data.value());
     for (std::uint32_t i : idx) {
@@ -423,8 +454,39 @@ std::optional<Error> append_primitive(const tinygltf::Model& model, const tinygl
   return std::nullopt;
 }
 
+// Default morph weights (node.weights, else mesh.weights, else zeros), target names from
+// mesh.extras.targetNames (a common exporter convention), and the track that animates them:
+// animation channels with path "weights" target the node (WeightsTrack::mesh = node index).
+std::optional<Error> import_morph_weights(const tinygltf::Node& node, std::size_t node_index, const tinygltf::Mesh& gmesh,
+                                          std::size_t mesh_index, const std::string& path, Mesh& mesh) {
+  const std::size_t targets = mesh.morph_targets.size();
+  if (targets == 0) return std::nullopt;
+  const bool from_node = !node.weights.empty();
+  const std::vector<double>& weights = from_node ? node.weights : gmesh.weights;
+  const std::string owner = from_node ? index_name("nodes", node_index, node.name) : index_name("meshes", mesh_index, gmesh.name);
+  if (!weights.empty() && weights.size() != targets) {
+    return Error{path + ": " + owner + ".weights has " + std::to_string(weights.size()) + " values for " +
+                 std::to_string(targets) + " morph targets"};
+  }
+  mesh.morph_weights.assign(targets, 0.0f);
+  for (std::size_t t = 0; t < weights.size(); ++t) {
+    if (!std::isfinite(weights[t])) return Error{path + ": " + owner + ".weights[" + std::to_string(t) + "] is not finite"};
+    mesh.morph_weights[t] = static_cast<float>(weights[t]);
+  }
+  if (gmesh.extras.IsObject() && gmesh.extras.Has("targetNames")) {
+    const tinygltf::Value& names = gmesh.extras.Get("targetNames");
+    if (names.IsArray()) {
+      for (std::size_t t = 0; t < targets && t < names.ArrayLen(); ++t) {
+        if (names.Get(static_cast<int>(t)).IsString()) mesh.morph_targets[t].name = names.Get(static_cast<int>(t)).Get<std::string>();
+      }
+    }
+  }
+  mesh.morph_track = static_cast<std::uint32_t>(node_index);
+  return std::nullopt;
+}
+
 std::optional<Error> import_meshes(const tinygltf::Model& model, const NodeMap& map, const std::string& path,
-                                   const ImportLimits& limits, Asset& asset) {
+                                   gltf::ReadContext& reads, Asset& asset) {
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const tinygltf::Node& node = model.nodes[n];
     if (node.mesh < 0) continue;
@@ -441,6 +503,7 @@ std::optional<Error> import_meshes(const tinygltf::Model& model, const NodeMap& 
     mesh.skin = node.skin;
     mesh.rigid_joint = node.skin >= 0 ? kNoJoint : map.joint_of_node[n];
     const std::size_t skin_joints = node.skin >= 0 ? model.skins[static_cast<std::size_t>(node.skin)].joints.size() : 0;
+    if (!gmesh.primitives.empty()) mesh.morph_targets.resize(gmesh.primitives[0].targets.size());
     for (std::size_t p = 0; p < gmesh.primitives.size(); ++p) {
       const tinygltf::Primitive& prim = gmesh.primitives[p];
       if (prim.material >= 0 && static_cast<std::size_t>(prim.material) >= model.materials.size()) {
@@ -448,8 +511,9 @@ std::optional<Error> import_meshes(const tinygltf::Model& model, const NodeMap& 
       }
       const std::string where = path + ": " + index_name("meshes", static_cast<std::size_t>(node.mesh), gmesh.name) +
                                 ".primitives[" + std::to_string(p) + "]";
-      if (auto e = append_primitive(model, prim, where, node.skin >= 0 ? skin_joints : 65536, limits, mesh)) return e;
+      if (auto e = append_primitive(model, prim, where, node.skin >= 0 ? skin_joints : 65536, reads, mesh)) return e;
     }
+    if (auto e = import_morph_weights(node, n, gmesh, static_cast<std::size_t>(node.mesh), path, mesh)) return e;
     if (node.skin >= 0 && mesh.influences.empty()) {
       asset.warnings.push_back(node_where + ": has a skin but no JOINTS_0/WEIGHTS_0; drawn unskinned");
       mesh.skin = -1;
@@ -542,9 +606,10 @@ Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions
       }
     }
   }
-  if (auto e = import_skins(*model, map, path, options.limits, asset)) return *e;
-  if (auto e = import_clips(*model, map, path, options.limits, asset)) return *e;
-  if (auto e = import_meshes(*model, map, path, options.limits, asset)) return *e;
+  gltf::ReadContext reads{options.limits};
+  if (auto e = import_skins(*model, map, path, reads, asset)) return *e;
+  if (auto e = import_clips(*model, map, path, reads, asset)) return *e;
+  if (auto e = import_meshes(*model, map, path, reads, asset)) return *e;
   import_materials(*model, path, options.limits, asset);
   return asset;
 }

@@ -24,6 +24,7 @@ add_library(sinew_render STATIC
   texture_upload.cpp
   palette_buffer.cpp
   mesh_upload.cpp
+  morph_buffer.cpp
   renderer.cpp
   bounds.cpp
   camera.cpp

@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "morph_buffer.hpp"
 #include "shader_sources.hpp"
 
 namespace sinew::render::detail {
@@ -107,7 +108,7 @@ std::vector<glm::vec3> smooth_normals(const std::vector<glm::vec3>& positions,
 }
 
 MeshBuffers upload_mesh(const Mesh& mesh, std::size_t skin_joint_count, std::size_t material_count,
-                        std::vector<std::string>& warnings) {
+                        std::size_t max_texture_buffer_texels, std::vector<std::string>& warnings) {
   MeshBuffers buffers;
   const std::size_t vertex_count = mesh.positions.size();
   buffers.vertex_count = static_cast<std::uint32_t>(vertex_count);
@@ -183,6 +184,27 @@ MeshBuffers upload_mesh(const Mesh& mesh, std::size_t skin_joint_count, std::siz
   }
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+  buffers.morph_targets = mesh.morph_targets;
+  std::size_t bad_targets = 0;
+  for (MorphTarget& target : buffers.morph_targets) {
+    for (std::vector<glm::vec3>* deltas : {&target.position_deltas, &target.normal_deltas}) {
+      if (!deltas->empty() && deltas->size() != vertex_count) {
+        deltas->clear();
+        ++bad_targets;
+      }
+    }
+  }
+  if (bad_targets > 0) {
+    warnings.push_back(mesh_label(mesh) + ": " + std::to_string(bad_targets) +
+                       " morph displacement arrays differ from its vertex count and were dropped");
+  }
+  buffers.morph_weights.assign(buffers.morph_targets.size(), 0.0f);
+  std::copy_n(mesh.morph_weights.begin(), std::min(mesh.morph_weights.size(), buffers.morph_weights.size()),
+              buffers.morph_weights.begin());
+  MorphTexture morph = upload_morph_targets(buffers.morph_targets, vertex_count, max_texture_buffer_texels);
+  buffers.morph_buffer = std::move(morph.buffer);
+  buffers.morph_texture = std::move(morph.texture);
   return buffers;
 }
 

@@ -13,8 +13,9 @@ namespace sinew::render::detail {
 // `skin_joint_count` is the size of the mesh's skin (0 when the mesh is rigid or its skin is
 // missing); `material_count` the number of model materials (others fall back to the default).
 // Repairs are appended to `warnings`, each naming the mesh.
+// `max_texture_buffer_texels` bounds the morph targets' buffer texture (GL_MAX_TEXTURE_BUFFER_SIZE).
 MeshBuffers upload_mesh(const Mesh& mesh, std::size_t skin_joint_count, std::size_t material_count,
-                        std::vector<std::string>& warnings);
+                        std::size_t max_texture_buffer_texels, std::vector<std::string>& warnings);
 
 // Area-weighted vertex normals of a triangle list (for meshes that come without normals).
 std::vector<glm::vec3> smooth_normals(const std::vector<glm::vec3>& positions,

@@ -11,6 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "mesh_upload.hpp"
+#include "morph_buffer.hpp"
 #include "palette_buffer.hpp"
 #include "shader_program.hpp"
 #include "shader_sources.hpp"
@@ -25,6 +26,10 @@ struct MeshProgram {
   int clip_from_world = -1;
   int skinned = -1;
   int base_color_factor = -1;
+  int morph_count = -1;
+  int morph_vertex_count = -1;
+  int morph_target = -1;
+  int morph_weight = -1;
 };
 
 struct DebugProgram {
@@ -39,9 +44,10 @@ Result<MeshProgram> build_mesh_program(bool palette_in_uniform_block, std::size_
       palette_in_uniform_block ? "mesh shader (uniform block palette)"
                                : "mesh shader (texture buffer palette)",
       detail::kMeshVertexShader, {}, detail::kMeshFragmentShader, {}};
+  sources.defines = "#define MORPH_TARGETS " + std::to_string(detail::kMaxGpuMorphTargets) + "\n";
   if (palette_in_uniform_block) {
-    sources.defines = "#define PALETTE_IN_UNIFORM_BLOCK\n#define PALETTE_JOINTS " +
-                      std::to_string(std::max<std::size_t>(uniform_joints, 1)) + "\n";
+    sources.defines += "#define PALETTE_IN_UNIFORM_BLOCK\n#define PALETTE_JOINTS " +
+                       std::to_string(std::max<std::size_t>(uniform_joints, 1)) + "\n";
   }
   auto program = detail::build_program(sources);
   if (!program) return program.error();
@@ -51,7 +57,12 @@ Result<MeshProgram> build_mesh_program(bool palette_in_uniform_block, std::size_
   mesh.clip_from_world = detail::uniform_location(p, "u_clip_from_world");
   mesh.skinned = detail::uniform_location(p, "u_skinned");
   mesh.base_color_factor = detail::uniform_location(p, "u_base_color_factor");
+  mesh.morph_count = detail::uniform_location(p, "u_morph_count");
+  mesh.morph_vertex_count = detail::uniform_location(p, "u_morph_vertex_count");
+  mesh.morph_target = detail::uniform_location(p, "u_morph_target");
+  mesh.morph_weight = detail::uniform_location(p, "u_morph_weight");
   glUseProgram(p.get());
+  glUniform1i(detail::uniform_location(p, "u_morph_texels"), detail::kMorphTextureUnit);
   glUniform1i(detail::uniform_location(p, "u_base_color_texture"), detail::kBaseColorTextureUnit);
   if (palette_in_uniform_block) {
     const GLuint block = glGetUniformBlockIndex(p.get(), "Palette");
@@ -217,7 +228,8 @@ RenderModel Renderer::upload(const ModelDesc& desc) const {
       skin_joint_count = model.skins_[static_cast<std::size_t>(mesh.skin)].joints.size();
     }
     model.meshes_.push_back(
-        detail::upload_mesh(mesh, skin_joint_count, desc.materials.size(), model.warnings_));
+        detail::upload_mesh(mesh, skin_joint_count, desc.materials.size(), 4 * state_->limits.texture_palette_joints,
+                            model.warnings_));
   }
   return model;
 }
@@ -282,59 +294,93 @@ void Renderer::State::draw_meshes(RenderModel& model, std::span<const glm::mat4>
   glUseProgram(0);
 }
 
+namespace {
+
+// Rewrites the position and normal blocks of the mesh's vertex buffer.
+void write_vertex_blocks(const MeshBuffers& mesh, std::span<const glm::vec3> positions, std::span<const glm::vec3> normals) {
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer.get());
+  const auto block_bytes = static_cast<GLsizeiptr>(mesh.vertex_count * sizeof(glm::vec3));
+  glBufferSubData(GL_ARRAY_BUFFER, 0, block_bytes, positions.data());
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(mesh.normals_offset_bytes), block_bytes, normals.data());
+}
+
+}  // namespace
+
 void Renderer::State::draw_mesh(const RenderModel& model, MeshBuffers& mesh,
                                 std::span<const glm::mat4> model_from_joint, std::span<const glm::mat4> palette,
                                 bool upload_palette, const glm::mat4& world_from_model, SkinningMode skinning) {
   const MeshProgram* program = &uniform_palette_program;
   bool skinned_on_gpu = false;
   glm::mat4 world_from_mesh = world_from_model;
-  if (mesh.skin >= 0) {
-    if (palette.empty()) {
-      ++stats.skipped_meshes;
-      return;
-    }
-    if (skinning == SkinningMode::kCpu) {
-      mesh.skinned_positions.resize(mesh.vertex_count);
-      mesh.skinned_normals.resize(mesh.vertex_count);
-      skin_vertices(mesh.bind_positions, mesh.bind_normals, mesh.influences, palette,
-                    mesh.skinned_positions, mesh.skinned_normals);
-      glBindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer.get());
-      const auto block_bytes = static_cast<GLsizeiptr>(mesh.vertex_count * sizeof(glm::vec3));
-      glBufferSubData(GL_ARRAY_BUFFER, 0, block_bytes, mesh.skinned_positions.data());
-      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(mesh.normals_offset_bytes), block_bytes,
-                      mesh.skinned_normals.data());
-      mesh.buffer_holds_bind_pose = false;
+  if (mesh.skin >= 0 && palette.empty()) {
+    ++stats.skipped_meshes;
+    return;
+  }
+  if (mesh.skin >= 0 && skinning == SkinningMode::kGpu && palette.size() > limits.uniform_palette_joints &&
+      palette.size() > limits.texture_palette_joints) {
+    ++stats.skipped_meshes;
+    return;
+  }
+
+  // Morph targets, before skinning: in the vertex shader when their weights fit its uniforms and
+  // the displacements its buffer texture, otherwise here.
+  detail::ActiveMorphs morphs;
+  const bool morphs_fit = detail::active_morphs(mesh.morph_weights, morphs);
+  const bool morph_on_gpu = morphs.count > 0 && morphs_fit && mesh.morph_texture && skinning == SkinningMode::kGpu;
+  const bool morph_on_cpu = (morphs.count > 0 || !morphs_fit) && !morph_on_gpu;
+  std::span<const glm::vec3> positions = mesh.bind_positions;
+  std::span<const glm::vec3> normals = mesh.bind_normals;
+  if (morph_on_cpu) {
+    mesh.morphed_positions.resize(mesh.vertex_count);
+    mesh.morphed_normals.resize(mesh.vertex_count);
+    morph_vertices(mesh.bind_positions, mesh.bind_normals, mesh.morph_targets, mesh.morph_weights,
+                   mesh.morphed_positions, mesh.morphed_normals);
+    positions = mesh.morphed_positions;
+    normals = mesh.morphed_normals;
+  }
+  const bool skin_on_cpu = mesh.skin >= 0 && skinning == SkinningMode::kCpu;
+  if (skin_on_cpu) {
+    mesh.skinned_positions.resize(mesh.vertex_count);
+    mesh.skinned_normals.resize(mesh.vertex_count);
+    skin_vertices(positions, normals, mesh.influences, palette, mesh.skinned_positions, mesh.skinned_normals);
+    write_vertex_blocks(mesh, mesh.skinned_positions, mesh.skinned_normals);
+    mesh.buffer_holds_bind_pose = false;
+  } else if (morph_on_cpu) {
+    write_vertex_blocks(mesh, positions, normals);
+    mesh.buffer_holds_bind_pose = false;
+  } else if (!mesh.buffer_holds_bind_pose) {
+    write_vertex_blocks(mesh, mesh.bind_positions, mesh.bind_normals);
+    mesh.buffer_holds_bind_pose = true;
+  }
+
+  if (mesh.skin >= 0 && !skin_on_cpu) {
+    if (palette.size() <= limits.uniform_palette_joints) {
+      if (upload_palette) {
+        palette_buffer.upload_uniform(palette);
+        ++stats.uniform_palette_uploads;
+      }
     } else {
-      if (!mesh.buffer_holds_bind_pose) {
-        glBindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer.get());
-        const auto block_bytes = static_cast<GLsizeiptr>(mesh.vertex_count * sizeof(glm::vec3));
-        glBufferSubData(GL_ARRAY_BUFFER, 0, block_bytes, mesh.bind_positions.data());
-        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(mesh.normals_offset_bytes),
-                        block_bytes, mesh.bind_normals.data());
-        mesh.buffer_holds_bind_pose = true;
+      if (upload_palette) {
+        palette_buffer.upload_texture(palette);
+        ++stats.texture_palette_uploads;
       }
-      if (palette.size() <= limits.uniform_palette_joints) {
-        if (upload_palette) {
-          palette_buffer.upload_uniform(palette);
-          ++stats.uniform_palette_uploads;
-        }
-      } else if (palette.size() <= limits.texture_palette_joints) {
-        if (upload_palette) {
-          palette_buffer.upload_texture(palette);
-          ++stats.texture_palette_uploads;
-        }
-        program = &texture_palette_program;
-      } else {
-        ++stats.skipped_meshes;
-        return;
-      }
-      skinned_on_gpu = true;
+      program = &texture_palette_program;
     }
-  } else if (mesh.rigid_joint != kNoJoint &&
+    skinned_on_gpu = true;
+  } else if (mesh.skin < 0 && mesh.rigid_joint != kNoJoint &&
              static_cast<std::size_t>(mesh.rigid_joint) < model_from_joint.size()) {
     world_from_mesh = world_from_model * model_from_joint[static_cast<std::size_t>(mesh.rigid_joint)];
   }
   glUseProgram(program->program.get());
+  glUniform1i(program->morph_count, morph_on_gpu ? morphs.count : 0);
+  if (morph_on_gpu) {
+    glUniform1i(program->morph_vertex_count, static_cast<GLint>(mesh.vertex_count));
+    glUniform1iv(program->morph_target, morphs.count, morphs.target);
+    glUniform1fv(program->morph_weight, morphs.count, morphs.weight);
+    glActiveTexture(GL_TEXTURE0 + detail::kMorphTextureUnit);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.morph_texture.get());
+    glActiveTexture(GL_TEXTURE0 + detail::kBaseColorTextureUnit);
+  }
   glUniformMatrix4fv(program->clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
   glUniformMatrix4fv(program->world_from_model, 1, GL_FALSE, glm::value_ptr(world_from_mesh));
   glUniform1i(program->skinned, skinned_on_gpu ? 1 : 0);
@@ -393,6 +439,14 @@ void Renderer::draw_debug(const DebugDraw& draw, bool on_top, float line_width_p
   glUseProgram(0);
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
+}
+
+void RenderModel::set_morph_weights(std::size_t mesh, std::span<const float> weights) {
+  if (mesh >= meshes_.size()) return;
+  std::vector<float>& out = meshes_[mesh].morph_weights;
+  const std::size_t n = std::min(out.size(), weights.size());
+  std::copy_n(weights.begin(), n, out.begin());
+  std::fill(out.begin() + static_cast<std::ptrdiff_t>(n), out.end(), 0.0f);
 }
 
 std::size_t RenderModel::draw_count() const {

@@ -25,10 +25,25 @@ mat4 palette_matrix(uint joint) {
 }
 #endif
 
+// Morph targets (glTF 2.0 §3.7.2.2), before skinning: the targets of non-zero weight, their
+// displacements two RGBA32F texels per vertex and target (position, normal), target-major.
+uniform samplerBuffer u_morph_texels;
+uniform int u_morph_count;  // 0: no morphing on the GPU for this draw
+uniform int u_morph_vertex_count;
+uniform int u_morph_target[MORPH_TARGETS];
+uniform float u_morph_weight[MORPH_TARGETS];
+
 out vec3 v_normal_world;
 out vec2 v_uv;
 
 void main() {
+  vec3 position_bind = a_position_model;
+  vec3 normal_bind = a_normal_model;
+  for (int i = 0; i < u_morph_count; ++i) {
+    int texel = 2 * (u_morph_target[i] * u_morph_vertex_count + gl_VertexID);
+    position_bind += u_morph_weight[i] * texelFetch(u_morph_texels, texel).xyz;
+    normal_bind += u_morph_weight[i] * texelFetch(u_morph_texels, texel + 1).xyz;
+  }
   mat4 skin_from_bind = mat4(1.0);
   if (u_skinned) {
     skin_from_bind = a_weights.x * palette_matrix(a_joints.x) +
@@ -37,9 +52,9 @@ void main() {
                      a_weights.w * palette_matrix(a_joints.w);
   }
   mat4 world_from_bind = u_world_from_model * skin_from_bind;
-  v_normal_world = mat3(world_from_bind) * a_normal_model;
+  v_normal_world = mat3(world_from_bind) * normal_bind;
   v_uv = a_uv;
-  gl_Position = u_clip_from_world * (world_from_bind * vec4(a_position_model, 1.0));
+  gl_Position = u_clip_from_world * (world_from_bind * vec4(position_bind, 1.0));
 }
 )";
 

@@ -17,6 +17,7 @@ inline constexpr unsigned int kDebugColorAttribute = 1;
 // Texture units and the uniform block binding.
 inline constexpr int kBaseColorTextureUnit = 0;
 inline constexpr int kPaletteTextureUnit = 1;
+inline constexpr int kMorphTextureUnit = 2;
 inline constexpr unsigned int kPaletteBlockBinding = 0;
 
 // Mesh: lit, base colour factor x sRGB texture, linear blend skinning with the palette in a

@@ -8,6 +8,9 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "sinew/runtime/clip.hpp"
+#include "sinew/runtime/sampler.hpp"
+
 namespace sinew {
 
 InfluenceSet strongest_four_influences(std::span<const InfluenceSet> sets, std::size_t vertex_count) {
@@ -70,6 +73,47 @@ void skin_vertices(std::span<const glm::vec3> positions, std::span<const glm::ve
       const glm::vec3 n = glm::mat3(m) * normals[v];
       const float len = glm::length(n);
       out_normals[v] = len > 0.0f ? n / len : normals[v];
+    }
+  }
+}
+
+void morph_weights_at(const Mesh& mesh, const Clip& clip, float time_s, std::span<float> out) {
+  assert(out.size() == mesh.morph_targets.size());
+  std::copy_n(mesh.morph_weights.begin(), std::min(out.size(), mesh.morph_weights.size()), out.begin());
+  std::fill(out.begin() + static_cast<std::ptrdiff_t>(std::min(out.size(), mesh.morph_weights.size())), out.end(), 0.0f);
+  if (mesh.morph_track == kNoMorphTrack || clip.weights_tracks().empty()) return;
+  std::size_t offset = 0, total = 0;
+  const WeightsTrack* found = nullptr;
+  for (const WeightsTrack& track : clip.weights_tracks()) {
+    if (found == nullptr && track.mesh == mesh.morph_track && track.weight_count == out.size()) {
+      found = &track;
+      offset = total;
+    }
+    total += track.weight_count;
+  }
+  if (found == nullptr) return;
+  std::vector<float> all(total);
+  sample_weights(clip, time_s, all);
+  std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(offset), out.size(), out.begin());
+}
+
+void morph_vertices(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
+                    std::span<const MorphTarget> targets, std::span<const float> weights,
+                    std::span<glm::vec3> out_positions, std::span<glm::vec3> out_normals) {
+  assert(out_positions.size() == positions.size());
+  assert(weights.size() == targets.size());
+  std::copy(positions.begin(), positions.end(), out_positions.begin());
+  const bool with_normals = !out_normals.empty() && normals.size() == positions.size();
+  if (with_normals) std::copy(normals.begin(), normals.end(), out_normals.begin());
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const float w = weights[t];
+    if (w == 0.0f) continue;
+    const MorphTarget& target = targets[t];
+    if (target.position_deltas.size() == out_positions.size()) {
+      for (std::size_t v = 0; v < out_positions.size(); ++v) out_positions[v] += w * target.position_deltas[v];
+    }
+    if (with_normals && target.normal_deltas.size() == out_normals.size()) {
+      for (std::size_t v = 0; v < out_normals.size(); ++v) out_normals[v] += w * target.normal_deltas[v];
     }
   }
 }

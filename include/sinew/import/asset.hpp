@@ -27,6 +27,7 @@ struct ImportLimits {
   std::size_t max_joints = kMaxJoints;                    // joints of the skeleton made from it
   std::size_t max_keys = 10'000'000;                      // keys of one animation track
   std::size_t max_elements_without_data = 1 << 24;        // glTF accessor without a bufferView (zeros / sparse)
+  std::uint64_t max_decoded_bytes = std::uint64_t{1} << 31;  // all glTF accessor data decoded by one import
   std::uint64_t max_image_pixels = std::uint64_t{1} << 26;  // width x height of one decoded image (8192 x 8192)
 };
 

@@ -34,6 +34,16 @@ struct MeshBuffers {
   std::vector<glm::vec3> skinned_positions;
   std::vector<glm::vec3> skinned_normals;
   bool buffer_holds_bind_pose = true;
+  // Morph targets: the weights the next draws use (the mesh's defaults until
+  // RenderModel::set_morph_weights), the displacements in a buffer texture for the GPU path
+  // (0 when the context's texture buffers are too small for them) and on the CPU for the CPU
+  // path, which also serves draws with more than 32 non-zero weights.
+  std::vector<MorphTarget> morph_targets;
+  std::vector<float> morph_weights;
+  GlObject morph_buffer;
+  GlObject morph_texture;
+  std::vector<glm::vec3> morphed_positions;
+  std::vector<glm::vec3> morphed_normals;
 };
 
 struct MaterialState {
@@ -52,6 +62,9 @@ class RenderModel {
   // What upload skipped or repaired, each naming the mesh, material or image.
   std::span<const std::string> warnings() const { return warnings_; }
   std::size_t draw_count() const;
+  // The morph weights of mesh `mesh` for the next draws (one per target; extra values are
+  // ignored, missing ones are 0). No allocation.
+  void set_morph_weights(std::size_t mesh, std::span<const float> weights);
 
  private:
   friend class Renderer;
