@@ -10,6 +10,10 @@ add_library(sinew_import STATIC
   gltf_accessor.cpp
   gltf_importer.cpp
   assimp_importer.cpp
+  assimp_precheck.cpp
+  assimp_precheck_collada.cpp
+  assimp_precheck_fbx.cpp
+  assimp_sandbox.cpp
   image_decode.cpp)
 add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -45,12 +45,15 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <new>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
+#include "assimp_precheck.hpp"
+#include "assimp_sandbox.hpp"
 #include "image_decode.hpp"
 #include "sinew/runtime/sampler.hpp"
 
@@ -85,6 +88,55 @@ std::optional<std::string> helper_owner(std::string_view name) {
   return std::string(name.substr(0, at));
 }
 
+// Every array Assimp hands over is present where its count says so, and no key list is longer
+// than limits.max_keys. After this, the conversion only checks indices (vertex ids, face
+// indices, mesh and material numbers) against the counts.
+std::optional<Error> check_scene(const aiScene& scene, const std::string& path, const ImportLimits& limits) {
+  auto missing = [&](const std::string& what) { return Error{path + ": " + what + " is missing (Assimp gave a count without data)"}; };
+  if (scene.mNumMeshes > 0 && scene.mMeshes == nullptr) return missing("the mesh list");
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (mesh == nullptr) return missing("mesh " + std::to_string(m));
+    const std::string where = "mesh " + quoted(mesh->mName);
+    if (mesh->mNumVertices > 0 && mesh->mVertices == nullptr) return missing(where + "'s vertex array");
+    if (mesh->mNumFaces > 0 && mesh->mFaces == nullptr) return missing(where + "'s face array");
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      if (mesh->mFaces[f].mNumIndices > 0 && mesh->mFaces[f].mIndices == nullptr) return missing(where + "'s face " + std::to_string(f));
+    }
+    if (mesh->mNumBones > 0 && mesh->mBones == nullptr) return missing(where + "'s bone list");
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      const aiBone* bone = mesh->mBones[b];
+      if (bone == nullptr) return missing(where + "'s bone " + std::to_string(b));
+      if (bone->mNumWeights > 0 && bone->mWeights == nullptr) return missing(where + "'s bone " + quoted(bone->mName) + " weights");
+    }
+  }
+  if (scene.mNumMaterials > 0 && scene.mMaterials == nullptr) return missing("the material list");
+  for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
+    if (scene.mMaterials[m] == nullptr) return missing("material " + std::to_string(m));
+  }
+  if (scene.mNumAnimations > 0 && scene.mAnimations == nullptr) return missing("the animation list");
+  for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
+    const aiAnimation* anim = scene.mAnimations[a];
+    if (anim == nullptr) return missing("animation " + std::to_string(a));
+    if (anim->mNumChannels > 0 && anim->mChannels == nullptr) return missing("animation " + quoted(anim->mName) + "'s channels");
+    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+      const aiNodeAnim* ch = anim->mChannels[c];
+      if (ch == nullptr) return missing("animation " + quoted(anim->mName) + " channel " + std::to_string(c));
+      const std::string where = "animation " + quoted(anim->mName) + " channel " + quoted(ch->mNodeName);
+      const std::pair<unsigned, const void*> lists[3] = {
+          {ch->mNumPositionKeys, ch->mPositionKeys}, {ch->mNumRotationKeys, ch->mRotationKeys}, {ch->mNumScalingKeys, ch->mScalingKeys}};
+      for (const auto& [count, keys] : lists) {
+        if (count > 0 && keys == nullptr) return missing(where + "'s keys");
+        if (count > limits.max_keys) {
+          return Error{path + ": " + where + " has " + std::to_string(count) + " keys, more than " + std::to_string(limits.max_keys) +
+                       " (limit max_keys)"};
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 struct SceneNode {
   const aiNode* node = nullptr;
   int parent = -1;  // index into NodeTable::nodes
@@ -108,14 +160,22 @@ struct NodeTable {
   }
 };
 
-Result<NodeTable> flatten(const aiNode* root, const std::string& path) {
+Result<NodeTable> flatten(const aiNode* root, const std::string& path, const ImportLimits& limits) {
   NodeTable table;
   std::vector<std::pair<const aiNode*, int>> stack{{root, -1}};
   while (!stack.empty()) {
     auto [node, parent] = stack.back();
     stack.pop_back();
     if (node == nullptr) return Error{path + ": the node tree has an empty child entry"};
-    if (table.nodes.size() > 4 * kMaxJoints) return Error{path + ": too many nodes"};
+    if (table.nodes.size() >= limits.max_nodes) {
+      return Error{path + ": more than " + std::to_string(limits.max_nodes) + " nodes (limit max_nodes)"};
+    }
+    if (node->mNumMeshes > 0 && node->mMeshes == nullptr) {
+      return Error{path + ": node " + quoted(node->mName) + " has " + std::to_string(node->mNumMeshes) + " meshes and no mesh list"};
+    }
+    if (node->mNumChildren > 0 && node->mChildren == nullptr) {
+      return Error{path + ": node " + quoted(node->mName) + " has " + std::to_string(node->mNumChildren) + " children and no child list"};
+    }
     const int index = static_cast<int>(table.nodes.size());
     const std::string name = node->mName.C_Str();
     table.nodes.push_back({node, parent, helper_owner(name).has_value()});
@@ -167,8 +227,13 @@ std::vector<char> select_nodes(const aiScene& scene, const NodeTable& table, boo
   return keep;
 }
 
+// Assimp makes at most a dozen pivot helpers per FBX node; a longer run of them is refused so
+// that collecting the run above each node stays linear overall.
+constexpr std::size_t kMaxHelpersInARow = 32;
+
 Result<Skeleton> build_skeleton(const NodeTable& table, const std::vector<char>& keep, const std::string& path,
-                                JointMap& map) {
+                                const ImportLimits& limits, JointMap& map) {
+  const std::size_t max_joints = std::min(limits.max_joints, kMaxJoints);
   const std::size_t n = table.nodes.size();
   map.joint_of_node.assign(n, kNoJoint);
   map.helpers_above.assign(n, {});
@@ -178,13 +243,21 @@ Result<Skeleton> build_skeleton(const NodeTable& table, const std::vector<char>&
   for (std::size_t i = 0; i < n; ++i) {
     const SceneNode& sn = table.nodes[i];
     if (!keep[i] || sn.helper) continue;
-    if (parents.size() >= kMaxJoints) return Error{path + ": more than " + std::to_string(kMaxJoints) + " joints"};
+    if (parents.size() >= max_joints) {
+      return Error{path + ": node " + quoted(sn.node->mName) + " would be joint " + std::to_string(max_joints + 1) + ", more than " +
+                   std::to_string(max_joints) + " (limit max_joints)"};
+    }
     int p = sn.parent;
     std::vector<int>& helpers = map.helpers_above[i];
     while (p >= 0 && table.nodes[static_cast<std::size_t>(p)].helper) {
-      helpers.insert(helpers.begin(), p);
+      if (helpers.size() == kMaxHelpersInARow) {
+        return Error{path + ": node " + quoted(sn.node->mName) + " has more than " + std::to_string(kMaxHelpersInARow) +
+                     " FBX pivot helper nodes in a row above it"};
+      }
+      helpers.push_back(p);
       p = table.nodes[static_cast<std::size_t>(p)].parent;
     }
+    std::reverse(helpers.begin(), helpers.end());  // top first
     glm::mat4 local(1.0f);
     for (int h : helpers) {
       const aiMatrix4x4& m = table.nodes[static_cast<std::size_t>(h)].node->mTransformation;
@@ -223,6 +296,10 @@ std::optional<Error> check_key_times(const ClipContext& ctx, const aiNodeAnim& c
   for (unsigned k = 0; k < count; ++k) {
     if (!std::isfinite(keys[k].mTime)) {
       return Error{channel_where(ctx, ch) + ": " + what + " key " + std::to_string(k) + " has a non-finite time"};
+    }
+    if (!std::isfinite(static_cast<float>(keys[k].mTime / ctx.ticks_per_second))) {
+      return Error{channel_where(ctx, ch) + ": " + what + " key " + std::to_string(k) + " is at " + std::to_string(keys[k].mTime) +
+                   " ticks, beyond float seconds at " + std::to_string(ctx.ticks_per_second) + " ticks per second"};
     }
     if (k > 0 && keys[k].mTime < keys[k - 1].mTime) {
       return Error{channel_where(ctx, ch) + ": " + what + " key times decrease at key " + std::to_string(k)};
@@ -662,7 +739,7 @@ Result<Asset> convert(const aiScene& scene, const std::filesystem::path& file, c
   Asset asset;
   asset.source = file;
   JointMap map;
-  auto skeleton = build_skeleton(table, select_nodes(scene, table, options.all_nodes), path, map);
+  auto skeleton = build_skeleton(table, select_nodes(scene, table, options.all_nodes), path, options.limits, map);
   if (!skeleton) return skeleton.error();
   asset.skeleton = std::move(skeleton.value());
   asset.joint_node.assign(asset.skeleton.joint_count(), -1);
@@ -711,6 +788,8 @@ Result<Asset> import_once(const std::filesystem::path& file, const ImportOptions
   if (scene != nullptr) scene = importer.ApplyPostProcessing(kPostProcess);
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();
+    // Assimp catches std::bad_alloc and keeps its text; in the sandbox that is the memory limit.
+    if (why == "std::bad_alloc") throw std::bad_alloc();
     for (char& c : why) {  // Assimp quotes the bad bytes it met; keep the message printable ASCII
       const auto u = static_cast<unsigned char>(c);
       if (u == '\n' || u == '\r' || u == '\t') c = ' ';
@@ -719,7 +798,8 @@ Result<Asset> import_once(const std::filesystem::path& file, const ImportOptions
     return Error{path + ": Assimp could not import it: " + (why.empty() ? std::string("unknown error") : why)};
   }
   if (scene->mRootNode == nullptr) return Error{path + ": Assimp found no nodes in it (empty scene)"};
-  auto table = flatten(scene->mRootNode, path);
+  if (auto e = check_scene(*scene, path, options.limits)) return *e;
+  auto table = flatten(scene->mRootNode, path, options.limits);
   if (!table) return table.error();
   if (allow_retry && !preserve_pivots && animates_missing_helpers(*scene, *table)) {
     // Assimp animates pivot helpers it did not make: read it again with them, and fold them here.
@@ -736,7 +816,21 @@ Result<Asset> import_with_assimp(const std::filesystem::path& file, const Import
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) return Error{path + ": no such file"};
   try {
+    if (auto e = precheck_for_assimp(file, options.limits)) return *e;
+    if (options.assimp_in_child_process) {
+      // The same import, flags and properties in a child first: only if it succeeds does this
+      // process run Assimp on the file. The child's own errors are returned as they are.
+      const SandboxLimits limits{options.assimp_time_limit_seconds, options.assimp_memory_limit_bytes};
+      auto failed = run_in_child(path, limits, [&]() -> std::optional<std::string> {
+        auto asset = import_once(file, options, settings.preserve_fbx_pivots, true);
+        if (asset.ok()) return std::nullopt;
+        return asset.error().message;
+      });
+      if (failed) return *failed;
+    }
     return import_once(file, options, settings.preserve_fbx_pivots, true);
+  } catch (const std::bad_alloc&) {
+    return Error{path + ": out of memory importing it"};
   } catch (const std::exception& e) {
     return Error{path + ": Assimp could not import it: " + e.what()};
   }

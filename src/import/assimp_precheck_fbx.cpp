@@ -1,0 +1,182 @@
+// The FBX pre-checks, binary and ASCII.
+//
+// Binary layout: a 27-byte header ("Kaydara FBX Binary  \0", 0x1A 0x00, version uint32 at byte
+// 23); then node records: endOffset, numProperties, propertyListLen (uint32 before version 7500,
+// uint64 from 7500), nameLen (uint8), name, the properties, nested records, and a null record
+// (13 or 25 zero bytes) closing the nested list. Properties: Y C I F D L (2, 1, 4, 4, 8, 8
+// bytes), S R (uint32 length + bytes), arrays f d l i b (uint32 arrayLength, encoding,
+// compressedLength, then compressedLength bytes; encoding 0 raw, 1 zlib).
+//
+// What Assimp 5.2.5 does with them (code/AssetLib/FBX/FBXBinaryTokenizer.cpp, FBXParser.cpp):
+// ReadScope recurses per nested record (its own comment: "vulnerable to stack overflowing"), so
+// nesting is limited by max_hierarchy_depth. ReadBinaryDataArray resizes its buffer to
+// stride x arrayLength computed in 32 bits, then asserts (an abort in Debian's build) that a raw
+// array's length equals compressedLength, and inflates zlib data into that buffer. So here: raw
+// arrays must have arrayLength x stride == compressedLength exactly, zlib arrays must not declare
+// more than deflate's maximum ratio (1032:1) of their compressed bytes nor more than 2^32 - 1
+// bytes, and every length must lie inside its record.
+// ASCII: the parser recurses per `{`, and `*N { a: ... }` arrays reserve N values: `{` depth is
+// limited and N must not exceed the bytes left in the file.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "assimp_precheck.hpp"
+
+namespace sinew::assimp_detail {
+namespace {
+
+using precheck::is_space;
+using precheck::sat_add;
+using precheck::sat_mul;
+
+constexpr std::uint64_t kHeaderBytes = 27;
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
+std::uint64_t read_le(std::string_view s, std::uint64_t at, int bytes) {
+  std::uint64_t v = 0;
+  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(s[at + static_cast<std::uint64_t>(i)]);
+  return v;
+}
+
+}  // namespace
+
+std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& path, const ImportLimits& limits) {
+  const std::uint64_t size = s.size();
+  auto at = [&](std::uint64_t byte) { return path + ": byte " + std::to_string(byte) + ": "; };
+  if (size < kHeaderBytes) return Error{path + ": a binary FBX file shorter than its 27-byte header"};
+  const std::uint64_t version = read_le(s, 23, 4);
+  const int word = version >= 7500 ? 8 : 4;
+  const std::uint64_t header = 3 * static_cast<std::uint64_t>(word) + 1;
+  const std::uint64_t sentinel = header;
+  std::vector<std::uint64_t> open;  // end offsets of the records whose nested list is being read
+  std::uint64_t pos = kHeaderBytes, records = 0;
+  for (;;) {
+    if (!open.empty() && pos + sentinel >= open.back()) {
+      pos = open.back();
+      open.pop_back();
+      continue;
+    }
+    const std::uint64_t limit = open.empty() ? size : open.back() - sentinel;
+    if (pos >= limit) break;
+    if (limit - pos < header) {
+      if (open.empty()) break;  // the footer
+      return Error{at(pos) + "a node record header runs past the end of its parent"};
+    }
+    const std::uint64_t end = read_le(s, pos, word);
+    if (end == 0) {
+      if (open.empty()) break;  // the null record before the footer
+      pos += header;
+      continue;
+    }
+    const std::uint64_t num_props = read_le(s, pos + static_cast<std::uint64_t>(word), word);
+    const std::uint64_t prop_len = read_le(s, pos + 2 * static_cast<std::uint64_t>(word), word);
+    const std::uint64_t name_len = static_cast<unsigned char>(s[pos + 3 * static_cast<std::uint64_t>(word)]);
+    const std::uint64_t parent_end = open.empty() ? size : open.back();
+    const std::uint64_t props = pos + header + name_len;
+    const std::string name(s.substr(pos + header, std::min(name_len, size - std::min(size, pos + header))));
+    const std::string what = "node record '" + name + "'";
+    if (end <= pos || end > parent_end) {
+      return Error{at(pos) + what + " ends at byte " + std::to_string(end) + ", outside its parent (bytes " + std::to_string(pos) + " to " +
+                   std::to_string(parent_end) + ")"};
+    }
+    if (++records > limits.max_nodes) {
+      return Error{at(pos) + "more than " + std::to_string(limits.max_nodes) + " node records (limit max_nodes)"};
+    }
+    const std::uint64_t props_end = sat_add(props, prop_len);
+    if (props > end || props_end > end) {
+      return Error{at(pos) + what + " declares " + std::to_string(prop_len) + " bytes of properties, past its end at byte " + std::to_string(end)};
+    }
+    std::uint64_t p = props;
+    for (std::uint64_t k = 0; k < num_props; ++k) {
+      if (p >= props_end) {
+        return Error{at(pos) + what + " declares " + std::to_string(num_props) + " properties, its property list holds " + std::to_string(k)};
+      }
+      const char type = s[p];
+      const std::uint64_t left = props_end - p - 1;
+      std::uint64_t need = 0;
+      switch (type) {
+        case 'C': need = 1; break;
+        case 'Y': need = 2; break;
+        case 'I': case 'F': need = 4; break;
+        case 'D': case 'L': need = 8; break;
+        case 'S': case 'R':
+          need = left < 4 ? 4 : 4 + read_le(s, p + 1, 4);
+          break;
+        case 'f': case 'd': case 'l': case 'i': case 'b': case 'c': {
+          if (left < 12) return Error{at(p) + what + ": array property '" + std::string(1, type) + "' is cut off"};
+          const std::uint64_t count = read_le(s, p + 1, 4), encoding = read_le(s, p + 5, 4), compressed = read_le(s, p + 9, 4);
+          const std::uint64_t stride = (type == 'd' || type == 'l') ? 8 : (type == 'f' || type == 'i') ? 4 : 1;
+          const std::uint64_t bytes = count * stride;  // < 2^35, no overflow
+          const std::string arr = what + ": array property '" + std::string(1, type) + "' of " + std::to_string(count) + " elements";
+          if (compressed > left - 12) {
+            return Error{at(p) + arr + " declares " + std::to_string(compressed) + " bytes, only " + std::to_string(left - 12) + " are left in the record"};
+          }
+          if (encoding == 0 && bytes != compressed) {
+            return Error{at(p) + arr + " (" + std::to_string(bytes) + " bytes) is stored raw in " + std::to_string(compressed) + " bytes"};
+          }
+          if (encoding == 1 && (bytes > UINT32_MAX || bytes > sat_mul(compressed, kMaxDeflateRatio) + 64)) {
+            return Error{at(p) + arr + " (" + std::to_string(bytes) + " bytes) cannot inflate from " + std::to_string(compressed) +
+                         " zlib bytes (at most 1032:1, and under 4 GiB)"};
+          }
+          if (encoding > 1) return Error{at(p) + arr + " has an unknown encoding " + std::to_string(encoding)};
+          need = 12 + compressed;
+          break;
+        }
+        default:
+          return Error{at(p) + what + ": unknown property type code " + std::to_string(static_cast<unsigned char>(type))};
+      }
+      if (need > left) return Error{at(p) + what + ": property '" + std::string(1, type) + "' runs past its property list"};
+      p += 1 + need;
+    }
+    if (props_end < end) {
+      if (end - props_end < sentinel) {
+        return Error{at(pos) + what + " has " + std::to_string(end - props_end) + " bytes of nested records, less than a null record"};
+      }
+      if (open.size() + 1 > limits.max_hierarchy_depth) {
+        return Error{at(pos) + what + " nests deeper than " + std::to_string(limits.max_hierarchy_depth) + " levels (limit max_hierarchy_depth)"};
+      }
+      open.push_back(end);
+      pos = props_end;
+    } else {
+      pos = end;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> precheck_fbx_ascii(std::string_view s, const std::string& path, const ImportLimits& limits) {
+  std::size_t depth = 0, line = 1;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == ';') {  // comment to the end of the line
+      while (i + 1 < s.size() && s[i + 1] != '\n') ++i;
+    } else if (c == '"') {
+      while (i + 1 < s.size() && s[i + 1] != '"') line += s[++i] == '\n';
+      ++i;
+    } else if (c == '{') {
+      if (++depth > limits.max_hierarchy_depth) {
+        return Error{path + ": line " + std::to_string(line) + ": `{` blocks nest deeper than " + std::to_string(limits.max_hierarchy_depth) +
+                     " (limit max_hierarchy_depth)"};
+      }
+    } else if (c == '}') {
+      if (depth > 0) --depth;
+    } else if (c == '*' && i + 1 < s.size() && s[i + 1] >= '0' && s[i + 1] <= '9') {
+      std::uint64_t n = 0;
+      std::size_t j = i + 1;
+      for (; j < s.size() && s[j] >= '0' && s[j] <= '9'; ++j) n = sat_add(sat_mul(n, 10), static_cast<std::uint64_t>(s[j] - '0'));
+      const std::uint64_t left = s.size() - j;
+      if (n > left) {
+        return Error{path + ": line " + std::to_string(line) + ": array *" + std::to_string(n) + " declares more values than the " +
+                     std::to_string(left) + " bytes left in the file"};
+      }
+      i = j - 1;
+    }
+  }
+  (void)is_space;
+  return std::nullopt;
+}
+
+}  // namespace sinew::assimp_detail
