@@ -39,6 +39,17 @@ std::uint64_t read_le(std::string_view s, std::uint64_t at, int bytes) {
   return v;
 }
 
+// A record name for a message: printable ASCII, at most 64 characters.
+std::string printable(std::string_view name) {
+  std::string out;
+  for (char c : name.substr(0, 64)) {
+    const auto u = static_cast<unsigned char>(c);
+    out.push_back(u >= 0x20 && u < 0x7f ? c : '?');
+  }
+  if (name.size() > 64) out += "...";
+  return out;
+}
+
 }  // namespace
 
 std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& path, const ImportLimits& limits) {
@@ -74,7 +85,7 @@ std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& 
     const std::uint64_t name_len = static_cast<unsigned char>(s[pos + 3 * static_cast<std::uint64_t>(word)]);
     const std::uint64_t parent_end = open.empty() ? size : open.back();
     const std::uint64_t props = pos + header + name_len;
-    const std::string name(s.substr(pos + header, std::min(name_len, size - std::min(size, pos + header))));
+    const std::string name = printable(s.substr(pos + header, std::min(name_len, size - std::min(size, pos + header))));
     const std::string what = "node record '" + name + "'";
     if (end <= pos || end > parent_end) {
       return Error{at(pos) + what + " ends at byte " + std::to_string(end) + ", outside its parent (bytes " + std::to_string(pos) + " to " +

@@ -20,9 +20,10 @@
 // remains and ASan's allocator refuses absurd sizes itself (allocation-size-too-big, reported on
 // stderr, the child then exits with status 1 and the import fails as a crash).
 //
-// Overhead: the file is parsed twice (child, then parent). Measured on this 2-core machine with
-// `sinew inspect assets/PabLocomotion/locomotions.fbx` (RelWithDebInfo, best of 5):
-// see docs/import-limits.md, "Assimp formats" (0.50 s without the child, 0.99 s with it).
+// Overhead: the file is imported twice (child, then parent), plus the fork. Measured importing
+// assets/PabLocomotion/locomotions.fbx on the 2-core development machine under load
+// (RelWithDebInfo, `assimp_hostile_test --gtest_filter=*NormalFbx*`, 5 runs): best 0.193 s with
+// the child against 0.083 s without, median 0.258 s against 0.087 s.
 #include "assimp_sandbox.hpp"
 
 #include <fcntl.h>
@@ -201,6 +202,10 @@ std::optional<Error> run_in_child(const std::string& path, const SandboxLimits& 
       const pid_t r = ::waitpid(pid, &status, flags);
       if (r == pid) reaped = true;
       if (r < 0 && errno == EINTR) continue;
+      if (r < 0 && errno == ECHILD) {  // SIGCHLD ignored by the caller: the kernel reaped it
+        reaped = true;
+        status = 0;
+      }
       return;
     }
   };

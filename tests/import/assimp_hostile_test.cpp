@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -291,12 +292,19 @@ TEST(AssimpHostileFbx, AsciiBraceDepthAndArrayCountsAreChecked) {
 
 TEST(AssimpHostileFbx, NormalFbxImportsWithAndWithoutTheChild) {
   const auto file = kAssets / "PabLocomotion" / "locomotions.fbx";
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   auto in_child = import_with_assimp(file, {});
+  const auto t1 = Clock::now();
   ASSERT_TRUE(in_child.ok()) << in_child.error().message;
   ImportOptions direct;
   direct.assimp_in_child_process = false;
   auto here = import_with_assimp(file, direct);
+  const auto t2 = Clock::now();
   ASSERT_TRUE(here.ok()) << here.error().message;
+  // The sandbox's cost, for the record (docs/import-limits.md); not asserted, machines differ.
+  std::printf("locomotions.fbx: %.3f s with the child, %.3f s without\n", std::chrono::duration<double>(t1 - t0).count(),
+              std::chrono::duration<double>(t2 - t1).count());
   EXPECT_EQ(in_child->skeleton.joint_count(), here->skeleton.joint_count());
   EXPECT_EQ(in_child->clips.size(), here->clips.size());
   EXPECT_GT(in_child->clips.size(), 0u);
@@ -331,6 +339,17 @@ TEST(AssimpSandbox, ReportsSuccessAndTheChildsMessage) {
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->message, "f.fbx: something precise");
   EXPECT_TRUE(no_children_left());
+}
+
+TEST(AssimpSandbox, WorksWhenTheCallerIgnoresSigchld) {
+  // With SIGCHLD ignored the kernel reaps the child and waitpid fails with ECHILD.
+  auto previous = std::signal(SIGCHLD, SIG_IGN);
+  auto ok = run_in_child("f.fbx", {}, [] { return std::optional<std::string>(); });
+  auto e = run_in_child("f.fbx", {}, [] { return std::optional<std::string>("f.fbx: the child's message"); });
+  std::signal(SIGCHLD, previous);
+  EXPECT_FALSE(ok.has_value());
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->message, "f.fbx: the child's message");
 }
 
 TEST(AssimpSandbox, ChildKilledBySignalIsAnError) {
