@@ -58,7 +58,8 @@ std::string nested_bvh(std::size_t depth, const std::string& frames_line, std::s
 
 bool asan_build() { return !assimp_detail::sandbox_limits_memory(); }
 
-// What the sandbox says when the child died of `sig`; under ASan its handler exits with 1.
+// What the sandbox says when the child died of `signal`. Under ASan a SIGSEGV (and a double
+// free) is reported by its handler, which exits with 1; SIGABRT stays a signal.
 std::string crash_text(const std::string& signal) {
   const std::string hint = "; the file is malformed or uses something Assimp 5.2.5 cannot read";
   if (asan_build() && signal == "SIGSEGV") return "Assimp crashed reading it (its child process exited with status 1 and no result)" + hint;
@@ -290,6 +291,36 @@ TEST(AssimpHostileFbx, AsciiBraceDepthAndArrayCountsAreChecked) {
   EXPECT_EQ(import_error(f), f.string() + ": line 4: array *4000000000 declares more values than the 15 bytes left in the file");
 }
 
+// An ASCII FBX whose texture's embedded Content is not valid base64. Assimp 5.2.5's
+// Video::Video (FBXMaterial.cpp) then deletes the decoded buffer, throws, catches its own error
+// and deletes it again in the destructor: a double free that no pre-check here models.
+std::string fbx_with_embedded_content(const std::string& base64) {
+  return "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n FBXHeaderVersion: 1003\n FBXVersion: 7400\n}\n"
+         "Objects:  {\n"
+         " Geometry: 10, \"Geometry::g\", \"Mesh\" {\n  Vertices: *9 {\n   a: 0,0,0,1,0,0,0,1,0\n  }\n"
+         "  PolygonVertexIndex: *3 {\n   a: 0,1,-3\n  }\n"
+         "  LayerElementMaterial: 0 {\n   MappingInformationType: \"AllSame\"\n   ReferenceInformationType: \"IndexToDirect\"\n"
+         "   Materials: *1 {\n    a: 0\n   }\n  }\n"
+         "  Layer: 0 {\n   LayerElement:  {\n    Type: \"LayerElementMaterial\"\n    TypedIndex: 0\n   }\n  }\n }\n"
+         " Model: 20, \"Model::m\", \"Mesh\" {\n }\n"
+         " Material: 30, \"Material::mat\", \"\" {\n  ShadingModel: \"phong\"\n }\n"
+         " Video: 40, \"Video::v\", \"Clip\" {\n  Type: \"Clip\"\n  Content: \"" + base64 + "\"\n }\n"
+         " Texture: 50, \"Texture::t\", \"\" {\n  Type: \"TextureVideoClip\"\n  FileName: \"t.png\"\n  Media: \"Video::v\"\n }\n"
+         "}\n"
+         "Connections:  {\n C: \"OO\",20,0\n C: \"OO\",10,20\n C: \"OO\",30,20\n C: \"OP\",50,30, \"DiffuseColor\"\n C: \"OO\",40,50\n}\n";
+}
+
+TEST(AssimpHostileFbx, CorruptEmbeddedTextureCrashesAssimpAndTheSandboxReportsIt) {
+  const auto good = write_file("content_ok.fbx", fbx_with_embedded_content("QUJDREVG"));
+  auto asset = import_with_assimp(good, {});
+  ASSERT_TRUE(asset.ok()) << asset.error().message;
+  EXPECT_EQ(asset->meshes.size(), 1u);
+  const auto bad = write_file("content_bad.fbx", fbx_with_embedded_content("QUJD!EVG"));
+  const std::string got = import_error(bad);
+  // The double free ends in SIGSEGV or glibc's SIGABRT depending on the heap's state.
+  EXPECT_TRUE(got == bad.string() + ": " + crash_text("SIGSEGV") || got == bad.string() + ": " + crash_text("SIGABRT")) << got;
+}
+
 TEST(AssimpHostileFbx, NormalFbxImportsWithAndWithoutTheChild) {
   const auto file = kAssets / "PabLocomotion" / "locomotions.fbx";
   using Clock = std::chrono::steady_clock;
@@ -358,7 +389,7 @@ TEST(AssimpSandbox, ChildKilledBySignalIsAnError) {
     return std::nullopt;
   });
   ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->message, "f.dae: Assimp crashed reading it (SIGSEGV); the file is malformed or uses something Assimp 5.2.5 cannot read");
+  EXPECT_EQ(e->message, "f.dae: " + crash_text("SIGSEGV"));
   e = run_in_child("f.dae", {}, []() -> std::optional<std::string> { std::abort(); });
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->message, "f.dae: Assimp crashed reading it (SIGABRT); the file is malformed or uses something Assimp 5.2.5 cannot read");
