@@ -16,7 +16,8 @@
 // more than deflate's maximum ratio (1032:1) of their compressed bytes nor more than 2^32 - 1
 // bytes, and every length must lie inside its record.
 // ASCII: the parser recurses per `{`, and `*N { a: ... }` arrays reserve N values: `{` depth is
-// limited and N must not exceed the bytes left in the file.
+// limited and N must not exceed the bytes left in the file. Embedded `Content:` must be base64
+// (see check_content).
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -48,6 +49,31 @@ std::string printable(std::string_view name) {
   }
   if (name.size() > 64) out += "...";
   return out;
+}
+
+bool is_base64(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+}
+
+// The quoted strings after an ASCII `Content:` (an embedded texture): base64, '=' only as the
+// last two characters. Assimp 5.2.5's Video::Video deletes content that decodes to another
+// length, throws, catches its own error and deletes it again in its destructor.
+std::optional<Error> check_content(std::string_view s, std::size_t i, std::size_t line, const std::string& path) {
+  for (;;) {
+    while (i < s.size() && (is_space(s[i]) || s[i] == ',')) line += s[i++] == '\n';
+    if (i >= s.size() || s[i] != '"') return std::nullopt;
+    const std::size_t begin = ++i;
+    while (i < s.size() && s[i] != '"') ++i;
+    const std::string_view data = s.substr(begin, i - begin);
+    ++i;
+    for (std::size_t k = 0; k < data.size(); ++k) {
+      const char c = data[k];
+      if (is_base64(c) || (c == '=' && k + 2 >= data.size() && (k + 1 == data.size() || data[k + 1] == '='))) continue;
+      return Error{path + ": line " + std::to_string(line) + ": embedded Content holds " +
+                   (c >= 0x20 && c < 0x7f ? "'" + std::string(1, c) + "'" : "byte " + std::to_string(static_cast<unsigned char>(c))) +
+                   " at character " + std::to_string(k) + ", which is not base64 (Assimp 5.2.5 frees such content twice)"};
+    }
+  }
 }
 
 }  // namespace
@@ -167,6 +193,8 @@ std::optional<Error> precheck_fbx_ascii(std::string_view s, const std::string& p
     } else if (c == '"') {
       while (i + 1 < s.size() && s[i + 1] != '"') line += s[++i] == '\n';
       ++i;
+    } else if (c == 'C' && s.substr(i, 8) == "Content:" && (i == 0 || is_space(s[i - 1]))) {
+      if (auto e = check_content(s, i + 8, line, path)) return e;
     } else if (c == '{') {
       if (++depth > limits.max_hierarchy_depth) {
         return Error{path + ": line " + std::to_string(line) + ": `{` blocks nest deeper than " + std::to_string(limits.max_hierarchy_depth) +

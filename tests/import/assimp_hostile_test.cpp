@@ -293,7 +293,7 @@ TEST(AssimpHostileFbx, AsciiBraceDepthAndArrayCountsAreChecked) {
 
 // An ASCII FBX whose texture's embedded Content is not valid base64. Assimp 5.2.5's
 // Video::Video (FBXMaterial.cpp) then deletes the decoded buffer, throws, catches its own error
-// and deletes it again in the destructor: a double free that no pre-check here models.
+// and deletes it again in the destructor: a double free.
 std::string fbx_with_embedded_content(const std::string& base64) {
   return "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n FBXHeaderVersion: 1003\n FBXVersion: 7400\n}\n"
          "Objects:  {\n"
@@ -310,15 +310,25 @@ std::string fbx_with_embedded_content(const std::string& base64) {
          "Connections:  {\n C: \"OO\",20,0\n C: \"OO\",10,20\n C: \"OO\",30,20\n C: \"OP\",50,30, \"DiffuseColor\"\n C: \"OO\",40,50\n}\n";
 }
 
-TEST(AssimpHostileFbx, CorruptEmbeddedTextureCrashesAssimpAndTheSandboxReportsIt) {
+TEST(AssimpHostileFbx, CorruptEmbeddedTextureIsRefusedAndReallyCrashesAssimp) {
   const auto good = write_file("content_ok.fbx", fbx_with_embedded_content("QUJDREVG"));
   auto asset = import_with_assimp(good, {});
   ASSERT_TRUE(asset.ok()) << asset.error().message;
   EXPECT_EQ(asset->meshes.size(), 1u);
   const auto bad = write_file("content_bad.fbx", fbx_with_embedded_content("QUJD!EVG"));
-  const std::string got = import_error(bad);
+  EXPECT_EQ(import_error(bad), bad.string() + ": line 35: embedded Content holds '!' at character 4, which is not base64"
+                                              " (Assimp 5.2.5 frees such content twice)");
+  // The same file straight into Assimp with the importer's flags, in the sandbox: it crashes.
+  auto failed = run_in_child(bad.string(), {}, [&]() -> std::optional<std::string> {
+    Assimp::Importer importer;
+    if (importer.ReadFile(bad.string(), 0) == nullptr) return std::string(importer.GetErrorString());
+    return std::nullopt;
+  });
+  ASSERT_TRUE(failed.has_value());
   // The double free ends in SIGSEGV or glibc's SIGABRT depending on the heap's state.
-  EXPECT_TRUE(got == bad.string() + ": " + crash_text("SIGSEGV") || got == bad.string() + ": " + crash_text("SIGABRT")) << got;
+  EXPECT_TRUE(failed->message == bad.string() + ": " + crash_text("SIGSEGV") ||
+              failed->message == bad.string() + ": " + crash_text("SIGABRT"))
+      << failed->message;
 }
 
 TEST(AssimpHostileFbx, NormalFbxImportsWithAndWithoutTheChild) {
