@@ -810,6 +810,15 @@ Result<Asset> import_once(const std::filesystem::path& file, const ImportOptions
 
 }  // namespace
 
+Result<Asset> convert_scene(const aiScene& scene, const std::filesystem::path& file, const ImportOptions& options) {
+  const std::string path = file.string();
+  if (scene.mRootNode == nullptr) return Error{path + ": Assimp found no nodes in it (empty scene)"};
+  if (auto e = check_scene(scene, path, options.limits)) return *e;
+  auto table = flatten(scene.mRootNode, path, options.limits);
+  if (!table) return table.error();
+  return convert(scene, file, options, *table);
+}
+
 Result<Asset> import_with_assimp(const std::filesystem::path& file, const ImportOptions& options,
                                  const Settings& settings) {
   const std::string path = file.string();

@@ -6,6 +6,8 @@
 
 #include "sinew/import/asset.hpp"
 
+struct aiScene;
+
 namespace sinew::assimp_detail {
 
 struct Settings {
@@ -17,5 +19,9 @@ struct Settings {
 
 Result<Asset> import_with_assimp(const std::filesystem::path& file, const ImportOptions& options,
                                  const Settings& settings);
+
+// The conversion alone, of a scene Assimp (or a test) made; `file` names it in messages and is
+// where texture files are looked for. Checks the scene's arrays and ImportLimits first.
+Result<Asset> convert_scene(const aiScene& scene, const std::filesystem::path& file, const ImportOptions& options);
 
 }  // namespace sinew::assimp_detail

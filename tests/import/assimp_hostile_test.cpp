@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "../../src/import/assimp_importer.hpp"
 #include "../../src/import/assimp_precheck.hpp"
 #include "../../src/import/assimp_sandbox.hpp"
 #include "sinew/import/asset.hpp"
@@ -368,6 +369,84 @@ TEST(AssimpHostileLimits, FileSizeLimit) {
   options.limits.max_file_bytes = 100;
   EXPECT_EQ(import_error(file, options), file.string() + ": the file has " + std::to_string(std::filesystem::file_size(file)) +
                                              " bytes, more than 100 (limit max_file_bytes)");
+}
+
+// ---- The conversion of Assimp's scene ---------------------------------------------------------
+
+// A chain of `n` nodes n0 > n1 > ... with a two-key channel on the last, built in memory (no file
+// format could bring it through Assimp, whose readers recurse per level).
+struct Chain {
+  aiScene scene;
+  std::vector<aiNode*> nodes;
+  explicit Chain(std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      nodes.push_back(new aiNode("n" + std::to_string(i)));
+      if (i > 0) {
+        nodes[i - 1]->mNumChildren = 1;
+        nodes[i - 1]->mChildren = new aiNode*[1]{nodes[i]};
+        nodes[i]->mParent = nodes[i - 1];
+      }
+    }
+    scene.mRootNode = nodes[0];
+    auto* channel = new aiNodeAnim;
+    channel->mNodeName = nodes.back()->mName;
+    channel->mNumPositionKeys = 2;
+    channel->mPositionKeys = new aiVectorKey[2]{{0.0, aiVector3D(0, 0, 0)}, {25.0, aiVector3D(1, 0, 0)}};
+    auto* anim = new aiAnimation;
+    anim->mTicksPerSecond = 25.0;
+    anim->mNumChannels = 1;
+    anim->mChannels = new aiNodeAnim*[1]{channel};
+    scene.mNumAnimations = 1;
+    scene.mAnimations = new aiAnimation*[1]{anim};
+  }
+  ~Chain() {  // aiNode's destructor recurses per level: unlink and delete one by one
+    for (aiNode* node : nodes) node->mNumChildren = 0;
+    for (std::size_t i = 1; i < nodes.size(); ++i) delete nodes[i];
+  }
+};
+
+TEST(AssimpHostileConversion, LongNodeChainsAreLinearAndLimited) {
+  using Clock = std::chrono::steady_clock;
+  {
+    Chain chain(30'000);
+    const auto start = Clock::now();
+    auto asset = assimp_detail::convert_scene(chain.scene, "chain.fbx", {});
+    const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+    ASSERT_TRUE(asset.ok()) << asset.error().message;
+    EXPECT_EQ(asset->skeleton.joint_count(), 30'000u);
+    EXPECT_EQ(asset->skeleton.parents().back(), 29'998);
+    std::printf("30,000-node chain converted in %.3f s\n", elapsed_s);
+    EXPECT_LT(elapsed_s, 5.0);
+  }
+  {
+    Chain chain(150'000);
+    const auto start = Clock::now();
+    EXPECT_EQ(assimp_detail::convert_scene(chain.scene, "chain.fbx", {}).error().message,
+              "chain.fbx: node 'n32767' would be joint 32768, more than 32767 (limit max_joints)");
+    std::printf("150,000-node chain refused in %.3f s\n", std::chrono::duration<double>(Clock::now() - start).count());
+    // Linear: about 0.1 s here; walking ancestors per node would be 150,000^2 / 2 steps.
+    EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 5.0);
+    ImportOptions options;
+    options.limits.max_nodes = 100'000;
+    EXPECT_EQ(assimp_detail::convert_scene(chain.scene, "chain.fbx", options).error().message,
+              "chain.fbx: more than 100000 nodes (limit max_nodes)");
+    options = {};
+    options.limits.max_keys = 1;
+    EXPECT_EQ(assimp_detail::convert_scene(chain.scene, "chain.fbx", options).error().message,
+              "chain.fbx: animation '' channel 'n149999' has 2 keys, more than 1 (limit max_keys)");
+  }
+}
+
+TEST(AssimpHostileConversion, CountsWithoutDataAndBadIndicesAreErrors) {
+  Chain chain(3);
+  chain.scene.mAnimations[0]->mChannels[0]->mNumRotationKeys = 5;  // no rotation key array
+  EXPECT_EQ(assimp_detail::convert_scene(chain.scene, "c.dae", {}).error().message,
+            "c.dae: animation '' channel 'n2''s keys is missing (Assimp gave a count without data)");
+  chain.scene.mAnimations[0]->mChannels[0]->mNumRotationKeys = 0;
+  chain.nodes[1]->mNumMeshes = 1;
+  chain.nodes[1]->mMeshes = new unsigned[1]{7};
+  EXPECT_EQ(assimp_detail::convert_scene(chain.scene, "c.dae", {}).error().message,
+            "c.dae: node 'n1' names mesh 7, which does not exist");
 }
 
 // ---- The sandbox itself -----------------------------------------------------------------------
