@@ -13,6 +13,7 @@ add_library(sinew_import STATIC
   assimp_precheck.cpp
   assimp_precheck_collada.cpp
   assimp_precheck_fbx.cpp
+  assimp_precheck_fbx_models.cpp
   assimp_sandbox.cpp
   image_decode.cpp)
 add_library(sinew::import ALIAS sinew_import)

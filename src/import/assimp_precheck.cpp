@@ -145,10 +145,11 @@ std::optional<Error> precheck_obj(std::string_view text, const std::string& path
     std::string_view l = text.substr(pos, end - pos);
     pos = end + 1;
     while (!l.empty() && is_space(l.front())) l.remove_prefix(1);
-    if (l.starts_with("v ")) ++count[0];
-    else if (l.starts_with("vt ")) ++count[1];
-    else if (l.starts_with("vn ")) ++count[2];
-    else if (l.starts_with("f ") || l.starts_with("l ") || l.starts_with("p ")) {
+    auto keyword = [&](std::string_view k) { return l.starts_with(k) && l.size() > k.size() && is_space(l[k.size()]); };
+    if (keyword("v")) ++count[0];
+    else if (keyword("vt")) ++count[1];
+    else if (keyword("vn")) ++count[2];
+    else if (keyword("f") || keyword("l") || keyword("p")) {
       std::size_t i = 2;
       while (i < l.size()) {
         while (i < l.size() && is_space(l[i])) ++i;

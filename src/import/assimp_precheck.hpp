@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/result.hpp"
@@ -34,6 +35,22 @@ inline std::uint64_t sat_mul(std::uint64_t a, std::uint64_t b) {
 }
 inline std::uint64_t sat_add(std::uint64_t a, std::uint64_t b) { return b > UINT64_MAX - a ? UINT64_MAX : a + b; }
 inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+// FBX Model objects and their "OO" connections, as both FBX scans collect them. `where` is the
+// "line N" / "byte N" of a connection, for the message.
+struct FbxLinks {
+  struct Link {
+    std::uint64_t child, parent;
+    std::string where;
+  };
+  std::vector<std::uint64_t> models;
+  std::vector<Link> links;
+};
+
+// Assimp 5.2.5's FBXConverter::ConvertNodes recurses from object 0 through the Models connected
+// to it, once per path: the Model hierarchy reachable from 0 must be acyclic, at most
+// max_hierarchy_depth deep, and expand to at most max_nodes nodes.
+std::optional<Error> check_fbx_models(const FbxLinks& links, const std::string& path, const ImportLimits& limits);
 }  // namespace precheck
 
 }  // namespace sinew::assimp_detail

@@ -15,6 +15,7 @@
 // arrays must have arrayLength x stride == compressedLength exactly, zlib arrays must not declare
 // more than deflate's maximum ratio (1032:1) of their compressed bytes nor more than 2^32 - 1
 // bytes, and every length must lie inside its record.
+// Both: the Model hierarchy made by "OO" connections (precheck::check_fbx_models).
 // ASCII: the parser recurses per `{`, and `*N { a: ... }` arrays reserve N values: `{` depth is
 // limited and N must not exceed the bytes left in the file. Embedded `Content:` must be base64
 // (see check_content).
@@ -49,6 +50,18 @@ std::string printable(std::string_view name) {
   }
   if (name.size() > 64) out += "...";
   return out;
+}
+
+// The integer after `at` (spaces skipped) as FBX object ids are stored, or nullopt.
+std::optional<std::uint64_t> ascii_id(std::string_view s, std::size_t at) {
+  while (at < s.size() && (s[at] == ' ' || s[at] == '\t')) ++at;
+  const bool negative = at < s.size() && s[at] == '-';
+  if (negative) ++at;
+  std::uint64_t v = 0;
+  const std::size_t start = at;
+  for (; at < s.size() && s[at] >= '0' && s[at] <= '9'; ++at) v = v * 10 + static_cast<std::uint64_t>(s[at] - '0');
+  if (at == start) return std::nullopt;
+  return negative ? ~v + 1 : v;  // two's complement, as Assimp keeps int64 ids in uint64_t
 }
 
 bool is_base64(char c) {
@@ -87,6 +100,7 @@ std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& 
   const std::uint64_t header = 3 * static_cast<std::uint64_t>(word) + 1;
   const std::uint64_t sentinel = header;
   std::vector<std::uint64_t> open;  // end offsets of the records whose nested list is being read
+  precheck::FbxLinks links;
   std::uint64_t pos = kHeaderBytes, records = 0;
   for (;;) {
     if (!open.empty() && pos + sentinel >= open.back()) {
@@ -125,6 +139,8 @@ std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& 
       return Error{at(pos) + what + " declares " + std::to_string(prop_len) + " bytes of properties, past its end at byte " + std::to_string(end)};
     }
     std::uint64_t p = props;
+    std::uint64_t ids[3] = {0, 0, 0};  // the L values among the first three properties
+    bool first_is_id = false, object_link = false;
     for (std::uint64_t k = 0; k < num_props; ++k) {
       if (p >= props_end) {
         return Error{at(pos) + what + " declares " + std::to_string(num_props) + " properties, its property list holds " + std::to_string(k)};
@@ -164,8 +180,13 @@ std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& 
           return Error{at(p) + what + ": unknown property type code " + std::to_string(static_cast<unsigned char>(type))};
       }
       if (need > left) return Error{at(p) + what + ": property '" + std::string(1, type) + "' runs past its property list"};
+      if (type == 'L' && k < 3) ids[k] = read_le(s, p + 1, 8);
+      if (type == 'L' && k == 0) first_is_id = true;
+      if (type == 'S' && k == 0) object_link = s.substr(p + 5, need - 4) == "OO";
       p += 1 + need;
     }
+    if (name == "Model" && first_is_id) links.models.push_back(ids[0]);
+    if (name == "C" && object_link && num_props >= 3) links.links.push_back({ids[1], ids[2], "byte " + std::to_string(pos)});
     if (props_end < end) {
       if (end - props_end < sentinel) {
         return Error{at(pos) + what + " has " + std::to_string(end - props_end) + " bytes of nested records, less than a null record"};
@@ -179,15 +200,33 @@ std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& 
       pos = end;
     }
   }
-  return std::nullopt;
+  return precheck::check_fbx_models(links, path, limits);
 }
 
 std::optional<Error> precheck_fbx_ascii(std::string_view s, const std::string& path, const ImportLimits& limits) {
   std::size_t depth = 0, line = 1;
+  bool line_start = true;
+  precheck::FbxLinks links;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
+    if (line_start && !is_space(c)) {
+      line_start = false;
+      if (s.substr(i, 6) == "Model:") {
+        if (auto id = ascii_id(s, i + 6)) links.models.push_back(*id);
+      } else if (s.substr(i, 2) == "C:") {
+        std::size_t j = i + 2;
+        while (j < s.size() && (s[j] == ' ' || s[j] == '\t')) ++j;
+        if (s.substr(j, 5) == "\"OO\",") {
+          const std::size_t comma = s.find(',', j + 5);
+          auto child = ascii_id(s, j + 5);
+          auto parent = comma == std::string_view::npos ? std::nullopt : ascii_id(s, comma + 1);
+          if (child && parent) links.links.push_back({*child, *parent, "line " + std::to_string(line)});
+        }
+      }
+    }
     if (c == '\n') {
       ++line;
+      line_start = true;
     } else if (c == ';') {  // comment to the end of the line
       while (i + 1 < s.size() && s[i + 1] != '\n') ++i;
     } else if (c == '"') {
@@ -214,8 +253,7 @@ std::optional<Error> precheck_fbx_ascii(std::string_view s, const std::string& p
       i = j - 1;
     }
   }
-  (void)is_space;
-  return std::nullopt;
+  return precheck::check_fbx_models(links, path, limits);
 }
 
 }  // namespace sinew::assimp_detail

@@ -332,6 +332,54 @@ TEST(AssimpHostileFbx, CorruptEmbeddedTextureIsRefusedAndReallyCrashesAssimp) {
       << failed->message;
 }
 
+// An ASCII FBX of `models` Null models (ids 1..N) and the given "OO" connections (child, parent).
+std::string fbx_models(std::size_t models, const std::vector<std::pair<int, int>>& links) {
+  std::string s = "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n FBXHeaderVersion: 1003\n FBXVersion: 7400\n}\nObjects:  {\n";
+  for (std::size_t i = 1; i <= models; ++i) s += " Model: " + std::to_string(i) + ", \"Model::m" + std::to_string(i) + "\", \"Null\" {\n }\n";
+  s += "}\nConnections:  {\n";
+  for (auto [child, parent] : links) s += " C: \"OO\"," + std::to_string(child) + "," + std::to_string(parent) + "\n";
+  return s + "}\n";
+}
+
+TEST(AssimpHostileFbx, DeepModelChainIsRefusedAndReallyOverflowsAssimp) {
+  const std::size_t n = 100'000;
+  std::vector<std::pair<int, int>> links{{1, 0}};
+  for (int k = 2; k <= static_cast<int>(n); ++k) links.emplace_back(k, k - 1);
+  const auto file = write_file("chain.fbx", fbx_models(n, links));
+  // Objects from line 7, two lines per model; connection k -> k - 1 on line 8 + 2n + k; model 1025
+  // is the first deeper than 1024.
+  EXPECT_EQ(import_error(file), file.string() + ": line " + std::to_string(8 + 2 * n + 1025) +
+                                    ": the Model hierarchy of its connections nests deeper than 1024 levels (limit max_hierarchy_depth)");
+  auto failed = run_in_child(file.string(), {}, [&]() -> std::optional<std::string> {
+    Assimp::Importer importer;
+    if (importer.ReadFile(file.string(), 0) == nullptr) return std::string(importer.GetErrorString());
+    return std::nullopt;
+  });
+  ASSERT_TRUE(failed.has_value());
+  EXPECT_EQ(failed->message, file.string() + ": " + crash_text("SIGSEGV"));
+}
+
+TEST(AssimpHostileFbx, ModelCyclesAndExponentialExpansionAreRefused) {
+  auto f = write_file("cycle.fbx", fbx_models(3, {{1, 0}, {2, 1}, {3, 2}, {2, 3}}));
+  EXPECT_EQ(import_error(f), f.string() + ": line 16: the Model connections form a cycle (Assimp 5.2.5 would recurse without end)");
+  // 40 levels of two models, each linked under both models of the level above: 2^40 paths.
+  std::vector<std::pair<int, int>> links{{1, 0}, {2, 0}};
+  for (int level = 1; level < 40; ++level) {
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) links.emplace_back(2 * level + 1 + a, 2 * level - 1 + b);
+    }
+  }
+  f = write_file("lattice.fbx", fbx_models(80, links));
+  const std::string got = import_error(f);
+  const std::string tail = ": the Model connections expand to more than 1000000 scene nodes (limit max_nodes)";
+  EXPECT_TRUE(got.starts_with(f.string() + ": line ") && got.ends_with(tail)) << got;
+  ImportOptions all_nodes;  // no mesh or animation: keep the plain nodes as joints
+  all_nodes.all_nodes = true;
+  auto ok = import_with_assimp(write_file("tree.fbx", fbx_models(3, {{1, 0}, {2, 1}, {3, 1}})), all_nodes);
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  EXPECT_EQ(ok->skeleton.joint_count(), 4u);  // Assimp's RootNode and the three models
+}
+
 TEST(AssimpHostileFbx, NormalFbxImportsWithAndWithoutTheChild) {
   const auto file = kAssets / "PabLocomotion" / "locomotions.fbx";
   using Clock = std::chrono::steady_clock;
