@@ -34,6 +34,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -151,7 +152,9 @@ std::string format_bytes(std::uint64_t bytes) {
   return buf;
 }
 
-std::optional<Error> run_in_child(const std::string& path, const SandboxLimits& limits, const SandboxWork& work) {
+std::optional<Error> run_in_child(const std::string& path, const SandboxLimits& requested, const SandboxWork& work) {
+  SandboxLimits limits = requested;  // NaN, infinite or negative: no time limit; at most ~30 years
+  limits.time_limit_s = std::isfinite(limits.time_limit_s) && limits.time_limit_s > 0 ? std::min(limits.time_limit_s, 1e9) : 0.0;
   const std::string hint = "; the file is malformed or uses something Assimp 5.2.5 cannot read";
   std::uint64_t as_limit = 0;
   if (limits.memory_limit_bytes > 0 && sandbox_limits_memory()) {

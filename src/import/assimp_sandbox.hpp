@@ -13,7 +13,7 @@
 namespace sinew::assimp_detail {
 
 struct SandboxLimits {
-  double time_limit_s = 120.0;  // wall-clock seconds the child may run; <= 0: no limit
+  double time_limit_s = 120.0;  // wall-clock seconds the child may run; <= 0 or not finite: no limit
   // Bytes of address space the child may add to what the process had mapped at the fork (RLIMIT_AS);
   // 0: no limit. Not applied in AddressSanitizer builds (see assimp_sandbox.cpp).
   std::uint64_t memory_limit_bytes = std::uint64_t{8} << 30;

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -546,6 +547,14 @@ TEST(AssimpSandbox, TimeLimitKillsTheChild) {
   EXPECT_GE(elapsed_s, 0.2);
   EXPECT_LT(elapsed_s, 2.0);
   EXPECT_TRUE(no_children_left());
+}
+
+TEST(AssimpSandbox, NonFiniteTimeLimitMeansNone) {
+  for (double t : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), -1.0}) {
+    SandboxLimits limits;
+    limits.time_limit_s = t;
+    EXPECT_FALSE(run_in_child("f.fbx", limits, [] { return std::optional<std::string>(); }).has_value()) << t;
+  }
 }
 
 TEST(AssimpSandbox, MemoryLimitStopsRunawayAllocation) {
