@@ -49,7 +49,7 @@ struct FbxLinks {
 
 // Assimp 5.2.5's FBXConverter::ConvertNodes recurses from object 0 through the Models connected
 // to it, once per path: the Model hierarchy reachable from 0 must be acyclic, at most
-// max_hierarchy_depth deep, and expand to at most max_nodes nodes.
+// max_hierarchy_depth deep, and expand to at most max_nodes nodes; at most max_nodes Models.
 std::optional<Error> check_fbx_models(const FbxLinks& links, const std::string& path, const ImportLimits& limits);
 }  // namespace precheck
 

@@ -101,7 +101,7 @@ std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& 
   const std::uint64_t sentinel = header;
   std::vector<std::uint64_t> open;  // end offsets of the records whose nested list is being read
   precheck::FbxLinks links;
-  std::uint64_t pos = kHeaderBytes, records = 0;
+  std::uint64_t pos = kHeaderBytes;
   for (;;) {
     if (!open.empty() && pos + sentinel >= open.back()) {
       pos = open.back();
@@ -130,9 +130,6 @@ std::optional<Error> precheck_fbx_binary(std::string_view s, const std::string& 
     if (end <= pos || end > parent_end) {
       return Error{at(pos) + what + " ends at byte " + std::to_string(end) + ", outside its parent (bytes " + std::to_string(pos) + " to " +
                    std::to_string(parent_end) + ")"};
-    }
-    if (++records > limits.max_nodes) {
-      return Error{at(pos) + "more than " + std::to_string(limits.max_nodes) + " node records (limit max_nodes)"};
     }
     const std::uint64_t props_end = sat_add(props, prop_len);
     if (props > end || props_end > end) {

@@ -10,6 +10,10 @@
 namespace sinew::assimp_detail::precheck {
 
 std::optional<Error> check_fbx_models(const FbxLinks& links, const std::string& path, const ImportLimits& limits) {
+  if (links.models.size() > limits.max_nodes) {
+    return Error{path + ": " + std::to_string(links.models.size()) + " Model objects, more than " + std::to_string(limits.max_nodes) +
+                 " (limit max_nodes)"};
+  }
   const std::unordered_set<std::uint64_t> models(links.models.begin(), links.models.end());
   // Parent -> model children (the links Assimp follows), the scene root being object 0.
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> children;

@@ -374,6 +374,10 @@ TEST(AssimpHostileFbx, ModelCyclesAndExponentialExpansionAreRefused) {
   const std::string got = import_error(f);
   const std::string tail = ": the Model connections expand to more than 1000000 scene nodes (limit max_nodes)";
   EXPECT_TRUE(got.starts_with(f.string() + ": line ") && got.ends_with(tail)) << got;
+  ImportOptions few;
+  few.limits.max_nodes = 2;
+  f = write_file("models.fbx", fbx_models(3, {{1, 0}}));
+  EXPECT_EQ(import_error(f, few), f.string() + ": 3 Model objects, more than 2 (limit max_nodes)");
   ImportOptions all_nodes;  // no mesh or animation: keep the plain nodes as joints
   all_nodes.all_nodes = true;
   auto ok = import_with_assimp(write_file("tree.fbx", fbx_models(3, {{1, 0}, {2, 1}, {3, 1}})), all_nodes);
