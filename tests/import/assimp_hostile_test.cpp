@@ -9,6 +9,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -17,6 +18,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -550,6 +553,35 @@ TEST(AssimpSandbox, TimeLimitKillsTheChild) {
   EXPECT_EQ(e->message, "f.bvh: Assimp took longer than 0.2 s reading it (the time limit); the file is malformed or uses something Assimp 5.2.5 cannot read");
   EXPECT_GE(elapsed_s, 0.2);
   EXPECT_LT(elapsed_s, 2.0);
+  EXPECT_TRUE(no_children_left());
+}
+
+TEST(AssimpSandbox, ForksWhileOtherThreadsAllocate) {
+  // Another thread allocating and locking all the time: the child (only the forking thread)
+  // must still allocate freely; glibc resets malloc's locks in the child.
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::thread busy([&] {
+    std::vector<std::unique_ptr<char[]>> blocks;
+    while (!stop) {
+      std::lock_guard<std::mutex> lock(mutex);
+      blocks.emplace_back(new char[1000]);
+      if (blocks.size() > 1000) blocks.clear();
+    }
+  });
+  SandboxLimits limits;
+  limits.time_limit_s = 10.0;
+  int ok = 0;
+  for (int i = 0; i < 50; ++i) {
+    auto e = run_in_child("f.fbx", limits, []() -> std::optional<std::string> {
+      std::vector<std::string> strings(10'000, std::string(100, 'x'));
+      return strings.size() == 10'000 ? std::nullopt : std::optional<std::string>("f.fbx: lost strings");
+    });
+    ok += e.has_value() ? 0 : 1;
+  }
+  stop = true;
+  busy.join();
+  EXPECT_EQ(ok, 50);
   EXPECT_TRUE(no_children_left());
 }
 
