@@ -15,6 +15,7 @@ add_library(sinew_import STATIC
   assimp_precheck_fbx.cpp
   assimp_precheck_fbx_models.cpp
   assimp_sandbox.cpp
+  assimp_scene_check.cpp
   image_decode.cpp)
 add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC ${PROJECT_SOURCE_DIR}/include)
