@@ -1,7 +1,9 @@
 // The child-process sandbox of the Assimp path.
 //
 // How it works: fork(); the child redirects its stdout to /dev/null (Assimp's loggers must not
-// mix into the caller's output; stderr is kept for sanitizer reports), lowers RLIMIT_AS to the
+// mix into the caller's output) and its stderr to a memfd of at most 1 MiB (the parent puts
+// Assimp's "ai_assert failure in FILE(LINE): EXPR" or glibc's heap-check line into the error
+// and copies anything else, such as sanitizer reports, to its own stderr), lowers RLIMIT_AS to the
 // address space mapped at the fork plus the memory limit and RLIMIT_CPU to the time limit plus
 // one second, asks the kernel to kill it if the parent dies (PR_SET_PDEATHSIG), runs the work,
 // writes one status byte and a message to a pipe and leaves with _exit (no atexit handlers, no
@@ -30,7 +32,9 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -58,6 +62,40 @@ constexpr char kOk = 'O';
 constexpr char kError = 'E';
 constexpr char kOutOfMemory = 'M';
 constexpr std::size_t kMaxMessage = 4096;
+constexpr rlim_t kMaxStderr = 1 << 20;
+
+// What the child wrote to stderr (captured in a memfd), at most its last 64 KiB.
+std::string read_captured(int fd) {
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0 || st.st_size <= 0) return {};
+  const auto size = static_cast<std::size_t>(st.st_size);
+  const std::size_t keep = std::min<std::size_t>(size, 64 * 1024);
+  std::string text(keep, '\0');
+  const ssize_t n = ::pread(fd, text.data(), keep, static_cast<off_t>(size - keep));
+  text.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+  return text;
+}
+
+// The line of the child's stderr that says why it aborted: Assimp's "ai_assert failure in ..."
+// or glibc's heap-check message ("free(): double free detected in tcache 2"). Empty if none.
+std::string abort_reason(const std::string& captured) {
+  std::string found;
+  std::size_t pos = 0;
+  while (pos < captured.size()) {
+    std::size_t end = captured.find('\n', pos);
+    if (end == std::string::npos) end = captured.size();
+    const std::string line = captured.substr(pos, end - pos);
+    pos = end + 1;
+    if (line.starts_with("ai_assert failure in ") || line.starts_with("free(): ") || line.starts_with("malloc(): ") ||
+        line.starts_with("realloc(): ") || line.starts_with("double free or corruption")) {
+      found = line.substr(0, 200);
+    }
+  }
+  for (char& c : found) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  }
+  return found;
+}
 
 // Bytes of address space mapped now (first field of /proc/self/statm, in pages); 0 if unknown.
 std::uint64_t mapped_bytes() {
@@ -80,11 +118,18 @@ void write_all(int fd, const char* data, std::size_t size) {
   }
 }
 
-[[noreturn]] void child_main(int out, std::uint64_t as_limit, double time_limit_s, const SandboxWork& work,
+[[noreturn]] void child_main(int out, int err, std::uint64_t as_limit, double time_limit_s, const SandboxWork& work,
                              const std::string& path) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   const int devnull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   if (devnull >= 0) ::dup2(devnull, STDOUT_FILENO);
+  if (err >= 0) {
+    ::dup2(err, STDERR_FILENO);
+    // At most kMaxStderr bytes; past that writes fail (EFBIG) instead of raising SIGXFSZ.
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit r{kMaxStderr, kMaxStderr};
+    ::setrlimit(RLIMIT_FSIZE, &r);
+  }
   if (as_limit > 0) {
     const rlimit r{as_limit, as_limit};
     ::setrlimit(RLIMIT_AS, &r);
@@ -165,16 +210,20 @@ std::optional<Error> run_in_child(const std::string& path, const SandboxLimits& 
   if (::pipe2(fds, O_CLOEXEC) != 0) {
     return Error{path + ": cannot start the Assimp child process (pipe: " + std::strerror(errno) + ")"};
   }
+  // The child's stderr goes to a memory file: the parent names an abort's reason in its message
+  // and passes anything else (sanitizer reports) on to its own stderr.
+  const int err_fd = ::memfd_create("sinew-assimp-stderr", MFD_CLOEXEC);
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int err = errno;
     ::close(fds[0]);
     ::close(fds[1]);
+    if (err_fd >= 0) ::close(err_fd);
     return Error{path + ": cannot start the Assimp child process (fork: " + std::strerror(err) + ")"};
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child_main(fds[1], as_limit, limits.time_limit_s, work, path);
+    child_main(fds[1], err_fd, as_limit, limits.time_limit_s, work, path);
   }
   ::close(fds[1]);
   const int in = fds[0];
@@ -235,6 +284,12 @@ std::optional<Error> run_in_child(const std::string& path, const SandboxLimits& 
   }
   drain();
   ::close(in);
+  const std::string captured = read_captured(err_fd);
+  if (err_fd >= 0) ::close(err_fd);
+  const std::string reason = abort_reason(captured);
+  if (!captured.empty() && (reason.empty() || captured.size() > reason.size() + 1)) {
+    write_all(STDERR_FILENO, captured.data(), captured.size());
+  }
 
   if (!timed_out && !reply.empty()) {
     if (reply[0] == kOk) return std::nullopt;
@@ -252,7 +307,7 @@ std::optional<Error> run_in_child(const std::string& path, const SandboxLimits& 
     if (sig == SIGKILL) {
       return Error{path + ": Assimp's child process was killed (SIGKILL) reading it, perhaps by the system running out of memory"};
     }
-    return Error{path + ": Assimp crashed reading it (" + signal_name(sig) + ")" + hint};
+    return Error{path + ": Assimp crashed reading it (" + signal_name(sig) + (reason.empty() ? "" : ": " + reason) + ")" + hint};
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return Error{path + ": Assimp crashed reading it (its child process exited with status " + std::to_string(code) +

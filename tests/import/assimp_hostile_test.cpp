@@ -65,10 +65,11 @@ bool asan_build() { return !assimp_detail::sandbox_limits_memory(); }
 
 // What the sandbox says when the child died of `signal`. Under ASan a SIGSEGV (and a double
 // free) is reported by its handler, which exits with 1; SIGABRT stays a signal.
-std::string crash_text(const std::string& signal) {
+// `reason` is the abort's line from the child's stderr (Assimp's ai_assert, glibc's heap check).
+std::string crash_text(const std::string& signal, const std::string& reason = "") {
   const std::string hint = "; the file is malformed or uses something Assimp 5.2.5 cannot read";
   if (asan_build() && signal == "SIGSEGV") return "Assimp crashed reading it (its child process exited with status 1 and no result)" + hint;
-  return "Assimp crashed reading it (" + signal + ")" + hint;
+  return "Assimp crashed reading it (" + signal + (reason.empty() ? "" : ": " + reason) + ")" + hint;
 }
 
 // ---- BVH ---------------------------------------------------------------------------------------
@@ -200,7 +201,8 @@ TEST(AssimpHostileCollada, HugeStrideIsRefusedAndReallyAbortsAssimp) {
     return std::nullopt;
   });
   ASSERT_TRUE(failed.has_value());
-  EXPECT_EQ(failed->message, file.string() + ": " + crash_text("SIGABRT"));
+  EXPECT_EQ(failed->message,
+            file.string() + ": " + crash_text("SIGABRT", "ai_assert failure in ./code/AssetLib/Collada/ColladaLoader.cpp(1743): pos < pData.mValues.size()"));
 }
 
 TEST(AssimpHostileCollada, DeclaredCountsMustBeBackedByValues) {
@@ -332,7 +334,7 @@ TEST(AssimpHostileFbx, CorruptEmbeddedTextureIsRefusedAndReallyCrashesAssimp) {
   ASSERT_TRUE(failed.has_value());
   // The double free ends in SIGSEGV or glibc's SIGABRT depending on the heap's state.
   EXPECT_TRUE(failed->message == bad.string() + ": " + crash_text("SIGSEGV") ||
-              failed->message == bad.string() + ": " + crash_text("SIGABRT"))
+              failed->message == bad.string() + ": " + crash_text("SIGABRT", "free(): double free detected in tcache 2"))
       << failed->message;
 }
 
@@ -535,6 +537,12 @@ TEST(AssimpSandbox, ChildKilledBySignalIsAnError) {
   });
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->message, "f.dae: " + crash_text("SIGSEGV"));
+  e = run_in_child("f.dae", {}, []() -> std::optional<std::string> {
+    std::fputs("ai_assert failure in x.cpp(1): y\n", stderr);  // as Assimp's assert handler writes it
+    std::abort();
+  });
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->message, "f.dae: " + crash_text("SIGABRT", "ai_assert failure in x.cpp(1): y"));
   e = run_in_child("f.dae", {}, []() -> std::optional<std::string> { std::abort(); });
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->message, "f.dae: Assimp crashed reading it (SIGABRT); the file is malformed or uses something Assimp 5.2.5 cannot read");
