@@ -302,8 +302,11 @@ std::optional<Error> run_in_child(const std::string& path, const SandboxLimits& 
   if (timed_out || (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)) {
     return Error{path + ": Assimp took longer than " + limit_s + " s reading it (the time limit)" + hint};
   }
+  const std::string memory = path + ": Assimp ran out of the " + format_bytes(limits.memory_limit_bytes) + " memory limit reading it";
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
+    // std::terminate on a bad_alloc thrown where Assimp cannot pass it on: the memory limit.
+    if (sig == SIGABRT && captured.find("std::bad_alloc") != std::string::npos) return Error{memory};
     if (sig == SIGKILL) {
       return Error{path + ": Assimp's child process was killed (SIGKILL) reading it, perhaps by the system running out of memory"};
     }

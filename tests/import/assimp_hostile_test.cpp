@@ -612,6 +612,17 @@ TEST(AssimpSandbox, MemoryLimitStopsRunawayAllocation) {
   });
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->message, "f.obj: Assimp ran out of the 64 MiB memory limit reading it");
+  // A bad_alloc that ends in std::terminate (thrown through a noexcept frame) is the limit too.
+  e = run_in_child("f.obj", limits, []() -> std::optional<std::string> {
+    auto grow = []() noexcept {
+      std::vector<std::vector<char>> blocks;
+      for (int i = 0; i < 64; ++i) blocks.emplace_back(std::size_t{16} << 20, 'x');
+      return blocks.size();
+    };
+    return "f.obj: allocated " + std::to_string(grow()) + " blocks";
+  });
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->message, "f.obj: Assimp ran out of the 64 MiB memory limit reading it");
 }
 
 }  // namespace
