@@ -9,7 +9,8 @@
 // - ReadAccessor keeps count / offset / stride unchecked; ColladaLoader::ReadFloat then asserts
 //   `stride * index + offset + component < values` (an abort: Debian builds keep ai_assert) and
 //   ExtractDataObjectFromChannel reads there without a check. So offset + stride x (count - 1) +
-//   max(stride, params) must not exceed the values of the array the accessor names.
+//   max(stride, params) must not exceed the values of the array the accessor names, as Assimp
+//   counts them: the array's `count` attribute (0 when it is missing).
 // - ReadPrimitives reserves (largest <input> offset + 1) x (3 x count for <triangles>, 2 x count
 //   for <lines>, the sum of <vcount> for <polylist>) indices before reading <p>; <polylist>
 //   reserves `count` vcount entries: both must be backed by the indices present.
@@ -312,7 +313,8 @@ std::optional<Error> Scanner::end_element() {
       return Error{at(array_line_) + "<" + std::string(el.name) + " id=\"" + array_id_ + "\"> declares count=\"" +
                    std::to_string(array_count_) + "\" but holds " + std::to_string(array_values_) + " values"};
     }
-    arrays_[array_id_] = {array_values_};
+    // Assimp keeps exactly `count` values (none when the attribute is missing or unreadable).
+    arrays_[array_id_] = {array_count_};
     array_depth_ = 0;
   }
   if (!node_levels_.empty() && node_levels_.back() == depth) node_levels_.pop_back();

@@ -214,6 +214,13 @@ TEST(AssimpHostileCollada, DeclaredCountsMustBeBackedByValues) {
   EXPECT_EQ(import_error(f), f.string() + ": line 8: <input> offset=\"4294967296\" does not fit 32 bits");
   f = write_file("tricount.dae", mesh_dae("0", "1000000000"));
   EXPECT_EQ(import_error(f), f.string() + ": line 8: <triangles count=\"1000000000\"> needs 3000000000 indices (3000000000 x 1 inputs), but its <p> holds 3");
+  // Without a readable count Assimp keeps no values and then reads vertex 0 from an empty array.
+  std::string no_count = mesh_dae("0", "1");
+  const std::string attr = "<float_array id=\"p-array\" count";
+  no_count.replace(no_count.find(attr), attr.size(), "<float_array id=\"p-array\" cou?t");
+  f = write_file("nocount.dae", no_count);
+  EXPECT_EQ(import_error(f), f.string() + ": line 6: <accessor source=\"#p-array\" count=\"3\" stride=\"3\" offset=\"0\"> reaches value 9"
+                                          " of an array holding 0");
   f = write_file("arraycount.dae", mesh_dae("0", "1", "4000000000"));
   EXPECT_EQ(import_error(f), f.string() + ": line 5: <float_array id=\"p-array\"> declares count=\"4000000000\" but holds 9 values");
 }
