@@ -23,9 +23,10 @@
 // stderr, the child then exits with status 1 and the import fails as a crash).
 //
 // Overhead: the file is imported twice (child, then parent), plus the fork. Measured importing
-// assets/PabLocomotion/locomotions.fbx on the 2-core development machine under load
-// (RelWithDebInfo, `assimp_hostile_test --gtest_filter=*NormalFbx*`, 5 runs): best 0.193 s with
-// the child against 0.083 s without, median 0.258 s against 0.087 s.
+// assets/PabLocomotion/locomotions.fbx on the shared 2-core development machine (RelWithDebInfo,
+// `assimp_hostile_test --gtest_filter=*NormalFbx*` prints both): at load average 3.4, best of 7
+// 0.129 s with the child against 0.049 s without (median 0.180 s / 0.058 s); at load 7, best of
+// 5 0.193 s against 0.083 s.
 #include "assimp_sandbox.hpp"
 
 #include <fcntl.h>
