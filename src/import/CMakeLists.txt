@@ -11,6 +11,12 @@ add_library(sinew_import STATIC
   gltf_document.cpp
   gltf_importer.cpp
   assimp_importer.cpp
+  assimp_precheck.cpp
+  assimp_precheck_collada.cpp
+  assimp_precheck_fbx.cpp
+  assimp_precheck_fbx_models.cpp
+  assimp_sandbox.cpp
+  assimp_scene_check.cpp
   image_decode.cpp)
 add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
