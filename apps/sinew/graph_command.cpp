@@ -22,6 +22,7 @@
 #endif
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance.hpp"
+#include "sinew/graph/limits.hpp"
 #include "sinew/graph/script.hpp"
 #include "sinew/graph/trace.hpp"
 #include "sinew/runtime/pose_ops.hpp"
@@ -110,8 +111,6 @@ class PoseSampler {
     while (next_ < order_.size() && time(next_) <= t_s + kFrameTimeTolerance_s) add(order_[next_++], instance);
   }
 
-  double last_time_s() const { return order_.empty() ? 0.0 : time(order_.size() - 1); }
-
   nlohmann::json document(const std::string& graph_file, double duration_s) const {
     nlohmann::json doc;
     doc["joints"] = joints_json(asset_, reported_);
@@ -164,18 +163,33 @@ int run_graph(const GraphRunArgs& args) {
                           "(configure with -DSINEW_BUILD_RENDER=ON)");
   }
 #endif
-  if (!(args.fps > 0.0) || !std::isfinite(args.fps)) return fail(kCommand, "--fps must be a number > 0");
-  if (!(args.duration_s >= 0.0) || !std::isfinite(args.duration_s)) {
-    return fail(kCommand, "--duration must be a number of seconds >= 0");
+  // Bounded so that no command line makes an unbounded loop or allocation (limits.hpp).
+  const std::string max_duration = std::to_string(static_cast<long>(graph::kMaxRunDuration_s));
+  if (!(args.fps > 0.0 && args.fps <= graph::kMaxRunFps)) {
+    return fail(kCommand, "--fps must be a number > 0 and <= " + std::to_string(static_cast<long>(graph::kMaxRunFps)));
+  }
+  if (!(args.duration_s >= 0.0 && args.duration_s <= graph::kMaxRunDuration_s)) {
+    return fail(kCommand, "--duration must be a number of seconds >= 0 and <= " + max_duration);
   }
   std::vector<double> pose_times;
   if (!args.pose_times.empty()) {
     auto parsed = parse_time_list(args.pose_times);
     if (!parsed) return fail(kCommand, parsed.error().message);
     pose_times = std::move(parsed).value();
-    for (const double t : pose_times) {
-      if (t < 0.0) return fail(kCommand, "--pose-times must be >= 0");
+    if (pose_times.size() > graph::kMaxPoseTimes) {
+      return fail(kCommand, "--pose-times takes at most " + std::to_string(graph::kMaxPoseTimes) + " times");
     }
+    for (const double t : pose_times) {
+      if (!(t >= 0.0)) return fail(kCommand, "--pose-times must be >= 0");
+      if (!(t <= graph::kMaxRunDuration_s)) return fail(kCommand, "--pose-times must be <= " + max_duration);
+    }
+  }
+  const double run_s = std::max(args.duration_s, pose_times.empty() ? 0.0 : *std::max_element(pose_times.begin(), pose_times.end()));
+  const double frames = std::floor(run_s * args.fps + kFrameTimeTolerance_s) + 1.0;
+  if (frames > static_cast<double>(graph::kMaxRunFrames)) {
+    return fail(kCommand, "the run would take " + std::to_string(static_cast<long long>(frames)) +
+                              " frames, more than " + std::to_string(graph::kMaxRunFrames) +
+                              " (--duration or the last --pose-times, times --fps, plus 1)");
   }
 
   auto loaded = load_bound_graph(args.graph);
@@ -207,7 +221,6 @@ int run_graph(const GraphRunArgs& args) {
 
   graph::Instance instance(shared_binding);
   PoseSampler poses(asset, shared_binding, pose_times);
-  const double run_s = std::max(args.duration_s, poses.last_time_s());
   const auto last_frame = static_cast<long>(std::floor(run_s * args.fps + kFrameTimeTolerance_s));
   std::size_t next_event = 0;
   std::string last_state;
@@ -220,16 +233,17 @@ int run_graph(const GraphRunArgs& args) {
     next_event = graph::apply_script(script, next_event, t, instance);
     instance.update(dt_s);
     poses.at_frame(t, instance);
-    const nlohmann::ordered_json line = graph::trace_json(t, instance);
-    if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) std::cout << line.dump() << "\n";
+    if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) {
+      std::cout << graph::trace_json(t, instance).dump() << "\n";
+    }
 #ifdef SINEW_HAVE_RENDER
     if (renderer && t <= args.duration_s + kFrameTimeTolerance_s) {
       instance.evaluate(render_local);
       if (auto error = renderer->frame(render_local)) return fail(kCommand, args.render + ": " + error->message);
     }
 #endif
-    if (line["state"] != last_state) {
-      last_state = line["state"].get<std::string>();
+    if (std::string state = graph::state_path(instance); state != last_state) {
+      last_state = std::move(state);
       states.push_back({{"t", t}, {"state", last_state}});
     }
     t_before = t;

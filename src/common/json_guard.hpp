@@ -18,6 +18,15 @@ namespace sinew::json_guard {
 // nest well under 20; the limit only has to keep recursive walkers far from the stack's end.
 inline constexpr std::size_t kDefaultMaxDepth = 128;
 
+// nlohmann's what() reads "[json.exception.type_error.302] type must be number, but is string";
+// this keeps what follows the bracketed id.
+inline std::string without_id(std::string text) {
+  if (const auto close = text.find("] "); text.rfind("[json.exception.", 0) == 0 && close != std::string::npos) {
+    return text.substr(close + 2);
+  }
+  return text;
+}
+
 namespace detail {
 
 class DepthSax final : public nlohmann::json_sax<nlohmann::json> {
@@ -38,13 +47,8 @@ class DepthSax final : public nlohmann::json_sax<nlohmann::json> {
   bool start_array(std::size_t) override { return enter(); }
   bool end_array() override { return leave(); }
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
-    // nlohmann's what() reads "[json.exception.parse_error.101] parse error at line 1, column 5: ...";
-    // keep what follows the bracketed id.
-    std::string text = e.what();
-    if (const auto close = text.find("] "); text.rfind("[json.exception.", 0) == 0 && close != std::string::npos) {
-      text = text.substr(close + 2);
-    }
-    problem = "invalid JSON at byte " + std::to_string(position) + ": " + text;
+    // "[json.exception.parse_error.101] parse error at line 1, column 5: ..." -> "parse error at ...".
+    problem = "invalid JSON at byte " + std::to_string(position) + ": " + without_id(e.what());
     return false;
   }
 

@@ -2,8 +2,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <utility>
 
+#include "number_text.hpp"
 #include "sinew/graph/definition.hpp"
 
 namespace sinew::graph {
@@ -30,39 +33,47 @@ const char* motion_key(MotionDesc::Kind kind) {
   return "clip";
 }
 
-template <typename T>
-std::optional<std::uint32_t> find_named(const std::vector<T>& items, std::string_view name) {
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (items[i].name == name) return static_cast<std::uint32_t>(i);
+// Name -> index of the first item of that name, over names that outlive it (the GraphDesc's).
+// Lookups are O(1), so duplicate checks and references stay linear in the graph's size.
+class NameIndex {
+ public:
+  template <typename T>
+  explicit NameIndex(const std::vector<T>& items) {
+    index_.reserve(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) index_.emplace(items[i].name, static_cast<std::uint32_t>(i));
   }
-  return std::nullopt;
-}
+  std::optional<std::uint32_t> find(std::string_view name) const {
+    const auto it = index_.find(name);
+    if (it == index_.end()) return std::nullopt;
+    return it->second;
+  }
+
+ private:
+  std::unordered_map<std::string_view, std::uint32_t> index_;
+};
 
 // A machine's transitions with state names resolved and conditions parsed, shared by every
 // copy the expansion makes of it.
 struct PreparedMachine {
   std::vector<TransitionNode> transitions;
   std::vector<std::vector<std::uint32_t>> candidates;  // per state, into `transitions`
+  std::uint32_t initial = 0;                           // state index
+  std::size_t candidate_count = 0;                     // sum of candidates[s].size()
 };
 
 }  // namespace
 
-std::optional<ParamIndex> Definition::find_parameter(std::string_view name) const {
-  for (std::size_t i = 0; i < parameters_.size(); ++i) {
-    if (parameters_[i].name == name) return static_cast<ParamIndex>(i);
-  }
-  return std::nullopt;
-}
-
 class Compiler {
  public:
-  explicit Compiler(const GraphDesc& desc) : desc_(desc) {}
+  explicit Compiler(const GraphDesc& desc) : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines) {}
 
   Definition run(std::string source) {
     def_.source_ = std::move(source);
     def_.asset_ = desc_.asset;
-    check_parameters();
+    check_counts();
     def_.parameters_ = desc_.parameters;
+    def_.parameter_names_ = ParamNames(def_.parameters_);
+    check_parameters();
     for (std::size_t b = 0; b < desc_.blends.size(); ++b) check_blend(b);
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) prepared_.push_back(prepare_machine(m));
     // Cycles are errors even in blends and machines the root does not use.
@@ -77,20 +88,45 @@ class Compiler {
   }
 
  private:
+  // The declared counts (limits.hpp), before any work proportional to them.
+  void check_counts() {
+    const auto too_many = [](std::size_t limit, const char* what) {
+      return "the graph declares more than " + std::to_string(limit) + " " + what;
+    };
+    if (desc_.parameters.size() > kMaxParameters) fail("/parameters", too_many(kMaxParameters, "parameters"));
+    if (desc_.blends.size() > kMaxBlends) fail("/blends", too_many(kMaxBlends, "blends"));
+    if (desc_.machines.size() > kMaxMachines) fail("/machines", too_many(kMaxMachines, "machines"));
+    std::size_t states = 0;
+    std::size_t transitions = 0;
+    for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
+      const MachineDesc& machine = desc_.machines[m];
+      const std::string path = "/machines/" + std::to_string(m);
+      states += machine.states.size();
+      if (states > kMaxStates) fail(path + "/states", too_many(kMaxStates, "states (all machines together)"));
+      for (std::size_t t = 0; t < machine.transitions.size(); ++t) {
+        transitions += std::max<std::size_t>(machine.transitions[t].from.size(), 1);
+        if (transitions > kMaxTransitions) {
+          fail(path + "/transitions/" + std::to_string(t),
+               too_many(kMaxTransitions, "transitions (all machines together, one per 'from' state)"));
+        }
+      }
+    }
+  }
+
   void check_parameters() {
     const auto& params = desc_.parameters;
-    if (params.size() > 0xFFFF) fail("/parameters", "too many parameters");
     for (std::size_t i = 0; i < params.size(); ++i) {
       const std::string path = "/parameters/" + std::to_string(i);
       const ParamDesc& p = params[i];
       if (p.name.empty()) fail(path + "/name", "empty parameter name");
       if (is_fact_name(p.name)) fail(path + "/name", "parameter name " + quoted(p.name) + " is reserved");
-      if (find_named(params, p.name) != i) fail(path + "/name", "duplicate parameter " + quoted(p.name));
+      if (def_.parameter_names_.find(p.name) != i) fail(path + "/name", "duplicate parameter " + quoted(p.name));
       const double v = p.default_value;
       if (!std::isfinite(v)) fail(path + "/default", "default must be finite");
       if (p.type == ParamType::kInt && v != std::floor(v)) {
         fail(path + "/default", "type mismatch: int parameter " + quoted(p.name) + " needs a whole number");
       }
+      if (p.type == ParamType::kInt && !detail::is_int32(v)) fail(path + "/default", detail::not_int32(v));
       if ((p.type == ParamType::kBool || p.type == ParamType::kTrigger) && v != 0.0 && v != 1.0) {
         fail(path + "/default", "type mismatch: parameter " + quoted(p.name) + " needs true/false");
       }
@@ -108,10 +144,10 @@ class Compiler {
         }
         break;
       case MotionDesc::Kind::kBlend:
-        if (!find_named(desc_.blends, m.name)) fail(path, "unknown blend " + quoted(m.name));
+        if (!blend_names_.find(m.name)) fail(path, "unknown blend " + quoted(m.name));
         break;
       case MotionDesc::Kind::kMachine:
-        if (!find_named(desc_.machines, m.name)) fail(path, "unknown machine " + quoted(m.name));
+        if (!machine_names_.find(m.name)) fail(path, "unknown machine " + quoted(m.name));
         break;
     }
   }
@@ -120,8 +156,8 @@ class Compiler {
     const BlendDesc& blend = desc_.blends[b];
     const std::string path = "/blends/" + std::to_string(b);
     if (blend.name.empty()) fail(path + "/name", "empty blend name");
-    if (find_named(desc_.blends, blend.name) != b) fail(path + "/name", "duplicate blend " + quoted(blend.name));
-    const auto param = find_named(desc_.parameters, blend.parameter);
+    if (blend_names_.find(blend.name) != b) fail(path + "/name", "duplicate blend " + quoted(blend.name));
+    const auto param = def_.parameter_names_.find(blend.parameter);
     if (!param) fail(path + "/parameter", "unknown parameter " + quoted(blend.parameter));
     const ParamType type = desc_.parameters[*param].type;
     if (type != ParamType::kFloat && type != ParamType::kInt) {
@@ -139,51 +175,79 @@ class Compiler {
     const MachineDesc& machine = desc_.machines[m];
     const std::string path = "/machines/" + std::to_string(m);
     if (machine.name.empty()) fail(path + "/name", "empty machine name");
-    if (find_named(desc_.machines, machine.name) != m) {
+    if (machine_names_.find(machine.name) != m) {
       fail(path + "/name", "duplicate machine " + quoted(machine.name));
     }
     if (machine.states.empty()) fail(path + "/states", "a machine needs at least one state");
+    const NameIndex state_names(machine.states);
     for (std::size_t s = 0; s < machine.states.size(); ++s) {
       const StateDesc& state = machine.states[s];
       const std::string spath = path + "/states/" + std::to_string(s);
       if (state.name.empty() || state.name == kAnyState) {
         fail(spath + "/name", "invalid state name " + quoted(state.name));
       }
-      if (find_named(machine.states, state.name) != s) fail(spath + "/name", "duplicate state " + quoted(state.name));
+      if (state_names.find(state.name) != s) fail(spath + "/name", "duplicate state " + quoted(state.name));
       check_motion(state.motion, spath);
     }
-    std::uint32_t initial = 0;
+    PreparedMachine out;
     if (!machine.initial.empty()) {
-      const auto found = find_named(machine.states, machine.initial);
+      const auto found = state_names.find(machine.initial);
       if (!found) fail(path + "/initial", "unknown state " + quoted(machine.initial));
-      initial = *found;
+      out.initial = *found;
     }
 
-    PreparedMachine out;
     for (std::size_t t = 0; t < machine.transitions.size(); ++t) {
-      prepare_transition(machine, t, path + "/transitions/" + std::to_string(t), out);
+      prepare_transition(machine, state_names, t, path + "/transitions/" + std::to_string(t), out);
     }
-    // Check order per state: its own and the any-state transitions, by priority then file order.
-    out.candidates.resize(machine.states.size());
-    for (std::uint32_t s = 0; s < machine.states.size(); ++s) {
-      auto& list = out.candidates[s];
-      for (std::uint32_t t = 0; t < out.transitions.size(); ++t) {
-        const TransitionNode& tr = out.transitions[t];
-        if (tr.from == s) list.push_back(t);
-        if (tr.from == kAnyStateIndex && (tr.to != s || tr.allow_self)) list.push_back(t);
+    build_candidates(machine, path, out);
+    check_reachable(machine, path, out.initial, out);
+    return out;
+  }
+
+  // Check order per state: its own and the any-state transitions, by priority then file order.
+  // Linear in the candidates made (own transitions bucketed by state, then merged with the
+  // any-state list), which are counted against kMaxCandidates before any is stored.
+  void build_candidates(const MachineDesc& machine, const std::string& path, PreparedMachine& out) {
+    const std::size_t state_count = machine.states.size();
+    std::vector<std::vector<std::uint32_t>> own(state_count);
+    std::vector<std::uint32_t> any;
+    std::vector<std::size_t> any_excluded(state_count, 0);  // any-state transitions that skip s
+    for (std::uint32_t t = 0; t < out.transitions.size(); ++t) {
+      const TransitionNode& tr = out.transitions[t];
+      if (tr.from != kAnyStateIndex) {
+        own[tr.from].push_back(t);
+        continue;
       }
+      any.push_back(t);
+      if (!tr.allow_self) ++any_excluded[tr.to];
+    }
+    for (std::size_t s = 0; s < state_count; ++s) out.candidate_count += own[s].size() + any.size() - any_excluded[s];
+    declared_candidates_ += out.candidate_count;
+    if (declared_candidates_ > kMaxCandidates) {
+      fail(path + "/transitions", "the graph's states check more than " + std::to_string(kMaxCandidates) +
+                                      " transitions in all (an any-state transition counts once per state)");
+    }
+    out.candidates.resize(state_count);
+    for (std::uint32_t s = 0; s < state_count; ++s) {
+      auto& list = out.candidates[s];
+      list.reserve(own[s].size() + any.size() - any_excluded[s]);
+      std::size_t o = 0;
+      for (const std::uint32_t t : any) {
+        for (; o < own[s].size() && own[s][o] < t; ++o) list.push_back(own[s][o]);
+        const TransitionNode& tr = out.transitions[t];
+        if (tr.to != s || tr.allow_self) list.push_back(t);
+      }
+      list.insert(list.end(), own[s].begin() + static_cast<std::ptrdiff_t>(o), own[s].end());
       std::stable_sort(list.begin(), list.end(), [&](std::uint32_t a, std::uint32_t b) {
         return out.transitions[a].priority < out.transitions[b].priority;
       });
     }
-    check_reachable(machine, path, initial, out);
-    return out;
   }
 
-  void prepare_transition(const MachineDesc& machine, std::size_t t, const std::string& path,
-                          PreparedMachine& out) {
+  void prepare_transition(const MachineDesc& machine, const NameIndex& state_names, std::size_t t,
+                          const std::string& path, PreparedMachine& out) {
     const TransitionDesc& desc = machine.transitions[t];
-    const auto to = find_named(machine.states, desc.to);
+    const auto to = state_names.find(desc.to);
     if (!to) fail(path + "/to", "unknown state " + quoted(desc.to));
     if (!std::isfinite(desc.duration_s) || desc.duration_s < 0.0) {
       fail(path + "/duration", "duration must be a number >= 0 (seconds)");
@@ -191,13 +255,13 @@ class Compiler {
     if (desc.exit_time && (!std::isfinite(*desc.exit_time) || *desc.exit_time < 0.0 || *desc.exit_time > 1.0)) {
       fail(path + "/exit_time", "exit time must be a normalized time in [0, 1]");
     }
-    Result<Expression> condition = parse_expression(desc.condition, desc_.parameters);
+    Result<Expression> condition = parse_expression(desc.condition, desc_.parameters, def_.parameter_names_);
     if (!condition) fail(path + "/when", condition.error().message);
     if (desc.from.empty()) fail(path + "/from", "no source state");
     for (std::size_t f = 0; f < desc.from.size(); ++f) {
       std::uint32_t from = kAnyStateIndex;
       if (desc.from[f] != kAnyState) {
-        const auto found = find_named(machine.states, desc.from[f]);
+        const auto found = state_names.find(desc.from[f]);
         if (!found) {
           fail(desc.from.size() == 1 ? path + "/from" : path + "/from/" + std::to_string(f),
                "unknown state " + quoted(desc.from[f]));
@@ -252,7 +316,8 @@ class Compiler {
     return static_cast<NodeIndex>(def_.nodes_.size() - 1);
   }
 
-  // Guards against a blend or machine that (through its states or inputs) contains itself.
+  // Guards against a blend or machine that (through its states or inputs) contains itself, and
+  // bounds the nesting (so the walks here and the Instance's recursion stay shallow).
   void enter(const MotionDesc& m, const std::string& path) {
     for (const MotionDesc* open : open_) {
       if (open->kind != m.kind || open->name != m.name) continue;
@@ -261,29 +326,45 @@ class Compiler {
       fail(path, "sub-graph cycle: " + std::string(motion_key(m.kind)) + " " + quoted(m.name) +
                      " contains itself (" + chain + quoted(m.name) + ")");
     }
+    if (open_.size() >= kMaxNestingDepth) {
+      fail(path, "blends and machines nest deeper than " + std::to_string(kMaxNestingDepth) + " levels");
+    }
     open_.push_back(&m);
   }
 
-  // Walks the blends/machines reachable from `m` by name; each is walked once (`acyclic_`).
-  void check_acyclic(const MotionDesc& m, const std::string& base) {
-    if (m.kind == MotionDesc::Kind::kClip) return;
+  // Walks the blends/machines reachable from `m` by name, each once (`heights_`), and returns
+  // m's height: 0 for a clip, else 1 + the greatest height of its inputs' or states' motions.
+  // A reference nests too deep when the blends/machines open in this walk plus its height
+  // exceed kMaxNestingDepth; enter() catches the same for references not yet walked.
+  std::size_t check_acyclic(const MotionDesc& m, const std::string& base) {
+    if (m.kind == MotionDesc::Kind::kClip) return 0;
     const std::string key = std::string(motion_key(m.kind)) + ":" + m.name;
-    if (std::find(acyclic_.begin(), acyclic_.end(), key) != acyclic_.end()) return;
+    if (const auto known = heights_.find(key); known != heights_.end()) return known->second;
     enter(m, base + "/" + motion_key(m.kind));
+    std::size_t height = 0;
+    const auto inner = [&](const MotionDesc& child, const std::string& child_base) {
+      const std::size_t h = check_acyclic(child, child_base);
+      if (open_.size() + h > kMaxNestingDepth) {
+        fail(child_base + "/" + motion_key(child.kind),
+             "blends and machines nest deeper than " + std::to_string(kMaxNestingDepth) + " levels");
+      }
+      height = std::max(height, h);
+    };
     if (m.kind == MotionDesc::Kind::kBlend) {
-      const std::uint32_t b = *find_named(desc_.blends, m.name);
+      const std::uint32_t b = *blend_names_.find(m.name);
       const std::string path = "/blends/" + std::to_string(b);
-      check_acyclic(desc_.blends[b].from, path + "/from");
-      check_acyclic(desc_.blends[b].to, path + "/to");
+      inner(desc_.blends[b].from, path + "/from");
+      inner(desc_.blends[b].to, path + "/to");
     } else {
-      const std::uint32_t mi = *find_named(desc_.machines, m.name);
+      const std::uint32_t mi = *machine_names_.find(m.name);
       const auto& states = desc_.machines[mi].states;
       for (std::size_t s = 0; s < states.size(); ++s) {
-        check_acyclic(states[s].motion, "/machines/" + std::to_string(mi) + "/states/" + std::to_string(s));
+        inner(states[s].motion, "/machines/" + std::to_string(mi) + "/states/" + std::to_string(s));
       }
     }
     open_.pop_back();
-    acyclic_.push_back(key);
+    heights_.emplace(key, height + 1);
+    return height + 1;
   }
 
   NodeIndex expand(const MotionDesc& m, const std::string& base) {
@@ -302,7 +383,7 @@ class Compiler {
 
   NodeIndex expand_blend(const MotionDesc& m, const std::string& path) {
     enter(m, path);
-    const std::uint32_t b = *find_named(desc_.blends, m.name);
+    const std::uint32_t b = *blend_names_.find(m.name);
     const BlendDesc& desc = desc_.blends[b];
     const auto blend_index = static_cast<std::uint32_t>(def_.blends_.size());
     def_.blends_.push_back({desc.name, *def_.find_parameter(desc.parameter), desc.min, desc.max, 0, 0});
@@ -318,15 +399,23 @@ class Compiler {
 
   NodeIndex expand_machine(const MotionDesc& m, const std::string& path) {
     enter(m, path);
-    const std::uint32_t mi = *find_named(desc_.machines, m.name);
+    const std::uint32_t mi = *machine_names_.find(m.name);
     const MachineDesc& desc = desc_.machines[mi];
     const PreparedMachine& prepared = prepared_[mi];
+    const auto over = [&](std::size_t have, std::size_t add, std::size_t limit, const char* what) {
+      if (have + add > limit) {
+        fail(path, "the graph expands to more than " + std::to_string(limit) + " " + what +
+                       " (each use of a machine copies its states and transitions)");
+      }
+    };
+    over(def_.transitions_.size(), prepared.transitions.size(), kMaxExpandedTransitions, "transitions");
+    over(def_.candidates_.size(), prepared.candidate_count, kMaxCandidates, "transition candidates");
     const auto machine_index = static_cast<std::uint32_t>(def_.machines_.size());
     MachineNode machine;
     machine.name = desc.name;
     machine.first_state = static_cast<std::uint32_t>(def_.states_.size());
     machine.state_count = static_cast<std::uint32_t>(desc.states.size());
-    machine.initial = desc.initial.empty() ? 0 : *find_named(desc.states, desc.initial);
+    machine.initial = prepared.initial;
     def_.machines_.push_back(machine);
     const NodeIndex node = add_node(NodeKind::kMachine, machine_index, path);
 
@@ -348,10 +437,14 @@ class Compiler {
   }
 
   const GraphDesc& desc_;
+  const NameIndex blend_names_;
+  const NameIndex machine_names_;
   Definition def_;
   std::vector<PreparedMachine> prepared_;
-  std::vector<const MotionDesc*> open_;  // blends/machines being walked, outermost first
-  std::vector<std::string> acyclic_;     // "blend:name" / "machine:name" known free of cycles
+  std::size_t declared_candidates_ = 0;          // over prepared_
+  std::vector<const MotionDesc*> open_;          // blends/machines being walked, outermost first
+  // "blend:name" / "machine:name" known free of cycles -> height (check_acyclic).
+  std::unordered_map<std::string, std::size_t> heights_;
 };
 
 Result<Definition> compile(const GraphDesc& desc, std::string source) {

@@ -23,7 +23,8 @@ struct Fail {
 
 class Parser {
  public:
-  Parser(std::string_view text, std::span<const ParamDesc> params) : text_(text), params_(params) {}
+  Parser(std::string_view text, std::span<const ParamDesc> params, const ParamNames& names)
+      : text_(text), params_(params), names_(names) {}
 
   // Parses the whole text; on failure returns false and leaves `failure()`.
   bool run(Expression& out) {
@@ -154,13 +155,13 @@ class Parser {
     return lhs;
   }
 
-  // Operators and parentheses may nest this deep (the parser recurses once per level).
-  static constexpr int kMaxNesting = 64;
-
   std::optional<Type> parse_unary() {
     skip_space();
     const std::size_t at = pos_;
-    if (++nesting_ > kMaxNesting) return fail_type(at, "nested deeper than " + std::to_string(kMaxNesting) + " levels");
+    // The parser recurses once per level of '(' / '!' / '-', so the level is capped.
+    if (++nesting_ > kMaxExpressionNesting) {
+      return fail_type(at, "nested deeper than " + std::to_string(kMaxExpressionNesting) + " levels");
+    }
     std::optional<Type> t = parse_unary_nested(at);
     --nesting_;
     return t;
@@ -234,18 +235,17 @@ class Parser {
     if (name == "state_time") return push_fact(Fact::kStateTime, Type::kNumber);
     if (name == "normalized_time") return push_fact(Fact::kNormalizedTime, Type::kNumber);
     if (name == "finished") return push_fact(Fact::kFinished, Type::kBool);
-    for (std::size_t i = 0; i < params_.size(); ++i) {
-      if (params_[i].name != name) continue;
-      const auto index = static_cast<std::uint16_t>(i);
-      emit(OpCode::kParam, 1, index);
-      const ParamType type = params_[i].type;
-      if (type == ParamType::kTrigger &&
-          std::find(out_->triggers.begin(), out_->triggers.end(), index) == out_->triggers.end()) {
-        out_->triggers.push_back(index);
-      }
-      return type == ParamType::kFloat || type == ParamType::kInt ? Type::kNumber : Type::kBool;
+    const std::optional<std::uint16_t> found = names_.find(name);
+    if (!found || *found >= params_.size()) return fail_type(at, "unknown parameter '" + std::string(name) + "'");
+    const std::uint16_t index = *found;
+    emit(OpCode::kParam, 1, index);
+    const ParamType type = params_[index].type;
+    // Linear in the triggers read so far; an expression is at most kMaxExpressionLength bytes.
+    if (type == ParamType::kTrigger &&
+        std::find(out_->triggers.begin(), out_->triggers.end(), index) == out_->triggers.end()) {
+      out_->triggers.push_back(index);
     }
-    return fail_type(at, "unknown parameter '" + std::string(name) + "'");
+    return type == ParamType::kFloat || type == ParamType::kInt ? Type::kNumber : Type::kBool;
   }
 
   std::optional<Type> push_fact(Fact fact, Type type) {
@@ -255,6 +255,7 @@ class Parser {
 
   std::string_view text_;
   std::span<const ParamDesc> params_;
+  const ParamNames& names_;
   std::size_t pos_ = 0;
   std::int32_t depth_ = 0;
   int nesting_ = 0;
@@ -270,13 +271,38 @@ bool is_fact_name(std::string_view name) {
          name == "true" || name == "false";
 }
 
-Result<Expression> parse_expression(std::string_view text, std::span<const ParamDesc> params) {
-  Expression expression;
-  Parser parser(text, params);
-  if (!parser.run(expression)) {
-    const Fail& f = parser.failure();
-    return Error{"column " + std::to_string(f.offset + 1) + ": " + f.message};
+ParamNames::ParamNames(std::span<const ParamDesc> params) {
+  index_.reserve(params.size());
+  for (std::size_t i = 0; i < params.size() && i <= 0xFFFF; ++i) {
+    index_.emplace(params[i].name, static_cast<std::uint16_t>(i));  // keeps the first of a name
   }
+}
+
+std::optional<std::uint16_t> ParamNames::find(std::string_view name) const {
+  const auto it = index_.find(name);
+  if (it == index_.end()) return std::nullopt;
+  return it->second;
+}
+
+Result<Expression> parse_expression(std::string_view text, std::span<const ParamDesc> params) {
+  return parse_expression(text, params, ParamNames(params));
+}
+
+Result<Expression> parse_expression(std::string_view text, std::span<const ParamDesc> params,
+                                    const ParamNames& names) {
+  // The parse is linear in the text and its recursion bounded by the nesting limit, so a long
+  // text is parsed first: an error before the length limit is the one reported.
+  Expression expression;
+  Parser parser(text, params, names);
+  const bool parsed = parser.run(expression);
+  if (!parsed && parser.failure().offset < kMaxExpressionLength) {
+    return Error{"column " + std::to_string(parser.failure().offset + 1) + ": " + parser.failure().message};
+  }
+  if (text.size() > kMaxExpressionLength) {
+    return Error{"column " + std::to_string(kMaxExpressionLength + 1) + ": expression longer than " +
+                 std::to_string(kMaxExpressionLength) + " bytes"};
+  }
+  if (!parsed) return Error{"column " + std::to_string(parser.failure().offset + 1) + ": " + parser.failure().message};
   if (expression.max_stack > kMaxExpressionStack) {
     return Error{"column 1: expression nests deeper than " + std::to_string(kMaxExpressionStack) +
                  " operands"};

@@ -93,7 +93,8 @@ void Instance::set_number(ParamIndex param, double value) {
   assert(std::isfinite(value));
   switch (type) {
     case ParamType::kFloat: params_[param] = value; break;
-    case ParamType::kInt: params_[param] = std::round(value); break;
+    // Rounded, and clamped to the int range so that tools may convert it (trace.cpp).
+    case ParamType::kInt: params_[param] = std::clamp(std::round(value), kMinInteger, kMaxIntegerExclusive - 1.0); break;
     case ParamType::kBool:
     case ParamType::kTrigger: params_[param] = value != 0.0 ? 1.0 : 0.0; break;
   }

@@ -7,6 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_guard.hpp"
+#include "number_text.hpp"
+#include "sinew/graph/limits.hpp"
 #include "sinew/graph/load.hpp"
 
 namespace sinew::graph {
@@ -23,6 +26,10 @@ struct ShapeError {
 [[noreturn]] void fail(const std::string& path, std::string message) {
   throw ShapeError{path.empty() ? "/" : path, std::move(message)};
 }
+
+// The pointer of the value being read, for an nlohmann exception that would escape a reader
+// (none should: every access checks the type first; this is the net under them).
+thread_local std::string t_reading;
 
 const char* json_type(const json& j) {
   switch (j.type()) {
@@ -49,11 +56,12 @@ class Object {
     }
   }
 
-  std::string at(std::string_view key) const { return path_ + "/" + std::string(key); }
+  std::string at(std::string_view key) const { return path_ + "/" + detail::pointer_token(key); }
   const std::string& path() const { return path_; }
   bool has(const char* key) const { return j_.contains(key); }
   const json& get(const char* key) const {
     if (!has(key)) fail(path_, std::string("missing key '") + key + "'");
+    t_reading = at(key);
     return j_.at(key);
   }
 
@@ -77,11 +85,14 @@ class Object {
     if (!v.is_boolean()) fail(at(key), std::string("expected true or false, got ") + json_type(v));
     return v.get<bool>();
   }
+  // A whole number in [-2^31, 2^31), written as an integer or not (2, 2.0, 2e0).
   int integer_or(const char* key, int fallback) const {
     if (!has(key)) return fallback;
     const json& v = get(key);
-    if (!v.is_number_integer()) fail(at(key), std::string("expected an integer, got ") + json_type(v));
-    return v.get<int>();
+    if (!v.is_number()) fail(at(key), std::string("expected an integer, got ") + json_type(v));
+    const double d = v.get<double>();
+    if (!detail::is_int32(d)) fail(at(key), detail::not_int32(d));
+    return static_cast<int>(d);
   }
   const json& array_or_empty(const char* key) const {
     static const json kEmpty = json::array();
@@ -251,36 +262,19 @@ GraphDesc read_graph(const json& j) {
   return g;
 }
 
-// 1-based line and column of byte `offset` in `text`.
-std::string line_column(std::string_view text, std::size_t offset) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return std::to_string(line) + ":" + std::to_string(column);
-}
-
 }  // namespace
 
 Result<GraphDesc> parse_graph_json(std::string_view text, const std::string& source) {
-  json j;
+  // Depth, syntax and number range first, without recursion (json::parse recurses per level).
+  if (auto problem = json_guard::check(text, kMaxJsonDepth)) return Error{source + ": " + *problem};
+  t_reading = "/";
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann reports the byte after the offending one; point at the offending one.
-    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
-    return Error{source + ":" + line_column(text, at) + ": JSON syntax error: " + e.what()};
-  }
-  try {
-    return read_graph(j);
+    return read_graph(json::parse(text));
   } catch (const ShapeError& e) {
     return Error{source + ": " + e.path + ": " + e.message};
+  } catch (const json::exception& e) {
+    // type_error, out_of_range, invalid_iterator, other_error: named by the value being read.
+    return Error{source + ": " + t_reading + ": " + json_guard::without_id(e.what())};
   }
 }
 

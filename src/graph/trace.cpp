@@ -50,15 +50,21 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance) {
     line["status"] = status_name(MachineStatus::kNormal);
     line["transition"] = nullptr;
   }
+  // Appended by index to the object's entry list: ordered_json's operator[] would search the
+  // entries for the name first, O(parameters) per parameter. Names are unique (compile checks).
   nlohmann::ordered_json params = nlohmann::ordered_json::object();
+  auto& entries = static_cast<nlohmann::ordered_json::object_t::Container&>(
+      params.get_ref<nlohmann::ordered_json::object_t&>());
   const auto descs = def.parameters();
+  entries.reserve(descs.size());
   for (std::size_t i = 0; i < descs.size(); ++i) {
     const double v = instance.params()[i];
     switch (descs[i].type) {
-      case ParamType::kFloat: params[descs[i].name] = v; break;
-      case ParamType::kInt: params[descs[i].name] = static_cast<long long>(v); break;
+      case ParamType::kFloat: entries.emplace_back(descs[i].name, v); break;
+      // int values are whole numbers in [-2^31, 2^31) (Instance::set_number).
+      case ParamType::kInt: entries.emplace_back(descs[i].name, static_cast<long long>(v)); break;
       case ParamType::kBool:
-      case ParamType::kTrigger: params[descs[i].name] = v != 0.0; break;
+      case ParamType::kTrigger: entries.emplace_back(descs[i].name, v != 0.0); break;
     }
   }
   line["params"] = std::move(params);

@@ -259,4 +259,32 @@ TEST(GraphRun, ScriptErrorsAndRenderWithoutRenderer) {
   EXPECT_NE(run.err.find("--render"), std::string::npos) << run.err;
 }
 
+// --fps, --duration and --pose-times are bounded (docs/graph-format.md, "Limits"): a hostile
+// command line fails at once instead of looping or allocating for ever.
+TEST(GraphRun, RunLengthIsBounded) {
+  struct Case {
+    std::string options, message;
+  };
+  const std::vector<Case> cases = {
+      {"--fps 60 --duration 1e300", "sinew graph run: --duration must be a number of seconds >= 0 and <= 86400\n"},
+      {"--fps 1e300 --duration 1", "sinew graph run: --fps must be a number > 0 and <= 1000\n"},
+      {"--fps 0 --duration 1", "sinew graph run: --fps must be a number > 0 and <= 1000\n"},
+      {"--fps 60 --duration 1 --pose-times 0.5,1e300", "sinew graph run: --pose-times must be <= 86400\n"},
+      {"--fps 1000 --duration 86400",
+       "sinew graph run: the run would take 86400001 frames, more than 10000000 (--duration or the last "
+       "--pose-times, times --fps, plus 1)\n"},
+      {"--fps 200 --duration 1 --pose-times 50000",
+       "sinew graph run: the run would take 10000001 frames, more than 10000000 (--duration or the last "
+       "--pose-times, times --fps, plus 1)\n"},
+  };
+  for (const Case& c : cases) {
+    const CliRun run = run_sinew("graph run " + kGraph + " " + c.options);
+    EXPECT_EQ(run.exit_code, 1) << c.options;
+    EXPECT_EQ(run.err, c.message) << c.options;
+  }
+  // The largest run allowed starts (one frame: 0 s).
+  const CliRun one = run_sinew("graph run " + kGraph + " --fps 1000 --duration 0");
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+}
+
 }  // namespace

@@ -36,9 +36,11 @@ TEST(GraphLoad, ValidGraphLoadsAndBinds) {
   EXPECT_TRUE(Binding::bind(shared, rig.skeleton, rig.clips).ok());
 }
 
-TEST(GraphLoad, JsonSyntaxErrorGivesLineAndColumn) {
-  const std::string message = load_error("{\n  \"format\": \"sinew-graph\",\n  \"version\": 1,,\n}");
-  EXPECT_EQ(message.rfind("examples/x.json:3:16: JSON syntax error", 0), 0u) << message;
+TEST(GraphLoad, JsonSyntaxErrorGivesByteLineAndColumn) {
+  // The second ',' is byte 45 (1-based), line 3, column 16.
+  EXPECT_EQ(load_error("{\n  \"format\": \"sinew-graph\",\n  \"version\": 1,,\n}"),
+            "examples/x.json: invalid JSON at byte 45: parse error at line 3, column 16: syntax error while "
+            "parsing object key - unexpected ','; expected string literal");
 }
 
 TEST(GraphLoad, UnknownMachine) {

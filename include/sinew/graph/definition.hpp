@@ -12,6 +12,8 @@
 
 #include "sinew/graph/desc.hpp"
 #include "sinew/graph/expression.hpp"
+#include "sinew/graph/limits.hpp"
+#include "sinew/graph/param_names.hpp"
 #include "sinew/runtime/result.hpp"
 
 namespace sinew::graph {
@@ -19,7 +21,6 @@ namespace sinew::graph {
 using NodeIndex = std::uint32_t;
 using ParamIndex = std::uint16_t;
 inline constexpr std::uint32_t kAnyStateIndex = 0xFFFFFFFFu;
-inline constexpr std::size_t kMaxNodes = 4096;
 
 enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine };
 
@@ -82,7 +83,8 @@ class Definition {
   const std::string& asset() const { return asset_; }
 
   std::span<const ParamDesc> parameters() const { return parameters_; }
-  std::optional<ParamIndex> find_parameter(std::string_view name) const;
+  // O(1): a hash of the names, built by compile.
+  std::optional<ParamIndex> find_parameter(std::string_view name) const { return parameter_names_.find(name); }
 
   // Node 0 is the root.
   std::span<const Node> nodes() const { return nodes_; }
@@ -102,6 +104,7 @@ class Definition {
   std::string source_;
   std::string asset_;
   std::vector<ParamDesc> parameters_;
+  ParamNames parameter_names_;
   std::vector<Node> nodes_;
   std::vector<ClipNode> clips_;
   std::vector<BlendNode> blends_;

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "sinew/graph/desc.hpp"
+#include "sinew/graph/limits.hpp"
+#include "sinew/graph/param_names.hpp"
 #include "sinew/runtime/result.hpp"
 
 namespace sinew::graph {
@@ -50,7 +52,13 @@ inline constexpr std::uint32_t kMaxExpressionStack = 32;
 // Reserved names that parameters may not take.
 bool is_fact_name(std::string_view name);
 
-// Parses `text` against the declared parameters. Errors read "column C: ..." with C 1-based.
+// Parses `text` against the declared parameters (`names` indexes `params`). Errors read
+// "column C: ..." with C 1-based. Bounded: at most kMaxExpressionLength bytes, operators and
+// parentheses nested at most kMaxExpressionNesting deep (limits.hpp); the parser's recursion
+// depth is proportional to that nesting, never to the text's length.
+Result<Expression> parse_expression(std::string_view text, std::span<const ParamDesc> params,
+                                    const ParamNames& names);
+// The same, indexing `params` first (O(params) per call: for one-off parses and tests).
 Result<Expression> parse_expression(std::string_view text, std::span<const ParamDesc> params);
 
 // The facts of a state, as conditions see them.

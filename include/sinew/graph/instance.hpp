@@ -76,7 +76,8 @@ class Instance {
   const Definition& definition() const { return binding_->definition(); }
 
   // Parameters, by index (Definition::find_parameter). Values are stored as double: float/int
-  // as numbers (int rounded), bool/trigger as 0/1.
+  // as numbers (int rounded to the nearest integer and clamped to [-2^31, 2^31 - 1]),
+  // bool/trigger as 0/1. `value` must be finite.
   void set_number(ParamIndex param, double value);
   void set_bool(ParamIndex param, bool value);
   void fire(ParamIndex trigger) { set_bool(trigger, true); }

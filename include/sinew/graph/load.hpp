@@ -11,8 +11,10 @@
 
 namespace sinew::graph {
 
-// JSON text -> GraphDesc. Checks the shape (keys, JSON types, enum spellings); errors read
-// "<source>: <json pointer>: <what>", or "<source>:<line>:<column>: JSON syntax error ...".
+// JSON text -> GraphDesc. Checks the text first without recursion (syntax, numbers in range,
+// nesting at most kMaxJsonDepth), then the shape (keys, JSON types, enum spellings, integers);
+// errors read "<source>: <json pointer>: <what>", or "<source>: invalid JSON at byte N: ..." /
+// "<source>: JSON nests deeper than 128 levels" (docs/graph-format.md, "Limits").
 Result<GraphDesc> parse_graph_json(std::string_view text, const std::string& source);
 
 // parse_graph_json + compile.
