@@ -26,3 +26,8 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/examples/robot-nested.json)
   endif()
 endif()
+
+# One hour of graph time on the robot (needs the importer); counts allocations: its own binary.
+if(TARGET sinew::import)
+  sinew_add_test(graph_soak_tests SOURCES soak_test.cpp LIBS sinew::graph sinew::import)
+endif()
