@@ -2,28 +2,42 @@
 
 #include <charconv>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace sinew::graph {
+
+namespace {
+
+// "#N" with N < count -> N; otherwise -1.
+long clip_number(std::string_view name, std::size_t count) {
+  if (name.size() < 2 || name[0] != '#') return -1;
+  std::size_t index = 0;
+  const char* last = name.data() + name.size();
+  const auto [end, ec] = std::from_chars(name.data() + 1, last, index);
+  return ec == std::errc() && end == last && index < count ? static_cast<long>(index) : -1;
+}
+
+}  // namespace
 
 long find_clip_index(std::span<const Clip> clips, std::string_view name) {
   for (std::size_t i = 0; i < clips.size(); ++i) {
     if (clips[i].name() == name) return static_cast<long>(i);
   }
-  if (name.size() >= 2 && name[0] == '#') {
-    std::size_t index = 0;
-    const char* last = name.data() + name.size();
-    const auto [end, ec] = std::from_chars(name.data() + 1, last, index);
-    if (ec == std::errc() && end == last && index < clips.size()) return static_cast<long>(index);
-  }
-  return -1;
+  return clip_number(name, clips.size());
 }
 
 Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
                               std::span<const Clip> clips) {
+  // Asset clip names hashed once (first of a name wins, as in find_clip_index): binding is
+  // linear in clip nodes + asset clips.
+  std::unordered_map<std::string_view, long> by_name;
+  by_name.reserve(clips.size());
+  for (std::size_t i = 0; i < clips.size(); ++i) by_name.emplace(clips[i].name(), static_cast<long>(i));
   Binding b;
   for (const ClipNode& node : definition->clips()) {
-    const long index = find_clip_index(clips, node.clip);
+    const auto named = by_name.find(node.clip);
+    const long index = named != by_name.end() ? named->second : clip_number(node.clip, clips.size());
     if (index < 0) {
       std::string known;
       for (const Clip& c : clips) known += (known.empty() ? "'" : ", '") + c.name() + "'";
