@@ -103,6 +103,17 @@ TEST(GraphHostileExpression, HundredThousandUnaryOperatorsStopAtTheNestingLimit)
             kFile + ": /machines/0/transitions/0/when: column 65: nested deeper than 64 levels");
 }
 
+TEST(GraphHostileExpression, PendingOperandsAreBounded) {
+  // "jump && (jump && (... jump))": n levels of parentheses keep n + 1 operands pending.
+  const auto nested = [](std::size_t n) {
+    std::string text = repeat("jump && (", n) + "jump" + repeat(")", n);
+    return text;
+  };
+  EXPECT_TRUE(load_definition_from_string(graph(nested(kMaxExpressionStack - 1)), kFile).ok());
+  EXPECT_EQ(load_error(graph(nested(kMaxExpressionStack))),
+            kFile + ": /machines/0/transitions/0/when: column 1: expression nests deeper than 32 operands");
+}
+
 TEST(GraphHostileExpression, LongerThanTheLimitIsRefusedAfterEarlierErrors) {
   const std::string long_text = "speed > 1" + repeat(" ", kMaxExpressionLength - 9 + 1);
   EXPECT_EQ(load_error(graph(long_text)),
