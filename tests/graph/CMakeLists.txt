@@ -1,5 +1,6 @@
 sinew_add_test(graph_tests
   SOURCES player_test.cpp expression_test.cpp machine_test.cpp load_errors_test.cpp builder_bind_test.cpp trace_script_test.cpp
+          hostile_input_test.cpp
   LIBS sinew::graph)
 
 # Replaces global operator new to count allocations: its own binary.
@@ -24,4 +25,9 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/docs/graph.schema.json ${PROJECT_SOURCE_DIR}/examples/robot-locomotion.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-nested.json)
   endif()
+endif()
+
+# One hour of graph time on the robot (needs the importer); counts allocations: its own binary.
+if(TARGET sinew::import)
+  sinew_add_test(graph_soak_tests SOURCES soak_test.cpp LIBS sinew::graph sinew::import)
 endif()
