@@ -77,7 +77,7 @@ int check_graph(const std::string& graph_file) {
   doc["clips"] = std::move(clips);
   doc["nodes"] = def.nodes().size();
   doc["transitions"] = def.transitions().size();
-  std::cout << doc.dump() << "\n";
+  std::cout << dump_json(doc) << "\n";
   return 0;
 }
 
@@ -234,7 +234,7 @@ int run_graph(const GraphRunArgs& args) {
     instance.update(dt_s);
     poses.at_frame(t, instance);
     if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) {
-      std::cout << graph::trace_json(t, instance).dump() << "\n";
+      std::cout << dump_json(graph::trace_json(t, instance)) << "\n";
     }
 #ifdef SINEW_HAVE_RENDER
     if (renderer && t <= args.duration_s + kFrameTimeTolerance_s) {
@@ -255,13 +255,13 @@ int run_graph(const GraphRunArgs& args) {
   }
 #endif
   if (!pose_times.empty()) {
-    std::cout << poses.document(args.graph, args.duration_s).dump() << "\n";
+    std::cout << dump_json(poses.document(args.graph, args.duration_s)) << "\n";
   } else if (!args.trace) {
     nlohmann::ordered_json summary;
     summary["frames"] = last_frame + 1;
     summary["states"] = std::move(states);
     if (!args.render.empty()) summary["render"] = args.render;
-    std::cout << summary.dump() << "\n";
+    std::cout << dump_json(summary) << "\n";
   }
   return 0;
 }
