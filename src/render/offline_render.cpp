@@ -98,6 +98,8 @@ Result<OfflineRenderReport> render_offline(const ModelDesc& model, const Offline
       } else {
         pose.evaluate_rest();
       }
+      set_clip_morph_weights(render_model, model.meshes, spec.clip,
+                             spec.clip != nullptr ? clip_time_s(spec, frame, member) : 0.0f);
       renderer->draw_model(render_model, pose.model_from_joint(), placements[member], draw_options);
       if (draw_skeleton) add_skeleton(debug, *model.skeleton, pose.model_from_joint(), placements[member]);
     }

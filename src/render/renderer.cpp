@@ -449,6 +449,20 @@ void RenderModel::set_morph_weights(std::size_t mesh, std::span<const float> wei
   std::fill(out.begin() + static_cast<std::ptrdiff_t>(n), out.end(), 0.0f);
 }
 
+void set_clip_morph_weights(RenderModel& model, std::span<const Mesh> meshes, const Clip* clip, float time_s) {
+  std::vector<float> weights;
+  for (std::size_t m = 0; m < meshes.size() && m < model.meshes().size(); ++m) {
+    if (meshes[m].morph_targets.empty()) continue;
+    if (clip == nullptr) {
+      model.set_morph_weights(m, meshes[m].morph_weights);
+      continue;
+    }
+    weights.resize(meshes[m].morph_targets.size());
+    morph_weights_at(meshes[m], *clip, time_s, weights);
+    model.set_morph_weights(m, weights);
+  }
+}
+
 std::size_t RenderModel::draw_count() const {
   std::size_t count = 0;
   for (const MeshBuffers& mesh : meshes_) count += mesh.submeshes.size();

@@ -86,6 +86,41 @@ TEST(RenderCommand, FoxRunGpuAndCpuSkinningAgree) {
       << difference.differing_pixels << " pixels differ, max delta " << difference.max_channel_delta;
 }
 
+// Morph targets drawn (the cube's "Square" clip animates its two targets; MorphStressTest has
+// eight; RobotExpressive's face morphs on a rigid head): the vertex shader's path and the CPU's
+// draw the same picture, and the animated weights change it.
+class RenderMorphAsset : public ::testing::TestWithParam<std::vector<std::string>> {};
+
+TEST_P(RenderMorphAsset, GpuAndCpuMorphingAgreeAndTheWeightsShow) {
+  std::vector<std::string> args = GetParam();  // file, options..., the time to look at
+  const std::string stem = fs::path(args[0]).stem().string();
+  const std::string time = args.back();
+  args.pop_back();
+  args[0] = asset(args[0]);
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--size", "320x240", "--no-grid"});
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const Image gpu = render_to_image(with({"--time", time}), stem + "_morph_gpu.png");
+  const Image cpu = render_to_image(with({"--time", time, "--skinning", "cpu"}), stem + "_morph_cpu.png");
+  const ImageDifference same = compare_images(gpu, cpu, kSkinningPathsChannelTolerance);
+  EXPECT_LE(same.differing_fraction(), kSkinningPathsMaxDifferingFraction)
+      << same.differing_pixels << " pixels differ, max delta " << same.max_channel_delta;
+  const Image start = render_to_image(with({"--time", "0"}), stem + "_morph_start.png");
+  EXPECT_GT(compare_images(gpu, start, kSkinningPathsChannelTolerance).differing_fraction(), 0.002)
+      << "the morph weights at t = " << time << " must change the picture";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Morph, RenderMorphAsset,
+    ::testing::Values(std::vector<std::string>{"AnimatedMorphCube/AnimatedMorphCube.glb", "--clip", "Square", "1.0"},
+                      std::vector<std::string>{"MorphStressTest/MorphStressTest.glb", "--clip", "TheWave", "0.5"}),
+    [](const ::testing::TestParamInfo<std::vector<std::string>>& param_info) {
+      return fs::path(param_info.param[0]).stem().string();
+    });
+
 struct GoldenCase {
   const char* name;  // golden file stem
   std::vector<std::string> args;

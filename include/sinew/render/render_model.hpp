@@ -10,6 +10,7 @@
 #include <glm/vec4.hpp>
 
 #include "sinew/render/gl_object.hpp"
+#include "sinew/runtime/clip.hpp"
 #include "sinew/runtime/mesh.hpp"
 #include "sinew/runtime/skin.hpp"
 
@@ -76,5 +77,10 @@ class RenderModel {
   std::vector<std::span<const glm::mat4>> palette_views_;  // per skin, the palette a draw uses
   std::vector<std::string> warnings_;
 };
+
+// Sets every mesh's morph weights to what `clip` gives at `time_s` (morph_weights_at), or to the
+// meshes' defaults when `clip` is null. `model` was uploaded from `meshes`. For tools: allocates
+// scratch when the clip animates weights.
+void set_clip_morph_weights(RenderModel& model, std::span<const Mesh> meshes, const Clip* clip, float time_s);
 
 }  // namespace sinew::render

@@ -182,6 +182,7 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     } else {
       pose.evaluate_rest();
     }
+    set_clip_morph_weights(model, scene.model.meshes, clip, static_cast<float>(state.playback.time_s));
 
     target->bind();
     // Shift the projection so the view centres in the part of the window the panel leaves free.
