@@ -32,29 +32,25 @@ inline void compose(const glm::mat4& parent, const Transform& local, glm::mat4& 
   static_assert(offsetof(Transform, rotation) == 12 && offsetof(Transform, scale) == 28);
   const f4 q = simd::load(&local.rotation.x);  // x, y, z, w
   const f4 q2 = q + q;
-  const f8 r01 = f8{1, 0, 0, 0, 0, 1, 0, 0} +
-                 __builtin_shufflevector(q, q, 1, 1, 1, 1, 0, 0, 0, 0) *  // [y | x]
-                     (__builtin_shufflevector(q2, q2, 1, 0, 3, 3, 1, 0, 3, 3) * f8{-1, 1, -1, 0, 1, -1, 1, 0}) +
-                 __builtin_shufflevector(q, q, 2, 2, 2, 2, 2, 2, 2, 2) *  // [z | z]
-                     (__builtin_shufflevector(q2, q2, 2, 3, 0, 3, 3, 2, 1, 3) * f8{-1, 1, 1, 0, -1, -1, 1, 0});
-  const f4 r2 = f4{0, 0, 1, 0} + simd::splat(local.rotation.x) * (__builtin_shufflevector(q2, q2, 2, 3, 0, 3) * f4{1, -1, -1, 0}) +
-                simd::splat(local.rotation.y) * (__builtin_shufflevector(q2, q2, 3, 2, 1, 3) * f4{1, 1, -1, 0});
+  const f8 r01 = simd::concat(f4{1, 0, 0, 0}, f4{0, 1, 0, 0}) +
+                 simd::spread<1, 1, 1, 1, 0, 0, 0, 0>(q) *  // [y | x]
+                     (simd::spread<1, 0, 3, 3, 1, 0, 3, 3>(q2) * simd::concat(f4{-1, 1, -1, 0}, f4{1, -1, 1, 0})) +
+                 simd::spread<2, 2, 2, 2, 2, 2, 2, 2>(q) *  // [z | z]
+                     (simd::spread<2, 3, 0, 3, 3, 2, 1, 3>(q2) * simd::concat(f4{-1, 1, 1, 0}, f4{-1, -1, 1, 0}));
+  const f4 r2 = f4{0, 0, 1, 0} + simd::splat(local.rotation.x) * (simd::shuffle<2, 3, 0, 3>(q2) * f4{1, -1, -1, 0}) +
+                simd::splat(local.rotation.y) * (simd::shuffle<3, 2, 1, 3>(q2) * f4{1, 1, -1, 0});
   const f8 pp0 = simd::load_dup(&parent[0].x), pp1 = simd::load_dup(&parent[1].x);
   const f8 pp2 = simd::load_dup(&parent[2].x);
   const f4 w_scale = simd::load(&local.rotation.w);  // w, s.x, s.y, s.z: inside the Transform
-  const f8 scale_01 = __builtin_shufflevector(w_scale, w_scale, 1, 1, 1, 1, 2, 2, 2, 2);
-  const f8 scale_23 = __builtin_shufflevector(w_scale, f4{1, 1, 1, 1}, 3, 3, 3, 3, 4, 4, 4, 4);
+  const f8 scale_01 = simd::spread<1, 1, 1, 1, 2, 2, 2, 2>(w_scale);
   // Scale the local columns before the product: the chain from the parent's matrix (just
   // written by the previous joint) to this one's is then three fused multiply-adds.
   const f8 r01s = r01 * scale_01;
-  const f8 r2ts = simd::concat(r2, simd::load(&local.translation.x)) * scale_23;  // [R_2 s.z | t, (rotation.x)]
-  const f8 c01 = pp0 * __builtin_shufflevector(r01s, r01s, 0, 0, 0, 0, 4, 4, 4, 4) +
-                 pp1 * __builtin_shufflevector(r01s, r01s, 1, 1, 1, 1, 5, 5, 5, 5) +
-                 pp2 * __builtin_shufflevector(r01s, r01s, 2, 2, 2, 2, 6, 6, 6, 6);
-  const f8 c23 = simd::concat(f4{0, 0, 0, 0}, simd::load(&parent[3].x)) +
-                 pp0 * __builtin_shufflevector(r2ts, r2ts, 0, 0, 0, 0, 4, 4, 4, 4) +
-                 pp1 * __builtin_shufflevector(r2ts, r2ts, 1, 1, 1, 1, 5, 5, 5, 5) +
-                 pp2 * __builtin_shufflevector(r2ts, r2ts, 2, 2, 2, 2, 6, 6, 6, 6);
+  const f8 r2ts = simd::concat(r2 * simd::shuffle<3, 3, 3, 3>(w_scale), simd::load(&local.translation.x));  // [R_2 s.z | t, (rotation.x)]
+  const f8 c01 = pp0 * simd::shuffle_halves<0, 0, 0, 0>(r01s) + pp1 * simd::shuffle_halves<1, 1, 1, 1>(r01s) +
+                 pp2 * simd::shuffle_halves<2, 2, 2, 2>(r01s);
+  const f8 c23 = simd::concat(f4{0, 0, 0, 0}, simd::load(&parent[3].x)) + pp0 * simd::shuffle_halves<0, 0, 0, 0>(r2ts) +
+                 pp1 * simd::shuffle_halves<1, 1, 1, 1>(r2ts) + pp2 * simd::shuffle_halves<2, 2, 2, 2>(r2ts);
   simd::store8(&out[0].x, c01);
   simd::store8(&out[2].x, c23);
 }
@@ -82,16 +78,16 @@ inline void blend_pair(const float* pa, const float* pb, float wa, float wb, flo
   auto pair = [](const float* p) { return simd::concat(simd::load(p), simd::load(p + n)); };
   // Per half, the sum of its four lanes in each of them.
   auto half_dots = [](f8 m) {
-    m += __builtin_shufflevector(m, m, 1, 0, 3, 2, 5, 4, 7, 6);
-    return m + __builtin_shufflevector(m, m, 2, 3, 0, 1, 6, 7, 4, 5);
+    m += simd::shuffle_halves<1, 0, 3, 2>(m);
+    return m + simd::shuffle_halves<2, 3, 0, 1>(m);
   };
   const f8 qa = pair(pa + 3), qb = pair(pb + 3);
   const f8 t = pair(pa) * wa + pair(pb) * wb;
   const f8 s = pair(pa + 6) * wa + pair(pb + 6) * wb;
-  const f8 signed_wb = half_dots(qa * qb) < 0.0f ? simd::splat8(-wb) : simd::splat8(wb);  // hemisphere of a
+  const f8 signed_wb = simd::select(half_dots(qa * qb) < 0.0f, simd::splat8(-wb), simd::splat8(wb));  // hemisphere of a
   const f8 q = qa * wa + qb * signed_wb;
   const f8 len2 = half_dots(q * q);
-  const f8 unit = len2 > 0.0f ? q * (1.0f / simd::sqrt(len2)) : f8{0, 0, 0, 1, 0, 0, 0, 1};
+  const f8 unit = simd::select(len2 > 0.0f, q * (1.0f / simd::sqrt(len2)), simd::concat(f4{0, 0, 0, 1}, f4{0, 0, 0, 1}));
   simd::store(po, simd::low(t));
   simd::store(po + n, simd::high(t));
   simd::store(po + 6, simd::low(s));

@@ -25,10 +25,8 @@ void compute_skinning_palette(const Skin& skin, std::span<const glm::mat4> model
     const f8 m3 = simd::load_dup(m + 12);
     for (int c = 0; c < 4; c += 2) {
       const f8 ib = simd::load8(&inverse_bind[k][c].x);
-      simd::store8(&out[k][c].x, m0 * __builtin_shufflevector(ib, ib, 0, 0, 0, 0, 4, 4, 4, 4) +
-                                     m1 * __builtin_shufflevector(ib, ib, 1, 1, 1, 1, 5, 5, 5, 5) +
-                                     m2 * __builtin_shufflevector(ib, ib, 2, 2, 2, 2, 6, 6, 6, 6) +
-                                     m3 * __builtin_shufflevector(ib, ib, 3, 3, 3, 3, 7, 7, 7, 7));
+      simd::store8(&out[k][c].x, m0 * simd::shuffle_halves<0, 0, 0, 0>(ib) + m1 * simd::shuffle_halves<1, 1, 1, 1>(ib) +
+                                     m2 * simd::shuffle_halves<2, 2, 2, 2>(ib) + m3 * simd::shuffle_halves<3, 3, 3, 3>(ib));
     }
   }
 }
