@@ -24,7 +24,8 @@ instructions() {  # FILE CLIPS -> instructions per character-frame
 
 printf '| model | clips | joints | ns / character-frame (1 / 100 characters) | ns / joint | instructions / character-frame |\n'
 printf '|---|---|---|---|---|---|\n'
-for spec in "assets/Fox/Fox.glb Walk,Run" "assets/PabLocomotion/locomotions.fbx walk,run"; do
+for spec in "assets/Fox/Fox.glb Walk,Run" "assets/PabLocomotion/locomotions.fbx walk,run" \
+            "assets/RobotExpressive/RobotExpressive.glb Walking,Running"; do
   set -- $spec
   joints=$("$sinew" bench "$1" --clips "$2" --frames 1 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["joints"])')
   one=$(median_ns "$1" "$2" 1)

@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Copies a .glb with some animations renamed, e.g. for the ozz anchor's `build.sh --extra`,
+which wants clips named walk and run:
+
+    tools/glb_rename_clips.py assets/RobotExpressive/RobotExpressive.glb robot-walkrun.glb Walking=walk Running=run
+
+Only the JSON chunk changes (padded with spaces to 4 bytes, as the spec asks); the binary chunk
+is copied as it is.
+"""
+import json
+import struct
+import sys
+
+
+def main() -> int:
+    if len(sys.argv) < 4 or any("=" not in a for a in sys.argv[3:]):
+        print(__doc__, file=sys.stderr)
+        return 2
+    src, dst = sys.argv[1], sys.argv[2]
+    renames = dict(a.split("=", 1) for a in sys.argv[3:])
+    data = open(src, "rb").read()
+    magic, version, _ = struct.unpack_from("<III", data, 0)
+    json_len, json_type = struct.unpack_from("<II", data, 12)
+    if magic != 0x46546C67 or json_type != 0x4E4F534A:
+        print(f"{src}: not a binary glTF with a JSON first chunk", file=sys.stderr)
+        return 1
+    doc = json.loads(data[20:20 + json_len])
+    found = set()
+    for anim in doc.get("animations", []):
+        if anim.get("name") in renames:
+            found.add(anim["name"])
+            anim["name"] = renames[anim["name"]]
+    missing = set(renames) - found
+    if missing:
+        print(f"{src}: no animation named {', '.join(sorted(missing))}", file=sys.stderr)
+        return 1
+    chunk = json.dumps(doc, separators=(",", ":")).encode()
+    chunk += b" " * (-len(chunk) % 4)
+    rest = data[20 + json_len:]
+    header = struct.pack("<III", magic, version, 12 + 8 + len(chunk) + len(rest))
+    open(dst, "wb").write(header + struct.pack("<II", len(chunk), json_type) + chunk + rest)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
