@@ -7,6 +7,7 @@ add_library(sinew_runtime STATIC
   sampler.cpp
   pose_ops.cpp
   skin.cpp
+  matrix_kernels.cpp
   mesh.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
 target_include_directories(sinew_runtime PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -31,5 +32,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     target_compile_options(sinew_runtime PRIVATE -march=x86-64)
   elseif(SINEW_X86_64_LEVEL)
     target_compile_options(sinew_runtime PRIVATE -march=x86-64-${SINEW_X86_64_LEVEL})
+  endif()
+  # Below v3, the matrix kernels also come compiled for v3 and run on CPUs that have it
+  # (matrix_kernels.inl says what keeps the two copies apart; kernel_isa.hpp switches them).
+  if(SINEW_X86_64_LEVEL STREQUAL "v1" OR SINEW_X86_64_LEVEL STREQUAL "v2")
+    target_sources(sinew_runtime PRIVATE matrix_kernels_v3.cpp)
+    set_source_files_properties(matrix_kernels_v3.cpp PROPERTIES COMPILE_OPTIONS -march=x86-64-v3)
+    target_compile_definitions(sinew_runtime PRIVATE SINEW_HAVE_V3_KERNELS)
   endif()
 endif()

@@ -20,7 +20,21 @@
 #include <xmmintrin.h>
 #endif
 
+// The inline namespace is named after the instruction set: matrix_kernels_v3.cpp includes this
+// header with -march=x86-64-v3 into a runtime built for less, and the two copies of each inline
+// function must not share a symbol (the linker could keep the AVX2 one for both).
+#if defined(__AVX2__) && defined(__FMA__)
+#define SINEW_SIMD_ISA avx2_fma
+#elif defined(__AVX__)
+#define SINEW_SIMD_ISA avx
+#elif defined(__SSE2__)
+#define SINEW_SIMD_ISA sse2
+#else
+#define SINEW_SIMD_ISA generic
+#endif
+
 namespace sinew::simd {
+inline namespace SINEW_SIMD_ISA {
 
 using f4 = float __attribute__((vector_size(16)));
 using i4 = int __attribute__((vector_size(16)));  // lane masks: comparisons give -1 (true) or 0
@@ -153,4 +167,5 @@ SINEW_SIMD_F8_COMPARISON(>)
 #endif
 
 
+}  // namespace SINEW_SIMD_ISA
 }  // namespace sinew::simd

@@ -1,7 +1,14 @@
 # The runtime tests link sinew::runtime alone: they prove the core builds and runs with no GL,
 # Assimp, tinygltf or file I/O (see also runtime_isolation.cmake).
 sinew_add_test(runtime_test
-  SOURCES skeleton_test.cpp clip_test.cpp sampler_test.cpp pose_ops_test.cpp skinning_test.cpp
+  SOURCES skeleton_test.cpp clip_test.cpp sampler_test.cpp pose_ops_test.cpp skinning_test.cpp kernel_isa_test.cpp
   LIBS sinew::runtime)
 add_test(NAME runtime_isolation
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/runtime_isolation.cmake)
+# A runtime built below x86-64-v3 carries a second copy of the matrix kernels compiled for v3; its
+# object must define nothing the baseline objects could share (matrix_kernels.inl says why).
+if(SINEW_X86_64_LEVEL STREQUAL "v1" OR SINEW_X86_64_LEVEL STREQUAL "v2")
+  add_test(NAME runtime_kernel_symbols
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:sinew_runtime>,|>"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/kernel_symbols.cmake)
+endif()

@@ -1,5 +1,5 @@
 # Fails when the runtime's sources or headers include GL, an importer, a window system or file I/O.
-file(GLOB_RECURSE files ${SOURCE_DIR}/src/runtime/*.cpp ${SOURCE_DIR}/src/runtime/*.hpp ${SOURCE_DIR}/include/sinew/runtime/*.hpp)
+file(GLOB_RECURSE files ${SOURCE_DIR}/src/runtime/*.cpp ${SOURCE_DIR}/src/runtime/*.hpp ${SOURCE_DIR}/src/runtime/*.inl ${SOURCE_DIR}/include/sinew/runtime/*.hpp)
 set(forbidden "epoxy|GL/|GLFW|EGL|assimp|tiny_gltf|nlohmann|stb_|<fstream>|<filesystem>|<iostream>|<cstdio>|sinew/import|sinew/render|sinew/graph")
 set(bad "")
 foreach(f ${files})

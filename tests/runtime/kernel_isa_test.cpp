@@ -1,0 +1,141 @@
+// Both compiled copies of the matrix kernels (sinew/runtime/kernel_isa.hpp) against a double-precision
+// reference and against each other. In a build without the x86-64-v3 copy, or on a CPU without
+// AVX2 and FMA, only the build's own copy runs and the comparisons are skipped.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/matrix.hpp>
+
+#include "sinew/runtime/kernel_isa.hpp"
+#include "sinew/runtime/pose_ops.hpp"
+#include "sinew/runtime/skin.hpp"
+
+namespace sinew {
+namespace {
+
+struct Results {
+  std::vector<Transform> blended;     // 9 joints: four pairs and the odd one
+  std::vector<glm::mat4> model;       // local_to_model of `blended`
+  std::vector<glm::mat4> palette;     // every other joint, reversed
+};
+
+struct Inputs {
+  std::vector<Transform> a, b;
+  std::vector<JointIndex> parents;
+  glm::mat4 root;
+  Skin skin;
+};
+
+Inputs make_inputs() {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const std::size_t n = 9;
+  auto pose = [&] {
+    std::vector<Transform> p(n);
+    for (Transform& t : p) {
+      t.translation = {2 * u(rng), 2 * u(rng), 2 * u(rng)};
+      t.rotation = glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng)));
+      t.scale = {1.0f + 0.4f * u(rng), 1.0f + 0.4f * u(rng), 1.0f + 0.4f * u(rng)};
+    }
+    return p;
+  };
+  Inputs in{pose(), pose(), std::vector<JointIndex>(n, kNoJoint), glm::mat4(1.0f), {}};
+  for (std::size_t i = 1; i < n; ++i) in.parents[i] = static_cast<JointIndex>(i % 3 == 0 ? i / 3 : i - 1);
+  in.root = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, -1.0f, 2.0f)) * glm::mat4_cast(in.a[0].rotation);
+  for (std::size_t i = n; i-- > 0;) {
+    if (i % 2 != 0) continue;
+    in.skin.joints.push_back(static_cast<JointIndex>(i));
+    in.skin.inverse_bind.push_back(glm::inverse(glm::translate(glm::mat4(1.0f), in.b[i].translation) *
+                                                glm::mat4_cast(in.b[i].rotation)));
+  }
+  return in;
+}
+
+Results run(const Inputs& in) {
+  Results r{std::vector<Transform>(in.a.size()), std::vector<glm::mat4>(in.a.size()),
+            std::vector<glm::mat4>(in.skin.joints.size())};
+  blend_two(in.a, in.b, 0.3f, r.blended);
+  local_to_model(in.parents, r.blended, r.model, in.root);
+  compute_skinning_palette(in.skin, r.model, r.palette);
+  return r;
+}
+
+glm::dmat4 trs(const Transform& t) {
+  return glm::translate(glm::dmat4(1.0), glm::dvec3(t.translation)) * glm::mat4_cast(glm::dquat(t.rotation)) *
+         glm::scale(glm::dmat4(1.0), glm::dvec3(t.scale));
+}
+
+void expect_near(const glm::mat4& got, const glm::dmat4& want, double tol, const char* what, std::size_t i) {
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      EXPECT_NEAR(got[c][r], want[c][r], tol * (1.0 + std::abs(want[c][r]))) << what << " " << i << " [" << c << "][" << r << "]";
+    }
+  }
+}
+
+// The results of whichever copy is active, against double precision.
+void expect_matches_reference(const Inputs& in, const Results& r) {
+  const std::size_t n = in.a.size();
+  std::vector<glm::dmat4> model(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Transform& a = in.a[i];
+    const Transform& b = in.b[i];
+    const glm::dquat qa(a.rotation), qb0(b.rotation);
+    const glm::dquat qb = glm::dot(qa, qb0) < 0 ? -qb0 : qb0;
+    const glm::dquat q = glm::normalize(qa * 0.7 + qb * 0.3);
+    const glm::dvec3 t = glm::dvec3(a.translation) * 0.7 + glm::dvec3(b.translation) * 0.3;
+    const glm::dvec3 s = glm::dvec3(a.scale) * 0.7 + glm::dvec3(b.scale) * 0.3;
+    const Transform& g = r.blended[i];
+    EXPECT_LT(glm::length(glm::dvec3(g.translation) - t), 1e-6) << i;
+    EXPECT_LT(glm::length(glm::dvec3(g.scale) - s), 1e-6) << i;
+    EXPECT_LT(std::abs(g.rotation.x - q.x) + std::abs(g.rotation.y - q.y) + std::abs(g.rotation.z - q.z) +
+                  std::abs(g.rotation.w - q.w), 1e-6) << i;
+    const JointIndex p = in.parents[i];
+    model[i] = (p == kNoJoint ? glm::dmat4(in.root) : model[static_cast<std::size_t>(p)]) * trs(g);
+    expect_near(r.model[i], model[i], 1e-5, "model", i);
+  }
+  for (std::size_t k = 0; k < in.skin.joints.size(); ++k) {
+    const glm::dmat4 want = model[static_cast<std::size_t>(in.skin.joints[k])] * glm::dmat4(in.skin.inverse_bind[k]);
+    expect_near(r.palette[k], want, 1e-5, "palette", k);
+  }
+}
+
+class KernelIsaTest : public testing::Test {
+ protected:
+  void TearDown() override { set_kernel_isa(initial_); }
+  KernelIsa initial_ = kernel_isa();
+};
+
+TEST_F(KernelIsaTest, TheBuildsOwnCopyIsAlwaysThereAndMatchesTheReference) {
+  ASSERT_TRUE(set_kernel_isa(KernelIsa::kBuild));
+  EXPECT_EQ(kernel_isa(), KernelIsa::kBuild);
+  const Inputs in = make_inputs();
+  expect_matches_reference(in, run(in));
+}
+
+TEST_F(KernelIsaTest, TheV3CopyMatchesTheReferenceAndTheBuildsCopy) {
+  if (!set_kernel_isa(KernelIsa::kX86_64_v3)) GTEST_SKIP() << "no x86-64-v3 copy in this build, or no AVX2 + FMA here";
+  EXPECT_EQ(kernel_isa(), KernelIsa::kX86_64_v3);
+  const Inputs in = make_inputs();
+  const Results v3 = run(in);
+  expect_matches_reference(in, v3);
+  ASSERT_TRUE(set_kernel_isa(KernelIsa::kBuild));
+  const Results base = run(in);
+  // Fused multiply-adds round once where the baseline rounds twice: float rounding apart, no more.
+  for (std::size_t i = 0; i < base.model.size(); ++i) {
+    expect_near(v3.model[i], glm::dmat4(base.model[i]), 1e-6, "model v3 vs build", i);
+    const float* x = &v3.blended[i].translation.x;
+    const float* y = &base.blended[i].translation.x;
+    for (int f = 0; f < 10; ++f) EXPECT_NEAR(x[f], y[f], 1e-6f) << "blend v3 vs build, joint " << i << " float " << f;
+  }
+  for (std::size_t k = 0; k < base.palette.size(); ++k) {
+    expect_near(v3.palette[k], glm::dmat4(base.palette[k]), 1e-6, "palette v3 vs build", k);
+  }
+}
+
+}  // namespace
+}  // namespace sinew
