@@ -11,4 +11,8 @@ if(SINEW_X86_64_LEVEL STREQUAL "v1" OR SINEW_X86_64_LEVEL STREQUAL "v2")
   add_test(NAME runtime_kernel_symbols
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:sinew_runtime>,|>"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/kernel_symbols.cmake)
+  # Every runtime test once more with the build's own kernels (the default is the v3 copy where
+  # the CPU has it).
+  add_test(NAME runtime_test_build_kernels COMMAND runtime_test)
+  set_tests_properties(runtime_test_build_kernels PROPERTIES ENVIRONMENT SINEW_KERNEL_ISA=build)
 endif()

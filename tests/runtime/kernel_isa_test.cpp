@@ -3,7 +3,9 @@
 // AVX2 and FMA, only the build's own copy runs and the comparisons are skipped.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -109,6 +111,13 @@ class KernelIsaTest : public testing::Test {
   void TearDown() override { set_kernel_isa(initial_); }
   KernelIsa initial_ = kernel_isa();
 };
+
+// ctest runs runtime_test a second time with SINEW_KERNEL_ISA=build (runtime_test_build_kernels).
+TEST_F(KernelIsaTest, TheEnvironmentForcesTheBuildsCopy) {
+  const char* forced = std::getenv("SINEW_KERNEL_ISA");
+  if (forced == nullptr || std::string_view(forced) != "build") GTEST_SKIP() << "SINEW_KERNEL_ISA is not \"build\"";
+  EXPECT_EQ(initial_, KernelIsa::kBuild);
+}
 
 TEST_F(KernelIsaTest, TheBuildsOwnCopyIsAlwaysThereAndMatchesTheReference) {
   ASSERT_TRUE(set_kernel_isa(KernelIsa::kBuild));
