@@ -7,7 +7,8 @@
 // ISA (simd4.hpp), glm and the standard library are not called (matrices are read as 16 floats,
 // square roots are __builtin_sqrtf). Otherwise the linker could keep the AVX2 copy of a shared
 // inline function for the baseline code too, which would fault on a CPU without AVX2.
-// tests/runtime/kernel_symbols.cmake checks the v3 object defines only SINEW_KERNELS_NS symbols.
+// tests/runtime/kernel_symbols.cmake checks that the v3 object defines no global or weak symbol
+// outside sinew::kernels::x86_64_v3 and sinew::simd::avx2_fma.
 
 #include "matrix_kernels.hpp"
 #include "simd4.hpp"
