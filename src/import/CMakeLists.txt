@@ -10,6 +10,7 @@ add_library(sinew_import STATIC
   gltf_accessor.cpp
   gltf_document.cpp
   gltf_importer.cpp
+  gltf_mesh_import.cpp
   assimp_importer.cpp
   assimp_precheck.cpp
   assimp_precheck_collada.cpp

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "mini_gltf.hpp"
+#include "temp_dir_test.hpp"
 #include "sinew/import/asset.hpp"
 
 namespace sinew {
@@ -19,14 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::MiniGltf;
 
-class GltfHostile : public testing::Test {
+class GltfHostile : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sinew-gltf-hostile-" + std::to_string(::getpid()) + "-" +
-                                        testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  GltfHostile() : TempDirTest("gltf-hostile") {}
 
   // The import's error for `g` written as .gltf (or .glb); fails the test if it imports, or takes
   // more than a second of CPU time (nothing here needs more than milliseconds when sizes are checked first).
@@ -49,7 +45,6 @@ class GltfHostile : public testing::Test {
     return dir_ / name;
   }
 
-  fs::path dir_;
 };
 
 // A skinned triangle whose POSITION accessor the test then corrupts.

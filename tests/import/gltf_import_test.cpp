@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "mini_gltf.hpp"
+#include "temp_dir_test.hpp"
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/mesh.hpp"
 #include "sinew/runtime/pose_ops.hpp"
@@ -22,14 +23,9 @@ using test::MiniGltf;
 
 constexpr double kMatrixTol = 2e-6;  // float model matrices against double references
 
-class GltfImport : public testing::Test {
+class GltfImport : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sinew-gltf-import-" + std::to_string(::getpid()) + "-" +
-                                        testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  GltfImport() : TempDirTest("gltf-import") {}
 
   Asset load(MiniGltf& g, bool glb = false, ImportOptions options = {}) {
     const fs::path p = glb ? g.write_glb(dir_ / "m.glb") : g.write_gltf(dir_ / "m.gltf");
@@ -82,7 +78,6 @@ class GltfImport : public testing::Test {
     return kNoJoint;
   }
 
-  fs::path dir_;
 };
 
 TEST_F(GltfImport, NonJointAncestorsWithNegativeAndNonUniformScaleAndMatrices) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mini_gltf.hpp"
+#include "temp_dir_test.hpp"
 #include "run_program.hpp"
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/clip.hpp"
@@ -52,15 +53,9 @@ MiniGltf morph_triangle() {
   return g;
 }
 
-class GltfMorph : public testing::Test {
+class GltfMorph : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sinew-gltf-morph-" + std::to_string(::getpid()) + "-" +
-                                        testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  GltfMorph() : TempDirTest("gltf-morph") {}
 };
 
 void expect_vec3(const glm::vec3& actual, const glm::vec3& expected, const char* what) {
