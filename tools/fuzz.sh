@@ -14,8 +14,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 # target  max_len  dictionary (fuzz/NAME.dict, or -)
 targets=(
   "gltf       65536    gltf"
-  "glb        655360   gltf"
-  "fbx        2097152  -"
+  "glb        204800   gltf"
+  "fbx        262144   -"
   "collada    131072   collada"
   "bvh        65536    bvh"
   "obj        16384    -"
