@@ -3,7 +3,7 @@
 # the executions, executions per second and the crashes found (files in CRASHES/<target>/).
 #   tools/fuzz.sh BUILD_DIR SECONDS          explore: fork mode, keeps going after a crash / hang / OOM
 #   tools/fuzz.sh BUILD_DIR SECONDS --ci     CI: stops at the first crash and exits non-zero
-# Seed corpora: BUILD_DIR/corpus/<target>/ (tools/fuzz_corpus.py, rebuilt on every run; libFuzzer
+# SINEW_FUZZ_TARGETS="gltf bvh" limits the run to those targets. Seed corpora: BUILD_DIR/corpus/<target>/ (tools/fuzz_corpus.py, rebuilt on every run; libFuzzer
 # adds the inputs it finds there).
 set -euo pipefail
 build=$1
@@ -30,6 +30,7 @@ failed=0
 printf '%-11s %12s %9s %8s  %s\n' target execs exec/s crashes "crash files"
 for line in "${targets[@]}"; do
   read -r name max_len dict <<<"$line"
+  [[ -n "${SINEW_FUZZ_TARGETS:-}" && " $SINEW_FUZZ_TARGETS " != *" $name "* ]] && continue
   exe="$build/fuzz/fuzz_$name"
   [[ -x "$exe" ]] || { echo "fuzz: $exe is not built" >&2; exit 1; }
   crashes="$build/crashes/$name"
