@@ -128,7 +128,7 @@ TEST_P(HostileCorpus, EndsWithANamedResult) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, HostileCorpus, testing::ValuesIn(all_entries()),
-                         [](const testing::TestParamInfo<Entry>& info) { return test_name(info.param); });
+                         [](const testing::TestParamInfo<Entry>& param) { return test_name(param.param); });
 
 }  // namespace
 }  // namespace sinew::test
