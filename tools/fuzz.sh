@@ -58,6 +58,8 @@ for line in "${targets[@]}"; do
   fi
   after=$(find "$crashes" -type f | wc -l)
   found=$((after - before))
+  # A crash on an input already saved (a seed from the regression corpus) adds no file.
+  [[ "$mode" == --ci ]] && (( status != 0 && found == 0 )) && found=1
   printf '%-11s %12s %9s %8s  %s\n' "$name" "${execs:-?}" "${rate:-?}" "$found" \
     "$( ((found)) && echo "$crashes/ (log: $log)" || true)"
   if [[ "$mode" == --ci ]] && (( status != 0 || found != 0 )); then
