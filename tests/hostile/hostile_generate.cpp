@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <utility>
 
 namespace sinew::test {
 namespace {
@@ -118,6 +119,14 @@ std::vector<GeneratedEntry> generate_hostile_entries(const fs::path& dir) {
     }
   }
   add("fbx", "joint_names_not_utf8.fbx", patched, "OK");
+  // fuzz_fbx: 11 bytes changed (offset, new value) make Assimp's post-processing free the
+  // scene twice (AddressSanitizer: double-free in aiScene::~aiScene from ApplyPostProcessing).
+  std::string double_free = fbx;
+  const std::pair<std::size_t, char> bytes[] = {{68119, 0115}, {70263, 027},  {73357, 060},  {73358, 065},
+                                                {74692, 061},  {91601, 062},  {102588, 040}, {131650, 060},
+                                                {131651, 062}, {146919, 040}, {148648, 061}};
+  for (const auto& [offset, value] : bytes) double_free.at(offset) = value;
+  add("fbx", "fuzz_double_free_62508fa5.fbx", double_free, "fuzz_double_free_62508fa5.fbx");
   return entries;
 }
 
