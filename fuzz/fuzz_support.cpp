@@ -30,10 +30,22 @@ void broken_promise(const char* what) {
   std::abort();
 }
 
+// The scratch file of this process, removed when the process exits normally (libFuzzer's fork
+// mode starts a process per job: without this /dev/shm fills up with them).
+struct ScratchFile {
+  std::filesystem::path path;
+  ~ScratchFile() {
+    std::error_code ec;
+    if (!path.empty()) std::filesystem::remove(path, ec);
+  }
+};
+
 std::filesystem::path write_scratch_file(const std::uint8_t* data, std::size_t size, std::string_view extension) {
-  static const std::filesystem::path dir = scratch_dir();
-  std::filesystem::path path =
-      dir / ("sinew-fuzz-" + std::to_string(::getpid()) + "." + std::string(extension));
+  static ScratchFile scratch;
+  if (scratch.path.empty()) {
+    scratch.path = scratch_dir() / ("sinew-fuzz-" + std::to_string(::getpid()) + "." + std::string(extension));
+  }
+  const std::filesystem::path& path = scratch.path;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   if (!out) broken_promise("cannot write the scratch file");

@@ -12,7 +12,8 @@
 namespace sinew::fuzz {
 
 // Writes `data` to this process's scratch file "sinew-fuzz-<pid>.<extension>" in /dev/shm (or
-// $TMPDIR, else /tmp) and returns its path. The same file is overwritten on every call.
+// $TMPDIR, else /tmp) and returns its path. The same file is overwritten on every call and removed
+// at exit.
 std::filesystem::path write_scratch_file(const std::uint8_t* data, std::size_t size, std::string_view extension);
 
 // Samples every clip at its start, middle and end, runs local-to-model and every skin's palette.
