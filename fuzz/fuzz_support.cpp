@@ -85,9 +85,22 @@ void exercise_asset(const Asset& asset) {
   if (asset.clips.empty() && joints > 0) local_to_model(skeleton.parents(), skeleton.rest_local(), model);
 }
 
+// Default options, but with the limits under libFuzzer's own (-rss_limit_mb=2048, -timeout=10),
+// so that an input the importer bounds correctly is not reported as an OOM or a timeout: the
+// limits themselves are what the importer must honour, whatever their values.
+ImportOptions fuzz_options() {
+  ImportOptions options;
+  options.limits.max_decoded_bytes = std::uint64_t{256} << 20;
+  options.limits.max_elements_without_data = 1 << 20;
+  options.limits.max_image_pixels = std::uint64_t{1} << 22;
+  options.assimp_time_limit_seconds = 5.0;
+  options.assimp_memory_limit_bytes = std::uint64_t{1} << 30;
+  return options;
+}
+
 int fuzz_import(const std::uint8_t* data, std::size_t size, std::string_view extension) {
   const std::filesystem::path file = write_scratch_file(data, size, extension);
-  Result<Asset> asset = import_asset(file);
+  Result<Asset> asset = import_asset(file, fuzz_options());
   if (asset.ok()) exercise_asset(*asset);
   return 0;
 }

@@ -21,7 +21,8 @@ std::filesystem::path write_scratch_file(const std::uint8_t* data, std::size_t s
 // aborts when a promise is broken, so libFuzzer reports it as a crash.
 void exercise_asset(const Asset& asset);
 
-// The whole target for one model format: write, import_asset with default options, exercise.
+// The whole target for one model format: write, import_asset with default options (limits
+// lowered under libFuzzer's: fuzz_options()), exercise.
 int fuzz_import(const std::uint8_t* data, std::size_t size, std::string_view extension);
 
 // Aborts with `what` on stderr (a broken promise of the library, not a bad input).
