@@ -2,7 +2,9 @@
 # Runs every libFuzzer target of a fuzz-preset build for SECONDS each and prints, per target,
 # the executions, executions per second and the crashes found (files in CRASHES/<target>/).
 #   tools/fuzz.sh BUILD_DIR SECONDS          explore: fork mode, keeps going after a crash / hang / OOM
-#   tools/fuzz.sh BUILD_DIR SECONDS --ci     CI: stops at the first crash and exits non-zero
+#   tools/fuzz.sh BUILD_DIR SECONDS --ci     CI: seed 1, a fixed number of executions per target
+#                                            (capped at SECONDS x 4); stops at the first crash and
+#                                            exits non-zero
 # SINEW_FUZZ_TARGETS="gltf bvh" limits the run to those targets. Seed corpora: BUILD_DIR/corpus/<target>/ (tools/fuzz_corpus.py, rebuilt on every run; libFuzzer
 # adds the inputs it finds there).
 set -euo pipefail
@@ -11,17 +13,18 @@ seconds=$2
 mode=${3:-explore}
 root=$(cd "$(dirname "$0")/.." && pwd)
 
-# target  max_len  dictionary (fuzz/NAME.dict, or -)
+# target  max_len  dictionary (fuzz/NAME.dict, or -)  executions in --ci mode (about 25 s each
+# on the 2-core machine: the Assimp targets fork a child per input and import twice)
 targets=(
-  "gltf       65536    gltf"
-  "glb        204800   gltf"
-  "fbx        262144   -"
-  "collada    131072   collada"
-  "bvh        65536    bvh"
-  "obj        16384    -"
-  "graph      16384    graph"
-  "script     4096     graph"
-  "expression 512      expression"
+  "gltf       65536    gltf        40000"
+  "glb        204800   gltf        10000"
+  "fbx        262144   -           4000"
+  "collada    131072   collada     4000"
+  "bvh        65536    bvh         3000"
+  "obj        16384    -           1500"
+  "graph      16384    graph       300000"
+  "script     4096     graph       400000"
+  "expression 512      expression  800000"
 )
 
 python3 "$root/tools/fuzz_corpus.py" "$build/corpus" >/dev/null
@@ -29,7 +32,7 @@ export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp:print_suppressions=0${LSA
 failed=0
 printf '%-11s %12s %9s %8s  %s\n' target execs exec/s crashes "crash files"
 for line in "${targets[@]}"; do
-  read -r name max_len dict <<<"$line"
+  read -r name max_len dict ci_runs <<<"$line"
   [[ -n "${SINEW_FUZZ_TARGETS:-}" && " $SINEW_FUZZ_TARGETS " != *" $name "* ]] && continue
   exe="$build/fuzz/fuzz_$name"
   [[ -x "$exe" ]] || { echo "fuzz: $exe is not built" >&2; exit 1; }
@@ -42,7 +45,11 @@ for line in "${targets[@]}"; do
   log="$build/crashes/$name.log"
   status=0
   if [[ "$mode" == --ci ]]; then
-    # The seed corpus is read only here; what libFuzzer finds goes to a scratch directory.
+    # Reproducible: a fixed seed and a fixed number of executions, so CI replays exactly the
+    # inputs a developer's run of the same command tried (SECONDS x 4 caps a slow machine's run,
+    # which then stops on a prefix of the same sequence). The seed corpus is read only here;
+    # what libFuzzer finds goes to a scratch directory.
+    args=("${args[@]/#-max_total_time=*/-max_total_time=$((seconds * 4))}" -seed=1 -runs="$ci_runs")
     scratch=$(mktemp -d)
     "$exe" "${args[@]}" "$scratch" "$build/corpus/$name" >"$log" 2>&1 || status=$?
     rm -rf "$scratch"
