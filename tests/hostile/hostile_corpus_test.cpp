@@ -116,7 +116,8 @@ TEST_P(HostileCorpus, EndsWithANamedResult) {
   ASSERT_LT(r.exit_code, 128) << "died of signal " << r.exit_code - 128 << ": " << excerpt;
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << "exit code " << r.exit_code << ": " << excerpt;
   EXPECT_EQ(output.find("internal error"), std::string::npos) << "an unnamed failure reached main: " << excerpt;
-  EXPECT_EQ(output.find("AddressSanitizer"), std::string::npos) << excerpt;
+  // A sanitizer report of this process (the Assimp child's are summarised in the message).
+  EXPECT_EQ(output.find("ERROR: AddressSanitizer"), std::string::npos) << excerpt;
   EXPECT_EQ(output.find("runtime error:"), std::string::npos) << "UBSan: " << excerpt;
   if (entry.expected == "OK") {
     EXPECT_EQ(r.exit_code, 0) << excerpt;

@@ -66,9 +66,11 @@ bool asan_build() { return !assimp_detail::sandbox_limits_memory(); }
 // What the sandbox says when the child died of `signal`. Under ASan a SIGSEGV (and a double
 // free) is reported by its handler, which exits with 1; SIGABRT stays a signal.
 // `reason` is the abort's line from the child's stderr (Assimp's ai_assert, glibc's heap check).
-std::string crash_text(const std::string& signal, const std::string& reason = "") {
+// Under AddressSanitizer the child reports the crash and exits instead of taking the signal; the
+// message then names the report's kind (`asan_kind`).
+std::string crash_text(const std::string& signal, const std::string& reason = "", const std::string& asan_kind = "SEGV") {
   const std::string hint = "; the file is malformed or uses something Assimp 5.2.5 cannot read";
-  if (asan_build() && signal == "SIGSEGV") return "Assimp crashed reading it (its child process exited with status 1 and no result)" + hint;
+  if (asan_build() && signal == "SIGSEGV") return "Assimp crashed reading it (found by AddressSanitizer: " + asan_kind + ")" + hint;
   return "Assimp crashed reading it (" + signal + (reason.empty() ? "" : ": " + reason) + ")" + hint;
 }
 
@@ -86,7 +88,7 @@ TEST(AssimpHostileBvh, DeepNestingThatPassesTheLimitsCrashesAssimpInTheChildOnly
   ImportOptions options;
   options.limits.max_hierarchy_depth = SIZE_MAX;
   options.limits.max_joints = SIZE_MAX;
-  EXPECT_EQ(import_error(file, options), file.string() + ": " + crash_text("SIGSEGV"));
+  EXPECT_EQ(import_error(file, options), file.string() + ": " + crash_text("SIGSEGV", "", "stack-overflow"));
 }
 
 TEST(AssimpHostileBvh, HugeFrameCountIsRefused) {
@@ -340,7 +342,8 @@ TEST(AssimpHostileFbx, CorruptEmbeddedTextureIsRefusedAndReallyCrashesAssimp) {
   });
   ASSERT_TRUE(failed.has_value());
   // The double free ends in SIGSEGV or glibc's SIGABRT depending on the heap's state.
-  EXPECT_TRUE(failed->message == bad.string() + ": " + crash_text("SIGSEGV") ||
+  EXPECT_TRUE(failed->message == bad.string() + ": " + crash_text("SIGSEGV", "", "attempting double-free") ||
+              failed->message == bad.string() + ": " + crash_text("SIGSEGV") ||
               failed->message == bad.string() + ": " + crash_text("SIGABRT", "free(): double free detected in tcache 2"))
       << failed->message;
 }
@@ -369,7 +372,7 @@ TEST(AssimpHostileFbx, DeepModelChainIsRefusedAndReallyOverflowsAssimp) {
     return std::nullopt;
   });
   ASSERT_TRUE(failed.has_value());
-  EXPECT_EQ(failed->message, file.string() + ": " + crash_text("SIGSEGV"));
+  EXPECT_EQ(failed->message, file.string() + ": " + crash_text("SIGSEGV", "", "stack-overflow"));
 }
 
 TEST(AssimpHostileFbx, ModelCyclesAndExponentialExpansionAreRefused) {
@@ -572,6 +575,10 @@ TEST(AssimpSandbox, TimeLimitKillsTheChild) {
 }
 
 TEST(AssimpSandbox, ForksWhileOtherThreadsAllocate) {
+  // AddressSanitizer's allocator is not fork-safe while another thread allocates (a child can
+  // inherit its lock held and hang until the time limit); glibc's malloc, which release builds
+  // use, is.
+  if (asan_build()) GTEST_SKIP() << "fork with concurrent allocation is not safe under AddressSanitizer's allocator";
   // Another thread allocating and locking all the time: the child (only the forking thread)
   // must still allocate freely; glibc resets malloc's locks in the child.
   std::atomic<bool> stop{false};

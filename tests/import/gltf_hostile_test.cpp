@@ -20,6 +20,21 @@ namespace {
 namespace fs = std::filesystem;
 using test::MiniGltf;
 
+// CPU time an import of these files may take: milliseconds when sizes are checked first (the
+// 150,000-node chain, the slowest, about 0.4 s in RelWithDebInfo); the quadratic hierarchy check
+// took over 10 s. AddressSanitizer builds run several times slower.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kCpuLimitSeconds = 8.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double kCpuLimitSeconds = 8.0;
+#else
+constexpr double kCpuLimitSeconds = 1.0;
+#endif
+#else
+constexpr double kCpuLimitSeconds = 1.0;
+#endif
+
 class GltfHostile : public test::TempDirTest {
  protected:
   GltfHostile() : TempDirTest("gltf-hostile") {}
@@ -34,7 +49,7 @@ class GltfHostile : public test::TempDirTest {
     const std::clock_t start = std::clock();  // CPU time: the machine may be busy with other work
     auto a = import_asset(p, options);
     const double seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
-    EXPECT_LT(seconds, 1.0) << p;
+    EXPECT_LT(seconds, kCpuLimitSeconds) << p;
     EXPECT_FALSE(a) << p << " imported";
     if (a) return "";
     EXPECT_EQ(a.error().message.rfind(p.string() + ": ", 0), 0u) << "the error must start with the file: " << a.error().message;

@@ -8,5 +8,7 @@ add_test(NAME Package.ConsumerBuildsAndRunsAgainstTheInstalledTree
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(Package.ConsumerBuildsAndRunsAgainstTheInstalledTree PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
