@@ -12,6 +12,7 @@ add_library(sinew_import STATIC
   gltf_importer.cpp
   gltf_mesh_import.cpp
   assimp_importer.cpp
+  assimp_materials.cpp
   assimp_precheck.cpp
   assimp_precheck_collada.cpp
   assimp_precheck_fbx.cpp

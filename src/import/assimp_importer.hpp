@@ -3,10 +3,12 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "sinew/import/asset.hpp"
 
 struct aiScene;
+struct aiString;
 
 namespace sinew::assimp_detail {
 
@@ -23,5 +25,12 @@ Result<Asset> import_with_assimp(const std::filesystem::path& file, const Import
 // The conversion alone, of a scene Assimp (or a test) made; `file` names it in messages and is
 // where texture files are looked for. Checks the scene's arrays and ImportLimits first.
 Result<Asset> convert_scene(const aiScene& scene, const std::filesystem::path& file, const ImportOptions& options);
+
+// "'name'" for messages.
+std::string quoted(const aiString& s);
+
+// The scene's materials and their images (embedded, or files found next to the model; a missing
+// or broken one is a warning), appended to `asset` (assimp_materials.cpp).
+void import_materials(const aiScene& scene, const std::filesystem::path& file, Asset& asset);
 
 }  // namespace sinew::assimp_detail

@@ -7,5 +7,6 @@ sinew_add_test(utf8_test SOURCES utf8_test.cpp LIBS sinew_text)
 # Hostile files on the Assimp path and the child-process sandbox (calls Assimp directly too).
 find_package(assimp REQUIRED)
 sinew_add_test(assimp_hostile_test SOURCES assimp_hostile_test.cpp LIBS sinew::import assimp::assimp)
+sinew_add_test(assimp_sandbox_test SOURCES assimp_sandbox_test.cpp LIBS sinew::import assimp::assimp)
 sinew_add_test(gltf_morph_test SOURCES gltf_morph_test.cpp LIBS sinew::import sinew_test_run)
 add_dependencies(gltf_morph_test sinew)
