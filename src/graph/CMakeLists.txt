@@ -9,9 +9,16 @@ add_library(sinew_graph STATIC
   compile.cpp
   load_json.cpp
   binding.cpp
+  bind_root_motion.cpp
+  bind_blend_space.cpp
+  blend_space_math.cpp
+  root_motion.cpp
   instance.cpp
-  instance_update.cpp
-  instance_evaluate.cpp
+  nodes/registry.cpp
+  nodes/clip_node.cpp
+  nodes/blend_node.cpp
+  nodes/machine_node.cpp
+  nodes/blend_space_node.cpp
   script.cpp
   trace.cpp
   inspect.cpp)

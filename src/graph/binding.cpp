@@ -1,5 +1,7 @@
 #include "sinew/graph/binding.hpp"
 
+#include "bind_steps.hpp"
+
 #include <charconv>
 #include <string>
 #include <unordered_map>
@@ -49,6 +51,10 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   }
   b.definition_ = std::move(definition);
   b.skeleton_ = &skeleton;
+  b.asset_clips_ = &clips;
+  if (auto error = BindSteps::root_motion(b)) return *error;
+  if (auto error = BindSteps::blend_spaces(b)) return *error;
+  b.asset_clips_ = nullptr;
   return b;
 }
 

@@ -29,6 +29,7 @@ const char* motion_key(MotionDesc::Kind kind) {
     case MotionDesc::Kind::kClip: return "clip";
     case MotionDesc::Kind::kBlend: return "blend";
     case MotionDesc::Kind::kMachine: return "machine";
+    case MotionDesc::Kind::kBlendSpace: return "blend_space";
   }
   return "clip";
 }
@@ -38,9 +39,11 @@ const char* motion_key(MotionDesc::Kind kind) {
 class NameIndex {
  public:
   template <typename T>
-  explicit NameIndex(const std::vector<T>& items) {
+  explicit NameIndex(const std::vector<T>& items) : NameIndex(items, &T::name) {}
+  template <typename T>
+  NameIndex(const std::vector<T>& items, std::string T::*key) {
     index_.reserve(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i) index_.emplace(items[i].name, static_cast<std::uint32_t>(i));
+    for (std::size_t i = 0; i < items.size(); ++i) index_.emplace(items[i].*key, static_cast<std::uint32_t>(i));
   }
   std::optional<std::uint32_t> find(std::string_view name) const {
     const auto it = index_.find(name);
@@ -65,16 +68,22 @@ struct PreparedMachine {
 
 class Compiler {
  public:
-  explicit Compiler(const GraphDesc& desc) : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines) {}
+  explicit Compiler(const GraphDesc& desc)
+      : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces) {}
 
   Definition run(std::string source) {
     def_.source_ = std::move(source);
     def_.asset_ = desc_.asset;
+    def_.clip_settings_ = desc_.clip_settings;
+    def_.root_motion_joint_ = desc_.root_motion_joint;
+    def_.meters_per_unit_ = desc_.meters_per_unit;
     check_counts();
     def_.parameters_ = desc_.parameters;
     def_.parameter_names_ = ParamNames(def_.parameters_);
     check_parameters();
     for (std::size_t b = 0; b < desc_.blends.size(); ++b) check_blend(b);
+    for (std::size_t b = 0; b < desc_.blend_spaces.size(); ++b) check_blend_space(b);
+    check_clip_settings();
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) prepared_.push_back(prepare_machine(m));
     // Cycles are errors even in blends and machines the root does not use.
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
@@ -96,6 +105,8 @@ class Compiler {
     if (desc_.parameters.size() > kMaxParameters) fail("/parameters", too_many(kMaxParameters, "parameters"));
     if (desc_.blends.size() > kMaxBlends) fail("/blends", too_many(kMaxBlends, "blends"));
     if (desc_.machines.size() > kMaxMachines) fail("/machines", too_many(kMaxMachines, "machines"));
+    if (desc_.blend_spaces.size() > kMaxBlendSpaces) fail("/blend_spaces", too_many(kMaxBlendSpaces, "blend spaces"));
+    if (desc_.clip_settings.size() > kMaxClipSettings) fail("/clips", too_many(kMaxClipSettings, "clip settings"));
     std::size_t states = 0;
     std::size_t transitions = 0;
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
@@ -149,6 +160,97 @@ class Compiler {
       case MotionDesc::Kind::kMachine:
         if (!machine_names_.find(m.name)) fail(path, "unknown machine " + quoted(m.name));
         break;
+      case MotionDesc::Kind::kBlendSpace:
+        if (!space_names_.find(m.name)) fail(path, "unknown blend space " + quoted(m.name));
+        break;
+    }
+  }
+
+  void check_number_parameter(const std::string& name, const std::string& path, const char* what) {
+    const auto param = def_.parameter_names_.find(name);
+    if (!param) fail(path, "unknown parameter " + quoted(name));
+    const ParamType type = desc_.parameters[*param].type;
+    if (type != ParamType::kFloat && type != ParamType::kInt) {
+      fail(path, std::string("type mismatch: ") + what + " parameter " + quoted(name) + " must be float or int");
+    }
+  }
+
+  void check_blend_space(std::size_t b) {
+    const BlendSpaceDesc& space = desc_.blend_spaces[b];
+    const std::string path = "/blend_spaces/" + std::to_string(b);
+    if (space.name.empty()) fail(path + "/name", "empty blend space name");
+    if (space_names_.find(space.name) != b) fail(path + "/name", "duplicate blend space " + quoted(space.name));
+    if (space.parameters.empty() || space.parameters.size() > 2) {
+      fail(path + "/parameters", "a blend space has one parameter (1D) or two (2D)");
+    }
+    for (std::size_t p = 0; p < space.parameters.size(); ++p) {
+      check_number_parameter(space.parameters[p], path + "/parameters/" + std::to_string(p), "blend space");
+    }
+    if (!std::isfinite(space.smoothing_s) || space.smoothing_s < 0.0) {
+      fail(path + "/smoothing", "smoothing must be a number >= 0 (seconds)");
+    }
+    if (!std::isfinite(space.speed)) fail(path + "/speed", "speed must be finite");
+    const std::size_t minimum = space.parameters.size() == 2 ? 3 : 2;
+    if (space.samples.size() < minimum) {
+      fail(path + "/samples", "a " + std::to_string(space.parameters.size()) + "D blend space needs at least " +
+                                  std::to_string(minimum) + " samples");
+    }
+    if (space.samples.size() > kMaxBlendSpaceSamples) {
+      fail(path + "/samples", "more than " + std::to_string(kMaxBlendSpaceSamples) + " samples");
+    }
+    for (std::size_t s = 0; s < space.samples.size(); ++s) {
+      const BlendSampleDesc& sample = space.samples[s];
+      const std::string spath = path + "/samples/" + std::to_string(s);
+      if (sample.motion.kind != MotionDesc::Kind::kClip) fail(spath, "a blend space sample plays a clip");
+      check_motion(sample.motion, spath);
+      if (space.sync && sample.motion.mode != PlayMode::kLoop) {
+        fail(spath + "/mode", "samples of a synced blend space loop (set \"sync\": false to play them otherwise)");
+      }
+      if (space.sync && !(sample.motion.speed > 0.0)) {
+        fail(spath + "/speed", "samples of a synced blend space need a speed > 0 (the space's own speed may be negative)");
+      }
+      if (sample.position.size() != space.parameters.size()) {
+        fail(spath + "/position", "expected " + std::to_string(space.parameters.size()) + " value(s), one per parameter");
+      }
+      for (std::size_t a = 0; a < sample.position.size(); ++a) {
+        if (sample.position[a].source == AxisValueDesc::Source::kValue && !std::isfinite(sample.position[a].value)) {
+          fail(spath + "/position/" + std::to_string(a), "position must be finite");
+        }
+      }
+    }
+  }
+
+  void check_clip_settings() {
+    if (!std::isfinite(desc_.meters_per_unit) || !(desc_.meters_per_unit > 0.0)) {
+      fail("/meters_per_unit", "meters_per_unit must be a number > 0");
+    }
+    const NameIndex clip_names(desc_.clip_settings, &ClipSettingsDesc::clip);
+    for (std::size_t c = 0; c < desc_.clip_settings.size(); ++c) {
+      const ClipSettingsDesc& clip = desc_.clip_settings[c];
+      const std::string path = "/clips/" + std::to_string(c);
+      if (clip.clip.empty()) fail(path + "/clip", "empty clip name");
+      if (clip_names.find(clip.clip) != c) fail(path + "/clip", "settings for clip " + quoted(clip.clip) + " given twice");
+      if (clip.markers.size() + clip.markers_from_joints.size() > kMaxMarkersPerClip) {
+        fail(path + "/markers", "more than " + std::to_string(kMaxMarkersPerClip) + " markers");
+      }
+      std::unordered_map<std::string_view, std::size_t> marker_names;
+      for (std::size_t m = 0; m < clip.markers.size(); ++m) {
+        const std::string mpath = path + "/markers/" + std::to_string(m);
+        if (clip.markers[m].name.empty()) fail(mpath + "/name", "empty marker name");
+        if (!marker_names.emplace(clip.markers[m].name, m).second) {
+          fail(mpath + "/name", "duplicate marker " + quoted(clip.markers[m].name));
+        }
+        if (!std::isfinite(clip.markers[m].time_s) || clip.markers[m].time_s < 0.0) {
+          fail(mpath + "/time", "marker time must be a number >= 0 (seconds)");
+        }
+      }
+      for (std::size_t m = 0; m < clip.markers_from_joints.size(); ++m) {
+        const std::string mpath = path + "/markers_from_joints/" + std::to_string(m);
+        const MarkerFromJointDesc& marker = clip.markers_from_joints[m];
+        if (marker.name.empty()) fail(mpath + "/name", "empty marker name");
+        if (marker.joint.empty()) fail(mpath + "/joint", "empty joint name");
+        if (!marker_names.emplace(marker.name, m).second) fail(mpath + "/name", "duplicate marker " + quoted(marker.name));
+      }
     }
   }
 
@@ -279,6 +381,7 @@ class Compiler {
       node.allow_self = desc.allow_self;
       node.interruptible = desc.interruptible;
       node.source = desc.source;
+      node.sync = desc.sync;
       out.transitions.push_back(std::move(node));
     }
   }
@@ -350,7 +453,9 @@ class Compiler {
       }
       height = std::max(height, h);
     };
-    if (m.kind == MotionDesc::Kind::kBlend) {
+    if (m.kind == MotionDesc::Kind::kBlendSpace) {
+      // Samples are clips (check_blend_space).
+    } else if (m.kind == MotionDesc::Kind::kBlend) {
       const std::uint32_t b = *blend_names_.find(m.name);
       const std::string path = "/blends/" + std::to_string(b);
       inner(desc_.blends[b].from, path + "/from");
@@ -377,8 +482,40 @@ class Compiler {
       }
       case MotionDesc::Kind::kBlend: return expand_blend(m, path);
       case MotionDesc::Kind::kMachine: return expand_machine(m, path);
+      case MotionDesc::Kind::kBlendSpace: return expand_blend_space(m, path);
     }
     return 0;
+  }
+
+  NodeIndex expand_blend_space(const MotionDesc& m, const std::string& path) {
+    enter(m, path);
+    const std::uint32_t b = *space_names_.find(m.name);
+    const BlendSpaceDesc& desc = desc_.blend_spaces[b];
+    const std::string base = "/blend_spaces/" + std::to_string(b);
+    BlendSpaceNode space;
+    space.name = desc.name;
+    space.json_path = base;
+    space.axis_count = static_cast<std::uint32_t>(desc.parameters.size());
+    for (std::size_t a = 0; a < desc.parameters.size(); ++a) space.parameters[a] = *def_.find_parameter(desc.parameters[a]);
+    space.first_sample = static_cast<std::uint32_t>(def_.blend_space_samples_.size());
+    space.sample_count = static_cast<std::uint32_t>(desc.samples.size());
+    space.sync = desc.sync;
+    space.smoothing_s = desc.smoothing_s;
+    space.speed = desc.speed;
+    const auto space_index = static_cast<std::uint32_t>(def_.blend_spaces_.size());
+    def_.blend_spaces_.push_back(std::move(space));
+    const NodeIndex node = add_node(NodeKind::kBlendSpace, space_index, path);
+    def_.blend_space_samples_.resize(def_.blend_space_samples_.size() + desc.samples.size());
+    for (std::size_t s = 0; s < desc.samples.size(); ++s) {
+      const std::string spath = base + "/samples/" + std::to_string(s);
+      BlendSampleNode sample;
+      sample.clip_node = expand(desc.samples[s].motion, spath);
+      sample.position = desc.samples[s].position;
+      sample.json_path = spath;
+      def_.blend_space_samples_[def_.blend_spaces_[space_index].first_sample + s] = std::move(sample);
+    }
+    open_.pop_back();
+    return node;
   }
 
   NodeIndex expand_blend(const MotionDesc& m, const std::string& path) {
@@ -439,6 +576,7 @@ class Compiler {
   const GraphDesc& desc_;
   const NameIndex blend_names_;
   const NameIndex machine_names_;
+  const NameIndex space_names_;
   Definition def_;
   std::vector<PreparedMachine> prepared_;
   std::size_t declared_candidates_ = 0;          // over prepared_

@@ -38,6 +38,13 @@ MotionDesc machine_motion(std::string machine) {
   return m;
 }
 
+MotionDesc blend_space_motion(std::string blend_space) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kBlendSpace;
+  m.name = std::move(blend_space);
+  return m;
+}
+
 GraphBuilder& GraphBuilder::parameter(std::string name, ParamType type, double default_value) {
   desc_.parameters.push_back({std::move(name), type, default_value});
   return *this;
@@ -64,6 +71,26 @@ MachineDesc& GraphBuilder::machine(std::string name) {
   MachineDesc& m = desc_.machines.emplace_back();
   m.name = std::move(name);
   return m;
+}
+
+BlendSpaceDesc& GraphBuilder::blend_space(std::string name, std::vector<std::string> parameters) {
+  BlendSpaceDesc& b = desc_.blend_spaces.emplace_back();
+  b.name = std::move(name);
+  b.parameters = std::move(parameters);
+  return b;
+}
+
+ClipSettingsDesc& GraphBuilder::clip_settings(std::string clip) {
+  ClipSettingsDesc& c = desc_.clip_settings.emplace_back();
+  c.clip = std::move(clip);
+  return c;
+}
+
+BlendSampleDesc& add_sample(BlendSpaceDesc& space, MotionDesc clip, std::vector<double> position) {
+  BlendSampleDesc& s = space.samples.emplace_back();
+  s.motion = std::move(clip);
+  for (const double v : position) s.position.push_back({AxisValueDesc::Source::kValue, v});
+  return s;
 }
 
 StateDesc& add_state(MachineDesc& machine, std::string name, MotionDesc motion) {

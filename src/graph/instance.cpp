@@ -7,6 +7,8 @@
 #include <memory>
 #include <type_traits>
 
+#include "nodes/node_ops.hpp"
+
 namespace sinew::graph {
 namespace {
 
@@ -48,104 +50,97 @@ const char* status_name(MachineStatus status) {
 
 Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(binding)) {
   const Definition& def = definition();
-  joint_count_ = binding_->skeleton().joint_count();
-  const std::size_t pose_slots = def.blends().size() + 2 * def.machines().size();
+  detail::InstanceState& st = state_;
+  st.binding = binding_.get();
+  st.def = &def;
+  st.joint_count = binding_->skeleton().joint_count();
+  const std::size_t scratch_depth = def.nodes().empty() ? 0 : detail::scratch_need(def, 0);
   std::size_t cursor_groups = 0;
   for (std::size_t i = 0; i < def.clips().size(); ++i) cursor_groups += SamplingCursors::group_count(binding_->clip(i));
   std::span<CursorGroup> cursor_storage;
   const auto carve = [&](BlockCarver& c) {
-    params_ = c.take<double>(def.parameters().size());
-    clips_ = c.take<ClipRuntime>(def.clips().size());
-    machines_ = c.take<MachineRuntime>(def.machines().size());
-    poses_ = c.take<Transform>(pose_slots * joint_count_);
-    cursors_ = c.take<SamplingCursors>(def.clips().size());
+    st.params = c.take<double>(def.parameters().size());
+    st.clips = c.take<ClipRuntime>(def.clips().size());
+    st.machines = c.take<MachineRuntime>(def.machines().size());
+    st.blend_spaces = c.take<BlendSpaceRuntime>(def.blend_spaces().size());
+    st.sample_weights = c.take<float>(def.blend_space_samples().size());
+    st.snapshots = c.take<Transform>(def.machines().size() * st.joint_count);
+    st.scratch = c.take<Transform>(scratch_depth * st.joint_count);
+    st.cursors = c.take<SamplingCursors>(def.clips().size());
     cursor_storage = c.take<CursorGroup>(cursor_groups);
   };
   BlockCarver measure(nullptr);
   carve(measure);
-  block_ = std::make_unique<std::byte[]>(std::max<std::size_t>(measure.size(), 1));
+  block_bytes_ = std::max<std::size_t>(measure.size(), 1);
+  block_ = std::make_unique<std::byte[]>(block_bytes_);
   BlockCarver place(block_.get());
   carve(place);
 
-  for (std::size_t i = 0; i < cursors_.size(); ++i) {
-    cursors_[i] = SamplingCursors::bind(binding_->clip(i), cursor_storage);
-    cursor_storage = cursor_storage.subspan(cursors_[i].groups.size());
+  for (std::size_t i = 0; i < st.cursors.size(); ++i) {
+    st.cursors[i] = SamplingCursors::bind(binding_->clip(i), cursor_storage);
+    cursor_storage = cursor_storage.subspan(st.cursors[i].groups.size());
   }
   reset();
 }
 
 void Instance::reset() {
   const auto params = definition().parameters();
-  for (std::size_t i = 0; i < params.size(); ++i) params_[i] = params[i].default_value;
-  enter(0);
+  for (std::size_t i = 0; i < params.size(); ++i) state_.params[i] = params[i].default_value;
+  state_.root_motion = {};
+  detail::enter_node(state_, 0);
 }
+
+void Instance::update(double dt_s) {
+  state_.root_motion = {};
+  detail::UpdateContext ctx;
+  ctx.dt_s = std::max(0.0, dt_s);
+  ctx.weight = 1.0f;
+  ctx.root_motion = &state_.root_motion;
+  detail::update_node(state_, 0, ctx);
+}
+
+void Instance::evaluate(std::span<Transform> out_local) { detail::evaluate_node(state_, 0, out_local); }
 
 void Instance::copy_state_from(const Instance& other) {
   assert(other.binding_ == binding_);
-  std::copy(other.params_.begin(), other.params_.end(), params_.begin());
-  std::copy(other.clips_.begin(), other.clips_.end(), clips_.begin());
-  std::copy(other.machines_.begin(), other.machines_.end(), machines_.begin());
-  std::copy(other.poses_.begin(), other.poses_.end(), poses_.begin());
+  const detail::InstanceState& o = other.state_;
+  std::copy(o.params.begin(), o.params.end(), state_.params.begin());
+  std::copy(o.clips.begin(), o.clips.end(), state_.clips.begin());
+  std::copy(o.machines.begin(), o.machines.end(), state_.machines.begin());
+  std::copy(o.blend_spaces.begin(), o.blend_spaces.end(), state_.blend_spaces.begin());
+  std::copy(o.sample_weights.begin(), o.sample_weights.end(), state_.sample_weights.begin());
+  std::copy(o.snapshots.begin(), o.snapshots.end(), state_.snapshots.begin());
+  state_.root_motion = o.root_motion;
 }
 
 void Instance::set_number(ParamIndex param, double value) {
   const ParamType type = definition().parameters()[param].type;
   assert(std::isfinite(value));
   switch (type) {
-    case ParamType::kFloat: params_[param] = value; break;
+    case ParamType::kFloat: state_.params[param] = value; break;
     // Rounded, and clamped to the int range so that tools may convert it (trace.cpp).
-    case ParamType::kInt: params_[param] = std::clamp(std::round(value), kMinInteger, kMaxIntegerExclusive - 1.0); break;
+    case ParamType::kInt: state_.params[param] = std::clamp(std::round(value), kMinInteger, kMaxIntegerExclusive - 1.0); break;
     case ParamType::kBool:
-    case ParamType::kTrigger: params_[param] = value != 0.0 ? 1.0 : 0.0; break;
+    case ParamType::kTrigger: state_.params[param] = value != 0.0 ? 1.0 : 0.0; break;
   }
 }
 
-void Instance::set_bool(ParamIndex param, bool value) { params_[param] = value ? 1.0 : 0.0; }
-
-std::span<Transform> Instance::pose(std::size_t slot) {
-  return poses_.subspan(slot * joint_count_, joint_count_);
-}
+void Instance::set_bool(ParamIndex param, bool value) { state_.params[param] = value ? 1.0 : 0.0; }
 
 float Instance::blend_weight(std::size_t blend_index) const {
-  const BlendNode& blend = definition().blends()[blend_index];
-  const double x = (params_[blend.parameter] - blend.min) / (blend.max - blend.min);
-  return static_cast<float>(std::clamp(x, 0.0, 1.0));
+  return detail::blend_node_weight(state_, static_cast<std::uint32_t>(blend_index));
+}
+
+std::span<const float> Instance::blend_space_weights(std::size_t space_index) const {
+  const BlendSpaceNode& space = definition().blend_spaces()[space_index];
+  return std::span<const float>(state_.sample_weights).subspan(space.first_sample, space.sample_count);
 }
 
 float Instance::clip_weights(std::span<float> out) const {
   std::fill(out.begin(), out.end(), 0.0f);
   float frozen = 0.0f;
-  add_clip_weights(0, 1.0f, out, frozen);
+  detail::add_clip_weights(state_, 0, 1.0f, out, frozen);
   return frozen;
-}
-
-void Instance::add_clip_weights(NodeIndex node, float weight, std::span<float> out, float& frozen) const {
-  const Definition& def = definition();
-  const Node& n = def.nodes()[node];
-  switch (n.kind) {
-    case NodeKind::kClip: out[n.index] += weight; return;
-    case NodeKind::kBlend: {
-      const BlendNode& blend = def.blends()[n.index];
-      const float b = blend_weight(n.index);
-      add_clip_weights(blend.from, weight * (1.0f - b), out, frozen);
-      add_clip_weights(blend.to, weight * b, out, frozen);
-      return;
-    }
-    case NodeKind::kMachine: {
-      const MachineNode& machine = def.machines()[n.index];
-      const MachineRuntime& rt = machines_[n.index];
-      add_clip_weights(def.state(machine, rt.current).node, weight * rt.weight, out, frozen);
-      if (rt.transition == kNoIndex) return;
-      if (rt.snapshot_is_from_state) {
-        add_clip_weights(def.state(machine, rt.from).node, weight * (1.0f - rt.weight), out, frozen);
-      } else if (rt.from_snapshot) {
-        frozen += weight * (1.0f - rt.weight);
-      } else {
-        add_clip_weights(def.state(machine, rt.play_source).node, weight * (1.0f - rt.weight), out, frozen);
-      }
-      return;
-    }
-  }
 }
 
 }  // namespace sinew::graph

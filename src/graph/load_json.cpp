@@ -30,6 +30,8 @@ struct ShapeError {
 // The pointer of the value being read, for an nlohmann exception that would escape a reader
 // (none should: every access checks the type first; this is the net under them).
 thread_local std::string t_reading;
+// The file's format version while it is read (1 or 2): version-2 keys are errors in version 1.
+thread_local int t_version = 1;
 
 const char* json_type(const json& j) {
   switch (j.type()) {
@@ -149,13 +151,18 @@ MotionDesc read_motion(const Object& o) {
   int kinds = 0;
   for (const auto& [key, kind] : {std::pair{"clip", MotionDesc::Kind::kClip},
                                   std::pair{"blend", MotionDesc::Kind::kBlend},
-                                  std::pair{"machine", MotionDesc::Kind::kMachine}}) {
+                                  std::pair{"machine", MotionDesc::Kind::kMachine},
+                                  std::pair{"blend_space", MotionDesc::Kind::kBlendSpace}}) {
     if (!o.has(key)) continue;
     ++kinds;
     m.kind = kind;
     m.name = o.string(key);
   }
-  if (kinds != 1) fail(o.path(), "needs exactly one of 'clip', 'blend' or 'machine'");
+  if (kinds != 1) {
+    fail(o.path(), t_version >= 2 ? "needs exactly one of 'clip', 'blend', 'machine' or 'blend_space'"
+                                  : "needs exactly one of 'clip', 'blend' or 'machine'");
+  }
+  if (m.kind == MotionDesc::Kind::kBlendSpace && t_version < 2) fail(o.at("blend_space"), "blend spaces need \"version\": 2");
   const bool clip = m.kind == MotionDesc::Kind::kClip;
   for (const char* key : {"mode", "speed", "start_time"}) {
     if (!clip && o.has(key)) fail(o.at(key), std::string("'") + key + "' applies to clips only");
@@ -170,7 +177,7 @@ MotionDesc read_motion(const Object& o) {
 }
 
 MotionDesc read_motion_object(const json& j, const std::string& path) {
-  return read_motion(Object(j, path, {"clip", "blend", "machine", "mode", "speed", "start_time"}));
+  return read_motion(Object(j, path, {"clip", "blend", "machine", "blend_space", "mode", "speed", "start_time"}));
 }
 
 BlendDesc read_blend(const json& j, const std::string& path) {
@@ -190,14 +197,14 @@ BlendDesc read_blend(const json& j, const std::string& path) {
 }
 
 StateDesc read_state(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "clip", "blend", "machine", "mode", "speed", "start_time"});
+  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "mode", "speed", "start_time"});
   return {o.string("name"), read_motion(o)};
 }
 
 TransitionDesc read_transition(const json& j, const std::string& path) {
   const Object o(j, path,
                  {"from", "to", "when", "duration", "curve", "exit_time", "priority", "allow_self",
-                  "interruptible", "fade_source"});
+                  "interruptible", "fade_source", "sync"});
   TransitionDesc t;
   const json& from = o.get("from");
   if (from.is_string()) {
@@ -221,6 +228,8 @@ TransitionDesc read_transition(const json& j, const std::string& path) {
   t.interruptible = o.boolean_or("interruptible", true);
   t.source = o.choice<FadeSource>("fade_source", {{"freeze", FadeSource::kFreeze}, {"play", FadeSource::kPlay}},
                                   FadeSource::kFreeze);
+  if (o.has("sync") && t_version < 2) fail(o.at("sync"), "'sync' needs \"version\": 2");
+  t.sync = o.boolean_or("sync", false);
   return t;
 }
 
@@ -240,11 +249,113 @@ MachineDesc read_machine(const json& j, const std::string& path) {
   return m;
 }
 
+AxisValueDesc read_axis_value(const json& v, const std::string& path) {
+  if (v.is_number()) return {AxisValueDesc::Source::kValue, v.get<double>()};
+  if (v.is_string()) {
+    const std::string name = v.get<std::string>();
+    for (const auto& [spelling, source] :
+         {std::pair{"speed", AxisValueDesc::Source::kSpeed}, std::pair{"velocity_x", AxisValueDesc::Source::kVelocityX},
+          std::pair{"velocity_z", AxisValueDesc::Source::kVelocityZ},
+          std::pair{"turn_rate", AxisValueDesc::Source::kTurnRate}}) {
+      if (name == spelling) return {source, 0.0};
+    }
+    fail(path, "unknown value '" + name + "' (expected a number, 'speed', 'velocity_x', 'velocity_z' or 'turn_rate')");
+  }
+  fail(path, std::string("expected a number or 'speed', 'velocity_x', 'velocity_z', 'turn_rate', got ") + json_type(v));
+}
+
+BlendSampleDesc read_sample(const json& j, const std::string& path) {
+  const Object o(j, path, {"clip", "mode", "speed", "start_time", "position"});
+  BlendSampleDesc sample;
+  if (!o.has("clip")) fail(path, "missing key 'clip' (a blend space sample plays a clip)");
+  sample.motion = read_motion(o);
+  const json& position = o.get("position");
+  if (position.is_array()) {
+    if (position.size() > 2) fail(o.at("position"), "expected one value per parameter (at most two)");
+    for (std::size_t a = 0; a < position.size(); ++a) {
+      sample.position.push_back(read_axis_value(position[a], o.at("position") + "/" + std::to_string(a)));
+    }
+  } else {
+    sample.position.push_back(read_axis_value(position, o.at("position")));
+  }
+  return sample;
+}
+
+BlendSpaceDesc read_blend_space(const json& j, const std::string& path) {
+  const Object o(j, path, {"name", "parameters", "samples", "sync", "smoothing", "speed"});
+  BlendSpaceDesc b;
+  b.name = o.string("name");
+  const json& params = o.get("parameters");
+  if (!params.is_array()) fail(o.at("parameters"), std::string("expected an array of parameter names, got ") + json_type(params));
+  if (params.size() > 2) fail(o.at("parameters"), "a blend space has one parameter (1D) or two (2D)");
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    if (!params[i].is_string()) fail(o.at("parameters") + "/" + std::to_string(i), "expected a parameter name");
+    b.parameters.push_back(params[i].get<std::string>());
+  }
+  const json& samples = o.array_or_empty("samples");
+  if (samples.size() > kMaxBlendSpaceSamples) {
+    fail(o.at("samples"), "more than " + std::to_string(kMaxBlendSpaceSamples) + " samples");
+  }
+  for (std::size_t i = 0; i < samples.size(); ++i) b.samples.push_back(read_sample(samples[i], o.at("samples") + "/" + std::to_string(i)));
+  b.sync = o.boolean_or("sync", true);
+  b.smoothing_s = o.number_or("smoothing", 0.0);
+  b.speed = o.number_or("speed", 1.0);
+  return b;
+}
+
+ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
+  const Object o(j, path,
+                 {"clip", "root_motion", "root_joint", "extract_yaw", "extract_vertical", "markers", "markers_from_joints"});
+  ClipSettingsDesc c;
+  c.clip = o.string("clip");
+  c.root_motion = o.choice<RootMotionMode>(
+      "root_motion",
+      {{"none", RootMotionMode::kNone}, {"in_place", RootMotionMode::kInPlace}, {"extract", RootMotionMode::kExtract}},
+      RootMotionMode::kNone);
+  c.root_joint = o.string_or("root_joint", "");
+  c.extract_yaw = o.boolean_or("extract_yaw", true);
+  c.extract_vertical = o.boolean_or("extract_vertical", false);
+  const json& markers = o.array_or_empty("markers");
+  if (markers.size() > kMaxMarkersPerClip) fail(o.at("markers"), "more than " + std::to_string(kMaxMarkersPerClip) + " markers");
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    const Object m(markers[i], o.at("markers") + "/" + std::to_string(i), {"name", "time"});
+    c.markers.push_back({m.string("name"), m.number("time")});
+  }
+  const json& from_joints = o.array_or_empty("markers_from_joints");
+  if (from_joints.size() > kMaxMarkersPerClip) {
+    fail(o.at("markers_from_joints"), "more than " + std::to_string(kMaxMarkersPerClip) + " markers");
+  }
+  for (std::size_t i = 0; i < from_joints.size(); ++i) {
+    const Object m(from_joints[i], o.at("markers_from_joints") + "/" + std::to_string(i), {"name", "joint"});
+    c.markers_from_joints.push_back({m.string("name"), m.string("joint")});
+  }
+  return c;
+}
+
 GraphDesc read_graph(const json& j) {
-  const Object o(j, "", {"$schema", "format", "version", "asset", "parameters", "blends", "machines", "root"});
+  const Object o(j, "",
+                 {"$schema", "format", "version", "asset", "parameters", "blends", "machines", "root", "blend_spaces",
+                  "clips", "root_motion_joint", "meters_per_unit"});
   if (o.string("format") != "sinew-graph") fail(o.at("format"), "expected \"sinew-graph\"");
-  if (o.number("version") != 1.0) fail(o.at("version"), "unsupported version (this build reads version 1)");
+  const double version = o.number("version");
+  if (version != 1.0 && version != 2.0) fail(o.at("version"), "unsupported version (this build reads versions 1 and 2)");
+  t_version = static_cast<int>(version);
+  if (t_version < 2) {
+    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit"}) {
+      if (o.has(key)) fail(o.at(key), std::string("'") + key + "' needs \"version\": 2");
+    }
+  }
   GraphDesc g;
+  const json& spaces = o.array_or_empty("blend_spaces");
+  if (spaces.size() > kMaxBlendSpaces) fail(o.at("blend_spaces"), "more than " + std::to_string(kMaxBlendSpaces) + " blend spaces");
+  for (std::size_t i = 0; i < spaces.size(); ++i) {
+    g.blend_spaces.push_back(read_blend_space(spaces[i], "/blend_spaces/" + std::to_string(i)));
+  }
+  const json& clips = o.array_or_empty("clips");
+  if (clips.size() > kMaxClipSettings) fail(o.at("clips"), "more than " + std::to_string(kMaxClipSettings) + " clip settings");
+  for (std::size_t i = 0; i < clips.size(); ++i) g.clip_settings.push_back(read_clip_settings(clips[i], "/clips/" + std::to_string(i)));
+  g.root_motion_joint = o.string_or("root_motion_joint", "");
+  g.meters_per_unit = o.number_or("meters_per_unit", 1.0);
   g.asset = o.string_or("asset", "");
   const json& params = o.array_or_empty("parameters");
   for (std::size_t i = 0; i < params.size(); ++i) {

@@ -29,6 +29,8 @@ void Player::reset(double duration_s, PlayMode mode, double speed, double start_
   reflected_ = false;
 }
 
+void Player::set_time(double time_s) { time_s_ = std::clamp(time_s, 0.0, duration_s_); }
+
 double Player::normalized_time() const {
   return duration_s_ > 0.0 ? time_s_ / duration_s_ : 0.0;
 }

@@ -5,6 +5,7 @@ add_library(sinew_runtime STATIC
   skeleton.cpp
   clip.cpp
   sampler.cpp
+  sample_track.cpp
   pose_ops.cpp
   skin.cpp
   matrix_kernels.cpp

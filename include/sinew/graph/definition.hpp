@@ -22,7 +22,9 @@ using NodeIndex = std::uint32_t;
 using ParamIndex = std::uint16_t;
 inline constexpr std::uint32_t kAnyStateIndex = 0xFFFFFFFFu;
 
-enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine };
+// One per file under src/graph/nodes/ (nodes/node_ops.hpp: what each kind implements).
+enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace };
+inline constexpr std::size_t kNodeKindCount = 4;
 
 // A node of the expanded tree: its kind and its index into that kind's array.
 struct Node {
@@ -47,6 +49,24 @@ struct BlendNode {
   NodeIndex to = 0;
 };
 
+struct BlendSampleNode {
+  NodeIndex clip_node = 0;                 // a node of kind kClip
+  std::vector<AxisValueDesc> position;     // per axis; derived values are resolved by bind()
+  std::string json_path;                   // "/blend_spaces/0/samples/2", for errors
+};
+
+struct BlendSpaceNode {
+  std::string name;
+  std::string json_path;                   // "/blend_spaces/N"
+  std::uint32_t axis_count = 1;            // 1 or 2
+  ParamIndex parameters[2] = {0, 0};
+  std::uint32_t first_sample = 0;          // into Definition::blend_space_samples()
+  std::uint32_t sample_count = 0;
+  bool sync = true;
+  double smoothing_s = 0.0;
+  double speed = 1.0;
+};
+
 struct StateNode {
   std::string name;
   NodeIndex node = 0;
@@ -66,6 +86,7 @@ struct TransitionNode {
   bool allow_self = false;
   bool interruptible = true;
   FadeSource source = FadeSource::kFreeze;
+  bool sync = false;
 };
 
 struct MachineNode {
@@ -94,6 +115,15 @@ class Definition {
   std::span<const StateNode> states() const { return states_; }
   std::span<const TransitionNode> transitions() const { return transitions_; }
   std::span<const std::uint32_t> candidates() const { return candidates_; }
+  std::span<const BlendSpaceNode> blend_spaces() const { return blend_spaces_; }
+  std::span<const BlendSampleNode> blend_space_samples() const { return blend_space_samples_; }
+  std::span<const BlendSampleNode> samples(const BlendSpaceNode& space) const {
+    return std::span<const BlendSampleNode>(blend_space_samples_).subspan(space.first_sample, space.sample_count);
+  }
+  // Version 2: per-clip settings ("clips"), the default root-motion joint, the length unit.
+  std::span<const ClipSettingsDesc> clip_settings() const { return clip_settings_; }
+  const std::string& root_motion_joint() const { return root_motion_joint_; }
+  double meters_per_unit() const { return meters_per_unit_; }
 
   const StateNode& state(const MachineNode& machine, std::uint32_t state_index) const {
     return states_[machine.first_state + state_index];
@@ -112,6 +142,11 @@ class Definition {
   std::vector<StateNode> states_;
   std::vector<TransitionNode> transitions_;
   std::vector<std::uint32_t> candidates_;
+  std::vector<BlendSpaceNode> blend_spaces_;
+  std::vector<BlendSampleNode> blend_space_samples_;
+  std::vector<ClipSettingsDesc> clip_settings_;
+  std::string root_motion_joint_;
+  double meters_per_unit_ = 1.0;
 };
 
 // Validates `desc` and expands it. Errors read "<source>: <json pointer>: <what>", e.g.

@@ -26,9 +26,9 @@ struct ParamDesc {
 
 // What a state or a blend input plays: a clip, a named blend or a named state machine.
 struct MotionDesc {
-  enum class Kind : std::uint8_t { kClip, kBlend, kMachine };
+  enum class Kind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace };
   Kind kind = Kind::kClip;
-  std::string name;  // clip name in the asset, or the blend's / machine's name
+  std::string name;  // clip name in the asset, or the blend's / machine's / blend space's name
   // Clip only:
   PlayMode mode = PlayMode::kLoop;
   double speed = 1.0;         // clip seconds per graph second; negative plays backwards
@@ -44,6 +44,59 @@ struct BlendDesc {
   double max = 1.0;
   MotionDesc from;
   MotionDesc to;
+};
+
+// A blend space axis value of a sample: a number, or derived from the sample clip's root motion
+// over one cycle (docs/graph-format.md, "Blend spaces").
+struct AxisValueDesc {
+  enum class Source : std::uint8_t { kValue, kSpeed, kVelocityX, kVelocityZ, kTurnRate };
+  Source source = Source::kValue;
+  double value = 0.0;
+};
+
+struct BlendSampleDesc {
+  MotionDesc motion;  // a clip
+  std::vector<AxisValueDesc> position;  // one value per axis of the blend space
+};
+
+// N samples over one parameter (1D) or two (2D): weights by interpolation on a line or by
+// barycentric coordinates in a Delaunay triangulation of the sample positions.
+struct BlendSpaceDesc {
+  std::string name;
+  std::vector<std::string> parameters;  // one or two float/int parameters
+  std::vector<BlendSampleDesc> samples;
+  bool sync = true;          // samples share one phase (markers when every sample has them)
+  double smoothing_s = 0.0;  // damping time of the inputs; 0 = none
+  double speed = 1.0;        // playback rate of the shared phase (synced spaces); negative = backwards
+};
+
+// Root motion of a clip (docs/graph-format.md, "Root motion").
+enum class RootMotionMode : std::uint8_t {
+  kNone,     // the root joint moves in the pose as authored
+  kInPlace,  // its horizontal motion (and yaw, unless extract_yaw is false) is removed from the pose
+  kExtract,  // removed from the pose and returned as each update's delta
+};
+
+struct MarkerDesc {
+  std::string name;
+  double time_s = 0.0;
+};
+
+// A marker placed once per cycle at the lowest point of a joint (e.g. a foot down).
+struct MarkerFromJointDesc {
+  std::string name;
+  std::string joint;
+};
+
+// Settings of one asset clip, shared by every clip node that plays it.
+struct ClipSettingsDesc {
+  std::string clip;  // asset clip name (or "#N")
+  RootMotionMode root_motion = RootMotionMode::kNone;
+  std::string root_joint;  // empty = the graph's root_motion_joint, else the default rule
+  bool extract_yaw = true;
+  bool extract_vertical = false;
+  std::vector<MarkerDesc> markers;
+  std::vector<MarkerFromJointDesc> markers_from_joints;
 };
 
 struct StateDesc {
@@ -72,6 +125,7 @@ struct TransitionDesc {
   bool allow_self = false;          // "*" only: may re-enter the state it leaves
   bool interruptible = true;        // other transitions may cut in while this one fades
   FadeSource source = FadeSource::kFreeze;
+  bool sync = false;  // the target starts at the source's phase (markers when both have them)
 };
 
 struct MachineDesc {
@@ -86,6 +140,10 @@ struct GraphDesc {
   std::vector<ParamDesc> parameters;
   std::vector<BlendDesc> blends;
   std::vector<MachineDesc> machines;
+  std::vector<BlendSpaceDesc> blend_spaces;  // version 2
+  std::vector<ClipSettingsDesc> clip_settings;  // version 2: "clips"
+  std::string root_motion_joint;  // version 2: default root joint of every clip; empty = the rule
+  double meters_per_unit = 1.0;   // version 2: asset length unit, for derived positions in m/s
   MotionDesc root;  // what the graph outputs; usually a machine
 };
 
@@ -94,6 +152,7 @@ MotionDesc clip_motion(std::string clip, PlayMode mode = PlayMode::kLoop, double
                        double start_time_s = 0.0);
 MotionDesc blend_motion(std::string blend);
 MotionDesc machine_motion(std::string machine);
+MotionDesc blend_space_motion(std::string blend_space);
 
 // Fluent helpers over GraphDesc. References returned stay valid until the next add of the
 // same kind.
@@ -105,6 +164,8 @@ class GraphBuilder {
   BlendDesc& blend(std::string name, std::string parameter, double min, double max, MotionDesc from,
                    MotionDesc to);
   MachineDesc& machine(std::string name);
+  BlendSpaceDesc& blend_space(std::string name, std::vector<std::string> parameters);
+  ClipSettingsDesc& clip_settings(std::string clip);
 
   const GraphDesc& desc() const { return desc_; }
   GraphDesc take() && { return std::move(desc_); }
@@ -115,6 +176,8 @@ class GraphBuilder {
 
 // Adds a state / transition to a machine being built.
 StateDesc& add_state(MachineDesc& machine, std::string name, MotionDesc motion);
+// Adds a sample at `position` (one value per axis) to a blend space being built.
+BlendSampleDesc& add_sample(BlendSpaceDesc& space, MotionDesc clip, std::vector<double> position);
 TransitionDesc& add_transition(MachineDesc& machine, std::string from, std::string to,
                                std::string condition, double duration_s = 0.0);
 

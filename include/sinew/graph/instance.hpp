@@ -27,39 +27,13 @@
 #include <vector>
 
 #include "sinew/graph/binding.hpp"
+#include "sinew/graph/instance_state.hpp"
 #include "sinew/graph/player.hpp"
+#include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/sampler.hpp"
 #include "sinew/runtime/transform.hpp"
 
 namespace sinew::graph {
-
-inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
-
-enum class MachineStatus : std::uint8_t { kNormal, kTransitioning, kFinished };
-const char* status_name(MachineStatus status);  // "normal", "transitioning", "finished"
-
-// Runtime state of one state machine node (readable by tools through Instance::machine()).
-struct MachineRuntime {
-  std::uint32_t current = 0;           // state index; the target while fading
-  std::uint32_t from = kNoIndex;       // the state the last transition left
-  std::uint32_t play_source = kNoIndex;  // kPlay fades: the source state still playing
-  std::uint32_t transition = kNoIndex;   // active transition (index into Definition::transitions())
-  MachineStatus status = MachineStatus::kNormal;
-  bool from_snapshot = false;          // the fade's source is the snapshot pose
-  // The snapshot is the `from` state's own pose at the switch (not a mid-fade blend, not a
-  // self-transition): its clocks stopped then, so tools can read its clips' frozen times.
-  bool snapshot_is_from_state = false;
-  double state_time_s = 0.0;           // graph seconds since `current` was entered
-  double fade_elapsed_s = 0.0;         // graph seconds since the active transition fired
-  double fade_duration_s = 0.0;
-  float weight = 1.0f;                 // weight of `current` in the machine's output (1 when not fading)
-};
-
-// Runtime state of one clip node.
-struct ClipRuntime {
-  Player player;
-  PlayerEvents events;  // what the last update crossed
-};
 
 class Instance {
  public:
@@ -81,11 +55,14 @@ class Instance {
   void set_number(ParamIndex param, double value);
   void set_bool(ParamIndex param, bool value);
   void fire(ParamIndex trigger) { set_bool(trigger, true); }
-  double param(ParamIndex param) const { return params_[param]; }
-  std::span<const double> params() const { return params_; }
+  double param(ParamIndex param) const { return state_.params[param]; }
+  std::span<const double> params() const { return state_.params; }
 
   // Advances graph time by dt_s >= 0 seconds and takes transitions.
   void update(double dt_s);
+  // The root motion of the last update (zero unless a clip extracts it): the weighted sum over the
+  // clips that played (docs/graph-format.md, "Root motion").
+  const RootMotion& root_motion() const { return state_.root_motion; }
   // Writes the graph's local pose (joint_count transforms, parent space) into `out_local`.
   void evaluate(std::span<Transform> out_local);
   // Back to the initial state of every machine, clips at their start times, default parameters.
@@ -95,8 +72,13 @@ class Instance {
   void copy_state_from(const Instance& other);
 
   // For tools: runtime state per machine / clip node (indices into Definition::machines()/clips()).
-  const MachineRuntime& machine(std::size_t machine_index) const { return machines_[machine_index]; }
-  const ClipRuntime& clip(std::size_t clip_index) const { return clips_[clip_index]; }
+  const MachineRuntime& machine(std::size_t machine_index) const { return state_.machines[machine_index]; }
+  const ClipRuntime& clip(std::size_t clip_index) const { return state_.clips[clip_index]; }
+  const BlendSpaceRuntime& blend_space(std::size_t space_index) const { return state_.blend_spaces[space_index]; }
+  // Weights of a blend space's samples as of the last update (or entry).
+  std::span<const float> blend_space_weights(std::size_t space_index) const;
+  // Bytes of the instance's one block (its per-character state).
+  std::size_t state_bytes() const { return block_bytes_; }
   // Weight of each clip node in the current output pose, `out` having Definition::clips().size()
   // entries. A snapshot of a plain state counts for that state's clips (at their frozen times);
   // the returned weight is the rest: snapshots of blended poses (after interruptions).
@@ -105,26 +87,10 @@ class Instance {
   float blend_weight(std::size_t blend_index) const;
 
  private:
-  void enter(NodeIndex node);
-  void update_node(NodeIndex node, double dt_s);
-  void update_machine(std::uint32_t machine_index, double dt_s);
-  bool try_transitions(std::uint32_t machine_index);
-  void fire_transition(std::uint32_t machine_index, std::uint32_t transition);
-  StateFacts facts_of(NodeIndex node) const;
-  void evaluate_node(NodeIndex node, std::span<Transform> out);
-  void evaluate_machine(std::uint32_t machine_index, std::span<Transform> out);
-  void capture_snapshot(std::uint32_t machine_index);
-  void add_clip_weights(NodeIndex node, float weight, std::span<float> out, float& frozen) const;
-  std::span<Transform> pose(std::size_t slot);
-
   std::shared_ptr<const Binding> binding_;
-  std::unique_ptr<std::byte[]> block_;  // the one allocation: every span below points into it
-  std::span<double> params_;
-  std::span<ClipRuntime> clips_;
-  std::span<MachineRuntime> machines_;
-  std::span<Transform> poses_;  // joint_count transforms per slot (see pose())
-  std::span<SamplingCursors> cursors_;  // one per clip node, storage in the block
-  std::size_t joint_count_ = 0;
+  std::unique_ptr<std::byte[]> block_;  // the one allocation: every span of state_ points into it
+  std::size_t block_bytes_ = 0;
+  detail::InstanceState state_;
 };
 
 }  // namespace sinew::graph

@@ -21,6 +21,11 @@ inline constexpr std::size_t kMaxTransitions = 65536;  // summed over all machin
 // The expanded graph (each use of a blend or machine is a copy of it). Every expanded state
 // and blend is a node, so nodes also bound the expanded states and blends.
 inline constexpr std::size_t kMaxNodes = 4096;
+// Blend spaces (version 2): declared spaces, samples per space, markers per clip, clip settings.
+inline constexpr std::size_t kMaxBlendSpaces = 4096;
+inline constexpr std::size_t kMaxBlendSpaceSamples = 64;
+inline constexpr std::size_t kMaxMarkersPerClip = 64;
+inline constexpr std::size_t kMaxClipSettings = 65536;
 inline constexpr std::size_t kMaxExpandedTransitions = 262144;
 // A candidate is one transition checked from one state (an any-state transition is a candidate
 // of every state it may leave); counted per declared machine and in the expansion.

@@ -29,6 +29,10 @@ class Player {
   // Moves the clock by `dt_s` seconds of graph time (>= 0), i.e. by dt_s * speed of clip time.
   PlayerEvents advance(double dt_s);
 
+  // Jumps to `time_s` (clamped to [0, duration_s]) without events: for synced playback, whose
+  // clocks a blend space or a transition sets.
+  void set_time(double time_s);
+
   // Seconds since clip start, in [0, duration_s].
   double time_s() const { return time_s_; }
   // time_s / duration_s in [0, 1] (0 for an empty clip).

@@ -1,0 +1,184 @@
+// State machine node: the current state, transitions checked after the clocks advance, crossfades
+// from a frozen snapshot or a still-playing source (instance.hpp has the rules in short,
+// docs/graph-format.md in full).
+#include <algorithm>
+
+#include "node_ops.hpp"
+#include "sinew/runtime/pose_ops.hpp"
+
+namespace sinew::graph::detail {
+namespace {
+
+// A fade counts as complete within this much of its duration, so that summing frame steps
+// (1/30 + ... six times) does not add a frame through rounding.
+constexpr double kFadeEpsilon_s = 1e-9;
+
+float fade_weight(Curve curve, double elapsed_s, double duration_s) {
+  const double x = std::clamp(elapsed_s / duration_s, 0.0, 1.0);
+  switch (curve) {
+    case Curve::kLinear: return static_cast<float>(x);
+    case Curve::kSmoothstep: return static_cast<float>(x * x * (3.0 - 2.0 * x));
+  }
+  return static_cast<float>(x);
+}
+
+// No fade any more: the current state has the whole weight. Status kFinished for this update.
+void end_fade(MachineRuntime& rt) {
+  rt.transition = kNoIndex;
+  rt.play_source = kNoIndex;
+  rt.from_snapshot = false;
+  rt.snapshot_is_from_state = false;
+  rt.weight = 1.0f;
+  rt.status = MachineStatus::kFinished;
+}
+
+NodeIndex state_node(const InstanceState& s, std::uint32_t m, std::uint32_t state) {
+  return s.def->state(s.def->machines()[m], state).node;
+}
+
+void enter(InstanceState& s, std::uint32_t m) {
+  const MachineNode& machine = s.def->machines()[m];
+  s.machines[m] = MachineRuntime{};
+  s.machines[m].current = machine.initial;
+  enter_node(s, s.def->state(machine, machine.initial).node);
+}
+
+// Stores the machine's output pose as it is now into its snapshot (before a switch).
+void capture_snapshot(InstanceState& s, std::uint32_t m) {
+  const MachineRuntime& rt = s.machines[m];
+  const std::span<Transform> snapshot = s.snapshot(m);
+  if (rt.transition == kNoIndex) return evaluate_node(s, state_node(s, m, rt.current), snapshot);
+  // Mid-fade: snapshot = blend(source, current, weight), computed in place.
+  const ScratchPose scratch(s);
+  if (!rt.from_snapshot) evaluate_node(s, state_node(s, m, rt.play_source), snapshot);
+  evaluate_node(s, state_node(s, m, rt.current), scratch.pose());
+  blend_two(snapshot, scratch.pose(), rt.weight, snapshot);
+}
+
+void fire_transition(InstanceState& s, std::uint32_t m, std::uint32_t transition) {
+  const Definition& def = *s.def;
+  MachineRuntime& rt = s.machines[m];
+  const TransitionNode& tr = def.transitions()[transition];
+
+  const bool cut = tr.duration_s <= 0.0;
+  const bool mid_fade = rt.transition != kNoIndex;
+  const bool play = !cut && !mid_fade && tr.source == FadeSource::kPlay && tr.to != rt.current;
+  if (!cut && !play) capture_snapshot(s, m);  // reads rt as it is now
+  SyncPhase phase;
+  const bool synced = tr.sync && get_phase(s, state_node(s, m, rt.current), phase);
+
+  rt.from = rt.current;
+  rt.current = tr.to;
+  rt.state_time_s = 0.0;
+  enter_node(s, state_node(s, m, tr.to));
+  if (synced) set_phase(s, state_node(s, m, tr.to), phase);
+  if (cut) {
+    end_fade(rt);
+    return;
+  }
+  rt.transition = transition;
+  rt.play_source = play ? rt.from : kNoIndex;
+  rt.from_snapshot = !play;
+  rt.snapshot_is_from_state = !play && !mid_fade && rt.from != rt.current;
+  rt.fade_elapsed_s = 0.0;
+  rt.fade_duration_s = tr.duration_s;
+  rt.weight = 0.0f;
+  rt.status = MachineStatus::kTransitioning;
+}
+
+bool try_transitions(InstanceState& s, std::uint32_t m) {
+  const Definition& def = *s.def;
+  const MachineRuntime& rt = s.machines[m];
+  const StateNode& state = def.state(def.machines()[m], rt.current);
+  StateFacts facts = facts_of(s, state.node);
+  facts.state_time_s = rt.state_time_s;
+  const auto candidates = def.candidates().subspan(state.first_candidate, state.candidate_count);
+  for (const std::uint32_t t : candidates) {
+    const TransitionNode& tr = def.transitions()[t];
+    if (tr.exit_time >= 0.0 && facts.normalized_time < tr.exit_time) continue;
+    if (!graph::evaluate(tr.condition, s.params, facts)) continue;
+    for (const std::uint16_t trigger : tr.condition.triggers) s.params[trigger] = 0.0;
+    fire_transition(s, m, t);
+    return true;
+  }
+  return false;
+}
+
+// Order: the fade's clock, then the states with the weights that result (the current state, then
+// a playing source), then the transitions. A transition fired here enters its target at its start:
+// it has not moved in this update.
+void update(InstanceState& s, std::uint32_t m, const UpdateContext& ctx) {
+  const Definition& def = *s.def;
+  MachineRuntime& rt = s.machines[m];
+  rt.state_time_s += ctx.dt_s;
+  const std::uint32_t source = rt.play_source;
+  if (rt.transition != kNoIndex) {
+    rt.fade_elapsed_s += ctx.dt_s;
+    if (rt.fade_elapsed_s + kFadeEpsilon_s >= rt.fade_duration_s) {
+      end_fade(rt);
+    } else {
+      rt.weight = fade_weight(def.transitions()[rt.transition].curve, rt.fade_elapsed_s, rt.fade_duration_s);
+    }
+  } else if (rt.status == MachineStatus::kFinished) {
+    rt.status = MachineStatus::kNormal;
+  }
+  UpdateContext current = ctx;
+  current.weight = ctx.weight * rt.weight;
+  update_node(s, state_node(s, m, rt.current), current);
+  if (source != kNoIndex) {
+    UpdateContext played = ctx;
+    played.weight = rt.play_source == kNoIndex ? 0.0f : ctx.weight * (1.0f - rt.weight);
+    update_node(s, state_node(s, m, source), played);
+  }
+  if (rt.transition == kNoIndex || def.transitions()[rt.transition].interruptible) try_transitions(s, m);
+}
+
+void evaluate(InstanceState& s, std::uint32_t m, std::span<Transform> out) {
+  const MachineRuntime& rt = s.machines[m];
+  evaluate_node(s, state_node(s, m, rt.current), out);
+  if (rt.transition == kNoIndex) return;
+  if (rt.from_snapshot) return blend_two(s.snapshot(m), out, rt.weight, out);
+  const ScratchPose source(s);
+  evaluate_node(s, state_node(s, m, rt.play_source), source.pose());
+  blend_two(source.pose(), out, rt.weight, out);
+}
+
+StateFacts facts(const InstanceState& s, std::uint32_t m) {
+  return facts_of(s, state_node(s, m, s.machines[m].current));
+}
+
+void add_weights(const InstanceState& s, std::uint32_t m, float weight, std::span<float> out, float& frozen) {
+  const MachineRuntime& rt = s.machines[m];
+  add_clip_weights(s, state_node(s, m, rt.current), weight * rt.weight, out, frozen);
+  if (rt.transition == kNoIndex) return;
+  if (rt.snapshot_is_from_state) {
+    add_clip_weights(s, state_node(s, m, rt.from), weight * (1.0f - rt.weight), out, frozen);
+  } else if (rt.from_snapshot) {
+    frozen += weight * (1.0f - rt.weight);
+  } else {
+    add_clip_weights(s, state_node(s, m, rt.play_source), weight * (1.0f - rt.weight), out, frozen);
+  }
+}
+
+bool get(const InstanceState& s, std::uint32_t m, SyncPhase& out) {
+  return get_phase(s, state_node(s, m, s.machines[m].current), out);
+}
+
+void set(InstanceState& s, std::uint32_t m, const SyncPhase& phase) {
+  set_phase(s, state_node(s, m, s.machines[m].current), phase);
+}
+
+std::size_t need(const Definition& def, std::uint32_t m) {
+  const MachineNode& machine = def.machines()[m];
+  std::size_t most = 0;
+  for (std::uint32_t st = 0; st < machine.state_count; ++st) {
+    most = std::max(most, scratch_need(def, def.state(machine, st).node));
+  }
+  return 1 + most;
+}
+
+}  // namespace
+
+const NodeOps kMachineOps = {enter, update, evaluate, facts, add_weights, get, set, need};
+
+}  // namespace sinew::graph::detail

@@ -1,0 +1,115 @@
+// What a node kind implements. Each kind lives in one file of this folder and exports one NodeOps
+// table; registry.cpp lists them by NodeKind. Adding a kind: its definition struct (definition.hpp),
+// its runtime struct (instance_state.hpp), a file here, a line in registry.cpp, its loader.
+//
+// A frame is two passes over the expanded node tree:
+// - update(ctx): advance clocks and take transitions, top-down. ctx.weight is the node's weight in
+//   the output pose after this update (the product of the weights above it), so leaves add their
+//   root motion as weight * delta into ctx.root_motion.
+// - evaluate(out): write the node's local pose, bottom-up. Scratch poses come from the pool
+//   (ScratchPose); scratch_need() says how many a node's evaluate (with its children) holds at once,
+//   so that the Instance sizes the pool when it is created.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+
+#include "sinew/graph/definition.hpp"
+#include "sinew/graph/expression.hpp"
+#include "sinew/graph/instance_state.hpp"
+
+namespace sinew::graph::detail {
+
+struct UpdateContext {
+  double dt_s = 0.0;
+  float weight = 1.0f;
+  RootMotion* root_motion = nullptr;
+};
+
+// Where a motion is in its cycle, for transitions with "sync": true.
+struct SyncPhase {
+  double cycle_fraction = 0.0;          // normalized time of the clip that sets the phase, [0, 1)
+  const std::string* marker = nullptr;  // the last marker passed (nullptr: no markers)
+  double marker_fraction = 0.0;         // [0, 1) of the way to the next marker
+};
+
+struct NodeOps {
+  void (*enter)(InstanceState&, std::uint32_t index);
+  void (*update)(InstanceState&, std::uint32_t index, const UpdateContext& ctx);
+  void (*evaluate)(InstanceState&, std::uint32_t index, std::span<Transform> out);
+  StateFacts (*facts)(const InstanceState&, std::uint32_t index);
+  void (*add_clip_weights)(const InstanceState&, std::uint32_t index, float weight, std::span<float> out, float& frozen);
+  bool (*get_phase)(const InstanceState&, std::uint32_t index, SyncPhase& out);
+  void (*set_phase)(InstanceState&, std::uint32_t index, const SyncPhase& phase);
+  std::size_t (*scratch_need)(const Definition&, std::uint32_t index);
+};
+
+extern const NodeOps kClipOps;
+extern const NodeOps kBlendOps;
+extern const NodeOps kMachineOps;
+extern const NodeOps kBlendSpaceOps;
+
+const NodeOps& ops_of(NodeKind kind);
+
+// Tool views shared with Instance.
+float blend_node_weight(const InstanceState& s, std::uint32_t blend_index);
+void update_blend_space_weights(InstanceState& s, std::uint32_t space_index);
+
+inline void enter_node(InstanceState& s, NodeIndex node) {
+  const Node& n = s.def->nodes()[node];
+  ops_of(n.kind).enter(s, n.index);
+}
+inline void update_node(InstanceState& s, NodeIndex node, const UpdateContext& ctx) {
+  const Node& n = s.def->nodes()[node];
+  ops_of(n.kind).update(s, n.index, ctx);
+}
+inline void evaluate_node(InstanceState& s, NodeIndex node, std::span<Transform> out) {
+  const Node& n = s.def->nodes()[node];
+  ops_of(n.kind).evaluate(s, n.index, out);
+}
+inline StateFacts facts_of(const InstanceState& s, NodeIndex node) {
+  const Node& n = s.def->nodes()[node];
+  return ops_of(n.kind).facts(s, n.index);
+}
+inline void add_clip_weights(const InstanceState& s, NodeIndex node, float weight, std::span<float> out, float& frozen) {
+  const Node& n = s.def->nodes()[node];
+  ops_of(n.kind).add_clip_weights(s, n.index, weight, out, frozen);
+}
+inline bool get_phase(const InstanceState& s, NodeIndex node, SyncPhase& out) {
+  const Node& n = s.def->nodes()[node];
+  return ops_of(n.kind).get_phase(s, n.index, out);
+}
+inline void set_phase(InstanceState& s, NodeIndex node, const SyncPhase& phase) {
+  const Node& n = s.def->nodes()[node];
+  ops_of(n.kind).set_phase(s, n.index, phase);
+}
+inline std::size_t scratch_need(const Definition& def, NodeIndex node) {
+  const Node& n = def.nodes()[node];
+  return ops_of(n.kind).scratch_need(def, n.index);
+}
+
+// A pose borrowed from the pool for the length of a scope.
+class ScratchPose {
+ public:
+  explicit ScratchPose(InstanceState& s) : s_(s) {
+    pose_ = s.scratch.subspan(s.scratch_used * s.joint_count, s.joint_count);
+    ++s.scratch_used;
+  }
+  ~ScratchPose() { --s_.scratch_used; }
+  ScratchPose(const ScratchPose&) = delete;
+  ScratchPose& operator=(const ScratchPose&) = delete;
+  std::span<Transform> pose() const { return pose_; }
+
+ private:
+  InstanceState& s_;
+  std::span<Transform> pose_;
+};
+
+inline void add_weighted(RootMotion* total, float weight, const RootMotion& delta) {
+  if (total == nullptr || weight <= 0.0f) return;
+  total->translation += delta.translation * weight;
+  total->yaw_rad += delta.yaw_rad * weight;
+}
+
+}  // namespace sinew::graph::detail
