@@ -6,6 +6,13 @@ add_library(sinew_runtime STATIC
   clip.cpp
   sampler.cpp
   pose_ops.cpp
+  bone_mask.cpp
+  layered_blend.cpp
+  additive.cpp
+  two_bone_ik.cpp
+  aim.cpp
+  foot_placement.cpp
+  inertialization.cpp
   skin.cpp
   matrix_kernels.cpp
   mesh.cpp)

@@ -2,7 +2,11 @@
 # Assimp, tinygltf or file I/O (see also runtime_isolation.cmake).
 sinew_add_test(runtime_test
   SOURCES skeleton_test.cpp clip_test.cpp sampler_test.cpp pose_ops_test.cpp skinning_test.cpp kernel_isa_test.cpp
+          bone_mask_test.cpp layered_blend_test.cpp additive_test.cpp two_bone_ik_test.cpp aim_test.cpp
+          foot_placement_test.cpp inertialization_test.cpp
   LIBS sinew::runtime)
+# Replaces global operator new to count allocations: its own binary.
+sinew_add_test(runtime_alloc_test SOURCES pose_ops_alloc_test.cpp LIBS sinew::runtime)
 add_test(NAME runtime_isolation
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/runtime_isolation.cmake)
 # A runtime built below x86-64-v3 carries a second copy of the matrix kernels compiled for v3; its
