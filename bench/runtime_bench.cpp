@@ -9,6 +9,8 @@
 
 #include "blend_character.hpp"
 #include "sinew/import/asset.hpp"
+#include "sinew/runtime/inertialization.hpp"
+#include "sinew/runtime/two_bone_ik.hpp"
 
 namespace {
 
@@ -96,6 +98,75 @@ void BM_CharacterFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CharacterFrame);
+
+// Two-bone IK on one of the Fox's legs (the first leaf three levels deep: a foot), from the Run pose,
+// the locals restored each time (a 25-joint copy, part of the measured time).
+void BM_TwoBoneIk(benchmark::State& state) {
+  const sinew::Skeleton& skeleton = fox().skeleton;
+  const std::size_t n = skeleton.joint_count();
+  std::vector<sinew::Transform> input(n), local(n);
+  sinew::SamplingCache cache(clip("Run"));
+  sinew::sample_clip(clip("Run"), skeleton.rest_local(), 0.3f, cache, input);
+  std::vector<glm::mat4> model(n);
+  sinew::local_to_model(skeleton.parents(), input, model);
+  sinew::TwoBoneChain chain;
+  for (std::size_t j = 0; j < n && chain.root == sinew::kNoJoint; ++j) {
+    const auto end = static_cast<sinew::JointIndex>(j);
+    if (!skeleton.children(end).empty() || skeleton.parents()[j] == sinew::kNoJoint) continue;
+    const sinew::JointIndex mid = skeleton.parents()[j];
+    if (skeleton.parents()[static_cast<std::size_t>(mid)] != sinew::kNoJoint)
+      chain = {skeleton.parents()[static_cast<std::size_t>(mid)], mid, end};
+  }
+  const glm::vec3 end = glm::vec3(model[static_cast<std::size_t>(chain.end)][3]);
+  const glm::vec3 root = glm::vec3(model[static_cast<std::size_t>(chain.root)][3]);
+  const glm::vec3 target = root + (end - root) * 0.8f + glm::vec3(0.0f, 0.0f, 0.1f * glm::length(end - root));
+  sinew::TwoBoneIkSettings settings;
+  settings.pole_model = root + glm::vec3(0.0f, 0.0f, 10.0f);
+  for (auto _ : state) {
+    local = input;
+    benchmark::DoNotOptimize(sinew::solve_two_bone_ik(chain, target, settings, model, local));
+    benchmark::DoNotOptimize(local.data());
+  }
+}
+BENCHMARK(BM_TwoBoneIk);
+
+// Inertialization on the whole Fox: the switch (from Walk to Run at 60 Hz) and one frame's apply.
+struct InertialFox {
+  std::vector<sinew::Transform> walk_prev, walk, run_prev, run;
+  std::vector<sinew::InertialJoint> state;
+  InertialFox() {
+    const std::size_t n = fox().skeleton.joint_count();
+    walk_prev.resize(n), walk.resize(n), run_prev.resize(n), run.resize(n), state.resize(n);
+    sinew::SamplingCache cw(clip("Walk")), cr(clip("Run"));
+    const auto rest = fox().skeleton.rest_local();
+    sinew::sample_clip(clip("Walk"), rest, 0.3f - 1.0f / 60.0f, cw, walk_prev);
+    sinew::sample_clip(clip("Walk"), rest, 0.3f, cw, walk);
+    sinew::sample_clip(clip("Run"), rest, 0.1f - 1.0f / 60.0f, cr, run_prev);
+    sinew::sample_clip(clip("Run"), rest, 0.1f, cr, run);
+    sinew::start_inertialization(walk_prev, walk, run_prev, run, 1.0f / 60.0f, 0.3f, state);
+  }
+};
+
+void BM_InertializationStart(benchmark::State& state) {
+  InertialFox f;
+  for (auto _ : state) {
+    sinew::start_inertialization(f.walk_prev, f.walk, f.run_prev, f.run, 1.0f / 60.0f, 0.3f, f.state);
+    benchmark::DoNotOptimize(f.state.data());
+  }
+}
+BENCHMARK(BM_InertializationStart);
+
+void BM_InertializationApply(benchmark::State& state) {
+  InertialFox f;
+  std::vector<sinew::Transform> out(f.run.size());
+  float t = 0.0f;
+  for (auto _ : state) {
+    t = t >= 0.29f ? 0.0f : t + 1.0f / 600.0f;
+    sinew::apply_inertialization(f.state, t, f.run, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_InertializationApply);
 
 }  // namespace
 
