@@ -59,7 +59,8 @@ AimResult solve_aim(const AimChain& chain, const glm::vec3& target_model, const 
     // The wanted final direction from where the aiming joint is now: toward the target, clamped to
     // the cone around the input direction, then scaled by the weight.
     const glm::vec3 to_target = target_model - pos[last];
-    if (!(glm::length(to_target) > 1e-6f)) break;
+    const float to_target_len = glm::length(to_target);
+    if (!(to_target_len > 1e-6f) || !std::isfinite(to_target_len)) break;  // on it, or not a number
     glm::vec3 wanted = glm::normalize(to_target);
     const float off = angle_between(input_dir, wanted);
     float allowed = off;

@@ -62,7 +62,8 @@ TwoBoneIkResult solve_two_bone_ik(const TwoBoneChain& chain, const glm::vec3& ta
   result.end_rotation_model = end_rot;
   const glm::vec3 to_target = target_model - a;
   result.target_distance = glm::length(to_target);
-  if (!(upper_len > kTiny && lower_len > kTiny)) return result;  // a zero-length bone cannot bend
+  // A zero-length bone cannot bend; a non-finite target (or pose) leaves the pose as it is.
+  if (!(upper_len > kTiny && lower_len > kTiny) || !std::isfinite(result.target_distance)) return result;
 
   // 1. The distance to span, and the direction from the root to the (limited) target.
   const float d = two_bone_reach(result.target_distance, upper_len, lower_len, settings.soft_start);

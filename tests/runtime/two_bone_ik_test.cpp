@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -142,6 +143,34 @@ TEST(TwoBoneIk, HingeModeTurnsTheMidJointOnlyAboutItsHinge) {
   EXPECT_GT(std::abs(knee_turn.x), 0.01f);
 }
 
+TEST(TwoBoneIk, PlaneModeTurnsTheMidJointAboutTheInputPlaneNormal) {
+  Leg leg;
+  leg.local[1].rotation = axis_angle(0.4f, 1, 0, 0);  // bent in the y-z plane: normal +x
+  leg.update();
+  const glm::quat knee_before = leg.local[1].rotation;
+  TwoBoneIkSettings s;
+  s.bend = TwoBoneBend::kPlane;
+  s.pole_model = {5, 0, 0};  // ignored by kPlane
+  const glm::vec3 target(0.05f, 0.35f, -0.1f);
+  solve_two_bone_ik(leg.chain, target, s, leg.model, leg.local);
+  leg.update();
+  EXPECT_NEAR(glm::length(pos(leg.model[2]) - target), 0.0f, kReachTol);
+  const glm::quat knee_turn = glm::inverse(knee_before) * leg.local[1].rotation;
+  EXPECT_NEAR(std::abs(knee_turn.y) + std::abs(knee_turn.z), 0.0f, 2e-6f);
+  // The root swung the shortest way: the knee stays near the y-z plane (x small), not toward the pole.
+  EXPECT_LT(std::abs(pos(leg.model[1]).x), 0.05f);
+}
+
+TEST(TwoBoneIk, NonFiniteTargetLeavesThePose) {
+  Leg leg;
+  leg.local[1].rotation = axis_angle(0.4f, 1, 0, 0);
+  leg.update();
+  const std::vector<Transform> input = leg.local;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  solve_two_bone_ik(leg.chain, {nan, 0, 0}, {}, leg.model, leg.local);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(leg.local[j].rotation, input[j].rotation);
+}
+
 // Random chains: random bone directions and lengths, a twist joint between root and mid, random
 // reachable targets and poles. The end reaches the target, the bones keep their lengths, the mid
 // joint lies in the plane (root, target, pole) on the pole's side.
@@ -156,6 +185,7 @@ TEST(TwoBoneIk, RandomChainsReachReachableTargetsAndRespectThePole) {
       t.rotation = glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng)));
       t.translation = glm::normalize(glm::vec3(u(rng), u(rng), u(rng))) * len(rng);
     }
+    if (trial % 2 == 1) local[0].scale = glm::vec3(0.5f + 1.5f * frac(rng));  // a uniformly scaled ancestor
     std::vector<glm::mat4> model(5);
     local_to_model(parents, local, model);
     const glm::vec3 a = pos(model[1]), b = pos(model[3]), c = pos(model[4]);
