@@ -9,6 +9,7 @@ add_library(sinew_runtime STATIC
   bone_mask.cpp
   layered_blend.cpp
   additive.cpp
+  additive_clip.cpp
   two_bone_ik.cpp
   aim.cpp
   foot_placement.cpp
