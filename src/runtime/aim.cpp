@@ -23,6 +23,26 @@ glm::vec3 turn_toward(const glm::vec3& from, const glm::vec3& to, float angle) {
 
 }  // namespace
 
+Result<std::vector<JointIndex>> make_aim_chain(const Skeleton& skeleton, std::span<const std::string> names) {
+  if (names.empty() || names.size() > kMaxAimChainJoints)
+    return Error{"aim: a chain has 1 to " + std::to_string(kMaxAimChainJoints) + " joints, not " +
+                 std::to_string(names.size())};
+  std::vector<JointIndex> joints;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const JointIndex j = skeleton.find(names[k]);
+    if (j == kNoJoint) return Error{"aim: joint '" + names[k] + "' not found in the skeleton"};
+    if (k > 0) {
+      bool below = false;
+      for (JointIndex p = skeleton.parents()[static_cast<std::size_t>(j)]; p != kNoJoint && !below;
+           p = skeleton.parents()[static_cast<std::size_t>(p)])
+        below = p == joints.back();
+      if (!below) return Error{"aim: joint '" + names[k] + "' is not below '" + names[k - 1] + "'"};
+    }
+    joints.push_back(j);
+  }
+  return joints;
+}
+
 AimResult solve_aim(const AimChain& chain, const glm::vec3& target_model, const AimSettings& settings,
                     std::span<const glm::mat4> model, std::span<Transform> local) {
   const std::size_t count = chain.joints.size();

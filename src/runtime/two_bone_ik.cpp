@@ -31,6 +31,29 @@ bool perpendicular_part(const glm::vec3& v, const glm::vec3& axis, glm::vec3& ou
 
 }  // namespace
 
+static bool is_descendant(std::span<const JointIndex> parents, JointIndex joint, JointIndex ancestor) {
+  for (JointIndex j = parents[static_cast<std::size_t>(joint)]; j != kNoJoint; j = parents[static_cast<std::size_t>(j)])
+    if (j == ancestor) return true;
+  return false;
+}
+
+Result<TwoBoneChain> make_two_bone_chain(const Skeleton& skeleton, std::string_view root, std::string_view mid,
+                                         std::string_view end) {
+  TwoBoneChain chain;
+  const std::string_view names[] = {root, mid, end};
+  JointIndex* joints[] = {&chain.root, &chain.mid, &chain.end};
+  for (int i = 0; i < 3; ++i) {
+    *joints[i] = skeleton.find(names[i]);
+    if (*joints[i] == kNoJoint)
+      return Error{"two-bone IK: joint '" + std::string(names[i]) + "' not found in the skeleton"};
+  }
+  for (int i = 1; i < 3; ++i) {
+    if (!is_descendant(skeleton.parents(), *joints[i], *joints[i - 1]))
+      return Error{"two-bone IK: joint '" + std::string(names[i]) + "' is not below '" + std::string(names[i - 1]) + "'"};
+  }
+  return chain;
+}
+
 float two_bone_reach(float distance, float upper_length, float lower_length, float soft_start) {
   const float full = upper_length + lower_length;
   const float least = std::abs(upper_length - lower_length);

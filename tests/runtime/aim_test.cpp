@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sinew/runtime/aim.hpp"
@@ -36,6 +37,24 @@ struct Body {
   }
   void update() { local_to_model(parents, local, model); }
 };
+
+TEST(Aim, ChainByNamesIsCheckedAndErrorsNameTheJoint) {
+  auto skeleton = Skeleton::create({kNoJoint, 0, 1, 0}, {"hips", "neck", "head", "leg"}, std::vector<Transform>(4));
+  ASSERT_TRUE(skeleton.ok());
+  const std::vector<std::string> good = {"hips", "head"};
+  const auto ok = make_aim_chain(*skeleton, good);
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  EXPECT_EQ(*ok, (std::vector<JointIndex>{0, 2}));
+  const std::vector<std::string> not_below = {"leg", "head"};
+  auto bad = make_aim_chain(*skeleton, not_below);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "aim: joint 'head' is not below 'leg'");
+  const std::vector<std::string> unknown = {"hips", "eye"};
+  bad = make_aim_chain(*skeleton, unknown);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "aim: joint 'eye' not found in the skeleton");
+  EXPECT_FALSE(make_aim_chain(*skeleton, {}).ok());
+}
 
 TEST(Aim, SingleJointTurnsItsAxisOntoTheTarget) {
   Body b;

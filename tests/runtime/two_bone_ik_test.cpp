@@ -34,6 +34,31 @@ struct Leg {
   void update() { local_to_model(parents, local, model); }
 };
 
+Skeleton named_leg() {
+  // hip(0) -> knee(1) -> ankle(2); hip -> tail(3)
+  auto s = Skeleton::create({kNoJoint, 0, 1, 0}, {"hip", "knee", "ankle", "tail"}, std::vector<Transform>(4));
+  EXPECT_TRUE(s.ok());
+  return std::move(s).value();
+}
+
+TEST(TwoBoneIk, ChainByNamesIsCheckedAndErrorsNameTheJoint) {
+  const Skeleton s = named_leg();
+  const auto ok = make_two_bone_chain(s, "hip", "knee", "ankle");
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  EXPECT_EQ(ok->root, 0);
+  EXPECT_EQ(ok->mid, 1);
+  EXPECT_EQ(ok->end, 2);
+  auto bad = make_two_bone_chain(s, "hip", "kne", "ankle");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "two-bone IK: joint 'kne' not found in the skeleton");
+  bad = make_two_bone_chain(s, "hip", "knee", "tail");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "two-bone IK: joint 'tail' is not below 'knee'");
+  bad = make_two_bone_chain(s, "knee", "hip", "ankle");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "two-bone IK: joint 'hip' is not below 'knee'");
+}
+
 TEST(TwoBoneIk, StraightLegBendsTowardThePoleToTheHandComputedKnee) {
   Leg leg;
   TwoBoneIkSettings s;

@@ -4,11 +4,14 @@
 #pragma once
 
 #include <span>
+#include <string>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
 #include "sinew/runtime/transform.hpp"
 
@@ -38,6 +41,10 @@ struct AimResult {
   float angle_from_input_rad = 0.0f;     // its angle from the input direction
   bool limited = false;                  // the cone clamped the direction
 };
+
+// The chain's joints by name, checked at bind time: 1..kMaxAimChainJoints joints that exist, each
+// an ancestor of the next (errors name the joint: "aim: joint 'head' is not below 'hips'").
+Result<std::vector<JointIndex>> make_aim_chain(const Skeleton& skeleton, std::span<const std::string> names);
 
 // `model` holds local_to_model of `local` (only the chain's entries are read; not updated).
 // Writes the chain joints' local rotations. At most kMaxAimChainJoints joints. Allocation-free.

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <span>
+#include <string_view>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
 #include "sinew/runtime/transform.hpp"
 
@@ -56,6 +58,11 @@ struct TwoBoneIkResult {
 TwoBoneIkResult solve_two_bone_ik(const TwoBoneChain& chain, const glm::vec3& target_model,
                                   const TwoBoneIkSettings& settings, std::span<const glm::mat4> model,
                                   std::span<Transform> local);
+
+// The chain by joint names, checked at bind time: each joint exists, mid is a descendant of root
+// and end of mid (errors name the joint: "two-bone IK: joint 'knee' is not below 'hip'").
+Result<TwoBoneChain> make_two_bone_chain(const Skeleton& skeleton, std::string_view root, std::string_view mid,
+                                         std::string_view end);
 
 // The reach limit alone: the distance the chain is asked to span for a target at `distance`,
 // given the bone lengths (the curve above, and at least |upper - lower|).
