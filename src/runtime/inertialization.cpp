@@ -15,6 +15,23 @@ using rotation::normalized;
 // Offsets smaller than this (metres, radians, scale units) are no offset.
 constexpr float kNoOffset = 1e-7f;
 
+// axis_angle(axis, angle) without libm calls for |angle| <= pi (the usual case: offsets are at most
+// pi, growing a little beyond only when the offset was growing at the switch): Taylor series of
+// sin to degree 11 and cos to degree 12 in the half angle, within 6e-8 of sin/cos on [-pi/2, pi/2].
+glm::quat rotation_about(const glm::vec3& axis, float angle_rad) {
+  const float h = 0.5f * angle_rad;
+  float s, c;
+  if (h >= -1.5707964f && h <= 1.5707964f) {
+    const float h2 = h * h;
+    s = h * (1.0f + h2 * (-1.0f / 6 + h2 * (1.0f / 120 + h2 * (-1.0f / 5040 + h2 * (1.0f / 362880 + h2 * (-1.0f / 39916800))))));
+    c = 1.0f + h2 * (-0.5f + h2 * (1.0f / 24 + h2 * (-1.0f / 720 + h2 * (1.0f / 40320 + h2 * (-1.0f / 3628800 + h2 / 479001600)))));
+  } else {
+    s = std::sin(h);
+    c = std::cos(h);
+  }
+  return glm::quat(c, axis.x * s, axis.y * s, axis.z * s);
+}
+
 InertialChannel vector_channel(const glm::vec3& offset_prev, const glm::vec3& offset, float dt_s, float duration_s,
                                InertialOvershoot overshoot) {
   const float x0 = glm::length(offset);
@@ -99,7 +116,7 @@ void apply_inertialization(std::span<const InertialJoint> state, float elapsed_s
     const float xt = j.translation.value(elapsed_s);
     if (xt != 0.0f) o.translation += j.translation.direction * xt;
     const float xr = j.rotation.value(elapsed_s);
-    if (xr != 0.0f) o.rotation = normalized(rotation::from_axis_angle(j.rotation.direction, xr) * t.rotation);
+    if (xr != 0.0f) o.rotation = rotation_about(j.rotation.direction, xr) * t.rotation;  // unit * unit
     const float xs = j.scale.value(elapsed_s);
     if (xs != 0.0f) o.scale += j.scale.direction * xs;
     out[i] = o;
