@@ -7,6 +7,14 @@ add_library(sinew_runtime STATIC
   sampler.cpp
   sample_track.cpp
   pose_ops.cpp
+  bone_mask.cpp
+  layered_blend.cpp
+  additive.cpp
+  additive_clip.cpp
+  two_bone_ik.cpp
+  aim.cpp
+  foot_placement.cpp
+  inertialization.cpp
   skin.cpp
   matrix_kernels.cpp
   mesh.cpp)
