@@ -11,11 +11,13 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "foot_skate.hpp"
 #include "graph_loading.hpp"
 #ifdef SINEW_HAVE_RENDER
 #include "graph_render.hpp"
@@ -42,6 +44,7 @@ struct GraphRunArgs {
   bool trace = false;
   std::string pose_times;
   std::string render;
+  std::string foot_skate;
 };
 
 // sinew graph check GRAPH: validates and binds, then prints the expanded graph as one JSON line.
@@ -71,10 +74,37 @@ int check_graph(const std::string& graph_file) {
   doc["machines"] = std::move(machines);
   nlohmann::ordered_json clips = nlohmann::ordered_json::array();
   for (std::size_t c = 0; c < def.clips().size(); ++c) {
-    clips.push_back({{"clip", def.clips()[c].clip},
-                     {"duration", static_cast<double>(binding.clip(c).duration_s())}});
+    nlohmann::ordered_json entry = {{"clip", def.clips()[c].clip},
+                                    {"duration", static_cast<double>(binding.clip(c).duration_s())}};
+    const graph::BoundRootMotion& rm = binding.root_motion(c);
+    if (rm.joint != kNoJoint) {
+      entry["root_joint"] = binding.skeleton().names()[rm.joint];
+      entry["cycle"] = {{"translation", {rm.cycle.x, rm.cycle.y, rm.cycle.z}}, {"yaw_deg", rm.cycle.yaw * 180.0 / 3.14159265358979323846}};
+    }
+    if (!binding.markers(c).empty()) {
+      nlohmann::ordered_json markers = nlohmann::ordered_json::array();
+      for (const graph::BoundMarker& m : binding.markers(c)) markers.push_back({{"name", m.name}, {"time", m.time_s}});
+      entry["markers"] = std::move(markers);
+    }
+    clips.push_back(std::move(entry));
   }
   doc["clips"] = std::move(clips);
+  // Blend spaces as bound: sample positions (derived ones resolved), the triangulation, the markers.
+  nlohmann::ordered_json spaces = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < def.blend_spaces().size(); ++i) {
+    const graph::BlendSpaceNode& space = def.blend_spaces()[i];
+    const graph::BlendSpaceLayout& layout = binding.blend_space_layout(i);
+    nlohmann::ordered_json entry = {{"name", space.name}, {"sync", space.sync}};
+    nlohmann::ordered_json positions = nlohmann::ordered_json::array();
+    for (const auto& p : layout.positions) {
+      positions.push_back(space.axis_count == 1 ? nlohmann::ordered_json(p[0]) : nlohmann::ordered_json({p[0], p[1]}));
+    }
+    entry["positions"] = std::move(positions);
+    if (space.axis_count == 2) entry["triangles"] = layout.triangles;
+    if (!layout.marker_names.empty()) entry["markers"] = layout.marker_names;
+    spaces.push_back(std::move(entry));
+  }
+  if (!spaces.empty()) doc["blend_spaces"] = std::move(spaces);
   doc["nodes"] = def.nodes().size();
   doc["transitions"] = def.transitions().size();
   std::cout << dump_json(doc) << "\n";
@@ -219,7 +249,17 @@ int run_graph(const GraphRunArgs& args) {
   }
 #endif
 
+  std::optional<FootSkateMeter> skate;
+  if (!args.foot_skate.empty()) {
+    auto meter = FootSkateMeter::create(asset.skeleton, args.foot_skate, definition.meters_per_unit());
+    if (!meter) return fail(kCommand, meter.error().message);
+    skate = std::move(meter).value();
+  }
+  std::vector<Transform> skate_local(asset.skeleton.joint_count());
+  std::vector<glm::mat4> skate_model(asset.skeleton.joint_count());
+
   graph::Instance instance(shared_binding);
+  graph::ActorMotion actor;  // the character's placement, moved by root motion
   PoseSampler poses(asset, shared_binding, pose_times);
   const auto last_frame = static_cast<long>(std::floor(run_s * args.fps + kFrameTimeTolerance_s));
   std::size_t next_event = 0;
@@ -232,9 +272,15 @@ int run_graph(const GraphRunArgs& args) {
     if (frame > 0) poses.between(instance, script, next_event, t_before, dt_s);
     next_event = graph::apply_script(script, next_event, t, instance);
     instance.update(dt_s);
+    actor.apply(instance.root_motion());
     poses.at_frame(t, instance);
     if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) {
-      std::cout << dump_json(graph::trace_json(t, instance)) << "\n";
+      std::cout << dump_json(graph::trace_json(t, instance, &actor)) << "\n";
+    }
+    if (skate && t <= args.duration_s + kFrameTimeTolerance_s) {
+      instance.evaluate(skate_local);
+      local_to_model(asset.skeleton.parents(), skate_local, skate_model);
+      skate->frame(t, skate_model, actor);
     }
 #ifdef SINEW_HAVE_RENDER
     if (renderer && t <= args.duration_s + kFrameTimeTolerance_s) {
@@ -254,12 +300,14 @@ int run_graph(const GraphRunArgs& args) {
     std::cerr << "sinew graph run: rendered " << args.render << "\n";
   }
 #endif
+  if (skate) std::cout << dump_json(nlohmann::ordered_json{{"foot_skate", skate->report()}}) << "\n";
   if (!pose_times.empty()) {
     std::cout << dump_json(poses.document(args.graph, args.duration_s)) << "\n";
-  } else if (!args.trace) {
+  } else if (!args.trace && !skate) {
     nlohmann::ordered_json summary;
     summary["frames"] = last_frame + 1;
     summary["states"] = std::move(states);
+    if (shared_binding->extracts_root_motion()) summary["actor"] = graph::actor_json(actor);
     if (!args.render.empty()) summary["render"] = args.render;
     std::cout << dump_json(summary) << "\n";
   }
@@ -284,6 +332,8 @@ void register_graph(CLI::App& app, int& exit_code) {
   run->add_flag("--trace", args->trace, "Print one JSON line per frame (state, status, transition, params)");
   run->add_option("--pose-times", args->pose_times, "Comma-separated seconds: print the model pose at each");
   run->add_option("--render", args->render, "Write the run (frames up to --duration, 640x360) to a GIF, MP4 or PNG folder (needs the renderer)");
+  run->add_option("--foot-skate", args->foot_skate,
+                  "Comma-separated foot joints: print their sliding while planted (cm/s, docs/graph-format.md)");
   run->callback([args, &exit_code] { exit_code = run_graph(*args); });
 }
 

@@ -118,7 +118,8 @@ std::optional<Error> BindSteps::resolve_markers(Binding& b, std::size_t c, const
     out.push_back({marker.name, marker.time_s});
   }
   if (!settings.markers_from_joints.empty()) {
-    // The joint's lowest model-space height over one cycle, on a grid of 240 samples per second.
+    // Foot down: the start of the joint's longest still period in the clip, on a grid of 240 samples
+    // per second (docs/graph-format.md, "Markers").
     const std::size_t steps = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(duration * 240.0)));
     std::vector<Transform> local(skeleton.joint_count());
     std::vector<glm::mat4> model(skeleton.joint_count());
@@ -132,19 +133,40 @@ std::optional<Error> BindSteps::resolve_markers(Binding& b, std::size_t c, const
       }
       joints.push_back(j);
     }
-    std::vector<double> lowest(joints.size(), 0.0);
-    std::vector<double> at(joints.size(), 0.0);
+    // Horizontal model-space positions on the grid (the clip as authored: a planted foot is still
+    // there whether the clip moves its root or plays in place).
+    std::vector<std::vector<glm::dvec2>> ground(joints.size(), std::vector<glm::dvec2>(steps));
     for (std::size_t k = 0; k < steps; ++k) {
       const double t = duration * static_cast<double>(k) / static_cast<double>(steps);
       sample_clip(clip, skeleton.rest_local(), static_cast<float>(t), cache, local);
       local_to_model(skeleton.parents(), local, model);
       for (std::size_t m = 0; m < joints.size(); ++m) {
-        const double y = static_cast<double>(model[joints[m]][3][1]);
-        if (k == 0 || y < lowest[m]) {
-          lowest[m] = y;
-          at[m] = t;
+        ground[m][k] = {static_cast<double>(model[joints[m]][3][0]), static_cast<double>(model[joints[m]][3][2])};
+      }
+    }
+    std::vector<double> at(joints.size(), 0.0);
+    std::vector<double> speed(steps);
+    for (std::size_t m = 0; m < joints.size(); ++m) {
+      // Speed over each grid step; the step across the loop seam compares with the cycle's motion
+      // taken out (the end of the clip against its start moved by one cycle).
+      for (std::size_t k = 0; k < steps; ++k) {
+        const glm::dvec2 next = k + 1 < steps ? ground[m][k + 1] : ground[m][0];
+        speed[k] = k + 1 < steps ? glm::length(next - ground[m][k]) : speed[k == 0 ? 0 : k - 1];
+      }
+      const auto [slowest, fastest] = std::minmax_element(speed.begin(), speed.end());
+      const double threshold = *slowest + 0.1 * (*fastest - *slowest);
+      // The longest cyclic run of slow steps; its first step is the foot-down time.
+      std::size_t best_start = 0, best_length = 0;
+      for (std::size_t k = 0; k < steps; ++k) {
+        if (speed[k] > threshold || speed[(k + steps - 1) % steps] <= threshold) continue;  // not a run start
+        std::size_t length = 0;
+        while (length < steps && speed[(k + length) % steps] <= threshold) ++length;
+        if (length > best_length) {
+          best_length = length;
+          best_start = k;
         }
       }
+      at[m] = duration * static_cast<double>(best_start) / static_cast<double>(steps);
     }
     for (std::size_t m = 0; m < joints.size(); ++m) out.push_back({settings.markers_from_joints[m].name, at[m]});
   }

@@ -27,7 +27,32 @@ std::string state_path(const Instance& instance) {
   return path;
 }
 
-nlohmann::ordered_json trace_json(double t_s, const Instance& instance) {
+namespace {
+
+nlohmann::ordered_json vec3_json(double x, double y, double z) {
+  return nlohmann::ordered_json::array({x, y, z});
+}
+
+constexpr double kDegreesPerRadian = 57.295779513082320876798154814105;
+
+}  // namespace
+
+nlohmann::ordered_json root_motion_json(const RootMotion& delta) {
+  nlohmann::ordered_json out;
+  out["translation"] = vec3_json(shortest_double(delta.translation.x), shortest_double(delta.translation.y),
+                                 shortest_double(delta.translation.z));
+  out["yaw_deg"] = static_cast<double>(delta.yaw_rad) * kDegreesPerRadian;
+  return out;
+}
+
+nlohmann::ordered_json actor_json(const ActorMotion& actor) {
+  nlohmann::ordered_json out;
+  out["position"] = vec3_json(actor.position.x, actor.position.y, actor.position.z);
+  out["yaw_deg"] = actor.yaw_rad * kDegreesPerRadian;
+  return out;
+}
+
+nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const ActorMotion* actor) {
   const Definition& def = instance.definition();
   nlohmann::ordered_json line;
   line["t"] = t_s;
@@ -68,6 +93,27 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance) {
     }
   }
   line["params"] = std::move(params);
+  if (!def.blend_spaces().empty()) {
+    nlohmann::ordered_json spaces = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < def.blend_spaces().size(); ++i) {
+      const BlendSpaceNode& space = def.blend_spaces()[i];
+      nlohmann::ordered_json entry;
+      entry["name"] = space.name;
+      nlohmann::ordered_json input = nlohmann::ordered_json::array();
+      for (std::uint32_t a = 0; a < space.axis_count; ++a) input.push_back(instance.blend_space(i).input[a]);
+      entry["input"] = std::move(input);
+      nlohmann::ordered_json weights = nlohmann::ordered_json::array();
+      for (const float w : instance.blend_space_weights(i)) weights.push_back(shortest_double(w));
+      entry["weights"] = std::move(weights);
+      if (space.sync) entry["phase"] = instance.blend_space(i).phase;
+      spaces.push_back(std::move(entry));
+    }
+    line["blend_spaces"] = std::move(spaces);
+  }
+  if (instance.binding().extracts_root_motion()) {
+    line["root_motion"] = root_motion_json(instance.root_motion());
+    if (actor != nullptr) line["actor"] = actor_json(*actor);
+  }
   return line;
 }
 

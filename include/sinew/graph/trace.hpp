@@ -17,7 +17,13 @@ std::string state_path(const Instance& instance);
 //  "transition":{"from":"..","to":"..","weight":..}|null,"params":{name: value, ...}}
 // for the root machine; keys in that order, parameters in declaration order. `weight` is the
 // weight of the target state ("to") after the blend curve.
-nlohmann::ordered_json trace_json(double t_s, const Instance& instance);
+// Version 2 graphs add, when present: "blend_spaces":[{"name","input":[..],"weights":[..],"phase"}]
+// (phase for synced spaces), and when a clip extracts root motion
+// "root_motion":{"translation":[x,y,z],"yaw_deg":a} (the last update's delta) and, given an actor,
+// "actor":{"position":[x,y,z],"yaw_deg":a} (its accumulated placement).
+nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const ActorMotion* actor = nullptr);
+nlohmann::ordered_json root_motion_json(const RootMotion& delta);
+nlohmann::ordered_json actor_json(const ActorMotion& actor);
 
 // A float printed as its shortest decimal form, widened (0.4f -> 0.4, not 0.4000000059604645).
 double shortest_double(float value);
