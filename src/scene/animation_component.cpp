@@ -4,6 +4,8 @@
 #include <utility>
 
 #include "sinew/runtime/pose_ops.hpp"
+#include "sinew/scene/actor.hpp"
+#include "sinew/scene/scene_component.hpp"
 
 namespace sinew::scene {
 
@@ -23,6 +25,12 @@ void AnimationComponent::tick(TickPhase phase, double dt_s) {
     case TickPhase::kAnimationUpdate:
       assert(time_scale_ >= 0.0);
       instance_.update(dt_s * time_scale_);
+      // Root motion moves the actor (in kTransform, after this phase).
+      if (instance_.binding().extracts_root_motion()) {
+        if (scene_ == nullptr) scene_ = owner().find<SceneComponent>();
+        const graph::RootMotion& delta = instance_.root_motion();
+        if (scene_ != nullptr) scene_->add_actor_space_motion(delta.translation, delta.yaw_rad);
+      }
       break;
     case TickPhase::kAnimationEvaluate:
       instance_.evaluate(local_);

@@ -30,8 +30,19 @@ void SceneComponent::set_motion(double forward_speed_mps, double yaw_rate_rad_pe
   yaw_rate_rad_per_s_ = yaw_rate_rad_per_s;
 }
 
+void SceneComponent::add_actor_space_motion(const glm::vec3& translation, float yaw_rad) {
+  pending_translation_ += translation;
+  pending_yaw_rad_ += yaw_rad;
+}
+
 void SceneComponent::tick(TickPhase phase, double dt_s) {
   if (phase != TickPhase::kTransform) return;
+  if (pending_translation_ != glm::vec3(0.0f) || pending_yaw_rad_ != 0.0f) {
+    transform_.translation += transform_.rotation * (transform_.scale * pending_translation_);
+    transform_.rotation = glm::normalize(transform_.rotation * glm::angleAxis(pending_yaw_rad_, axes_.up));
+    pending_translation_ = glm::vec3(0.0f);
+    pending_yaw_rad_ = 0.0f;
+  }
   if (yaw_rate_rad_per_s_ != 0.0) {
     const glm::quat turn = glm::angleAxis(static_cast<float>(yaw_rate_rad_per_s_ * dt_s), axes_.up);
     transform_.rotation = glm::normalize(turn * transform_.rotation);

@@ -107,6 +107,27 @@ TEST(AnimationComponent, PosesAndPalettesEqualTheRuntimePipelineOnTheGraphsPose)
   EXPECT_EQ(jumps, 5u);  // frames 0, 70, 140, 210, 280
 }
 
+TEST(AnimationComponent, RootMotionMovesTheActorInItsOwnSpace) {
+  // Clip A moves the root along +X at 1 unit/s; extracted, it moves the actor instead. The actor
+  // faces +X turned 90 degrees about +Y and is scaled by 2: 0.5 s moves it by (0, 0, -1).
+  const Rig rig = make_rig();
+  graph::GraphBuilder g;
+  g.parameter("speed", graph::ParamType::kFloat).parameter("jump", graph::ParamType::kTrigger);
+  g.root(graph::clip_motion("A"));
+  g.clip_settings("A").root_motion = graph::RootMotionMode::kExtract;
+  World world;
+  CharacterOptions options;
+  options.world_from_actor.rotation = glm::angleAxis(glm::radians(90.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+  options.world_from_actor.scale = glm::vec3(2.0f);
+  Result<Character> c = spawn_character(world, "c", rig.assets(), compile_or_throw(g.desc()), options);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  for (int i = 0; i < 5; ++i) world.tick(0.1);
+  const glm::vec3 at = c->scene->transform().translation;
+  EXPECT_NEAR(at.x, 0.0f, 1e-5f);
+  EXPECT_NEAR(at.z, -1.0f, 1e-5f);
+  EXPECT_NEAR(c->animation->local_pose()[0].translation.x, 0.0f, 1e-6f);  // the pose stays in place
+}
+
 TEST(AnimationComponent, TimeScaleZeroPausesTheGraph) {
   const Rig rig = make_rig();
   World world;

@@ -19,6 +19,8 @@
 
 namespace sinew::scene {
 
+class SceneComponent;
+
 // One state machine's live state, for tools (names point into the Definition).
 struct MachineView {
   std::string_view machine;  // the machine's name
@@ -31,7 +33,8 @@ struct MachineView {
   double fade_duration_s = 0.0;
 };
 
-// Ticks in kAnimationUpdate (Instance::update(dt_s * time_scale)) and kAnimationEvaluate
+// Ticks in kAnimationUpdate (Instance::update(dt_s * time_scale), then the update's root motion,
+// if the graph extracts any, handed to the actor's SceneComponent) and kAnimationEvaluate
 // (Instance::evaluate, then local_to_model). Before the first tick the poses are the rest pose.
 class AnimationComponent final : public Component {
  public:
@@ -68,6 +71,7 @@ class AnimationComponent final : public Component {
   std::vector<Transform> local_;
   std::vector<glm::mat4> model_;
   double time_scale_ = 1.0;
+  SceneComponent* scene_ = nullptr;  // the owner's, found on the first root motion
 };
 
 }  // namespace sinew::scene

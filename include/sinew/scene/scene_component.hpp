@@ -45,6 +45,10 @@ class SceneComponent final : public Component {
   // InputComponent sets it each frame; it stays until changed.
   void set_motion(double forward_speed_mps, double yaw_rate_rad_per_s);
   double forward_speed_mps() const { return forward_speed_mps_; }
+  // Motion given in actor space for the next kTransform tick (root motion: AnimationComponent adds
+  // its graph's delta after each update): the translation is scaled and rotated by the actor's
+  // transform, then the actor turns by yaw_rad about its own up axis. Accumulates until applied.
+  void add_actor_space_motion(const glm::vec3& translation, float yaw_rad);
   double yaw_rate_rad_per_s() const { return yaw_rate_rad_per_s_; }
 
  private:
@@ -53,6 +57,8 @@ class SceneComponent final : public Component {
   SceneComponent* parent_ = nullptr;
   double forward_speed_mps_ = 0.0;
   double yaw_rate_rad_per_s_ = 0.0;
+  glm::vec3 pending_translation_{0.0f};
+  float pending_yaw_rad_ = 0.0f;
 };
 
 }  // namespace sinew::scene
