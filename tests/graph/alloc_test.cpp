@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sinew/runtime/pose_ops.hpp"
+#include "locomotion_rig.hpp"
 #include "test_rig.hpp"
 
 #include "count_allocations.hpp"
@@ -53,6 +54,49 @@ TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
     local_to_model(rig.skeleton.parents(), local, model);
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
+}
+
+TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
+  GraphBuilder g;
+  g.parameter("x", ParamType::kFloat).parameter("y", ParamType::kFloat).parameter("go", ParamType::kBool);
+  BlendSpaceDesc& line = g.blend_space("line", {"x"});
+  add_sample(line, clip_motion("Walk"), {0.0});
+  add_sample(line, clip_motion("Run"), {1.0});
+  add_sample(line, clip_motion("Sprint"), {2.0});
+  line.smoothing_s = 0.2;
+  BlendSpaceDesc& plane = g.blend_space("plane", {"x", "y"});
+  add_sample(plane, clip_motion("Walk"), {0.0, 0.0});
+  add_sample(plane, clip_motion("Run"), {2.0, 0.0});
+  add_sample(plane, clip_motion("Turn"), {0.0, 2.0});
+  add_sample(plane, clip_motion("Sprint"), {2.0, 2.0});
+  MachineDesc& m = g.machine("m");
+  add_state(m, "line", blend_space_motion("line"));
+  add_state(m, "plane", blend_space_motion("plane"));
+  add_transition(m, "line", "plane", "go", 0.3).sync = true;
+  add_transition(m, "plane", "line", "!go", 0.3).source = FadeSource::kPlay;
+  g.root(machine_motion("m"));
+  for (const char* clip : {"Walk", "Run", "Sprint", "Turn"}) {
+    ClipSettingsDesc& c = extract(g, clip);
+    c.markers = {{"L", 0.05}, {"R", 0.3}};
+  }
+  const Rig rig = make_locomotion_rig();
+  const auto binding = bind_or_die(g.desc(), rig);
+  const long before_create = g_allocations.load();
+  Instance instance(binding);
+  EXPECT_EQ(g_allocations.load() - before_create, 1);
+  std::vector<Transform> local(rig.skeleton.joint_count());
+  ActorMotion actor;
+  const long before_frames = g_allocations.load();
+  for (int frame = 0; frame < 2000; ++frame) {
+    instance.set_number(0, (frame % 300) / 100.0 - 0.5);
+    instance.set_number(1, (frame % 170) / 60.0 - 0.3);
+    instance.set_bool(2, (frame / 97) % 2 == 1);
+    instance.update(1.0 / 60.0);
+    actor.apply(instance.root_motion());
+    instance.evaluate(local);
+  }
+  EXPECT_EQ(g_allocations.load() - before_frames, 0);
+  EXPECT_GT(actor.position.z, 1.0);  // it went somewhere
 }
 
 }  // namespace
