@@ -128,7 +128,12 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
   std::array<WeightedPose, kMaxActive> poses{};
   poses[0] = {out, weights[active[0]]};
   poses[1] = {second.pose(), weights[active[1]]};
-  if (count == 2) return blend_weighted(std::span<const WeightedPose>(poses).first(2), out);
+  if (count == 2) {
+    // The same formula as blend_weighted (normalised weights, nlerp in the first's hemisphere),
+    // through the vector kernel.
+    const float second_weight = weights[active[1]] / (weights[active[0]] + weights[active[1]]);
+    return blend_two(out, second.pose(), second_weight, out);
+  }
   const ScratchPose third(s);
   evaluate_node(s, samples[active[2]].clip_node, third.pose());
   poses[2] = {third.pose(), weights[active[2]]};
