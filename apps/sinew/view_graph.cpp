@@ -96,7 +96,9 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
   for (const std::string& warning : asset.warnings) std::cerr << "sinew view: warning: " << warning << "\n";
 
   scene::CharacterOptions character;
-  character.input.travel_per_speed = args.travel_per_speed;
+  // A graph that extracts root motion moves the actor by it; the speed-driven travel is for
+  // in-place clips (turning with A/D stays with the input).
+  character.input.travel_per_speed = loaded->binding->extracts_root_motion() ? 0.0 : args.travel_per_speed;
   const graph::Definition& def = *loaded->definition;
   if (!has_param(def, character.input.speed_parameter, graph::ParamType::kFloat)) character.input.speed_parameter.clear();
   if (!has_param(def, character.input.jump_trigger, graph::ParamType::kTrigger)) character.input.jump_trigger.clear();
