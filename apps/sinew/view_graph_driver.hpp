@@ -153,6 +153,14 @@ class GraphViewDriver {
     if (root_machine_ != graph::kNoIndex) {
       ImGui::Separator();
       draw_machine(root_machine_, 0, 1.0f);
+    } else if (const graph::Node& root = robot_.animation->definition().nodes()[0]; root.kind == graph::NodeKind::kBlendSpace) {
+      ImGui::Separator();
+      draw_blend_space(root.index, 1.0f);
+    }
+    if (robot_.animation->instance().binding().extracts_root_motion()) {
+      const Transform& at = robot_.scene->transform();
+      ImGui::Text("root motion: actor at (%.2f, %.2f, %.2f)", static_cast<double>(at.translation.x),
+                  static_cast<double>(at.translation.y), static_cast<double>(at.translation.z));
     }
     ImGui::Separator();
     draw_parameters();
@@ -211,6 +219,10 @@ class GraphViewDriver {
         ImGui::Indent();
         draw_machine(node.index, depth + 1, weight);
         ImGui::Unindent();
+      } else if (node.kind == graph::NodeKind::kBlendSpace) {
+        ImGui::Indent();
+        draw_blend_space(node.index, weight);
+        ImGui::Unindent();
       }
     }
     if (fading) {
@@ -231,6 +243,33 @@ class GraphViewDriver {
                   player.normalized_time(), player.time_s(), player.duration_s());
     } else {
       ImGui::Text("state time %.2f s", rt.state_time_s);
+    }
+    ImGui::PopID();
+  }
+
+  // A blend space: its inputs (after smoothing), the shared phase, and one bar per sample with its
+  // weight in the output (scaled by `share`) and its clip's time.
+  void draw_blend_space(std::uint32_t space_index, float share) {
+    const graph::Instance& instance = robot_.animation->instance();
+    const graph::Definition& def = instance.definition();
+    const graph::BlendSpaceNode& space = def.blend_spaces()[space_index];
+    const graph::BlendSpaceRuntime& rt = instance.blend_space(space_index);
+    ImGui::PushID(static_cast<int>(10000 + space_index));
+    if (space.axis_count == 1) {
+      ImGui::Text("blend space '%s': input %.2f", space.name.c_str(), rt.input[0]);
+    } else {
+      ImGui::Text("blend space '%s': input (%.2f, %.2f)", space.name.c_str(), rt.input[0], rt.input[1]);
+    }
+    if (space.sync) ImGui::TextDisabled("synced, phase %.2f", rt.phase);
+    const auto weights = instance.blend_space_weights(space_index);
+    const auto samples = def.samples(space);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const std::uint32_t clip = def.nodes()[samples[k].clip_node].index;
+      const float w = weights[k] * share;
+      ImGui::ProgressBar(w, ImVec2(60.0f, 0.0f), "");
+      ImGui::SameLine();
+      ImGui::TextColored(w > 0.0f ? kCurrentColor : kIdleColor, "%s  %.2f  (%.2f s)", def.clips()[clip].clip.c_str(),
+                         static_cast<double>(weights[k]), instance.clip(clip).player.time_s());
     }
     ImGui::PopID();
   }
