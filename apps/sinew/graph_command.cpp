@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@
 #include "sinew/graph/script.hpp"
 #include "sinew/graph/trace.hpp"
 #include "sinew/runtime/pose_ops.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace sinew::cli {
 namespace {
@@ -246,6 +249,15 @@ int run_graph(const GraphRunArgs& args) {
         {&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images}, *shared_binding, args.render, spec);
     if (!opened) return fail(kCommand, "--render " + args.render + ": " + opened.error().message);
     renderer = std::move(opened).value();
+    if (!args.foot_skate.empty()) {
+      // The feet measured are the feet drawn: trails and footprints on the ground.
+      std::vector<JointIndex> feet;
+      std::stringstream names(args.foot_skate);
+      for (std::string name; std::getline(names, name, ',');) {
+        if (const JointIndex j = asset.skeleton.find(name); j != kNoJoint) feet.push_back(j);
+      }
+      renderer->trail_joints(feet, static_cast<float>(FootSkateMeter::kPlantedHeight_m / definition.meters_per_unit()));
+    }
   }
 #endif
 
@@ -285,7 +297,10 @@ int run_graph(const GraphRunArgs& args) {
 #ifdef SINEW_HAVE_RENDER
     if (renderer && t <= args.duration_s + kFrameTimeTolerance_s) {
       instance.evaluate(render_local);
-      if (auto error = renderer->frame(render_local)) return fail(kCommand, args.render + ": " + error->message);
+      // The actor's placement from root motion (identity when the graph extracts none).
+      glm::mat4 world_from_model = glm::translate(glm::mat4(1.0f), glm::vec3(actor.position)) *
+                                   glm::rotate(glm::mat4(1.0f), static_cast<float>(actor.yaw_rad), glm::vec3(0.0f, 1.0f, 0.0f));
+      if (auto error = renderer->frame(render_local, world_from_model)) return fail(kCommand, args.render + ": " + error->message);
     }
 #endif
     if (std::string state = graph::state_path(instance); state != last_state) {

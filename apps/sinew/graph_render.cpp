@@ -1,5 +1,7 @@
 #include "graph_render.hpp"
 
+#include <vector>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -51,7 +53,18 @@ struct GraphFrameRenderer::State {
   GraphRenderSpec spec;
   std::filesystem::path out;
   std::size_t errors_before = 0;
+  std::vector<JointIndex> trail_joints;
+  std::vector<std::vector<glm::vec3>> trails;      // per trail joint: world positions per frame
+  std::vector<std::vector<glm::vec3>> footprints;  // per trail joint: planted positions
+  float planted_height = 0.0f;
 };
+
+void GraphFrameRenderer::trail_joints(std::span<const JointIndex> joints, float planted_height) {
+  state_->trail_joints.assign(joints.begin(), joints.end());
+  state_->trails.assign(joints.size(), {});
+  state_->footprints.assign(joints.size(), {});
+  state_->planted_height = planted_height;
+}
 
 GraphFrameRenderer::GraphFrameRenderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
 GraphFrameRenderer::~GraphFrameRenderer() = default;
@@ -88,7 +101,7 @@ Result<std::unique_ptr<GraphFrameRenderer>> GraphFrameRenderer::open(const rende
                                                 std::move(writer).value(), model,
                                                 render::PoseEvaluator(*model.skeleton),
                                                 render::frame_bounds(bounds, aspect, 30.0f, 15.0f, 1.0f), bounds, {}, spec, out,
-                                                errors_before});
+                                                errors_before, {}, {}, {}, 0.0f});
   return std::unique_ptr<GraphFrameRenderer>(new GraphFrameRenderer(std::move(state)));
 }
 
@@ -102,6 +115,29 @@ std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local,
   s.renderer.begin_frame(s.spec.width_px, s.spec.height_px, camera.clip_from_world(aspect));
   s.debug.clear();
   add_world_grid(s.debug, s.bounds, glm::vec3(world_from_model[3]));
+  // Foot trails on the ground: the path of each joint, and a cross where it stood still.
+  const glm::vec4 colors[] = {{0.9f, 0.25f, 0.2f, 1.0f}, {0.2f, 0.5f, 0.95f, 1.0f}};
+  const float ground = s.bounds.empty() ? 0.0f : s.bounds.min.y + world_from_model[3].y;
+  const float cross = s.bounds.empty() ? 0.0f : 0.04f * s.bounds.size().y;
+  for (std::size_t k = 0; k < s.trail_joints.size(); ++k) {
+    const glm::vec3 at(world_from_model * s.pose.model_from_joint()[s.trail_joints[k]][3]);
+    auto& trail = s.trails[k];
+    const bool still = !trail.empty() && glm::length(glm::vec2(at.x - trail.back().x, at.z - trail.back().z)) < 0.25f * cross;
+    if (still && at.y - ground <= s.planted_height &&
+        (s.footprints[k].empty() || glm::length(s.footprints[k].back() - at) > cross)) {
+      s.footprints[k].push_back(at);
+    }
+    trail.push_back(at);
+    const glm::vec4 color = colors[k % 2];
+    const glm::vec4 faint(color.x, color.y, color.z, 0.5f);
+    for (std::size_t i = 1; i < trail.size(); ++i) {
+      s.debug.line({trail[i - 1].x, ground, trail[i - 1].z}, {trail[i].x, ground, trail[i].z}, faint);
+    }
+    for (const glm::vec3& f : s.footprints[k]) {
+      s.debug.line({f.x - cross, ground, f.z}, {f.x + cross, ground, f.z}, color);
+      s.debug.line({f.x, ground, f.z - cross}, {f.x, ground, f.z + cross}, color);
+    }
+  }
   s.renderer.draw_debug(s.debug, false, 1.5f);
   s.renderer.draw_model(s.model, s.pose.model_from_joint(), world_from_model);
   if (!render::has_vertices(s.desc)) {

@@ -41,6 +41,10 @@ class GraphFrameRenderer {
   // by `world_from_model`; the camera and the grid follow its translation.
   [[nodiscard]] std::optional<Error> frame(std::span<const Transform> local,
                                            const glm::mat4& world_from_model = glm::mat4(1.0f));
+  // Joints whose world path is drawn on the ground from then on (foot trails), one colour each,
+  // with a footprint cross where the joint was planted (within `planted_height` of the ground
+  // and still since the frame before).
+  void trail_joints(std::span<const JointIndex> joints, float planted_height);
   // Finishes the file (waits for ffmpeg); fails on GL errors seen while rendering.
   [[nodiscard]] std::optional<Error> finish();
 
