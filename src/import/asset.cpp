@@ -52,6 +52,10 @@ void warn_invalid_names(Asset& asset) {
 }  // namespace
 
 Result<Asset> import_asset(const std::filesystem::path& file, const ImportOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    return Error{file.string() + ": is a folder, not a model file (name a file in it: .glb, .gltf, .fbx, .dae, .bvh, ...)"};
+  }
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   // The importers check every size before they allocate for it; these catches are the last line,

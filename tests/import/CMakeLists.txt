@@ -10,3 +10,4 @@ sinew_add_test(assimp_hostile_test SOURCES assimp_hostile_test.cpp LIBS sinew::i
 sinew_add_test(assimp_sandbox_test SOURCES assimp_sandbox_test.cpp LIBS sinew::import assimp::assimp)
 sinew_add_test(gltf_morph_test SOURCES gltf_morph_test.cpp LIBS sinew::import sinew_test_run)
 add_dependencies(gltf_morph_test sinew)
+sinew_add_test(clips_from_test SOURCES clips_from_test.cpp LIBS sinew::import)

@@ -67,9 +67,40 @@ struct Asset {
 };
 
 // Imports by extension: .gltf/.glb through tinygltf, everything else through Assimp. Errors name
-// the file and what is wrong with it.
+// the file and what is wrong with it (a folder is "FILE: is a folder, not a model file ...").
 Result<Asset> import_asset(const std::filesystem::path& file, const ImportOptions& options = {});
 Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions& options = {});
 Result<Asset> import_with_assimp(const std::filesystem::path& file, const ImportOptions& options = {});
+
+// Clips from another file on the same skeleton (docs/clips-from-files.md): a model file holds the
+// mesh, clip files hold animations for a skeleton whose joints have the same names.
+
+// The key two joint names are matched by when they differ: the text after the last ':' (a
+// namespace such as "mixamorig:"), without ASCII spaces, '_', '-' and '.', ASCII letters in lower
+// case ("Bip01 L Finger0Nub" and "Bip01LFinger0Nub" give "bip01lfinger0nub").
+std::string joint_match_key(std::string_view name);
+
+struct RemappedClips {
+  // The clip file's clips in its order and with its names, their tracks on the model's joints.
+  std::vector<Clip> clips;
+  // Per clip-file joint: the model joint it was matched to, or kNoJoint.
+  std::vector<JointIndex> model_joint;
+  // At most one each: animated joints the model lacks (tracks dropped), rest translations that
+  // differ, morph-weight tracks dropped. Each names the clip file.
+  std::vector<std::string> warnings;
+};
+
+// `clip_file`'s clips retargeted by joint name onto `model`'s skeleton. A clip-file joint takes
+// the model joint of the same name, else the one model joint with the same joint_match_key
+// (none when several share it); a model joint goes to the first clip-file joint that matches it.
+// Tracks are copied as authored (times, interpolation, values); what a clip does not animate
+// keeps the model's rest. Morph-weight tracks follow a mesh of the same name with as many
+// targets. Errors, naming both files: no joint in common, or a clip file without clips.
+Result<RemappedClips> remap_clips(const Asset& model, const Asset& clip_file);
+
+// remap_clips, then appends the clips to `model.clips` and the warnings to `model.warnings`. A
+// clip whose name is already taken is renamed "NAME (FILE)" with FILE the clip file's name
+// ("NAME (FILE) 2", " 3", ... if that is taken too), and one warning lists the renames.
+std::optional<Error> add_clips_from(Asset& model, const Asset& clip_file);
 
 }  // namespace sinew
