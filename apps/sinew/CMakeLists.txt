@@ -6,7 +6,10 @@ add_executable(sinew
   inspect_command.cpp
   pose_command.cpp
   bench_command.cpp
-  cli_util.cpp)
+  cli_util.cpp
+  progress.cpp)
+# `sinew --version` and inspect --json's "version": the CMake project version.
+target_compile_definitions(sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sinew PRIVATE sinew::runtime sinew::import sinew_text CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sinew::render)
   target_sources(sinew PRIVATE render_command.cpp view_command.cpp)

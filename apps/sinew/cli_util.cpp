@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -110,6 +111,43 @@ nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::ma
     for (const glm::vec3& v : skinned) out.push_back({v.x, v.y, v.z});
   }
   return out;
+}
+
+Result<Asset> import_with_clips(const std::string& file, const ImportOptions& options,
+                                const std::vector<std::string>& clip_files) {
+  auto asset = import_asset(file, options);
+  if (!asset) return asset.error();
+  for (const std::string& clip_file : clip_files) {
+    auto clips = import_asset(clip_file, options);
+    if (!clips) return Error{"--clips-from: " + clips.error().message};
+    if (auto error = add_clips_from(*asset, *clips)) return Error{"--clips-from: " + error->message};
+  }
+  return asset;
+}
+
+std::optional<Error> check_frames_out(std::string_view option, const std::string& out) {
+  const std::string accepted = "PATH.png (one frame), PATH.gif, PATH.mp4, or FOLDER/ (a trailing '/') for numbered PNGs";
+  if (out.empty()) return Error{std::string(option) + ": empty; give " + accepted};
+  if (out.back() == '/') return std::nullopt;
+  std::error_code ec;
+  if (std::filesystem::is_directory(out, ec)) {
+    return Error{std::string(option) + " '" + out + "' is a folder; write '" + out + "/' for numbered PNGs in it"};
+  }
+  const std::string ext = std::filesystem::path(out).extension().string();
+  for (const char* known : {".png", ".PNG", ".gif", ".GIF", ".mp4", ".MP4"}) {
+    if (ext == known) return std::nullopt;
+  }
+  return Error{std::string(option) + " '" + out + "': " +
+               (ext.empty() ? std::string("no extension") : "unknown extension '" + ext + "'") + "; give " + accepted};
+}
+
+void add_clips_from_option(CLI::App& command, std::vector<std::string>& clip_files) {
+  command.add_option("--clips-from", clip_files,
+                     "add the clips of another file on the same skeleton (joints matched by name; "
+                     "repeatable; docs/clips-from-files.md)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false);
 }
 
 Result<std::size_t> find_clip_or_error(const Asset& asset, std::string_view name) {

@@ -1,11 +1,13 @@
 // Helpers shared by the subcommands: argument parsing and the `sinew pose` JSON shape.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
 
@@ -34,6 +36,20 @@ nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints
 // by their joint; without, morph targets are ignored (the contract).
 nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model,
                                      const Clip* morph_clip = nullptr, float time_s = 0.0f);
+
+// Imports `file`, then adds the clips of each of `clip_files` in order (add_clips_from: joints
+// matched by name, taken names renamed "NAME (FILE)"). Errors name the file at fault.
+Result<Asset> import_with_clips(const std::string& file, const ImportOptions& options,
+                                const std::vector<std::string>& clip_files);
+
+// An --out for frames (render --out, view --fallback-out): PATH.png (one frame), PATH.gif, PATH.mp4
+// (extensions in lower or upper case), or a folder for numbered PNGs asked for with a trailing
+// '/'. Anything else, an existing folder without the '/' included, is an error naming the option,
+// the path and the accepted forms.
+std::optional<Error> check_frames_out(std::string_view option, const std::string& out);
+
+// Adds `--clips-from FILE` (repeatable) to `command`, filling `clip_files`.
+void add_clips_from_option(CLI::App& command, std::vector<std::string>& clip_files);
 
 // The clip `name` names (Asset::find_clip: exact name, else "#N"), or an error naming the file,
 // the name asked for and the clips there are.

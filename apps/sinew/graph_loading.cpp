@@ -18,13 +18,28 @@ Result<std::string> read_text(const std::string& file) {
 }
 
 Result<LoadedGraph> load_bound_graph(const std::string& graph_file) {
-  auto definition = graph::load_definition(graph_file);
+  // parse + compile rather than load_definition: the Definition does not keep "clips_from".
+  std::ifstream in(graph_file, std::ios::binary);
+  if (!in) return Error{graph_file + ": cannot open the graph file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto desc = graph::parse_graph_json(text.str(), graph_file);
+  if (!desc) return desc.error();
+  auto definition = graph::compile(*desc, graph_file);
   if (!definition) return definition.error();
   auto shared = std::make_shared<const graph::Definition>(std::move(definition).value());
   if (shared->asset().empty()) return Error{graph_file + ": /asset: the graph names no asset"};
-  const std::filesystem::path asset_path = std::filesystem::path(graph_file).parent_path() / shared->asset();
-  auto asset = import_asset(asset_path);
+  const std::filesystem::path folder = std::filesystem::path(graph_file).parent_path();
+  auto asset = import_asset(folder / shared->asset());
   if (!asset) return asset.error();
+  // Each clip file's clips after the asset's, in the order listed (add_clips_from).
+  for (std::size_t i = 0; i < desc->clip_files.size(); ++i) {
+    auto clips = import_asset(folder / desc->clip_files[i]);
+    if (!clips) return Error{graph_file + ": /clips_from/" + std::to_string(i) + ": " + clips.error().message};
+    if (auto error = add_clips_from(*asset, *clips)) {
+      return Error{graph_file + ": /clips_from/" + std::to_string(i) + ": " + error->message};
+    }
+  }
   LoadedGraph loaded;
   loaded.asset = std::make_unique<Asset>(std::move(asset).value());
   auto binding = graph::Binding::bind(shared, loaded.asset->skeleton, loaded.asset->clips);

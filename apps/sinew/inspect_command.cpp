@@ -14,6 +14,7 @@ struct InspectArgs {
   std::string file;
   bool json = false;
   bool all_nodes = false;
+  std::vector<std::string> clip_files;
 };
 
 std::size_t vertex_count(const Asset& a) {
@@ -22,7 +23,7 @@ std::size_t vertex_count(const Asset& a) {
   return n;
 }
 
-nlohmann::json inspect_json(const Asset& a) {
+nlohmann::json inspect_json(const Asset& a, const std::vector<std::string>& clip_files) {
   const Skeleton& s = a.skeleton;
   nlohmann::json joints = nlohmann::json::array();
   for (std::size_t j = 0; j < s.joint_count(); ++j) {
@@ -64,7 +65,7 @@ nlohmann::json inspect_json(const Asset& a) {
   }
   nlohmann::json images = nlohmann::json::array();
   for (const Image& im : a.images) images.push_back({{"name", im.name}, {"width", im.width}, {"height", im.height}});
-  return {{"file", a.source.string()}, {"joints", joints}, {"skins", skins}, {"clips", clips},
+  return {{"version", SINEW_VERSION}, {"file", a.source.string()}, {"clips_from", clip_files}, {"joints", joints}, {"skins", skins}, {"clips", clips},
           {"meshes", meshes}, {"vertices", vertex_count(a)}, {"materials", materials},
           {"textures", images}, {"warnings", a.warnings}};
 }
@@ -86,8 +87,9 @@ void print_tree(const Asset& a) {
   }
 }
 
-void print_text(const Asset& a) {
+void print_text(const Asset& a, const std::vector<std::string>& clip_files) {
   std::cout << a.source.string() << "\n";
+  for (const std::string& f : clip_files) std::cout << "clips from: " << f << "\n";
   std::cout << "skeleton: " << a.skeleton.joint_count() << " joints, " << a.skins.size() << " skin(s)\n";
   print_tree(a);
   std::cout << "clips: " << a.clips.size() << "\n";
@@ -117,12 +119,12 @@ void print_text(const Asset& a) {
 int run_inspect(const InspectArgs& args) {
   ImportOptions options;
   options.all_nodes = args.all_nodes;
-  auto asset = import_asset(args.file, options);
+  auto asset = import_with_clips(args.file, options, args.clip_files);
   if (!asset) return fail("inspect", asset.error().message);
   if (args.json) {
-    std::cout << dump_json(inspect_json(*asset), 2) << "\n";
+    std::cout << dump_json(inspect_json(*asset, args.clip_files), 2) << "\n";
   } else {
-    print_text(*asset);
+    print_text(*asset, args.clip_files);
   }
   return 0;
 }
@@ -135,6 +137,12 @@ void register_inspect(CLI::App& app, int& exit_code) {
   cmd->add_option("FILE", args->file, "Model file (.glb, .gltf, .fbx, .dae, .bvh, ...)")->required();
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->add_flag("--all-nodes", args->all_nodes, "glTF: make every node a joint");
+  add_clips_from_option(*cmd, args->clip_files);
+  cmd->footer(
+      "Examples:\n"
+      "  sinew inspect assets/Fox/Fox.glb\n"
+      "  sinew inspect assets/Fox/Fox.glb --json\n"
+      "  sinew inspect assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx");
   cmd->callback([args, &exit_code] { exit_code = run_inspect(*args); });
 }
 

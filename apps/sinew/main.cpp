@@ -6,6 +6,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"sinew: skeletal animation toolkit (import, sample, blend, skin, render)"};
+  app.set_version_flag("--version", "sinew " SINEW_VERSION);
   app.require_subcommand(1);
   int exit_code = 0;
   sinew::cli::register_inspect(app, exit_code);
@@ -18,6 +19,13 @@ int main(int argc, char** argv) {
 #ifdef SINEW_HAVE_GRAPH
   sinew::cli::register_graph(app, exit_code);
 #endif
+  // After the subcommands: CLI11 copies the parent's footer into subcommands made after it.
+  app.footer(
+      "Examples:\n"
+      "  sinew inspect assets/Fox/Fox.glb\n"
+      "  sinew render assets/Fox/Fox.glb --clip Run --frames 28 --fps 24 --out fox.gif\n"
+      "  sinew view examples/robot-locomotion.json\n"
+      "Each command has its own --help with examples.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -20,6 +20,7 @@ struct PoseArgs {
   bool vertices = false;
   bool morph_targets = false;
   bool all_nodes = false;
+  std::vector<std::string> clip_files;
 };
 
 int run_pose(const PoseArgs& args) {
@@ -28,8 +29,11 @@ int run_pose(const PoseArgs& args) {
   if (!times) return fail("pose", times.error().message);
   ImportOptions options;
   options.all_nodes = args.all_nodes;
-  auto asset = import_asset(args.file, options);
+  auto asset = import_with_clips(args.file, options, args.clip_files);
   if (!asset) return fail("pose", asset.error().message);
+  if (!args.clip_files.empty()) {  // what --clips-from dropped or renamed (the JSON stays the contract's)
+    for (const std::string& warning : asset->warnings) std::cerr << "sinew pose: warning: " << warning << "\n";
+  }
   const auto clip_index = find_clip_or_error(*asset, args.clip);
   if (!clip_index) return fail("pose", clip_index.error().message);
   const Clip& clip = asset->clips[*clip_index];
@@ -69,6 +73,13 @@ void register_pose(CLI::App& app, int& exit_code) {
   cmd->add_flag("--morph-targets", args->morph_targets,
                 "With --vertices: apply morph targets (weights from the clip, else the mesh's) before skinning");
   cmd->add_flag("--all-nodes", args->all_nodes, "Report every node instead of the skins' joints");
+  add_clips_from_option(*cmd, args->clip_files);
+  cmd->footer(
+      "Examples:\n"
+      "  sinew pose assets/Fox/Fox.glb --clip Run --time 0,0.4 --json\n"
+      "  sinew pose assets/CesiumMan/CesiumMan.glb --clip '#0' --time 1 --json --vertices\n"
+      "  sinew pose assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx \\\n"
+      "      --clip walk --time 0.5 --json");
   cmd->callback([args, &exit_code] { exit_code = run_pose(*args); });
 }
 

@@ -7,9 +7,11 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 #include "sinew/import/asset.hpp"
 #include "sinew/render/frame_writer.hpp"
 #include "sinew/render/offline_render.hpp"
@@ -36,6 +38,7 @@ struct RenderArgs {
   int samples = 4;
   bool timing = false;
   bool gl_debug = false;
+  std::vector<std::string> clip_files;
 };
 
 struct CameraSpec {
@@ -81,10 +84,11 @@ int run_render(const RenderArgs& args) {
   auto camera = parse_camera(args.camera);
   if (!camera) return fail(kCommand, camera.error().message);
   if (args.skinning != "gpu" && args.skinning != "cpu") return fail(kCommand, "--skinning is gpu or cpu");
+  if (auto bad = check_frames_out("--out", args.out)) return fail(kCommand, bad->message);
   if (render::frame_format_for(args.out) == render::FrameFormat::kPng && args.frames > 1) {
-    return fail(kCommand, "--frames > 1 needs a .gif, .mp4 or folder --out, not a .png");
+    return fail(kCommand, "--frames > 1 needs a .gif, .mp4 or FOLDER/ --out, not a .png");
   }
-  auto asset = import_asset(args.file);
+  auto asset = import_with_clips(args.file, {}, args.clip_files);
   if (!asset) return fail(kCommand, asset.error().message);
   for (const std::string& warning : asset->warnings) std::cerr << "sinew render: warning: " << warning << "\n";
 
@@ -112,7 +116,10 @@ int run_render(const RenderArgs& args) {
   spec.crowd = args.crowd;
   spec.context.debug = spec.context.debug || args.gl_debug;
 
+  ProgressLine progress("sinew render: frame", static_cast<std::size_t>(spec.frames));
+  if (spec.frames > 1) spec.on_frame = [&progress](int written) { progress.update(static_cast<std::size_t>(written)); };
   auto report = render::render_offline(model_desc(*asset), spec, args.out);
+  progress.finish();
   if (!report) return fail(kCommand, report.error().message);
   for (const std::string& warning : report->warnings) std::cerr << "sinew render: warning: " << warning << "\n";
   if (args.timing) {
@@ -129,12 +136,12 @@ int run_render(const RenderArgs& args) {
 void register_render(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* command = app.add_subcommand("render", "Draw a character headless (EGL) to PNG, PNG frames, GIF or MP4");
-  command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file")->required()->check(CLI::ExistingFile);
+  command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file")->required();
   command->add_option("--clip", args->clip, "clip name or #N (default: the first clip)");
   command->add_option("--time", args->time_s, "seconds since clip start (of the first frame)");
   auto* frames = command->add_option("--frames", args->frames, "number of frames")->check(CLI::Range(1, 100000));
   command->add_option("--fps", args->fps, "frames per second of an animation")->check(CLI::Range(0.1, 1000.0))->needs(frames);
-  command->add_option("--out", args->out, "PATH.png, PATH.gif, PATH.mp4 or a folder for numbered PNGs")->required();
+  command->add_option("--out", args->out, "PATH.png, PATH.gif, PATH.mp4, or FOLDER/ (trailing '/') for numbered PNGs")->required();
   command->add_option("--size", args->size, "WxH in pixels (default 960x540)");
   command->add_option("--skinning", args->skinning, "gpu (vertex shader) or cpu (runtime skin_vertices)");
   command->add_flag("--skeleton", args->skeleton, "draw bones and joints over the mesh");
@@ -145,6 +152,15 @@ void register_render(CLI::App& app, int& exit_code) {
   command->add_option("--samples", args->samples, "MSAA samples per pixel (default 4)")->check(CLI::Range(1, 16));
   command->add_flag("--timing", args->timing, "print milliseconds per frame");
   command->add_flag("--gl-debug", args->gl_debug, "KHR_debug context; GL errors fail the command");
+  add_clips_from_option(*command, args->clip_files);
+  command->footer(
+      "A progress line shows on a terminal (stderr) while frames render.\n"
+      "Examples:\n"
+      "  sinew render assets/Fox/Fox.glb --clip Run --frames 28 --fps 24 --out fox.gif\n"
+      "  sinew render assets/CesiumMan/CesiumMan.glb --time 0.5 --out man.png --skeleton\n"
+      "  sinew render assets/Fox/Fox.glb --clip Walk --frames 48 --out frames/   # frames/frame_0000.png ...\n"
+      "  sinew render assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx \\\n"
+      "      --clip run --frames 16 --out run.mp4");
   command->callback([args, &exit_code] { exit_code = run_render(*args); });
 }
 

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -38,6 +39,7 @@ struct ViewArgs {
   std::string fallback_out;
   std::string keys;               // graphs only
   double travel_per_speed = 1.0;  // graphs only
+  std::vector<std::string> clip_files;  // asset files only
 };
 
 // A graph file rather than an asset: by the extension (.json; glTF text files are .gltf).
@@ -80,8 +82,14 @@ int run_view(const ViewArgs& args) {
     return fail(kCommand, "--size wants WxH in pixels, got '" + args.size + "'");
   }
   if (!args.screenshot.empty() && args.frames <= 0) return fail(kCommand, "--screenshot needs --frames N");
+  if (!args.fallback_out.empty()) {
+    if (auto bad = check_frames_out("--fallback-out", args.fallback_out)) return fail(kCommand, bad->message);
+  }
   if (is_graph_file(args.file)) {
     if (!args.clip.empty()) return fail(kCommand, "--clip is for asset files; a graph chooses its own clips");
+    if (!args.clip_files.empty()) {
+      return fail(kCommand, "--clips-from is for asset files; a graph names its clip files in its \"clips_from\" list");
+    }
 #ifdef SINEW_HAVE_GRAPH_VIEW
     render::ViewerOptions options;
     options.frames = args.frames;
@@ -95,7 +103,7 @@ int run_view(const ViewArgs& args) {
 #endif
   }
   if (!args.keys.empty()) return fail(kCommand, "--keys is for graph files (.json)");
-  auto asset = import_asset(args.file);
+  auto asset = import_with_clips(args.file, {}, args.clip_files);
   if (!asset) return fail(kCommand, asset.error().message);
   for (const std::string& warning : asset->warnings) std::cerr << "sinew view: warning: " << warning << "\n";
 
@@ -138,7 +146,7 @@ void register_view(CLI::App& app, int& exit_code) {
       "keyboard-driven actor instead: W/S or Up/Down walk and brake, A/D or Left/Right turn, Shift runs,\n"
       "Space jumps, 1/2 wave/punch; the panel shows the state machine live and edits the parameters.\n"
       "With --frames N it prints 'state: NAME', 'speed: M/S' and 'states: NAME@T ...' when it ends.");
-  command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file, or a graph .json")->required()->check(CLI::ExistingFile);
+  command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file, or a graph .json")->required();
   command->add_option("--clip", args->clip, "clip name or #N to start with");
   command->add_option("--frames", args->frames, "run N frames at 1/60 s steps, then exit")->check(CLI::Range(1, 1000000));
   command->add_option("--screenshot", args->screenshot, "PNG of the last frame (with --frames)");
@@ -154,6 +162,13 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--travel-per-speed", args->travel_per_speed,
                       "graphs: world units the actor moves per m/s of speed (default 1; about 2.2 keeps "
                       "RobotExpressive's walking feet planted)");
+  add_clips_from_option(*command, args->clip_files);
+  command->footer(
+      "Examples:\n"
+      "  sinew view assets/CesiumMan/CesiumMan.glb\n"
+      "  sinew view assets/Fox/Fox.glb --clip Run --frames 60 --screenshot fox.png\n"
+      "  sinew view assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx --clip walk\n"
+      "  sinew view examples/robot-locomotion.json --frames 150 --keys 0.1:W,1:SHIFT --fallback-out robot.gif");
   command->callback([args, &exit_code] { exit_code = run_view(*args); });
 }
 

@@ -48,6 +48,11 @@ GraphBuilder& GraphBuilder::asset(std::string path) {
   return *this;
 }
 
+GraphBuilder& GraphBuilder::clips_from(std::string path) {
+  desc_.clip_files.push_back(std::move(path));
+  return *this;
+}
+
 GraphBuilder& GraphBuilder::root(MotionDesc motion) {
   desc_.root = std::move(motion);
   return *this;

@@ -241,11 +241,17 @@ MachineDesc read_machine(const json& j, const std::string& path) {
 }
 
 GraphDesc read_graph(const json& j) {
-  const Object o(j, "", {"$schema", "format", "version", "asset", "parameters", "blends", "machines", "root"});
+  const Object o(j, "", {"$schema", "format", "version", "asset", "clips_from", "parameters", "blends", "machines", "root"});
   if (o.string("format") != "sinew-graph") fail(o.at("format"), "expected \"sinew-graph\"");
   if (o.number("version") != 1.0) fail(o.at("version"), "unsupported version (this build reads version 1)");
   GraphDesc g;
   g.asset = o.string_or("asset", "");
+  const json& clip_files = o.array_or_empty("clips_from");
+  for (std::size_t i = 0; i < clip_files.size(); ++i) {
+    const std::string at = o.at("clips_from") + "/" + std::to_string(i);
+    if (!clip_files[i].is_string() || clip_files[i].get_ref<const std::string&>().empty()) fail(at, "expected a file path (a non-empty string)");
+    g.clip_files.push_back(clip_files[i].get<std::string>());
+  }
   const json& params = o.array_or_empty("parameters");
   for (std::size_t i = 0; i < params.size(); ++i) {
     g.parameters.push_back(read_parameter(params[i], "/parameters/" + std::to_string(i)));

@@ -114,6 +114,7 @@ Result<OfflineRenderReport> render_offline(const ModelDesc& model, const Offline
       ++report.timed_frames;
     }
     if (auto error = writer->write(pixels)) return *error;
+    if (spec.on_frame) spec.on_frame(frame + 1);
   }
   if (auto error = writer->finish()) return *error;
   check_gl_errors("rendering");

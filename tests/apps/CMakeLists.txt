@@ -18,3 +18,9 @@ if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene )
     LIBS sinew_imgui sinew::scene sinew::import)
   target_include_directories(view_graph_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 endif()
+
+# --clips-from and "clips_from" (docs/clips-from-files.md) through the command line.
+if(TARGET sinew::graph)
+  sinew_add_test(clips_from_cli_test SOURCES clips_from_cli_test.cpp LIBS sinew_test_run)
+  add_dependencies(clips_from_cli_test sinew)
+endif()

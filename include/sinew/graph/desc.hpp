@@ -83,6 +83,8 @@ struct MachineDesc {
 
 struct GraphDesc {
   std::string asset;  // path of the asset file, relative to the graph file (may be empty)
+  // Files whose clips are added to the asset's, in order ("clips_from"; relative to the graph file).
+  std::vector<std::string> clip_files;
   std::vector<ParamDesc> parameters;
   std::vector<BlendDesc> blends;
   std::vector<MachineDesc> machines;
@@ -101,6 +103,7 @@ class GraphBuilder {
  public:
   GraphBuilder& parameter(std::string name, ParamType type, double default_value = 0.0);
   GraphBuilder& asset(std::string path);
+  GraphBuilder& clips_from(std::string path);  // appends to clip_files
   GraphBuilder& root(MotionDesc motion);
   BlendDesc& blend(std::string name, std::string parameter, double min, double max, MotionDesc from,
                    MotionDesc to);

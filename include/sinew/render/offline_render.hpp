@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,8 @@ struct OfflineRenderSpec {
   std::optional<float> distance;  // world units; default: framed on the clip's bounds
   int crowd = 1;                  // copies on a grid, each 0.137 s further into the clip
   ContextOptions context;
+  // Called after each frame is written with the number written so far (a progress line).
+  std::function<void(int frames_written)> on_frame;
 };
 
 struct OfflineRenderReport {
