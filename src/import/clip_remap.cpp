@@ -27,7 +27,7 @@ std::string joint_match_key(std::string_view name) {
 namespace {
 
 constexpr std::size_t kNamesInMessage = 12;  // joints a message lists before "and N more"
-// Rest translations differ when they are further apart than this fraction of the longer one
+// Rest distances from the parent differ when further apart than this fraction of the longer one
 // (and than kRestAbsolute, for joints at the parent's origin).
 constexpr float kRestRelative = 1e-3f;
 constexpr float kRestAbsolute = 1e-6f;
@@ -158,8 +158,8 @@ Result<Clip> remap_clip(const Clip& clip, std::string name, const std::vector<Jo
   return std::move(builder).build(model.skeleton.joint_count());
 }
 
-// One warning when matched joints' rest translations differ (another rig's proportions, or
-// another unit), naming the largest difference.
+// One warning when matched joints sit at different distances from their parents at rest (another
+// rig's proportions, or another unit), naming the largest difference.
 void warn_rest_differences(const Asset& model, const Asset& clip_file, const std::vector<JointIndex>& map,
                            std::vector<std::string>& warnings) {
   std::size_t count = 0;
@@ -169,7 +169,7 @@ void warn_rest_differences(const Asset& model, const Asset& clip_file, const std
     if (map[j] == kNoJoint) continue;
     const glm::vec3 a = clip_file.skeleton.rest_local()[j].translation;
     const glm::vec3 b = model.skeleton.rest_local()[static_cast<std::size_t>(map[j])].translation;
-    const float difference = glm::length(a - b);
+    const float difference = std::abs(glm::length(a) - glm::length(b));  // bone lengths: proportions
     if (difference <= kRestAbsolute || difference <= kRestRelative * std::max(glm::length(a), glm::length(b))) continue;
     ++count;
     if (difference > largest) {
@@ -180,11 +180,11 @@ void warn_rest_differences(const Asset& model, const Asset& clip_file, const std
   if (count == 0) return;
   const glm::vec3 a = clip_file.skeleton.rest_local()[largest_joint].translation;
   const glm::vec3 b = model.skeleton.rest_local()[static_cast<std::size_t>(map[largest_joint])].translation;
-  warnings.push_back(clip_file.source.string() + ": the rest translations of " + std::to_string(count) +
-                     (count == 1 ? " joint differ" : " joints differ") + " from " + model.source.string() + "'s (the most: '" +
+  warnings.push_back(clip_file.source.string() + ": " + std::to_string(count) + (count == 1 ? " joint is" : " joints are") +
+                     " at another distance from the parent at rest than in " + model.source.string() + " (the most: '" +
                      utf8::escape_invalid(clip_file.skeleton.names()[largest_joint]) + "', " +
                      std::to_string(glm::length(a)) + " vs " + std::to_string(glm::length(b)) +
-                     " units from its parent); its clips pose them as it does, with its proportions, not the model's");
+                     " units); the clips pose the matched joints as this file does, with its proportions, not the model's");
 }
 
 // remap_clips, the clips named `names` (one per clip) or as in the clip file.

@@ -298,8 +298,9 @@ TEST(ClipsFrom, DifferentRestTranslationsAreReportedAndTracksKeptAsAuthored) {
   ASSERT_TRUE(remapped.ok()) << remapped.error().message;
   ASSERT_EQ(remapped->warnings.size(), 1u);
   EXPECT_EQ(remapped->warnings[0],
-            "clips.gltf: the rest translations of 1 joint differ from model.gltf's (the most: 'Spine', 2.000000 vs "
-            "1.000000 units from its parent); its clips pose them as it does, with its proportions, not the model's");
+            "clips.gltf: 1 joint is at another distance from the parent at rest than in model.gltf (the most: "
+            "'Spine', 2.000000 vs 1.000000 units); the clips pose the matched joints as this file does, with its "
+            "proportions, not the model's");
   const auto local = sampled(remapped->clips[0], model.skeleton, 0.5f);
   EXPECT_TRUE(near(local[0].translation, glm::vec3(0, 0, 2)));  // the track, as authored
   EXPECT_TRUE(near(local[1].translation, glm::vec3(0, 2, 0)));  // the clip file's rest, held by a one-key track
