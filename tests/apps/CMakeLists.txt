@@ -9,6 +9,11 @@ add_dependencies(golden_pose_test sinew)
 add_dependencies(cli_errors_test sinew)
 
 # `sinew view GRAPH.json` under Xvfb and `sinew graph run --render` (tests/support/run_program).
+if(TARGET sinew::render)
+  # The render progress line on a pseudo-terminal, silent through a pipe.
+  sinew_add_test(render_progress_test GL SOURCES render_progress_test.cpp LIBS sinew_test_run)
+  add_dependencies(render_progress_test sinew)
+endif()
 if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene )
   sinew_add_test(view_graph_test GL SOURCES view_graph_test.cpp LIBS sinew_test_run sinew::render)
   add_dependencies(view_graph_test sinew)
@@ -24,3 +29,9 @@ if(TARGET sinew::graph)
   sinew_add_test(clips_from_cli_test SOURCES clips_from_cli_test.cpp LIBS sinew_test_run)
   add_dependencies(clips_from_cli_test sinew)
 endif()
+
+# --version, --help examples, render --out forms, folders, the progress line (compiled in).
+sinew_add_test(cli_basics_test SOURCES cli_basics_test.cpp ${PROJECT_SOURCE_DIR}/apps/sinew/progress.cpp LIBS sinew_test_run)
+target_include_directories(cli_basics_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
+target_compile_definitions(cli_basics_test PRIVATE SINEW_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(cli_basics_test sinew)

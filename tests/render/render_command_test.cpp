@@ -258,7 +258,7 @@ TEST(RenderCommand, AnimationToGifMp4AndNumberedPngs) {
   const fs::path folder = out_dir() / "fox_walk_frames";
   fs::remove_all(folder);
   result = run_sinew({"render", asset("Fox/Fox.glb"), "--clip", "Walk", "--frames", "3", "--fps", "10", "--size",
-                      "160x120", "--out", folder.string()});
+                      "160x120", "--out", folder.string() + "/"});  // a folder is asked for with the '/'
   ASSERT_EQ(result.exit_code, 0) << result.err;
   auto first = read_image_file(folder / "frame_0000.png");
   auto last = read_image_file(folder / "frame_0002.png");
