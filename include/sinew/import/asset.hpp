@@ -85,17 +85,20 @@ struct RemappedClips {
   std::vector<Clip> clips;
   // Per clip-file joint: the model joint it was matched to, or kNoJoint.
   std::vector<JointIndex> model_joint;
-  // At most one each: animated joints the model lacks (tracks dropped), rest translations that
-  // differ, morph-weight tracks dropped. Each names the clip file.
+  // At most one each: animated joints the model lacks (tracks dropped), joints whose distance
+  // from the parent differs at rest, morph-weight tracks dropped. Each names the clip file.
   std::vector<std::string> warnings;
 };
 
 // `clip_file`'s clips retargeted by joint name onto `model`'s skeleton. A clip-file joint takes
 // the model joint of the same name, else the one model joint with the same joint_match_key
 // (none when several share it); a model joint goes to the first clip-file joint that matches it.
-// Tracks are copied as authored (times, interpolation, values); what a clip does not animate
-// keeps the model's rest. Morph-weight tracks follow a mesh of the same name with as many
-// targets. Errors, naming both files: no joint in common, or a clip file without clips.
+// Tracks are copied as authored (times, interpolation, values); where a clip leaves a matched
+// joint's property unanimated and the clip file's rest differs from the model's, a one-key track
+// holds the clip file's rest, so matched joints pose exactly as in the clip file (proportions are
+// not retargeted). Model joints the clip file lacks keep the model's rest. Morph-weight tracks
+// follow a mesh of the same name with as many targets. Errors, naming both files: no joint in
+// common, or a clip file without clips.
 Result<RemappedClips> remap_clips(const Asset& model, const Asset& clip_file);
 
 // remap_clips, then appends the clips to `model.clips` and the warnings to `model.warnings`. A
