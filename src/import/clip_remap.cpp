@@ -128,7 +128,10 @@ Result<Clip> remap_clip(const Clip& clip, std::string name, const std::vector<Jo
   // What the clip leaves unanimated on a matched joint is the clip file's rest there; where that
   // differs from the model's rest, a one-key track holds it, so the joint poses as in the clip file.
   std::vector<std::uint8_t> animated(map.size(), 0);  // bit per TrackTarget
-  for (const JointTrack& t : clip.joint_tracks()) animated[static_cast<std::size_t>(t.joint)] |= 1u << static_cast<unsigned>(t.target);
+  for (const JointTrack& t : clip.joint_tracks()) {
+    std::uint8_t& bits = animated[static_cast<std::size_t>(t.joint)];
+    bits = static_cast<std::uint8_t>(bits | (1u << static_cast<unsigned>(t.target)));
+  }
   const float zero_s[] = {0.0f};
   for (std::size_t j = 0; j < map.size(); ++j) {
     if (map[j] == kNoJoint) continue;
