@@ -334,8 +334,8 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
 
 GraphDesc read_graph(const json& j) {
   const Object o(j, "",
-                 {"$schema", "format", "version", "asset", "parameters", "blends", "machines", "root", "blend_spaces",
-                  "clips", "root_motion_joint", "meters_per_unit"});
+                 {"$schema", "format", "version", "asset", "clips_from", "parameters", "blends", "machines", "root",
+                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit"});
   if (o.string("format") != "sinew-graph") fail(o.at("format"), "expected \"sinew-graph\"");
   const double version = o.number("version");
   if (version != 1.0 && version != 2.0) fail(o.at("version"), "unsupported version (this build reads versions 1 and 2)");
@@ -357,6 +357,12 @@ GraphDesc read_graph(const json& j) {
   g.root_motion_joint = o.string_or("root_motion_joint", "");
   g.meters_per_unit = o.number_or("meters_per_unit", 1.0);
   g.asset = o.string_or("asset", "");
+  const json& clip_files = o.array_or_empty("clips_from");
+  for (std::size_t i = 0; i < clip_files.size(); ++i) {
+    const std::string at = o.at("clips_from") + "/" + std::to_string(i);
+    if (!clip_files[i].is_string() || clip_files[i].get_ref<const std::string&>().empty()) fail(at, "expected a file path (a non-empty string)");
+    g.clip_files.push_back(clip_files[i].get<std::string>());
+  }
   const json& params = o.array_or_empty("parameters");
   for (std::size_t i = 0; i < params.size(); ++i) {
     g.parameters.push_back(read_parameter(params[i], "/parameters/" + std::to_string(i)));
