@@ -8,7 +8,8 @@ add_library(sinew_runtime STATIC
   pose_ops.cpp
   skin.cpp
   matrix_kernels.cpp
-  mesh.cpp)
+  mesh.cpp
+  clip_error.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
 target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sinew_runtime PUBLIC glm::glm)
