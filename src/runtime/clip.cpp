@@ -139,8 +139,10 @@ void ClipBuilder::add_rotation(JointIndex joint, Interpolation interp,
       const float len = glm::length(q);
       if (len < 1e-8f) {
         if (err.empty()) err = "value " + std::to_string(i) + " is a zero quaternion";
+      } else if (assume_unit_rotations_ && std::abs(len - 1.0f) > 1e-3f) {
+        if (err.empty()) err = "value " + std::to_string(i) + " is not a unit quaternion (length " + std::to_string(len) + ")";
       } else {
-        q /= len;
+        if (!assume_unit_rotations_) q /= len;
         // LINEAR keys take the hemisphere of their predecessor (q and -q are one rotation), so
         // that sampling takes the shortest path without a sign test.
         if (interp == Interpolation::kLinear && i > 0) {

@@ -105,6 +105,12 @@ class ClipBuilder {
   // which still count toward the clip's length).
   void extend_duration(float duration_s) { min_duration_s_ = duration_s > min_duration_s_ ? duration_s : min_duration_s_; }
 
+  // Rotation keys added from now on are unit already (keys of a built Clip: read back from a
+  // .sinew file, kept by key reduction) and are not divided by their length again, which would
+  // change the last bit of a third of them; they must be within 1e-3 of unit length. LINEAR keys
+  // are still sign-aligned (negation is exact).
+  void assume_unit_rotations() { assume_unit_rotations_ = true; }
+
   // Fails with a message naming the clip, track and key at fault. `joint_count` bounds joints.
   Result<Clip> build(std::size_t joint_count) &&;
 
@@ -115,6 +121,7 @@ class ClipBuilder {
   Clip clip_;
   std::string first_error_;
   float min_duration_s_ = 0.0f;
+  bool assume_unit_rotations_ = false;
 };
 
 }  // namespace sinew
