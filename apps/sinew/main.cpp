@@ -1,4 +1,4 @@
-// sinew: the command-line program (inspect, pose, bench, render, view, graph).
+// sinew: the command-line program (inspect, pose, bench, convert, render, view, graph).
 #include <exception>
 #include <iostream>
 
@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   sinew::cli::register_inspect(app, exit_code);
   sinew::cli::register_pose(app, exit_code);
   sinew::cli::register_bench(app, exit_code);
+  sinew::cli::register_convert(app, exit_code);
 #ifdef SINEW_HAVE_RENDER
   sinew::cli::register_render(app, exit_code);
   sinew::cli::register_view(app, exit_code);

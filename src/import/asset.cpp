@@ -5,6 +5,7 @@
 #include <new>
 
 #include "common/utf8.hpp"
+#include "sinew/import/native.hpp"
 
 namespace sinew {
 
@@ -57,7 +58,9 @@ Result<Asset> import_asset(const std::filesystem::path& file, const ImportOption
   // The importers check every size before they allocate for it; these catches are the last line,
   // so that whatever slips through still names the file rather than ending the caller.
   try {
-    Result<Asset> asset = ext == ".gltf" || ext == ".glb" ? import_gltf(file, options) : import_with_assimp(file, options);
+    Result<Asset> asset = ext == ".sinew"                   ? import_native(file, options)
+                          : ext == ".gltf" || ext == ".glb" ? import_gltf(file, options)
+                                                            : import_with_assimp(file, options);
     if (asset) warn_invalid_names(*asset);
     return asset;
   } catch (const std::bad_alloc&) {

@@ -132,7 +132,10 @@ void ClipBuilder::add_rotation(JointIndex joint, Interpolation interp,
   std::string err = check_keys(times_s, values.size(), values_per_key(interp));
   const std::size_t stride = values_per_key(interp);
   for (std::size_t i = 0; i < values.size(); ++i) {
-    glm::quat q = flush_tiny(values[i]);
+    // Keys of a built clip keep the sign of their zeros (a sign-aligned key's -0 must stay -0 for
+    // the rebuilt clip to sample bit-identically); other tiny components are flushed as always.
+    auto flush = [&](float x) { return assume_unit_rotations_ && x == 0.0f ? x : flush_tiny(x); };
+    glm::quat q(flush(values[i].w), flush(values[i].x), flush(values[i].y), flush(values[i].z));
     if (!finite(q)) {
       if (err.empty()) err = "value " + std::to_string(i) + " is not finite";
     } else if (stride == 1 || i % 3 == 1) {

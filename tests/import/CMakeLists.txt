@@ -10,3 +10,6 @@ sinew_add_test(assimp_hostile_test SOURCES assimp_hostile_test.cpp LIBS sinew::i
 sinew_add_test(assimp_sandbox_test SOURCES assimp_sandbox_test.cpp LIBS sinew::import assimp::assimp)
 sinew_add_test(gltf_morph_test SOURCES gltf_morph_test.cpp LIBS sinew::import sinew_test_run)
 add_dependencies(gltf_morph_test sinew)
+# The native .sinew format: every asset round trip, damaged files.
+sinew_add_test(native_roundtrip_test SOURCES native_roundtrip_test.cpp LIBS sinew::import sinew::runtime)
+sinew_add_test(native_corruption_test SOURCES native_corruption_test.cpp LIBS sinew::import)

@@ -66,7 +66,8 @@ struct Asset {
   std::string clip_label(std::size_t clip) const;
 };
 
-// Imports by extension: .gltf/.glb through tinygltf, everything else through Assimp. Errors name
+// Imports by extension: .sinew natively (import_native, sinew/import/native.hpp), .gltf/.glb
+// through tinygltf, everything else through Assimp. Errors name
 // the file and what is wrong with it.
 Result<Asset> import_asset(const std::filesystem::path& file, const ImportOptions& options = {});
 Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions& options = {});

@@ -108,7 +108,7 @@ class ClipBuilder {
   // Rotation keys added from now on are unit already (keys of a built Clip: read back from a
   // .sinew file, kept by key reduction) and are not divided by their length again, which would
   // change the last bit of a third of them; they must be within 1e-3 of unit length. LINEAR keys
-  // are still sign-aligned (negation is exact).
+  // are still sign-aligned (negation is exact), and zero components keep their sign.
   void assume_unit_rotations() { assume_unit_rotations_ = true; }
 
   // Fails with a message naming the clip, track and key at fault. `joint_count` bounds joints.
