@@ -22,6 +22,8 @@ endfunction()
 foreach(format gltf glb fbx collada bvh obj)
   sinew_add_fuzzer(fuzz_${format} fuzz_${format}.cpp)
 endforeach()
+# The native .sinew reader (bytes decoded in memory, no file).
+sinew_add_fuzzer(fuzz_native fuzz_native.cpp)
 
 if(TARGET sinew::graph)
   add_library(sinew_fuzz_graph_rig STATIC graph_rig.cpp)

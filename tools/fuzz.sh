@@ -22,6 +22,7 @@ targets=(
   "collada    131072   collada     4000"
   "bvh        65536    bvh         3000"
   "obj        16384    -           1500"
+  "native     65536    -           40000"
   "graph      16384    graph       300000"
   "script     4096     graph       400000"
   "expression 512      expression  800000"

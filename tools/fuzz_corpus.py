@@ -5,15 +5,19 @@ Usage: tools/fuzz_corpus.py OUT   (./run fuzz passes build/fuzz/corpus)
 
 Nothing is copied into the repository. Besides the files as they are, it writes a few derived
 seeds that are small enough to mutate quickly: .glb files re-encoded as .gltf text with a base64
-data URI, BVH files cut to their first frames, a hand-written OBJ (assets/ has none), and the
-transition conditions of the example graphs as expression seeds.
+data URI, BVH files cut to their first frames, a hand-written OBJ (assets/ has none), the
+transition conditions of the example graphs as expression seeds, and .sinew files converted from
+the Fox (skeleton and clips, raw and reduced) and RiggedSimple (with its mesh) by the `sinew` of
+the build OUT is in (OUT/../apps/sinew/sinew; skipped with a note when it is not built).
 """
 import base64
 import hashlib
 import json
 import pathlib
 import struct
+import subprocess
 import sys
+import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # target -> (extensions taken from assets/, tests/data/hostile/ kinds)
@@ -79,6 +83,22 @@ def bvh_cut(data: bytes, frames: int) -> bytes | None:
     return (head + "MOTION\nFrames: %d\n%s\n%s\n" % (len(body), lines[2], "\n".join(body))).encode("latin-1")
 
 
+def native_seeds(out: pathlib.Path) -> None:
+    """Converted .sinew files, written by the build's own `sinew convert`."""
+    sinew = out.resolve().parent / "apps" / "sinew" / "sinew"
+    if not sinew.is_file():
+        print("corpus: no %s: no native seeds" % sinew, file=sys.stderr)
+        return
+    conversions = [("Fox/Fox.glb", ["--no-meshes", "--keys", "raw"]), ("Fox/Fox.glb", ["--no-meshes"]),
+                   ("RiggedSimple/RiggedSimple.glb", ["--keys", "raw"])]
+    with tempfile.TemporaryDirectory() as scratch:
+        for source, args in conversions:
+            target = pathlib.Path(scratch) / "seed.sinew"
+            subprocess.run([str(sinew), "convert", str(ROOT / "assets" / source), str(target), *args],
+                           check=True, stdout=subprocess.DEVNULL)
+            put(out / "native", target.read_bytes())
+
+
 def expressions(graph: dict) -> list[str]:
     found = []
     for machine in graph.get("machines", []):
@@ -115,6 +135,7 @@ def main() -> int:
                     put(out / "bvh", cut)
     put(out / "obj", OBJ_SEED)
     put(out / "obj", OBJ_SEED_MINIMAL)
+    native_seeds(out)
 
     graphs = sorted((ROOT / "examples").glob("*.json"))
     scripts = sorted((ROOT / "examples" / "scripts").glob("*.json"))

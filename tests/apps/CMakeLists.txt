@@ -18,3 +18,7 @@ if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene )
     LIBS sinew_imgui sinew::scene sinew::import)
   target_include_directories(view_graph_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 endif()
+
+# `sinew convert` and the .sinew files it writes, read back by the other commands.
+sinew_add_test(convert_test SOURCES convert_test.cpp LIBS sinew_test_run)
+add_dependencies(convert_test sinew)
