@@ -3,6 +3,7 @@
 // reduction (docs/clip-formats.md).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -24,6 +25,7 @@ struct ConvertArgs {
   std::string keys = "reduced";
   float tolerance_m = KeyReductionSettings{}.tolerance_m;
   float distance_m = KeyReductionSettings{}.virtual_vertex_distance_m;
+  float unit_m = 1.0f;  // the length of one unit of the file, in metres
   bool no_meshes = false;
   bool report = false;
   bool json = false;
@@ -50,7 +52,10 @@ struct ClipReport {
 int run_convert(const ConvertArgs& args) {
   const bool reduce = args.keys == "reduced";
   if (!reduce && args.keys != "raw") return fail("convert", "--keys must be raw or reduced, not '" + args.keys + "'");
-  const KeyReductionSettings settings{args.tolerance_m, args.distance_m};
+  if (!(args.unit_m > 0.0f) || !std::isfinite(args.unit_m)) return fail("convert", "--unit must be a positive number of metres");
+  // The reduction works in the file's unit; the report speaks metres.
+  const KeyReductionSettings settings{args.tolerance_m / args.unit_m, args.distance_m / args.unit_m};
+  const double unit = args.unit_m;
   ImportOptions options;
   options.all_nodes = args.all_nodes;
   const auto import_start = Clock::now();
@@ -130,6 +135,8 @@ int run_convert(const ConvertArgs& args) {
     keys_after += reports[c].keys_after;
     bytes_before += reports[c].bytes_before;
     bytes_after += reports[c].bytes_after;
+    reports[c].error.max_m = static_cast<float>(static_cast<double>(reports[c].error.max_m) * unit);
+    reports[c].error.p99_m = static_cast<float>(static_cast<double>(reports[c].error.p99_m) * unit);
     max_error = std::max(max_error, reports[c].error.max_m);
     max_p99 = std::max(max_p99, reports[c].error.p99_m);
   }
@@ -147,7 +154,7 @@ int run_convert(const ConvertArgs& args) {
     }
     const nlohmann::json doc = {
         {"input", args.input}, {"output", args.output}, {"bytes", *written}, {"keys", args.keys},
-        {"tolerance_m", settings.tolerance_m}, {"virtual_vertex_distance_m", settings.virtual_vertex_distance_m},
+        {"tolerance_m", args.tolerance_m}, {"virtual_vertex_distance_m", args.distance_m}, {"unit_m", args.unit_m},
         {"keys_before", keys_before}, {"keys_after", keys_after}, {"ratio", ratio(bytes_before, bytes_after)},
         {"max_error_m", max_error}, {"p99_error_m", max_p99},
         {"import_seconds", import_seconds}, {"write_seconds", write_seconds}, {"load_seconds", load_seconds},
@@ -156,7 +163,8 @@ int run_convert(const ConvertArgs& args) {
     return 0;
   }
   std::printf("%s -> %s: %zu bytes, keys %s", args.input.c_str(), args.output.c_str(), *written, args.keys.c_str());
-  if (reduce) std::printf(" (tolerance %g m at %g m)", static_cast<double>(settings.tolerance_m), static_cast<double>(settings.virtual_vertex_distance_m));
+  if (reduce) std::printf(" (tolerance %g m at %g m)", static_cast<double>(args.tolerance_m), static_cast<double>(args.distance_m));
+  if (args.unit_m != 1.0f) std::printf(", 1 file unit = %g m", unit);
   std::printf("\n%-24s %10s %10s %7s %12s %12s %8s\n", "clip", "keys", "kept", "ratio", "max err (m)", "p99 err (m)", "time (s)");
   for (const ClipReport& r : reports) {
     std::printf("%-24s %10zu %10zu %6.2f:1 %12.3g %12.3g %8.3f\n", r.name.c_str(), r.keys_before, r.keys_after,
@@ -179,6 +187,7 @@ void register_convert(CLI::App& app, int& exit_code) {
   cmd->add_option("--keys", args->keys, "raw (every key) or reduced (error-bounded key reduction; the default)");
   cmd->add_option("--tolerance", args->tolerance_m, "Largest virtual-vertex error of a reduced clip, in metres (default 0.001)");
   cmd->add_option("--distance", args->distance_m, "Distance of the virtual vertices from each joint, in metres (default 0.1)");
+  cmd->add_option("--unit", args->unit_m, "Length of one unit of IN in metres (0.01 for centimetres; default 1, as glTF)");
   cmd->add_flag("--no-meshes", args->no_meshes, "Write the skeleton and clips only (no skins, meshes, materials, images)");
   cmd->add_flag("--report", args->report, "Print keys kept, ratio, max and 99th-percentile error per clip, and times");
   cmd->add_flag("--json", args->json, "Print the report as JSON");

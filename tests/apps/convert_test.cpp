@@ -84,6 +84,26 @@ TEST_F(Convert, RawKeysGiveTheImportsPosesAndVerticesByteForByte) {
   EXPECT_EQ(native["textures"].size(), 1u);
 }
 
+TEST_F(Convert, UnitScalesTheToleranceIntoTheFilesUnitAndTheErrorsBackToMetres) {
+  // The Fox is in centimetres: 1 mm at 10 cm is 0.1 units at 10 units, a looser bound than 0.001
+  // units, so more keys go, and the errors reported in metres still meet 1 mm.
+  const fs::path out = dir_ / "fox.sinew";
+  auto run = [&](const char* unit) {
+    const ProgramResult r = run_sinew({"convert", asset("Fox/Fox.glb"), out.string(), "--json", "--repeat", "1", "--unit", unit});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto metres = run("1");
+  const auto centimetres = run("0.01");
+  EXPECT_FLOAT_EQ(centimetres["unit_m"].get<float>(), 0.01f);
+  EXPECT_LT(centimetres["keys_after"].get<std::size_t>(), metres["keys_after"].get<std::size_t>());
+  EXPECT_LE(centimetres["max_error_m"].get<float>(), 0.001f);
+  EXPECT_GT(centimetres["max_error_m"].get<float>(), 0.0001f);  // in metres: 0.01 x the file's units
+  const ProgramResult bad = run_sinew({"convert", asset("Fox/Fox.glb"), out.string(), "--unit", "0"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--unit"), std::string::npos) << bad.err;
+}
+
 TEST_F(Convert, TextReportNamesEveryClipAndTheLoadSpeedup) {
   const fs::path out = dir_ / "man.sinew";
   const ProgramResult r = run_sinew({"convert", asset("CesiumMan/CesiumMan.glb"), out.string(), "--report", "--repeat", "1",
