@@ -158,6 +158,10 @@ bool read_skin(ByteReader& r, Asset& asset) {
   Skin skin;
   std::uint32_t n = 0;
   if (!r.string(skin.name, "name") || !r.u32(n, "joint_count") || !r.fits(n, 68, "joint_count")) return false;
+  if (n == 0) {
+    r.fail("joint_count", "is 0 (a skin has at least one joint)");
+    return false;
+  }
   skin.joints.resize(n);
   skin.inverse_bind.resize(n);
   for (std::uint32_t k = 0; k < n; ++k) {
@@ -201,6 +205,10 @@ bool read_mesh(ByteReader& r, Asset& asset) {
   if (!read_counted_vectors<2>(r, m.uv0, "uv0") || !per_vertex(m.uv0.size(), "uv0")) return false;
   std::uint32_t sets = 0;
   if (!r.u32(sets, "influence_set_count") || !r.fits(sets, 8, "influence_set_count")) return false;
+  if (m.skin >= 0 && sets == 0) {
+    r.fail("influence_set_count", "is 0 for a mesh skinned with skin " + std::to_string(m.skin));
+    return false;
+  }
   m.influences.resize(sets);
   const std::size_t skin_joints = m.skin >= 0 ? asset.skins[static_cast<std::size_t>(m.skin)].joints.size() : 0;
   for (std::uint32_t s = 0; s < sets; ++s) {

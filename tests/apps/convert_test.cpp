@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -122,6 +123,44 @@ TEST_F(Convert, NoMeshesWritesTheSkeletonAndClipsOnly) {
   r = run_sinew({"inspect", out.string(), "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["meshes"].size(), 0u);
+}
+
+// A graph whose `asset` is a .sinew file plays exactly as the same graph on the .glb.
+TEST_F(Convert, AGraphsAssetMayBeASinewFile) {
+  ASSERT_EQ(run_sinew({"convert", asset("RobotExpressive/RobotExpressive.glb"), (dir_ / "robot.sinew").string(), "--keys", "raw"}).exit_code, 0);
+  std::ifstream in(std::string(SINEW_SOURCE_DIR) + "/examples/robot-locomotion.json");
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  const std::string glb_ref = "\"../assets/RobotExpressive/RobotExpressive.glb\"";
+  const std::size_t at = text.find(glb_ref);
+  ASSERT_NE(at, std::string::npos);
+  auto write_graph = [&](const std::string& name, const std::string& asset_path) {
+    std::string graph = text;
+    graph.replace(at, glb_ref.size(), "\"" + asset_path + "\"");
+    std::ofstream(dir_ / name) << graph;
+    return (dir_ / name).string();
+  };
+  const std::string on_native = write_graph("native.json", "robot.sinew");
+  const std::string on_glb = write_graph("glb.json", asset("RobotExpressive/RobotExpressive.glb"));
+  const std::string script = std::string(SINEW_SOURCE_DIR) + "/examples/scripts/robot-demo.json";
+  auto run = [&](const std::string& graph) {
+    const ProgramResult r = run_sinew({"graph", "run", graph, "--script", script, "--fps", "30", "--duration", "3", "--pose-times", "0.5,1.5,2.9"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    auto doc = nlohmann::json::parse(r.out);
+    doc.erase("clip");  // names the graph file
+    return doc;
+  };
+  const auto a = run(on_native);
+  const auto b = run(on_glb);
+  EXPECT_FALSE(a["samples"].empty());
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(Convert, HelpListsTheOptions) {
+  const ProgramResult r = run_sinew({"convert", "--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"--keys", "--tolerance", "--distance", "--unit", "--report", "--json", "--no-meshes"}) {
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  }
 }
 
 TEST_F(Convert, BadArgumentsAndFilesAreErrorsThatSayWhat) {
