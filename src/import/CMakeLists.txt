@@ -20,6 +20,7 @@ add_library(sinew_import STATIC
   assimp_sandbox.cpp
   assimp_scene_check.cpp
   image_decode.cpp
+  native_container.cpp
   native_reader.cpp
   native_writer.cpp)
 add_library(sinew::import ALIAS sinew_import)

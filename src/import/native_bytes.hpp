@@ -9,12 +9,28 @@
 #include <string>
 #include <vector>
 
+#include "sinew/import/native.hpp"
+
 namespace sinew::native {
 
 inline constexpr unsigned char kMagic[8] = {0x89, 'S', 'I', 'N', 'E', 'W', 0x0D, 0x0A};
 inline constexpr std::size_t kHeaderBytes = 32;
 inline constexpr std::size_t kSectionEntryBytes = 24;
 inline constexpr std::size_t kSectionAlignment = 8;
+
+inline const char* kind_name(std::uint32_t kind) {
+  switch (static_cast<NativeSectionKind>(kind)) {
+    case NativeSectionKind::kSkeleton: return "skeleton";
+    case NativeSectionKind::kSkin: return "skin";
+    case NativeSectionKind::kClip: return "clip";
+    case NativeSectionKind::kMesh: return "mesh";
+    case NativeSectionKind::kMaterials: return "materials";
+    case NativeSectionKind::kImages: return "images";
+    case NativeSectionKind::kCompressedClip: return "compressed clip";
+  }
+  return "unknown";
+}
+
 
 // Appends fields in little-endian byte order; strings are a u32 byte count, the bytes, and zero
 // padding to a multiple of four.

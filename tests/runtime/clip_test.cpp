@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "sinew/runtime/clip.hpp"
@@ -129,6 +131,31 @@ TEST(ClipBuilder, RejectsBadTracksWithAMessageNamingThem) {
     EXPECT_NE(clip.error().message.find("clip 'bad'"), std::string::npos) << clip.error().message;
     EXPECT_NE(clip.error().message.find(c.message), std::string::npos) << c.what << ": " << clip.error().message;
   }
+}
+
+TEST(ClipBuilder, AssumeUnitRotationsKeepsBuiltKeysBitForBitAndRejectsOthers) {
+  // Built keys (normalised, sign-aligned: the second is negated, with a -0 component) go in
+  // again unchanged; renormalising would change the last bit of about a third of such keys.
+  const std::vector<float> t = {0.0f, 1.0f};
+  const std::vector<glm::quat> q = {glm::quat(0.3f, 0.1f, 0.9f, 0.2f), glm::quat(-0.6f, 0.0f, -0.5f, 0.4f)};
+  ClipBuilder first("c");
+  first.add_rotation(0, Interpolation::kLinear, t, q);
+  const Clip built = std::move(first).build(1).value();
+  const auto keys = built.quat_values();
+  ASSERT_TRUE(std::signbit(keys[1].x));  // the -0 sign alignment made of x = +0
+  ClipBuilder again("c");
+  again.assume_unit_rotations();
+  again.add_rotation(0, Interpolation::kLinear, t, std::vector<glm::quat>(keys.begin(), keys.end()));
+  const Clip rebuilt = std::move(again).build(1).value();
+  ASSERT_EQ(rebuilt.quat_values().size(), 2u);
+  EXPECT_EQ(std::memcmp(rebuilt.quat_values().data(), keys.data(), 2 * sizeof(glm::quat)), 0);
+  ClipBuilder bad("c");
+  bad.assume_unit_rotations();
+  const std::vector<glm::quat> long_key = {glm::quat(2, 0, 0, 0)};
+  bad.add_rotation(0, Interpolation::kLinear, std::vector<float>{0.0f}, long_key);
+  const auto r = std::move(bad).build(1);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("is not a unit quaternion"), std::string::npos) << r.error().message;
 }
 
 }  // namespace
