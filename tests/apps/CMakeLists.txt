@@ -35,3 +35,7 @@ sinew_add_test(cli_basics_test SOURCES cli_basics_test.cpp ${PROJECT_SOURCE_DIR}
 target_include_directories(cli_basics_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 target_compile_definitions(cli_basics_test PRIVATE SINEW_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_basics_test sinew)
+
+# `sinew convert` and the .sinew files it writes, read back by the other commands.
+sinew_add_test(convert_test SOURCES convert_test.cpp LIBS sinew_test_run)
+add_dependencies(convert_test sinew)

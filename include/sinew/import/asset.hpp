@@ -66,8 +66,9 @@ struct Asset {
   std::string clip_label(std::size_t clip) const;
 };
 
-// Imports by extension: .gltf/.glb through tinygltf, everything else through Assimp. Errors name
-// the file and what is wrong with it (a folder is "FILE: is a folder, not a model file ...").
+// Imports by extension: .sinew natively (import_native, sinew/import/native.hpp), .gltf/.glb
+// through tinygltf, everything else through Assimp. Errors name the file and what is wrong with
+// it (a folder is "FILE: is a folder, not a model file ...").
 Result<Asset> import_asset(const std::filesystem::path& file, const ImportOptions& options = {});
 Result<Asset> import_gltf(const std::filesystem::path& file, const ImportOptions& options = {});
 Result<Asset> import_with_assimp(const std::filesystem::path& file, const ImportOptions& options = {});
