@@ -1,0 +1,176 @@
+"""sinew.Graph driven from Python the way `sinew graph run` drives it, compared with the
+program's --trace and --pose-times output; errors for bad graphs and parameters."""
+
+import json
+import math
+import pathlib
+
+import numpy as np
+import pytest
+
+import sinew
+from conftest import SOURCE_DIR, cli_json, run_cli
+
+GRAPH = SOURCE_DIR / "examples" / "robot-locomotion.json"
+SCRIPT = SOURCE_DIR / "examples" / "scripts" / "robot-demo.json"
+NESTED_GRAPH = SOURCE_DIR / "examples" / "robot-nested.json"
+NESTED_SCRIPT = SOURCE_DIR / "examples" / "scripts" / "robot-nested-demo.json"
+FPS = 60.0
+
+
+def script_events(path):
+    """[(t, kind, name, value)] in file order, stable-sorted by time (graph/script.hpp)."""
+    events = []
+    for e in json.loads(pathlib.Path(path).read_text())["events"]:
+        if "fire" in e:
+            events.append((e["t"], "fire", e["fire"], True))
+        for name, value in e.get("set", {}).items():
+            events.append((e["t"], "set", name, value))
+    return sorted(events, key=lambda e: e[0])
+
+
+def run(graph, events, duration_s, on_frame):
+    """Frame k at t = k / FPS: events with time <= t applied, then update by the frame step."""
+    frames = math.floor(duration_s * FPS + 1e-9)
+    next_event, t_before = 0, 0.0
+    for frame in range(frames + 1):
+        t = frame / FPS
+        while next_event < len(events) and events[next_event][0] <= t:
+            _, kind, name, value = events[next_event]
+            graph.fire(name) if kind == "fire" else graph.set(name, value)
+            next_event += 1
+        graph.update(t - t_before)
+        on_frame(t, graph)
+        t_before = t
+
+
+def compare_trace(mine, theirs):
+    assert mine["t"] == pytest.approx(theirs["t"], abs=1e-9)
+    for key in ("state", "status", "params"):
+        assert mine[key] == theirs[key], (theirs["t"], key)
+    if theirs["transition"] is None:
+        assert mine["transition"] is None, theirs["t"]
+    else:
+        assert mine["transition"]["from"] == theirs["transition"]["from"]
+        assert mine["transition"]["to"] == theirs["transition"]["to"]
+        assert mine["transition"]["weight"] == pytest.approx(theirs["transition"]["weight"], abs=1e-6)
+
+
+@pytest.mark.parametrize("graph_file,script,duration", [(GRAPH, SCRIPT, 10.0), (NESTED_GRAPH, NESTED_SCRIPT, 8.0)],
+                         ids=["locomotion", "nested"])
+def test_trace_matches_sinew_graph_run_trace(graph_file, script, duration):
+    out = run_cli("graph", "run", graph_file, "--script", script, "--fps", FPS, "--duration", duration, "--trace").stdout
+    expected = [json.loads(line) for line in out.splitlines()]
+    graph = sinew.Graph(str(graph_file))
+    mine = []
+    run(graph, script_events(script), duration, lambda t, g: mine.append(g.trace(t)))
+    assert len(mine) == len(expected) == math.floor(duration * FPS) + 1
+    for a, b in zip(mine, expected):
+        compare_trace(a, b)
+    # The run went through several states and fades (the comparison is not of idle alone).
+    assert len({line["state"] for line in expected}) >= 3
+    assert sum(line["transition"] is not None for line in expected) > 20
+    assert graph.time == pytest.approx(duration, abs=1e-9)
+
+
+def test_pose_and_clip_weights_match_sinew_graph_run_pose_times():
+    times = [0.5, 1.25, 4.3, 4.5, 7.25]  # frame times at 60 fps; 4.3 and 4.5 inside the jump fade
+    expected = cli_json("graph", "run", GRAPH, "--script", SCRIPT, "--fps", FPS, "--duration", max(times),
+                        "--pose-times", ",".join(map(repr, times)))
+    graph = sinew.Graph(str(GRAPH))
+    joints = graph.asset.pose_joints
+    assert [graph.asset.joint_names[j] for j in joints] == [j["name"] for j in expected["joints"]]
+    samples = {}
+
+    def on_frame(t, g):
+        for want in times:
+            if abs(t - want) < 1e-9:
+                samples[want] = (g.pose(), g.clips, g.frozen_weight, g.trace(t))
+
+    run(graph, script_events(SCRIPT), max(times), on_frame)
+    assert sorted(samples) == times
+    fading = 0
+    for sample in expected["samples"]:
+        pose, clips, frozen, trace = samples[sample["time"]]
+        want = np.array([np.array(m).reshape(4, 4).T for m in sample["model"]])
+        np.testing.assert_allclose(pose[joints], want, rtol=0, atol=1e-6)
+        assert [c["clip"] for c in clips] == [c["clip"] for c in sample["graph"]["clips"]]
+        for mine, theirs in zip(clips, sample["graph"]["clips"]):
+            assert mine["time"] == pytest.approx(theirs["time"], abs=1e-9)
+            assert mine["weight"] == pytest.approx(theirs["weight"], abs=1e-6)
+        fading += len(clips) > 1
+        assert frozen == pytest.approx(sample["graph"]["frozen_weight"], abs=1e-6)
+        compare_trace(trace, sample["graph"]["trace"])
+    assert fading >= 1  # at least one sample blends two clips
+
+
+def test_parameters_triggers_machines_and_copies():
+    graph = sinew.Graph(str(GRAPH))
+    assert graph.parameters == [("speed", "float"), ("jump", "trigger"), ("wave", "trigger"), ("punch", "trigger")]
+    assert graph.params == {"speed": 0.0, "jump": False, "wave": False, "punch": False}
+    assert graph.state == "idle" and graph.status == "normal" and graph.transition is None
+    graph["speed"] = 1.5
+    assert graph["speed"] == 1.5
+    graph.update(1 / 60)
+    assert graph.state == "walk" and graph.status == "transitioning"
+    assert graph.transition == {"from": "idle", "to": "walk", "weight": 0.0}
+    graph.update(0.1)  # half of the 0.2 s fade, linear curve
+    assert graph.transition["weight"] == pytest.approx(0.5, abs=1e-6)
+    weights = dict(zip(graph.clip_names, graph.clip_weights))
+    assert weights["Walking"] == pytest.approx(0.5, abs=1e-6) and weights["Idle"] == pytest.approx(0.5, abs=1e-6)
+    (machine,) = graph.machines
+    assert machine["name"] == "locomotion" and machine["state"] == "walk" and machine["from"] == "idle"
+    assert machine["fade_elapsed"] == pytest.approx(0.1) and machine["fade_duration"] == pytest.approx(0.2)
+    assert graph.clip_times[graph.clip_names.index("Walking")] == pytest.approx(0.1, abs=1e-9)
+
+    ahead = graph.copy()
+    ahead.fire("jump")
+    ahead.update(1 / 60)
+    assert ahead.state == "jump" and graph.state == "walk"  # the copy does not touch the original
+    assert graph["jump"] is False
+    translations, rotations, scales = graph.local_pose()
+    assert translations.shape == (graph.asset.joint_count, 3) and rotations.shape == (graph.asset.joint_count, 4)
+    np.testing.assert_allclose(np.linalg.norm(rotations, axis=1), 1.0, atol=1e-5)
+    graph.reset()
+    assert graph.state == "idle" and graph.time == 0.0 and graph["speed"] == 0.0
+
+
+def test_graph_bound_to_a_loaded_asset_plays_the_same_pose():
+    asset = sinew.load(str(SOURCE_DIR / "assets" / "RobotExpressive" / "RobotExpressive.glb"))
+    a, b = sinew.Graph(str(GRAPH), asset=asset), sinew.Graph(str(GRAPH))
+    for g in (a, b):
+        g["speed"] = 3.0
+        for _ in range(30):
+            g.update(1 / 30)
+    assert a.asset.source == asset.source
+    np.testing.assert_array_equal(a.pose(), b.pose())
+    # Playing Running alone at its clip time gives the same pose once the fades are over.
+    running = a.clip_times[a.clip_names.index("Running")]
+    np.testing.assert_allclose(a.pose(), asset.pose("Running", [running])[0], atol=1e-6)
+
+
+def test_bad_graph_raises_the_message_sinew_graph_check_prints(tmp_path):
+    doc = json.loads(GRAPH.read_text())
+    doc["asset"] = str(SOURCE_DIR / "assets" / "RobotExpressive" / "RobotExpressive.glb")
+    doc["machines"][0]["transitions"][1]["when"] = "sped > 2.0"
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(doc))
+    result = run_cli("graph", "check", bad, check=False)
+    assert result.returncode != 0
+    cli_message = result.stderr.strip().removeprefix("sinew graph check: ")
+    with pytest.raises(sinew.SinewError) as error:
+        sinew.Graph(str(bad))
+    assert str(error.value) == cli_message
+    assert str(bad) in cli_message and "/machines/0/transitions/1/when" in cli_message and "sped" in cli_message
+
+
+def test_missing_graph_file_unknown_parameter_and_bad_values():
+    with pytest.raises(sinew.SinewError, match="no-such-graph.json"):
+        sinew.Graph(str(SOURCE_DIR / "no-such-graph.json"))
+    graph = sinew.Graph(str(GRAPH))
+    with pytest.raises(sinew.SinewError, match=r"robot-locomotion\.json: no parameter named 'sped' \(parameters: speed, jump, wave, punch\)"):
+        graph.set("sped", 1.0)
+    with pytest.raises(ValueError, match="finite"):
+        graph["speed"] = float("inf")
+    with pytest.raises(ValueError, match=">= 0"):
+        graph.update(-0.1)
