@@ -16,8 +16,6 @@ namespace {
 constexpr auto kFloat = static_cast<py::ssize_t>(sizeof(float));
 constexpr auto kTransformStride = static_cast<py::ssize_t>(sizeof(Transform));
 
-py::ssize_t ssize(std::size_t n) { return static_cast<py::ssize_t>(n); }
-
 // The joints `sinew pose` reports (tests/data/golden/CONTRACT.md): the skins' joints, or every
 // joint when no skin lists any.
 std::vector<std::int32_t> pose_joints(const Asset& a) {

@@ -22,6 +22,8 @@ struct SinewError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+inline py::ssize_t ssize(std::size_t n) { return static_cast<py::ssize_t>(n); }
+
 [[noreturn]] inline void raise(const Error& error) { throw SinewError(error.message); }
 
 template <typename T>

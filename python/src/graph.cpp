@@ -19,8 +19,6 @@
 namespace sinew::python {
 namespace {
 
-py::ssize_t ssize(std::size_t n) { return static_cast<py::ssize_t>(n); }
-
 struct PyGraph {
   std::shared_ptr<const Asset> asset;  // outlives the binding, which points into it
   std::shared_ptr<const graph::Binding> binding;

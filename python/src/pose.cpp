@@ -12,8 +12,6 @@
 namespace sinew::python {
 namespace {
 
-py::ssize_t ssize(std::size_t n) { return static_cast<py::ssize_t>(n); }
-
 // Model-space matrices of every joint at every time: (times, joints, 4, 4) float32.
 py::array pose(const Asset& asset, std::size_t clip_index, const std::vector<double>& times) {
   const Skeleton& skeleton = asset.skeleton;

@@ -57,7 +57,8 @@ def test_pose_argument_cpu_skinning_and_clip_time(fox):
 
 def test_image_owns_its_pixels_without_a_copy_and_grid_and_skeleton_draw(fox):
     renderer = sinew.Renderer(fox, width=160, height=90, skeleton=True)
-    assert "llvmpipe" in renderer.gl_renderer.lower() or renderer.gl_renderer
+    assert renderer.gl_renderer and renderer.gl_version[:1].isdigit()  # e.g. "llvmpipe (LLVM 15...)", "4.5 (Core...)"
+    assert (renderer.width, renderer.height) == (160, 90)
     image = renderer.render()
     assert not image.flags.owndata and image.flags.c_contiguous  # a view of the renderer's pixel buffer
     plain = sinew.Renderer(fox, width=160, height=90, grid=False).render()
