@@ -75,3 +75,26 @@ def test_skinned_vertices_match_sinew_pose_vertices(path, clip, times, morph):
     np.testing.assert_allclose(vertices, want, rtol=0, atol=TOLERANCE * max(size, 1.0))
     if morph:  # the morph targets move the cube: the morphed vertices differ from the bind positions
         assert np.abs(vertices[1] - asset.meshes[0].positions).max() > 1e-3
+
+
+def test_long_calls_release_the_gil():
+    """The main thread keeps counting while another thread is inside skinned_vertices."""
+    import threading
+
+    fox = sinew.load(asset_path("Fox", "Fox.glb"))
+    ticks = [0]
+    during = []
+    done = threading.Event()
+
+    def work():
+        before = ticks[0]
+        fox.skinned_vertices("Run", np.linspace(0.0, 1.1, 3000))
+        during.append(ticks[0] - before)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    worker.start()
+    while not done.is_set():
+        ticks[0] += 1
+    worker.join()
+    assert during[0] > 1000, during  # with the GIL held through the call it would be ~0

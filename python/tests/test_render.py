@@ -38,9 +38,15 @@ def test_image_shape_and_the_model_where_its_vertices_project(fox):
     # The drawn pixels' box is the projected vertices' box (to antialiasing and rasterisation).
     assert abs(cols.min() - pixels[:, 0].min()) < 2.5 and abs(cols.max() - pixels[:, 0].max()) < 2.5
     assert abs(rows.min() - pixels[:, 1].min()) < 2.5 and abs(rows.max() - pixels[:, 1].max()) < 2.5
-    # Nearly every projected vertex lands on a drawn pixel (vertices on silhouette edges may not).
-    hit = drawn[pixels[:, 1].astype(int), pixels[:, 0].astype(int)]
-    assert hit.mean() > 0.97, hit.mean()
+    # Every projected vertex lands on or next to a drawn pixel (sub-pixel tips such as the ears'
+    # may cover no pixel centre). Projected 20 rows lower, fewer than half would (measured 37-46%).
+    near_drawn = drawn.copy()
+    near_drawn[1:] |= drawn[:-1]
+    near_drawn[:-1] |= drawn[1:]
+    near_drawn[:, 1:] |= drawn[:, :-1]
+    near_drawn[:, :-1] |= drawn[:, 1:]
+    hit = near_drawn[pixels[:, 1].astype(int), pixels[:, 0].astype(int)]
+    assert hit.mean() > 0.99, hit.mean()
 
 
 def test_pose_argument_cpu_skinning_and_clip_time(fox):
