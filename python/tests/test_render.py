@@ -84,3 +84,23 @@ def test_bad_arguments_raise():
         renderer.render(pose=np.zeros((3, 4, 4)))
     with pytest.raises(sinew.SinewError, match="no clip named"):
         renderer.render("Sprint", 0.0)
+
+
+def test_a_renderer_current_on_one_thread_refuses_another():
+    import threading
+
+    fox = sinew.load(asset_path("Fox", "Fox.glb"))
+    renderer = sinew.Renderer(fox, width=64, height=36)  # its context is current on this thread
+    errors = []
+
+    def draw():
+        try:
+            renderer.render()
+        except sinew.SinewError as e:
+            errors.append(str(e))
+
+    worker = threading.Thread(target=draw)
+    worker.start()
+    worker.join()
+    assert errors == ["render: cannot make the headless GL context current"]
+    assert renderer.render().shape == (36, 64, 4)  # still usable here
