@@ -78,23 +78,29 @@ def test_skinned_vertices_match_sinew_pose_vertices(path, clip, times, morph):
 
 
 def test_long_calls_release_the_gil():
-    """The main thread keeps counting while another thread is inside skinned_vertices."""
+    """The main thread keeps running while another thread is inside skinned_vertices: it runs again
+    soon after the call starts (holding the GIL, it would wait until the call ends)."""
     import threading
+    import time
 
     fox = sinew.load(asset_path("Fox", "Fox.glb"))
-    ticks = [0]
-    during = []
-    done = threading.Event()
+    times = np.linspace(0.0, 1.1, 6000)
+    call, stamps = [], []
+    started, done = threading.Event(), threading.Event()
 
     def work():
-        before = ticks[0]
-        fox.skinned_vertices("Run", np.linspace(0.0, 1.1, 3000))
-        during.append(ticks[0] - before)
+        started.wait()
+        start = time.perf_counter()
+        fox.skinned_vertices("Run", times)
+        call.append((start, time.perf_counter()))
         done.set()
 
     worker = threading.Thread(target=work)
     worker.start()
+    started.set()
     while not done.is_set():
-        ticks[0] += 1
+        stamps.append(time.perf_counter())
     worker.join()
-    assert during[0] > 1000, during  # with the GIL held through the call it would be ~0
+    start, end = call[0]
+    after = [t for t in stamps if t > start]
+    assert after and after[0] - start < 0.5 * (end - start), (after[:1], start, end)
