@@ -22,6 +22,7 @@ find_package(glm REQUIRED)
 
 add_subdirectory(src/common)
 add_subdirectory(src/runtime)
+add_subdirectory(src/parallel)
 add_subdirectory(src/import)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/graph/CMakeLists.txt)
   add_subdirectory(src/graph)

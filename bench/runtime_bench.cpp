@@ -90,9 +90,10 @@ BENCHMARK(BM_SkinningPalette);
 
 void BM_CharacterFrame(benchmark::State& state) {
   sinew::cli::BlendCharacter character(fox(), clip("Walk"), clip("Run"), 0.5f, 0.0);
+  sinew::cli::BlendScratch scratch(fox().skeleton);
   for (auto _ : state) {
-    character.update(1.0 / 60.0);
-    benchmark::DoNotOptimize(character.model().data());
+    character.update(1.0 / 60.0, scratch);
+    benchmark::DoNotOptimize(character.palettes().data());
   }
 }
 BENCHMARK(BM_CharacterFrame);

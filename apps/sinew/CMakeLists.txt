@@ -7,7 +7,7 @@ add_executable(sinew
   pose_command.cpp
   bench_command.cpp
   cli_util.cpp)
-target_link_libraries(sinew PRIVATE sinew::runtime sinew::import sinew_text CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::import sinew_text CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sinew::render)
   target_sources(sinew PRIVATE render_command.cpp view_command.cpp)
   target_link_libraries(sinew PRIVATE sinew::render)

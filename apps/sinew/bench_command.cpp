@@ -1,4 +1,5 @@
-// sinew bench FILE --clips A,B --frames N [--fps 60] [--weight 0.5] [--characters K] --json
+// sinew bench FILE --clips A,B --frames N [--fps 60] [--weight 0.5] [--characters K] [--threads T]
+//                  [--random] --json
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -7,6 +8,7 @@
 #include "blend_character.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "sinew/parallel/pool.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -18,12 +20,15 @@ struct BenchArgs {
   double fps = 60.0;
   double weight = 0.5;
   long characters = 1;
+  long threads = 0;  // 0: every hardware thread
+  bool random = false;
   bool json = false;
 };
 
 int run_bench(const BenchArgs& args) {
   if (args.frames < 0) return fail("bench", "--frames must be >= 0");
   if (args.characters < 1) return fail("bench", "--characters must be >= 1");
+  if (args.threads < 0) return fail("bench", "--threads must be >= 0 (0: every hardware thread)");
   if (!(args.fps > 0.0)) return fail("bench", "--fps must be > 0");
   if (!(args.weight >= 0.0 && args.weight <= 1.0)) return fail("bench", "--weight must be in [0, 1]");
   const std::size_t comma = args.clips.find(',');
@@ -37,15 +42,33 @@ int run_bench(const BenchArgs& args) {
     if (!index) return fail("bench", index.error().message);
     clips[i] = &asset->clips[*index];
   }
+  parallel::Pool pool(static_cast<std::size_t>(args.threads));
   std::vector<BlendCharacter> characters;
   characters.reserve(static_cast<std::size_t>(args.characters));
   for (long k = 0; k < args.characters; ++k) {
-    characters.emplace_back(*asset, *clips[0], *clips[1], static_cast<float>(args.weight), 0.037 * static_cast<double>(k));
+    characters.emplace_back(*asset, *clips[0], *clips[1], static_cast<float>(args.weight), 0.037 * static_cast<double>(k),
+                            static_cast<std::uint32_t>(k + 1));
   }
+  std::vector<BlendScratch> scratch;
+  scratch.reserve(pool.threads());
+  for (std::size_t t = 0; t < pool.threads(); ++t) scratch.emplace_back(asset->skeleton);
+
   const double dt_s = 1.0 / args.fps;
+  auto forward = [&](std::size_t begin, std::size_t end) {
+    BlendScratch& s = scratch[parallel::Pool::thread_index()];
+    for (std::size_t k = begin; k < end; ++k) characters[k].update(dt_s, s);
+  };
+  auto random = [&](std::size_t begin, std::size_t end) {
+    BlendScratch& s = scratch[parallel::Pool::thread_index()];
+    for (std::size_t k = begin; k < end; ++k) characters[k].update_random(s);
+  };
   const auto start = std::chrono::steady_clock::now();
   for (long f = 0; f < args.frames; ++f) {
-    for (BlendCharacter& c : characters) c.update(dt_s);
+    if (args.random) {
+      pool.for_ranges(characters.size(), 1, random);
+    } else {
+      pool.for_ranges(characters.size(), 1, forward);
+    }
   }
   const auto stop = std::chrono::steady_clock::now();
   const double ns = std::chrono::duration<double, std::nano>(stop - start).count();
@@ -53,18 +76,26 @@ int run_bench(const BenchArgs& args) {
   const double per_frame = args.frames > 0 ? ns / frames : 0.0;
   const double per_character_frame = per_frame / static_cast<double>(args.characters);
   // Keep the result observable so the work cannot be optimised away.
-  volatile float sink = characters.front().model().back()[3][0];
-  (void)sink;
+  if (!characters.front().palettes().empty()) {
+    volatile float sink = characters.front().palettes().back()[3][0];
+    (void)sink;
+  }
   nlohmann::json out = {{"frames", args.frames},
                         {"characters", args.characters},
                         {"joints", asset->skeleton.joint_count()},
+                        {"threads", pool.threads()},
+                        {"mode", args.random ? "random" : "forward"},
+                        {"state_bytes_per_character", characters.front().state_bytes()},
+                        {"scratch_bytes_per_thread", scratch.front().bytes()},
                         {"ns_per_frame", per_frame},
                         {"ns_per_character_frame", per_character_frame}};
   if (args.json) {
     std::cout << dump_json(out) << "\n";
   } else {
     std::cout << args.frames << " frames x " << args.characters << " characters, " << asset->skeleton.joint_count()
-              << " joints: " << per_character_frame << " ns per character-frame\n";
+              << " joints, " << pool.threads() << " threads" << (args.random ? ", random times" : "") << ": "
+              << per_character_frame << " ns per character-frame, " << characters.front().state_bytes()
+              << " bytes per character\n";
   }
   return 0;
 }
@@ -80,6 +111,8 @@ void register_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--fps", args->fps, "Frames per second (dt = 1/fps)");
   cmd->add_option("--weight", args->weight, "Blend weight of the second clip, 0..1");
   cmd->add_option("--characters", args->characters, "Characters updated per frame");
+  cmd->add_option("--threads", args->threads, "Threads updating the characters (default 0: every hardware thread)");
+  cmd->add_flag("--random", args->random, "Sample both clips at random times every frame (random access)");
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args, &exit_code] { exit_code = run_bench(*args); });
 }

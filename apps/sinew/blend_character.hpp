@@ -1,8 +1,16 @@
-// The per-character work of `sinew bench`: sample two clips forward, blend them, convert to model
-// space and build the skinning palettes. All buffers are sized at construction; update() does no
-// allocation and no I/O.
+// The per-character work of `sinew bench`: sample two clips (forward, or at random times), blend
+// them, convert to model space and build the skinning palettes.
+//
+// A character owns only what lasts from one frame to the next: its clock, its sampling cursors
+// and its palettes (state_bytes()). The poses a frame passes through (both clips' local poses,
+// the blend, the model matrices) live in a BlendScratch that every character updated on the same
+// thread shares, so a crowd's memory is its cursors and palettes. All buffers are sized at
+// construction; update() and update_random() do no allocation and no I/O.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sinew/import/asset.hpp"
@@ -12,51 +20,91 @@
 
 namespace sinew::cli {
 
+// One thread's poses for the frame of any character of `skeleton`.
+struct BlendScratch {
+  explicit BlendScratch(const Skeleton& skeleton)
+      : local_a(skeleton.joint_count()), local_b(skeleton.joint_count()), model(skeleton.joint_count()) {}
+  std::size_t bytes() const {
+    return sizeof(*this) + (local_a.capacity() + local_b.capacity()) * sizeof(Transform) +
+           model.capacity() * sizeof(glm::mat4);
+  }
+  std::vector<Transform> local_a, local_b;  // clip A's pose, then the blend; clip B's pose
+  std::vector<glm::mat4> model;
+};
+
 class BlendCharacter {
  public:
-  BlendCharacter(const Asset& asset, const Clip& a, const Clip& b, float weight_b, float start_time_s)
-      : asset_(&asset), clip_a_(&a), clip_b_(&b), cache_a_(a), cache_b_(b), weight_b_(weight_b),
-        time_s_(start_time_s) {
-    const std::size_t n = asset.skeleton.joint_count();
-    local_a_.resize(n);
-    local_b_.resize(n);
-    local_.resize(n);
-    model_.resize(n);
-    for (const Skin& skin : asset.skins) palettes_.emplace_back(skin.joints.size());
+  // `seed` starts the character's own random sequence (update_random).
+  BlendCharacter(const Asset& asset, const Clip& a, const Clip& b, float weight_b, double start_time_s,
+                 std::uint32_t seed = 1)
+      : asset_(&asset), weight_b_(weight_b), seed_(seed), time_s_(start_time_s) {
+    const std::size_t groups_a = SamplingCursors::group_count(a);
+    groups_.resize(groups_a + SamplingCursors::group_count(b));
+    cursors_a_ = SamplingCursors::bind(a, std::span<CursorGroup>(groups_).first(groups_a));
+    cursors_b_ = SamplingCursors::bind(b, std::span<CursorGroup>(groups_).subspan(groups_a));
+    std::size_t total = 0;
+    for (const Skin& skin : asset.skins) total += skin.joints.size();
+    palettes_.resize(total);
   }
+  // The cursors point into groups_, which a copy would not carry along; moves keep the buffer.
+  BlendCharacter(BlendCharacter&&) noexcept = default;
+  BlendCharacter& operator=(BlendCharacter&&) noexcept = default;
+  BlendCharacter(const BlendCharacter&) = delete;
+  BlendCharacter& operator=(const BlendCharacter&) = delete;
 
   // Advances by dt_s and evaluates the frame. Both clips loop.
-  void update(double dt_s) {
+  void update(double dt_s, BlendScratch& scratch) {
     time_s_ += dt_s;
-    const Skeleton& s = asset_->skeleton;
-    sample_clip(*clip_a_, s.rest_local(), loop_time(*clip_a_), cache_a_, local_a_);
-    sample_clip(*clip_b_, s.rest_local(), loop_time(*clip_b_), cache_b_, local_b_);
-    blend_two(local_a_, local_b_, weight_b_, local_);
-    local_to_model(s.parents(), local_, model_);
-    for (std::size_t k = 0; k < palettes_.size(); ++k) {
-      compute_skinning_palette(asset_->skins[k], model_, palettes_[k]);
-    }
+    evaluate(loop_time(*cursors_a_.clip), loop_time(*cursors_b_.clip), scratch);
   }
 
-  const std::vector<glm::mat4>& model() const { return model_; }
-  const std::vector<std::vector<glm::mat4>>& palettes() const { return palettes_; }
+  // Evaluates both clips at times drawn uniformly from [0, duration): the times jump every frame,
+  // so nearly every track's cursor misses and searches (the random-access figure). The
+  // generator is the ozz harness's LCG, one sequence per character.
+  void update_random(BlendScratch& scratch) {
+    const float ratio_a = next_ratio();
+    const float ratio_b = next_ratio();
+    evaluate(ratio_a * static_cast<float>(cursors_a_.clip->duration_s()),
+             ratio_b * static_cast<float>(cursors_b_.clip->duration_s()), scratch);
+  }
+
+  // Every skin's palette of the last update, back to back in the asset's skin order.
+  std::span<const glm::mat4> palettes() const { return palettes_; }
+  // Bytes this character holds between frames: the object, its cursors and its palettes.
+  std::size_t state_bytes() const {
+    return sizeof(*this) + groups_.capacity() * sizeof(CursorGroup) + palettes_.capacity() * sizeof(glm::mat4);
+  }
 
  private:
+  void evaluate(float time_a_s, float time_b_s, BlendScratch& scratch) {
+    const Skeleton& s = asset_->skeleton;
+    sample_clip(*cursors_a_.clip, s.rest_local(), time_a_s, cursors_a_, scratch.local_a);
+    sample_clip(*cursors_b_.clip, s.rest_local(), time_b_s, cursors_b_, scratch.local_b);
+    blend_two(scratch.local_a, scratch.local_b, weight_b_, scratch.local_a);
+    local_to_model(s.parents(), scratch.local_a, scratch.model);
+    std::size_t offset = 0;
+    for (const Skin& skin : asset_->skins) {
+      compute_skinning_palette(skin, scratch.model, std::span<glm::mat4>(palettes_).subspan(offset, skin.joints.size()));
+      offset += skin.joints.size();
+    }
+  }
   float loop_time(const Clip& clip) const {
     const double d = clip.duration_s();
     if (d <= 0.0) return 0.0f;
     return static_cast<float>(time_s_ - d * static_cast<double>(static_cast<long long>(time_s_ / d)));
   }
+  float next_ratio() {  // [0, 1)
+    seed_ = seed_ * 1664525u + 1013904223u;
+    return static_cast<float>(seed_ >> 8) / static_cast<float>(1u << 24);
+  }
 
   const Asset* asset_;
-  const Clip* clip_a_;
-  const Clip* clip_b_;
-  SamplingCache cache_a_, cache_b_;
+  SamplingCursors cursors_a_, cursors_b_;
   float weight_b_;
+  std::uint32_t seed_;
   double time_s_;
-  std::vector<Transform> local_a_, local_b_, local_;
-  std::vector<glm::mat4> model_;
-  std::vector<std::vector<glm::mat4>> palettes_;
+  std::vector<CursorGroup> groups_;  // both clips' cursors
+  std::vector<glm::mat4> palettes_;  // every skin's palette
 };
 
 }  // namespace sinew::cli

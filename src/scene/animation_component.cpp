@@ -8,7 +8,8 @@
 namespace sinew::scene {
 
 AnimationComponent::AnimationComponent(std::shared_ptr<const graph::Binding> binding)
-    : Component(phase_bit(TickPhase::kAnimationUpdate) | phase_bit(TickPhase::kAnimationEvaluate)),
+    : Component(phase_bit(TickPhase::kAnimationUpdate) | phase_bit(TickPhase::kAnimationEvaluate),
+                phase_bit(TickPhase::kAnimationUpdate) | phase_bit(TickPhase::kAnimationEvaluate)),
       instance_(std::move(binding)) {
   const Skeleton& skel = skeleton();
   local_.assign(skel.rest_local().begin(), skel.rest_local().end());

@@ -10,7 +10,7 @@ namespace sinew::scene {
 
 SkeletalMeshComponent::SkeletalMeshComponent(const AnimationComponent& animation,
                                              const SceneComponent* scene, const render::ModelDesc& model)
-    : Component(phase_bit(TickPhase::kSkinning)), animation_(&animation), scene_(scene), model_(model) {
+    : Component(phase_bit(TickPhase::kSkinning), phase_bit(TickPhase::kSkinning)), animation_(&animation), scene_(scene), model_(model) {
   assert(model.skeleton != nullptr);
   assert(model.skeleton->joint_count() == animation.skeleton().joint_count());
   std::size_t total = 0;

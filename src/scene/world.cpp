@@ -2,7 +2,10 @@
 #include "sinew/scene/world.hpp"
 
 #include <cassert>
+#include <cstdlib>
 #include <utility>
+
+#include "sinew/parallel/pool.hpp"
 
 #include "sinew/runtime/transform.hpp"
 #include "sinew/scene/scene_component.hpp"
@@ -31,7 +34,20 @@ void Actor::adopt(std::unique_ptr<Component> component) {
   components_.push_back(std::move(component));
 }
 
-World::World() = default;
+namespace {
+
+// SINEW_WORLD_THREADS when set to a number >= 0 (0 = every hardware thread), else 1.
+std::size_t default_thread_count() {
+  const char* text = std::getenv("SINEW_WORLD_THREADS");
+  if (text == nullptr || *text == '\0') return 1;
+  char* end = nullptr;
+  const unsigned long n = std::strtoul(text, &end, 10);
+  return end != nullptr && *end == '\0' ? static_cast<std::size_t>(n) : 1;
+}
+
+}  // namespace
+
+World::World() { set_threads(default_thread_count()); }
 
 World::~World() {
   // Destroy in reverse slot order so that no attachment outlives its parent mid-destruction.
@@ -48,6 +64,7 @@ Actor& World::spawn(std::string name) {
     index = static_cast<std::uint32_t>(slots_.size());
     slots_.emplace_back();
   }
+  if (run_.capacity() < slots_.size()) run_.reserve(slots_.capacity());
   Slot& slot = slots_[index];
   slot.actor.reset(new Actor(*this, ActorId{index, slot.generation}, std::move(name)));
   ++live_count_;
@@ -87,6 +104,48 @@ bool World::destroy(ActorId id) {
   return true;
 }
 
+void World::set_threads(std::size_t threads) {
+  assert(!ticking_ && "the thread count changes between ticks");
+  if (threads == 0) threads = parallel::hardware_threads();
+  if (threads <= 1) {
+    pool_.reset();
+  } else if (pool_ == nullptr || pool_->threads() != threads) {
+    pool_ = std::make_unique<parallel::Pool>(threads);
+  }
+}
+
+std::size_t World::threads() const { return pool_ != nullptr ? pool_->threads() : 1; }
+
+void World::tick_actor(Actor& actor, TickPhase phase, double dt_s) {
+  const PhaseMask bit = phase_bit(phase);
+  for (const auto& component : actor.components()) {
+    if ((component->tick_phases() & bit) == 0 || !component->enabled()) continue;
+    if (listener_ != nullptr) listener_->before_tick(actor, *component, phase);
+    component->tick(phase, dt_s);
+  }
+}
+
+void World::flush_run(TickPhase phase, double dt_s) {
+  if (run_.empty()) return;
+  const PhaseMask bit = phase_bit(phase);
+  if (listener_ != nullptr) {
+    for (Actor* actor : run_) {
+      for (const auto& component : actor->components()) {
+        if ((component->tick_phases() & bit) != 0 && component->enabled()) listener_->before_tick(*actor, *component, phase);
+      }
+    }
+  }
+  auto body = [this, bit, phase, dt_s](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      for (const auto& component : run_[i]->components()) {
+        if ((component->tick_phases() & bit) != 0 && component->enabled()) component->tick(phase, dt_s);
+      }
+    }
+  };
+  pool_->for_ranges(run_.size(), 1, body);
+  run_.clear();
+}
+
 void World::tick(double dt_s) {
   assert(dt_s >= 0.0);
   assert(!ticking_);
@@ -96,12 +155,27 @@ void World::tick(double dt_s) {
     const PhaseMask bit = phase_bit(phase);
     for (Slot& slot : slots_) {
       if (!slot.actor) continue;
+      if (pool_ == nullptr) {
+        tick_actor(*slot.actor, phase, dt_s);
+        continue;
+      }
+      // Consecutive actors whose ticks in this phase are all concurrent form a run, ticked at once.
+      bool any = false;
+      bool concurrent = true;
       for (const auto& component : slot.actor->components()) {
         if ((component->tick_phases() & bit) == 0 || !component->enabled()) continue;
-        if (listener_ != nullptr) listener_->before_tick(*slot.actor, *component, phase);
-        component->tick(phase, dt_s);
+        any = true;
+        concurrent = concurrent && (component->concurrent_phases() & bit) != 0;
+      }
+      if (!any) continue;
+      if (concurrent) {
+        run_.push_back(slot.actor.get());
+      } else {
+        flush_run(phase, dt_s);
+        tick_actor(*slot.actor, phase, dt_s);
       }
     }
+    flush_run(phase, dt_s);
   }
   ++frame_;
   time_s_ += dt_s;

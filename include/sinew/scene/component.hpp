@@ -41,6 +41,9 @@ class Component {
   virtual void tick(TickPhase phase, double dt_s) = 0;
 
   PhaseMask tick_phases() const { return phases_; }
+  // The phases in which this component's tick reads and writes only its own actor's state, so
+  // that World::tick may run it concurrently with other actors' (World::set_threads).
+  PhaseMask concurrent_phases() const { return concurrent_phases_; }
   // A disabled component is skipped by World::tick (its outputs keep their last values).
   bool enabled() const { return enabled_; }
   void set_enabled(bool enabled) { enabled_ = enabled; }
@@ -48,12 +51,14 @@ class Component {
   Actor& owner() const { return *owner_; }
 
  protected:
-  explicit Component(PhaseMask phases) : phases_(phases) {}
+  explicit Component(PhaseMask phases, PhaseMask concurrent_phases = 0)
+      : phases_(phases), concurrent_phases_(concurrent_phases) {}
 
  private:
   friend class Actor;
   Actor* owner_ = nullptr;
   PhaseMask phases_ = 0;
+  PhaseMask concurrent_phases_ = 0;
   bool enabled_ = true;
 };
 

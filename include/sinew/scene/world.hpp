@@ -4,6 +4,13 @@
 // (spawn order, a destroyed actor's slot being reused by a later spawn) and each actor's components
 // in the order they were added. Ticking never allocates. The world needs no GL: drawing is the
 // host's (sinew/scene/draw.hpp).
+//
+// With more than one thread (set_threads), the ticks a component declares concurrent
+// (Component::concurrent_phases: the animation update and evaluate, the skinning palettes) of
+// consecutive actors run at once on a sinew::parallel::Pool; an actor with any other component
+// ticking in that phase runs alone, after the actors before it and before those after it. Such
+// ticks touch only their own actor, so the results are the same as on one thread, bit for bit,
+// whatever the scheduling.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +21,10 @@
 
 #include "sinew/scene/actor.hpp"
 #include "sinew/scene/component.hpp"
+
+namespace sinew::parallel {
+class Pool;
+}  // namespace sinew::parallel
 
 namespace sinew::scene {
 
@@ -59,11 +70,19 @@ class World {
   // Advances the world by dt_s >= 0 seconds: every phase, every actor, every enabled component.
   void tick(double dt_s);
   bool ticking() const { return ticking_; }
+
+  // Threads World::tick may use (the caller's included); 0 = every hardware thread. The default
+  // is 1, or the number in the environment variable SINEW_WORLD_THREADS when it is set. Not
+  // allowed while ticking.
+  void set_threads(std::size_t threads);
+  std::size_t threads() const;
   // Ticks so far, and the sum of their dt_s.
   std::uint64_t frame() const { return frame_; }
   double time_s() const { return time_s_; }
 
-  // nullptr stops listening. The listener must outlive its use.
+  // nullptr stops listening. The listener must outlive its use. It is always called on the
+  // thread that ticks the world: for a run of concurrent ticks, once for each of them, in tick
+  // order, before the run starts.
   void set_tick_listener(TickListener* listener) { listener_ = listener; }
 
  private:
@@ -73,11 +92,16 @@ class World {
   };
   std::vector<Slot> slots_;
   std::vector<std::uint32_t> free_slots_;
+  std::vector<Actor*> run_;  // the actors of the current concurrent run (capacity: slots_.size())
+  std::unique_ptr<parallel::Pool> pool_;  // nullptr: one thread
   std::size_t live_count_ = 0;
   std::uint64_t frame_ = 0;
   double time_s_ = 0.0;
   TickListener* listener_ = nullptr;
   bool ticking_ = false;
+
+  void tick_actor(Actor& actor, TickPhase phase, double dt_s);
+  void flush_run(TickPhase phase, double dt_s);
 };
 
 }  // namespace sinew::scene

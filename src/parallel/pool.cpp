@@ -1,0 +1,46 @@
+// Pool over a oneTBB task arena limited to the pool's thread count.
+#include "sinew/parallel/pool.hpp"
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
+#include <oneapi/tbb/task_arena.h>
+
+namespace sinew::parallel {
+
+std::size_t hardware_threads() {
+  const int n = oneapi::tbb::info::default_concurrency();
+  return n > 0 ? static_cast<std::size_t>(n) : 1;
+}
+
+std::size_t Pool::thread_index() {
+  const int index = oneapi::tbb::this_task_arena::current_thread_index();
+  return index >= 0 ? static_cast<std::size_t>(index) : 0;
+}
+
+struct Pool::Arena {
+  explicit Arena(std::size_t threads) : arena(static_cast<int>(threads)) {}
+  oneapi::tbb::task_arena arena;
+};
+
+Pool::Pool(std::size_t threads) : threads_(threads == 0 ? hardware_threads() : threads) {
+  if (threads_ > 1) {
+    arena_ = std::make_unique<Arena>(threads_);
+    arena_->arena.initialize();
+  }
+}
+
+Pool::~Pool() = default;
+
+void Pool::run(std::size_t count, std::size_t grain, RangeFn fn, void* context) {
+  arena_->arena.execute([&] {
+    // static_partitioner: one contiguous chunk per thread, the same split every call.
+    oneapi::tbb::parallel_for(
+        oneapi::tbb::blocked_range<std::size_t>(0, count, grain),
+        [&](const oneapi::tbb::blocked_range<std::size_t>& r) { fn(context, r.begin(), r.end()); },
+        oneapi::tbb::static_partitioner());
+  });
+}
+
+}  // namespace sinew::parallel
