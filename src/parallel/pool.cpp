@@ -24,10 +24,14 @@ struct Pool::Arena {
   oneapi::tbb::task_arena arena;
 };
 
-Pool::Pool(std::size_t threads) : threads_(threads == 0 ? hardware_threads() : threads) {
+Pool::Pool(std::size_t threads)
+    : threads_(threads == 0 || threads > hardware_threads() ? hardware_threads() : threads) {
   if (threads_ > 1) {
     arena_ = std::make_unique<Arena>(threads_);
     arena_->arena.initialize();
+    // oneTBB allocates on the first loop it runs (once per process); do it here, not in a frame.
+    auto nothing = [](std::size_t, std::size_t) {};
+    for_ranges(threads_ * 4, 1, nothing);
   }
 }
 

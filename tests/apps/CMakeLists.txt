@@ -18,3 +18,7 @@ if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene )
     LIBS sinew_imgui sinew::scene sinew::import)
   target_include_directories(view_graph_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 endif()
+
+# `sinew bench`'s crowd on several threads (apps/sinew/blend_character.hpp compiled in).
+sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel)
+target_include_directories(crowd_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)

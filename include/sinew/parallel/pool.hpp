@@ -14,8 +14,9 @@ std::size_t hardware_threads();
 
 class Pool {
  public:
-  // Up to `threads` threads, the calling thread included; 0 means hardware_threads(). With one
-  // thread every loop runs inline on the caller and oneTBB is never entered.
+  // Up to `threads` threads, the calling thread included; 0, or more than hardware_threads()
+  // (oneTBB starts no more workers than that), means hardware_threads(). With one thread every
+  // loop runs inline on the caller and oneTBB is never entered.
   explicit Pool(std::size_t threads = 0);
   ~Pool();
   Pool(const Pool&) = delete;

@@ -71,7 +71,8 @@ class World {
   void tick(double dt_s);
   bool ticking() const { return ticking_; }
 
-  // Threads World::tick may use (the caller's included); 0 = every hardware thread. The default
+  // Threads World::tick may use (the caller's included); 0 = every hardware thread, and no more
+  // than those (threads() says how many it got). The default
   // is 1, or the number in the environment variable SINEW_WORLD_THREADS when it is set. Not
   // allowed while ticking.
   void set_threads(std::size_t threads);
