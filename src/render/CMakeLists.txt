@@ -26,6 +26,7 @@ add_library(sinew_render STATIC
   mesh_upload.cpp
   morph_buffer.cpp
   renderer.cpp
+  crowd_renderer.cpp
   bounds.cpp
   camera.cpp
   debug_draw.cpp

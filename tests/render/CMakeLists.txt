@@ -14,3 +14,6 @@ sinew_add_test(view_command_test GL SOURCES view_command_test.cpp LIBS sinew_tes
 add_dependencies(render_command_test sinew)
 add_dependencies(view_command_test sinew)
 sinew_add_test(viewer_driver_test GL SOURCES viewer_driver_test.cpp LIBS sinew_test_run sinew_render_test_support)
+
+# One instanced draw per submesh for a crowd (CrowdRenderer) against separate draws, on the Fox.
+sinew_add_test(crowd_render_test GL SOURCES crowd_render_test.cpp LIBS sinew_render_test_support sinew::import)

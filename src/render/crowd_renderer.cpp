@@ -1,0 +1,220 @@
+// CrowdRenderer: the instanced skinning shader and the per-instance texture buffer.
+#include "sinew/render/crowd_renderer.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shader_program.hpp"
+#include "shader_sources.hpp"
+
+namespace sinew::render {
+namespace {
+
+// The Renderer's mesh vertex shader without morph targets, its matrices read per instance.
+constexpr std::string_view kCrowdVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position_model;
+layout(location = 1) in vec3 a_normal_model;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in uvec4 a_joints;
+layout(location = 4) in vec4 a_weights;
+
+uniform mat4 u_clip_from_world;
+// Per instance, u_instance_stride matrices: world_from_model, then every skin's palette; four
+// RGBA32F texels (columns) per matrix.
+uniform samplerBuffer u_instance_texels;
+uniform int u_instance_stride;
+uniform int u_palette_offset;  // this mesh's skin's first matrix within an instance; -1: unskinned
+
+mat4 instance_matrix(int m) {
+  int first = m * 4;
+  return mat4(texelFetch(u_instance_texels, first), texelFetch(u_instance_texels, first + 1),
+              texelFetch(u_instance_texels, first + 2), texelFetch(u_instance_texels, first + 3));
+}
+
+out vec3 v_normal_world;
+out vec2 v_uv;
+
+void main() {
+  int base = gl_InstanceID * u_instance_stride;
+  mat4 world_from_model = instance_matrix(base);
+  mat4 skin_from_bind = mat4(1.0);
+  if (u_palette_offset >= 0) {
+    int p = base + u_palette_offset;
+    skin_from_bind = a_weights.x * instance_matrix(p + int(a_joints.x)) +
+                     a_weights.y * instance_matrix(p + int(a_joints.y)) +
+                     a_weights.z * instance_matrix(p + int(a_joints.z)) +
+                     a_weights.w * instance_matrix(p + int(a_joints.w));
+  }
+  mat4 world_from_bind = world_from_model * skin_from_bind;
+  v_normal_world = mat3(world_from_bind) * a_normal_model;
+  v_uv = a_uv;
+  gl_Position = u_clip_from_world * (world_from_bind * vec4(a_position_model, 1.0));
+}
+)";
+
+std::size_t max_texture_buffer_texels() {
+  GLint value = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &value);
+  return value > 0 ? static_cast<std::size_t>(value) : 0;
+}
+
+}  // namespace
+
+struct CrowdRenderer::State {
+  GlObject program;
+  int clip_from_world = -1;
+  int instance_stride = -1;
+  int palette_offset = -1;
+  int base_color_factor = -1;
+  GlObject instance_buffer;
+  GlObject instance_texture;
+  std::size_t max_texels = 0;
+  const RenderModel* model = nullptr;
+  std::size_t stride = 0;               // matrices per instance: 1 + the skins' joints
+  std::vector<std::size_t> skin_offset;  // per skin: its palette's first matrix within an instance
+  std::vector<glm::mat4> staging;        // every instance's block, back to back
+  std::vector<bool> drawable;            // per mesh of the model, for the draw
+  CrowdStats stats;
+};
+
+CrowdRenderer::CrowdRenderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
+CrowdRenderer::CrowdRenderer(CrowdRenderer&&) noexcept = default;
+CrowdRenderer& CrowdRenderer::operator=(CrowdRenderer&&) noexcept = default;
+CrowdRenderer::~CrowdRenderer() = default;
+
+Result<CrowdRenderer> CrowdRenderer::create() {
+  auto state = std::make_unique<State>();
+  auto program = detail::build_program(
+      {"crowd shader (instanced, texture buffer palettes)", kCrowdVertexShader, {}, detail::kMeshFragmentShader, {}});
+  if (!program) return program.error();
+  state->program = std::move(*program);
+  const GlObject& p = state->program;
+  state->clip_from_world = detail::uniform_location(p, "u_clip_from_world");
+  state->instance_stride = detail::uniform_location(p, "u_instance_stride");
+  state->palette_offset = detail::uniform_location(p, "u_palette_offset");
+  state->base_color_factor = detail::uniform_location(p, "u_base_color_factor");
+  glUseProgram(p.get());
+  glUniform1i(detail::uniform_location(p, "u_instance_texels"), detail::kPaletteTextureUnit);
+  glUniform1i(detail::uniform_location(p, "u_base_color_texture"), detail::kBaseColorTextureUnit);
+  // The Renderer's lights (renderer.cpp, build_mesh_program), so a crowd looks like single draws.
+  const glm::vec3 towards_light = glm::normalize(glm::vec3(0.45f, 0.8f, 0.55f));
+  glUniform3fv(detail::uniform_location(p, "u_light_direction_world"), 1, glm::value_ptr(towards_light));
+  glUniform3f(detail::uniform_location(p, "u_light_color"), 0.85f, 0.82f, 0.78f);
+  glUniform3f(detail::uniform_location(p, "u_sky_color"), 0.38f, 0.40f, 0.45f);
+  glUniform3f(detail::uniform_location(p, "u_ground_color"), 0.16f, 0.14f, 0.13f);
+  glUseProgram(0);
+
+  state->max_texels = max_texture_buffer_texels();
+  state->instance_buffer = GlObject::generate(GlKind::kBuffer);
+  state->instance_texture = GlObject::generate(GlKind::kTexture);
+  glBindBuffer(GL_TEXTURE_BUFFER, state->instance_buffer.get());
+  glBufferData(GL_TEXTURE_BUFFER, sizeof(glm::mat4), nullptr, GL_STREAM_DRAW);
+  glBindTexture(GL_TEXTURE_BUFFER, state->instance_texture.get());
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, state->instance_buffer.get());
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  return CrowdRenderer(std::move(state));
+}
+
+void CrowdRenderer::begin(const RenderModel& model) {
+  State& s = *state_;
+  s.model = &model;
+  s.skin_offset.clear();
+  s.stride = 1;
+  for (const Skin& skin : model.skins()) {
+    s.skin_offset.push_back(s.stride);
+    s.stride += skin.joints.size();
+  }
+  s.staging.clear();
+}
+
+bool CrowdRenderer::add(const glm::mat4& world_from_model, std::span<const glm::mat4> palettes) {
+  State& s = *state_;
+  if (s.model == nullptr || palettes.size() + 1 != s.stride) return false;
+  s.staging.push_back(world_from_model);
+  s.staging.insert(s.staging.end(), palettes.begin(), palettes.end());
+  return true;
+}
+
+std::size_t CrowdRenderer::instance_count() const {
+  return state_->stride > 0 ? state_->staging.size() / state_->stride : 0;
+}
+
+const CrowdStats& CrowdRenderer::stats() const { return state_->stats; }
+
+void CrowdRenderer::draw(const glm::mat4& clip_from_world) {
+  State& s = *state_;
+  s.stats = {};
+  if (s.model == nullptr) return;
+  const RenderModel& model = *s.model;
+  const std::size_t count = instance_count();
+  s.stats.instances = count;
+  std::vector<bool>& drawable = s.drawable;
+  drawable.clear();
+  for (const MeshBuffers& mesh : model.meshes()) {
+    const bool ok = mesh.buffer_holds_bind_pose && (mesh.skin >= 0 || mesh.rigid_joint == kNoJoint) &&
+                    mesh.skin < static_cast<int>(s.skin_offset.size());
+    if (!ok) ++s.stats.skipped_meshes;
+    drawable.push_back(ok);
+  }
+  if (count == 0 || s.stride * 4 > s.max_texels) {
+    if (count > 0) s.stats.skipped_meshes = model.meshes().size();  // one instance exceeds the buffer
+    s.model = nullptr;
+    return;
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
+  glUseProgram(s.program.get());
+  glUniformMatrix4fv(s.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
+  glUniform1i(s.instance_stride, static_cast<GLint>(s.stride));
+  const std::size_t per_batch = s.max_texels / (4 * s.stride);
+  for (std::size_t first = 0; first < count; first += per_batch) {
+    const std::size_t n = std::min(per_batch, count - first);
+    glBindBuffer(GL_TEXTURE_BUFFER, s.instance_buffer.get());
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * s.stride * sizeof(glm::mat4)),
+                 s.staging.data() + first * s.stride, GL_STREAM_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    ++s.stats.buffer_uploads;
+    glActiveTexture(GL_TEXTURE0 + detail::kPaletteTextureUnit);
+    glBindTexture(GL_TEXTURE_BUFFER, s.instance_texture.get());
+    glActiveTexture(GL_TEXTURE0 + detail::kBaseColorTextureUnit);
+    for (std::size_t m = 0; m < model.meshes().size(); ++m) {
+      if (!drawable[m]) continue;
+      const MeshBuffers& mesh = model.meshes()[m];
+      glUniform1i(s.palette_offset,
+                  mesh.skin >= 0 ? static_cast<GLint>(s.skin_offset[static_cast<std::size_t>(mesh.skin)]) : -1);
+      glBindVertexArray(mesh.vertex_array.get());
+      for (const Submesh& submesh : mesh.submeshes) {
+        if (submesh.index_count == 0) continue;
+        const std::size_t material_index = submesh.material >= 0 ? static_cast<std::size_t>(submesh.material)
+                                                                 : model.materials().size() - 1;
+        const MaterialState& material = model.materials()[material_index];
+        glUniform4fv(s.base_color_factor, 1, glm::value_ptr(material.base_color_factor));
+        glBindTexture(GL_TEXTURE_2D, material.texture);
+        if (material.double_sided) {
+          glDisable(GL_CULL_FACE);
+        } else {
+          glEnable(GL_CULL_FACE);
+          glCullFace(GL_BACK);
+        }
+        glDrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(submesh.index_count), GL_UNSIGNED_INT,
+                                reinterpret_cast<const void*>(static_cast<std::uintptr_t>(submesh.first_index) *
+                                                              sizeof(std::uint32_t)),
+                                static_cast<GLsizei>(n));
+        ++s.stats.draw_calls;
+      }
+    }
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+  s.model = nullptr;
+}
+
+}  // namespace sinew::render
