@@ -9,7 +9,7 @@ add_executable(sinew
   cli_util.cpp)
 target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::import sinew_text CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sinew::render)
-  target_sources(sinew PRIVATE render_command.cpp view_command.cpp)
+  target_sources(sinew PRIVATE render_command.cpp view_command.cpp bench_draw.cpp)
   target_link_libraries(sinew PRIVATE sinew::render)
   target_compile_definitions(sinew PRIVATE SINEW_HAVE_RENDER)
 endif()

@@ -1,5 +1,6 @@
 // sinew bench FILE --clips A,B --frames N [--fps 60] [--weight 0.5] [--characters K] [--threads T]
-//                  [--random] --json
+//                  [--random] [--draw [--draw-separate]] --json
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -9,6 +10,9 @@
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "sinew/parallel/pool.hpp"
+#ifdef SINEW_HAVE_RENDER
+#include "bench_draw.hpp"
+#endif
 
 namespace sinew::cli {
 namespace {
@@ -22,6 +26,8 @@ struct BenchArgs {
   long characters = 1;
   long threads = 0;  // 0: every hardware thread
   bool random = false;
+  bool draw = false;
+  bool draw_separate = false;
   bool json = false;
 };
 
@@ -53,6 +59,23 @@ int run_bench(const BenchArgs& args) {
   scratch.reserve(pool.threads());
   for (std::size_t t = 0; t < pool.threads(); ++t) scratch.emplace_back(asset->skeleton);
 
+#ifdef SINEW_HAVE_RENDER
+  std::unique_ptr<BenchDraw> drawer;
+  std::vector<BenchDrawFrame> drawn;
+  if (args.draw || args.draw_separate) {
+    BenchDrawOptions options;
+    options.separate = args.draw_separate;
+    auto made = BenchDraw::create(*asset, *clips[0], characters.size(), options);
+    if (!made) return fail("bench", "--draw: " + made.error().message);
+    drawer = std::move(*made);
+    drawer->draw(characters);  // warm-up: the driver's first-use work, not timed
+    drawn.reserve(static_cast<std::size_t>(args.frames));
+  }
+#else
+  if (args.draw || args.draw_separate) return fail("bench", "--draw needs a build with the renderer");
+#endif
+  std::chrono::steady_clock::duration drawing{0};
+
   const double dt_s = 1.0 / args.fps;
   auto forward = [&](std::size_t begin, std::size_t end) {
     BlendScratch& s = scratch[parallel::Pool::thread_index()];
@@ -69,9 +92,16 @@ int run_bench(const BenchArgs& args) {
     } else {
       pool.for_ranges(characters.size(), 1, forward);
     }
+#ifdef SINEW_HAVE_RENDER
+    if (drawer != nullptr) {
+      const auto before = std::chrono::steady_clock::now();
+      drawn.push_back(drawer->draw(characters));
+      drawing += std::chrono::steady_clock::now() - before;
+    }
+#endif
   }
   const auto stop = std::chrono::steady_clock::now();
-  const double ns = std::chrono::duration<double, std::nano>(stop - start).count();
+  const double ns = std::chrono::duration<double, std::nano>(stop - start - drawing).count();
   const double frames = static_cast<double>(args.frames);
   const double per_frame = args.frames > 0 ? ns / frames : 0.0;
   const double per_character_frame = per_frame / static_cast<double>(args.characters);
@@ -89,6 +119,23 @@ int run_bench(const BenchArgs& args) {
                         {"scratch_bytes_per_thread", scratch.front().bytes()},
                         {"ns_per_frame", per_frame},
                         {"ns_per_character_frame", per_character_frame}};
+#ifdef SINEW_HAVE_RENDER
+  if (drawer != nullptr && !drawn.empty()) {
+    std::vector<double> ms;
+    for (const BenchDrawFrame& f : drawn) ms.push_back(f.ms);
+    std::sort(ms.begin(), ms.end());
+    double sum = 0.0;
+    for (double m : ms) sum += m;
+    out["draw"] = {{"mode", args.draw_separate ? "separate" : "instanced"},
+                   {"renderer", drawer->renderer_name()},
+                   {"width", BenchDrawOptions{}.width_px},
+                   {"height", BenchDrawOptions{}.height_px},
+                   {"draw_calls_per_frame", drawn.back().draw_calls},
+                   {"ms_per_frame_median", ms[ms.size() / 2]},
+                   {"ms_per_frame_mean", sum / static_cast<double>(ms.size())},
+                   {"ms_per_frame_min", ms.front()}};
+  }
+#endif
   if (args.json) {
     std::cout << dump_json(out) << "\n";
   } else {
@@ -113,6 +160,9 @@ void register_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--characters", args->characters, "Characters updated per frame");
   cmd->add_option("--threads", args->threads, "Threads updating the characters (default 0: every hardware thread)");
   cmd->add_flag("--random", args->random, "Sample both clips at random times every frame (random access)");
+  cmd->add_flag("--draw", args->draw,
+                "Also draw the crowd every frame, headless at 1280x720: one instanced draw per submesh (timed apart)");
+  cmd->add_flag("--draw-separate", args->draw_separate, "Like --draw, with one draw per character and submesh");
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args, &exit_code] { exit_code = run_bench(*args); });
 }
