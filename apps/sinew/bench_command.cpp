@@ -2,6 +2,7 @@
 //                  [--random] [--draw [--draw-separate]] --json
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,6 +17,13 @@
 
 namespace sinew::cli {
 namespace {
+
+// CPU time of every thread of the process so far, in ns.
+double process_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e9 + static_cast<double>(t.tv_nsec);
+}
 
 struct BenchArgs {
   std::string file;
@@ -77,6 +85,7 @@ int run_bench(const BenchArgs& args) {
   std::chrono::steady_clock::duration drawing{0};
 
   const double dt_s = 1.0 / args.fps;
+  constexpr std::size_t kGrain = 16;  // characters per task at least (~10 us of work for the Fox)
   auto forward = [&](std::size_t begin, std::size_t end) {
     BlendScratch& s = scratch[parallel::Pool::thread_index()];
     for (std::size_t k = begin; k < end; ++k) characters[k].update(dt_s, s);
@@ -85,12 +94,13 @@ int run_bench(const BenchArgs& args) {
     BlendScratch& s = scratch[parallel::Pool::thread_index()];
     for (std::size_t k = begin; k < end; ++k) characters[k].update_random(s);
   };
+  const double cpu_start_ns = process_cpu_ns();
   const auto start = std::chrono::steady_clock::now();
   for (long f = 0; f < args.frames; ++f) {
     if (args.random) {
-      pool.for_ranges(characters.size(), 1, random);
+      pool.for_ranges(characters.size(), kGrain, random);
     } else {
-      pool.for_ranges(characters.size(), 1, forward);
+      pool.for_ranges(characters.size(), kGrain, forward);
     }
 #ifdef SINEW_HAVE_RENDER
     if (drawer != nullptr) {
@@ -101,6 +111,7 @@ int run_bench(const BenchArgs& args) {
 #endif
   }
   const auto stop = std::chrono::steady_clock::now();
+  const double cpu_ns = process_cpu_ns() - cpu_start_ns;
   const double ns = std::chrono::duration<double, std::nano>(stop - start - drawing).count();
   const double frames = static_cast<double>(args.frames);
   const double per_frame = args.frames > 0 ? ns / frames : 0.0;
@@ -119,6 +130,12 @@ int run_bench(const BenchArgs& args) {
                         {"scratch_bytes_per_thread", scratch.front().bytes()},
                         {"ns_per_frame", per_frame},
                         {"ns_per_character_frame", per_character_frame}};
+  // CPU time of all threads over the timed loop (with --draw, the drawing's included): on a
+  // machine shared with other work, CPU time per character-frame at 1 and N threads tells how
+  // much the parallel loop adds (N x cpu(1) / cpu(N) is the speedup N free cores would give).
+  if (args.frames > 0 && !(args.draw || args.draw_separate)) {
+    out["cpu_ns_per_character_frame"] = cpu_ns / frames / static_cast<double>(args.characters);
+  }
 #ifdef SINEW_HAVE_RENDER
   if (drawer != nullptr && !drawn.empty()) {
     std::vector<double> ms;

@@ -39,11 +39,12 @@ Pool::~Pool() = default;
 
 void Pool::run(std::size_t count, std::size_t grain, RangeFn fn, void* context) {
   arena_->arena.execute([&] {
-    // static_partitioner: one contiguous chunk per thread, the same split every call.
+    // auto_partitioner: chunks stolen by idle threads (a thread preempted by another process does
+    // not hold the frame up).
     oneapi::tbb::parallel_for(
         oneapi::tbb::blocked_range<std::size_t>(0, count, grain),
         [&](const oneapi::tbb::blocked_range<std::size_t>& r) { fn(context, r.begin(), r.end()); },
-        oneapi::tbb::static_partitioner());
+        oneapi::tbb::auto_partitioner());
   });
 }
 

@@ -27,11 +27,12 @@ class Pool {
   // per-thread scratch buffers. 0 on a thread outside any pool.
   static std::size_t thread_index();
 
-  // Calls body(begin, end) on disjoint ranges that together cover [0, count), each at least
-  // `grain` long (but the last), concurrently, and returns when all are done. The ranges are
-  // contiguous and split evenly over the threads (the same split every call, so an index tends to
-  // stay on the same core and in its cache). body must not throw. Does not allocate on the
-  // calling thread beyond oneTBB's own task pools, which are reused after the first call.
+  // Calls body(begin, end) on disjoint contiguous ranges that together cover [0, count),
+  // concurrently, and returns when all are done. Ranges are split down to about `grain` indices
+  // and handed to whichever thread is idle (oneTBB's work stealing), so a thread that another
+  // process preempts does not hold the loop up; which thread gets which range varies from call
+  // to call. body must not throw. Does not call operator new after the pool's construction
+  // (oneTBB's task pools are its own and are warmed up there).
   template <typename Body>
   void for_ranges(std::size_t count, std::size_t grain, Body& body) {
     if (count == 0) return;
