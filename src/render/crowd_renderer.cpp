@@ -16,7 +16,9 @@
 namespace sinew::render {
 namespace {
 
-// The Renderer's mesh vertex shader without morph targets, its matrices read per instance.
+// The Renderer's skinning without morph targets, its matrices read per instance: world_from_bind
+// = world_from_model * palette[joint], premultiplied on the CPU and stored as three rows (the
+// bottom row of an affine matrix is 0 0 0 1), so a vertex fetches 12 texels, not 20.
 constexpr std::string_view kCrowdVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position_model;
 layout(location = 1) in vec3 a_normal_model;
@@ -25,36 +27,38 @@ layout(location = 3) in uvec4 a_joints;
 layout(location = 4) in vec4 a_weights;
 
 uniform mat4 u_clip_from_world;
-// Per instance, u_instance_stride matrices: world_from_model, then every skin's palette; four
-// RGBA32F texels (columns) per matrix.
+// Per instance, u_instance_stride matrices, three RGBA32F texels (rows) each: world_from_model,
+// then world_from_model * palette[k] for every skin's palette.
 uniform samplerBuffer u_instance_texels;
 uniform int u_instance_stride;
 uniform int u_palette_offset;  // this mesh's skin's first matrix within an instance; -1: unskinned
-
-mat4 instance_matrix(int m) {
-  int first = m * 4;
-  return mat4(texelFetch(u_instance_texels, first), texelFetch(u_instance_texels, first + 1),
-              texelFetch(u_instance_texels, first + 2), texelFetch(u_instance_texels, first + 3));
-}
 
 out vec3 v_normal_world;
 out vec2 v_uv;
 
 void main() {
   int base = gl_InstanceID * u_instance_stride;
-  mat4 world_from_model = instance_matrix(base);
-  mat4 skin_from_bind = mat4(1.0);
+  vec4 r0, r1, r2;  // rows of world_from_bind
   if (u_palette_offset >= 0) {
-    int p = base + u_palette_offset;
-    skin_from_bind = a_weights.x * instance_matrix(p + int(a_joints.x)) +
-                     a_weights.y * instance_matrix(p + int(a_joints.y)) +
-                     a_weights.z * instance_matrix(p + int(a_joints.z)) +
-                     a_weights.w * instance_matrix(p + int(a_joints.w));
+    r0 = vec4(0.0); r1 = vec4(0.0); r2 = vec4(0.0);
+    for (int i = 0; i < 4; ++i) {
+      int t = 3 * (base + u_palette_offset + int(a_joints[i]));
+      float w = a_weights[i];
+      r0 += w * texelFetch(u_instance_texels, t);
+      r1 += w * texelFetch(u_instance_texels, t + 1);
+      r2 += w * texelFetch(u_instance_texels, t + 2);
+    }
+  } else {
+    int t = 3 * base;
+    r0 = texelFetch(u_instance_texels, t);
+    r1 = texelFetch(u_instance_texels, t + 1);
+    r2 = texelFetch(u_instance_texels, t + 2);
   }
-  mat4 world_from_bind = world_from_model * skin_from_bind;
-  v_normal_world = mat3(world_from_bind) * a_normal_model;
+  vec4 p = vec4(a_position_model, 1.0);
+  vec3 n = a_normal_model;
+  v_normal_world = vec3(dot(r0.xyz, n), dot(r1.xyz, n), dot(r2.xyz, n));
   v_uv = a_uv;
-  gl_Position = u_clip_from_world * (world_from_bind * vec4(a_position_model, 1.0));
+  gl_Position = u_clip_from_world * vec4(dot(r0, p), dot(r1, p), dot(r2, p), 1.0);
 }
 )";
 
@@ -78,7 +82,7 @@ struct CrowdRenderer::State {
   const RenderModel* model = nullptr;
   std::size_t stride = 0;               // matrices per instance: 1 + the skins' joints
   std::vector<std::size_t> skin_offset;  // per skin: its palette's first matrix within an instance
-  std::vector<glm::mat4> staging;        // every instance's block, back to back
+  std::vector<glm::vec4> staging;        // every instance's block, back to back: 3 rows per matrix
   std::vector<bool> drawable;            // per mesh of the model, for the draw
   CrowdStats stats;
 };
@@ -137,13 +141,16 @@ void CrowdRenderer::begin(const RenderModel& model) {
 bool CrowdRenderer::add(const glm::mat4& world_from_model, std::span<const glm::mat4> palettes) {
   State& s = *state_;
   if (s.model == nullptr || palettes.size() + 1 != s.stride) return false;
-  s.staging.push_back(world_from_model);
-  s.staging.insert(s.staging.end(), palettes.begin(), palettes.end());
+  const auto push_rows = [&s](const glm::mat4& m) {
+    for (int r = 0; r < 3; ++r) s.staging.emplace_back(m[0][r], m[1][r], m[2][r], m[3][r]);
+  };
+  push_rows(world_from_model);
+  for (const glm::mat4& palette : palettes) push_rows(world_from_model * palette);
   return true;
 }
 
 std::size_t CrowdRenderer::instance_count() const {
-  return state_->stride > 0 ? state_->staging.size() / state_->stride : 0;
+  return state_->stride > 0 ? state_->staging.size() / (3 * state_->stride) : 0;
 }
 
 const CrowdStats& CrowdRenderer::stats() const { return state_->stats; }
@@ -163,7 +170,7 @@ void CrowdRenderer::draw(const glm::mat4& clip_from_world) {
     if (!ok) ++s.stats.skipped_meshes;
     drawable.push_back(ok);
   }
-  if (count == 0 || s.stride * 4 > s.max_texels) {
+  if (count == 0 || s.stride * 3 > s.max_texels) {
     if (count > 0) s.stats.skipped_meshes = model.meshes().size();  // one instance exceeds the buffer
     s.model = nullptr;
     return;
@@ -174,12 +181,12 @@ void CrowdRenderer::draw(const glm::mat4& clip_from_world) {
   glUseProgram(s.program.get());
   glUniformMatrix4fv(s.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
   glUniform1i(s.instance_stride, static_cast<GLint>(s.stride));
-  const std::size_t per_batch = s.max_texels / (4 * s.stride);
+  const std::size_t per_batch = s.max_texels / (3 * s.stride);
   for (std::size_t first = 0; first < count; first += per_batch) {
     const std::size_t n = std::min(per_batch, count - first);
     glBindBuffer(GL_TEXTURE_BUFFER, s.instance_buffer.get());
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * s.stride * sizeof(glm::mat4)),
-                 s.staging.data() + first * s.stride, GL_STREAM_DRAW);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * 3 * s.stride * sizeof(glm::vec4)),
+                 s.staging.data() + first * 3 * s.stride, GL_STREAM_DRAW);
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     ++s.stats.buffer_uploads;
     glActiveTexture(GL_TEXTURE0 + detail::kPaletteTextureUnit);

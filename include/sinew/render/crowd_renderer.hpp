@@ -1,7 +1,9 @@
 // CrowdRenderer: many copies of one RenderModel, each with its own placement and skinning
 // palettes, in one instanced draw per submesh (glDrawElementsInstanced). Every instance's
-// world_from_model and palettes go into one texture buffer of matrices (RGBA32F, four texels per
-// matrix) that the vertex shader indexes by gl_InstanceID; nothing per instance is a uniform.
+// world_from_model and palettes go into one texture buffer of matrices that the vertex shader
+// indexes by gl_InstanceID; nothing per instance is a uniform. add() premultiplies each palette
+// matrix by world_from_model and keeps its top three rows (RGBA32F, three texels per matrix:
+// placements and skinning matrices are affine), so a vertex reads 12 texels.
 //
 // Per frame: begin(model), add() each instance, draw(). The skinning is the Renderer's GPU path
 // (four strongest influences, the same shading); what the crowd path does not do, it skips and
@@ -40,7 +42,8 @@ class CrowdRenderer {
   // Starts a crowd of `model` (borrowed until draw() returns), keeping the instance storage.
   void begin(const RenderModel& model);
   // Adds an instance: where it stands and every skin's palette back to back in the model's skin
-  // order (what sinew bench's characters and scene::SkeletalMeshComponent hold). False, and
+  // order (what sinew bench's characters and scene::SkeletalMeshComponent hold). Both must be
+  // affine (bottom row 0 0 0 1; it is not sent). False, and
   // nothing added, when `palettes` is not exactly the model's skins' joints in size.
   bool add(const glm::mat4& world_from_model, std::span<const glm::mat4> palettes);
   std::size_t instance_count() const;
