@@ -19,10 +19,10 @@ import subprocess
 import sys
 
 MODELS = [  # name, file, clips, ozz data dir (None: not in ozz's harness), ozz glTF, budget
-    ("Fox", "assets/Fox/Fox.glb", "Walk,Run", "fox", "assets/Fox/Fox.glb", 8e5),
-    ("PAB biped", "assets/PabLocomotion/locomotions.fbx", "walk,run", None, None, 2.5e5),
+    ("Fox", "assets/Fox/Fox.glb", "Walk,Run", "fox", "assets/Fox/Fox.glb", 4e5),
+    ("PAB biped", "assets/PabLocomotion/locomotions.fbx", "walk,run", None, None, 1.2e5),
     ("RobotExpressive", "assets/RobotExpressive/RobotExpressive.glb", "Walking,Running", "extra",
-     "robot-walkrun.glb", 5e5),
+     "robot-walkrun.glb", 2.5e5),
 ]
 
 
