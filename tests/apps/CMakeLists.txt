@@ -20,5 +20,6 @@ if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene )
 endif()
 
 # `sinew bench`'s crowd on several threads (apps/sinew/blend_character.hpp compiled in).
-sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel)
+sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel sinew_test_run)
 target_include_directories(crowd_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
+add_dependencies(crowd_bench_test sinew)

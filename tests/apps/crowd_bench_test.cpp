@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "blend_character.hpp"
+#include "run_program.hpp"
 #include "sinew/parallel/pool.hpp"
 
 namespace sinew::cli {
@@ -115,6 +118,44 @@ TEST(CrowdBench, StateBytesAreTheCursorsAndPalettes) {
   const std::size_t groups = SamplingCursors::group_count(walk) + SamplingCursors::group_count(run);
   EXPECT_EQ(c.state_bytes(), sizeof(BlendCharacter) + groups * sizeof(CursorGroup) + 24 * sizeof(glm::mat4));
   EXPECT_LE(c.state_bytes(), 6u * 1024u);  // issue 11's goal for the Fox's two-clip character
+}
+
+}  // namespace
+}  // namespace sinew::cli
+
+// The command line: the JSON fields, the thread count it got, and a clear error for a bad one.
+namespace sinew::cli {
+namespace {
+
+using sinew::test::ProgramResult;
+using sinew::test::run_sinew;
+
+TEST(CrowdBenchCommand, JsonReportsThreadsModeAndStateBytes) {
+  const std::string fox = std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb";
+  const ProgramResult r = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "5", "--characters", "40",
+                                     "--threads", "1", "--random", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["threads"], 1);
+  EXPECT_EQ(j["mode"], "random");
+  EXPECT_EQ(j["characters"], 40);
+  // The same number BlendCharacter::state_bytes gives in-process.
+  const Asset& a = load("Fox/Fox.glb");
+  const BlendCharacter c(a, clip(a, "Walk"), clip(a, "Run"), 0.5f, 0.0);
+  EXPECT_EQ(j["state_bytes_per_character"], c.state_bytes());
+  EXPECT_EQ(j["scratch_bytes_per_thread"], BlendScratch(a.skeleton).bytes());
+  EXPECT_GT(j["cpu_ns_per_character_frame"].get<double>(), 0.0);
+
+  const ProgramResult all = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "2", "--json"});
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  EXPECT_EQ(nlohmann::json::parse(all.out)["threads"], parallel::hardware_threads());  // default: every core
+}
+
+TEST(CrowdBenchCommand, NegativeThreadsIsAnError) {
+  const std::string fox = std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb";
+  const ProgramResult r = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "1", "--threads", "-1"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--threads must be >= 0"), std::string::npos) << r.err;
 }
 
 }  // namespace
