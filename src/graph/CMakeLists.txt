@@ -9,9 +9,16 @@ add_library(sinew_graph STATIC
   compile.cpp
   load_json.cpp
   binding.cpp
+  bind_root_motion.cpp
+  bind_blend_space.cpp
+  blend_space_math.cpp
+  root_motion.cpp
   instance.cpp
-  instance_update.cpp
-  instance_evaluate.cpp
+  nodes/registry.cpp
+  nodes/clip_node.cpp
+  nodes/blend_node.cpp
+  nodes/machine_node.cpp
+  nodes/blend_space_node.cpp
   script.cpp
   trace.cpp
   inspect.cpp)
@@ -30,5 +37,9 @@ if(SINEW_BUILD_BENCH AND TARGET sinew::import)
     target_link_libraries(graph_bench PRIVATE sinew::graph sinew::import benchmark::benchmark)
     target_compile_definitions(graph_bench PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     sinew_set_warnings(graph_bench)
+    add_executable(locomotion_bench ${PROJECT_SOURCE_DIR}/bench/locomotion_bench.cpp)
+    target_link_libraries(locomotion_bench PRIVATE sinew::graph sinew::import benchmark::benchmark)
+    target_compile_definitions(locomotion_bench PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    sinew_set_warnings(locomotion_bench)
   endif()
 endif()

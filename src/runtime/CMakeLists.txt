@@ -5,7 +5,16 @@ add_library(sinew_runtime STATIC
   skeleton.cpp
   clip.cpp
   sampler.cpp
+  sample_track.cpp
   pose_ops.cpp
+  bone_mask.cpp
+  layered_blend.cpp
+  additive.cpp
+  additive_clip.cpp
+  two_bone_ik.cpp
+  aim.cpp
+  foot_placement.cpp
+  inertialization.cpp
   skin.cpp
   matrix_kernels.cpp
   mesh.cpp)
