@@ -1,5 +1,8 @@
-// sinew bench FILE --clips A,B --frames N [--fps 60] [--weight 0.5] [--characters K] --json
+// sinew bench FILE --clips A,B --frames N [--fps 60] [--weight 0.5] [--characters K] [--threads T]
+//                  [--random] [--draw [--draw-separate]] --json
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -7,9 +10,20 @@
 #include "blend_character.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "sinew/parallel/pool.hpp"
+#ifdef SINEW_HAVE_RENDER
+#include "bench_draw.hpp"
+#endif
 
 namespace sinew::cli {
 namespace {
+
+// CPU time of every thread of the process so far, in ns.
+double process_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e9 + static_cast<double>(t.tv_nsec);
+}
 
 struct BenchArgs {
   std::string file;
@@ -18,12 +32,17 @@ struct BenchArgs {
   double fps = 60.0;
   double weight = 0.5;
   long characters = 1;
+  long threads = 0;  // 0: every hardware thread
+  bool random = false;
+  bool draw = false;
+  bool draw_separate = false;
   bool json = false;
 };
 
 int run_bench(const BenchArgs& args) {
   if (args.frames < 0) return fail("bench", "--frames must be >= 0");
   if (args.characters < 1) return fail("bench", "--characters must be >= 1");
+  if (args.threads < 0) return fail("bench", "--threads must be >= 0 (0: every hardware thread)");
   if (!(args.fps > 0.0)) return fail("bench", "--fps must be > 0");
   if (!(args.weight >= 0.0 && args.weight <= 1.0)) return fail("bench", "--weight must be in [0, 1]");
   const std::size_t comma = args.clips.find(',');
@@ -37,34 +56,110 @@ int run_bench(const BenchArgs& args) {
     if (!index) return fail("bench", index.error().message);
     clips[i] = &asset->clips[*index];
   }
+  parallel::Pool pool(static_cast<std::size_t>(args.threads));
   std::vector<BlendCharacter> characters;
   characters.reserve(static_cast<std::size_t>(args.characters));
   for (long k = 0; k < args.characters; ++k) {
-    characters.emplace_back(*asset, *clips[0], *clips[1], static_cast<float>(args.weight), 0.037 * static_cast<double>(k));
+    characters.emplace_back(*asset, *clips[0], *clips[1], static_cast<float>(args.weight), 0.037 * static_cast<double>(k),
+                            static_cast<std::uint32_t>(k + 1));
   }
+  std::vector<BlendScratch> scratch;
+  scratch.reserve(pool.threads());
+  for (std::size_t t = 0; t < pool.threads(); ++t) scratch.emplace_back(asset->skeleton);
+
+#ifdef SINEW_HAVE_RENDER
+  std::unique_ptr<BenchDraw> drawer;
+  std::vector<BenchDrawFrame> drawn;
+  if (args.draw || args.draw_separate) {
+    BenchDrawOptions options;
+    options.separate = args.draw_separate;
+    auto made = BenchDraw::create(*asset, *clips[0], characters.size(), options);
+    if (!made) return fail("bench", "--draw: " + made.error().message);
+    drawer = std::move(*made);
+    drawer->draw(characters);  // warm-up: the driver's first-use work, not timed
+    drawn.reserve(static_cast<std::size_t>(args.frames));
+  }
+#else
+  if (args.draw || args.draw_separate) return fail("bench", "--draw needs a build with the renderer");
+#endif
+  std::chrono::steady_clock::duration drawing{0};
+
   const double dt_s = 1.0 / args.fps;
+  constexpr std::size_t kGrain = 16;  // characters per task at least (~10 us of work for the Fox)
+  auto forward = [&](std::size_t begin, std::size_t end) {
+    BlendScratch& s = scratch[parallel::Pool::thread_index()];
+    for (std::size_t k = begin; k < end; ++k) characters[k].update(dt_s, s);
+  };
+  auto random = [&](std::size_t begin, std::size_t end) {
+    BlendScratch& s = scratch[parallel::Pool::thread_index()];
+    for (std::size_t k = begin; k < end; ++k) characters[k].update_random(s);
+  };
+  const double cpu_start_ns = process_cpu_ns();
   const auto start = std::chrono::steady_clock::now();
   for (long f = 0; f < args.frames; ++f) {
-    for (BlendCharacter& c : characters) c.update(dt_s);
+    if (args.random) {
+      pool.for_ranges(characters.size(), kGrain, random);
+    } else {
+      pool.for_ranges(characters.size(), kGrain, forward);
+    }
+#ifdef SINEW_HAVE_RENDER
+    if (drawer != nullptr) {
+      const auto before = std::chrono::steady_clock::now();
+      drawn.push_back(drawer->draw(characters));
+      drawing += std::chrono::steady_clock::now() - before;
+    }
+#endif
   }
   const auto stop = std::chrono::steady_clock::now();
-  const double ns = std::chrono::duration<double, std::nano>(stop - start).count();
+  const double cpu_ns = process_cpu_ns() - cpu_start_ns;
+  const double ns = std::chrono::duration<double, std::nano>(stop - start - drawing).count();
   const double frames = static_cast<double>(args.frames);
   const double per_frame = args.frames > 0 ? ns / frames : 0.0;
   const double per_character_frame = per_frame / static_cast<double>(args.characters);
   // Keep the result observable so the work cannot be optimised away.
-  volatile float sink = characters.front().model().back()[3][0];
-  (void)sink;
+  if (!characters.front().palettes().empty()) {
+    volatile float sink = characters.front().palettes().back()[3][0];
+    (void)sink;
+  }
   nlohmann::json out = {{"frames", args.frames},
                         {"characters", args.characters},
                         {"joints", asset->skeleton.joint_count()},
+                        {"threads", pool.threads()},
+                        {"mode", args.random ? "random" : "forward"},
+                        {"state_bytes_per_character", characters.front().state_bytes()},
+                        {"scratch_bytes_per_thread", scratch.front().bytes()},
                         {"ns_per_frame", per_frame},
                         {"ns_per_character_frame", per_character_frame}};
+  // CPU time of all threads over the timed loop (with --draw, the drawing's included): on a
+  // machine shared with other work, CPU time per character-frame at 1 and N threads tells how
+  // much the parallel loop adds (N x cpu(1) / cpu(N) is the speedup N free cores would give).
+  if (args.frames > 0 && !(args.draw || args.draw_separate)) {
+    out["cpu_ns_per_character_frame"] = cpu_ns / frames / static_cast<double>(args.characters);
+  }
+#ifdef SINEW_HAVE_RENDER
+  if (drawer != nullptr && !drawn.empty()) {
+    std::vector<double> ms;
+    for (const BenchDrawFrame& f : drawn) ms.push_back(f.ms);
+    std::sort(ms.begin(), ms.end());
+    double sum = 0.0;
+    for (double m : ms) sum += m;
+    out["draw"] = {{"mode", args.draw_separate ? "separate" : "instanced"},
+                   {"renderer", drawer->renderer_name()},
+                   {"width", BenchDrawOptions{}.width_px},
+                   {"height", BenchDrawOptions{}.height_px},
+                   {"draw_calls_per_frame", drawn.back().draw_calls},
+                   {"ms_per_frame_median", ms[ms.size() / 2]},
+                   {"ms_per_frame_mean", sum / static_cast<double>(ms.size())},
+                   {"ms_per_frame_min", ms.front()}};
+  }
+#endif
   if (args.json) {
     std::cout << dump_json(out) << "\n";
   } else {
     std::cout << args.frames << " frames x " << args.characters << " characters, " << asset->skeleton.joint_count()
-              << " joints: " << per_character_frame << " ns per character-frame\n";
+              << " joints, " << pool.threads() << " threads" << (args.random ? ", random times" : "") << ": "
+              << per_character_frame << " ns per character-frame, " << characters.front().state_bytes()
+              << " bytes per character\n";
   }
   return 0;
 }
@@ -80,6 +175,11 @@ void register_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--fps", args->fps, "Frames per second (dt = 1/fps)");
   cmd->add_option("--weight", args->weight, "Blend weight of the second clip, 0..1");
   cmd->add_option("--characters", args->characters, "Characters updated per frame");
+  cmd->add_option("--threads", args->threads, "Threads updating the characters (default 0: every hardware thread)");
+  cmd->add_flag("--random", args->random, "Sample both clips at random times every frame (random access)");
+  cmd->add_flag("--draw", args->draw,
+                "Also draw the crowd every frame, headless at 1280x720: one instanced draw per submesh (timed apart)");
+  cmd->add_flag("--draw-separate", args->draw_separate, "Like --draw, with one draw per character and submesh");
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args, &exit_code] { exit_code = run_bench(*args); });
 }
