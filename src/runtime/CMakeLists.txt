@@ -9,7 +9,10 @@ add_library(sinew_runtime STATIC
   skin.cpp
   matrix_kernels.cpp
   mesh.cpp
-  clip_error.cpp)
+  clip_error.cpp
+  compressed_clip_format.cpp
+  compressed_clip_compressor.cpp
+  compressed_clip_sampler.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
 target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sinew_runtime PUBLIC glm::glm)

@@ -1,0 +1,194 @@
+// CompressedClip: a clip's joint tracks resampled uniformly and quantised with per-segment,
+// per-track bit rates chosen against the virtual-vertex error of clip_error.hpp, sampled directly
+// from the compressed bytes. The format, its bit layout and the figures are in
+// docs/clip-formats.md, "Compressed clips".
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "sinew/runtime/clip.hpp"
+#include "sinew/runtime/clip_error.hpp"
+#include "sinew/runtime/result.hpp"
+#include "sinew/runtime/skeleton.hpp"
+#include "sinew/runtime/transform.hpp"
+
+namespace sinew {
+
+// The largest bit rate of one quantised component (bits per value).
+inline constexpr std::uint32_t kMaxCompressedBitRate = 24;
+
+// An immutable compressed clip. It holds its blob (bytes()) and a few decoded tables, and is
+// sampled by sample_clip(const CompressedClip&, ...) without decompressing the whole clip.
+// Unanimated joint properties and tracks stripped as equal to the rest pose keep `rest_local`'s
+// values when sampled, as with Clip.
+class CompressedClip {
+ public:
+  CompressedClip() = default;
+
+  // Validates every size, offset, count, joint index, bit rate and range of `blob` (the
+  // format of docs/clip-formats.md) and copies it. `joint_count` is the skeleton's: a blob made
+  // for another skeleton is an error. Errors start with "compressed clip:" and name the field.
+  static Result<CompressedClip> from_bytes(std::span<const std::byte> blob, std::size_t joint_count);
+
+  // The whole blob, little-endian, as written to a .sinew section.
+  std::span<const std::byte> bytes() const { return blob_; }
+
+  const std::string& name() const { return name_; }
+  // Seconds; sampling clamps time to [0, duration].
+  float duration_s() const { return duration_s_; }
+  std::size_t joint_count() const { return joint_count_; }
+  // Samples from 0 to the duration or past it: uniform, sample i at i / samples_per_second()
+  // seconds, or (samples_per_second() 0) at sample_time(i), for keys on no uniform grid.
+  std::uint32_t sample_count() const { return sample_count_; }
+  float samples_per_second() const { return samples_per_second_; }
+  float sample_time(std::uint32_t i) const {
+    return sample_times_.empty() ? (i == 0 ? 0.0f : static_cast<float>(i) / samples_per_second_) : sample_times_[i];
+  }
+  std::uint32_t samples_per_segment() const { return samples_per_segment_; }
+  std::uint32_t segment_count() const { return segment_count_; }
+  // Tracks by kind: constant (one float32 value), animated rotations, animated translations and
+  // scales. Joint properties the source animated but that equal the rest pose are not stored.
+  std::size_t constant_track_count() const { return constant_count_; }
+  std::size_t rotation_track_count() const { return rotation_count_; }
+  std::size_t vec3_track_count() const { return vec3_count_; }
+  std::size_t animated_track_count() const { return rotation_count_ + vec3_count_; }
+  // The (joint, target) of constant tracks then animated ones, in the blob's order.
+  struct TrackId {
+    JointIndex joint;
+    TrackTarget target;
+  };
+  std::span<const TrackId> tracks() const { return tracks_; }
+  // Bit rate of animated track `track` (0-based among animated ones) in `segment`.
+  std::uint32_t bit_rate(std::size_t segment, std::size_t track) const;
+  // The tolerance and virtual-vertex distance it was compressed for (skeleton length units).
+  float tolerance() const { return tolerance_; }
+  float virtual_vertex_distance() const { return virtual_vertex_distance_; }
+  // Morph-weight tracks, kept uncompressed (float32 keys): sample them with sample_weights.
+  const Clip& weights() const { return weights_; }
+
+ private:
+  friend struct CompressedClipAccess;  // the sampler's view (src/runtime/compressed_clip_layout.hpp)
+  std::vector<std::byte> blob_;
+  std::string name_;
+  float duration_s_ = 0.0f;
+  std::size_t joint_count_ = 0;
+  std::uint32_t sample_count_ = 0;
+  std::uint32_t samples_per_segment_ = 1;
+  std::uint32_t segment_count_ = 0;
+  std::size_t constant_count_ = 0;
+  std::size_t rotation_count_ = 0;
+  std::size_t vec3_count_ = 0;
+  float tolerance_ = 0.0f;
+  float virtual_vertex_distance_ = 0.0f;
+  float samples_per_second_ = 0.0f;  // 0 with one sample or a table of times
+  std::vector<float> sample_times_;  // empty for uniform samples
+  std::vector<TrackId> tracks_;
+  std::vector<std::uint32_t> out_offset_;   // per track: byte offset of its property in a Transform array
+  std::vector<glm::vec4> constant_values_;  // per constant track: xyz(w)
+  std::vector<float> clip_ranges_;          // per animated track: min x, y, z, w, extent x, y, z, w
+  std::vector<std::uint64_t> segment_data_bit_;  // per segment: first bit of its samples in blob_
+  std::vector<std::uint32_t> sample_bits_;       // per segment: bits of one sample (all tracks)
+  std::size_t segment_headers_offset_ = 0;       // byte offset of the per-segment track headers
+  Clip weights_;
+};
+
+// What the compressor aims at. Lengths are in the skeleton's unit (metres for glTF).
+struct CompressionSettings {
+  // Largest virtual-vertex error allowed: 0.01 cm.
+  float tolerance = 1e-4f;
+  // Distance of the virtual vertices from each joint: 10 cm (ACL's default shell distance is 3 cm,
+  // ozz's optimiser uses 10 cm; the larger distance is the stricter test of rotations).
+  float virtual_vertex_distance = 0.1f;
+  // Samples per segment: each segment has its own bit rates and value ranges.
+  std::uint32_t samples_per_segment = 16;
+};
+
+// What compress_clip measured.
+struct CompressionReport {
+  std::size_t raw_bytes = 0;         // raw_key_bytes(clip)
+  std::size_t compressed_bytes = 0;  // bytes().size()
+  float samples_per_second = 0.0f;
+  ClipError error;                   // measure_clip_error over error_sample_times(clip)
+  std::size_t default_tracks = 0;    // tracks stripped as equal to the rest pose
+  double ratio() const { return compressed_bytes == 0 ? 0.0 : static_cast<double>(raw_bytes) / static_cast<double>(compressed_bytes); }
+};
+
+// "Raw float keys": the bytes of every track of `clip` (joint and morph weights) stored as
+// float32: per key one time (4 bytes) and its values (rotation 16, translation and scale 12,
+// weights 4 per weight; three times that for CUBICSPLINE, whose keys carry two tangents).
+std::size_t raw_key_bytes(const Clip& clip);
+
+// Compresses `clip` of `skeleton` (offline; allocates): uniform resampling at the clip's key rate
+// (doubled up to 16x while resampling alone exceeds half the tolerance), rest-pose and constant
+// tracks stripped, then per segment the lowest bit rates for which the virtual-vertex error
+// (measure_clip_error) stays within the tolerance, checked on the finished blob over
+// error_sample_times(clip). Fails when the settings are unusable or the tolerance cannot be met.
+Result<CompressedClip> compress_clip(const Skeleton& skeleton, const Clip& clip,
+                                     const CompressionSettings& settings = {},
+                                     CompressionReport* report = nullptr);
+
+// The sampling state of one compressed clip in caller-owned storage: the two samples around the
+// last time sampled, decoded. Forward playback decodes one sample per key interval crossed;
+// random access decodes two. Trivially copyable; embed it in your per-character block.
+struct CompressedCursors {
+  const CompressedClip* clip = nullptr;
+  std::span<glm::vec4> decoded;       // storage_size(*clip) elements
+  std::uint32_t low_sample = ~0u;     // decoded holds samples low_sample and low_sample + 1
+
+  // Elements of storage `bind` needs: two decoded samples of every animated track.
+  static std::size_t storage_size(const CompressedClip& clip) { return 2 * clip.animated_track_count(); }
+  static CompressedCursors bind(const CompressedClip& clip, std::span<glm::vec4> storage);
+};
+
+// CompressedCursors owning their storage (one allocation at reset, none when sampling).
+class CompressedSamplingCache {
+ public:
+  CompressedSamplingCache() = default;
+  explicit CompressedSamplingCache(const CompressedClip& clip) { reset(clip); }
+  CompressedSamplingCache(const CompressedSamplingCache& other) : storage_(other.storage_) { rebind(other); }
+  CompressedSamplingCache& operator=(const CompressedSamplingCache& other) {
+    storage_ = other.storage_;
+    rebind(other);
+    return *this;
+  }
+  CompressedSamplingCache(CompressedSamplingCache&&) noexcept = default;
+  CompressedSamplingCache& operator=(CompressedSamplingCache&&) noexcept = default;
+
+  void reset(const CompressedClip& clip);
+  const CompressedClip* clip() const { return cursors_.clip; }
+  CompressedCursors& cursors() { return cursors_; }
+
+ private:
+  void rebind(const CompressedSamplingCache& other) {
+    cursors_ = other.cursors_;
+    cursors_.decoded = storage_;
+  }
+  std::vector<glm::vec4> storage_;
+  CompressedCursors cursors_;
+};
+
+// The local pose of `clip` at `time_s` (seconds since clip start, clamped to [0, duration]; NaN
+// reads as 0) into `out_local`, unstored properties from `rest_local`; both spans have the
+// skeleton's joint count. Between samples: lerp for translation and scale, normalised lerp for
+// rotations. No allocation; `cursors` must be bound to `clip`.
+void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_local, float time_s,
+                 CompressedCursors& cursors, std::span<Transform> out_local);
+void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_local, float time_s,
+                 CompressedSamplingCache& cache, std::span<Transform> out_local);
+
+// A LocalPoseSampler (clip_error.hpp) sampling `clip` with its own cache. `clip` and
+// `rest_local` must outlive it.
+LocalPoseSampler compressed_pose_sampler(const CompressedClip& clip, std::span<const Transform> rest_local);
+
+// The whole clip decompressed into a Clip of LINEAR tracks, one key per sample (for tools that
+// take a Clip: inspect, pose, render). Sampling it equals sampling `clip` at the sample times and
+// within float rounding of nlerp between them.
+Result<Clip> decompress_clip(const CompressedClip& clip);
+
+}  // namespace sinew

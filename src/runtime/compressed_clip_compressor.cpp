@@ -1,0 +1,550 @@
+// compress_clip: offline, allocates. Uniform resampling, rest-pose and constant tracks stripped,
+// range reduction per clip and per segment, and per segment the lowest bit rates whose
+// virtual-vertex error (measure_clip_error) stays within the tolerance.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "compressed_clip_layout.hpp"
+#include "sinew/runtime/sampler.hpp"
+
+namespace sinew {
+namespace {
+
+using namespace compressed;
+using TrackId = CompressedClip::TrackId;
+
+// Tracks whose samples all lie within this fraction of the tolerance (by the per-track estimate
+// below) of the rest pose are stripped, and of their first sample stored as constants.
+constexpr double kStripFraction = 0.01;
+// Resampling alone (every track at the highest bit rate) may use this fraction of the tolerance;
+// beyond it the sample rate doubles.
+constexpr double kResampleFraction = 0.5;
+constexpr std::uint32_t kMaxRateMultiplier = 16;
+constexpr std::uint32_t kMaxSamples = 1u << 22;
+
+glm::vec4 property(const Transform& t, TrackTarget target) {
+  switch (target) {
+    case TrackTarget::kTranslation: return glm::vec4(t.translation, 0.0f);
+    case TrackTarget::kScale: return glm::vec4(t.scale, 0.0f);
+    case TrackTarget::kRotation: {
+      const glm::quat& q = t.rotation;
+      return q.w < 0.0f ? glm::vec4(-q.x, -q.y, -q.z, -q.w) : glm::vec4(q.x, q.y, q.z, q.w);
+    }
+  }
+  return {};
+}
+
+class Compressor {
+ public:
+  Compressor(const Skeleton& skeleton, const Clip& clip, const CompressionSettings& settings)
+      : skeleton_(skeleton), clip_(clip), settings_(settings), rest_(skeleton.rest_local()) {}
+
+  Result<CompressedClip> run(CompressionReport* report);
+
+ private:
+  void compute_radii();
+  void choose_grid();
+  void resample(std::uint32_t m);
+  double estimate_error(const TrackId& id, const glm::vec4& exact, const glm::vec4& approx) const;
+  void classify();
+  void set_ranges();
+  void quantize(std::uint32_t seg, std::size_t track);
+  void set_rate(std::uint32_t seg, std::size_t track, std::uint32_t rate) {
+    heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields] = static_cast<std::uint8_t>(rate);
+    quantize(seg, track);
+  }
+  std::uint32_t rate(std::uint32_t seg, std::size_t track) const {
+    return heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
+  }
+  // Seconds of sample s (the last may lie past the duration; sampling clamps to it).
+  float sample_time(std::uint32_t s) const {
+    return !times_.empty() ? times_[s] : s == 0 ? 0.0f : static_cast<float>(s) / samples_per_second_;
+  }
+  void locate(float t, std::uint32_t& k, float& alpha) const {
+    if (times_.empty()) {
+      locate_sample(t, samples_per_second_, n_, k, alpha);
+    } else {
+      locate_sample(t, times_.data(), n_, 0, k, alpha);
+    }
+  }
+  void sample_candidate(float t, std::span<Transform> out) const;
+  ClipError measure(std::span<const float> times) const;
+  void choose_rates(std::uint32_t seg);
+  std::vector<float> window_times(std::uint32_t seg) const;
+  EncodedClip encoded() const;
+
+  const Skeleton& skeleton_;
+  const Clip& clip_;
+  CompressionSettings settings_;
+  std::span<const Transform> rest_;
+  std::vector<float> error_times_;
+  std::vector<double> radius_;  // per joint: the virtual-vertex distance plus the farthest descendant (rest pose)
+
+  std::uint32_t n_ = 1, per_segment_ = 16, segments_ = 1;
+  float samples_per_second_ = 0.0f;
+  std::vector<float> times_;  // non-uniform sample times (samples_per_second_ 0), or empty
+  std::vector<float> keys_;   // the clip's distinct joint key times, 0 and the duration
+  double step_ = 0.0;         // the uniform grid's step, or 0 for a table of times
+  std::vector<std::vector<Transform>> reference_;  // [sample][joint]
+  std::vector<TrackId> constant_ids_, animated_;
+  std::vector<glm::vec4> constant_values_;
+  std::size_t rotations_ = 0, defaults_ = 0;
+  std::vector<glm::vec4> exact_;    // [sample][animated track]; rotations with their segment's dropped component >= 0
+  std::vector<glm::vec4> decoded_;  // [sample][animated track], as the sampler decodes them
+  std::vector<float> ranges_;       // [animated track][8]
+  std::vector<std::uint8_t> heads_; // [segment][animated track][kHeadFields]
+  std::vector<std::uint32_t> codes_;  // [sample][animated track][3]
+};
+
+void Compressor::compute_radii() {
+  const std::size_t joints = skeleton_.joint_count();
+  std::vector<double> below(joints, 0.0);
+  const auto parents = skeleton_.parents();
+  for (std::size_t j = joints; j-- > 0;) {
+    if (parents[j] == kNoJoint) continue;
+    const auto p = static_cast<std::size_t>(parents[j]);
+    below[p] = std::max(below[p], below[j] + static_cast<double>(glm::length(rest_[j].translation)));
+  }
+  radius_.resize(joints);
+  for (std::size_t j = 0; j < joints; ++j) radius_[j] = static_cast<double>(settings_.virtual_vertex_distance) + below[j];
+}
+
+// How the clip is resampled: a uniform grid of `step` seconds when nearly every grid point is a
+// key time, else the key times themselves (a table in the blob).
+void Compressor::choose_grid() {
+  keys_.clear();
+  for (const JointTrack& t : clip_.joint_tracks()) {
+    const auto times = clip_.times().subspan(t.times_offset, t.key_count);
+    keys_.insert(keys_.end(), times.begin(), times.end());
+  }
+  keys_.push_back(0.0f);
+  keys_.push_back(clip_.duration_s());
+  std::sort(keys_.begin(), keys_.end());
+  keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+  step_ = 0.0;
+  if (keys_.size() < 2) return;
+  std::vector<float> gaps;
+  for (std::size_t i = 1; i < keys_.size(); ++i) gaps.push_back(keys_[i] - keys_[i - 1]);
+  std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
+  const double median = static_cast<double>(gaps[gaps.size() / 2]);
+  // Refined so that the last key lies on the grid: a step estimated from one gap drifts by up to
+  // a key over thousands of keys (float key times).
+  const double last = static_cast<double>(keys_.back());
+  for (int m = 1; m <= 8; ++m) {
+    const double steps = std::max(1.0, std::round(last * m / median));
+    const double step = last / steps;
+    bool on_grid = true;
+    for (std::size_t i = 0; i < keys_.size() && on_grid; ++i) {
+      const double u = static_cast<double>(keys_[i]) / step;
+      on_grid = std::abs(u - std::round(u)) < 1e-3;
+    }
+    if (on_grid) {
+      if (static_cast<double>(keys_.size()) >= 0.9 * (steps + 1)) step_ = step;
+      return;
+    }
+  }
+}
+
+// Samples at the grid subdivided `m` times, and the reference pose at each.
+void Compressor::resample(std::uint32_t m) {
+  times_.clear();
+  if (keys_.size() < 2) {
+    n_ = 1;
+    samples_per_second_ = 0.0f;
+  } else if (step_ > 0.0) {
+    const double step = step_ / m;
+    n_ = static_cast<std::uint32_t>(std::round(static_cast<double>(keys_.back()) / step)) + 1;
+    samples_per_second_ = static_cast<float>(1.0 / step);
+  } else {
+    for (std::size_t i = 0; i + 1 < keys_.size(); ++i) {
+      for (std::uint32_t j = 0; j < m; ++j) {
+        const float t = keys_[i] + (keys_[i + 1] - keys_[i]) * (static_cast<float>(j) / static_cast<float>(m));
+        if (times_.empty() || t > times_.back()) times_.push_back(t);
+      }
+    }
+    times_.push_back(keys_.back());
+    n_ = static_cast<std::uint32_t>(times_.size());
+    samples_per_second_ = 0.0f;
+  }
+  per_segment_ = std::max<std::uint32_t>(1, settings_.samples_per_segment);
+  segments_ = (n_ + per_segment_ - 1) / per_segment_;
+  SamplingCache cache(clip_);
+  reference_.assign(n_, std::vector<Transform>(skeleton_.joint_count()));
+  for (std::uint32_t s = 0; s < n_; ++s) sample_clip(clip_, rest_, sample_time(s), cache, reference_[s]);
+}
+
+// An estimate of the virtual-vertex error of one property's error on its own (for the initial
+// bit rates and for stripping; the metric decides in the end): a translation error moves the
+// vertices by its length; a rotation error by the angle times the distance to the farthest
+// vertex below the joint; a scale error likewise.
+double Compressor::estimate_error(const TrackId& id, const glm::vec4& exact, const glm::vec4& approx) const {
+  const double r = radius_[static_cast<std::size_t>(id.joint)];
+  const glm::dvec4 a(exact), b(approx);
+  switch (id.target) {
+    case TrackTarget::kTranslation: return glm::length(glm::dvec3(a) - glm::dvec3(b));
+    case TrackTarget::kScale: {
+      const glm::dvec3 d = glm::abs(glm::dvec3(a) - glm::dvec3(b));
+      return std::max({d.x, d.y, d.z}) * r;
+    }
+    case TrackTarget::kRotation: {
+      const double lb = glm::length(b);
+      if (!(lb > 0.0)) return std::numeric_limits<double>::infinity();
+      const double c = std::min(1.0, std::abs(glm::dot(a, b)) / (glm::length(a) * lb));
+      return 2.0 * std::acos(c) * r;
+    }
+  }
+  return 0.0;
+}
+
+void Compressor::classify() {
+  constant_ids_.clear();
+  constant_values_.clear();
+  animated_.clear();
+  defaults_ = 0;
+  std::vector<TrackId> rotations, vec3s;
+  const double strip = kStripFraction * static_cast<double>(settings_.tolerance);
+  for (const JointTrack& t : clip_.joint_tracks()) {
+    const TrackId id{t.joint, t.target};
+    const auto j = static_cast<std::size_t>(t.joint);
+    const glm::vec4 rest = property(rest_[j], t.target);
+    const glm::vec4 first = property(reference_[0][j], t.target);
+    bool is_rest = true, is_constant = true;
+    for (std::uint32_t s = 0; s < n_ && (is_rest || is_constant); ++s) {
+      const glm::vec4 v = property(reference_[s][j], t.target);
+      is_rest = is_rest && estimate_error(id, rest, v) <= strip;
+      is_constant = is_constant && estimate_error(id, first, v) <= strip;
+    }
+    if (is_rest) {
+      ++defaults_;
+    } else if (is_constant) {
+      constant_ids_.push_back(id);
+      constant_values_.push_back(first);
+    } else {
+      (t.target == TrackTarget::kRotation ? rotations : vec3s).push_back(id);
+    }
+  }
+  rotations_ = rotations.size();
+  animated_ = rotations;
+  animated_.insert(animated_.end(), vec3s.begin(), vec3s.end());
+  const std::size_t a = animated_.size();
+  exact_.resize(std::size_t{n_} * a);
+  for (std::uint32_t s = 0; s < n_; ++s) {
+    for (std::size_t t = 0; t < a; ++t) {
+      exact_[s * a + t] = property(reference_[s][static_cast<std::size_t>(animated_[t].joint)], animated_[t].target);
+    }
+  }
+}
+
+// Per segment, each rotation drops the component farthest from 0 in it (made >= 0 in its
+// samples); then the clip ranges of the four components, and per segment the 8-bit range of
+// each stored component inside its clip range. Every track starts at the highest bit rate.
+void Compressor::set_ranges() {
+  const std::size_t a = animated_.size();
+  heads_.assign(std::size_t{segments_} * a * kHeadFields, 0);
+  for (std::uint32_t seg = 0; seg < segments_; ++seg) {
+    const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
+    for (std::size_t t = 0; t < rotations_; ++t) {
+      float best = -1.0f;
+      std::uint8_t dropped = 3;
+      for (std::uint8_t d = 0; d < 4; ++d) {
+        float smallest = 1.0f;
+        for (std::uint32_t s = s0; s < s1; ++s) smallest = std::min(smallest, std::abs(exact_[s * a + t][d]));
+        if (smallest > best) best = smallest, dropped = d;
+      }
+      heads_[(std::size_t{seg} * a + t) * kHeadFields + 7] = dropped;
+      for (std::uint32_t s = s0; s < s1; ++s) {
+        if (exact_[s * a + t][dropped] < 0.0f) exact_[s * a + t] = -exact_[s * a + t];
+      }
+    }
+  }
+  ranges_.assign(a * 8, 0.0f);
+  codes_.assign(std::size_t{n_} * a * 3, 0);
+  decoded_.assign(std::size_t{n_} * a, glm::vec4(0.0f));
+  for (std::size_t t = 0; t < a; ++t) {
+    for (int c = 0; c < (t < rotations_ ? 4 : 3); ++c) {
+      float lo = std::numeric_limits<float>::max(), hi = -lo;
+      for (std::uint32_t s = 0; s < n_; ++s) {
+        lo = std::min(lo, exact_[s * a + t][c]);
+        hi = std::max(hi, exact_[s * a + t][c]);
+      }
+      float extent = hi - lo;
+      // Round the extent up until min + extent reaches the largest value in float arithmetic.
+      while (lo + extent < hi) extent = std::nextafter(extent, std::numeric_limits<float>::max());
+      ranges_[t * 8 + static_cast<std::size_t>(c)] = lo;
+      ranges_[t * 8 + 4 + static_cast<std::size_t>(c)] = extent;
+    }
+  }
+  for (std::uint32_t seg = 0; seg < segments_; ++seg) {
+    const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
+    for (std::size_t t = 0; t < a; ++t) {
+      std::uint8_t* head = &heads_[(std::size_t{seg} * a + t) * kHeadFields];
+      head[0] = static_cast<std::uint8_t>(kMaxCompressedBitRate);
+      for (unsigned c = 0; c < 3; ++c) {
+        const unsigned rc = range_component(t < rotations_, head[7], c);
+        const float lo = ranges_[t * 8 + rc], extent = ranges_[t * 8 + 4 + rc];
+        unsigned rmin = 0, rmax = 0;
+        if (extent > 0.0f) {
+          double xmin = 1.0, xmax = 0.0;
+          for (std::uint32_t s = s0; s < s1; ++s) {
+            const double x = (static_cast<double>(exact_[s * a + t][static_cast<int>(rc)]) - static_cast<double>(lo)) / static_cast<double>(extent);
+            xmin = std::min(xmin, x);
+            xmax = std::max(xmax, x);
+          }
+          rmin = static_cast<unsigned>(std::clamp(std::floor(xmin * 255.0), 0.0, 255.0));
+          rmax = static_cast<unsigned>(std::clamp(std::ceil(xmax * 255.0), static_cast<double>(rmin), 255.0));
+        }
+        head[1 + c] = static_cast<std::uint8_t>(rmin);
+        head[4 + c] = static_cast<std::uint8_t>(rmax - rmin);
+      }
+      quantize(seg, t);
+    }
+  }
+}
+
+// Codes and decoded values of `track` in `seg` at its current bit rate, decoded exactly as
+// decode_sample in compressed_clip_sampler.cpp does.
+void Compressor::quantize(std::uint32_t seg, std::size_t track) {
+  const std::size_t a = animated_.size();
+  const std::uint8_t* head = &heads_[(std::size_t{seg} * a + track) * kHeadFields];
+  const std::uint32_t r = head[0];
+  const std::uint32_t max_code = r == 0 ? 0 : (1u << r) - 1u;
+  const bool rotation = track < rotations_;
+  ComponentCode codes[3];
+  unsigned rc[3];
+  for (unsigned c = 0; c < 3; ++c) {
+    rc[c] = range_component(rotation, head[7], c);
+    codes[c] = component_code(ranges_[track * 8 + rc[c]], ranges_[track * 8 + 4 + rc[c]], head[1 + c], head[4 + c], r);
+  }
+  const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
+  for (std::uint32_t s = s0; s < s1; ++s) {
+    float v[4];
+    for (std::size_t c = 0; c < 3; ++c) {
+      std::uint32_t q = 0;
+      if (codes[c].scale > 0.0f) {
+        const double x = std::round((static_cast<double>(exact_[s * a + track][static_cast<int>(rc[c])]) - static_cast<double>(codes[c].offset)) / static_cast<double>(codes[c].scale));
+        q = static_cast<std::uint32_t>(std::clamp(x, 0.0, static_cast<double>(max_code)));
+      }
+      codes_[(s * a + track) * 3 + c] = q;
+      v[c] = codes[c].offset + codes[c].scale * static_cast<float>(q);
+    }
+    if (rotation) {
+      float q[4];
+      rebuild_rotation(v, head[7], q);
+      decoded_[s * a + track] = glm::vec4(q[0], q[1], q[2], q[3]);
+    } else {
+      decoded_[s * a + track] = glm::vec4(v[0], v[1], v[2], 0.0f);
+    }
+  }
+}
+
+// The pose the finished blob will give at `t` (sample_clip on a CompressedClip, in the same
+// float operations); `out` holds the rest pose.
+void Compressor::sample_candidate(float t, std::span<Transform> out) const {
+  const auto at = [&](const TrackId& id) -> float* {
+    Transform& x = out[static_cast<std::size_t>(id.joint)];
+    return id.target == TrackTarget::kRotation ? &x.rotation.x : id.target == TrackTarget::kTranslation ? &x.translation.x : &x.scale.x;
+  };
+  for (std::size_t i = 0; i < constant_ids_.size(); ++i) {
+    float* p = at(constant_ids_[i]);
+    const glm::vec4 v = constant_values_[i];
+    p[0] = v.x, p[1] = v.y, p[2] = v.z;
+    if (constant_ids_[i].target == TrackTarget::kRotation) p[3] = v.w;
+  }
+  const float tc = t > 0.0f ? std::min(t, clip_.duration_s()) : 0.0f;
+  std::uint32_t k;
+  float alpha;
+  locate(tc, k, alpha);
+  const std::uint32_t k1 = std::min(k + 1, n_ - 1);
+  const std::size_t a = animated_.size();
+  for (std::size_t i = 0; i < a; ++i) {
+    const simd::f4 lo = simd::load(&decoded_[k * a + i].x);
+    simd::f4 hi = simd::load(&decoded_[k1 * a + i].x);
+    float* p = at(animated_[i]);
+    if (i < rotations_) {
+      hi = align_to(hi, lo);
+      simd::store(p, nlerp(lo, hi, alpha));
+    } else {
+      simd::store3(p, lerp(lo, hi, alpha));
+    }
+  }
+}
+
+ClipError Compressor::measure(std::span<const float> times) const {
+  return measure_clip_error(skeleton_, rest_, clip_, [this](float t, std::span<Transform> out) { sample_candidate(t, out); },
+                            settings_.virtual_vertex_distance, times);
+}
+
+// The metric's times that segment `seg` can change: those between the last sample before it and
+// the first sample after it, with its own sample times.
+std::vector<float> Compressor::window_times(std::uint32_t seg) const {
+  const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_) - 1;
+  const float lo = s0 == 0 ? -1.0f : sample_time(s0 - 1);
+  const float hi = s1 + 1 >= n_ ? std::numeric_limits<float>::max() : sample_time(s1 + 1);
+  std::vector<float> times;
+  for (float t : error_times_) {
+    if (t > lo && t < hi) times.push_back(t);
+  }
+  for (std::uint32_t s = s0; s <= s1; ++s) times.push_back(sample_time(s));
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+// Bit rates of one segment: first every track at the lowest rate whose estimated error is within
+// a share of the tolerance, the share as large as the measured error allows; then each track one
+// bit lower at a time while the measured error stays within the tolerance.
+void Compressor::choose_rates(std::uint32_t seg) {
+  const std::size_t a = animated_.size();
+  if (a == 0) return;
+  const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
+  const std::vector<float> times = window_times(seg);
+  const double tol = static_cast<double>(settings_.tolerance);
+  // Estimated error of each track at each rate.
+  std::vector<double> estimate(a * (kMaxCompressedBitRate + 1));
+  for (std::size_t t = 0; t < a; ++t) {
+    for (std::uint32_t r = 0; r <= kMaxCompressedBitRate; ++r) {
+      set_rate(seg, t, r);
+      double e = 0.0;
+      for (std::uint32_t s = s0; s < s1; ++s) e = std::max(e, estimate_error(animated_[t], exact_[s * a + t], decoded_[s * a + t]));
+      estimate[t * (kMaxCompressedBitRate + 1) + r] = e;
+    }
+  }
+  const auto rates_for = [&](double budget) {
+    for (std::size_t t = 0; t < a; ++t) {
+      std::uint32_t r = 0;
+      while (r < kMaxCompressedBitRate && estimate[t * (kMaxCompressedBitRate + 1) + r] > budget) ++r;
+      set_rate(seg, t, r);
+    }
+  };
+  double share = 1.0;
+  for (; share > 1e-4; share *= 0.7) {
+    rates_for(tol * share);
+    if (static_cast<double>(measure(times).max_m) <= tol) break;
+  }
+  if (!(share > 1e-4)) {
+    for (std::size_t t = 0; t < a; ++t) set_rate(seg, t, kMaxCompressedBitRate);
+    return;  // the clip-wide check below reports what remains
+  }
+  // Lower each track while the error allows, the highest rates first.
+  std::vector<std::size_t> order(a);
+  for (std::size_t t = 0; t < a; ++t) order[t] = t;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return rate(seg, x) > rate(seg, y); });
+  for (std::size_t t : order) {
+    while (rate(seg, t) > 0) {
+      const std::uint32_t r = rate(seg, t);
+      set_rate(seg, t, r - 1);
+      if (static_cast<double>(measure(times).max_m) > tol) {
+        set_rate(seg, t, r);
+        break;
+      }
+    }
+  }
+}
+
+EncodedClip Compressor::encoded() const {
+  EncodedClip e;
+  e.name = clip_.name();
+  e.duration_s = clip_.duration_s();
+  e.joint_count = static_cast<std::uint32_t>(skeleton_.joint_count());
+  e.sample_count = n_;
+  e.samples_per_segment = per_segment_;
+  e.samples_per_second = samples_per_second_;
+  e.sample_times = times_;
+  e.tolerance = settings_.tolerance;
+  e.virtual_vertex_distance = settings_.virtual_vertex_distance;
+  e.constant_tracks = constant_ids_;
+  e.constant_values = constant_values_;
+  e.animated_tracks = animated_;
+  e.rotation_count = static_cast<std::uint32_t>(rotations_);
+  e.clip_ranges = ranges_;
+  e.segment_heads = heads_;
+  e.codes = codes_;
+  e.weights = &clip_;
+  return e;
+}
+
+Result<CompressedClip> Compressor::run(CompressionReport* report) {
+  const std::string where = "compressing clip '" + clip_.name() + "': ";
+  if (!(settings_.tolerance > 0.0f) || !std::isfinite(settings_.tolerance)) return Error{where + "tolerance must be > 0"};
+  if (!(settings_.virtual_vertex_distance > 0.0f) || !std::isfinite(settings_.virtual_vertex_distance)) {
+    return Error{where + "virtual vertex distance must be > 0"};
+  }
+  if (settings_.samples_per_segment == 0 || settings_.samples_per_segment > 65536) {
+    return Error{where + "samples per segment must be in 1..65536"};
+  }
+  if (rest_.size() != skeleton_.joint_count()) return Error{where + "skeleton has no rest pose"};
+  compute_radii();
+  error_times_ = error_sample_times(clip_);
+  choose_grid();
+  // The sample rate: the key rate, doubled while resampling alone (every track at the highest
+  // bit rate) costs more than a share of the tolerance and doubling still helps.
+  float previous_error = std::numeric_limits<float>::infinity();
+  for (std::uint32_t m = 1;; m *= 2) {
+    resample(m);
+    classify();
+    set_ranges();
+    const ClipError e = measure(error_times_);
+    if (static_cast<double>(e.max_m) <= kResampleFraction * static_cast<double>(settings_.tolerance) || n_ == 1) break;
+    if (e.max_m >= 0.9f * previous_error || m * 2 > kMaxRateMultiplier || std::uint64_t{n_} * 2 > kMaxSamples) {
+      // No better at twice the rate (a floor of float precision): back to the lower rate.
+      if (m > 1 && e.max_m >= 0.9f * previous_error) {
+        resample(m / 2);
+        classify();
+        set_ranges();
+      }
+      break;
+    }
+    previous_error = e.max_m;
+  }
+  for (std::uint32_t seg = 0; seg < segments_; ++seg) choose_rates(seg);
+
+  // The finished blob, read back and measured; where it misses (segments interact at their
+  // boundaries), one more bit for the worst joint's chain there, until it does not.
+  for (int attempt = 0;; ++attempt) {
+    auto clip = CompressedClip::from_bytes(write_blob(encoded()), skeleton_.joint_count());
+    if (!clip) return Error{where + "internal error: " + clip.error().message};
+    const ClipError e = measure_clip_error(skeleton_, rest_, clip_, compressed_pose_sampler(*clip, rest_),
+                                           settings_.virtual_vertex_distance, error_times_);
+    if (e.max_m <= settings_.tolerance) {
+      if (report != nullptr) {
+        report->raw_bytes = raw_key_bytes(clip_);
+        report->compressed_bytes = clip->bytes().size();
+        report->samples_per_second = samples_per_second_;
+        report->error = e;
+        report->default_tracks = defaults_;
+      }
+      return clip;
+    }
+    std::uint32_t k;
+    float alpha;
+    locate(std::clamp(e.worst_time_s, 0.0f, clip_.duration_s()), k, alpha);
+    bool raised = false;
+    for (const std::uint32_t seg : {k / per_segment_, std::min(k + 1, n_ - 1) / per_segment_}) {
+      for (JointIndex j = e.worst_joint; j != kNoJoint; j = skeleton_.parents()[static_cast<std::size_t>(j)]) {
+        for (std::size_t t = 0; t < animated_.size(); ++t) {
+          if (animated_[t].joint == j && rate(seg, t) < kMaxCompressedBitRate) {
+            set_rate(seg, t, rate(seg, t) + 1);
+            raised = true;
+          }
+        }
+      }
+    }
+    if (!raised || attempt > 1000) {
+      return Error{where + "cannot meet the tolerance " + std::to_string(settings_.tolerance) + ": error " +
+                   std::to_string(e.max_m) + " at joint " + std::to_string(e.worst_joint) + ", " +
+                   std::to_string(e.worst_time_s) + " s"};
+    }
+  }
+}
+
+}  // namespace
+
+Result<CompressedClip> compress_clip(const Skeleton& skeleton, const Clip& clip, const CompressionSettings& settings,
+                                     CompressionReport* report) {
+  return Compressor(skeleton, clip, settings).run(report);
+}
+
+}  // namespace sinew

@@ -1,0 +1,381 @@
+// The CompressedClip blob: writing it (for the compressor) and reading it back with every size,
+// offset, count, index, bit rate and range checked (compressed_clip_layout.hpp has the layout).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "compressed_clip_layout.hpp"
+
+namespace sinew {
+namespace {
+
+using namespace compressed;
+
+class Writer {
+ public:
+  void u8(std::uint8_t v) { bytes_.push_back(std::byte{v}); }
+  void u16(std::uint16_t v) {
+    u8(static_cast<std::uint8_t>(v & 0xFF));
+    u8(static_cast<std::uint8_t>(v >> 8));
+  }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>((v >> (8 * i)) & 0xFF));
+  }
+  void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
+  void pad4() {
+    while (bytes_.size() % 4 != 0) u8(0);
+  }
+  void put_u32(std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes_[at + static_cast<std::size_t>(i)] = std::byte{static_cast<std::uint8_t>((v >> (8 * i)) & 0xFF)};
+  }
+  std::size_t size() const { return bytes_.size(); }
+  std::vector<std::byte>& bytes() { return bytes_; }
+
+ private:
+  std::vector<std::byte> bytes_;
+};
+
+std::uint8_t target_code(TrackTarget t) {
+  switch (t) {
+    case TrackTarget::kTranslation: return 0;
+    case TrackTarget::kRotation: return 1;
+    case TrackTarget::kScale: return 2;
+  }
+  return 0;
+}
+
+std::uint32_t out_offset(const CompressedClip::TrackId& id) {
+  const std::size_t base = static_cast<std::size_t>(id.joint) * sizeof(Transform);
+  switch (id.target) {
+    case TrackTarget::kTranslation: return static_cast<std::uint32_t>(base + offsetof(Transform, translation));
+    case TrackTarget::kRotation: return static_cast<std::uint32_t>(base + offsetof(Transform, rotation));
+    case TrackTarget::kScale: return static_cast<std::uint32_t>(base + offsetof(Transform, scale));
+  }
+  return 0;
+}
+
+Error fail(const std::string& what) { return Error{"compressed clip: " + what}; }
+
+std::size_t values_per_key(Interpolation i) { return i == Interpolation::kCubicSpline ? 3 : 1; }
+
+}  // namespace
+
+namespace compressed {
+
+std::vector<std::byte> write_blob(const EncodedClip& c) {
+  Writer w;
+  const std::size_t animated = c.animated_tracks.size();
+  const std::uint32_t segments = (c.sample_count + c.samples_per_segment - 1) / c.samples_per_segment;
+  w.u8('S'), w.u8('N'), w.u8('C'), w.u8('C');
+  w.u32(kVersion);
+  w.u32(0);  // total bytes, patched below
+  w.u32(c.joint_count);
+  w.f32(c.duration_s);
+  w.u32(c.sample_count);
+  w.u32(c.samples_per_segment);
+  w.u32(segments);
+  w.u32(static_cast<std::uint32_t>(c.constant_tracks.size()));
+  w.u32(c.rotation_count);
+  w.u32(static_cast<std::uint32_t>(animated - c.rotation_count));
+  w.u32(0);  // weights bytes, patched below
+  w.f32(c.tolerance);
+  w.f32(c.virtual_vertex_distance);
+  w.u32(static_cast<std::uint32_t>(c.name.size()));
+  w.f32(c.samples_per_second);
+  for (char ch : c.name) w.u8(static_cast<std::uint8_t>(ch));
+  w.pad4();
+  for (float t : c.sample_times) w.f32(t);
+  const auto track = [&](const CompressedClip::TrackId& id) {
+    w.u16(static_cast<std::uint16_t>(id.joint));
+    w.u8(target_code(id.target));
+    w.u8(0);
+  };
+  for (const auto& id : c.constant_tracks) track(id);
+  for (const auto& id : c.animated_tracks) track(id);
+  for (const glm::vec4& v : c.constant_values) w.f32(v.x), w.f32(v.y), w.f32(v.z), w.f32(v.w);
+  for (float f : c.clip_ranges) w.f32(f);
+  for (std::size_t i = 0; i < c.segment_heads.size(); i += kHeadFields) {
+    for (std::size_t f = 0; f < kHeadFields; ++f) w.u8(c.segment_heads[i + f]);
+  }
+  // Sample bits, LSB first.
+  std::vector<std::uint8_t> bits;
+  std::uint64_t bit = 0;
+  auto put = [&](std::uint32_t value, std::uint32_t rate) {
+    for (std::uint32_t b = 0; b < rate; ++b, ++bit) {
+      if (bit / 8 >= bits.size()) bits.push_back(0);
+      if ((value >> b) & 1u) bits[bit / 8] = static_cast<std::uint8_t>(bits[bit / 8] | (1u << (bit % 8)));
+    }
+  };
+  for (std::uint32_t s = 0; s < c.sample_count; ++s) {
+    const std::size_t seg = s / c.samples_per_segment;
+    for (std::size_t t = 0; t < animated; ++t) {
+      const std::uint32_t rate = c.segment_heads[(seg * animated + t) * kHeadFields];
+      for (std::size_t comp = 0; comp < 3; ++comp) put(c.codes[(s * animated + t) * 3 + comp], rate);
+    }
+  }
+  for (std::uint8_t b : bits) w.u8(b);
+  w.pad4();
+  const std::size_t weights_begin = w.size();
+  if (c.weights != nullptr) {
+    const Clip& clip = *c.weights;
+    for (const WeightsTrack& t : clip.weights_tracks()) {
+      w.u32(t.mesh);
+      w.u32(t.weight_count);
+      w.u32(static_cast<std::uint32_t>(t.interpolation));
+      w.u32(t.key_count);
+      for (std::uint32_t k = 0; k < t.key_count; ++k) w.f32(clip.times()[t.times_offset + k]);
+      const std::size_t values = std::size_t{t.key_count} * t.weight_count * values_per_key(t.interpolation);
+      for (std::size_t v = 0; v < values; ++v) w.f32(clip.weight_values()[t.values_offset + v]);
+    }
+  }
+  w.put_u32(kHeaderWeightsBytes, static_cast<std::uint32_t>(w.size() - weights_begin));
+  for (std::size_t i = 0; i < kPaddingBytes; ++i) w.u8(0);
+  w.put_u32(kHeaderTotalBytes, static_cast<std::uint32_t>(w.size()));
+  return std::move(w.bytes());
+}
+
+}  // namespace compressed
+
+std::size_t raw_key_bytes(const Clip& clip) {
+  std::size_t bytes = 0;
+  for (const JointTrack& t : clip.joint_tracks()) {
+    const std::size_t floats = t.target == TrackTarget::kRotation ? 4 : 3;
+    bytes += std::size_t{t.key_count} * (4 + 4 * floats * values_per_key(t.interpolation));
+  }
+  for (const WeightsTrack& t : clip.weights_tracks()) {
+    bytes += std::size_t{t.key_count} * (4 + 4 * std::size_t{t.weight_count} * values_per_key(t.interpolation));
+  }
+  return bytes;
+}
+
+std::uint32_t CompressedClip::bit_rate(std::size_t segment, std::size_t track) const {
+  return std::to_integer<std::uint32_t>(
+      blob_[segment_headers_offset_ + (segment * animated_track_count() + track) * kSegmentHeadBytes]);
+}
+
+Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blob, std::size_t joint_count) {
+  const std::size_t size = blob.size();
+  if (size < kHeaderBytes + kPaddingBytes) {
+    return fail("blob of " + std::to_string(size) + " bytes is shorter than the " +
+                std::to_string(kHeaderBytes + kPaddingBytes) + "-byte header and padding");
+  }
+  const std::byte* p = blob.data();
+  if (std::memcmp(p, kMagic, 4) != 0) return fail("bad magic (expected 'SNCC')");
+  const auto u32 = [&](std::size_t at) { return load_u32(p + at); };
+  if (u32(kHeaderVersion) != kVersion) {
+    return fail("version " + std::to_string(u32(kHeaderVersion)) + " is not supported (expected " +
+                std::to_string(kVersion) + ")");
+  }
+  if (u32(kHeaderTotalBytes) != size) {
+    return fail("header total_bytes " + std::to_string(u32(kHeaderTotalBytes)) + " but the blob has " +
+                std::to_string(size) + " bytes");
+  }
+  CompressedClip c;
+  c.joint_count_ = u32(kHeaderJointCount);
+  if (c.joint_count_ != joint_count) {
+    return fail("made for a " + std::to_string(c.joint_count_) + "-joint skeleton, not this " +
+                std::to_string(joint_count) + "-joint one");
+  }
+  c.duration_s_ = load_f32(p + kHeaderDuration);
+  if (!std::isfinite(c.duration_s_) || c.duration_s_ < 0.0f) return fail("duration is not a finite number >= 0");
+  c.sample_count_ = u32(kHeaderSampleCount);
+  c.samples_per_segment_ = u32(kHeaderSamplesPerSegment);
+  c.segment_count_ = u32(kHeaderSegmentCount);
+  if (c.sample_count_ == 0) return fail("sample_count is 0");
+  if (c.sample_count_ > 1 && !(c.duration_s_ > 0.0f)) return fail("several samples over a zero duration");
+  if (c.samples_per_segment_ == 0 || c.samples_per_segment_ > 65536) {
+    return fail("samples_per_segment " + std::to_string(c.samples_per_segment_) + " is not in 1..65536");
+  }
+  const std::uint64_t expect_segments = (std::uint64_t{c.sample_count_} + c.samples_per_segment_ - 1) / c.samples_per_segment_;
+  if (c.segment_count_ != expect_segments) {
+    return fail("segment_count " + std::to_string(c.segment_count_) + " but " + std::to_string(c.sample_count_) +
+                " samples of " + std::to_string(c.samples_per_segment_) + " per segment make " +
+                std::to_string(expect_segments));
+  }
+  c.constant_count_ = u32(kHeaderConstantCount);
+  c.rotation_count_ = u32(kHeaderRotationCount);
+  c.vec3_count_ = u32(kHeaderVec3Count);
+  const std::uint64_t max_tracks = 3 * std::uint64_t{joint_count};
+  if (std::uint64_t{c.constant_count_} + c.rotation_count_ + c.vec3_count_ > max_tracks) {
+    return fail("more tracks (" + std::to_string(std::uint64_t{c.constant_count_} + c.rotation_count_ + c.vec3_count_) +
+                ") than the skeleton's " + std::to_string(max_tracks) + " joint properties");
+  }
+  c.tolerance_ = load_f32(p + kHeaderTolerance);
+  c.virtual_vertex_distance_ = load_f32(p + kHeaderDistance);
+  if (!std::isfinite(c.tolerance_) || !std::isfinite(c.virtual_vertex_distance_)) {
+    return fail("tolerance or virtual vertex distance is not finite");
+  }
+  c.samples_per_second_ = load_f32(p + kHeaderSampleRate);
+  if (!std::isfinite(c.samples_per_second_) || c.samples_per_second_ < 0.0f || (c.sample_count_ == 1 && c.samples_per_second_ != 0.0f)) {
+    return fail("sample rate " + std::to_string(c.samples_per_second_) + " is not a finite number >= 0 (0 with one sample)");
+  }
+  const bool has_times = c.sample_count_ > 1 && c.samples_per_second_ == 0.0f;
+  // The samples span the duration: the last interval reaches it, the one before does not.
+  if (c.sample_count_ > 1 && !has_times && (static_cast<double>(c.sample_count_ - 1) < static_cast<double>(c.duration_s_) * static_cast<double>(c.samples_per_second_) - 0.01 ||
+                              static_cast<double>(c.sample_count_ - 2) > static_cast<double>(c.duration_s_) * static_cast<double>(c.samples_per_second_) + 0.01)) {
+    return fail(std::to_string(c.sample_count_) + " samples at " + std::to_string(c.samples_per_second_) +
+                " per second do not span the duration " + std::to_string(c.duration_s_) + " s");
+  }
+  const std::uint64_t name_bytes = u32(kHeaderNameBytes);
+  const std::uint64_t weights_bytes = u32(kHeaderWeightsBytes);
+  const std::uint64_t tracks = std::uint64_t{c.constant_count_} + c.rotation_count_ + c.vec3_count_;
+  const std::uint64_t animated = std::uint64_t{c.rotation_count_} + c.vec3_count_;
+
+  // Section offsets in 64 bits (no overflow from any 32-bit field); each is checked against the
+  // blob's size before it is read.
+  const std::uint64_t name_at = kHeaderBytes;
+  const std::uint64_t times_at = name_at + align4(name_bytes);
+  const std::uint64_t tracks_at = times_at + (has_times ? std::uint64_t{c.sample_count_} * 4 : 0);
+  const std::uint64_t constants_at = tracks_at + align4(tracks * kTrackBytes);
+  const std::uint64_t ranges_at = constants_at + std::uint64_t{c.constant_count_} * kConstantBytes;
+  const std::uint64_t heads_at = ranges_at + animated * kRangeBytes;
+  const std::uint64_t bits_at = heads_at + std::uint64_t{c.segment_count_} * animated * kSegmentHeadBytes;
+  if (bits_at > size) {
+    return fail("track tables need " + std::to_string(bits_at) + " bytes but the blob has " + std::to_string(size));
+  }
+  c.name_.assign(reinterpret_cast<const char*>(p + name_at), name_bytes);
+  if (has_times) {
+    c.sample_times_.resize(c.sample_count_);
+    for (std::uint32_t i = 0; i < c.sample_count_; ++i) {
+      const float t = load_f32(p + times_at + 4 * std::uint64_t{i});
+      if (!std::isfinite(t) || (i == 0 ? t != 0.0f : !(t > c.sample_times_[i - 1]))) {
+        return fail("sample time " + std::to_string(i) + " is not " + (i == 0 ? "0" : "after the one before"));
+      }
+      c.sample_times_[i] = t;
+    }
+    if (c.sample_times_.back() < c.duration_s_ || c.sample_times_[c.sample_count_ - 2] >= c.duration_s_) {
+      return fail("sample times do not end at the duration " + std::to_string(c.duration_s_) + " s");
+    }
+  }
+
+  // Tracks: joints in range, targets known, rotations and vec3s in their groups, no property twice.
+  std::vector<std::uint8_t> seen(joint_count * 3, 0);
+  c.tracks_.resize(tracks);
+  c.out_offset_.resize(tracks);
+  for (std::uint64_t i = 0; i < tracks; ++i) {
+    const std::byte* t = p + tracks_at + i * kTrackBytes;
+    const std::int16_t joint = load_i16(t);
+    const unsigned target = std::to_integer<unsigned>(t[2]);
+    const std::string which = "track " + std::to_string(i);
+    if (joint < 0 || static_cast<std::size_t>(joint) >= joint_count) {
+      return fail(which + " targets joint " + std::to_string(joint) + " of a " + std::to_string(joint_count) + "-joint skeleton");
+    }
+    if (target > 2) return fail(which + " has an unknown target " + std::to_string(target));
+    const TrackTarget tt = target == 0 ? TrackTarget::kTranslation : target == 1 ? TrackTarget::kRotation : TrackTarget::kScale;
+    const bool is_rotation_group = i >= c.constant_count_ && i < c.constant_count_ + c.rotation_count_;
+    if (std::to_integer<unsigned>(t[3]) != 0) return fail(which + " has a non-zero pad byte");
+    const bool is_vec3_group = i >= c.constant_count_ + c.rotation_count_;
+    if ((is_rotation_group && tt != TrackTarget::kRotation) || (is_vec3_group && tt == TrackTarget::kRotation)) {
+      return fail(which + " is in the wrong group for its target");
+    }
+    std::uint8_t& s = seen[static_cast<std::size_t>(joint) * 3 + target];
+    if (s != 0) return fail(which + ": joint " + std::to_string(joint) + " has this property twice");
+    s = 1;
+    c.tracks_[i] = {joint, tt};
+    c.out_offset_[i] = out_offset(c.tracks_[i]);
+  }
+  c.constant_values_.resize(c.constant_count_);
+  for (std::size_t i = 0; i < c.constant_count_; ++i) {
+    const std::byte* v = p + constants_at + i * kConstantBytes;
+    glm::vec4 value(load_f32(v), load_f32(v + 4), load_f32(v + 8), load_f32(v + 12));
+    if (!std::isfinite(value.x) || !std::isfinite(value.y) || !std::isfinite(value.z) || !std::isfinite(value.w)) {
+      return fail("constant track " + std::to_string(i) + " has a non-finite value");
+    }
+    if (c.tracks_[i].target == TrackTarget::kRotation) {
+      const float len = std::sqrt(value.x * value.x + value.y * value.y + value.z * value.z + value.w * value.w);
+      if (std::abs(len - 1.0f) > 1e-3f) return fail("constant track " + std::to_string(i) + " is not a unit quaternion");
+    } else if (value.w != 0.0f) {
+      return fail("constant track " + std::to_string(i) + " has a non-zero fourth component");
+    }
+    c.constant_values_[i] = value;
+  }
+  c.clip_ranges_.resize(animated * 8);
+  for (std::size_t i = 0; i < animated * 8; ++i) {
+    const float f = load_f32(p + ranges_at + i * 4);
+    if (!std::isfinite(f) || (i % 8 >= 4 && f < 0.0f) || std::abs(f) > 1e30f) {
+      return fail("clip range " + std::to_string(i / 8) + " has a bad " + (i % 8 >= 4 ? "extent" : "minimum"));
+    }
+    c.clip_ranges_[i] = f;
+  }
+  // Segments: bit rates and ranges, and where each segment's samples start.
+  c.segment_headers_offset_ = static_cast<std::size_t>(heads_at);
+  c.segment_data_bit_.resize(c.segment_count_);
+  c.sample_bits_.resize(c.segment_count_);
+  std::uint64_t bit = 0;
+  for (std::uint32_t s = 0; s < c.segment_count_; ++s) {
+    std::uint64_t sample_bits = 0;
+    for (std::uint64_t t = 0; t < animated; ++t) {
+      const std::byte* h = p + heads_at + (s * animated + t) * kSegmentHeadBytes;
+      const unsigned rate = std::to_integer<unsigned>(h[0]);
+      const std::string which = "segment " + std::to_string(s) + " track " + std::to_string(t);
+      if (rate > kMaxCompressedBitRate) {
+        return fail(which + " has bit rate " + std::to_string(rate) + " (at most " + std::to_string(kMaxCompressedBitRate) + ")");
+      }
+      for (int comp = 0; comp < 3; ++comp) {
+        if (std::to_integer<unsigned>(h[1 + comp]) + std::to_integer<unsigned>(h[4 + comp]) > 255) {
+          return fail(which + " has a range past 255");
+        }
+      }
+      const unsigned dropped = std::to_integer<unsigned>(h[7]);
+      if (t < c.rotation_count_ ? dropped > 3 : dropped != 0) {
+        return fail(which + " has a bad dropped component " + std::to_string(dropped));
+      }
+      sample_bits += 3 * std::uint64_t{rate};
+    }
+    const std::uint64_t samples = std::min<std::uint64_t>(c.samples_per_segment_, c.sample_count_ - std::uint64_t{s} * c.samples_per_segment_);
+    c.segment_data_bit_[s] = bits_at * 8 + bit;
+    c.sample_bits_[s] = static_cast<std::uint32_t>(sample_bits);
+    bit += samples * sample_bits;
+  }
+  const std::uint64_t weights_at = bits_at + align4((bit + 7) / 8);
+  if (weights_at + weights_bytes + kPaddingBytes != size) {
+    return fail("sections end at byte " + std::to_string(weights_at + weights_bytes + kPaddingBytes) +
+                " but the blob has " + std::to_string(size));
+  }
+  // Morph weights, uncompressed: bounded reads, then ClipBuilder checks times and values.
+  ClipBuilder weights(c.name_);
+  std::uint64_t at = weights_at;
+  const std::uint64_t end = weights_at + weights_bytes;
+  std::vector<float> times, values;
+  for (int track = 0; at < end; ++track) {
+    const std::string which = "weights track " + std::to_string(track);
+    if (end - at < 16) return fail(which + " header runs past the weights section");
+    const std::uint32_t mesh = u32(at), count = u32(at + 4), interp = u32(at + 8), keys = u32(at + 12);
+    at += 16;
+    if (interp > 2) return fail(which + " has interpolation " + std::to_string(interp));
+    const auto interpolation = static_cast<Interpolation>(interp);
+    const std::uint64_t floats = std::uint64_t{keys} + std::uint64_t{keys} * count * values_per_key(interpolation);
+    if (floats > (end - at) / 4) return fail(which + " has more keys than the weights section holds");
+    times.resize(keys);
+    values.resize(floats - keys);
+    for (std::uint32_t k = 0; k < keys; ++k) times[k] = load_f32(p + at + 4 * k);
+    at += 4 * std::uint64_t{keys};
+    for (std::size_t v = 0; v < values.size(); ++v) values[v] = load_f32(p + at + 4 * v);
+    at += 4 * values.size();
+    weights.add_weights(mesh, count, interpolation, times, values);
+  }
+  auto built = std::move(weights).build(joint_count);
+  if (!built) return fail(built.error().message);
+  if (built->duration_s() > c.duration_s_) return fail("weights keys run past the clip's duration");
+  c.weights_ = std::move(built.value());
+  for (std::size_t i = 0; i < kPaddingBytes; ++i) {
+    if (blob[size - kPaddingBytes + i] != std::byte{0}) return fail("end padding is not zero");
+  }
+  c.blob_.assign(blob.begin(), blob.end());
+  return c;
+}
+
+CompressedCursors CompressedCursors::bind(const CompressedClip& clip, std::span<glm::vec4> storage) {
+  CompressedCursors c;
+  c.clip = &clip;
+  c.decoded = storage.first(storage_size(clip));
+  c.low_sample = ~0u;
+  return c;
+}
+
+void CompressedSamplingCache::reset(const CompressedClip& clip) {
+  storage_.assign(CompressedCursors::storage_size(clip), glm::vec4(0.0f));
+  cursors_ = CompressedCursors::bind(clip, storage_);
+}
+
+}  // namespace sinew

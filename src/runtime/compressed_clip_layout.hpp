@@ -1,0 +1,213 @@
+// The byte layout of a CompressedClip blob and the arithmetic its encoder and decoder share, so
+// that the compressor measures exactly what the sampler will produce. Internal to the runtime.
+//
+// All integers and floats little-endian; every section starts at a multiple of 4 bytes.
+//   header (64 bytes)                  see the kHeader* offsets below
+//   name                               name_bytes of UTF-8, padded to 4
+//   sample times  N x 4 when the sample rate is 0 and N > 1: float32 seconds, the first 0,
+//                                      increasing, the last at or past the duration
+//   tracks        (C + R + V) x 4      i16 joint, u8 target (0 T, 1 R, 2 S), u8 0
+//   constants     C x 16               x, y, z, w float32 (w 0 for translation and scale)
+//   clip ranges   (R + V) x 32         min x, y, z, w then extent x, y, z, w, float32 (w 0 for vec3s)
+//   segment heads S x (R + V) x 8      u8 bit rate, u8 range min a, b, c, u8 range extent a, b, c,
+//                                      u8 dropped component (rotations: 0 x, 1 y, 2 z, 3 w; else 0)
+//   sample bits   ceil(bits / 8), padded to 4
+//   weights       weights_bytes        per track: u32 mesh, u32 weight count, u32 interpolation,
+//                                      u32 key count, key times float32, values float32
+//   padding       8 zero bytes         the bit reader loads 8 bytes at a time
+// C constant tracks, R animated rotations, V animated translations and scales, S segments.
+// Sample i is at i / sample_rate seconds (header offset 60, float32; the last may lie past the
+// duration), or, with a sample rate of 0, at the time the sample-times table gives (clips whose
+// keys lie on no uniform grid: FBX curves, mixed rates). Segment s holds samples [s * P, min((s + 1) * P, N)) of P samples per segment; its samples
+// follow each other, each `3 * (sum of the segment's bit rates)` bits: per animated track in
+// track order, three components, each `rate` bits, least significant bit first. Rotations store
+// three of the four quaternion components a, b, c in x, y, z, w order, without the segment's
+// dropped one, which is >= 0 (the sign of the quaternion chosen so) and is sqrt(1 - a^2 - b^2 -
+// c^2). The compressor drops, per segment, the component farthest from 0 in it: rebuilding one
+// near 0 from the others loses precision (a joint rotated near 180 degrees has w near 0). Each
+// stored component's segment range is relative to that component's clip range.
+// A component's value: clip_min + clip_extent * (range_min + range_extent * q / (2^rate - 1)) / 255
+// with q the stored integer (0 when rate is 0).
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "simd4.hpp"
+#include "sinew/runtime/compressed_clip.hpp"
+
+namespace sinew::compressed {
+
+inline constexpr char kMagic[4] = {'S', 'N', 'C', 'C'};
+inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::size_t kHeaderBytes = 64;
+// Header fields (byte offsets).
+inline constexpr std::size_t kHeaderVersion = 4, kHeaderTotalBytes = 8, kHeaderJointCount = 12,
+                             kHeaderDuration = 16, kHeaderSampleCount = 20, kHeaderSamplesPerSegment = 24,
+                             kHeaderSegmentCount = 28, kHeaderConstantCount = 32, kHeaderRotationCount = 36,
+                             kHeaderVec3Count = 40, kHeaderWeightsBytes = 44, kHeaderTolerance = 48,
+                             kHeaderDistance = 52, kHeaderNameBytes = 56, kHeaderSampleRate = 60;
+inline constexpr std::size_t kTrackBytes = 4, kConstantBytes = 16, kRangeBytes = 32, kSegmentHeadBytes = 8;
+inline constexpr std::size_t kPaddingBytes = 8;
+
+inline constexpr std::size_t align4(std::size_t n) { return (n + 3) & ~std::size_t{3}; }
+
+inline std::uint32_t load_u32(const std::byte* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  if constexpr (std::endian::native == std::endian::big) v = __builtin_bswap32(v);
+  return v;
+}
+inline float load_f32(const std::byte* p) { return std::bit_cast<float>(load_u32(p)); }
+inline std::int16_t load_i16(const std::byte* p) {
+  return static_cast<std::int16_t>(static_cast<std::uint16_t>(std::to_integer<unsigned>(p[0]) |
+                                                              (std::to_integer<unsigned>(p[1]) << 8)));
+}
+inline std::uint64_t load_u64(const std::byte* p) {
+  std::uint64_t v;
+  std::memcpy(&v, p, 8);
+  if constexpr (std::endian::native == std::endian::big) v = __builtin_bswap64(v);
+  return v;
+}
+
+// `rate` bits (<= 24) at bit `bit` of `data` (which has 8 readable bytes past bit / 8).
+inline std::uint32_t read_bits(const std::byte* data, std::uint64_t bit, std::uint32_t rate) {
+  const std::uint64_t word = load_u64(data + (bit >> 3));
+  return static_cast<std::uint32_t>(word >> (bit & 7)) & ((1u << rate) - 1u);
+}
+
+// 1 / (2^rate - 1), 0 for rate 0.
+inline float inverse_max_code(std::uint32_t rate) {
+  return rate == 0 ? 0.0f : 1.0f / static_cast<float>((1u << rate) - 1u);
+}
+
+// The components a rotation track stores, by dropped component.
+inline constexpr int kKeptComponents[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+
+// Which of the four clip-range components the stored component `c` of a track is.
+inline unsigned range_component(bool rotation, unsigned dropped, unsigned c) {
+  return rotation ? static_cast<unsigned>(kKeptComponents[dropped][c]) : c;
+}
+
+// value = offset + scale * q for one component of one track in one segment.
+struct ComponentCode {
+  float offset;
+  float scale;
+};
+inline ComponentCode component_code(float clip_min, float clip_extent, unsigned range_min,
+                                    unsigned range_extent, std::uint32_t rate) {
+  constexpr float kInv255 = 1.0f / 255.0f;
+  return {clip_min + clip_extent * (static_cast<float>(range_min) * kInv255),
+          clip_extent * (static_cast<float>(range_extent) * kInv255) * inverse_max_code(rate)};
+}
+
+// The w >= 0 of a unit quaternion from x, y, z.
+inline float rotation_w(float x, float y, float z) {
+  return std::sqrt(std::max(0.0f, 1.0f - (x * x + y * y + z * z)));
+}
+
+
+// The quaternion (x, y, z, w) from the three stored components `v` of a track dropping `dropped`.
+inline void rebuild_rotation(const float v[3], unsigned dropped, float q[4]) {
+  const int* kept = kKeptComponents[dropped];
+  q[kept[0]] = v[0];
+  q[kept[1]] = v[1];
+  q[kept[2]] = v[2];
+  q[dropped] = rotation_w(v[0], v[1], v[2]);
+}
+
+// Sample interval of `time_s` (already clamped to [0, duration]): samples k and k + 1 (k + 1
+// clamped to the last), alpha in [0, 1] between them.
+inline void locate_sample(float time_s, float samples_per_second, std::uint32_t sample_count,
+                          std::uint32_t& k, float& alpha) {
+  if (sample_count < 2) {
+    k = 0;
+    alpha = 0.0f;
+    return;
+  }
+  // In double: a float u = t * rate keeps only 2^-13 of an interval past 2^11 samples (17 s at
+  // 120 Hz), which mocap roots moving at 17 units per second turn into 3e-5 units of error.
+  const double u = static_cast<double>(time_s) * static_cast<double>(samples_per_second);
+  const std::uint32_t last_interval = sample_count - 2;
+  const double fk = std::floor(u);
+  k = fk >= static_cast<double>(last_interval) ? last_interval : static_cast<std::uint32_t>(fk);
+  alpha = static_cast<float>(std::clamp(u - static_cast<double>(k), 0.0, 1.0));
+}
+
+// The same with a table of sample times (increasing, the first 0), starting the search at
+// interval `hint` (forward playback: that one or the next).
+inline void locate_sample(float time_s, const float* times, std::uint32_t sample_count, std::uint32_t hint,
+                          std::uint32_t& k, float& alpha) {
+  if (sample_count < 2) {
+    k = 0;
+    alpha = 0.0f;
+    return;
+  }
+  const std::uint32_t last_interval = sample_count - 2;
+  if (hint <= last_interval && times[hint] <= time_s && time_s < times[hint + 1]) {
+    k = hint;
+  } else if (hint + 1 <= last_interval && times[hint + 1] <= time_s && time_s < times[hint + 2]) {
+    k = hint + 1;
+  } else {
+    const auto after = static_cast<std::uint32_t>(std::upper_bound(times, times + sample_count, time_s) - times);
+    k = after == 0 ? 0 : std::min(after - 1, last_interval);
+  }
+  alpha = std::clamp((time_s - times[k]) / (times[k + 1] - times[k]), 0.0f, 1.0f);
+}
+
+// Normalised lerp of two quaternions (b already on a's hemisphere) and lerp of two vec3s, as
+// the sampler evaluates them.
+inline simd::f4 nlerp(simd::f4 a, simd::f4 b, float alpha) {
+  const simd::f4 r = a + (b - a) * alpha;
+  return r * (1.0f / std::sqrt(simd::dot(r, r)));
+}
+inline simd::f4 lerp(simd::f4 a, simd::f4 b, float alpha) { return a + (b - a) * alpha; }
+
+// b, or -b when it is on the other hemisphere from a.
+inline simd::f4 align_to(simd::f4 b, simd::f4 a) { return simd::dot(a, b) < 0.0f ? -b : b; }
+
+// Everything a blob holds, before it is written (the compressor's output).
+struct EncodedClip {
+  std::string name;
+  float duration_s = 0.0f;
+  std::uint32_t joint_count = 0, sample_count = 0, samples_per_segment = 1;
+  float samples_per_second = 0.0f;
+  std::vector<float> sample_times;  // when samples_per_second is 0 and sample_count > 1
+  float tolerance = 0.0f, virtual_vertex_distance = 0.0f;
+  std::vector<CompressedClip::TrackId> constant_tracks;
+  std::vector<glm::vec4> constant_values;
+  std::vector<CompressedClip::TrackId> animated_tracks;  // rotations first
+  std::uint32_t rotation_count = 0;
+  std::vector<float> clip_ranges;             // 8 per animated track
+  std::vector<std::uint8_t> segment_heads;    // per segment per animated track: the 8 bytes of its head
+  std::vector<std::uint32_t> codes;           // [sample][animated track][component]
+  const Clip* weights = nullptr;              // its WeightsTracks are stored as they are
+};
+inline constexpr std::size_t kHeadFields = 8;  // rate, min x3, extent x3, dropped in EncodedClip::segment_heads
+
+std::vector<std::byte> write_blob(const EncodedClip& clip);
+
+}  // namespace sinew::compressed
+
+namespace sinew {
+
+// The sampler's and decompressor's view of a CompressedClip's private tables.
+struct CompressedClipAccess {
+  static const std::byte* blob(const CompressedClip& c) { return c.blob_.data(); }
+  static float samples_per_second(const CompressedClip& c) { return c.samples_per_second_; }
+  static const float* sample_times(const CompressedClip& c) { return c.sample_times_.data(); }
+  static const std::uint32_t* out_offsets(const CompressedClip& c) { return c.out_offset_.data(); }
+  static const glm::vec4* constant_values(const CompressedClip& c) { return c.constant_values_.data(); }
+  static const float* clip_ranges(const CompressedClip& c) { return c.clip_ranges_.data(); }
+  static const std::uint64_t* segment_data_bits(const CompressedClip& c) { return c.segment_data_bit_.data(); }
+  static const std::uint32_t* sample_bits(const CompressedClip& c) { return c.sample_bits_.data(); }
+  static std::size_t segment_headers_offset(const CompressedClip& c) { return c.segment_headers_offset_; }
+};
+
+}  // namespace sinew

@@ -1,0 +1,185 @@
+// Sampling a CompressedClip from its bytes: the two samples around the time are decoded into the
+// caller's cursors (one per interval crossed in forward playback), then every animated track is
+// interpolated from them. No allocation.
+#include <cassert>
+#include <cstring>
+#include <memory>
+
+#include "compressed_clip_layout.hpp"
+
+namespace sinew {
+namespace {
+
+using namespace compressed;
+using A = CompressedClipAccess;
+
+// Decodes sample `s` of every animated track into `slot` (x, y, z, w per track); rotations
+// are put on the hemisphere of `align` (the other decoded sample) when it is not null.
+void decode_sample(const CompressedClip& clip, std::uint32_t s, glm::vec4* slot, const glm::vec4* align) {
+  const std::byte* blob = A::blob(clip);
+  const std::uint32_t per_segment = clip.samples_per_segment();
+  const std::uint32_t seg = s / per_segment;
+  const std::size_t animated = clip.animated_track_count();
+  const std::size_t rotations = clip.rotation_track_count();
+  const std::byte* head = blob + A::segment_headers_offset(clip) + std::size_t{seg} * animated * kSegmentHeadBytes;
+  const float* ranges = A::clip_ranges(clip);
+  std::uint64_t bit = A::segment_data_bits(clip)[seg] + std::uint64_t{s - seg * per_segment} * A::sample_bits(clip)[seg];
+  for (std::size_t t = 0; t < animated; ++t, head += kSegmentHeadBytes, ranges += 8) {
+    const std::uint32_t rate = std::to_integer<std::uint32_t>(head[0]);
+    const unsigned dropped = std::to_integer<unsigned>(head[7]);
+    const bool rotation = t < rotations;
+    float v[4];
+    for (unsigned c = 0; c < 3; ++c) {
+      const unsigned rc = range_component(rotation, dropped, c);
+      const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], std::to_integer<unsigned>(head[1 + c]),
+                                                std::to_integer<unsigned>(head[4 + c]), rate);
+      v[c] = code.offset + code.scale * static_cast<float>(read_bits(blob, bit, rate));
+      bit += rate;
+    }
+    if (rotation) {
+      float r[4];
+      rebuild_rotation(v, dropped, r);
+      simd::f4 q = simd::load(r);
+      if (align != nullptr) q = align_to(q, simd::load(&align[t].x));
+      simd::store(&slot[t].x, q);
+    } else {
+      v[3] = 0.0f;
+      std::memcpy(&slot[t].x, v, sizeof v);
+    }
+  }
+}
+
+}  // namespace
+
+void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_local, float time_s,
+                 CompressedCursors& cursors, std::span<Transform> out_local) {
+  assert(rest_local.size() == out_local.size());
+  assert(cursors.clip == &clip && "cursors bound to another clip");
+  if (rest_local.data() != out_local.data()) {
+    std::memcpy(static_cast<void*>(out_local.data()), rest_local.data(), rest_local.size_bytes());
+  }
+  std::byte* out = reinterpret_cast<std::byte*>(out_local.data());
+  const std::uint32_t* offsets = A::out_offsets(clip);
+  const glm::vec4* constants = A::constant_values(clip);
+  const std::size_t constant_count = clip.constant_track_count();
+  const std::span<const CompressedClip::TrackId> ids = clip.tracks();
+  for (std::size_t i = 0; i < constant_count; ++i) {
+    std::memcpy(out + offsets[i], &constants[i].x, ids[i].target == TrackTarget::kRotation ? 16 : 12);
+  }
+  const std::size_t animated = clip.animated_track_count();
+  if (animated == 0) return;
+
+  const float t = time_s > 0.0f ? std::min(time_s, clip.duration_s()) : 0.0f;  // NaN -> 0
+  std::uint32_t k;
+  float alpha;
+  if (clip.samples_per_second() > 0.0f || clip.sample_count() < 2) {
+    locate_sample(t, clip.samples_per_second(), clip.sample_count(), k, alpha);
+  } else {
+    locate_sample(t, A::sample_times(clip), clip.sample_count(), cursors.low_sample, k, alpha);
+  }
+  const std::uint32_t last = clip.sample_count() - 1;
+  glm::vec4* slots[2] = {cursors.decoded.data(), cursors.decoded.data() + animated};
+  glm::vec4* lo = slots[k & 1];
+  glm::vec4* hi = slots[(k + 1) & 1];
+  if (cursors.low_sample != k) {
+    // Forward by one interval: the old high sample is the new low one, already decoded.
+    if (cursors.low_sample == ~0u || cursors.low_sample + 1 != k) decode_sample(clip, k, lo, nullptr);
+    decode_sample(clip, std::min(k + 1, last), hi, lo);
+    cursors.low_sample = k;
+  }
+  const std::size_t rotations = clip.rotation_track_count();
+  offsets += constant_count;
+  for (std::size_t i = 0; i < rotations; ++i) {
+    simd::store(reinterpret_cast<float*>(out + offsets[i]), nlerp(simd::load(&lo[i].x), simd::load(&hi[i].x), alpha));
+  }
+  for (std::size_t i = rotations; i < animated; ++i) {
+    simd::store3(reinterpret_cast<float*>(out + offsets[i]), lerp(simd::load(&lo[i].x), simd::load(&hi[i].x), alpha));
+  }
+}
+
+void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_local, float time_s,
+                 CompressedSamplingCache& cache, std::span<Transform> out_local) {
+  if (cache.clip() != &clip) cache.reset(clip);
+  sample_clip(clip, rest_local, time_s, cache.cursors(), out_local);
+}
+
+LocalPoseSampler compressed_pose_sampler(const CompressedClip& clip, std::span<const Transform> rest_local) {
+  auto cache = std::make_shared<CompressedSamplingCache>(clip);
+  return [&clip, rest_local, cache](float time_s, std::span<Transform> out_local) {
+    sample_clip(clip, rest_local, time_s, *cache, out_local);
+  };
+}
+
+Result<Clip> decompress_clip(const CompressedClip& clip) {
+  const std::size_t animated = clip.animated_track_count();
+  const std::uint32_t n = clip.sample_count();
+  std::vector<float> times(n);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    times[s] = clip.sample_time(s);
+  }
+  std::vector<glm::vec4> decoded(std::size_t{n} * animated);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    decode_sample(clip, s, decoded.data() + std::size_t{s} * animated,
+                  s > 0 ? decoded.data() + std::size_t{s - 1} * animated : nullptr);
+  }
+  // A last sample past the duration becomes a key at the duration with the value sampled there.
+  std::vector<Transform> at_end(clip.joint_count());
+  const bool last_past_end = n > 1 && times[n - 1] > clip.duration_s();
+  if (last_past_end) {
+    times[n - 1] = clip.duration_s();
+    CompressedSamplingCache cache(clip);
+    sample_clip(clip, std::vector<Transform>(clip.joint_count()), clip.duration_s(), cache, at_end);
+  }
+  ClipBuilder builder(clip.name());
+  const std::span<const CompressedClip::TrackId> ids = clip.tracks();
+  const glm::vec4* constants = A::constant_values(clip);
+  const float zero_time = 0.0f;
+  for (std::size_t i = 0; i < clip.constant_track_count(); ++i) {
+    const glm::vec4 v = constants[i];
+    if (ids[i].target == TrackTarget::kRotation) {
+      const glm::quat q(v.w, v.x, v.y, v.z);
+      builder.add_rotation(ids[i].joint, Interpolation::kLinear, {&zero_time, 1}, {&q, 1});
+    } else {
+      const glm::vec3 x(v);
+      if (ids[i].target == TrackTarget::kTranslation) {
+        builder.add_translation(ids[i].joint, Interpolation::kLinear, {&zero_time, 1}, {&x, 1});
+      } else {
+        builder.add_scale(ids[i].joint, Interpolation::kLinear, {&zero_time, 1}, {&x, 1});
+      }
+    }
+  }
+  std::vector<glm::quat> quats(n);
+  std::vector<glm::vec3> vec3s(n);
+  for (std::size_t t = 0; t < animated; ++t) {
+    const CompressedClip::TrackId id = ids[clip.constant_track_count() + t];
+    for (std::uint32_t s = 0; s < n; ++s) {
+      const glm::vec4 v = decoded[std::size_t{s} * animated + t];
+      quats[s] = glm::quat(v.w, v.x, v.y, v.z);
+      vec3s[s] = glm::vec3(v);
+    }
+    if (last_past_end) {
+      const Transform& e = at_end[static_cast<std::size_t>(id.joint)];
+      quats[n - 1] = e.rotation;
+      vec3s[n - 1] = id.target == TrackTarget::kTranslation ? e.translation : e.scale;
+    }
+    if (id.target == TrackTarget::kRotation) {
+      builder.add_rotation(id.joint, Interpolation::kLinear, times, quats);
+    } else if (id.target == TrackTarget::kTranslation) {
+      builder.add_translation(id.joint, Interpolation::kLinear, times, vec3s);
+    } else {
+      builder.add_scale(id.joint, Interpolation::kLinear, times, vec3s);
+    }
+  }
+  const Clip& w = clip.weights();
+  for (const WeightsTrack& track : w.weights_tracks()) {
+    const std::size_t floats = std::size_t{track.key_count} * track.weight_count *
+                               (track.interpolation == Interpolation::kCubicSpline ? 3 : 1);
+    builder.add_weights(track.mesh, track.weight_count, track.interpolation,
+                        w.times().subspan(track.times_offset, track.key_count),
+                        w.weight_values().subspan(track.values_offset, floats));
+  }
+  builder.extend_duration(clip.duration_s());
+  return std::move(builder).build(clip.joint_count());
+}
+
+}  // namespace sinew
