@@ -1,2 +1,396 @@
+// Compressed clips on hand-computed cases: stripped tracks, the quantisation of known values,
+// the blob's validation (every field corrupted), forward against random-access sampling.
 #include <gtest/gtest.h>
-TEST(Placeholder, Nothing) {}
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sinew/runtime/compressed_clip.hpp"
+#include "sinew/runtime/sampler.hpp"
+
+namespace sinew {
+namespace {
+
+Skeleton single_joint() { return std::move(Skeleton::create({kNoJoint}, {"j"}, {Transform{}})).value(); }
+
+// A three-joint chain, each child 0.5 along x, with its rest pose.
+Skeleton chain() {
+  std::vector<Transform> rest(3);
+  rest[1].translation = glm::vec3(0.5f, 0, 0);
+  rest[2].translation = glm::vec3(0.5f, 0, 0);
+  return std::move(Skeleton::create({kNoJoint, 0, 1}, {"a", "b", "c"}, rest)).value();
+}
+
+// Smooth motion on the chain at 30 Hz for 2 s: both rotations animated, the root translated, the
+// last joint's translation constant but off its rest value, the middle joint's scale at rest, and
+// a morph-weights track.
+Clip chain_clip() {
+  ClipBuilder b("wave");
+  std::vector<float> t;
+  std::vector<glm::quat> r0, r1;
+  std::vector<glm::vec3> tr, c, s;
+  for (int k = 0; k <= 60; ++k) {
+    const float time = static_cast<float>(k) / 30.0f;
+    t.push_back(time);
+    r0.push_back(glm::angleAxis(0.8f * std::sin(2.0f * time), glm::normalize(glm::vec3(0, 0.3f, 1))));
+    r1.push_back(glm::angleAxis(1.2f * std::sin(3.0f * time + 0.5f), glm::vec3(0, 1, 0)));
+    tr.push_back(glm::vec3(0.1f * time, 0.05f * std::sin(5.0f * time), 0));
+    c.push_back(glm::vec3(0.5f, 0.25f, 0));
+    s.push_back(glm::vec3(1));
+  }
+  b.add_rotation(0, Interpolation::kLinear, t, r0);
+  b.add_rotation(1, Interpolation::kLinear, t, r1);
+  b.add_translation(0, Interpolation::kLinear, t, tr);
+  b.add_translation(2, Interpolation::kLinear, t, c);
+  b.add_scale(1, Interpolation::kLinear, t, s);
+  const std::vector<float> wt = {0.0f, 1.0f, 2.0f};
+  const std::vector<float> w = {0.0f, 1.0f, 0.5f, 0.25f, 1.0f, 0.0f};
+  b.add_weights(0, 2, Interpolation::kLinear, wt, w);
+  return std::move(b).build(3).value();
+}
+
+float rotation_distance(const glm::quat& a, const glm::quat& b) {
+  return 1.0f - std::abs(a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w);
+}
+
+TEST(CompressedClip, RestPoseTracksAreStrippedAndConstantsKeptExactly) {
+  const Skeleton s = chain();
+  const Clip clip = chain_clip();
+  CompressionReport report;
+  auto c = compress_clip(s, clip, {}, &report);
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(report.default_tracks, 1u);       // joint 1's scale, at rest throughout
+  ASSERT_EQ(c->constant_track_count(), 1u);   // joint 2's translation (0.5, 0.25, 0)
+  EXPECT_EQ(c->tracks()[0].joint, 2);
+  EXPECT_EQ(c->tracks()[0].target, TrackTarget::kTranslation);
+  EXPECT_EQ(c->rotation_track_count(), 2u);
+  EXPECT_EQ(c->vec3_track_count(), 1u);
+  std::vector<Transform> out(3);
+  CompressedSamplingCache cache(*c);
+  sample_clip(*c, s.rest_local(), 0.77f, cache, out);
+  EXPECT_EQ(out[2].translation, glm::vec3(0.5f, 0.25f, 0));
+  EXPECT_EQ(out[1].scale, glm::vec3(1));
+  // Morph weights are carried as they were.
+  std::vector<float> weights(2);
+  sample_weights(c->weights(), 1.5f, weights);
+  EXPECT_FLOAT_EQ(weights[0], 0.75f);   // halfway from 0.5 to 1
+  EXPECT_FLOAT_EQ(weights[1], 0.125f);  // halfway from 0.25 to 0
+}
+
+TEST(CompressedClip, AClipOfRestPoseOnlyStoresNoTrack) {
+  const Skeleton s = chain();
+  ClipBuilder b("still");
+  const std::vector<float> t = {0.0f, 1.0f};
+  const std::vector<glm::quat> q = {glm::quat(1, 0, 0, 0), glm::quat(1, 0, 0, 0)};
+  b.add_rotation(1, Interpolation::kLinear, t, q);
+  const Clip clip = std::move(b).build(3).value();
+  auto c = compress_clip(s, clip);
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->tracks().size(), 0u);
+  std::vector<Transform> out(3);
+  CompressedSamplingCache cache(*c);
+  sample_clip(*c, s.rest_local(), 0.5f, cache, out);
+  EXPECT_EQ(out[1].translation, glm::vec3(0.5f, 0, 0));
+}
+
+// One translation track, x from 0 to 1: its range is [0, 1] and one bit per component maps the
+// two keys exactly onto the range's ends; lerp gives the midpoint exactly.
+TEST(CompressedClip, AKnownRangeMapsExactlyAtItsEnds) {
+  const Skeleton s = single_joint();
+  ClipBuilder b("line");
+  const std::vector<float> t = {0.0f, 1.0f};
+  const std::vector<glm::vec3> v = {glm::vec3(0), glm::vec3(1, 0, 0)};
+  b.add_translation(0, Interpolation::kLinear, t, v);
+  const Clip clip = std::move(b).build(1).value();
+  auto c = compress_clip(s, clip);
+  ASSERT_TRUE(c) << c.error().message;
+  ASSERT_EQ(c->animated_track_count(), 1u);
+  EXPECT_EQ(c->sample_count(), 2u);
+  EXPECT_EQ(c->bit_rate(0, 0), 1u);
+  std::vector<Transform> out(1);
+  CompressedSamplingCache cache(*c);
+  sample_clip(*c, s.rest_local(), 0.0f, cache, out);
+  EXPECT_EQ(out[0].translation, glm::vec3(0));
+  sample_clip(*c, s.rest_local(), 1.0f, cache, out);
+  EXPECT_EQ(out[0].translation, glm::vec3(1, 0, 0));
+  sample_clip(*c, s.rest_local(), 0.5f, cache, out);
+  EXPECT_EQ(out[0].translation, glm::vec3(0.5f, 0, 0));
+}
+
+// x = 0, 0.25, 1 at 0, 1, 2 s with a tolerance of 0.01: a translation error moves every virtual
+// vertex by its length, so the rate is the smallest r with |round(0.25 (2^r - 1)) / (2^r - 1) -
+// 0.25| <= 0.01: r = 2 gives 1/3 (0.083 off), 3 gives 2/7 (0.036), 4 gives 4/15 (0.017), 5 gives
+// 8/31 (0.0081).
+TEST(CompressedClip, TheBitRateIsTheLowestWithinTheTolerance) {
+  const Skeleton s = single_joint();
+  ClipBuilder b("steps");
+  const std::vector<float> t = {0.0f, 1.0f, 2.0f};
+  const std::vector<glm::vec3> v = {glm::vec3(0), glm::vec3(0.25f, 0, 0), glm::vec3(1, 0, 0)};
+  b.add_translation(0, Interpolation::kLinear, t, v);
+  const Clip clip = std::move(b).build(1).value();
+  CompressionSettings settings;
+  settings.tolerance = 0.01f;
+  CompressionReport report;
+  auto c = compress_clip(s, clip, settings, &report);
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->bit_rate(0, 0), 5u);
+  std::vector<Transform> out(1);
+  CompressedSamplingCache cache(*c);
+  sample_clip(*c, s.rest_local(), 1.0f, cache, out);
+  EXPECT_FLOAT_EQ(out[0].translation.x, 8.0f / 31.0f);
+  EXPECT_NEAR(report.error.max_m, 8.0f / 31.0f - 0.25f, 1e-6f);
+}
+
+TEST(CompressedClip, ErrorWithinTheToleranceOnKeysAndMidpoints) {
+  const Skeleton s = chain();
+  const Clip clip = chain_clip();
+  for (const float tolerance : {1e-4f, 1e-3f}) {
+    CompressionSettings settings;
+    settings.tolerance = tolerance;
+    CompressionReport report;
+    auto c = compress_clip(s, clip, settings, &report);
+    ASSERT_TRUE(c) << c.error().message;
+    const ClipError e = measure_clip_error(s, s.rest_local(), clip, compressed_pose_sampler(*c, s.rest_local()),
+                                           settings.virtual_vertex_distance, error_sample_times(clip));
+    EXPECT_LE(e.max_m, tolerance);
+    EXPECT_GT(e.max_m, 0.0f);
+    EXPECT_EQ(report.raw_bytes, raw_key_bytes(clip));
+    EXPECT_EQ(report.compressed_bytes, c->bytes().size());
+  }
+}
+
+TEST(CompressedClip, RawKeyBytesCountTimesAndValuesAsFloat32) {
+  // Two rotation keys (4 + 16 each), three translation keys (4 + 12), one cubic scale key
+  // (4 + 3 * 12), two weight keys of three weights (4 + 12).
+  ClipBuilder b("count");
+  const std::vector<float> t2 = {0, 1}, t3 = {0, 1, 2}, t1 = {0};
+  const std::vector<glm::quat> q = {glm::quat(1, 0, 0, 0), glm::quat(1, 0, 0, 0)};
+  const std::vector<glm::vec3> v3(3, glm::vec3(0)), cubic(3, glm::vec3(1));
+  const std::vector<float> w(6, 0.0f);
+  b.add_rotation(0, Interpolation::kLinear, t2, q);
+  b.add_translation(0, Interpolation::kLinear, t3, v3);
+  b.add_scale(0, Interpolation::kCubicSpline, t1, cubic);
+  b.add_weights(0, 3, Interpolation::kLinear, t2, w);
+  const Clip clip = std::move(b).build(1).value();
+  EXPECT_EQ(raw_key_bytes(clip), 2u * 20 + 3u * 16 + 1u * 40 + 2u * 16);
+}
+
+void expect_same_pose(std::span<const Transform> a, std::span<const Transform> b) {
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    EXPECT_EQ(a[j].translation, b[j].translation) << j;
+    EXPECT_EQ(a[j].scale, b[j].scale) << j;
+    // q and -q are one rotation; the cursors may hold either.
+    const glm::quat& p = a[j].rotation;
+    const glm::quat& q = b[j].rotation;
+    const bool same = p == q || p == -q;
+    EXPECT_TRUE(same) << j << " " << rotation_distance(p, q);
+  }
+}
+
+TEST(CompressedClip, ForwardBackwardAndRandomAccessAgree) {
+  const Skeleton s = chain();
+  const Clip clip = chain_clip();
+  auto c = compress_clip(s, clip);
+  ASSERT_TRUE(c) << c.error().message;
+  // Forward in caller-owned storage, as a per-character block would hold it.
+  std::vector<glm::vec4> storage(CompressedCursors::storage_size(*c));
+  CompressedCursors forward = CompressedCursors::bind(*c, storage);
+  std::vector<Transform> a(3), b(3);
+  std::vector<float> times;
+  for (float t = -0.1f; t < 2.2f; t += 1.0f / 60.0f) times.push_back(t);
+  for (int i = 0; i < 40; ++i) times.push_back(2.1f - static_cast<float>(i) * 0.05f);  // backwards
+  unsigned seed = 7;
+  for (int i = 0; i < 40; ++i) {
+    seed = seed * 1664525u + 1013904223u;
+    times.push_back(static_cast<float>(seed >> 8) / static_cast<float>(1u << 24) * 2.0f);  // jumping
+  }
+  times.push_back(std::nanf(""));
+  for (const float t : times) {
+    sample_clip(*c, s.rest_local(), t, forward, a);
+    CompressedSamplingCache fresh(*c);  // random access: nothing decoded yet
+    sample_clip(*c, s.rest_local(), t, fresh, b);
+    expect_same_pose(a, b);
+  }
+}
+
+TEST(CompressedClip, DecompressedClipSamplesLikeTheCompressedOne) {
+  const Skeleton s = chain();
+  const Clip clip = chain_clip();
+  auto c = compress_clip(s, clip);
+  ASSERT_TRUE(c) << c.error().message;
+  auto d = decompress_clip(*c);
+  ASSERT_TRUE(d) << d.error().message;
+  EXPECT_FLOAT_EQ(d->duration_s(), clip.duration_s());
+  std::vector<Transform> a(3), b(3);
+  CompressedSamplingCache cc(*c);
+  SamplingCache dc(*d);
+  for (std::uint32_t i = 0; i < c->sample_count(); ++i) {
+    const float t = std::min(c->sample_time(i), c->duration_s());
+    sample_clip(*c, s.rest_local(), t, cc, a);
+    sample_clip(*d, s.rest_local(), t, dc, b);
+    for (std::size_t j = 0; j < 3; ++j) {
+      EXPECT_NEAR(glm::length(a[j].translation - b[j].translation), 0.0f, 1e-6f);
+      EXPECT_LT(rotation_distance(a[j].rotation, b[j].rotation), 1e-6f);
+    }
+  }
+}
+
+// --- from_bytes -----------------------------------------------------------------------------
+
+std::vector<std::byte> valid_blob(const Skeleton& s) {
+  CompressionSettings settings;
+  settings.samples_per_segment = 8;  // several segments
+  auto c = compress_clip(s, chain_clip(), settings);
+  EXPECT_TRUE(c) << c.error().message;
+  return {c->bytes().begin(), c->bytes().end()};
+}
+
+void put_u32(std::vector<std::byte>& b, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = std::byte{static_cast<unsigned char>(v >> (8 * i))};
+}
+std::uint32_t get_u32(const std::vector<std::byte>& b, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= std::to_integer<std::uint32_t>(b[at + static_cast<std::size_t>(i)]) << (8 * i);
+  return v;
+}
+void put_f32(std::vector<std::byte>& b, std::size_t at, float f) {
+  std::uint32_t v;
+  std::memcpy(&v, &f, 4);
+  put_u32(b, at, v);
+}
+
+std::string error_of(const std::vector<std::byte>& blob, std::size_t joints = 3) {
+  auto r = CompressedClip::from_bytes(blob, joints);
+  return r ? std::string("accepted") : r.error().message;
+}
+
+// Offsets of the sections of valid_blob (the layout of docs/clip-formats.md).
+struct Sections {
+  std::size_t tracks, constants, ranges, heads, bits;
+};
+Sections sections_of(const std::vector<std::byte>& b) {
+  const std::size_t name = (get_u32(b, 56) + 3) / 4 * 4;
+  const std::size_t n = get_u32(b, 20), segments = get_u32(b, 28);
+  const std::size_t constants = get_u32(b, 32), animated = get_u32(b, 36) + get_u32(b, 40);
+  const bool times = get_u32(b, 60) == 0 && n > 1;
+  Sections s{};
+  s.tracks = 64 + name + (times ? 4 * n : 0);
+  s.constants = s.tracks + (constants + animated) * 4;
+  s.ranges = s.constants + constants * 16;
+  s.heads = s.ranges + animated * 32;
+  s.bits = s.heads + segments * animated * 8;
+  return s;
+}
+
+TEST(CompressedClipFromBytes, AcceptsItsOwnBlob) {
+  const Skeleton s = chain();
+  const auto blob = valid_blob(s);
+  auto c = CompressedClip::from_bytes(blob, 3);
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_GT(c->segment_count(), 1u);
+  EXPECT_EQ(c->name(), "wave");
+}
+
+TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
+  const Skeleton s = chain();
+  const auto good = valid_blob(s);
+  const Sections at = sections_of(good);
+  ASSERT_EQ(get_u32(good, 32), 1u);  // one constant (joint 2 translation), then rotations 0 and 1, translation 0
+  struct Case {
+    const char* what;
+    std::function<void(std::vector<std::byte>&)> corrupt;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {"magic", [](auto& b) { b[0] = std::byte{'X'}; }, "bad magic"},
+      {"version", [](auto& b) { put_u32(b, 4, 2); }, "version 2"},
+      {"total bytes", [](auto& b) { put_u32(b, 8, get_u32(b, 8) + 4); }, "total_bytes"},
+      {"joint count", [](auto& b) { put_u32(b, 12, 4); }, "4-joint skeleton"},
+      {"duration", [](auto& b) { put_f32(b, 16, std::nanf("")); }, "duration"},
+      {"no samples", [](auto& b) { put_u32(b, 20, 0); }, "sample_count is 0"},
+      {"sample count", [](auto& b) { put_u32(b, 20, get_u32(b, 20) + 1); }, "sections end"},
+      {"samples per segment", [](auto& b) { put_u32(b, 24, 0); }, "samples_per_segment"},
+      {"segment count", [](auto& b) { put_u32(b, 28, get_u32(b, 28) + 1); }, "segment_count"},
+      {"track count", [](auto& b) { put_u32(b, 36, 9); }, "more tracks"},
+      {"tables past the end", [](auto& b) { put_u32(b, 24, 1); put_u32(b, 28, get_u32(b, 20)); }, "track tables need"},
+      {"tolerance", [](auto& b) { put_f32(b, 48, INFINITY); }, "not finite"},
+      {"sample rate", [](auto& b) { put_f32(b, 60, -1.0f); }, "sample rate"},
+      {"sample rate span", [](auto& b) { put_f32(b, 60, 300.0f); }, "do not span"},
+      {"name length", [](auto& b) { put_u32(b, 56, 1u << 30); }, "bytes"},
+      {"joint index", [&](auto& b) { b[at.tracks] = std::byte{7}; }, "targets joint 7"},
+      {"negative joint", [&](auto& b) { b[at.tracks + 1] = std::byte{0x80}; }, "targets joint -"},
+      {"target", [&](auto& b) { b[at.tracks + 2] = std::byte{3}; }, "unknown target"},
+      {"track pad", [&](auto& b) { b[at.tracks + 3] = std::byte{1}; }, "pad byte"},
+      {"rotation group", [&](auto& b) { b[at.tracks + 4 + 2] = std::byte{0}; }, "wrong group"},
+      {"duplicate property", [&](auto& b) { b[at.tracks + 8] = std::byte{0}; }, "twice"},
+      {"constant value", [&](auto& b) { put_f32(b, at.constants, std::nanf("")); }, "non-finite"},
+      {"constant w", [&](auto& b) { put_f32(b, at.constants + 12, 1.0f); }, "fourth component"},
+      {"clip range", [&](auto& b) { put_f32(b, at.ranges, std::nanf("")); }, "bad minimum"},
+      {"clip extent", [&](auto& b) { put_f32(b, at.ranges + 16, -1.0f); }, "bad extent"},
+      {"bit rate", [&](auto& b) { b[at.heads] = std::byte{25}; }, "bit rate 25"},
+      {"segment range", [&](auto& b) { b[at.heads + 1] = std::byte{200}; b[at.heads + 4] = std::byte{100}; }, "past 255"},
+      {"dropped component", [&](auto& b) { b[at.heads + 7] = std::byte{4}; }, "dropped component"},
+      {"vec3 dropped", [&](auto& b) { b[at.heads + 2 * 8 + 7] = std::byte{1}; }, "dropped component"},
+      {"end padding", [](auto& b) { b[b.size() - 1] = std::byte{1}; }, "padding"},
+  };
+  for (const Case& c : cases) {
+    auto blob = good;
+    c.corrupt(blob);
+    const std::string e = error_of(blob);
+    EXPECT_NE(e.find(c.message), std::string::npos) << c.what << ": " << e;
+    EXPECT_EQ(e.rfind("compressed clip: ", 0), 0u) << c.what << ": " << e;
+  }
+  EXPECT_NE(error_of(good, 4).find("3-joint skeleton"), std::string::npos);
+}
+
+TEST(CompressedClipFromBytes, RejectsEveryTruncation) {
+  const Skeleton s = chain();
+  const auto good = valid_blob(s);
+  for (std::size_t n = 0; n < good.size(); ++n) {
+    std::vector<std::byte> cut(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(n));
+    EXPECT_FALSE(CompressedClip::from_bytes(cut, 3)) << n;
+  }
+}
+
+TEST(CompressedClipFromBytes, EverySingleByteChangeIsRejectedOrSamplesFinitely) {
+  const Skeleton s = chain();
+  const auto good = valid_blob(s);
+  std::vector<Transform> out(3);
+  for (std::size_t i = 0; i < good.size(); ++i) {
+    for (const unsigned x : {0x01u, 0x80u, 0xFFu}) {
+      auto blob = good;
+      blob[i] ^= std::byte{static_cast<unsigned char>(x)};
+      auto c = CompressedClip::from_bytes(blob, 3);
+      if (!c) continue;
+      CompressedSamplingCache cache(*c);
+      for (const float t : {0.0f, 0.7f, 1.3f, 2.0f}) {
+        sample_clip(*c, s.rest_local(), t, cache, out);
+        for (const Transform& x3 : out) {
+          ASSERT_TRUE(std::isfinite(x3.translation.x) && std::isfinite(x3.rotation.w) && std::isfinite(x3.scale.z))
+              << "byte " << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(CompressClip, RejectsUnusableSettings) {
+  const Skeleton s = chain();
+  const Clip clip = chain_clip();
+  CompressionSettings bad;
+  bad.tolerance = 0.0f;
+  EXPECT_FALSE(compress_clip(s, clip, bad));
+  bad = {};
+  bad.virtual_vertex_distance = -1.0f;
+  EXPECT_FALSE(compress_clip(s, clip, bad));
+  bad = {};
+  bad.samples_per_segment = 0;
+  EXPECT_FALSE(compress_clip(s, clip, bad));
+}
+
+}  // namespace
+}  // namespace sinew
