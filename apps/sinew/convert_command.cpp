@@ -1,4 +1,4 @@
-// sinew convert IN OUT.sinew [--keys raw|reduced] [--tolerance M] [--distance M] [--report] [--json]:
+// sinew convert IN OUT.sinew [--keys raw|reduced|compressed] [--tolerance M] [--distance M] [--report] [--json]:
 // any model file to the native format, its clips with every key or with error-bounded key
 // reduction (docs/clip-formats.md).
 #include <algorithm>
@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "sinew/import/native.hpp"
 #include "sinew/runtime/clip_error.hpp"
+#include "sinew/runtime/compressed_clip.hpp"
 #include "sinew/tools/key_reduction.hpp"
 
 namespace sinew::cli {
@@ -51,7 +52,10 @@ struct ClipReport {
 
 int run_convert(const ConvertArgs& args) {
   const bool reduce = args.keys == "reduced";
-  if (!reduce && args.keys != "raw") return fail("convert", "--keys must be raw or reduced, not '" + args.keys + "'");
+  const bool compress = args.keys == "compressed";
+  if (!reduce && !compress && args.keys != "raw") {
+    return fail("convert", "--keys must be raw, reduced or compressed, not '" + args.keys + "'");
+  }
   if (!(args.unit_m > 0.0f) || !std::isfinite(args.unit_m)) return fail("convert", "--unit must be a positive number of metres");
   // The reduction works in the file's unit; the report speaks metres.
   const KeyReductionSettings settings{args.tolerance_m / args.unit_m, args.distance_m / args.unit_m};
@@ -88,7 +92,29 @@ int run_convert(const ConvertArgs& args) {
   for (std::size_t c = 0; c < source.clips.size(); ++c) {
     const Clip& clip = source.clips[c];
     ClipReport rep{source.clip_label(c), clip.key_count(), clip.key_count(), key_bytes(clip), key_bytes(clip), {}, 0, 0};
-    if (reduce) {
+    if (compress) {
+      // A kind-7 section with the compressed blob (what the runtime samples), and as the clip
+      // section the blob decompressed (one LINEAR key per sample), which every command reads.
+      // The compressor's default tolerance (0.01 cm) unless --tolerance was given.
+      CompressionSettings cs;
+      if (args.tolerance_m != KeyReductionSettings{}.tolerance_m) cs.tolerance = args.tolerance_m / args.unit_m;
+      cs.virtual_vertex_distance = args.distance_m / args.unit_m;
+      const auto start = Clock::now();
+      Result<CompressedClip> compressed = compress_clip(source.skeleton, clip, cs);
+      rep.reduce_seconds = seconds_since(start);
+      Result<Clip> decompressed = compressed ? decompress_clip(*compressed) : Result<Clip>(compressed.error());
+      if (!decompressed) {
+        std::cerr << "sinew convert: " << args.input << ": " << decompressed.error().message << "; clip kept raw\n";
+        out_asset.clips.push_back(clip);
+        write_options.clip_origins.push_back({});
+      } else {
+        rep.bytes_after = compressed->bytes().size();
+        write_options.extra_sections.push_back({static_cast<std::uint32_t>(NativeSectionKind::kCompressedClip),
+                                                {compressed->bytes().begin(), compressed->bytes().end()}});
+        out_asset.clips.push_back(std::move(decompressed.value()));
+        write_options.clip_origins.push_back({});
+      }
+    } else if (reduce) {
       const auto start = Clock::now();
       Result<KeyReduction> r = reduce_keys(source.skeleton, rest, clip, settings);
       rep.reduce_seconds = seconds_since(start);
@@ -184,7 +210,7 @@ void register_convert(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("convert", "Write a model as a native .sinew file, its clips raw or key-reduced");
   cmd->add_option("IN", args->input, "Model file (.glb, .gltf, .fbx, .dae, .bvh, .sinew, ...)")->required();
   cmd->add_option("OUT", args->output, "The .sinew file to write")->required();
-  cmd->add_option("--keys", args->keys, "raw (every key) or reduced (error-bounded key reduction; the default)");
+  cmd->add_option("--keys", args->keys, "raw (every key), reduced (error-bounded key reduction; the default) or compressed (docs/clip-formats.md, Compressed clips: kind-7 sections, the clips decompressed for the tools)");
   cmd->add_option("--tolerance", args->tolerance_m, "Largest virtual-vertex error of a reduced clip, in metres (default 0.001)");
   cmd->add_option("--distance", args->distance_m, "Distance of the virtual vertices from each joint, in metres (default 0.1)");
   cmd->add_option("--unit", args->unit_m, "Length of one unit of IN in metres (0.01 for centimetres; default 1, as glTF)");
