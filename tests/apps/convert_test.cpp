@@ -126,9 +126,13 @@ TEST_F(Convert, NoMeshesWritesTheSkeletonAndClipsOnly) {
 
 TEST_F(Convert, BadArgumentsAndFilesAreErrorsThatSayWhat) {
   const fs::path out = dir_ / "x.sinew";
-  ProgramResult r = run_sinew({"convert", asset("Fox/Fox.glb"), out.string(), "--keys", "compressed"});
+  ProgramResult r = run_sinew({"convert", asset("Fox/Fox.glb"), out.string(), "--keys", "bogus"});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("--keys must be raw or reduced"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--keys must be raw, reduced or compressed"), std::string::npos) << r.err;
+  r = run_sinew({"convert", asset("Fox/Fox.glb"), out.string(), "--keys", "compressed"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run_sinew({"inspect", out.string()});
+  EXPECT_NE(r.out.find("Run: 1.15833 s"), std::string::npos) << r.out;
   r = run_sinew({"convert", asset("Fox/Fox.glb"), out.string(), "--tolerance", "-1"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("tolerance"), std::string::npos) << r.err;
