@@ -24,6 +24,7 @@ struct PyGraph {
   std::shared_ptr<const graph::Binding> binding;
   graph::Instance instance;
   double time_s = 0.0;  // graph seconds since creation or reset (the sum of update steps)
+  graph::ActorMotion actor;  // moved by each update's root motion (docs/graph-format.md, "Root motion")
 
   PyGraph(std::shared_ptr<const Asset> a, std::shared_ptr<const graph::Binding> b)
       : asset(std::move(a)), binding(std::move(b)), instance(binding) {}
@@ -215,6 +216,7 @@ void bind_graph(py::module_& m) {
       [](PyGraph& g, double dt_s) {
         if (!(dt_s >= 0.0) || !std::isfinite(dt_s)) throw py::value_error("update: dt must be a finite number of seconds >= 0");
         g.instance.update(dt_s);
+        g.actor.apply(g.instance.root_motion());
         g.time_s += dt_s;
       },
       py::arg("dt"), "Advances graph time by dt seconds (>= 0) and takes transitions.");
@@ -222,6 +224,7 @@ void bind_graph(py::module_& m) {
       [](PyGraph& g) {
         g.instance.reset();
         g.time_s = 0.0;
+        g.actor = {};
       },
       "Initial states, clips at their start times, default parameters, time 0.");
   cls.def("copy",
@@ -229,6 +232,7 @@ void bind_graph(py::module_& m) {
         auto copy = std::make_unique<PyGraph>(g.asset, g.binding);
         copy->instance.copy_state_from(g.instance);
         copy->time_s = g.time_s;
+        copy->actor = g.actor;
         return copy;
       },
       "An independent instance in the same state (to look ahead without changing this one).");
@@ -241,6 +245,10 @@ void bind_graph(py::module_& m) {
 
   // Read-only state, one line each (root motion joins here when graph::Instance has it).
   cls.def_property_readonly("time", [](const PyGraph& g) { return g.time_s; }, "Graph seconds: the sum of update steps.");
+  cls.def_property_readonly("root_motion", [](const PyGraph& g) { return py::module_::import("json").attr("loads")(graph::root_motion_json(g.instance.root_motion()).dump()); },
+                            "The last update's root motion: {translation: [x, y, z], yaw_deg} (as `graph run --trace`).");
+  cls.def_property_readonly("actor", [](const PyGraph& g) { return py::module_::import("json").attr("loads")(graph::actor_json(g.actor).dump()); },
+                            "The actor moved by every update's root motion: {position: [x, y, z], yaw_deg}.");
   cls.def_property_readonly("state", [](const PyGraph& g) { return graph::state_path(g.instance); }, "Active state path, e.g. \"ground/walk\".");
   cls.def_property_readonly("status", &PyGraph::status, "Root machine: \"normal\", \"transitioning\" or \"finished\".");
   cls.def_property_readonly("transition", &PyGraph::transition, "Root machine's fade: {from, to, weight} or None.");

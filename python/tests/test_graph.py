@@ -174,3 +174,26 @@ def test_missing_graph_file_unknown_parameter_and_bad_values():
         graph["speed"] = float("inf")
     with pytest.raises(ValueError, match=">= 0"):
         graph.update(-0.1)
+
+
+PAB_GRAPH = SOURCE_DIR / "examples" / "pab-locomotion.json"
+PAB_SCRIPT = SOURCE_DIR / "examples" / "scripts" / "pab-speeds.json"
+
+
+def test_root_motion_and_actor_match_sinew_graph_run_trace():
+    """The PAB biped's blend space extracts root motion: each update's delta and the actor's
+    accumulated placement equal the program's, frame by frame."""
+    duration = 6.0
+    out = run_cli("graph", "run", PAB_GRAPH, "--script", PAB_SCRIPT, "--fps", FPS, "--duration", duration, "--trace").stdout
+    expected = [json.loads(line) for line in out.splitlines()]
+    graph = sinew.Graph(str(PAB_GRAPH))
+    mine = []
+    run(graph, script_events(PAB_SCRIPT), duration, lambda t, g: mine.append((g.root_motion, g.actor)))
+    assert len(mine) == len(expected)
+    for (delta, actor), line in zip(mine, expected):
+        np.testing.assert_allclose(delta["translation"], line["root_motion"]["translation"], rtol=0, atol=1e-6)
+        assert delta["yaw_deg"] == pytest.approx(line["root_motion"]["yaw_deg"], abs=1e-9)
+        np.testing.assert_allclose(actor["position"], line["actor"]["position"], rtol=0, atol=1e-9)
+    # It walked: several metres forward (centimetre units), straight on.
+    assert mine[-1][1]["position"][2] > 300.0
+    assert abs(mine[-1][1]["yaw_deg"]) < 1e-9

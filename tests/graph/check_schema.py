@@ -26,12 +26,24 @@ def main() -> int:
             "mode on a machine": lambda g: g["machines"][0]["states"][0].update(
                 {"clip": None, "machine": "x", "mode": "once"}),
         }
+        if "machines" not in graph:
+            bad_cases = {}
+        if "blend_spaces" in graph:
+            bad_cases.update({
+                "unknown sample key": lambda g: g["blend_spaces"][0]["samples"][0].update({"weight": 1}),
+                "three parameters": lambda g: g["blend_spaces"][0].update({"parameters": ["a", "b", "c"]}),
+                "unknown derived position": lambda g: g["blend_spaces"][0]["samples"][0].update({"position": "fast"}),
+                "version 3": lambda g: g.update({"version": 3}),
+            })
+        if "clips" in graph:
+            bad_cases["unknown root motion mode"] = lambda g: g["clips"][0].update({"root_motion": "fly"})
         for name, spoil in bad_cases.items():
             bad = copy.deepcopy(graph)
             spoil(bad)
-            state = bad["machines"][0]["states"][0]
-            if state.get("clip") is None and "clip" in state:
-                del state["clip"]
+            if "machines" in bad:
+                state = bad["machines"][0]["states"][0]
+                if state.get("clip") is None and "clip" in state:
+                    del state["clip"]
             if validator.is_valid(bad):
                 print(f"{path}: schema accepts a graph with {name}")
                 failures += 1
