@@ -91,8 +91,12 @@ Result<std::unique_ptr<GraphFrameRenderer>> GraphFrameRenderer::open(const rende
   if (!writer) return writer.error();
 
   render::Bounds bounds;
-  for (std::size_t c = 0; c < binding.definition().clips().size(); ++c) {
-    bounds.extend(render::animated_bounds(model, &binding.clip(c)));
+  // Clips whose root motion moves the actor are framed at rest: their travel is the actor's,
+  // which the camera follows.
+  if (!binding.extracts_root_motion()) {
+    for (std::size_t c = 0; c < binding.definition().clips().size(); ++c) {
+      bounds.extend(render::animated_bounds(model, &binding.clip(c)));
+    }
   }
   if (bounds.empty()) bounds = render::animated_bounds(model, nullptr);
   const float aspect = static_cast<float>(spec.width_px) / static_cast<float>(spec.height_px);
@@ -118,7 +122,7 @@ std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local,
   // Foot trails on the ground: the path of each joint, and a cross where it stood still.
   const glm::vec4 colors[] = {{0.9f, 0.25f, 0.2f, 1.0f}, {0.2f, 0.5f, 0.95f, 1.0f}};
   const float ground = s.bounds.empty() ? 0.0f : s.bounds.min.y + world_from_model[3].y;
-  const float cross = s.bounds.empty() ? 0.0f : 0.04f * s.bounds.size().y;
+  const float cross = s.bounds.empty() ? 0.0f : 0.06f * s.bounds.size().y;
   for (std::size_t k = 0; k < s.trail_joints.size(); ++k) {
     const glm::vec3 at(world_from_model * s.pose.model_from_joint()[s.trail_joints[k]][3]);
     auto& trail = s.trails[k];

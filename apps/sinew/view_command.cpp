@@ -39,6 +39,8 @@ struct ViewArgs {
   std::string fallback_out;
   std::string keys;               // graphs only
   double travel_per_speed = 1.0;  // graphs only
+  double walk_speed_mps = 1.5;    // graphs only
+  double run_speed_mps = 3.0;     // graphs only
   std::vector<std::string> clip_files;  // asset files only
 };
 
@@ -97,7 +99,9 @@ int run_view(const ViewArgs& args) {
     options.selected_joint = args.joint;
     options.width_px = width_px;
     options.height_px = height_px;
-    return run_graph_view({args.file, args.keys, args.travel_per_speed, args.fallback_out}, options);
+    return run_graph_view({args.file, args.keys, args.travel_per_speed, args.fallback_out, args.walk_speed_mps,
+                           args.run_speed_mps},
+                          options);
 #else
     return fail(kCommand, args.file + ": viewing a graph needs the graph and scene modules, and this sinew was built without them");
 #endif
@@ -162,6 +166,9 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--travel-per-speed", args->travel_per_speed,
                       "graphs: world units the actor moves per m/s of speed (default 1; about 2.2 keeps "
                       "RobotExpressive's walking feet planted)");
+  command->add_option("--walk-speed", args->walk_speed_mps, "graphs: the speed parameter W asks for, m/s (default 1.5)");
+  command->add_option("--run-speed", args->run_speed_mps,
+                      "graphs: the speed W with Shift asks for, m/s (default 3; 5 runs the PAB biped)");
   add_clips_from_option(*command, args->clip_files);
   command->footer(
       "Examples:\n"

@@ -90,6 +90,9 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
   if (!(args.travel_per_speed >= 0.0) || !std::isfinite(args.travel_per_speed)) {
     return fail(kCommand, "--travel-per-speed must be a number >= 0");
   }
+  if (!(args.walk_speed_mps > 0.0 && args.walk_speed_mps <= args.run_speed_mps && std::isfinite(args.run_speed_mps))) {
+    return fail(kCommand, "--walk-speed and --run-speed must be numbers with 0 < walk <= run");
+  }
   auto loaded = load_bound_graph(args.graph);
   if (!loaded) return fail(kCommand, loaded.error().message);
   const Asset& asset = *loaded->asset;
@@ -99,6 +102,8 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
   // A graph that extracts root motion moves the actor by it; the speed-driven travel is for
   // in-place clips (turning with A/D stays with the input).
   character.input.travel_per_speed = loaded->binding->extracts_root_motion() ? 0.0 : args.travel_per_speed;
+  character.input.walk_speed_mps = args.walk_speed_mps;
+  character.input.run_speed_mps = args.run_speed_mps;
   const graph::Definition& def = *loaded->definition;
   if (!has_param(def, character.input.speed_parameter, graph::ParamType::kFloat)) character.input.speed_parameter.clear();
   if (!has_param(def, character.input.jump_trigger, graph::ParamType::kTrigger)) character.input.jump_trigger.clear();

@@ -17,6 +17,8 @@ struct GraphViewArgs {
   std::string keys;
   double travel_per_speed = 1.0;  // scene::InputMap::travel_per_speed
   std::string fallback_out;       // without a display: render the run headless to this file
+  double walk_speed_mps = 1.5;    // scene::InputMap: the speed W asks for
+  double run_speed_mps = 3.0;     // and W with Shift
 };
 
 // Loads, spawns and runs the viewer with `options`; prints the final state and the states
