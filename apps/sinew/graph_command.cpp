@@ -48,6 +48,7 @@ struct GraphRunArgs {
   std::string pose_times;
   std::string render;
   std::string foot_skate;
+  std::string drive;  // a float parameter in m/s: the actor also moves forward at it (in-place clips)
 };
 
 // sinew graph check GRAPH: validates and binds, then prints the expanded graph as one JSON line.
@@ -270,6 +271,14 @@ int run_graph(const GraphRunArgs& args) {
   std::vector<Transform> skate_local(asset.skeleton.joint_count());
   std::vector<glm::mat4> skate_model(asset.skeleton.joint_count());
 
+  std::optional<graph::ParamIndex> drive;
+  if (!args.drive.empty()) {
+    drive = definition.find_parameter(args.drive);
+    if (!drive || definition.parameters()[*drive].type != graph::ParamType::kFloat) {
+      return fail(kCommand, "--drive: the graph has no float parameter '" + args.drive + "'");
+    }
+  }
+
   graph::Instance instance(shared_binding);
   graph::ActorMotion actor;  // the character's placement, moved by root motion
   PoseSampler poses(asset, shared_binding, pose_times);
@@ -285,6 +294,12 @@ int run_graph(const GraphRunArgs& args) {
     next_event = graph::apply_script(script, next_event, t, instance);
     instance.update(dt_s);
     actor.apply(instance.root_motion());
+    if (drive) {
+      // The speed-driven fallback of in-place clips: forward (+Z) at the parameter's m/s.
+      graph::RootMotion driven;
+      driven.translation.z = static_cast<float>(instance.param(*drive) * dt_s / definition.meters_per_unit());
+      actor.apply(driven);
+    }
     poses.at_frame(t, instance);
     if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) {
       std::cout << dump_json(graph::trace_json(t, instance, &actor)) << "\n";
@@ -349,6 +364,9 @@ void register_graph(CLI::App& app, int& exit_code) {
   run->add_option("--render", args->render, "Write the run (frames up to --duration, 640x360) to a GIF, MP4 or PNG folder (needs the renderer)");
   run->add_option("--foot-skate", args->foot_skate,
                   "Comma-separated foot joints: print their sliding while planted (cm/s, docs/graph-format.md)");
+  run->add_option("--drive", args->drive,
+                  "A float parameter in m/s: the actor also moves forward at it each frame (the speed-driven "
+                  "movement of in-place clips, to compare with root motion)");
   run->callback([args, &exit_code] { exit_code = run_graph(*args); });
 }
 
