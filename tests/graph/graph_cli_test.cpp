@@ -287,4 +287,47 @@ TEST(GraphRun, RunLengthIsBounded) {
   EXPECT_EQ(one.exit_code, 0) << one.err;
 }
 
+// The PAB locomotion example (version 2): the blend space as bound, root motion summed into the
+// actor frame by frame, the foot skate report and the speed-driven fallback.
+TEST(GraphRun, PabLocomotionRootMotionAndFootSkate) {
+  const std::string graph = kSource + "/examples/pab-locomotion.json";
+  const std::string script = kSource + "/examples/scripts/pab-speeds.json";
+  const CliRun check = run_sinew("graph check " + graph);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  const json doc = json::parse(check.out);
+  ASSERT_EQ(doc["blend_spaces"].size(), 1u);
+  const json& positions = doc["blend_spaces"][0]["positions"];
+  // Derived from each clip's root motion: 142.53 cm per 1.333 s, 250 cm per 0.8 s, ... in m/s.
+  EXPECT_NEAR(positions[0].get<double>(), 1.42530 / (4.0 / 3.0), 1e-3);
+  EXPECT_NEAR(positions[1].get<double>(), 2.50 / 0.8, 1e-3);
+  EXPECT_EQ(doc["blend_spaces"][0]["markers"], json::array({"foot_r_down", "foot_l_down"}));
+
+  const CliRun trace = run_sinew("graph run " + graph + " --script " + script + " --fps 60 --duration 8 --trace");
+  ASSERT_EQ(trace.exit_code, 0) << trace.err;
+  std::istringstream lines(trace.out);
+  double z = 0.0;
+  json last;
+  for (std::string line; std::getline(lines, line);) {
+    last = json::parse(line);
+    z += last["root_motion"]["translation"][2].get<double>();  // straight on: deltas add up along +Z
+    EXPECT_NEAR(last["actor"]["position"][2].get<double>(), z, 1e-3) << line;
+  }
+  EXPECT_EQ(last["state"], "move");
+  // 0.5 s standing, then 1.2, 3 and 5 m/s with smoothing: well over 15 m by 8 s.
+  EXPECT_GT(z, 1500.0);
+  EXPECT_LT(std::fabs(last["actor"]["position"][0].get<double>()), 50.0);  // a few cm of drift at most
+
+  const CliRun skate = run_sinew("graph run " + graph + " --script " + script +
+                                 " --fps 60 --duration 8 --foot-skate LeftFootThumb1,RightFootThumb1");
+  ASSERT_EQ(skate.exit_code, 0) << skate.err;
+  const json report = json::parse(skate.out)["foot_skate"];
+  ASSERT_EQ(report["feet"].size(), 2u);
+  EXPECT_GT(report["feet"][0]["planted_pairs"].get<int>(), 50);
+  // At the level of the clips themselves (7-22 cm/s, docs/graph-format.md); far below the swing.
+  EXPECT_LT(report["mean_cm_s"].get<double>(), 25.0);
+  const CliRun bad = run_sinew("graph run " + graph + " --duration 1 --foot-skate LeftFot");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.err, "sinew graph run: --foot-skate: the skeleton has no joint 'LeftFot'\n");
+}
+
 }  // namespace
