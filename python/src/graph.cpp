@@ -188,6 +188,13 @@ std::unique_ptr<PyGraph> open_graph(const std::filesystem::path& graph_file, con
         if (shared->asset().empty()) return Error{graph_file.string() + ": /asset: the graph names no asset"};
         auto imported = import_asset(graph_file.parent_path() / shared->asset());
         if (!imported) return imported.error();
+        // Each "clips_from" file's clips after the asset's, as `sinew graph run` adds them.
+        for (std::size_t i = 0; i < shared->clip_files().size(); ++i) {
+          const std::string at = graph_file.string() + ": /clips_from/" + std::to_string(i) + ": ";
+          auto clips = import_asset(graph_file.parent_path() / shared->clip_files()[i]);
+          if (!clips) return Error{at + clips.error().message};
+          if (auto error = add_clips_from(*imported, *clips)) return Error{at + error->message};
+        }
         asset = std::make_shared<const Asset>(std::move(imported).value());
       }
       auto binding = graph::Binding::bind(shared, asset->skeleton, asset->clips);

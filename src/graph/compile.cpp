@@ -74,6 +74,7 @@ class Compiler {
   Definition run(std::string source) {
     def_.source_ = std::move(source);
     def_.asset_ = desc_.asset;
+    def_.clip_files_ = desc_.clip_files;
     def_.clip_settings_ = desc_.clip_settings;
     def_.root_motion_joint_ = desc_.root_motion_joint;
     def_.meters_per_unit_ = desc_.meters_per_unit;

@@ -102,6 +102,8 @@ class Definition {
   const std::string& source() const { return source_; }
   // The asset path as written in the graph (relative to the graph file).
   const std::string& asset() const { return asset_; }
+  // Files whose clips are added to the asset's ("clips_from"), as written (relative to the graph).
+  std::span<const std::string> clip_files() const { return clip_files_; }
 
   std::span<const ParamDesc> parameters() const { return parameters_; }
   // O(1): a hash of the names, built by compile.
@@ -133,6 +135,7 @@ class Definition {
   friend class Compiler;
   std::string source_;
   std::string asset_;
+  std::vector<std::string> clip_files_;
   std::vector<ParamDesc> parameters_;
   ParamNames parameter_names_;
   std::vector<Node> nodes_;
