@@ -7,6 +7,7 @@ add_library(sinew_graph STATIC
   desc.cpp
   expression.cpp
   compile.cpp
+  compile_locomotion.cpp
   load_json.cpp
   binding.cpp
   bind_root_motion.cpp

@@ -6,23 +6,20 @@
 #include <unordered_map>
 #include <utility>
 
+#include "compile_support.hpp"
 #include "number_text.hpp"
 #include "sinew/graph/definition.hpp"
 
 namespace sinew::graph {
+using detail::CompileError;
+using detail::fail;
+using detail::NameIndex;
+using detail::quoted;
+using detail::check_blend_space;
+using detail::check_clip_playback;
+using detail::check_clip_settings;
+using detail::check_number_parameter;
 namespace {
-
-// Thrown inside this file only; compile() turns it into an Error.
-struct CompileError {
-  std::string path;
-  std::string message;
-};
-
-[[noreturn]] void fail(std::string path, std::string message) {
-  throw CompileError{std::move(path), std::move(message)};
-}
-
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 const char* motion_key(MotionDesc::Kind kind) {
   switch (kind) {
@@ -33,27 +30,6 @@ const char* motion_key(MotionDesc::Kind kind) {
   }
   return "clip";
 }
-
-// Name -> index of the first item of that name, over names that outlive it (the GraphDesc's).
-// Lookups are O(1), so duplicate checks and references stay linear in the graph's size.
-class NameIndex {
- public:
-  template <typename T>
-  explicit NameIndex(const std::vector<T>& items) : NameIndex(items, &T::name) {}
-  template <typename T>
-  NameIndex(const std::vector<T>& items, std::string T::*key) {
-    index_.reserve(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i) index_.emplace(items[i].*key, static_cast<std::uint32_t>(i));
-  }
-  std::optional<std::uint32_t> find(std::string_view name) const {
-    const auto it = index_.find(name);
-    if (it == index_.end()) return std::nullopt;
-    return it->second;
-  }
-
- private:
-  std::unordered_map<std::string_view, std::uint32_t> index_;
-};
 
 // A machine's transitions with state names resolved and conditions parsed, shared by every
 // copy the expansion makes of it.
@@ -83,8 +59,10 @@ class Compiler {
     def_.parameter_names_ = ParamNames(def_.parameters_);
     check_parameters();
     for (std::size_t b = 0; b < desc_.blends.size(); ++b) check_blend(b);
-    for (std::size_t b = 0; b < desc_.blend_spaces.size(); ++b) check_blend_space(b);
-    check_clip_settings();
+    for (std::size_t b = 0; b < desc_.blend_spaces.size(); ++b) {
+      check_blend_space(desc_, def_.parameter_names_, space_names_, b);
+    }
+    check_clip_settings(desc_);
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) prepared_.push_back(prepare_machine(m));
     // Cycles are errors even in blends and machines the root does not use.
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
@@ -149,12 +127,7 @@ class Compiler {
     const std::string path = base + "/" + motion_key(m.kind);
     if (m.name.empty()) fail(path, "empty name");
     switch (m.kind) {
-      case MotionDesc::Kind::kClip:
-        if (!std::isfinite(m.speed)) fail(base + "/speed", "speed must be finite");
-        if (!std::isfinite(m.start_time_s) || m.start_time_s < 0.0) {
-          fail(base + "/start_time", "start time must be a number >= 0 (seconds)");
-        }
-        break;
+      case MotionDesc::Kind::kClip: check_clip_playback(m, base); break;
       case MotionDesc::Kind::kBlend:
         if (!blend_names_.find(m.name)) fail(path, "unknown blend " + quoted(m.name));
         break;
@@ -167,106 +140,12 @@ class Compiler {
     }
   }
 
-  void check_number_parameter(const std::string& name, const std::string& path, const char* what) {
-    const auto param = def_.parameter_names_.find(name);
-    if (!param) fail(path, "unknown parameter " + quoted(name));
-    const ParamType type = desc_.parameters[*param].type;
-    if (type != ParamType::kFloat && type != ParamType::kInt) {
-      fail(path, std::string("type mismatch: ") + what + " parameter " + quoted(name) + " must be float or int");
-    }
-  }
-
-  void check_blend_space(std::size_t b) {
-    const BlendSpaceDesc& space = desc_.blend_spaces[b];
-    const std::string path = "/blend_spaces/" + std::to_string(b);
-    if (space.name.empty()) fail(path + "/name", "empty blend space name");
-    if (space_names_.find(space.name) != b) fail(path + "/name", "duplicate blend space " + quoted(space.name));
-    if (space.parameters.empty() || space.parameters.size() > 2) {
-      fail(path + "/parameters", "a blend space has one parameter (1D) or two (2D)");
-    }
-    for (std::size_t p = 0; p < space.parameters.size(); ++p) {
-      check_number_parameter(space.parameters[p], path + "/parameters/" + std::to_string(p), "blend space");
-    }
-    if (!std::isfinite(space.smoothing_s) || space.smoothing_s < 0.0) {
-      fail(path + "/smoothing", "smoothing must be a number >= 0 (seconds)");
-    }
-    if (!std::isfinite(space.speed)) fail(path + "/speed", "speed must be finite");
-    const std::size_t minimum = space.parameters.size() == 2 ? 3 : 2;
-    if (space.samples.size() < minimum) {
-      fail(path + "/samples", "a " + std::to_string(space.parameters.size()) + "D blend space needs at least " +
-                                  std::to_string(minimum) + " samples");
-    }
-    if (space.samples.size() > kMaxBlendSpaceSamples) {
-      fail(path + "/samples", "more than " + std::to_string(kMaxBlendSpaceSamples) + " samples");
-    }
-    for (std::size_t s = 0; s < space.samples.size(); ++s) {
-      const BlendSampleDesc& sample = space.samples[s];
-      const std::string spath = path + "/samples/" + std::to_string(s);
-      if (sample.motion.kind != MotionDesc::Kind::kClip) fail(spath, "a blend space sample plays a clip");
-      check_motion(sample.motion, spath);
-      if (space.sync && sample.motion.mode != PlayMode::kLoop) {
-        fail(spath + "/mode", "samples of a synced blend space loop (set \"sync\": false to play them otherwise)");
-      }
-      if (space.sync && !(sample.motion.speed > 0.0)) {
-        fail(spath + "/speed", "samples of a synced blend space need a speed > 0 (the space's own speed may be negative)");
-      }
-      if (sample.position.size() != space.parameters.size()) {
-        fail(spath + "/position", "expected " + std::to_string(space.parameters.size()) + " value(s), one per parameter");
-      }
-      for (std::size_t a = 0; a < sample.position.size(); ++a) {
-        if (sample.position[a].source == AxisValueDesc::Source::kValue && !std::isfinite(sample.position[a].value)) {
-          fail(spath + "/position/" + std::to_string(a), "position must be finite");
-        }
-      }
-    }
-  }
-
-  void check_clip_settings() {
-    if (!std::isfinite(desc_.meters_per_unit) || !(desc_.meters_per_unit > 0.0)) {
-      fail("/meters_per_unit", "meters_per_unit must be a number > 0");
-    }
-    const NameIndex clip_names(desc_.clip_settings, &ClipSettingsDesc::clip);
-    for (std::size_t c = 0; c < desc_.clip_settings.size(); ++c) {
-      const ClipSettingsDesc& clip = desc_.clip_settings[c];
-      const std::string path = "/clips/" + std::to_string(c);
-      if (clip.clip.empty()) fail(path + "/clip", "empty clip name");
-      if (clip_names.find(clip.clip) != c) fail(path + "/clip", "settings for clip " + quoted(clip.clip) + " given twice");
-      if (clip.markers.size() + clip.markers_from_joints.size() > kMaxMarkersPerClip) {
-        fail(path + "/markers", "more than " + std::to_string(kMaxMarkersPerClip) + " markers");
-      }
-      std::unordered_map<std::string_view, std::size_t> marker_names;
-      for (std::size_t m = 0; m < clip.markers.size(); ++m) {
-        const std::string mpath = path + "/markers/" + std::to_string(m);
-        if (clip.markers[m].name.empty()) fail(mpath + "/name", "empty marker name");
-        if (!marker_names.emplace(clip.markers[m].name, m).second) {
-          fail(mpath + "/name", "duplicate marker " + quoted(clip.markers[m].name));
-        }
-        if (!std::isfinite(clip.markers[m].time_s) || clip.markers[m].time_s < 0.0) {
-          fail(mpath + "/time", "marker time must be a number >= 0 (seconds)");
-        }
-      }
-      for (std::size_t m = 0; m < clip.markers_from_joints.size(); ++m) {
-        const std::string mpath = path + "/markers_from_joints/" + std::to_string(m);
-        const MarkerFromJointDesc& marker = clip.markers_from_joints[m];
-        if (marker.name.empty()) fail(mpath + "/name", "empty marker name");
-        if (marker.joint.empty()) fail(mpath + "/joint", "empty joint name");
-        if (!marker_names.emplace(marker.name, m).second) fail(mpath + "/name", "duplicate marker " + quoted(marker.name));
-      }
-    }
-  }
-
   void check_blend(std::size_t b) {
     const BlendDesc& blend = desc_.blends[b];
     const std::string path = "/blends/" + std::to_string(b);
     if (blend.name.empty()) fail(path + "/name", "empty blend name");
     if (blend_names_.find(blend.name) != b) fail(path + "/name", "duplicate blend " + quoted(blend.name));
-    const auto param = def_.parameter_names_.find(blend.parameter);
-    if (!param) fail(path + "/parameter", "unknown parameter " + quoted(blend.parameter));
-    const ParamType type = desc_.parameters[*param].type;
-    if (type != ParamType::kFloat && type != ParamType::kInt) {
-      fail(path + "/parameter", "type mismatch: blend parameter " + quoted(blend.parameter) +
-                                    " must be float or int");
-    }
+    check_number_parameter(desc_, def_.parameter_names_, blend.parameter, path + "/parameter", "blend");
     if (!std::isfinite(blend.min) || !std::isfinite(blend.max) || !(blend.min < blend.max)) {
       fail(path + "/range", "range needs finite min < max");
     }
