@@ -52,7 +52,6 @@ const Pab& pab() {
       settings.extract_yaw = false;
       settings.markers_from_joints = {{"foot_l_down", "LeftFoot"}, {"foot_r_down", "RightFoot"}};
     }
-    g.desc();
     GraphDesc desc = std::move(g).take();
     desc.meters_per_unit = 0.01;
     desc.root = blend_space_motion("move");
