@@ -166,6 +166,51 @@ void BM_BareClip_Walking_SampleOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_BareClip_Walking_SampleOnly);
 
+// examples/robot-inertialize.json: run -> punch over 0.3 s, the same switch as a crossfade from
+// the frozen snapshot (Arg 0), a crossfade with the source still playing (Arg 1) or an
+// inertialized transition (Arg 2). Every frame is inside the
+// transition: 18 frames from the switch (0.283 s of 0.3 s), then a reset and the next switch, so
+// the switch frame (the snapshot, or the source and target evaluated to start the decay) counts
+// once in 18.
+void BM_GraphFrame_PunchTransition(benchmark::State& state) {
+  static const std::shared_ptr<const sinew::graph::Binding> binding = [] {
+    const std::string root = SINEW_SOURCE_DIR;
+    auto def = sinew::graph::load_definition(root + "/examples/robot-inertialize.json");
+    if (!def) die(def.error().message);
+    auto shared = std::make_shared<const sinew::graph::Definition>(std::move(def).value());
+    auto bound = sinew::graph::Binding::bind(shared, demo().asset.skeleton, demo().asset.clips);
+    if (!bound) die(bound.error().message);
+    return std::make_shared<const sinew::graph::Binding>(std::move(bound).value());
+  }();
+  const Demo& d = demo();
+  sinew::graph::Instance instance(binding);
+  Character character(d.asset);
+  const auto punch = *instance.definition().find_parameter("punch");
+  const auto style = *instance.definition().find_parameter("style");
+  const auto restart = [&] {
+    instance.reset();
+    instance.set_number(style, static_cast<double>(state.range(0)));
+    instance.update(kFrame_s);
+    instance.evaluate(character.local);
+    instance.fire(punch);
+  };
+  restart();
+  int frame = 0;
+  for (auto _ : state) {
+    instance.update(kFrame_s);
+    instance.evaluate(character.local);
+    character.pose_to_palettes(d.asset);
+    benchmark::DoNotOptimize(character.palettes.front().data());
+    if (++frame == 18) {
+      state.PauseTiming();
+      restart();
+      frame = 0;
+      state.ResumeTiming();
+    }
+  }
+}
+BENCHMARK(BM_GraphFrame_PunchTransition)->Arg(0)->Arg(1)->Arg(2);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -280,6 +280,10 @@ int run_graph(const GraphRunArgs& args) {
   }
 
   graph::Instance instance(shared_binding);
+  // Inertialized transitions take the source's velocity from the last evaluated output: like a
+  // game, the run then evaluates every frame (docs/graph-format.md, "Inertialized transitions").
+  const bool evaluate_every_frame = definition.inertial_machine_count() > 0;
+  std::vector<Transform> frame_local(evaluate_every_frame ? asset.skeleton.joint_count() : 0);
   graph::ActorMotion actor;  // the character's placement, moved by root motion
   PoseSampler poses(asset, shared_binding, pose_times);
   const auto last_frame = static_cast<long>(std::floor(run_s * args.fps + kFrameTimeTolerance_s));
@@ -300,6 +304,7 @@ int run_graph(const GraphRunArgs& args) {
       driven.translation.z = static_cast<float>(instance.param(*drive) * dt_s / definition.meters_per_unit());
       actor.apply(driven);
     }
+    if (evaluate_every_frame) instance.evaluate(frame_local);
     poses.at_frame(t, instance);
     if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) {
       std::cout << dump_json(graph::trace_json(t, instance, &actor)) << "\n";

@@ -21,6 +21,19 @@ unset DISPLAY  # sinew render is headless (EGL); only the viewer gets a display,
 xvfb-run -a -s "-screen 0 1280x720x24" "$sinew" view "$assets/CesiumMan/CesiumMan.glb" --frames 40 \
   --joint Skeleton_arm_joint_L__3_ --screenshot "$out/viewer.png"
 
+# The same run -> punch switch as a crossfade and as an inertialized transition, side by side
+# (examples/robot-inertialize.json: "style" 0 and 2; punch fired at 0.6 s).
+for style in 0 2; do
+  echo "{\"events\":[{\"t\":0,\"set\":{\"style\":$style}},{\"t\":0.6,\"fire\":\"punch\"}]}" >"$sheet/punch-$style.json"
+  "$sinew" graph run "$root/examples/robot-inertialize.json" --script "$sheet/punch-$style.json" --fps 30 --duration 2 \
+    --render "$sheet/punch-$style/" >/dev/null
+done
+font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+label() { echo "crop=380:320:130:20,drawtext=fontfile=$font:text='$1':x=10:y=10:fontsize=18:fontcolor=white"; }
+ffmpeg -loglevel error -y -framerate 30 -i "$sheet/punch-0/frame_%04d.png" -framerate 30 -i "$sheet/punch-2/frame_%04d.png" \
+  -filter_complex "[0]$(label 'crossfade 0.3 s')[a];[1]$(label 'inertialize 0.3 s')[b];[a][b]hstack,split[x][y];[x]palettegen=max_colors=128[p];[y][p]paletteuse=dither=bayer" \
+  "$out/robot-inertialize.gif"
+
 # Contact sheet: every skinned glTF, FBX and DAE of assets/ (plus rigid BoxAnimated), one frame each.
 labels=()
 for file in Fox/Fox.glb CesiumMan/CesiumMan.glb RiggedSimple/RiggedSimple.glb RiggedFigure/RiggedFigure.glb \

@@ -262,6 +262,7 @@ class Compiler {
       node.interruptible = desc.interruptible;
       node.source = desc.source;
       node.sync = desc.sync;
+      node.blend = desc.blend;
       out.transitions.push_back(std::move(node));
     }
   }
@@ -433,6 +434,10 @@ class Compiler {
     machine.first_state = static_cast<std::uint32_t>(def_.states_.size());
     machine.state_count = static_cast<std::uint32_t>(desc.states.size());
     machine.initial = prepared.initial;
+    const bool inertializes = std::any_of(prepared.transitions.begin(), prepared.transitions.end(), [](const TransitionNode& t) {
+      return t.blend == TransitionBlend::kInertialize && t.duration_s > 0.0;
+    });
+    if (inertializes) machine.inertial_slot = def_.inertial_machine_count_++;
     def_.machines_.push_back(machine);
     const NodeIndex node = add_node(NodeKind::kMachine, machine_index, path);
 

@@ -65,6 +65,8 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
     st.blend_spaces = c.take<BlendSpaceRuntime>(def.blend_spaces().size());
     st.sample_weights = c.take<float>(def.blend_space_samples().size());
     st.snapshots = c.take<Transform>(def.machines().size() * st.joint_count);
+    st.last_outputs = c.take<Transform>(def.inertial_machine_count() * st.joint_count);
+    st.inertial = c.take<InertialJoint>(def.inertial_machine_count() * st.joint_count);
     st.scratch = c.take<Transform>(scratch_depth * st.joint_count);
     st.cursors = c.take<SamplingCursors>(def.clips().size());
     cursor_storage = c.take<CursorGroup>(cursor_groups);
@@ -110,6 +112,8 @@ void Instance::copy_state_from(const Instance& other) {
   std::copy(o.blend_spaces.begin(), o.blend_spaces.end(), state_.blend_spaces.begin());
   std::copy(o.sample_weights.begin(), o.sample_weights.end(), state_.sample_weights.begin());
   std::copy(o.snapshots.begin(), o.snapshots.end(), state_.snapshots.begin());
+  std::copy(o.last_outputs.begin(), o.last_outputs.end(), state_.last_outputs.begin());
+  std::copy(o.inertial.begin(), o.inertial.end(), state_.inertial.begin());
   state_.root_motion = o.root_motion;
 }
 

@@ -204,7 +204,7 @@ StateDesc read_state(const json& j, const std::string& path) {
 TransitionDesc read_transition(const json& j, const std::string& path) {
   const Object o(j, path,
                  {"from", "to", "when", "duration", "curve", "exit_time", "priority", "allow_self",
-                  "interruptible", "fade_source", "sync"});
+                  "interruptible", "fade_source", "sync", "blend"});
   TransitionDesc t;
   const json& from = o.get("from");
   if (from.is_string()) {
@@ -230,6 +230,15 @@ TransitionDesc read_transition(const json& j, const std::string& path) {
                                   FadeSource::kFreeze);
   if (o.has("sync") && t_version < 2) fail(o.at("sync"), "'sync' needs \"version\": 2");
   t.sync = o.boolean_or("sync", false);
+  if (o.has("blend") && t_version < 2) fail(o.at("blend"), "'blend' needs \"version\": 2");
+  t.blend = o.choice<TransitionBlend>(
+      "blend", {{"crossfade", TransitionBlend::kCrossfade}, {"inertialize", TransitionBlend::kInertialize}},
+      TransitionBlend::kCrossfade);
+  if (t.blend == TransitionBlend::kInertialize) {
+    // Neither applies: the target has the whole weight at once and the source is not evaluated.
+    if (o.has("curve")) fail(o.at("curve"), "'curve' shapes a crossfade; an inertialized transition has none");
+    if (o.has("fade_source")) fail(o.at("fade_source"), "'fade_source' is a crossfade's; an inertialized transition does not play its source");
+  }
   return t;
 }
 

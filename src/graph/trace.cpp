@@ -67,6 +67,10 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
       transition["from"] = def.state(machine, rt.from).name;
       transition["to"] = def.state(machine, rt.current).name;
       transition["weight"] = shortest_double(rt.weight);
+      if (rt.inertializing) {
+        transition["blend"] = "inertialize";
+        transition["elapsed"] = rt.fade_elapsed_s;
+      }
       line["transition"] = std::move(transition);
     } else {
       line["transition"] = nullptr;

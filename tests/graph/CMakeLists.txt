@@ -1,6 +1,6 @@
 sinew_add_test(graph_tests
   SOURCES player_test.cpp expression_test.cpp machine_test.cpp load_errors_test.cpp builder_bind_test.cpp trace_script_test.cpp
-          hostile_input_test.cpp root_motion_test.cpp blend_space_test.cpp
+          hostile_input_test.cpp root_motion_test.cpp blend_space_test.cpp inertialization_test.cpp
   LIBS sinew::graph)
 
 # Replaces global operator new to count allocations: its own binary.
@@ -24,7 +24,8 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
                      ${PROJECT_SOURCE_DIR}/docs/graph.schema.json ${PROJECT_SOURCE_DIR}/examples/robot-locomotion.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-nested.json
-                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json)
+                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json
+                     ${PROJECT_SOURCE_DIR}/examples/robot-inertialize.json)
   endif()
 endif()
 

@@ -18,7 +18,7 @@ namespace sinew::graph::test {
 namespace {
 
 TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
-  // A graph using every node kind, interruption and both fade sources.
+  // A graph using every node kind, interruption, both fade sources and an inertialized transition.
   GraphBuilder g;
   g.parameter("speed", ParamType::kFloat).parameter("hit", ParamType::kTrigger);
   g.blend("ab", "speed", 0.0, 2.0, clip_motion("A"), clip_motion("B"));
@@ -31,11 +31,12 @@ TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
   add_state(m, "move", blend_motion("ab"));
   add_state(m, "sub", machine_motion("inner"));
   add_transition(m, "move", "sub", "hit", 0.3);
-  add_transition(m, "sub", "move", "hit", 0.3);
+  add_transition(m, "sub", "move", "hit", 0.3).blend = TransitionBlend::kInertialize;
   g.root(machine_motion("m"));
   const Rig rig = make_rig();
   const auto binding = bind_or_die(g.desc(), rig);
   ASSERT_NE(binding, nullptr);
+  ASSERT_EQ(binding->definition().inertial_machine_count(), 1u);
 
   const long before_create = g_allocations.load();
   Instance instance(binding);

@@ -26,6 +26,12 @@ def main() -> int:
             "mode on a machine": lambda g: g["machines"][0]["states"][0].update(
                 {"clip": None, "machine": "x", "mode": "once"}),
         }
+        if graph.get("version", 1) >= 2 and "machines" in graph:
+            bad_cases.update({
+                "unknown transition blend": lambda g: g["machines"][0]["transitions"][0].update({"blend": "morph"}),
+                "curve on an inertialized transition": lambda g: g["machines"][0]["transitions"][0].update(
+                    {"blend": "inertialize", "curve": "smoothstep"}),
+            })
         if "machines" not in graph:
             bad_cases = {}
         if "blend_spaces" in graph:

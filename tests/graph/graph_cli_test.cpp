@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sinew/import/asset.hpp"
+#include "sinew/runtime/inertialization.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
 
@@ -173,6 +174,74 @@ TEST(GraphRun, MidCrossfadePoseIsTheBlendOfBothStates) {
       }
     }
   }
+}
+
+// examples/robot-inertialize.json at 30 fps, punch at 0.5 s: the switch frame shows the source
+// (Running at 0.5 s), a frame later the target plus the decaying offset computed here from the
+// documented rule (source velocity from the frame before, the target at its entry as its own
+// earlier pose), and from the end of the 0.3 s on exactly the target (Punch at its time).
+TEST(GraphRun, InertializedTransitionPosesFollowTheDocumentedRule) {
+  const auto asset = sinew::import_asset(kSource + "/assets/RobotExpressive/RobotExpressive.glb");
+  ASSERT_TRUE(asset.ok()) << asset.error().message;
+  const sinew::Clip& run_clip = asset->clips[*asset->find_clip("Running")];
+  const sinew::Clip& punch = asset->clips[*asset->find_clip("Punch")];
+  const sinew::Skeleton& skeleton = asset->skeleton;
+  const std::size_t n = skeleton.joint_count();
+  const auto sample = [&](const sinew::Clip& clip, double t) {
+    std::vector<sinew::Transform> pose(n);
+    sinew::SamplingCache cache(clip);
+    sinew::sample_clip(clip, skeleton.rest_local(), static_cast<float>(t), cache, pose);
+    return pose;
+  };
+  const double dt = 1.0 / 30.0, duration = 0.3;
+  std::vector<sinew::InertialJoint> state(n);
+  const auto earlier = sample(run_clip, 14 * dt), source = sample(run_clip, 15 * dt), target = sample(punch, 0.0);
+  sinew::start_inertialization(earlier, source, target, target, static_cast<float>(dt), static_cast<float>(duration), state);
+  // At the switch (frames_after 0) that is the source up to float rounding: checked below.
+  const auto expected_at = [&](int frames_after) {
+    std::vector<sinew::Transform> out = sample(punch, frames_after * dt);
+    sinew::apply_inertialization(state, static_cast<float>(frames_after * dt), out, out);
+    return out;
+  };
+
+  const CliRun run = run_sinew("graph run " + kSource + "/examples/robot-inertialize.json --script " + kSource +
+                               "/examples/scripts/robot-punch.json --fps 30 --duration 1.2 --pose-times 0.5,0.6,0.9");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json doc = json::parse(run.out);
+  ASSERT_EQ(doc["samples"].size(), 3u);
+  const int frames_after[] = {0, 3, 12};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const json& sample_json = doc["samples"][i];
+    std::vector<glm::mat4> model(n);
+    sinew::local_to_model(skeleton.parents(), expected_at(frames_after[i]), model);
+    const json& joints = doc["joints"];
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const int node = joints[j]["node"].get<int>();
+      std::size_t s = 0;
+      while (s < asset->joint_node.size() && asset->joint_node[s] != node) ++s;
+      ASSERT_LT(s, asset->joint_node.size());
+      const float* expected = &model[s][0][0];
+      for (int e = 0; e < 16; ++e) {
+        // Relative: the robot's matrices hold scales of 100 (its centimetre nodes).
+        ASSERT_NEAR(sample_json["model"][j][e].get<float>(), expected[e], kMatrixTolerance * std::max(1.0f, std::abs(expected[e])))
+            << "t=" << sample_json["time"] << " joint " << joints[j]["name"] << " element " << e;
+      }
+    }
+  }
+  std::vector<glm::mat4> source_model(n), switch_model(n);
+  sinew::local_to_model(skeleton.parents(), source, source_model);
+  sinew::local_to_model(skeleton.parents(), expected_at(0), switch_model);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (int e = 0; e < 16; ++e) {
+      ASSERT_NEAR(switch_model[j][e / 4][e % 4], source_model[j][e / 4][e % 4],
+                  2e-4f * std::max(1.0f, std::abs(source_model[j][e / 4][e % 4])))
+          << "joint " << j << " element " << e;
+    }
+  }
+  const json& mid = doc["samples"][1]["graph"]["trace"]["transition"];
+  EXPECT_EQ(mid["blend"], "inertialize");
+  EXPECT_NEAR(mid["elapsed"].get<double>(), 0.1, 1e-9);
+  EXPECT_TRUE(doc["samples"][2]["graph"]["trace"]["transition"].is_null());
 }
 
 // Writes `text` to a temporary graph file next to the example (so its asset path resolves).

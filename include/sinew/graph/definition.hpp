@@ -87,13 +87,19 @@ struct TransitionNode {
   bool interruptible = true;
   FadeSource source = FadeSource::kFreeze;
   bool sync = false;
+  TransitionBlend blend = TransitionBlend::kCrossfade;
 };
+
+inline constexpr std::uint32_t kNoInertialSlot = 0xFFFFFFFFu;
 
 struct MachineNode {
   std::string name;
   std::uint32_t first_state = 0;  // into Definition::states()
   std::uint32_t state_count = 0;
   std::uint32_t initial = 0;      // state index within the machine
+  // Machines with an inertialized transition (of non-zero duration) keep their last output pose
+  // and a per-joint decay state in the Instance: their slot among those, else kNoInertialSlot.
+  std::uint32_t inertial_slot = kNoInertialSlot;
 };
 
 class Definition {
@@ -114,6 +120,8 @@ class Definition {
   std::span<const ClipNode> clips() const { return clips_; }
   std::span<const BlendNode> blends() const { return blends_; }
   std::span<const MachineNode> machines() const { return machines_; }
+  // How many machines have an inertial_slot.
+  std::uint32_t inertial_machine_count() const { return inertial_machine_count_; }
   std::span<const StateNode> states() const { return states_; }
   std::span<const TransitionNode> transitions() const { return transitions_; }
   std::span<const std::uint32_t> candidates() const { return candidates_; }
@@ -142,6 +150,7 @@ class Definition {
   std::vector<ClipNode> clips_;
   std::vector<BlendNode> blends_;
   std::vector<MachineNode> machines_;
+  std::uint32_t inertial_machine_count_ = 0;
   std::vector<StateNode> states_;
   std::vector<TransitionNode> transitions_;
   std::vector<std::uint32_t> candidates_;

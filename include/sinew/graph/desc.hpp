@@ -112,6 +112,12 @@ enum class FadeSource : std::uint8_t {
   kPlay,    // the source state keeps playing during the fade
 };
 
+// How a transition moves from the source pose to the target's.
+enum class TransitionBlend : std::uint8_t {
+  kCrossfade,    // a weighted blend of the source (snapshot or playing) and the target over the duration
+  kInertialize,  // the target at once, plus the source's offset and velocity decaying to zero (Bollo)
+};
+
 inline constexpr const char* kAnyState = "*";
 
 struct TransitionDesc {
@@ -126,6 +132,7 @@ struct TransitionDesc {
   bool interruptible = true;        // other transitions may cut in while this one fades
   FadeSource source = FadeSource::kFreeze;
   bool sync = false;  // the target starts at the source's phase (markers when both have them)
+  TransitionBlend blend = TransitionBlend::kCrossfade;  // version 2: "blend"
 };
 
 struct MachineDesc {

@@ -9,6 +9,7 @@
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/player.hpp"
 #include "sinew/graph/root_motion.hpp"
+#include "sinew/runtime/inertialization.hpp"
 #include "sinew/runtime/sampler.hpp"
 #include "sinew/runtime/transform.hpp"
 
@@ -34,6 +35,13 @@ struct MachineRuntime {
   double fade_elapsed_s = 0.0;         // graph seconds since the active transition fired
   double fade_duration_s = 0.0;
   float weight = 1.0f;                 // weight of `current` in the machine's output (1 when not fading)
+  // Inertialized transitions: the active one decays the source's offset over fade_duration_s
+  // (fade_elapsed_s counts it); `current` has the whole weight and nothing else is evaluated.
+  bool inertializing = false;
+  // Machines with an inertial slot: graph seconds since the machine was entered, and that clock
+  // when its output was last evaluated (its last output pose is in the slot), < 0 if never.
+  double clock_s = 0.0;
+  double output_clock_s = -1.0;
 };
 
 // Runtime state of one clip node.
@@ -60,6 +68,8 @@ struct InstanceState {
   std::span<BlendSpaceRuntime> blend_spaces;
   std::span<float> sample_weights;   // one per blend space sample, Definition::blend_space_samples() order
   std::span<Transform> snapshots;    // one pose per machine: the frozen source of its fades
+  std::span<Transform> last_outputs;   // one pose per inertial slot: the machine's last output
+  std::span<InertialJoint> inertial;   // one decay state per joint per inertial slot
   std::span<Transform> scratch;      // the pose pool: scratch_depth poses, used as a stack
   std::size_t scratch_used = 0;
   std::span<SamplingCursors> cursors;  // one per clip node
@@ -67,6 +77,8 @@ struct InstanceState {
   RootMotion root_motion;            // of the last update
 
   std::span<Transform> snapshot(std::size_t machine) { return snapshots.subspan(machine * joint_count, joint_count); }
+  std::span<Transform> last_output(std::uint32_t slot) { return last_outputs.subspan(slot * joint_count, joint_count); }
+  std::span<InertialJoint> inertial_state(std::uint32_t slot) { return inertial.subspan(slot * joint_count, joint_count); }
 };
 
 }  // namespace detail

@@ -1,9 +1,10 @@
 // State machine node: the current state, transitions checked after the clocks advance, crossfades
-// from a frozen snapshot or a still-playing source (instance.hpp has the rules in short,
-// docs/graph-format.md in full).
+// from a frozen snapshot or a still-playing source, inertialized transitions (instance.hpp has the
+// rules in short, docs/graph-format.md in full).
 #include <algorithm>
 
 #include "node_ops.hpp"
+#include "sinew/runtime/inertialization.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
 namespace sinew::graph::detail {
@@ -28,6 +29,7 @@ void end_fade(MachineRuntime& rt) {
   rt.play_source = kNoIndex;
   rt.from_snapshot = false;
   rt.snapshot_is_from_state = false;
+  rt.inertializing = false;
   rt.weight = 1.0f;
   rt.status = MachineStatus::kFinished;
 }
@@ -43,16 +45,71 @@ void enter(InstanceState& s, std::uint32_t m) {
   enter_node(s, s.def->state(machine, machine.initial).node);
 }
 
+// The machine's output pose as it is now: the current state's, faded from a snapshot or a playing
+// source, or with an inertialization's offset added. Reads the snapshot (a fade from it): `out`
+// must not be the snapshot then.
+void evaluate_output(InstanceState& s, std::uint32_t m, std::span<Transform> out) {
+  const MachineRuntime& rt = s.machines[m];
+  evaluate_node(s, state_node(s, m, rt.current), out);
+  if (rt.transition == kNoIndex) return;
+  if (rt.inertializing) {
+    const std::uint32_t slot = s.def->machines()[m].inertial_slot;
+    return apply_inertialization(s.inertial_state(slot), static_cast<float>(rt.fade_elapsed_s), out, out);
+  }
+  if (rt.from_snapshot) return blend_two(s.snapshot(m), out, rt.weight, out);
+  const ScratchPose source(s);
+  evaluate_node(s, state_node(s, m, rt.play_source), source.pose());
+  blend_two(source.pose(), out, rt.weight, out);
+}
+
 // Stores the machine's output pose as it is now into its snapshot (before a switch).
 void capture_snapshot(InstanceState& s, std::uint32_t m) {
   const MachineRuntime& rt = s.machines[m];
   const std::span<Transform> snapshot = s.snapshot(m);
-  if (rt.transition == kNoIndex) return evaluate_node(s, state_node(s, m, rt.current), snapshot);
+  if (rt.transition == kNoIndex || rt.inertializing) return evaluate_output(s, m, snapshot);
   // Mid-fade: snapshot = blend(source, current, weight), computed in place.
   const ScratchPose scratch(s);
   if (!rt.from_snapshot) evaluate_node(s, state_node(s, m, rt.play_source), snapshot);
   evaluate_node(s, state_node(s, m, rt.current), scratch.pose());
   blend_two(snapshot, scratch.pose(), rt.weight, snapshot);
+}
+
+// An inertialized switch (docs/graph-format.md, "Inertialized transitions"): the source is the
+// machine's output now, its velocity the difference from the last output over the clock between
+// them (zero when there is none); the target is the new state at its entry, with no velocity.
+void fire_inertialized(InstanceState& s, std::uint32_t m, std::uint32_t transition) {
+  const MachineNode& machine = s.def->machines()[m];
+  const TransitionNode& tr = s.def->transitions()[transition];
+  MachineRuntime& rt = s.machines[m];
+  const ScratchPose source(s);
+  evaluate_output(s, m, source.pose());  // reads rt as it is now
+  SyncPhase phase;
+  const bool synced = tr.sync && get_phase(s, state_node(s, m, rt.current), phase);
+
+  rt.from = rt.current;
+  rt.current = tr.to;
+  rt.state_time_s = 0.0;
+  enter_node(s, state_node(s, m, tr.to));
+  if (synced) set_phase(s, state_node(s, m, tr.to), phase);
+  const ScratchPose target(s);
+  evaluate_node(s, state_node(s, m, tr.to), target.pose());
+
+  const std::uint32_t slot = machine.inertial_slot;
+  const double since_output_s = rt.clock_s - rt.output_clock_s;
+  const bool have_previous = rt.output_clock_s >= 0.0 && since_output_s > 0.0;
+  const std::span<const Transform> previous = have_previous ? s.last_output(slot) : source.pose();
+  start_inertialization(previous, source.pose(), target.pose(), target.pose(),
+                        have_previous ? static_cast<float>(since_output_s) : 1.0f, static_cast<float>(tr.duration_s),
+                        s.inertial_state(slot));
+  rt.transition = transition;
+  rt.play_source = kNoIndex;
+  rt.from_snapshot = false;
+  rt.snapshot_is_from_state = false;
+  rt.inertializing = true;
+  rt.fade_elapsed_s = 0.0;
+  rt.fade_duration_s = tr.duration_s;
+  rt.weight = 1.0f;
+  rt.status = MachineStatus::kTransitioning;
 }
 
 void fire_transition(InstanceState& s, std::uint32_t m, std::uint32_t transition) {
@@ -61,6 +118,7 @@ void fire_transition(InstanceState& s, std::uint32_t m, std::uint32_t transition
   const TransitionNode& tr = def.transitions()[transition];
 
   const bool cut = tr.duration_s <= 0.0;
+  if (!cut && tr.blend == TransitionBlend::kInertialize) return fire_inertialized(s, m, transition);
   const bool mid_fade = rt.transition != kNoIndex;
   const bool play = !cut && !mid_fade && tr.source == FadeSource::kPlay && tr.to != rt.current;
   if (!cut && !play) capture_snapshot(s, m);  // reads rt as it is now
@@ -80,6 +138,7 @@ void fire_transition(InstanceState& s, std::uint32_t m, std::uint32_t transition
   rt.play_source = play ? rt.from : kNoIndex;
   rt.from_snapshot = !play;
   rt.snapshot_is_from_state = !play && !mid_fade && rt.from != rt.current;
+  rt.inertializing = false;
   rt.fade_elapsed_s = 0.0;
   rt.fade_duration_s = tr.duration_s;
   rt.weight = 0.0f;
@@ -111,12 +170,13 @@ void update(InstanceState& s, std::uint32_t m, const UpdateContext& ctx) {
   const Definition& def = *s.def;
   MachineRuntime& rt = s.machines[m];
   rt.state_time_s += ctx.dt_s;
+  rt.clock_s += ctx.dt_s;
   const std::uint32_t source = rt.play_source;
   if (rt.transition != kNoIndex) {
     rt.fade_elapsed_s += ctx.dt_s;
     if (rt.fade_elapsed_s + kFadeEpsilon_s >= rt.fade_duration_s) {
       end_fade(rt);
-    } else {
+    } else if (!rt.inertializing) {
       rt.weight = fade_weight(def.transitions()[rt.transition].curve, rt.fade_elapsed_s, rt.fade_duration_s);
     }
   } else if (rt.status == MachineStatus::kFinished) {
@@ -133,14 +193,14 @@ void update(InstanceState& s, std::uint32_t m, const UpdateContext& ctx) {
   if (rt.transition == kNoIndex || def.transitions()[rt.transition].interruptible) try_transitions(s, m);
 }
 
+// Machines with an inertial slot also keep the output and the clock it was evaluated at: the
+// velocity of the next inertialized switch.
 void evaluate(InstanceState& s, std::uint32_t m, std::span<Transform> out) {
-  const MachineRuntime& rt = s.machines[m];
-  evaluate_node(s, state_node(s, m, rt.current), out);
-  if (rt.transition == kNoIndex) return;
-  if (rt.from_snapshot) return blend_two(s.snapshot(m), out, rt.weight, out);
-  const ScratchPose source(s);
-  evaluate_node(s, state_node(s, m, rt.play_source), source.pose());
-  blend_two(source.pose(), out, rt.weight, out);
+  evaluate_output(s, m, out);
+  const std::uint32_t slot = s.def->machines()[m].inertial_slot;
+  if (slot == kNoInertialSlot) return;
+  std::copy(out.begin(), out.end(), s.last_output(slot).begin());
+  s.machines[m].output_clock_s = s.machines[m].clock_s;
 }
 
 StateFacts facts(const InstanceState& s, std::uint32_t m) {
@@ -150,7 +210,7 @@ StateFacts facts(const InstanceState& s, std::uint32_t m) {
 void add_weights(const InstanceState& s, std::uint32_t m, float weight, std::span<float> out, float& frozen) {
   const MachineRuntime& rt = s.machines[m];
   add_clip_weights(s, state_node(s, m, rt.current), weight * rt.weight, out, frozen);
-  if (rt.transition == kNoIndex) return;
+  if (rt.transition == kNoIndex || rt.inertializing) return;
   if (rt.snapshot_is_from_state) {
     add_clip_weights(s, state_node(s, m, rt.from), weight * (1.0f - rt.weight), out, frozen);
   } else if (rt.from_snapshot) {
@@ -174,7 +234,9 @@ std::size_t need(const Definition& def, std::uint32_t m) {
   for (std::uint32_t st = 0; st < machine.state_count; ++st) {
     most = std::max(most, scratch_need(def, def.state(machine, st).node));
   }
-  return 1 + most;
+  // A fade from a playing source holds one pose while the states evaluate; an inertialized
+  // switch holds two (the source, then the target) while each evaluates.
+  return (machine.inertial_slot == kNoInertialSlot ? 1 : 2) + most;
 }
 
 }  // namespace
