@@ -13,6 +13,7 @@ add_library(sinew_graph STATIC
   bind_root_motion.cpp
   bind_blend_space.cpp
   blend_space_math.cpp
+  sync_groups.cpp
   root_motion.cpp
   instance.cpp
   nodes/registry.cpp

@@ -359,6 +359,11 @@ class Compiler {
     switch (m.kind) {
       case MotionDesc::Kind::kClip: {
         def_.clips_.push_back({m.name, path, m.mode, m.speed, m.start_time_s});
+        if (!m.sync_group.empty()) {
+          const auto [at, added] = sync_group_index_.try_emplace(m.sync_group, def_.sync_groups_.size());
+          if (added) def_.sync_groups_.push_back(m.sync_group);
+          def_.clips_.back().sync_group = at->second;
+        }
         return add_node(NodeKind::kClip, static_cast<std::uint32_t>(def_.clips_.size() - 1), path);
       }
       case MotionDesc::Kind::kBlend: return expand_blend(m, path);
@@ -468,6 +473,7 @@ class Compiler {
   std::vector<const MotionDesc*> open_;          // blends/machines being walked, outermost first
   // "blend:name" / "machine:name" known free of cycles -> height (check_acyclic).
   std::unordered_map<std::string, std::size_t> heights_;
+  std::unordered_map<std::string, std::uint32_t> sync_group_index_;  // name -> Definition::sync_groups()
 };
 
 Result<Definition> compile(const GraphDesc& desc, std::string source) {

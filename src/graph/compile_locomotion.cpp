@@ -15,6 +15,10 @@ void check_clip_playback(const MotionDesc& m, const std::string& base) {
   if (!std::isfinite(m.start_time_s) || m.start_time_s < 0.0) {
     fail(base + "/start_time", "start time must be a number >= 0 (seconds)");
   }
+  if (!m.sync_group.empty()) {
+    if (m.mode != PlayMode::kLoop) fail(base + "/sync_group", "the clips of a sync group loop (mode \"loop\")");
+    if (m.speed == 0.0) fail(base + "/sync_group", "a clip in a sync group needs a non-zero speed");
+  }
 }
 
 void check_number_parameter(const GraphDesc& desc, const ParamNames& names, const std::string& name,
@@ -55,6 +59,9 @@ void check_blend_space(const GraphDesc& desc, const ParamNames& names, const Nam
     const std::string spath = path + "/samples/" + std::to_string(s);
     if (sample.motion.kind != MotionDesc::Kind::kClip) fail(spath, "a blend space sample plays a clip");
     if (sample.motion.name.empty()) fail(spath + "/clip", "empty name");
+    if (!sample.motion.sync_group.empty()) {
+      fail(spath + "/sync_group", "blend space samples sync within their space, not in a named sync group");
+    }
     check_clip_playback(sample.motion, spath);
     if (space.sync && sample.motion.mode != PlayMode::kLoop) {
       fail(spath + "/mode", "samples of a synced blend space loop (set \"sync\": false to play them otherwise)");

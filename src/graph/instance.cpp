@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "nodes/node_ops.hpp"
+#include "sync_groups.hpp"
 
 namespace sinew::graph {
 namespace {
@@ -58,6 +59,8 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   std::size_t cursor_groups = 0;
   for (std::size_t i = 0; i < def.clips().size(); ++i) cursor_groups += SamplingCursors::group_count(binding_->clip(i));
   std::span<CursorGroup> cursor_storage;
+  const auto grouped_clips = static_cast<std::size_t>(std::count_if(
+      def.clips().begin(), def.clips().end(), [](const ClipNode& clip) { return clip.sync_group != kNoIndex; }));
   const auto carve = [&](BlockCarver& c) {
     st.params = c.take<double>(def.parameters().size());
     st.clips = c.take<ClipRuntime>(def.clips().size());
@@ -70,6 +73,8 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
     st.scratch = c.take<Transform>(scratch_depth * st.joint_count);
     st.cursors = c.take<SamplingCursors>(def.clips().size());
     cursor_storage = c.take<CursorGroup>(cursor_groups);
+    st.sync_groups = c.take<SyncGroupRuntime>(def.sync_groups().size());
+    st.sync_members = c.take<detail::SyncMember>(grouped_clips);
   };
   BlockCarver measure(nullptr);
   carve(measure);
@@ -89,6 +94,8 @@ void Instance::reset() {
   const auto params = definition().parameters();
   for (std::size_t i = 0; i < params.size(); ++i) state_.params[i] = params[i].default_value;
   state_.root_motion = {};
+  state_.update_count = 0;
+  std::fill(state_.sync_groups.begin(), state_.sync_groups.end(), SyncGroupRuntime{});
   detail::enter_node(state_, 0);
 }
 
@@ -98,7 +105,10 @@ void Instance::update(double dt_s) {
   ctx.dt_s = std::max(0.0, dt_s);
   ctx.weight = 1.0f;
   ctx.root_motion = &state_.root_motion;
+  ++state_.update_count;
+  state_.sync_member_count = 0;
   detail::update_node(state_, 0, ctx);
+  detail::advance_sync_groups(state_, ctx.dt_s);
 }
 
 void Instance::evaluate(std::span<Transform> out_local) { detail::evaluate_node(state_, 0, out_local); }
@@ -114,6 +124,8 @@ void Instance::copy_state_from(const Instance& other) {
   std::copy(o.snapshots.begin(), o.snapshots.end(), state_.snapshots.begin());
   std::copy(o.last_outputs.begin(), o.last_outputs.end(), state_.last_outputs.begin());
   std::copy(o.inertial.begin(), o.inertial.end(), state_.inertial.begin());
+  std::copy(o.sync_groups.begin(), o.sync_groups.end(), state_.sync_groups.begin());
+  state_.update_count = o.update_count;
   state_.root_motion = o.root_motion;
 }
 

@@ -164,9 +164,11 @@ MotionDesc read_motion(const Object& o) {
   }
   if (m.kind == MotionDesc::Kind::kBlendSpace && t_version < 2) fail(o.at("blend_space"), "blend spaces need \"version\": 2");
   const bool clip = m.kind == MotionDesc::Kind::kClip;
-  for (const char* key : {"mode", "speed", "start_time"}) {
+  for (const char* key : {"mode", "speed", "start_time", "sync_group"}) {
     if (!clip && o.has(key)) fail(o.at(key), std::string("'") + key + "' applies to clips only");
   }
+  if (o.has("sync_group") && t_version < 2) fail(o.at("sync_group"), "'sync_group' needs \"version\": 2");
+  m.sync_group = o.string_or("sync_group", "");
   m.mode = o.choice<PlayMode>("mode",
                               {{"loop", PlayMode::kLoop}, {"once", PlayMode::kOnce},
                                {"ping_pong", PlayMode::kPingPong}},
@@ -177,7 +179,8 @@ MotionDesc read_motion(const Object& o) {
 }
 
 MotionDesc read_motion_object(const json& j, const std::string& path) {
-  return read_motion(Object(j, path, {"clip", "blend", "machine", "blend_space", "mode", "speed", "start_time"}));
+  return read_motion(
+      Object(j, path, {"clip", "blend", "machine", "blend_space", "mode", "speed", "start_time", "sync_group"}));
 }
 
 BlendDesc read_blend(const json& j, const std::string& path) {
@@ -197,7 +200,7 @@ BlendDesc read_blend(const json& j, const std::string& path) {
 }
 
 StateDesc read_state(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "mode", "speed", "start_time"});
+  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "mode", "speed", "start_time", "sync_group"});
   return {o.string("name"), read_motion(o)};
 }
 

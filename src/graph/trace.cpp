@@ -114,6 +114,24 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
     }
     line["blend_spaces"] = std::move(spaces);
   }
+  if (!def.sync_groups().empty()) {
+    // A group with no member in the last update prints a null leader (its phase is where it stopped).
+    nlohmann::ordered_json groups = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < def.sync_groups().size(); ++i) {
+      const SyncGroupRuntime& g = instance.sync_group(i);
+      nlohmann::ordered_json entry;
+      entry["name"] = def.sync_groups()[i];
+      entry["phase"] = g.phase;
+      entry["cycle"] = g.cycle_s;
+      if (g.leader != kNoIndex && g.active_update == instance.update_count() && instance.update_count() > 0) {
+        entry["leader"] = def.clips()[g.leader].clip;
+      } else {
+        entry["leader"] = nullptr;
+      }
+      groups.push_back(std::move(entry));
+    }
+    line["sync_groups"] = std::move(groups);
+  }
   if (instance.binding().extracts_root_motion()) {
     line["root_motion"] = root_motion_json(instance.root_motion());
     if (actor != nullptr) line["actor"] = actor_json(*actor);

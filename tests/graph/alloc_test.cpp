@@ -1,6 +1,8 @@
 // Proves that update + evaluate never allocate, by counting global operator new in this binary.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -70,10 +72,16 @@ TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
   add_sample(plane, clip_motion("Run"), {2.0, 0.0});
   add_sample(plane, clip_motion("Turn"), {0.0, 2.0});
   add_sample(plane, clip_motion("Sprint"), {2.0, 2.0});
+  MotionDesc walk = clip_motion("Walk"), run = clip_motion("Run");
+  walk.sync_group = run.sync_group = "feet";  // a named sync group across a blend's inputs
+  g.blend("grouped", "x", 0.0, 2.0, walk, run);
   MachineDesc& m = g.machine("m");
   add_state(m, "line", blend_space_motion("line"));
   add_state(m, "plane", blend_space_motion("plane"));
+  add_state(m, "grouped", blend_motion("grouped"));
   add_transition(m, "line", "plane", "go", 0.3).sync = true;
+  add_transition(m, "plane", "grouped", "go && state_time > 1", 0.3).source = FadeSource::kPlay;
+  add_transition(m, "grouped", "line", "!go", 0.3);
   add_transition(m, "plane", "line", "!go", 0.3).source = FadeSource::kPlay;
   g.root(machine_motion("m"));
   for (const char* clip : {"Walk", "Run", "Sprint", "Turn"}) {
@@ -97,7 +105,7 @@ TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
     instance.evaluate(local);
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
-  EXPECT_GT(actor.position.z, 1.0);  // it went somewhere
+  EXPECT_GT(std::hypot(actor.position.x, actor.position.z), 1.0);  // it went somewhere (Turn turns it)
 }
 
 }  // namespace

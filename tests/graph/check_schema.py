@@ -31,6 +31,8 @@ def main() -> int:
                 "unknown transition blend": lambda g: g["machines"][0]["transitions"][0].update({"blend": "morph"}),
                 "curve on an inertialized transition": lambda g: g["machines"][0]["transitions"][0].update(
                     {"blend": "inertialize", "curve": "smoothstep"}),
+                "sync group on a machine state": lambda g: g["machines"][0]["states"][0].update(
+                    {"clip": None, "machine": "x", "sync_group": "feet"}),
             })
         if "machines" not in graph:
             bad_cases = {}

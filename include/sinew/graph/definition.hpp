@@ -38,6 +38,7 @@ struct ClipNode {
   PlayMode mode = PlayMode::kLoop;
   double speed = 1.0;         // clip seconds per graph second
   double start_time_s = 0.0;  // clip time on entry
+  std::uint32_t sync_group = 0xFFFFFFFFu;  // into Definition::sync_groups(), or none
 };
 
 struct BlendNode {
@@ -118,6 +119,8 @@ class Definition {
   // Node 0 is the root.
   std::span<const Node> nodes() const { return nodes_; }
   std::span<const ClipNode> clips() const { return clips_; }
+  // Names of the sync groups clip nodes play in, in order of first use.
+  std::span<const std::string> sync_groups() const { return sync_groups_; }
   std::span<const BlendNode> blends() const { return blends_; }
   std::span<const MachineNode> machines() const { return machines_; }
   // How many machines have an inertial_slot.
@@ -148,6 +151,7 @@ class Definition {
   ParamNames parameter_names_;
   std::vector<Node> nodes_;
   std::vector<ClipNode> clips_;
+  std::vector<std::string> sync_groups_;
   std::vector<BlendNode> blends_;
   std::vector<MachineNode> machines_;
   std::uint32_t inertial_machine_count_ = 0;

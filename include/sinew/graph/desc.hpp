@@ -33,6 +33,9 @@ struct MotionDesc {
   PlayMode mode = PlayMode::kLoop;
   double speed = 1.0;         // clip seconds per graph second; negative plays backwards
   double start_time_s = 0.0;  // clip time when the motion is entered
+  // Version 2: the named sync group the clip plays in (empty: none). The clips of a group that
+  // play in an update share one normalized phase (docs/graph-format.md, "Sync groups").
+  std::string sync_group;
 };
 
 // Blend of two motions by a float/int parameter: weight of `to` =

@@ -75,6 +75,10 @@ class Instance {
   const MachineRuntime& machine(std::size_t machine_index) const { return state_.machines[machine_index]; }
   const ClipRuntime& clip(std::size_t clip_index) const { return state_.clips[clip_index]; }
   const BlendSpaceRuntime& blend_space(std::size_t space_index) const { return state_.blend_spaces[space_index]; }
+  // Updates since creation or reset (SyncGroupRuntime::active_update counts in them).
+  std::uint64_t update_count() const { return state_.update_count; }
+  // Named sync group `group_index` (Definition::sync_groups()) as of the last update.
+  const SyncGroupRuntime& sync_group(std::size_t group_index) const { return state_.sync_groups[group_index]; }
   // Weights of a blend space's samples as of the last update (or entry).
   std::span<const float> blend_space_weights(std::size_t space_index) const;
   // Bytes of the instance's one block (its per-character state).

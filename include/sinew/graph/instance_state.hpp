@@ -50,6 +50,20 @@ struct ClipRuntime {
   PlayerEvents events;  // what the last update crossed
 };
 
+// Runtime state of one named sync group (Instance::sync_group), as of the last update.
+struct SyncGroupRuntime {
+  double phase = 0.0;               // the shared normalized phase in [0, 1)
+  double phase_before = 0.0;        // the phase the last update started from
+  std::int64_t cycles = 0;          // whole cycles the last update crossed (signed)
+  double cycle_s = 0.0;             // the blended cycle length: sum w_i T_i / sum w_i (graph seconds)
+  float weight = 0.0f;              // the members' summed weight in the output
+  float leader_weight = 0.0f;
+  std::uint32_t leader = kNoIndex;  // clip node index of the heaviest member
+  std::uint32_t members = 0;        // clip nodes that played in it
+  std::uint64_t active_update = 0;  // Instance update number it last had members in (0: never)
+  bool advanced = false;            // this update's phase is computed (during the pass)
+};
+
 // Runtime state of one blend space node; its sample weights are in Instance::blend_space_weights.
 struct BlendSpaceRuntime {
   double input[2] = {0.0, 0.0};  // the inputs after smoothing
@@ -57,6 +71,13 @@ struct BlendSpaceRuntime {
 };
 
 namespace detail {
+
+// A clip node of a sync group that played in this update, recorded in tree order.
+struct SyncMember {
+  std::uint32_t clip = 0;
+  float weight = 0.0f;
+  RootMotion* root_motion = nullptr;
+};
 
 // Every span points into the Instance's one block.
 struct InstanceState {
@@ -73,6 +94,10 @@ struct InstanceState {
   std::span<Transform> scratch;      // the pose pool: scratch_depth poses, used as a stack
   std::size_t scratch_used = 0;
   std::span<SamplingCursors> cursors;  // one per clip node
+  std::span<SyncGroupRuntime> sync_groups;  // one per Definition::sync_groups()
+  std::span<SyncMember> sync_members;       // capacity: the clip nodes that name a group
+  std::size_t sync_member_count = 0;        // recorded in this update
+  std::uint64_t update_count = 0;           // updates since creation or reset
   std::size_t joint_count = 0;
   RootMotion root_motion;            // of the last update
 

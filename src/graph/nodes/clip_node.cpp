@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "../root_motion_eval.hpp"
+#include "../sync_groups.hpp"
 #include "node_ops.hpp"
 
 namespace sinew::graph::detail {
@@ -17,6 +18,9 @@ void enter(InstanceState& s, std::uint32_t i) {
 
 void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   ClipRuntime& rt = s.clips[i];
+  // A clip of a sync group that plays in the output advances with its group after the tree's
+  // update (sync_groups.cpp); with no weight it keeps its own clock.
+  if (s.def->clips()[i].sync_group != kNoIndex && ctx.weight > 0.0f) return record_sync_member(s, i, ctx);
   const double before_s = rt.player.time_s();
   rt.events = rt.player.advance(ctx.dt_s);
   const BoundRootMotion& rm = s.binding->root_motion(i);
