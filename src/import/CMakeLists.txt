@@ -13,6 +13,8 @@ add_library(sinew_import STATIC
   gltf_mesh_import.cpp
   assimp_importer.cpp
   assimp_materials.cpp
+  assimp_clips.cpp
+  assimp_meshes.cpp
   assimp_precheck.cpp
   assimp_precheck_collada.cpp
   assimp_precheck_fbx.cpp
