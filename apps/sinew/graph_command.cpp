@@ -60,6 +60,7 @@ int check_graph(const std::string& graph_file) {
   nlohmann::ordered_json doc;
   doc["graph"] = graph_file;
   doc["asset"] = def.asset();
+  if (!def.clip_files().empty()) doc["clips_from"] = def.clip_files();
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   for (const graph::ParamDesc& p : def.parameters()) {
     nlohmann::ordered_json entry = {{"name", p.name}, {"type", graph::param_type_name(p.type)}};
@@ -80,6 +81,7 @@ int check_graph(const std::string& graph_file) {
   for (std::size_t c = 0; c < def.clips().size(); ++c) {
     nlohmann::ordered_json entry = {{"clip", def.clips()[c].clip},
                                     {"duration", static_cast<double>(binding.clip(c).duration_s())}};
+    if (def.clips()[c].sync_group != graph::kNoIndex) entry["sync_group"] = def.sync_groups()[def.clips()[c].sync_group];
     const graph::BoundRootMotion& rm = binding.root_motion(c);
     if (rm.joint != kNoJoint) {
       entry["root_joint"] = binding.skeleton().names()[rm.joint];

@@ -370,6 +370,7 @@ TEST(GraphRun, PabLocomotionRootMotionAndFootSkate) {
   EXPECT_NEAR(positions[0].get<double>(), 1.42530 / (4.0 / 3.0), 1e-3);
   EXPECT_NEAR(positions[1].get<double>(), 2.50 / 0.8, 1e-3);
   EXPECT_EQ(doc["blend_spaces"][0]["markers"], json::array({"foot_r_down", "foot_l_down"}));
+  EXPECT_EQ(doc["clips_from"], json::array({"../assets/PabLocomotion/locomotions.fbx"}));
 
   const CliRun trace = run_sinew("graph run " + graph + " --script " + script + " --fps 60 --duration 8 --trace");
   ASSERT_EQ(trace.exit_code, 0) << trace.err;
