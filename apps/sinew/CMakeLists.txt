@@ -31,7 +31,8 @@ if(TARGET sinew::scene)
   if(TARGET sinew::render AND TARGET sinew::graph)
     # `sinew view GRAPH.json`: the viewer driven by a scene actor; its panel uses Dear ImGui
     # (the viewer's copy, src/render) and GLFW key codes.
-    target_sources(sinew PRIVATE view_graph.cpp view_graph_driver.cpp)
+    target_sources(sinew PRIVATE view_graph.cpp view_graph_driver.cpp graph_debugger.cpp graph_diagram.cpp
+      graph_diagram_layout.cpp event_log.cpp rewind.cpp)
     target_link_libraries(sinew PRIVATE sinew_imgui)
     target_compile_definitions(sinew PRIVATE SINEW_HAVE_GRAPH_VIEW)
   endif()

@@ -41,6 +41,7 @@ struct ViewArgs {
   double travel_per_speed = 1.0;  // graphs only
   double walk_speed_mps = 1.5;    // graphs only
   double run_speed_mps = 3.0;     // graphs only
+  std::string debugger_json;      // graphs only
   std::vector<std::string> clip_files;  // asset files only
 };
 
@@ -100,13 +101,14 @@ int run_view(const ViewArgs& args) {
     options.width_px = width_px;
     options.height_px = height_px;
     return run_graph_view({args.file, args.keys, args.travel_per_speed, args.fallback_out, args.walk_speed_mps,
-                           args.run_speed_mps},
+                           args.run_speed_mps, args.debugger_json},
                           options);
 #else
     return fail(kCommand, args.file + ": viewing a graph needs the graph and scene modules, and this sinew was built without them");
 #endif
   }
   if (!args.keys.empty()) return fail(kCommand, "--keys is for graph files (.json)");
+  if (!args.debugger_json.empty()) return fail(kCommand, "--debugger-json is for graph files (.json)");
   auto asset = import_with_clips(args.file, {}, args.clip_files);
   if (!asset) return fail(kCommand, asset.error().message);
   for (const std::string& warning : asset->warnings) std::cerr << "sinew view: warning: " << warning << "\n";
@@ -169,6 +171,9 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--walk-speed", args->walk_speed_mps, "graphs: the speed parameter W asks for, m/s (default 1.5)");
   command->add_option("--run-speed", args->run_speed_mps,
                       "graphs: the speed W with Shift asks for, m/s (default 3; 5 runs the PAB biped)");
+  command->add_option("--debugger-json", args->debugger_json,
+                      "graphs: when the window closes, write the graph debugger's state (diagram boxes in "
+                      "window pixels, active states, rewind, event log) to this JSON file");
   add_clips_from_option(*command, args->clip_files);
   command->footer(
       "Examples:\n"

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -124,10 +125,16 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
     d->update(frame, local, world_from_model);
   };
   scene.driver.panel = [d] { d->panel(); };
+  scene.driver.right_inset_px = [d] { return d->debugger().window_width_px(); };
 
   if (display_available() || args.fallback_out.empty()) {
     auto result = render::run_viewer(scene, options);
     if (result) {
+      if (!args.debugger_json.empty()) {
+        std::ofstream json(args.debugger_json);
+        driver->debugger().write_json(json, driver->robot().animation->instance(), driver->robot().scene->transform());
+        if (!json) return fail(kCommand, "--debugger-json " + args.debugger_json + ": cannot write the file");
+      }
       print_summary(*driver);
       if (!options.screenshot.empty()) std::cout << options.screenshot.string() << "\n";
       return *result;

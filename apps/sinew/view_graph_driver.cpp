@@ -32,7 +32,7 @@ Result<std::vector<KeyEvent>> parse_keys(std::string_view text) {
     std::string upper(key);
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const auto found = std::find_if(kNamedKeys.begin(), kNamedKeys.end(), [&](const NamedKey& k) { return k.name == upper; });
-    if (found == kNamedKeys.end()) return Error{why + "unknown key (W A S D UP DOWN LEFT RIGHT SHIFT SPACE 1 2)"};
+    if (found == kNamedKeys.end()) return Error{why + "unknown key (W A S D UP DOWN LEFT RIGHT SHIFT SPACE 1 2 P [ ])"};
     event.key = static_cast<std::size_t>(found - kNamedKeys.begin());
     events.push_back(event);
     if (comma == text.size()) break;

@@ -1,6 +1,7 @@
 // The driver of `sinew view GRAPH.json` (view_graph.hpp): a World holding the graph's character
 // actor, the viewer's keys (and the --keys script) mapped to its InputState, and the Dear ImGui
-// panel that shows the machine live and edits the parameters. Its own library so that
+// panel that shows the machine live and edits the parameters, and the graph debugger window
+// (graph_debugger.hpp: node diagram, rewind, event log). Its own library so that
 // view_graph_alloc_test can run update() and panel() and count allocations.
 #pragma once
 
@@ -23,6 +24,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "graph_debugger.hpp"
 #include "sinew/graph/definition.hpp"
 #include "sinew/graph/instance.hpp"
 #include "sinew/render/viewer.hpp"
@@ -42,6 +44,7 @@ inline constexpr const char* kKeyHelp =
     "S / Down: brake to a stop\n"
     "A D / Left Right: turn\n"
     "Space: jump    1: wave    2: punch\n"
+    "P: pause / resume live (rewind)   [ ]: step back / forward\n"
     "mouse drag: orbit, wheel: zoom, Esc: quit";
 
 // The keys --keys may name, and the GLFW key each stands for.
@@ -49,7 +52,7 @@ struct NamedKey {
   std::string_view name;
   int glfw_key;
 };
-inline constexpr std::array<NamedKey, 12> kNamedKeys{{
+inline constexpr std::array<NamedKey, 15> kNamedKeys{{
     {"W", GLFW_KEY_W},
     {"A", GLFW_KEY_A},
     {"S", GLFW_KEY_S},
@@ -62,6 +65,9 @@ inline constexpr std::array<NamedKey, 12> kNamedKeys{{
     {"SPACE", GLFW_KEY_SPACE},
     {"1", GLFW_KEY_1},
     {"2", GLFW_KEY_2},
+    {"P", GLFW_KEY_P},
+    {"[", GLFW_KEY_LEFT_BRACKET},
+    {"]", GLFW_KEY_RIGHT_BRACKET},
 }};
 
 struct KeyEvent {
@@ -97,11 +103,14 @@ class GraphViewDriver {
       log_.push_back({0.0, anim.instance().machine(root_machine_).current});
     }
     if (!options.input.speed_parameter.empty()) speed_param_ = anim.definition().find_parameter(options.input.speed_parameter);
+    debugger_ = std::make_unique<GraphDebugger>(anim.instance().shared_binding());
     return std::nullopt;
   }
 
   void update(const render::ViewerFrame& frame, std::span<Transform> local, glm::mat4& world_from_model) {
-    const double now_s = world_.time_s();
+    // Scripted keys run on the viewer's clock, which goes on while the debugger is paused.
+    const double now_s = clock_s_;
+    clock_s_ += frame.dt_s;
     while (next_key_ < key_events_.size() && key_events_[next_key_].t_s <= now_s + 1e-9) {
       scripted_[key_events_[next_key_].key] = key_events_[next_key_].down;
       ++next_key_;
@@ -121,6 +130,19 @@ class GraphViewDriver {
     keys.jump = held(GLFW_KEY_SPACE);
     keys.action[0] = held(GLFW_KEY_1);
     keys.action[1] = held(GLFW_KEY_2);
+    // The debugger: P toggles pause (on the press), [ and ] step a frame per frame held. Paused,
+    // the world does not tick and the character shows the recorded frame.
+    graph::Instance& instance = robot_.animation->instance();
+    const bool pause_key = held(GLFW_KEY_P);
+    if (pause_key && !pause_key_was_down_) debugger_->toggle_pause(instance, *robot_.scene);
+    pause_key_was_down_ = pause_key;
+    if (debugger_->paused()) {
+      if (held(GLFW_KEY_LEFT_BRACKET)) debugger_->step(-1, instance, *robot_.scene);
+      if (held(GLFW_KEY_RIGHT_BRACKET)) debugger_->step(1, instance, *robot_.scene);
+      instance.evaluate(local.first(std::min(local.size(), robot_.animation->skeleton().joint_count())));
+      world_from_model = robot_.mesh->world_from_model();
+      return;
+    }
     robot_.input->set_state(keys);
     if (!robot_.input->enabled()) {
       // The panel drives the parameters: the actor moves at the speed parameter, straight on.
@@ -128,6 +150,7 @@ class GraphViewDriver {
       robot_.scene->set_motion(speed * travel_per_speed_, 0.0);
     }
     world_.tick(frame.dt_s);
+    debugger_->after_live_tick(instance, robot_.scene->transform(), frame.dt_s);
 
     const auto pose = robot_.animation->local_pose();
     std::copy_n(pose.begin(), std::min(pose.size(), local.size()), local.begin());
@@ -164,9 +187,12 @@ class GraphViewDriver {
     }
     ImGui::Separator();
     draw_parameters();
+    debugger_->window(robot_.animation->instance(), *robot_.scene);
   }
 
   const scene::Character& robot() const { return robot_; }
+  GraphDebugger& debugger() { return *debugger_; }
+  const GraphDebugger& debugger() const { return *debugger_; }
 
   // "idle@0 walk@0.517 ..." (root machine states entered, world seconds); "" without a machine.
   std::string states_entered() const {
@@ -319,6 +345,9 @@ class GraphViewDriver {
   std::optional<graph::ParamIndex> speed_param_;
   std::uint32_t root_machine_ = graph::kNoIndex;
   std::vector<StateChange> log_;  // root machine states entered, capacity reserved up front
+  std::unique_ptr<GraphDebugger> debugger_;
+  double clock_s_ = 0.0;  // viewer seconds (the sum of the frames' dt_s)
+  bool pause_key_was_down_ = false;
 };
 
 }  // namespace sinew::cli

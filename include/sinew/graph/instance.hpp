@@ -47,6 +47,8 @@ class Instance {
   Instance& operator=(const Instance&) = delete;
 
   const Binding& binding() const { return *binding_; }
+  // The binding shared, for tools that make more instances of it (the viewer's rewind ring).
+  const std::shared_ptr<const Binding>& shared_binding() const { return binding_; }
   const Definition& definition() const { return binding_->definition(); }
 
   // Parameters, by index (Definition::find_parameter). Values are stored as double: float/int

@@ -186,7 +186,9 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
 
     target->bind();
     // Shift the projection so the view centres in the part of the window the panel leaves free.
-    const float free_fraction = std::clamp(state.panel_width_px / static_cast<float>(width_px), 0.0f, 0.5f);
+    const float right_px = scene.driver.right_inset_px ? scene.driver.right_inset_px() : 0.0f;
+    const float free_fraction =
+        std::clamp((state.panel_width_px - right_px) / static_cast<float>(width_px), -0.5f, 0.5f);
     const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(free_fraction, 0.0f, 0.0f));
     renderer->begin_frame(width_px, height_px, shift * state.camera.clip_from_world(aspect));
     const Bounds bounds = posed_bounds(scene.model, pose.model_from_joint()).transformed(world_from_model);
