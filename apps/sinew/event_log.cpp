@@ -35,8 +35,8 @@ void EventLog::draw(float height_px) const {
   char line[128];
   for (std::size_t i = 0; i < size_; ++i) {
     const EventLogEntry& e = entry(i);
-    const char* tag = e.source == EventSource::kTransition ? "transition" : (e.source == EventSource::kRewind ? "rewind" : "event");
-    std::snprintf(line, sizeof(line), "%7.3f s %-10s w %.2f  %.*s", e.t_s, tag, static_cast<double>(e.weight),
+    // The source by colour: transitions amber, rewinds blue, clip events grey.
+    std::snprintf(line, sizeof(line), "%7.3f s  w %.2f  %.*s", e.t_s, static_cast<double>(e.weight),
                   static_cast<int>(e.name_bytes), e.name.data());
     const ImVec4 colour = e.source == EventSource::kTransition ? ImVec4(0.95f, 0.8f, 0.35f, 1.0f)
                           : e.source == EventSource::kRewind   ? ImVec4(0.5f, 0.7f, 1.0f, 1.0f)

@@ -112,7 +112,7 @@ void GraphDebugger::resume(graph::Instance& live, scene::SceneComponent& actor) 
     show_frame(shown_, live, actor);
     if (shown_ + 1 < ring_.size()) {
       char name[64];
-      std::snprintf(name, sizeof(name), "resumed, %zu later frames dropped", ring_.size() - 1 - shown_);
+      std::snprintf(name, sizeof(name), "rewind: resumed, %zu later frames dropped", ring_.size() - 1 - shown_);
       ring_.discard_after(shown_);
       log_.discard_after(time_s_);
       log_.add(time_s_, name, 1.0f, EventSource::kRewind);

@@ -190,5 +190,110 @@ TEST(GraphRunRender, APngIsRefusedForAManyFrameRun) {
   EXPECT_NE(result.err.find(".gif, .mp4 or a folder"), std::string::npos) << result.err;
 }
 
+
+// The graph debugger window (apps/sinew/graph_debugger.hpp) under Xvfb: --debugger-json gives
+// its diagram's boxes in window pixels, the screenshot shows them.
+nlohmann::json load_json(const fs::path& file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in.good()) << file;
+  return in.good() ? nlohmann::json::parse(in) : nlohmann::json{};
+}
+
+// The share of a state box's pixels in the given fill colour (graph_diagram.hpp's constants).
+double fill_share(const Image& image, const nlohmann::json& box, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  const int x0 = box[0].get<int>() + 2;
+  const int y0 = box[1].get<int>() + 2;
+  const int x1 = x0 + box[2].get<int>() - 4;
+  const int y1 = y0 + box[3].get<int>() - 4;
+  std::size_t hits = 0;
+  std::size_t total = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+      const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
+      ++total;
+      if (std::abs(image.rgba8[i] - r) <= 3 && std::abs(image.rgba8[i + 1] - g) <= 3 && std::abs(image.rgba8[i + 2] - b) <= 3) ++hits;
+    }
+  }
+  return total > 0 ? static_cast<double>(hits) / static_cast<double>(total) : 0.0;
+}
+
+const nlohmann::json& state_box(const nlohmann::json& machine, const std::string& name) {
+  for (const auto& state : machine["states"]) {
+    if (state["name"] == name) return state["box"];
+  }
+  static const nlohmann::json none = nlohmann::json::array({0, 0, 0, 0});
+  ADD_FAILURE() << "no state " << name;
+  return none;
+}
+
+// Active fill (36, 150, 64), idle fill (52, 56, 66): the highlight follows the state W enters.
+TEST(ViewGraphDebugger, TheActiveStateBoxIsHighlightedAndMovesWithTheKeys) {
+  for (const bool walk : {false, true}) {
+    const fs::path shot = fs::path(::testing::TempDir()) / (walk ? "sinew_debugger_walk.png" : "sinew_debugger_idle.png");
+    const fs::path json = fs::path(::testing::TempDir()) / (walk ? "sinew_debugger_walk.json" : "sinew_debugger_idle.json");
+    std::vector<std::string> args = {"--frames", "60", "--screenshot", shot.string(), "--debugger-json", json.string()};
+    if (walk) args.insert(args.end(), {"--keys", "0.1:W"});
+    const ProgramResult result = view_under_xvfb(args);
+    ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+    const Image image = load_png(shot);
+    const nlohmann::json doc = load_json(json);
+    ASSERT_EQ(doc["machines"].size(), 1u) << doc.dump();
+    const nlohmann::json& machine = doc["machines"][0];
+    const std::string active = walk ? "walk" : "idle";
+    const std::string other = walk ? "idle" : "walk";
+    EXPECT_EQ(machine["current"], active);
+    EXPECT_EQ(summary_line(result.out, "state"), active);
+    // The debugger window is at the right edge; its boxes are on screen, right of the 3D view.
+    EXPECT_GT(doc["window_width_px"].get<double>(), 300.0);
+    EXPECT_GT(state_box(machine, "idle")[0].get<int>(), 1280 - doc["window_width_px"].get<int>());
+    EXPECT_GT(fill_share(image, state_box(machine, active), 36, 150, 64), 0.5) << active;
+    EXPECT_LT(fill_share(image, state_box(machine, other), 36, 150, 64), 0.01) << other;
+    EXPECT_GT(fill_share(image, state_box(machine, other), 52, 56, 66), 0.5) << other;
+    EXPECT_LT(fill_share(image, state_box(machine, "run"), 36, 150, 64), 0.01);
+    EXPECT_GT(robot_pixels(image), 5000u);  // the robot is still in view between the two windows
+    if (walk) {
+      ASSERT_EQ(doc["events"].size(), 1u) << doc.dump();
+      EXPECT_EQ(doc["events"][0]["name"], "locomotion: idle -> walk");
+      EXPECT_NEAR(doc["events"][0]["t_s"].get<double>(), 0.1 + 2.0 * kFrame_s, 1.5 * kFrame_s);
+    }
+  }
+}
+
+// W from 0.1 s; P pauses at 1.0 s (frame 60); [ held for 30 frames steps back to frame 29
+// (t = 0.5 s, walking at 1.2 m/s: 24 ticks at 3 m/s^2); W is let go; P at 2.0 s resumes there,
+// dropping frames 30..59. Live again, the speed falls at 3 m/s^2 and passes 0.1 after
+// (1.2 - 0.1) / 3 s: walk -> idle at t = 0.5 + 0.367 s on the timeline. The actor travelled
+// (0.05 + ... + 1.2) / 60 m walking and (1.15 + ... + 0.05) / 60 m slowing: 0.25 + 0.23 m.
+TEST(ViewGraphDebugger, RewindByKeysResumesFromTheScrubbedFrame) {
+  const fs::path json = fs::path(::testing::TempDir()) / "sinew_debugger_rewind.json";
+  const ProgramResult result = view_under_xvfb(
+      {"--frames", "150", "--keys", "0.1:W,1:P,1.05:-P,1.1:[,1.6:-[,1.7:-W,2:P,2.05:-P", "--debugger-json", json.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const nlohmann::json doc = load_json(json);
+  EXPECT_EQ(doc["machines"][0]["current"], "idle");
+  EXPECT_EQ(doc["rewind"]["paused"], false);
+  EXPECT_EQ(doc["rewind"]["frames"], 60);  // 30 kept + 30 live after the resume
+  EXPECT_NEAR(doc["rewind"]["last_s"].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(doc["time_s"].get<double>(), 1.0, 1e-6);
+  const auto& events = doc["events"];
+  ASSERT_EQ(events.size(), 3u) << doc.dump();
+  EXPECT_EQ(events[0]["name"], "locomotion: idle -> walk");
+  EXPECT_EQ(events[1]["source"], "rewind");
+  EXPECT_EQ(events[1]["name"], "rewind: resumed, 30 later frames dropped");
+  EXPECT_NEAR(events[1]["t_s"].get<double>(), 0.5, 1e-6);
+  EXPECT_EQ(events[2]["name"], "locomotion: walk -> idle");
+  EXPECT_NEAR(events[2]["t_s"].get<double>(), 0.5 + 1.1 / 3.0, 1.5 * kFrame_s);
+  EXPECT_NEAR(doc["actor"][2].get<double>(), 0.48, 0.02) << doc["actor"].dump();
+  EXPECT_EQ(summary_line(result.out, "speed"), "0.000");
+}
+
+TEST(ViewGraphDebugger, DebuggerJsonIsForGraphs) {
+  const ProgramResult result = run_sinew(
+      {"view", std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb", "--debugger-json", "x.json"});
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("--debugger-json is for graph files"), std::string::npos) << result.err;
+}
+
 }  // namespace
 }  // namespace sinew::test
