@@ -124,7 +124,7 @@ void GraphDebugger::resume(graph::Instance& live, scene::SceneComponent& actor) 
 
 void GraphDebugger::window(graph::Instance& live, scene::SceneComponent& actor) {
   const ImGuiIO& io = ImGui::GetIO();
-  const float width = std::min(std::max(diagram_.layout().bounds.width + 48.0f, 330.0f), 0.4f * io.DisplaySize.x);
+  const float width = std::min(std::max(diagram_.layout().bounds.width + 48.0f, 400.0f), 0.4f * io.DisplaySize.x);
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width - 8.0f, 8.0f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - 16.0f), ImGuiCond_FirstUseEver);
   ImGui::Begin("graph debugger");

@@ -20,6 +20,9 @@ unset DISPLAY  # sinew render is headless (EGL); only the viewer gets a display,
 "$sinew" render "$assets/Fox/Fox.glb" --clip Run --time 0.2 --size 960x540 --crowd 100 --out "$out/fox-crowd-100.png"
 xvfb-run -a -s "-screen 0 1280x720x24" "$sinew" view "$assets/CesiumMan/CesiumMan.glb" --frames 40 \
   --joint Skeleton_arm_joint_L__3_ --screenshot "$out/viewer.png"
+# The graph debugger mid-fade (walk -> run), frame 106 of W from 0.1 s and Shift from 1.5 s.
+xvfb-run -a -s "-screen 0 1280x720x24" "$sinew" view "$root/examples/robot-locomotion.json" --frames 106 \
+  --keys 0.1:W,1.5:SHIFT --screenshot "$out/graph-debugger.png" >/dev/null
 
 # Contact sheet: every skinned glTF, FBX and DAE of assets/ (plus rigid BoxAnimated), one frame each.
 labels=()
