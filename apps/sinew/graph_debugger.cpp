@@ -128,7 +128,9 @@ void GraphDebugger::window(graph::Instance& live, scene::SceneComponent& actor) 
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width - 8.0f, 8.0f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - 16.0f), ImGuiCond_FirstUseEver);
   ImGui::Begin("graph debugger");
-  window_width_px_ = io.DisplaySize.x - ImGui::GetWindowPos().x;
+  // Counts as a right-hand window while its left edge is in the right half of the display.
+  const float left_px = ImGui::GetWindowPos().x;
+  window_width_px_ = left_px > 0.5f * io.DisplaySize.x ? io.DisplaySize.x - left_px : 0.0f;
   // The diagram as tall as it needs (scrolling when the window is short), the log below it.
   const float rewind_height = 3.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * ImGui::GetTextLineHeightWithSpacing();
   const float min_log_height = 5.0f * ImGui::GetTextLineHeightWithSpacing();
@@ -203,7 +205,8 @@ void GraphDebugger::write_json(std::ostream& out, const graph::Instance& instanc
     }
     out << "]}";
   }
-  out << "],\"rewind\":{\"frames\":" << ring_.size() << ",\"capacity\":" << ring_.capacity() << ",\"shown\":" << shown_
+  out << "],\"rewind\":{\"frames\":" << ring_.size() << ",\"capacity\":" << ring_.capacity()
+      << ",\"bytes\":" << ring_.state_bytes() << ",\"shown\":" << shown_
       << ",\"paused\":" << (paused_ ? "true" : "false");
   if (ring_.size() > 0) out << ",\"first_s\":" << ring_.time_s(0) << ",\"last_s\":" << ring_.time_s(ring_.size() - 1);
   out << "},\"events\":[";

@@ -41,7 +41,7 @@ class GraphDebugger {
   // Resumes live from the shown frame; the later frames and log entries are dropped.
   void resume(graph::Instance& live, scene::SceneComponent& actor);
 
-  // The debugger window (diagram, rewind, event log).
+  // The debugger window (diagram, rewind, event log): a top-level Dear ImGui window.
   void window(graph::Instance& live, scene::SceneComponent& actor);
   // Its width on screen as of the last frame (the 3D view centres left of it).
   float window_width_px() const { return window_width_px_; }

@@ -150,7 +150,9 @@ void register_view(CLI::App& app, int& exit_code) {
       "Open a window on a character: clips, time line, skeleton, joint transforms.\n"
       "Given an animation graph (a .json file, docs/graph-format.md) it opens the graph's character as a\n"
       "keyboard-driven actor instead: W/S or Up/Down walk and brake, A/D or Left/Right turn, Shift runs,\n"
-      "Space jumps, 1/2 wave/punch; the panel shows the state machine live and edits the parameters.\n"
+      "Space jumps, 1/2 wave/punch; the panel shows the state machine live and edits the parameters,\n"
+      "and the graph debugger window draws the machines as a node diagram, logs transitions and\n"
+      "rewinds the last 600 frames (P pauses and resumes, [ ] step back and forward).\n"
       "With --frames N it prints 'state: NAME', 'speed: M/S' and 'states: NAME@T ...' when it ends.");
   command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file, or a graph .json")->required();
   command->add_option("--clip", args->clip, "clip name or #N to start with");
@@ -163,7 +165,7 @@ void register_view(CLI::App& app, int& exit_code) {
                       "PNG/GIF/MP4/folder instead");
   command->add_option("--keys", args->keys,
                       "graphs: keys held by script, 'T:KEY' presses and 'T:-KEY' releases at T seconds, "
-                      "comma-separated; KEY is W A S D UP DOWN LEFT RIGHT SHIFT SPACE 1 2 "
+                      "comma-separated; KEY is W A S D UP DOWN LEFT RIGHT SHIFT SPACE 1 2 P [ ] "
                       "(e.g. --frames 150 --keys 0.1:W,1:SHIFT)");
   command->add_option("--travel-per-speed", args->travel_per_speed,
                       "graphs: world units the actor moves per m/s of speed (default 1; about 2.2 keeps "

@@ -125,6 +125,7 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
     d->update(frame, local, world_from_model);
   };
   scene.driver.panel = [d] { d->panel(); };
+  scene.driver.windows = [d] { d->windows(); };
   scene.driver.right_inset_px = [d] { return d->debugger().window_width_px(); };
 
   if (display_available() || args.fallback_out.empty()) {

@@ -187,8 +187,10 @@ class GraphViewDriver {
     }
     ImGui::Separator();
     draw_parameters();
-    debugger_->window(robot_.animation->instance(), *robot_.scene);
   }
+
+  // The graph debugger's window (the viewer draws it after its panel).
+  void windows() { debugger_->window(robot_.animation->instance(), *robot_.scene); }
 
   const scene::Character& robot() const { return robot_; }
   GraphDebugger& debugger() { return *debugger_; }

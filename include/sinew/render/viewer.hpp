@@ -36,6 +36,8 @@ struct ViewerDriver {
   std::function<void(const ViewerFrame& frame, std::span<Transform> local, glm::mat4& world_from_model)> update;
   // Optional: extra Dear ImGui widgets inside the viewer's panel (link Dear ImGui to call them).
   std::function<void()> panel;
+  // Optional: Dear ImGui windows of the driver's own, drawn after the panel every frame.
+  std::function<void()> windows;
   // Optional: the width of a window the driver keeps at the right edge (e.g. a debugger); the 3D
   // view then centres between the viewer's panel and it.
   std::function<float()> right_inset_px;

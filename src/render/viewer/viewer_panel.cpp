@@ -142,6 +142,7 @@ void draw_viewer_panel(ViewerState& state, const ViewerScene& scene, const PoseE
     ImGui::EndChild();
   }
   ImGui::End();
+  if (scene.driver.windows) scene.driver.windows();
 }
 
 }  // namespace sinew::render::detail
