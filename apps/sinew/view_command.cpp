@@ -41,6 +41,7 @@ struct ViewArgs {
   double travel_per_speed = 1.0;  // graphs only
   double walk_speed_mps = 1.5;    // graphs only
   double run_speed_mps = 3.0;     // graphs only
+  std::string debugger_json;      // graphs only
   std::vector<std::string> clip_files;  // asset files only
 };
 
@@ -100,13 +101,14 @@ int run_view(const ViewArgs& args) {
     options.width_px = width_px;
     options.height_px = height_px;
     return run_graph_view({args.file, args.keys, args.travel_per_speed, args.fallback_out, args.walk_speed_mps,
-                           args.run_speed_mps},
+                           args.run_speed_mps, args.debugger_json},
                           options);
 #else
     return fail(kCommand, args.file + ": viewing a graph needs the graph and scene modules, and this sinew was built without them");
 #endif
   }
   if (!args.keys.empty()) return fail(kCommand, "--keys is for graph files (.json)");
+  if (!args.debugger_json.empty()) return fail(kCommand, "--debugger-json is for graph files (.json)");
   auto asset = import_with_clips(args.file, {}, args.clip_files);
   if (!asset) return fail(kCommand, asset.error().message);
   for (const std::string& warning : asset->warnings) std::cerr << "sinew view: warning: " << warning << "\n";
@@ -148,7 +150,9 @@ void register_view(CLI::App& app, int& exit_code) {
       "Open a window on a character: clips, time line, skeleton, joint transforms.\n"
       "Given an animation graph (a .json file, docs/graph-format.md) it opens the graph's character as a\n"
       "keyboard-driven actor instead: W/S or Up/Down walk and brake, A/D or Left/Right turn, Shift runs,\n"
-      "Space jumps, 1/2 wave/punch; the panel shows the state machine live and edits the parameters.\n"
+      "Space jumps, 1/2 wave/punch; the panel shows the state machine live and edits the parameters,\n"
+      "and the graph debugger window draws the machines as a node diagram, logs transitions and\n"
+      "rewinds the last 600 frames (P pauses and resumes, [ ] step back and forward).\n"
       "With --frames N it prints 'state: NAME', 'speed: M/S' and 'states: NAME@T ...' when it ends.");
   command->add_option("file", args->file, "glTF/GLB, FBX, DAE, ... file, or a graph .json")->required();
   command->add_option("--clip", args->clip, "clip name or #N to start with");
@@ -161,7 +165,7 @@ void register_view(CLI::App& app, int& exit_code) {
                       "PNG/GIF/MP4/folder instead");
   command->add_option("--keys", args->keys,
                       "graphs: keys held by script, 'T:KEY' presses and 'T:-KEY' releases at T seconds, "
-                      "comma-separated; KEY is W A S D UP DOWN LEFT RIGHT SHIFT SPACE 1 2 "
+                      "comma-separated; KEY is W A S D UP DOWN LEFT RIGHT SHIFT SPACE 1 2 P [ ] "
                       "(e.g. --frames 150 --keys 0.1:W,1:SHIFT)");
   command->add_option("--travel-per-speed", args->travel_per_speed,
                       "graphs: world units the actor moves per m/s of speed (default 1; about 2.2 keeps "
@@ -169,6 +173,9 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--walk-speed", args->walk_speed_mps, "graphs: the speed parameter W asks for, m/s (default 1.5)");
   command->add_option("--run-speed", args->run_speed_mps,
                       "graphs: the speed W with Shift asks for, m/s (default 3; 5 runs the PAB biped)");
+  command->add_option("--debugger-json", args->debugger_json,
+                      "graphs: when the window closes, write the graph debugger's state (diagram boxes in "
+                      "window pixels, active states, rewind, event log) to this JSON file");
   add_clips_from_option(*command, args->clip_files);
   command->footer(
       "Examples:\n"
