@@ -8,10 +8,13 @@ add_library(sinew_graph STATIC
   expression.cpp
   compile.cpp
   compile_locomotion.cpp
+  compile_layers.cpp
   load_json.cpp
+  load_json_layers.cpp
   binding.cpp
   bind_root_motion.cpp
   bind_blend_space.cpp
+  bind_layers.cpp
   blend_space_math.cpp
   root_motion.cpp
   instance.cpp
@@ -20,6 +23,8 @@ add_library(sinew_graph STATIC
   nodes/blend_node.cpp
   nodes/machine_node.cpp
   nodes/blend_space_node.cpp
+  nodes/layer_node.cpp
+  nodes/additive_node.cpp
   script.cpp
   trace.cpp
   inspect.cpp)

@@ -27,6 +27,8 @@ const char* motion_key(MotionDesc::Kind kind) {
     case MotionDesc::Kind::kBlend: return "blend";
     case MotionDesc::Kind::kMachine: return "machine";
     case MotionDesc::Kind::kBlendSpace: return "blend_space";
+    case MotionDesc::Kind::kLayer: return "layer";
+    case MotionDesc::Kind::kAdditive: return "additive";
   }
   return "clip";
 }
@@ -45,7 +47,8 @@ struct PreparedMachine {
 class Compiler {
  public:
   explicit Compiler(const GraphDesc& desc)
-      : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces) {}
+      : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces),
+        layer_names_(desc.layers), additive_names_(desc.additives) {}
 
   Definition run(std::string source) {
     def_.source_ = std::move(source);
@@ -63,6 +66,7 @@ class Compiler {
       check_blend_space(desc_, def_.parameter_names_, space_names_, b);
     }
     check_clip_settings(desc_);
+    check_layer_motions();
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) prepared_.push_back(prepare_machine(m));
     // Cycles are errors even in blends and machines the root does not use.
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
@@ -71,6 +75,13 @@ class Compiler {
     for (std::size_t b = 0; b < desc_.blends.size(); ++b) {
       check_acyclic(blend_motion(desc_.blends[b].name), "/blends/" + std::to_string(b));
     }
+    for (std::size_t l = 0; l < desc_.layers.size(); ++l) {
+      check_acyclic(layer_motion(desc_.layers[l].name), "/layers/" + std::to_string(l));
+    }
+    for (std::size_t a = 0; a < desc_.additives.size(); ++a) {
+      check_acyclic(additive_motion(desc_.additives[a].name), "/additives/" + std::to_string(a));
+    }
+    def_.masks_ = layer_plan_.masks;
     expand(desc_.root, "/root");
     return std::move(def_);
   }
@@ -86,6 +97,9 @@ class Compiler {
     if (desc_.machines.size() > kMaxMachines) fail("/machines", too_many(kMaxMachines, "machines"));
     if (desc_.blend_spaces.size() > kMaxBlendSpaces) fail("/blend_spaces", too_many(kMaxBlendSpaces, "blend spaces"));
     if (desc_.clip_settings.size() > kMaxClipSettings) fail("/clips", too_many(kMaxClipSettings, "clip settings"));
+    if (desc_.masks.size() > kMaxMasks) fail("/masks", too_many(kMaxMasks, "masks"));
+    if (desc_.layers.size() > kMaxLayerNodes) fail("/layers", too_many(kMaxLayerNodes, "layer nodes"));
+    if (desc_.additives.size() > kMaxAdditives) fail("/additives", too_many(kMaxAdditives, "additives"));
     std::size_t states = 0;
     std::size_t transitions = 0;
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
@@ -137,6 +151,27 @@ class Compiler {
       case MotionDesc::Kind::kBlendSpace:
         if (!space_names_.find(m.name)) fail(path, "unknown blend space " + quoted(m.name));
         break;
+      case MotionDesc::Kind::kLayer:
+        if (!layer_names_.find(m.name)) fail(path, "unknown layer " + quoted(m.name));
+        break;
+      case MotionDesc::Kind::kAdditive:
+        if (!additive_names_.find(m.name)) fail(path, "unknown additive " + quoted(m.name));
+        break;
+    }
+  }
+
+  // Layers and additives: their own fields (compile_layers.cpp), then the motions they name.
+  void check_layer_motions() {
+    layer_plan_ = detail::check_layers(desc_, def_.parameter_names_);
+    for (std::size_t l = 0; l < desc_.layers.size(); ++l) {
+      const std::string path = "/layers/" + std::to_string(l);
+      check_motion(desc_.layers[l].base, path + "/base");
+      for (std::size_t e = 0; e < desc_.layers[l].layers.size(); ++e) {
+        check_motion(desc_.layers[l].layers[e].motion, path + "/layers/" + std::to_string(e) + "/motion");
+      }
+    }
+    for (std::size_t a = 0; a < desc_.additives.size(); ++a) {
+      check_motion(desc_.additives[a].base, "/additives/" + std::to_string(a) + "/base");
     }
   }
 
@@ -335,6 +370,16 @@ class Compiler {
     };
     if (m.kind == MotionDesc::Kind::kBlendSpace) {
       // Samples are clips (check_blend_space).
+    } else if (m.kind == MotionDesc::Kind::kLayer) {
+      const std::uint32_t l = *layer_names_.find(m.name);
+      const std::string path = "/layers/" + std::to_string(l);
+      inner(desc_.layers[l].base, path + "/base");
+      for (std::size_t e = 0; e < desc_.layers[l].layers.size(); ++e) {
+        inner(desc_.layers[l].layers[e].motion, path + "/layers/" + std::to_string(e) + "/motion");
+      }
+    } else if (m.kind == MotionDesc::Kind::kAdditive) {
+      const std::uint32_t a = *additive_names_.find(m.name);
+      inner(desc_.additives[a].base, "/additives/" + std::to_string(a) + "/base");
     } else if (m.kind == MotionDesc::Kind::kBlend) {
       const std::uint32_t b = *blend_names_.find(m.name);
       const std::string path = "/blends/" + std::to_string(b);
@@ -363,8 +408,62 @@ class Compiler {
       case MotionDesc::Kind::kBlend: return expand_blend(m, path);
       case MotionDesc::Kind::kMachine: return expand_machine(m, path);
       case MotionDesc::Kind::kBlendSpace: return expand_blend_space(m, path);
+      case MotionDesc::Kind::kLayer: return expand_layer(m, path);
+      case MotionDesc::Kind::kAdditive: return expand_additive(m, path);
     }
     return 0;
+  }
+
+  NodeIndex expand_layer(const MotionDesc& m, const std::string& path) {
+    enter(m, path);
+    const std::uint32_t l = *layer_names_.find(m.name);
+    const LayerDesc& desc = desc_.layers[l];
+    const std::string base = "/layers/" + std::to_string(l);
+    LayerNode layer;
+    layer.name = desc.name;
+    layer.json_path = base;
+    layer.first_entry = static_cast<std::uint32_t>(def_.layer_entries_.size());
+    layer.entry_count = static_cast<std::uint32_t>(desc.layers.size());
+    const auto index = static_cast<std::uint32_t>(def_.layers_.size());
+    def_.layers_.push_back(std::move(layer));
+    const NodeIndex node = add_node(NodeKind::kLayer, index, path);
+    def_.layer_entries_.resize(def_.layer_entries_.size() + desc.layers.size());
+    const NodeIndex base_node = expand(desc.base, base + "/base");
+    def_.layers_[index].base = base_node;
+    for (std::size_t e = 0; e < desc.layers.size(); ++e) {
+      LayerEntryNode entry;
+      entry.weight = layer_plan_.entry_weights[l][e];
+      entry.mask = layer_plan_.entry_masks[l][e];
+      entry.rotation_space = desc.layers[e].rotation_space;
+      entry.root_motion = desc.layers[e].root_motion;
+      entry.motion = expand(desc.layers[e].motion, base + "/layers/" + std::to_string(e) + "/motion");
+      def_.layer_entries_[def_.layers_[index].first_entry + e] = entry;
+    }
+    open_.pop_back();
+    return node;
+  }
+
+  NodeIndex expand_additive(const MotionDesc& m, const std::string& path) {
+    enter(m, path);
+    const std::uint32_t a = *additive_names_.find(m.name);
+    const AdditiveDesc& desc = desc_.additives[a];
+    const std::string base = "/additives/" + std::to_string(a);
+    AdditiveNode add;
+    add.name = desc.name;
+    add.json_path = base;
+    add.reference = desc.reference;
+    add.space = desc.space;
+    add.weight = layer_plan_.additive_weights[a];
+    add.mask = layer_plan_.additive_masks[a];
+    const auto index = static_cast<std::uint32_t>(def_.additives_.size());
+    def_.additives_.push_back(std::move(add));
+    const NodeIndex node = add_node(NodeKind::kAdditive, index, path);
+    const NodeIndex base_node = expand(desc.base, base + "/base");
+    const NodeIndex clip_node = expand(desc.clip, base);
+    def_.additives_[index].base = base_node;
+    def_.additives_[index].clip_node = clip_node;
+    open_.pop_back();
+    return node;
   }
 
   NodeIndex expand_blend_space(const MotionDesc& m, const std::string& path) {
@@ -457,6 +556,9 @@ class Compiler {
   const NameIndex blend_names_;
   const NameIndex machine_names_;
   const NameIndex space_names_;
+  const NameIndex layer_names_;
+  const NameIndex additive_names_;
+  detail::LayerPlan layer_plan_;
   Definition def_;
   std::vector<PreparedMachine> prepared_;
   std::size_t declared_candidates_ = 0;          // over prepared_

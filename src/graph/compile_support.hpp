@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "sinew/graph/definition.hpp"
 #include "sinew/graph/desc.hpp"
 #include "sinew/graph/param_names.hpp"
 
@@ -55,5 +56,20 @@ void check_clip_playback(const MotionDesc& clip, const std::string& base);
 // Version 2 (compile_locomotion.cpp): blend space `b`, and the "clips" settings with the unit.
 void check_blend_space(const GraphDesc& desc, const ParamNames& names, const NameIndex& space_names, std::size_t b);
 void check_clip_settings(const GraphDesc& desc);
+
+// Layers (compile_layers.cpp): the Definition's masks (named ones, then inline ones in file
+// order) and, per declared layer entry and additive, its mask and weight.
+struct LayerPlan {
+  std::vector<MaskNode> masks;
+  std::vector<std::vector<std::uint32_t>> entry_masks;  // [layer][entry] -> mask index or kNoMask
+  std::vector<std::vector<NodeWeight>> entry_weights;   // [layer][entry]
+  std::vector<std::uint32_t> additive_masks;
+  std::vector<NodeWeight> additive_weights;
+};
+// Checks masks, layers and additives apart from the motions they name (compile.cpp checks those).
+LayerPlan check_layers(const GraphDesc& desc, const ParamNames& names);
+// A weight: a float/int parameter (`what` names its user) or a finite number.
+NodeWeight check_weight(const GraphDesc& desc, const ParamNames& names, const WeightDesc& weight,
+                        const std::string& path, const char* what);
 
 }  // namespace sinew::graph::detail

@@ -45,6 +45,20 @@ MotionDesc blend_space_motion(std::string blend_space) {
   return m;
 }
 
+MotionDesc layer_motion(std::string layer) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kLayer;
+  m.name = std::move(layer);
+  return m;
+}
+
+MotionDesc additive_motion(std::string additive) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kAdditive;
+  m.name = std::move(additive);
+  return m;
+}
+
 GraphBuilder& GraphBuilder::parameter(std::string name, ParamType type, double default_value) {
   desc_.parameters.push_back({std::move(name), type, default_value});
   return *this;
@@ -90,6 +104,55 @@ ClipSettingsDesc& GraphBuilder::clip_settings(std::string clip) {
   c.clip = std::move(clip);
   return c;
 }
+
+MaskDesc& GraphBuilder::mask(std::string name, std::string branch, int blend_depth) {
+  MaskDesc& m = desc_.masks.emplace_back();
+  m.name = std::move(name);
+  m.branch = std::move(branch);
+  m.blend_depth = blend_depth;
+  return m;
+}
+
+LayerDesc& GraphBuilder::layer(std::string name, MotionDesc base) {
+  LayerDesc& l = desc_.layers.emplace_back();
+  l.name = std::move(name);
+  l.base = std::move(base);
+  return l;
+}
+
+AdditiveDesc& GraphBuilder::additive(std::string name, MotionDesc base, MotionDesc clip, WeightDesc weight) {
+  AdditiveDesc& a = desc_.additives.emplace_back();
+  a.name = std::move(name);
+  a.base = std::move(base);
+  a.clip = std::move(clip);
+  a.weight = std::move(weight);
+  return a;
+}
+
+LayerEntryDesc& add_layer(LayerDesc& layer, MotionDesc motion, WeightDesc weight, LayerSpace rotation_space) {
+  LayerEntryDesc& e = layer.layers.emplace_back();
+  e.motion = std::move(motion);
+  e.weight = std::move(weight);
+  e.rotation_space = rotation_space;
+  return e;
+}
+
+MaskRefDesc named_mask(std::string name) {
+  MaskRefDesc r;
+  r.kind = MaskRefDesc::Kind::kNamed;
+  r.name = std::move(name);
+  return r;
+}
+
+MaskRefDesc inline_mask(MaskDesc mask) {
+  MaskRefDesc r;
+  r.kind = MaskRefDesc::Kind::kInline;
+  r.mask = std::move(mask);
+  return r;
+}
+
+WeightDesc weight_parameter(std::string parameter) { return {std::move(parameter), 0.0}; }
+WeightDesc weight_value(double value) { return {{}, value}; }
 
 BlendSampleDesc& add_sample(BlendSpaceDesc& space, MotionDesc clip, std::vector<double> position) {
   BlendSampleDesc& s = space.samples.emplace_back();

@@ -68,6 +68,8 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
     st.scratch = c.take<Transform>(scratch_depth * st.joint_count);
     st.cursors = c.take<SamplingCursors>(def.clips().size());
     cursor_storage = c.take<CursorGroup>(cursor_groups);
+    const bool pose_ops = !def.layers().empty() || !def.additives().empty();
+    st.rotation_scratch = c.take<glm::quat>(pose_ops ? 2 * st.joint_count : 0);
   };
   BlockCarver measure(nullptr);
   carve(measure);
@@ -129,6 +131,14 @@ void Instance::set_bool(ParamIndex param, bool value) { state_.params[param] = v
 
 float Instance::blend_weight(std::size_t blend_index) const {
   return detail::blend_node_weight(state_, static_cast<std::uint32_t>(blend_index));
+}
+
+float Instance::layer_weight(std::size_t entry_index) const {
+  return detail::layer_entry_weight(state_, static_cast<std::uint32_t>(entry_index));
+}
+
+float Instance::additive_weight(std::size_t additive_index) const {
+  return detail::additive_node_weight(state_, static_cast<std::uint32_t>(additive_index));
 }
 
 std::span<const float> Instance::blend_space_weights(std::size_t space_index) const {

@@ -8,119 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "common/json_guard.hpp"
+#include "load_json_support.hpp"
 #include "number_text.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sinew/graph/load.hpp"
 
 namespace sinew::graph {
-namespace {
-
-using nlohmann::json;
-
-// Thrown inside this file only; parse_graph_json() turns it into an Error.
-struct ShapeError {
-  std::string path;
-  std::string message;
-};
-
-[[noreturn]] void fail(const std::string& path, std::string message) {
-  throw ShapeError{path.empty() ? "/" : path, std::move(message)};
-}
-
-// The pointer of the value being read, for an nlohmann exception that would escape a reader
-// (none should: every access checks the type first; this is the net under them).
-thread_local std::string t_reading;
-// The file's format version while it is read (1 or 2): version-2 keys are errors in version 1.
-thread_local int t_version = 1;
-
-const char* json_type(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::discarded: return "nothing";
-    default: return "a number";
-  }
-}
-
-// A JSON object being read: remembers its path and rejects keys it was not asked about.
-class Object {
- public:
-  Object(const json& j, std::string path, std::initializer_list<const char*> allowed)
-      : j_(j), path_(std::move(path)) {
-    if (!j.is_object()) fail(path_, std::string("expected an object, got ") + json_type(j));
-    for (const auto& [key, value] : j.items()) {
-      bool known = false;
-      for (const char* a : allowed) known = known || key == a;
-      if (!known) fail(at(key), "unknown key '" + key + "'");
-    }
-  }
-
-  std::string at(std::string_view key) const { return path_ + "/" + detail::pointer_token(key); }
-  const std::string& path() const { return path_; }
-  bool has(const char* key) const { return j_.contains(key); }
-  const json& get(const char* key) const {
-    if (!has(key)) fail(path_, std::string("missing key '") + key + "'");
-    t_reading = at(key);
-    return j_.at(key);
-  }
-
-  std::string string(const char* key) const {
-    const json& v = get(key);
-    if (!v.is_string()) fail(at(key), std::string("expected a string, got ") + json_type(v));
-    return v.get<std::string>();
-  }
-  std::string string_or(const char* key, std::string fallback) const {
-    return has(key) ? string(key) : std::move(fallback);
-  }
-  double number(const char* key) const {
-    const json& v = get(key);
-    if (!v.is_number()) fail(at(key), std::string("expected a number, got ") + json_type(v));
-    return v.get<double>();
-  }
-  double number_or(const char* key, double fallback) const { return has(key) ? number(key) : fallback; }
-  bool boolean_or(const char* key, bool fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = get(key);
-    if (!v.is_boolean()) fail(at(key), std::string("expected true or false, got ") + json_type(v));
-    return v.get<bool>();
-  }
-  // A whole number in [-2^31, 2^31), written as an integer or not (2, 2.0, 2e0).
-  int integer_or(const char* key, int fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = get(key);
-    if (!v.is_number()) fail(at(key), std::string("expected an integer, got ") + json_type(v));
-    const double d = v.get<double>();
-    if (!detail::is_int32(d)) fail(at(key), detail::not_int32(d));
-    return static_cast<int>(d);
-  }
-  const json& array_or_empty(const char* key) const {
-    static const json kEmpty = json::array();
-    if (!has(key)) return kEmpty;
-    const json& v = get(key);
-    if (!v.is_array()) fail(at(key), std::string("expected an array, got ") + json_type(v));
-    return v;
-  }
-
-  // One of `names` spelled in the file -> its enum value.
-  template <typename E>
-  E choice(const char* key, std::initializer_list<std::pair<const char*, E>> names, E fallback) const {
-    if (!has(key)) return fallback;
-    const std::string value = string(key);
-    std::string options;
-    for (const auto& [name, e] : names) {
-      if (value == name) return e;
-      options += options.empty() ? std::string("'") + name + "'" : std::string(", '") + name + "'";
-    }
-    fail(at(key), "unknown value '" + value + "' (expected " + options + ")");
-  }
-
- private:
-  const json& j_;
-  std::string path_;
-};
+namespace load_detail {
 
 ParamDesc read_parameter(const json& j, const std::string& path) {
   const Object o(j, path, {"name", "type", "default"});
@@ -152,17 +46,21 @@ MotionDesc read_motion(const Object& o) {
   for (const auto& [key, kind] : {std::pair{"clip", MotionDesc::Kind::kClip},
                                   std::pair{"blend", MotionDesc::Kind::kBlend},
                                   std::pair{"machine", MotionDesc::Kind::kMachine},
-                                  std::pair{"blend_space", MotionDesc::Kind::kBlendSpace}}) {
+                                  std::pair{"blend_space", MotionDesc::Kind::kBlendSpace},
+                                  std::pair{"layer", MotionDesc::Kind::kLayer},
+                                  std::pair{"additive", MotionDesc::Kind::kAdditive}}) {
     if (!o.has(key)) continue;
     ++kinds;
     m.kind = kind;
     m.name = o.string(key);
   }
   if (kinds != 1) {
-    fail(o.path(), t_version >= 2 ? "needs exactly one of 'clip', 'blend', 'machine' or 'blend_space'"
+    fail(o.path(), t_version >= 2 ? "needs exactly one of 'clip', 'blend', 'machine', 'blend_space', 'layer' or 'additive'"
                                   : "needs exactly one of 'clip', 'blend' or 'machine'");
   }
   if (m.kind == MotionDesc::Kind::kBlendSpace && t_version < 2) fail(o.at("blend_space"), "blend spaces need \"version\": 2");
+  if (m.kind == MotionDesc::Kind::kLayer && t_version < 2) fail(o.at("layer"), "layers need \"version\": 2");
+  if (m.kind == MotionDesc::Kind::kAdditive && t_version < 2) fail(o.at("additive"), "additives need \"version\": 2");
   const bool clip = m.kind == MotionDesc::Kind::kClip;
   for (const char* key : {"mode", "speed", "start_time"}) {
     if (!clip && o.has(key)) fail(o.at(key), std::string("'") + key + "' applies to clips only");
@@ -177,7 +75,8 @@ MotionDesc read_motion(const Object& o) {
 }
 
 MotionDesc read_motion_object(const json& j, const std::string& path) {
-  return read_motion(Object(j, path, {"clip", "blend", "machine", "blend_space", "mode", "speed", "start_time"}));
+  return read_motion(
+      Object(j, path, {"clip", "blend", "machine", "blend_space", "layer", "additive", "mode", "speed", "start_time"}));
 }
 
 BlendDesc read_blend(const json& j, const std::string& path) {
@@ -197,7 +96,8 @@ BlendDesc read_blend(const json& j, const std::string& path) {
 }
 
 StateDesc read_state(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "mode", "speed", "start_time"});
+  const Object o(j, path,
+                 {"name", "clip", "blend", "machine", "blend_space", "layer", "additive", "mode", "speed", "start_time"});
   return {o.string("name"), read_motion(o)};
 }
 
@@ -335,13 +235,13 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
 GraphDesc read_graph(const json& j) {
   const Object o(j, "",
                  {"$schema", "format", "version", "asset", "clips_from", "parameters", "blends", "machines", "root",
-                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit"});
+                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "masks", "layers", "additives"});
   if (o.string("format") != "sinew-graph") fail(o.at("format"), "expected \"sinew-graph\"");
   const double version = o.number("version");
   if (version != 1.0 && version != 2.0) fail(o.at("version"), "unsupported version (this build reads versions 1 and 2)");
   t_version = static_cast<int>(version);
   if (t_version < 2) {
-    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit"}) {
+    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "masks", "layers", "additives"}) {
       if (o.has(key)) fail(o.at(key), std::string("'") + key + "' needs \"version\": 2");
     }
   }
@@ -354,6 +254,14 @@ GraphDesc read_graph(const json& j) {
   const json& clips = o.array_or_empty("clips");
   if (clips.size() > kMaxClipSettings) fail(o.at("clips"), "more than " + std::to_string(kMaxClipSettings) + " clip settings");
   for (std::size_t i = 0; i < clips.size(); ++i) g.clip_settings.push_back(read_clip_settings(clips[i], "/clips/" + std::to_string(i)));
+  const auto read_all = [&](const char* key, std::size_t limit, const char* what, auto& out, auto reader) {
+    const json& items = o.array_or_empty(key);
+    if (items.size() > limit) fail(o.at(key), "more than " + std::to_string(limit) + " " + what);
+    for (std::size_t i = 0; i < items.size(); ++i) out.push_back(reader(items[i], o.at(key) + "/" + std::to_string(i)));
+  };
+  read_all("masks", kMaxMasks, "masks", g.masks, read_mask);
+  read_all("layers", kMaxLayerNodes, "layer nodes", g.layers, read_layer);
+  read_all("additives", kMaxAdditives, "additives", g.additives, read_additive);
   g.root_motion_joint = o.string_or("root_motion_joint", "");
   g.meters_per_unit = o.number_or("meters_per_unit", 1.0);
   g.asset = o.string_or("asset", "");
@@ -379,14 +287,18 @@ GraphDesc read_graph(const json& j) {
   return g;
 }
 
-}  // namespace
+}  // namespace load_detail
+
+using load_detail::json;
+using load_detail::ShapeError;
+using load_detail::t_reading;
 
 Result<GraphDesc> parse_graph_json(std::string_view text, const std::string& source) {
   // Depth, syntax and number range first, without recursion (json::parse recurses per level).
   if (auto problem = json_guard::check(text, kMaxJsonDepth)) return Error{source + ": " + *problem};
   t_reading = "/";
   try {
-    return read_graph(json::parse(text));
+    return load_detail::read_graph(json::parse(text));
   } catch (const ShapeError& e) {
     return Error{source + ": " + e.path + ": " + e.message};
   } catch (const json::exception& e) {

@@ -78,6 +78,20 @@ class Binding {
   // Markers of clip node `clip_node`, sorted by time (may be empty).
   std::span<const BoundMarker> markers(std::size_t clip_node) const { return markers_[clip_node]; }
   const BlendSpaceLayout& blend_space_layout(std::size_t space) const { return layouts_[space]; }
+  // Weights of bone mask `mask` (index into Definition::masks()), one per joint in [0, 1].
+  std::span<const float> mask_weights(std::size_t mask) const {
+    return std::span<const float>(mask_weights_).subspan(mask * skeleton_->joint_count(), skeleton_->joint_count());
+  }
+  // The joint whose mask weight scales a layer's root motion: the graph's root_motion_joint, else
+  // the skeleton's first joint (docs/graph-format.md, "Layers").
+  JointIndex layer_root_joint() const { return layer_root_joint_; }
+  // The reference pose of additive `additive` (local, parent space; index into Definition::additives()).
+  std::span<const Transform> additive_reference(std::size_t additive) const {
+    return std::span<const Transform>(additive_references_)
+        .subspan(additive * skeleton_->joint_count(), skeleton_->joint_count());
+  }
+  // identity_delta() for every joint: the rest pose to sample baked additive clips with.
+  std::span<const Transform> identity_pose() const { return identity_pose_; }
   // True when some clip node extracts root motion (tools then report it).
   bool extracts_root_motion() const { return extracts_root_motion_; }
 
@@ -91,6 +105,12 @@ class Binding {
   std::vector<std::vector<BoundMarker>> markers_;
   std::vector<BlendSpaceLayout> layouts_;
   bool extracts_root_motion_ = false;
+  std::vector<float> mask_weights_;              // masks x joints
+  JointIndex layer_root_joint_ = 0;
+  std::vector<Transform> additive_references_;   // additives x joints
+  std::vector<Transform> identity_pose_;
+  // Baked local-space additives, played by their clip nodes (shared: copies of a Binding point at them).
+  std::vector<std::shared_ptr<const Clip>> additive_clips_;
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
 };
 

@@ -23,8 +23,8 @@ using ParamIndex = std::uint16_t;
 inline constexpr std::uint32_t kAnyStateIndex = 0xFFFFFFFFu;
 
 // One per file under src/graph/nodes/ (nodes/node_ops.hpp: what each kind implements).
-enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace };
-inline constexpr std::size_t kNodeKindCount = 4;
+enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace, kLayer, kAdditive };
+inline constexpr std::size_t kNodeKindCount = 6;
 
 // A node of the expanded tree: its kind and its index into that kind's array.
 struct Node {
@@ -96,6 +96,49 @@ struct MachineNode {
   std::uint32_t initial = 0;      // state index within the machine
 };
 
+// Layers, masks and additives (docs/graph-format.md, "Layers", "Bone masks", "Additive").
+inline constexpr std::uint32_t kNoMask = 0xFFFFFFFFu;  // every joint weight 1
+inline constexpr ParamIndex kNoParam = 0xFFFF;          // a constant weight (kMaxParameters < 0xFFFF + 1)
+
+// A weight read each frame: parameter `parameter` (float/int) or, with kNoParam, `value`.
+struct NodeWeight {
+  ParamIndex parameter = kNoParam;
+  double value = 1.0;
+};
+
+// A bone mask as authored; its per-joint weights are computed by bind() (Binding::mask_weights).
+struct MaskNode {
+  std::string json_path;  // "/masks/N", or the inline mask's pointer ("/layers/0/layers/1/mask")
+  MaskDesc desc;
+};
+
+struct LayerEntryNode {
+  NodeIndex motion = 0;
+  NodeWeight weight;
+  std::uint32_t mask = kNoMask;  // into Definition::masks()
+  LayerSpace rotation_space = LayerSpace::kLocal;
+  bool root_motion = false;
+};
+
+struct LayerNode {
+  std::string name;
+  std::string json_path;  // "/layers/N"
+  NodeIndex base = 0;
+  std::uint32_t first_entry = 0;  // into Definition::layer_entries()
+  std::uint32_t entry_count = 0;
+};
+
+struct AdditiveNode {
+  std::string name;
+  std::string json_path;  // "/additives/N"
+  NodeIndex base = 0;
+  NodeIndex clip_node = 0;  // a node of kind kClip: the additive clip's clock
+  AdditiveReferenceDesc reference;
+  LayerSpace space = LayerSpace::kLocal;
+  NodeWeight weight;
+  std::uint32_t mask = kNoMask;
+};
+
 class Definition {
  public:
   // The file it was loaded from (or a name given to compile), for messages.
@@ -127,6 +170,16 @@ class Definition {
   const std::string& root_motion_joint() const { return root_motion_joint_; }
   double meters_per_unit() const { return meters_per_unit_; }
 
+  // Version 2: bone masks (named ones first, in file order, then inline ones), layer nodes and
+  // their entries, additive nodes.
+  std::span<const MaskNode> masks() const { return masks_; }
+  std::span<const LayerNode> layers() const { return layers_; }
+  std::span<const LayerEntryNode> layer_entries() const { return layer_entries_; }
+  std::span<const LayerEntryNode> entries(const LayerNode& layer) const {
+    return std::span<const LayerEntryNode>(layer_entries_).subspan(layer.first_entry, layer.entry_count);
+  }
+  std::span<const AdditiveNode> additives() const { return additives_; }
+
   const StateNode& state(const MachineNode& machine, std::uint32_t state_index) const {
     return states_[machine.first_state + state_index];
   }
@@ -150,6 +203,10 @@ class Definition {
   std::vector<ClipSettingsDesc> clip_settings_;
   std::string root_motion_joint_;
   double meters_per_unit_ = 1.0;
+  std::vector<MaskNode> masks_;
+  std::vector<LayerNode> layers_;
+  std::vector<LayerEntryNode> layer_entries_;
+  std::vector<AdditiveNode> additives_;
 };
 
 // Validates `desc` and expands it. Errors read "<source>: <json pointer>: <what>", e.g.

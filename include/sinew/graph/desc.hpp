@@ -26,9 +26,9 @@ struct ParamDesc {
 
 // What a state or a blend input plays: a clip, a named blend or a named state machine.
 struct MotionDesc {
-  enum class Kind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace };
+  enum class Kind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace, kLayer, kAdditive };
   Kind kind = Kind::kClip;
-  std::string name;  // clip name in the asset, or the blend's / machine's / blend space's name
+  std::string name;  // clip name in the asset, or the blend's / machine's / blend space's / layer's / additive's name
   // Clip only:
   PlayMode mode = PlayMode::kLoop;
   double speed = 1.0;         // clip seconds per graph second; negative plays backwards
@@ -99,6 +99,73 @@ struct ClipSettingsDesc {
   std::vector<MarkerFromJointDesc> markers_from_joints;
 };
 
+// Layers, bone masks and additives (docs/graph-format.md, "Layers", "Bone masks", "Additive").
+
+// One explicit entry of a mask: a joint by name and its weight in [0, 1].
+struct MaskJointDesc {
+  std::string joint;
+  double weight = 1.0;
+};
+
+// A bone mask: a branch from a joint (with an optional blend-depth falloff), explicit joint
+// weights, or both (the listed joints override the branch's weights). Joints resolve at bind.
+struct MaskDesc {
+  std::string name;    // named masks ("masks"); empty for a mask given inline
+  std::string branch;  // root joint of the branch; empty = no branch (every joint 0)
+  int blend_depth = 0;  // joints below the branch root over which the weight ramps to 1
+  std::vector<MaskJointDesc> joints;
+};
+
+// A weight: a float/int parameter by name, or a constant when `parameter` is empty.
+struct WeightDesc {
+  std::string parameter;
+  double value = 1.0;
+};
+
+// How a layer's mask is given: by name, inline, or not at all (every joint 1).
+struct MaskRefDesc {
+  enum class Kind : std::uint8_t { kNone, kNamed, kInline };
+  Kind kind = Kind::kNone;
+  std::string name;  // kNamed
+  MaskDesc mask;     // kInline
+};
+
+enum class LayerSpace : std::uint8_t { kLocal, kModel };
+
+struct LayerEntryDesc {
+  MotionDesc motion;
+  WeightDesc weight;
+  MaskRefDesc mask;
+  LayerSpace rotation_space = LayerSpace::kLocal;
+  bool root_motion = false;  // this layer's root motion replaces what lies under it, by its root weight
+};
+
+// A base motion with layers over it, applied in order.
+struct LayerDesc {
+  std::string name;
+  MotionDesc base;
+  std::vector<LayerEntryDesc> layers;
+};
+
+// The pose an additive clip is measured from.
+struct AdditiveReferenceDesc {
+  enum class Kind : std::uint8_t { kFirstFrame, kRest, kClipFrame };
+  Kind kind = Kind::kFirstFrame;
+  std::string clip;    // kClipFrame: an asset clip
+  double time_s = 0.0;  // kClipFrame: its time, seconds in [0, duration]
+};
+
+// An additive clip (the clip minus a reference pose) applied over a base motion with a weight.
+struct AdditiveDesc {
+  std::string name;
+  MotionDesc base;
+  MotionDesc clip;  // a clip motion: the asset clip and how it plays (mode, speed, start_time)
+  AdditiveReferenceDesc reference;
+  LayerSpace space = LayerSpace::kLocal;  // rotation deltas in local or model space
+  WeightDesc weight;                      // any finite number: 0 none, 1 the clip, 2 twice, < 0 opposite
+  MaskRefDesc mask;
+};
+
 struct StateDesc {
   std::string name;
   MotionDesc motion;
@@ -146,6 +213,9 @@ struct GraphDesc {
   std::vector<ClipSettingsDesc> clip_settings;  // version 2: "clips"
   std::string root_motion_joint;  // version 2: default root joint of every clip; empty = the rule
   double meters_per_unit = 1.0;   // version 2: asset length unit, for derived positions in m/s
+  std::vector<MaskDesc> masks;          // version 2: named bone masks
+  std::vector<LayerDesc> layers;        // version 2
+  std::vector<AdditiveDesc> additives;  // version 2
   MotionDesc root;  // what the graph outputs; usually a machine
 };
 
@@ -155,6 +225,8 @@ MotionDesc clip_motion(std::string clip, PlayMode mode = PlayMode::kLoop, double
 MotionDesc blend_motion(std::string blend);
 MotionDesc machine_motion(std::string machine);
 MotionDesc blend_space_motion(std::string blend_space);
+MotionDesc layer_motion(std::string layer);
+MotionDesc additive_motion(std::string additive);
 
 // Fluent helpers over GraphDesc. References returned stay valid until the next add of the
 // same kind.
@@ -169,6 +241,9 @@ class GraphBuilder {
   MachineDesc& machine(std::string name);
   BlendSpaceDesc& blend_space(std::string name, std::vector<std::string> parameters);
   ClipSettingsDesc& clip_settings(std::string clip);
+  MaskDesc& mask(std::string name, std::string branch = {}, int blend_depth = 0);
+  LayerDesc& layer(std::string name, MotionDesc base);
+  AdditiveDesc& additive(std::string name, MotionDesc base, MotionDesc clip, WeightDesc weight = {});
 
   const GraphDesc& desc() const { return desc_; }
   GraphDesc take() && { return std::move(desc_); }
@@ -181,6 +256,15 @@ class GraphBuilder {
 StateDesc& add_state(MachineDesc& machine, std::string name, MotionDesc motion);
 // Adds a sample at `position` (one value per axis) to a blend space being built.
 BlendSampleDesc& add_sample(BlendSpaceDesc& space, MotionDesc clip, std::vector<double> position);
+// Adds a layer over a layer node's base; the mask is set on the returned entry.
+LayerEntryDesc& add_layer(LayerDesc& layer, MotionDesc motion, WeightDesc weight = {},
+                          LayerSpace rotation_space = LayerSpace::kLocal);
+// Mask references for layers and additives.
+MaskRefDesc named_mask(std::string name);
+MaskRefDesc inline_mask(MaskDesc mask);
+// Weights: a parameter by name, or a constant.
+WeightDesc weight_parameter(std::string parameter);
+WeightDesc weight_value(double value);
 TransitionDesc& add_transition(MachineDesc& machine, std::string from, std::string to,
                                std::string condition, double duration_s = 0.0);
 

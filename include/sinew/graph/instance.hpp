@@ -85,6 +85,10 @@ class Instance {
   float clip_weights(std::span<float> out) const;
   // Weight of `to` in blend node `blend_index` for the current parameters.
   float blend_weight(std::size_t blend_index) const;
+  // Weight of layer entry `entry_index` (Definition::layer_entries()) for the current parameters,
+  // clamped to [0, 1]; of additive `additive_index` (any finite number).
+  float layer_weight(std::size_t entry_index) const;
+  float additive_weight(std::size_t additive_index) const;
 
  private:
   std::shared_ptr<const Binding> binding_;

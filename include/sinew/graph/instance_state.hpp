@@ -12,6 +12,8 @@
 #include "sinew/runtime/sampler.hpp"
 #include "sinew/runtime/transform.hpp"
 
+#include <glm/gtc/quaternion.hpp>
+
 namespace sinew::graph {
 
 inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
@@ -63,6 +65,8 @@ struct InstanceState {
   std::span<Transform> scratch;      // the pose pool: scratch_depth poses, used as a stack
   std::size_t scratch_used = 0;
   std::span<SamplingCursors> cursors;  // one per clip node
+  // Quaternions for model-space layers and additives: 2 per joint when the graph has either.
+  std::span<glm::quat> rotation_scratch;
   std::size_t joint_count = 0;
   RootMotion root_motion;            // of the last update
 

@@ -27,6 +27,13 @@ inline constexpr std::size_t kMaxBlendSpaceSamples = 64;
 inline constexpr std::size_t kMaxMarkersPerClip = 64;
 inline constexpr std::size_t kMaxClipSettings = 65536;
 inline constexpr std::size_t kMaxExpandedTransitions = 262144;
+// Layers and additives (version 2): declared masks, layer nodes, additives; layers per layer
+// node; joints listed per mask.
+inline constexpr std::size_t kMaxMasks = 4096;
+inline constexpr std::size_t kMaxLayerNodes = 4096;
+inline constexpr std::size_t kMaxAdditives = 4096;
+inline constexpr std::size_t kMaxLayersPerNode = 64;
+inline constexpr std::size_t kMaxMaskJoints = 65536;
 // A candidate is one transition checked from one state (an any-state transition is a candidate
 // of every state it may leave); counted per declared machine and in the expansion.
 inline constexpr std::size_t kMaxCandidates = 1048576;

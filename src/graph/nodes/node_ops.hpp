@@ -49,12 +49,18 @@ extern const NodeOps kClipOps;
 extern const NodeOps kBlendOps;
 extern const NodeOps kMachineOps;
 extern const NodeOps kBlendSpaceOps;
+extern const NodeOps kLayerOps;
+extern const NodeOps kAdditiveOps;
 
 const NodeOps& ops_of(NodeKind kind);
 
 // Tool views shared with Instance.
 float blend_node_weight(const InstanceState& s, std::uint32_t blend_index);
 void update_blend_space_weights(InstanceState& s, std::uint32_t space_index);
+// The weight of a layer entry (index into Definition::layer_entries()) now: clamp(value, 0, 1).
+float layer_entry_weight(const InstanceState& s, std::uint32_t entry_index);
+// The weight of an additive now (any finite number).
+float additive_node_weight(const InstanceState& s, std::uint32_t additive_index);
 
 inline void enter_node(InstanceState& s, NodeIndex node) {
   const Node& n = s.def->nodes()[node];

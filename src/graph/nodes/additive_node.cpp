@@ -1,0 +1,80 @@
+// Additive node: an additive clip (a clip minus a reference pose, docs/graph-format.md, "Additive")
+// applied over a base motion with a weight. The clip's clock is a clip node's (mode, speed).
+#include <algorithm>
+
+#include "node_ops.hpp"
+#include "sinew/runtime/additive.hpp"
+#include "sinew/runtime/sampler.hpp"
+
+namespace sinew::graph::detail {
+namespace {
+
+float weight_of(const InstanceState& s, const AdditiveNode& add) {
+  return static_cast<float>(add.weight.parameter == kNoParam ? add.weight.value : s.params[add.weight.parameter]);
+}
+
+// The clip's weight in the output, for tools (clip_weights) and the child update: clamp(w, 0, 1).
+float clip_share(float weight) { return std::clamp(weight, 0.0f, 1.0f); }
+
+void enter(InstanceState& s, std::uint32_t i) {
+  const AdditiveNode& add = s.def->additives()[i];
+  enter_node(s, add.base);
+  enter_node(s, add.clip_node);
+}
+
+void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
+  const AdditiveNode& add = s.def->additives()[i];
+  update_node(s, add.base, ctx);
+  UpdateContext clip = ctx;
+  clip.weight = ctx.weight * clip_share(weight_of(s, add));
+  clip.root_motion = nullptr;  // deltas carry no root motion
+  update_node(s, add.clip_node, clip);
+}
+
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+  const AdditiveNode& add = s.def->additives()[i];
+  evaluate_node(s, add.base, out);
+  const float w = weight_of(s, add);
+  if (w == 0.0f) return;
+  const std::uint32_t c = s.def->nodes()[add.clip_node].index;
+  const auto time_s = static_cast<float>(s.clips[c].player.time_s());
+  const auto parents = s.binding->skeleton().parents();
+  const std::span<const float> mask = add.mask == kNoMask ? std::span<const float>{} : s.binding->mask_weights(add.mask);
+  const ScratchPose delta(s);
+  if (add.space == LayerSpace::kLocal) {
+    // The baked clip of deltas (bind_layers.cpp), sampled with identity deltas as its rest.
+    sample_clip(s.binding->clip(c), s.binding->identity_pose(), time_s, s.cursors[c], delta.pose());
+    apply_additive(parents, out, delta.pose(), w, AdditiveSpace::kLocal, out, mask);
+    return;
+  }
+  sample_clip(s.binding->clip(c), s.binding->skeleton().rest_local(), time_s, s.cursors[c], delta.pose());
+  make_additive(parents, delta.pose(), s.binding->additive_reference(i), AdditiveSpace::kModel, delta.pose(),
+                s.rotation_scratch);
+  apply_additive(parents, out, delta.pose(), w, AdditiveSpace::kModel, out, mask, s.rotation_scratch);
+}
+
+StateFacts facts(const InstanceState& s, std::uint32_t i) { return facts_of(s, s.def->additives()[i].base); }
+
+void add_weights(const InstanceState& s, std::uint32_t i, float weight, std::span<float> out, float& frozen) {
+  const AdditiveNode& add = s.def->additives()[i];
+  add_clip_weights(s, add.base, weight, out, frozen);
+  add_clip_weights(s, add.clip_node, weight * clip_share(weight_of(s, add)), out, frozen);
+}
+
+bool get(const InstanceState& s, std::uint32_t i, SyncPhase& out) { return get_phase(s, s.def->additives()[i].base, out); }
+
+void set(InstanceState& s, std::uint32_t i, const SyncPhase& phase) { set_phase(s, s.def->additives()[i].base, phase); }
+
+std::size_t need(const Definition& def, std::uint32_t i) {
+  return std::max<std::size_t>(scratch_need(def, def.additives()[i].base), 1);
+}
+
+}  // namespace
+
+const NodeOps kAdditiveOps = {enter, update, evaluate, facts, add_weights, get, set, need};
+
+float additive_node_weight(const InstanceState& s, std::uint32_t additive_index) {
+  return weight_of(s, s.def->additives()[additive_index]);
+}
+
+}  // namespace sinew::graph::detail
