@@ -109,6 +109,17 @@ int check_graph(const std::string& graph_file) {
     spaces.push_back(std::move(entry));
   }
   if (!spaces.empty()) doc["blend_spaces"] = std::move(spaces);
+  // Bone masks as bound: each mask's pointer and its non-zero joint weights, in skeleton order.
+  nlohmann::ordered_json masks = nlohmann::ordered_json::array();
+  for (std::size_t m = 0; m < def.masks().size(); ++m) {
+    nlohmann::ordered_json weights = nlohmann::ordered_json::object();
+    const auto w = binding.mask_weights(m);
+    for (std::size_t j = 0; j < w.size(); ++j) {
+      if (w[j] > 0.0f) weights[binding.skeleton().names()[j]] = graph::shortest_double(w[j]);
+    }
+    masks.push_back({{"mask", def.masks()[m].json_path}, {"weights", std::move(weights)}});
+  }
+  if (!masks.empty()) doc["masks"] = std::move(masks);
   doc["nodes"] = def.nodes().size();
   doc["transitions"] = def.transitions().size();
   std::cout << dump_json(doc) << "\n";

@@ -13,16 +13,34 @@ double shortest_double(float value) {
   return std::strtod(text, nullptr);
 }
 
+namespace {
+
+// Layer and additive nodes speak through their base (its state, its facts).
+NodeIndex through_bases(const Definition& def, NodeIndex node) {
+  for (;;) {
+    const Node& n = def.nodes()[node];
+    if (n.kind == NodeKind::kLayer) {
+      node = def.layers()[n.index].base;
+    } else if (n.kind == NodeKind::kAdditive) {
+      node = def.additives()[n.index].base;
+    } else {
+      return node;
+    }
+  }
+}
+
+}  // namespace
+
 std::string state_path(const Instance& instance) {
   const Definition& def = instance.definition();
   std::string path;
-  NodeIndex node = 0;
+  NodeIndex node = through_bases(def, 0);
   while (def.nodes()[node].kind == NodeKind::kMachine) {
     const std::uint32_t m = def.nodes()[node].index;
     const StateNode& state = def.state(def.machines()[m], instance.machine(m).current);
     if (!path.empty()) path += '/';
     path += state.name;
-    node = state.node;
+    node = through_bases(def, state.node);
   }
   return path;
 }
@@ -57,7 +75,7 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
   nlohmann::ordered_json line;
   line["t"] = t_s;
   line["state"] = state_path(instance);
-  const Node& root = def.nodes()[0];
+  const Node& root = def.nodes()[through_bases(def, 0)];
   if (root.kind == NodeKind::kMachine) {
     const MachineNode& machine = def.machines()[root.index];
     const MachineRuntime& rt = instance.machine(root.index);
@@ -109,6 +127,25 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
       spaces.push_back(std::move(entry));
     }
     line["blend_spaces"] = std::move(spaces);
+  }
+  if (!def.layers().empty()) {
+    // Each layer node's layer weights (clamped), in file order of its layers.
+    nlohmann::ordered_json layers = nlohmann::ordered_json::array();
+    for (const LayerNode& layer : def.layers()) {
+      nlohmann::ordered_json weights = nlohmann::ordered_json::array();
+      for (std::uint32_t e = 0; e < layer.entry_count; ++e) {
+        weights.push_back(shortest_double(instance.layer_weight(layer.first_entry + e)));
+      }
+      layers.push_back({{"name", layer.name}, {"weights", std::move(weights)}});
+    }
+    line["layers"] = std::move(layers);
+  }
+  if (!def.additives().empty()) {
+    nlohmann::ordered_json additives = nlohmann::ordered_json::array();
+    for (std::size_t a = 0; a < def.additives().size(); ++a) {
+      additives.push_back({{"name", def.additives()[a].name}, {"weight", shortest_double(instance.additive_weight(a))}});
+    }
+    line["additives"] = std::move(additives);
   }
   if (instance.binding().extracts_root_motion()) {
     line["root_motion"] = root_motion_json(instance.root_motion());

@@ -13,6 +13,9 @@ if(TARGET sinew AND TARGET sinew::import)
   sinew_add_test(graph_cli_tests GL SOURCES graph_cli_test.cpp LIBS sinew::import sinew::runtime nlohmann_json::nlohmann_json)
   target_compile_definitions(graph_cli_tests PRIVATE SINEW_CLI="$<TARGET_FILE:sinew>")
   add_dependencies(graph_cli_tests sinew)
+  sinew_add_test(graph_layers_cli_tests GL SOURCES graph_layers_cli_test.cpp LIBS sinew::import sinew::runtime nlohmann_json::nlohmann_json)
+  target_compile_definitions(graph_layers_cli_tests PRIVATE SINEW_CLI="$<TARGET_FILE:sinew>")
+  add_dependencies(graph_layers_cli_tests sinew)
 endif()
 
 # docs/graph.schema.json accepts the examples and rejects shape errors (needs python3-jsonschema).
@@ -25,7 +28,8 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
                      ${PROJECT_SOURCE_DIR}/docs/graph.schema.json ${PROJECT_SOURCE_DIR}/examples/robot-locomotion.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-nested.json
-                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json)
+                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json
+                     ${PROJECT_SOURCE_DIR}/examples/robot-layers.json)
   endif()
 endif()
 

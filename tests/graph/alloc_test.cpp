@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sinew/runtime/pose_ops.hpp"
+#include "layer_rig.hpp"
 #include "locomotion_rig.hpp"
 #include "test_rig.hpp"
 
@@ -97,6 +98,47 @@ TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
   EXPECT_GT(actor.position.z, 1.0);  // it went somewhere
+}
+
+TEST(GraphAllocation, LayersAndAdditivesAllocateNothingPerFrame) {
+  // Two layers (local and model space, one taking root motion) and two additives (local and model
+  // space, one masked) inside a machine whose fades blend them.
+  GraphBuilder g;
+  g.parameter("wave", ParamType::kFloat).parameter("nod", ParamType::kFloat).parameter("go", ParamType::kBool);
+  g.mask("upper", "spine", 2);
+  g.clip_settings("Walk").root_motion = RootMotionMode::kExtract;
+  LayerDesc& l = g.layer("ww", clip_motion("Walk"));
+  add_layer(l, clip_motion("Wave"), weight_parameter("wave"), LayerSpace::kModel).mask = named_mask("upper");
+  LayerEntryDesc& second = add_layer(l, clip_motion("Walk", PlayMode::kPingPong), weight_value(0.5));
+  second.root_motion = true;
+  AdditiveDesc& local = g.additive("nod", layer_motion("ww"), clip_motion("Nod"), weight_parameter("nod"));
+  local.mask = named_mask("upper");
+  AdditiveDesc& model = g.additive("nod_model", additive_motion("nod"), clip_motion("Nod", PlayMode::kPingPong),
+                                   weight_value(1.5));
+  model.space = LayerSpace::kModel;
+  model.reference.kind = AdditiveReferenceDesc::Kind::kClipFrame;
+  model.reference.clip = "Ref";
+  MachineDesc& m = g.machine("m");
+  add_state(m, "all", additive_motion("nod_model"));
+  add_state(m, "walk", clip_motion("Walk"));
+  add_transition(m, "all", "walk", "go", 0.3).source = FadeSource::kPlay;
+  add_transition(m, "walk", "all", "!go", 0.3);
+  g.root(machine_motion("m"));
+  const Rig rig = make_body_rig();
+  const auto binding = bind_or_die(g.desc(), rig);
+  const long before_create = g_allocations.load();
+  Instance instance(binding);
+  EXPECT_EQ(g_allocations.load() - before_create, 1);
+  std::vector<Transform> local_pose(rig.skeleton.joint_count());
+  const long before_frames = g_allocations.load();
+  for (int frame = 0; frame < 2000; ++frame) {
+    instance.set_number(0, (frame % 300) / 150.0 - 0.5);
+    instance.set_number(1, (frame % 170) / 50.0 - 1.0);
+    instance.set_bool(2, (frame / 97) % 2 == 1);
+    instance.update(1.0 / 60.0);
+    instance.evaluate(local_pose);
+  }
+  EXPECT_EQ(g_allocations.load() - before_frames, 0);
 }
 
 }  // namespace

@@ -35,6 +35,24 @@ def main() -> int:
                 "unknown derived position": lambda g: g["blend_spaces"][0]["samples"][0].update({"position": "fast"}),
                 "version 3": lambda g: g.update({"version": 3}),
             })
+        if "layers" in graph:
+            bad_cases.update({
+                "unknown layer key": lambda g: g["layers"][0]["layers"][0].update({"blend": "x"}),
+                "bad rotation space": lambda g: g["layers"][0]["layers"][0].update({"rotation_space": "mesh"}),
+                "boolean layer weight": lambda g: g["layers"][0]["layers"][0].update({"weight": True}),
+                "no layers": lambda g: g["layers"][0].update({"layers": []}),
+                "layer and clip": lambda g: g.update({"root": {"layer": "x", "clip": "y"}}),
+                "negative blend depth": lambda g: g["masks"][0].update({"blend_depth": -1}),
+                "mask weight above 1": lambda g: g["masks"][0].update({"joints": [{"joint": "Head", "weight": 1.5}]}),
+                "empty mask": lambda g: g["masks"].append({"name": "nothing"}),
+            })
+        if "additives" in graph:
+            bad_cases.update({
+                "additive without a clip": lambda g: g["additives"][0].pop("clip"),
+                "bad reference": lambda g: g["additives"][0].update({"reference": "last_frame"}),
+                "bad additive space": lambda g: g["additives"][0].update({"space": "world"}),
+                "negative reference time": lambda g: g["additives"][0].update({"reference": {"clip": "Idle", "time": -1}}),
+            })
         if "clips" in graph:
             bad_cases["unknown root motion mode"] = lambda g: g["clips"][0].update({"root_motion": "fly"})
         for name, spoil in bad_cases.items():
