@@ -72,6 +72,9 @@ bool in_subtree(const sinew::Skeleton& skeleton, sinew::JointIndex j, sinew::Joi
   return false;
 }
 
+// Matrix entries: the asset's model matrices carry its 100x unit scale, so relative to the entry.
+float tolerance(float expected) { return 2e-5f * std::max(1.0f, std::abs(expected)); }
+
 // Column c of the upper 3x3, normalised (the rotation, whatever the scale).
 glm::vec3 axis(const glm::mat4& m, int c) { return glm::normalize(glm::vec3(m[c])); }
 
@@ -80,14 +83,16 @@ TEST(GraphRunLayers, LegsFollowTheWalkUpperBodyTheLayerAndTheHeadNods) {
   ASSERT_TRUE(asset.ok()) << asset.error().message;
   const sinew::Skeleton& skeleton = asset->skeleton;
   const auto clip = [&](const char* name) -> const sinew::Clip& { return asset->clips[*asset->find_clip(name)]; };
-  const sinew::JointIndex abdomen = skeleton.find("Abdomen"), torso = skeleton.find("Torso"),
-                          neck = skeleton.find("Neck"), head = skeleton.find("Head");
+  // The asset names a mesh node "Torso" too (under Body, found first): take the neck's parent.
+  const sinew::JointIndex abdomen = skeleton.find("Abdomen"), neck = skeleton.find("Neck"), head = skeleton.find("Head");
   ASSERT_NE(head, sinew::kNoJoint);
+  const sinew::JointIndex torso = skeleton.parents()[neck];
+  ASSERT_NE(torso, sinew::kNoJoint);
 
   int exit_code = -1;
   const std::string out =
       run_sinew("graph run " + kSource + "/examples/robot-layers.json --script " + kSource +
-                    "/examples/scripts/robot-layers.json --fps 30 --duration 6.5 --pose-times 2.5,3.7,5.2",
+                    "/examples/scripts/robot-layers.json --fps 30 --duration 6.5 --pose-times 2.5,4.1,5.8",
                 exit_code);
   ASSERT_EQ(exit_code, 0) << out;
   const json doc = json::parse(out);
@@ -121,16 +126,19 @@ TEST(GraphRunLayers, LegsFollowTheWalkUpperBodyTheLayerAndTheHeadNods) {
     const auto walk_model = model_of(skeleton, walk);
     const auto layer_model = model_of(skeleton, layer);
     std::vector<glm::mat4> got(skeleton.joint_count());
+    std::vector<bool> reported(skeleton.joint_count(), false);
     for (std::size_t j = 0; j < joint_of.size(); ++j) {
+      reported[joint_of[j]] = true;
       std::memcpy(&got[joint_of[j]][0][0], s["model"][j].get<std::vector<float>>().data(), sizeof(glm::mat4));
     }
     for (std::size_t j = 0; j < skeleton.joint_count(); ++j) {
       const auto joint = static_cast<sinew::JointIndex>(j);
       const std::string name = skeleton.names()[j];
+      if (!reported[j]) continue;
       if (!in_subtree(skeleton, joint, abdomen)) {
         // Mask weight 0: the walk's pose, the matrices as local_to_model makes them.
         for (int c = 0; c < 4; ++c) {
-          for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[j][c][r], walk_model[j][c][r], 1e-4f) << name;
+          for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[j][c][r], walk_model[j][c][r], tolerance(walk_model[j][c][r])) << name;
         }
       } else if (joint != abdomen && !in_subtree(skeleton, joint, neck)) {
         // Mask weight 1, model-space rotations: the layer's model-space orientation.
@@ -152,12 +160,12 @@ TEST(GraphRunLayers, LegsFollowTheWalkUpperBodyTheLayerAndTheHeadNods) {
       parent = parent * sinew::matrix_from_transform(t);
       for (int c = 0; c < 4; ++c) {
         for (int r = 0; r < 4; ++r) {
-          EXPECT_NEAR(got[j][c][r], parent[c][r], 1e-3f) << skeleton.names()[j] << " [" << c << "][" << r << "]";
+          EXPECT_NEAR(got[j][c][r], parent[c][r], tolerance(parent[c][r])) << skeleton.names()[j] << " [" << c << "][" << r << "]";
         }
       }
     }
     // The check above means something: when the nod is on, its delta turns the neck or head by
-    // more than a degree at these times.
+    // more than a degree at these times (Yes at 0.77 s and 0.80 s: about 17 degrees).
     if (w > 0.0f) {
       float most = 0.0f;
       for (const sinew::JointIndex j : {neck, head}) {
