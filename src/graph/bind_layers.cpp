@@ -83,7 +83,7 @@ std::optional<Error> BindSteps::layers(Binding& b) {
     }
     // The additive clip plays deltas: no root motion taken from it.
     b.root_motion_[c] = BoundRootMotion{};
-    if (add.space == LayerSpace::kModel) continue;  // deltas made per frame against `reference`
+    if (add.rotation_space == LayerSpace::kModel) continue;  // deltas made per frame against `reference`
     Result<Clip> baked = make_additive_clip(clip, skeleton.rest_local(), reference, clip.name() + " (additive)");
     if (!baked) return Error{source + ": " + add.json_path + "/clip: " + baked.error().message};
     b.additive_clips_.push_back(std::make_shared<const Clip>(std::move(baked).value()));

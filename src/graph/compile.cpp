@@ -452,7 +452,7 @@ class Compiler {
     add.name = desc.name;
     add.json_path = base;
     add.reference = desc.reference;
-    add.space = desc.space;
+    add.rotation_space = desc.rotation_space;
     add.weight = layer_plan_.additive_weights[a];
     add.mask = layer_plan_.additive_masks[a];
     const auto index = static_cast<std::uint32_t>(def_.additives_.size());

@@ -109,14 +109,14 @@ LayerDesc read_layer(const json& j, const std::string& path) {
 
 AdditiveDesc read_additive(const json& j, const std::string& path) {
   const Object o(j, path,
-                 {"name", "base", "clip", "mode", "speed", "start_time", "reference", "space", "weight", "mask"});
+                 {"name", "base", "clip", "mode", "speed", "start_time", "reference", "rotation_space", "weight", "mask"});
   AdditiveDesc add;
   add.name = o.string("name");
   add.base = read_motion_object(o.get("base"), o.at("base"));
   if (!o.has("clip")) fail(path, "missing key 'clip' (an additive plays a clip)");
   add.clip = read_motion(o);
   add.reference = read_reference(o);
-  add.space = read_space(o, "space");
+  add.rotation_space = read_space(o, "rotation_space");
   add.weight = read_weight(o);
   add.mask = read_mask_ref(o);
   return add;

@@ -54,7 +54,7 @@ GraphBuilder walk_nod(AdditiveReferenceDesc reference, double weight, LayerSpace
   g.parameter("nod", ParamType::kFloat, weight);
   AdditiveDesc& add = g.additive("nod", clip_motion("Walk"), clip_motion("Nod"), weight_parameter("nod"));
   add.reference = std::move(reference);
-  add.space = space;
+  add.rotation_space = space;
   g.root(additive_motion("nod"));
   return g;
 }

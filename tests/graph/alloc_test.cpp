@@ -115,7 +115,7 @@ TEST(GraphAllocation, LayersAndAdditivesAllocateNothingPerFrame) {
   local.mask = named_mask("upper");
   AdditiveDesc& model = g.additive("nod_model", additive_motion("nod"), clip_motion("Nod", PlayMode::kPingPong),
                                    weight_value(1.5));
-  model.space = LayerSpace::kModel;
+  model.rotation_space = LayerSpace::kModel;
   model.reference.kind = AdditiveReferenceDesc::Kind::kClipFrame;
   model.reference.clip = "Ref";
   MachineDesc& m = g.machine("m");

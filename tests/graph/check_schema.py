@@ -50,7 +50,7 @@ def main() -> int:
             bad_cases.update({
                 "additive without a clip": lambda g: g["additives"][0].pop("clip"),
                 "bad reference": lambda g: g["additives"][0].update({"reference": "last_frame"}),
-                "bad additive space": lambda g: g["additives"][0].update({"space": "world"}),
+                "bad additive space": lambda g: g["additives"][0].update({"rotation_space": "world"}),
                 "negative reference time": lambda g: g["additives"][0].update({"reference": {"clip": "Idle", "time": -1}}),
             })
         if "clips" in graph:

@@ -134,7 +134,7 @@ struct AdditiveNode {
   NodeIndex base = 0;
   NodeIndex clip_node = 0;  // a node of kind kClip: the additive clip's clock
   AdditiveReferenceDesc reference;
-  LayerSpace space = LayerSpace::kLocal;
+  LayerSpace rotation_space = LayerSpace::kLocal;
   NodeWeight weight;
   std::uint32_t mask = kNoMask;
 };

@@ -161,7 +161,7 @@ struct AdditiveDesc {
   MotionDesc base;
   MotionDesc clip;  // a clip motion: the asset clip and how it plays (mode, speed, start_time)
   AdditiveReferenceDesc reference;
-  LayerSpace space = LayerSpace::kLocal;  // rotation deltas in local or model space
+  LayerSpace rotation_space = LayerSpace::kLocal;  // rotation deltas in local or model space
   WeightDesc weight;                      // any finite number: 0 none, 1 the clip, 2 twice, < 0 opposite
   MaskRefDesc mask;
 };

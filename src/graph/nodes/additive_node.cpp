@@ -41,7 +41,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
   const auto parents = s.binding->skeleton().parents();
   const std::span<const float> mask = add.mask == kNoMask ? std::span<const float>{} : s.binding->mask_weights(add.mask);
   const ScratchPose delta(s);
-  if (add.space == LayerSpace::kLocal) {
+  if (add.rotation_space == LayerSpace::kLocal) {
     // The baked clip of deltas (bind_layers.cpp), sampled with identity deltas as its rest.
     sample_clip(s.binding->clip(c), s.binding->identity_pose(), time_s, s.cursors[c], delta.pose());
     apply_additive(parents, out, delta.pose(), w, AdditiveSpace::kLocal, out, mask);
