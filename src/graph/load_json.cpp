@@ -62,9 +62,11 @@ MotionDesc read_motion(const Object& o) {
   if (m.kind == MotionDesc::Kind::kLayer && t_version < 2) fail(o.at("layer"), "layers need \"version\": 2");
   if (m.kind == MotionDesc::Kind::kAdditive && t_version < 2) fail(o.at("additive"), "additives need \"version\": 2");
   const bool clip = m.kind == MotionDesc::Kind::kClip;
-  for (const char* key : {"mode", "speed", "start_time"}) {
+  for (const char* key : {"mode", "speed", "start_time", "sync_group"}) {
     if (!clip && o.has(key)) fail(o.at(key), std::string("'") + key + "' applies to clips only");
   }
+  if (o.has("sync_group") && t_version < 2) fail(o.at("sync_group"), "'sync_group' needs \"version\": 2");
+  m.sync_group = o.string_or("sync_group", "");
   m.mode = o.choice<PlayMode>("mode",
                               {{"loop", PlayMode::kLoop}, {"once", PlayMode::kOnce},
                                {"ping_pong", PlayMode::kPingPong}},
@@ -76,7 +78,8 @@ MotionDesc read_motion(const Object& o) {
 
 MotionDesc read_motion_object(const json& j, const std::string& path) {
   return read_motion(
-      Object(j, path, {"clip", "blend", "machine", "blend_space", "layer", "additive", "mode", "speed", "start_time"}));
+      Object(j, path, {"clip", "blend", "machine", "blend_space", "layer", "additive", "mode", "speed", "start_time",
+                       "sync_group"}));
 }
 
 BlendDesc read_blend(const json& j, const std::string& path) {
@@ -96,15 +99,15 @@ BlendDesc read_blend(const json& j, const std::string& path) {
 }
 
 StateDesc read_state(const json& j, const std::string& path) {
-  const Object o(j, path,
-                 {"name", "clip", "blend", "machine", "blend_space", "layer", "additive", "mode", "speed", "start_time"});
+  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "layer", "additive", "mode", "speed",
+                           "start_time", "sync_group"});
   return {o.string("name"), read_motion(o)};
 }
 
 TransitionDesc read_transition(const json& j, const std::string& path) {
   const Object o(j, path,
                  {"from", "to", "when", "duration", "curve", "exit_time", "priority", "allow_self",
-                  "interruptible", "fade_source", "sync"});
+                  "interruptible", "fade_source", "sync", "blend"});
   TransitionDesc t;
   const json& from = o.get("from");
   if (from.is_string()) {
@@ -130,6 +133,15 @@ TransitionDesc read_transition(const json& j, const std::string& path) {
                                   FadeSource::kFreeze);
   if (o.has("sync") && t_version < 2) fail(o.at("sync"), "'sync' needs \"version\": 2");
   t.sync = o.boolean_or("sync", false);
+  if (o.has("blend") && t_version < 2) fail(o.at("blend"), "'blend' needs \"version\": 2");
+  t.blend = o.choice<TransitionBlend>(
+      "blend", {{"crossfade", TransitionBlend::kCrossfade}, {"inertialize", TransitionBlend::kInertialize}},
+      TransitionBlend::kCrossfade);
+  if (t.blend == TransitionBlend::kInertialize) {
+    // Neither applies: the target has the whole weight at once and the source is not evaluated.
+    if (o.has("curve")) fail(o.at("curve"), "'curve' shapes a crossfade; an inertialized transition has none");
+    if (o.has("fade_source")) fail(o.at("fade_source"), "'fade_source' is a crossfade's; an inertialized transition does not play its source");
+  }
   return t;
 }
 

@@ -1,6 +1,8 @@
 // Proves that update + evaluate never allocate, by counting global operator new in this binary.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -19,7 +21,7 @@ namespace sinew::graph::test {
 namespace {
 
 TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
-  // A graph using every node kind, interruption and both fade sources.
+  // A graph using every node kind, interruption, both fade sources and an inertialized transition.
   GraphBuilder g;
   g.parameter("speed", ParamType::kFloat).parameter("hit", ParamType::kTrigger);
   g.blend("ab", "speed", 0.0, 2.0, clip_motion("A"), clip_motion("B"));
@@ -32,11 +34,12 @@ TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
   add_state(m, "move", blend_motion("ab"));
   add_state(m, "sub", machine_motion("inner"));
   add_transition(m, "move", "sub", "hit", 0.3);
-  add_transition(m, "sub", "move", "hit", 0.3);
+  add_transition(m, "sub", "move", "hit", 0.3).blend = TransitionBlend::kInertialize;
   g.root(machine_motion("m"));
   const Rig rig = make_rig();
   const auto binding = bind_or_die(g.desc(), rig);
   ASSERT_NE(binding, nullptr);
+  ASSERT_EQ(binding->definition().inertial_machine_count(), 1u);
 
   const long before_create = g_allocations.load();
   Instance instance(binding);
@@ -70,10 +73,16 @@ TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
   add_sample(plane, clip_motion("Run"), {2.0, 0.0});
   add_sample(plane, clip_motion("Turn"), {0.0, 2.0});
   add_sample(plane, clip_motion("Sprint"), {2.0, 2.0});
+  MotionDesc walk = clip_motion("Walk"), run = clip_motion("Run");
+  walk.sync_group = run.sync_group = "feet";  // a named sync group across a blend's inputs
+  g.blend("grouped", "x", 0.0, 2.0, walk, run);
   MachineDesc& m = g.machine("m");
   add_state(m, "line", blend_space_motion("line"));
   add_state(m, "plane", blend_space_motion("plane"));
+  add_state(m, "grouped", blend_motion("grouped"));
   add_transition(m, "line", "plane", "go", 0.3).sync = true;
+  add_transition(m, "plane", "grouped", "go && state_time > 1", 0.3).source = FadeSource::kPlay;
+  add_transition(m, "grouped", "line", "!go", 0.3);
   add_transition(m, "plane", "line", "!go", 0.3).source = FadeSource::kPlay;
   g.root(machine_motion("m"));
   for (const char* clip : {"Walk", "Run", "Sprint", "Turn"}) {
@@ -97,7 +106,7 @@ TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
     instance.evaluate(local);
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
-  EXPECT_GT(actor.position.z, 1.0);  // it went somewhere
+  EXPECT_GT(std::hypot(actor.position.x, actor.position.z), 1.0);  // it went somewhere (Turn turns it)
 }
 
 TEST(GraphAllocation, LayersAndAdditivesAllocateNothingPerFrame) {

@@ -171,12 +171,14 @@ TEST(LayerNode, RootMotionComesFromTheBaseUnlessALayerTakesIt) {
     move(b, kHips, {0, 0, 0}, {0, 0, 3});
     rig.clips.push_back(built(std::move(b)));
   }
-  const auto total = [&](bool layer_root_motion, MaskRefDesc mask, double weight) {
+  const auto total = [&](bool layer_root_motion, MaskRefDesc mask, double weight, const char* sync_group = "") {
     GraphBuilder g;
     g.clip_settings("Walk").root_motion = RootMotionMode::kExtract;
     g.clip_settings("Run").root_motion = RootMotionMode::kExtract;
     g.mask("upper", "chest");
-    LayerEntryDesc& e = add_layer(g.layer("l", clip_motion("Walk")), clip_motion("Run"), weight_value(weight));
+    MotionDesc run = clip_motion("Run");
+    run.sync_group = sync_group;  // a group member adds its root motion after the tree's update
+    LayerEntryDesc& e = add_layer(g.layer("l", clip_motion("Walk")), run, weight_value(weight));
     e.root_motion = layer_root_motion;
     e.mask = std::move(mask);
     g.root(layer_motion("l"));
@@ -192,6 +194,8 @@ TEST(LayerNode, RootMotionComesFromTheBaseUnlessALayerTakesIt) {
   MaskDesc half;
   half.joints = {{"hips", 0.5}};
   EXPECT_NEAR(total(true, inline_mask(half), 0.5), 0.75f * 0.2f + 0.25f * 0.6f, 1e-6f);
+  EXPECT_NEAR(total(true, {}, 0.25, "run"), 0.75f * 0.2f + 0.25f * 0.6f, 1e-6f);
+  EXPECT_NEAR(total(false, {}, 0.25, "run"), 0.2f, 1e-6f);
 }
 
 TEST(LayerNode, ClipWeightsCountTheBaseWholeAndEachLayerByItsWeight) {

@@ -38,6 +38,7 @@ struct ClipNode {
   PlayMode mode = PlayMode::kLoop;
   double speed = 1.0;         // clip seconds per graph second
   double start_time_s = 0.0;  // clip time on entry
+  std::uint32_t sync_group = 0xFFFFFFFFu;  // into Definition::sync_groups(), or none
 };
 
 struct BlendNode {
@@ -87,13 +88,19 @@ struct TransitionNode {
   bool interruptible = true;
   FadeSource source = FadeSource::kFreeze;
   bool sync = false;
+  TransitionBlend blend = TransitionBlend::kCrossfade;
 };
+
+inline constexpr std::uint32_t kNoInertialSlot = 0xFFFFFFFFu;
 
 struct MachineNode {
   std::string name;
   std::uint32_t first_state = 0;  // into Definition::states()
   std::uint32_t state_count = 0;
   std::uint32_t initial = 0;      // state index within the machine
+  // Machines with an inertialized transition (of non-zero duration) keep their last output pose
+  // and a per-joint decay state in the Instance: their slot among those, else kNoInertialSlot.
+  std::uint32_t inertial_slot = kNoInertialSlot;
 };
 
 // Layers, masks and additives (docs/graph-format.md, "Layers", "Bone masks", "Additive").
@@ -155,8 +162,12 @@ class Definition {
   // Node 0 is the root.
   std::span<const Node> nodes() const { return nodes_; }
   std::span<const ClipNode> clips() const { return clips_; }
+  // Names of the sync groups clip nodes play in, in order of first use.
+  std::span<const std::string> sync_groups() const { return sync_groups_; }
   std::span<const BlendNode> blends() const { return blends_; }
   std::span<const MachineNode> machines() const { return machines_; }
+  // How many machines have an inertial_slot.
+  std::uint32_t inertial_machine_count() const { return inertial_machine_count_; }
   std::span<const StateNode> states() const { return states_; }
   std::span<const TransitionNode> transitions() const { return transitions_; }
   std::span<const std::uint32_t> candidates() const { return candidates_; }
@@ -193,8 +204,10 @@ class Definition {
   ParamNames parameter_names_;
   std::vector<Node> nodes_;
   std::vector<ClipNode> clips_;
+  std::vector<std::string> sync_groups_;
   std::vector<BlendNode> blends_;
   std::vector<MachineNode> machines_;
+  std::uint32_t inertial_machine_count_ = 0;
   std::vector<StateNode> states_;
   std::vector<TransitionNode> transitions_;
   std::vector<std::uint32_t> candidates_;

@@ -25,16 +25,6 @@ float root_weight(const InstanceState& s, const LayerEntryNode& entry, float wei
   return mask.empty() ? weight : weight * mask[s.binding->layer_root_joint()];
 }
 
-// Updates `node` with `ctx`, its root motion (ctx.weight times its own) scaled by `scale`.
-void update_scaled(InstanceState& s, NodeIndex node, const UpdateContext& ctx, float scale) {
-  if (ctx.root_motion == nullptr || scale >= 1.0f) return update_node(s, node, ctx);
-  RootMotion collected;
-  UpdateContext inner = ctx;
-  inner.root_motion = &collected;
-  update_node(s, node, inner);
-  add_weighted(ctx.root_motion, scale, collected);
-}
-
 void enter(InstanceState& s, std::uint32_t i) {
   const LayerNode& layer = s.def->layers()[i];
   enter_node(s, layer.base);
@@ -42,7 +32,10 @@ void enter(InstanceState& s, std::uint32_t i) {
 }
 
 // Root motion: the base's, replaced in order by each "root_motion" layer by its root weight r:
-// total = (...((base (1 - r_1) + L_1 r_1) (1 - r_2) + L_2 r_2)...). Other layers add none.
+// total = (...((base (1 - r_1) + L_1 r_1) (1 - r_2) + L_2 r_2)...). So the base is updated with
+// weight ctx.weight * prod (1 - r_j) over those layers, such a layer k with ctx.weight * r_k *
+// prod_{j > k} (1 - r_j), and every other layer with ctx.weight * W_k and no root motion. (The
+// weights, not a scaled copy of the motion: sync group members add theirs after the tree's update.)
 void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   const LayerNode& layer = s.def->layers()[i];
   const auto entries = s.def->entries(layer);
@@ -52,20 +45,20 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
     const LayerEntryNode& entry = entries[k];
     kept[k] = kept[k + 1] * (entry.root_motion ? 1.0f - root_weight(s, entry, weight_of(s, entry)) : 1.0f);
   }
-  update_scaled(s, layer.base, ctx, kept[0]);
+  UpdateContext base = ctx;
+  base.weight = ctx.weight * kept[0];
+  update_node(s, layer.base, base);
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const LayerEntryNode& entry = entries[k];
     const float w = weight_of(s, entry);
     UpdateContext child = ctx;
-    child.weight = ctx.weight * w;
-    if (!entry.root_motion) {
+    if (entry.root_motion) {
+      child.weight = ctx.weight * root_weight(s, entry, w) * kept[k + 1];
+    } else {
+      child.weight = ctx.weight * w;
       child.root_motion = nullptr;
-      update_node(s, entry.motion, child);
-      continue;
     }
-    // The child adds ctx.weight * w * delta; the layer's share is ctx.weight * r * kept[k + 1].
-    const float r = root_weight(s, entry, w);
-    update_scaled(s, entry.motion, child, w > 0.0f ? r * kept[k + 1] / w : 0.0f);
+    update_node(s, entry.motion, child);
   }
 }
 
