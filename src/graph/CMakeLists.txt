@@ -8,10 +8,13 @@ add_library(sinew_graph STATIC
   expression.cpp
   compile.cpp
   compile_locomotion.cpp
+  compile_layers.cpp
   load_json.cpp
+  load_json_layers.cpp
   binding.cpp
   bind_root_motion.cpp
   bind_blend_space.cpp
+  bind_layers.cpp
   blend_space_math.cpp
   sync_groups.cpp
   root_motion.cpp
@@ -21,6 +24,8 @@ add_library(sinew_graph STATIC
   nodes/blend_node.cpp
   nodes/machine_node.cpp
   nodes/blend_space_node.cpp
+  nodes/layer_node.cpp
+  nodes/additive_node.cpp
   script.cpp
   trace.cpp
   inspect.cpp)
@@ -43,5 +48,9 @@ if(SINEW_BUILD_BENCH AND TARGET sinew::import)
     target_link_libraries(locomotion_bench PRIVATE sinew::graph sinew::import benchmark::benchmark)
     target_compile_definitions(locomotion_bench PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     sinew_set_warnings(locomotion_bench)
+    add_executable(layers_bench ${PROJECT_SOURCE_DIR}/bench/layers_bench.cpp)
+    target_link_libraries(layers_bench PRIVATE sinew::graph sinew::import benchmark::benchmark)
+    target_compile_definitions(layers_bench PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    sinew_set_warnings(layers_bench)
   endif()
 endif()

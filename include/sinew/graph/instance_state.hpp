@@ -13,6 +13,8 @@
 #include "sinew/runtime/sampler.hpp"
 #include "sinew/runtime/transform.hpp"
 
+#include <glm/gtc/quaternion.hpp>
+
 namespace sinew::graph {
 
 inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
@@ -94,6 +96,8 @@ struct InstanceState {
   std::span<Transform> scratch;      // the pose pool: scratch_depth poses, used as a stack
   std::size_t scratch_used = 0;
   std::span<SamplingCursors> cursors;  // one per clip node
+  // Quaternions for model-space layers and additives: 2 per joint when the graph has either.
+  std::span<glm::quat> rotation_scratch;
   std::span<SyncGroupRuntime> sync_groups;  // one per Definition::sync_groups()
   std::span<SyncMember> sync_members;       // capacity: the clip nodes that name a group
   std::size_t sync_member_count = 0;        // recorded in this update
