@@ -8,6 +8,9 @@ add_library(sinew_graph STATIC
   expression.cpp
   compile.cpp
   compile_locomotion.cpp
+  compile_events.cpp
+  bind_events.cpp
+  events.cpp
   load_json.cpp
   binding.cpp
   bind_root_motion.cpp

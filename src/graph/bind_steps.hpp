@@ -15,6 +15,7 @@ struct BindSteps {
   static std::optional<Error> resolve_markers(Binding& b, std::size_t clip_node, const ClipSettingsDesc& settings,
                                               const std::string& path);
   static std::optional<Error> blend_spaces(Binding& b);
+  static std::optional<Error> events(Binding& b);
   static std::optional<Error> sync_markers(Binding& b, std::size_t space);
 };
 

@@ -18,6 +18,7 @@ using detail::quoted;
 using detail::check_blend_space;
 using detail::check_clip_playback;
 using detail::check_clip_settings;
+using detail::check_events;
 using detail::check_number_parameter;
 namespace {
 
@@ -63,6 +64,8 @@ class Compiler {
       check_blend_space(desc_, def_.parameter_names_, space_names_, b);
     }
     check_clip_settings(desc_);
+    def_.event_names_ = check_events(desc_);
+    def_.event_min_weight_ = desc_.event_min_weight;
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) prepared_.push_back(prepare_machine(m));
     // Cycles are errors even in blends and machines the root does not use.
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) {

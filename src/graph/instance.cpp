@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "nodes/node_ops.hpp"
+#include "sinew/graph/limits.hpp"
 
 namespace sinew::graph {
 namespace {
@@ -68,6 +69,7 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
     st.scratch = c.take<Transform>(scratch_depth * st.joint_count);
     st.cursors = c.take<SamplingCursors>(def.clips().size());
     cursor_storage = c.take<CursorGroup>(cursor_groups);
+    st.fired = c.take<FiredEvent>(event_capacity(*binding_));
   };
   BlockCarver measure(nullptr);
   carve(measure);
@@ -83,15 +85,25 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   reset();
 }
 
+std::size_t Instance::event_capacity(const Binding& binding) {
+  const std::size_t bound = binding.bound_event_count();
+  if (bound == 0) return 0;
+  return std::min(kMaxFiredEvents, std::max<std::size_t>(16, 4 * bound));
+}
+
 void Instance::reset() {
   const auto params = definition().parameters();
   for (std::size_t i = 0; i < params.size(); ++i) state_.params[i] = params[i].default_value;
   state_.root_motion = {};
+  state_.fired_count = 0;
+  state_.dropped_events = 0;
   detail::enter_node(state_, 0);
 }
 
 void Instance::update(double dt_s) {
   state_.root_motion = {};
+  state_.fired_count = 0;
+  state_.dropped_events = 0;
   detail::UpdateContext ctx;
   ctx.dt_s = std::max(0.0, dt_s);
   ctx.weight = 1.0f;
@@ -111,6 +123,9 @@ void Instance::copy_state_from(const Instance& other) {
   std::copy(o.sample_weights.begin(), o.sample_weights.end(), state_.sample_weights.begin());
   std::copy(o.snapshots.begin(), o.snapshots.end(), state_.snapshots.begin());
   state_.root_motion = o.root_motion;
+  std::copy_n(o.fired.begin(), o.fired_count, state_.fired.begin());
+  state_.fired_count = o.fired_count;
+  state_.dropped_events = o.dropped_events;
 }
 
 void Instance::set_number(ParamIndex param, double value) {

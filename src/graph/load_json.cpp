@@ -305,7 +305,8 @@ BlendSpaceDesc read_blend_space(const json& j, const std::string& path) {
 
 ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
   const Object o(j, path,
-                 {"clip", "root_motion", "root_joint", "extract_yaw", "extract_vertical", "markers", "markers_from_joints"});
+                 {"clip", "root_motion", "root_joint", "extract_yaw", "extract_vertical", "markers", "markers_from_joints",
+                  "events"});
   ClipSettingsDesc c;
   c.clip = o.string("clip");
   c.root_motion = o.choice<RootMotionMode>(
@@ -329,19 +330,27 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
     const Object m(from_joints[i], o.at("markers_from_joints") + "/" + std::to_string(i), {"name", "joint"});
     c.markers_from_joints.push_back({m.string("name"), m.string("joint")});
   }
+  const json& events = o.array_or_empty("events");
+  if (events.size() > kMaxEventsPerClip) fail(o.at("events"), "more than " + std::to_string(kMaxEventsPerClip) + " events");
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const Object e(events[i], o.at("events") + "/" + std::to_string(i), {"name", "time", "min_weight"});
+    EventDesc event{e.string("name"), e.number("time"), std::nullopt};
+    if (e.has("min_weight")) event.min_weight = e.number("min_weight");
+    c.events.push_back(std::move(event));
+  }
   return c;
 }
 
 GraphDesc read_graph(const json& j) {
   const Object o(j, "",
                  {"$schema", "format", "version", "asset", "clips_from", "parameters", "blends", "machines", "root",
-                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit"});
+                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "event_min_weight"});
   if (o.string("format") != "sinew-graph") fail(o.at("format"), "expected \"sinew-graph\"");
   const double version = o.number("version");
   if (version != 1.0 && version != 2.0) fail(o.at("version"), "unsupported version (this build reads versions 1 and 2)");
   t_version = static_cast<int>(version);
   if (t_version < 2) {
-    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit"}) {
+    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "event_min_weight"}) {
       if (o.has(key)) fail(o.at(key), std::string("'") + key + "' needs \"version\": 2");
     }
   }
@@ -356,6 +365,7 @@ GraphDesc read_graph(const json& j) {
   for (std::size_t i = 0; i < clips.size(); ++i) g.clip_settings.push_back(read_clip_settings(clips[i], "/clips/" + std::to_string(i)));
   g.root_motion_joint = o.string_or("root_motion_joint", "");
   g.meters_per_unit = o.number_or("meters_per_unit", 1.0);
+  g.event_min_weight = o.number_or("event_min_weight", 0.5);
   g.asset = o.string_or("asset", "");
   const json& clip_files = o.array_or_empty("clips_from");
   for (std::size_t i = 0; i < clip_files.size(); ++i) {

@@ -43,6 +43,14 @@ struct BoundMarker {
   double time_s = 0.0;
 };
 
+// An event of a clip node's clip, resolved by bind (bind_events.cpp).
+struct BoundEvent {
+  std::uint32_t event = 0;     // index into Definition::event_names()
+  double time_s = 0.0;         // clip seconds, in [0, duration]
+  double min_weight = 0.5;     // the event's own threshold, else the graph's event_min_weight
+  std::uint32_t authored = 0;  // index in its "clips" entry's "events" array
+};
+
 // What a blend space's weights and shared phase need, computed once at bind (bind_blend_space.cpp).
 struct BlendSpaceLayout {
   std::vector<std::array<double, 2>> positions;   // per sample (y = 0 for 1D)
@@ -78,6 +86,10 @@ class Binding {
   // Markers of clip node `clip_node`, sorted by time (may be empty).
   std::span<const BoundMarker> markers(std::size_t clip_node) const { return markers_[clip_node]; }
   const BlendSpaceLayout& blend_space_layout(std::size_t space) const { return layouts_[space]; }
+  // Events of clip node `clip_node`, by time (ties in authored order); may be empty.
+  std::span<const BoundEvent> events(std::size_t clip_node) const { return events_[clip_node]; }
+  // The sum over clip nodes of their events (sizes the Instance's event buffer).
+  std::size_t bound_event_count() const { return bound_event_count_; }
   // True when some clip node extracts root motion (tools then report it).
   bool extracts_root_motion() const { return extracts_root_motion_; }
 
@@ -90,6 +102,8 @@ class Binding {
   std::vector<BoundRootMotion> root_motion_;
   std::vector<std::vector<BoundMarker>> markers_;
   std::vector<BlendSpaceLayout> layouts_;
+  std::vector<std::vector<BoundEvent>> events_;
+  std::size_t bound_event_count_ = 0;
   bool extracts_root_motion_ = false;
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
 };

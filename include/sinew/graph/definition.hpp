@@ -126,6 +126,12 @@ class Definition {
   std::span<const ClipSettingsDesc> clip_settings() const { return clip_settings_; }
   const std::string& root_motion_joint() const { return root_motion_joint_; }
   double meters_per_unit() const { return meters_per_unit_; }
+  // Events (docs/graph-format.md, "Events"): every event name of the "clips" settings, once, in
+  // order of first appearance; FiredEvent::event indexes this table.
+  std::span<const std::string> event_names() const { return event_names_; }
+  std::optional<std::uint32_t> find_event(std::string_view name) const;
+  // The weight a clip node needs for its events to fire, unless an event gives its own.
+  double event_min_weight() const { return event_min_weight_; }
 
   const StateNode& state(const MachineNode& machine, std::uint32_t state_index) const {
     return states_[machine.first_state + state_index];
@@ -150,6 +156,8 @@ class Definition {
   std::vector<ClipSettingsDesc> clip_settings_;
   std::string root_motion_joint_;
   double meters_per_unit_ = 1.0;
+  std::vector<std::string> event_names_;
+  double event_min_weight_ = 0.5;
 };
 
 // Validates `desc` and expands it. Errors read "<source>: <json pointer>: <what>", e.g.

@@ -88,6 +88,14 @@ struct MarkerFromJointDesc {
   std::string joint;
 };
 
+// A named event (a notify) at a clip time, fired when a clip node's playhead crosses it
+// (docs/graph-format.md, "Events").
+struct EventDesc {
+  std::string name;
+  double time_s = 0.0;                // clip seconds, in [0, duration] (checked by bind)
+  std::optional<double> min_weight;   // none: the graph's event_min_weight
+};
+
 // Settings of one asset clip, shared by every clip node that plays it.
 struct ClipSettingsDesc {
   std::string clip;  // asset clip name (or "#N")
@@ -97,6 +105,7 @@ struct ClipSettingsDesc {
   bool extract_vertical = false;
   std::vector<MarkerDesc> markers;
   std::vector<MarkerFromJointDesc> markers_from_joints;
+  std::vector<EventDesc> events;
 };
 
 struct StateDesc {
@@ -146,6 +155,9 @@ struct GraphDesc {
   std::vector<ClipSettingsDesc> clip_settings;  // version 2: "clips"
   std::string root_motion_joint;  // version 2: default root joint of every clip; empty = the rule
   double meters_per_unit = 1.0;   // version 2: asset length unit, for derived positions in m/s
+  // Version 2: the weight an event's clip node needs in the output for the event to fire, unless
+  // the event gives its own min_weight (docs/graph-format.md, "Events").
+  double event_min_weight = 0.5;
   MotionDesc root;  // what the graph outputs; usually a machine
 };
 

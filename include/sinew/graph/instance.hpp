@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "sinew/graph/binding.hpp"
+#include "sinew/graph/events.hpp"
 #include "sinew/graph/instance_state.hpp"
 #include "sinew/graph/player.hpp"
 #include "sinew/graph/root_motion.hpp"
@@ -63,6 +64,16 @@ class Instance {
   // The root motion of the last update (zero unless a clip extracts it): the weighted sum over the
   // clips that played (docs/graph-format.md, "Root motion").
   const RootMotion& root_motion() const { return state_.root_motion; }
+  // The events the last update fired (docs/graph-format.md, "Events"), in firing order: the
+  // update's walk over the node tree, and per clip node the order its playhead crossed them.
+  // Names: definition().event_names()[e.event]. Valid until the next update, reset or copy.
+  std::span<const FiredEvent> events() const { return {state_.fired.data(), state_.fired_count}; }
+  // Crossings of the last update that did not fit in the buffer (the first event_capacity() are kept).
+  std::uint64_t dropped_events() const { return state_.dropped_events; }
+  std::size_t event_capacity() const { return state_.fired.size(); }
+  // The buffer an Instance of `binding` gets: 0 without events, else 4 x the events over all clip
+  // nodes, at least 16 and at most kMaxFiredEvents.
+  static std::size_t event_capacity(const Binding& binding);
   // Writes the graph's local pose (joint_count transforms, parent space) into `out_local`.
   void evaluate(std::span<Transform> out_local);
   // Back to the initial state of every machine, clips at their start times, default parameters.

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "sinew/graph/binding.hpp"
+#include "sinew/graph/events.hpp"
 #include "sinew/graph/player.hpp"
 #include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/sampler.hpp"
@@ -40,6 +41,9 @@ struct MachineRuntime {
 struct ClipRuntime {
   Player player;
   PlayerEvents events;  // what the last update crossed
+  // Entered and not updated since: its first update fires an event exactly at its start position
+  // (docs/graph-format.md, "Events").
+  bool entered = true;
 };
 
 // Runtime state of one blend space node; its sample weights are in Instance::blend_space_weights.
@@ -65,6 +69,9 @@ struct InstanceState {
   std::span<SamplingCursors> cursors;  // one per clip node
   std::size_t joint_count = 0;
   RootMotion root_motion;            // of the last update
+  std::span<FiredEvent> fired;       // the event buffer: capacity events, the first fired_count of the last update
+  std::size_t fired_count = 0;
+  std::uint64_t dropped_events = 0;  // crossings of the last update past the buffer's capacity
 
   std::span<Transform> snapshot(std::size_t machine) { return snapshots.subspan(machine * joint_count, joint_count); }
 };

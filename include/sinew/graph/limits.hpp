@@ -25,6 +25,10 @@ inline constexpr std::size_t kMaxNodes = 4096;
 inline constexpr std::size_t kMaxBlendSpaces = 4096;
 inline constexpr std::size_t kMaxBlendSpaceSamples = 64;
 inline constexpr std::size_t kMaxMarkersPerClip = 64;
+// Events (notifies) per clip settings entry, and the most an Instance keeps from one update
+// (Instance::events(); docs/graph-format.md, "Events").
+inline constexpr std::size_t kMaxEventsPerClip = 256;
+inline constexpr std::size_t kMaxFiredEvents = 4096;
 inline constexpr std::size_t kMaxClipSettings = 65536;
 inline constexpr std::size_t kMaxExpandedTransitions = 262144;
 // A candidate is one transition checked from one state (an any-state transition is a candidate

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "../blend_space_math.hpp"
+#include "../events_eval.hpp"
 #include "../root_motion_eval.hpp"
 #include "node_ops.hpp"
 #include "sinew/runtime/pose_ops.hpp"
@@ -103,6 +104,19 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
     clip.events = {};
     clip.events.looped = static_cast<std::uint32_t>(std::min<std::int64_t>(wraps < 0 ? -wraps : wraps, 0xFFFFFFFF));
     const float w = ctx.weight * weights[k];
+    if (!s.binding->events(c).empty()) {
+      // The sample's playhead moves from `from` to `to` on its unfolded line: a crossing, not a jump.
+      PlayheadSweep sweep;
+      sweep.from_s = from;
+      sweep.to_s = to;
+      sweep.period_s = d;
+      sweep.duration_s = d;
+      sweep.include_start = clip.entered;
+      sweep.dt_s = ctx.dt_s;
+      sweep.graph_s_per_clip_s = to != from ? ctx.dt_s / std::fabs(to - from) : 0.0;
+      fire_clip_events(s, c, w, sweep);
+    }
+    clip.entered = false;
     const BoundRootMotion& rm = s.binding->root_motion(c);
     if (w > 0.0f && rm.mode == RootMotionMode::kExtract && ctx.root_motion != nullptr) {
       add_weighted(ctx.root_motion, w,

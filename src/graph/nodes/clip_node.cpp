@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../events_eval.hpp"
 #include "../root_motion_eval.hpp"
 #include "node_ops.hpp"
 
@@ -13,12 +14,19 @@ void enter(InstanceState& s, std::uint32_t i) {
   ClipRuntime& rt = s.clips[i];
   rt.player.reset(static_cast<double>(s.binding->clip(i).duration_s()), clip.mode, clip.speed, clip.start_time_s);
   rt.events = {};
+  rt.entered = true;
 }
 
 void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   ClipRuntime& rt = s.clips[i];
   const double before_s = rt.player.time_s();
+  const bool was_reflected = rt.player.reflected();
+  const bool entered = rt.entered;
+  rt.entered = false;
   rt.events = rt.player.advance(ctx.dt_s);
+  if (!s.binding->events(i).empty()) {
+    fire_clip_events(s, i, ctx.weight, player_sweep(rt.player, ctx.dt_s, before_s, was_reflected, entered));
+  }
   const BoundRootMotion& rm = s.binding->root_motion(i);
   if (rm.mode != RootMotionMode::kExtract || ctx.weight <= 0.0f || ctx.root_motion == nullptr) return;
   // Loops cross whole cycles; ping-pong and once retrace clip time, so only the ends matter.
