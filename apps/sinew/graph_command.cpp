@@ -6,7 +6,8 @@
 // is updated by the frame step (0 for frame 0) and, with --trace, one JSON line is printed.
 // --pose-times prints, after the trace, one JSON line in the `sinew pose` shape with the model
 // pose at each requested time; a time between two frames is reached by a sub-step from the
-// frame before it on a copy of the instance, so the run itself is not changed.
+// frame before it on a copy of the instance, so the run itself is not changed. Each sample's
+// trace lists the events crossed since the previous requested time.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -136,8 +137,22 @@ class PoseSampler {
       scratch_.copy_state_from(at_before);
       graph::apply_script(script, next_event, t, scratch_);
       scratch_.update(std::max(0.0, t - t_before));
+      // Events since the previous requested time: those kept so far, then the sub-step's own
+      // (past the part of this frame's update an earlier sample of it already reported).
+      for (const graph::FiredEvent& e : scratch_.events()) {
+        if (e.offset_s > reported_offset_s_ + kFrameTimeTolerance_s) pending_.push_back(e);
+      }
       add(order_[next_++], scratch_);
+      reported_offset_s_ = t - t_before;
     }
+  }
+
+  // After each frame's update: keeps its events that no sub-stepped sample has reported.
+  void after_update(const graph::Instance& instance) {
+    for (const graph::FiredEvent& e : instance.events()) {
+      if (e.offset_s > reported_offset_s_ + kFrameTimeTolerance_s) pending_.push_back(e);
+    }
+    reported_offset_s_ = -1.0;
   }
 
   // Samples every requested time that equals the frame time `t_s` (after the frame's update).
@@ -172,7 +187,12 @@ class PoseSampler {
                        {"time", instance.clip(i).player.time_s()},
                        {"weight", graph::shortest_double(clip_weights_[i])}});
     }
-    sample["graph"] = {{"trace", graph::trace_json(t_s, instance)},
+    // The trace's events: every crossing since the previous requested time (since the start for
+    // the first), however the frames and sub-steps split that span.
+    nlohmann::ordered_json trace = graph::trace_json(t_s, instance);
+    trace["events"] = graph::events_json(instance.definition(), pending_);
+    pending_.clear();
+    sample["graph"] = {{"trace", std::move(trace)},
                        {"clips", std::move(clips)},
                        {"frozen_weight", graph::shortest_double(frozen)}};
     samples_[index] = std::move(sample);
@@ -188,6 +208,8 @@ class PoseSampler {
   std::vector<glm::mat4> model_;
   std::vector<float> clip_weights_;
   std::vector<nlohmann::json> samples_;  // in request order
+  std::vector<graph::FiredEvent> pending_;  // fired since the previous requested time
+  double reported_offset_s_ = -1.0;  // the current frame's update is reported up to this offset
 };
 
 int run_graph(const GraphRunArgs& args) {
@@ -293,6 +315,7 @@ int run_graph(const GraphRunArgs& args) {
     if (frame > 0) poses.between(instance, script, next_event, t_before, dt_s);
     next_event = graph::apply_script(script, next_event, t, instance);
     instance.update(dt_s);
+    poses.after_update(instance);
     actor.apply(instance.root_motion());
     if (drive) {
       // The speed-driven fallback of in-place clips: forward (+Z) at the parameter's m/s.

@@ -256,6 +256,10 @@ void bind_graph(py::module_& m) {
                             "The last update's root motion: {translation: [x, y, z], yaw_deg} (as `graph run --trace`).");
   cls.def_property_readonly("actor", [](const PyGraph& g) { return py::module_::import("json").attr("loads")(graph::actor_json(g.actor).dump()); },
                             "The actor moved by every update's root motion: {position: [x, y, z], yaw_deg}.");
+  cls.def_property_readonly("events", [](const PyGraph& g) { return py::module_::import("json").attr("loads")(graph::events_json(g.definition(), g.instance.events()).dump()); },
+                            "The last update's events: [{name, clip, time, weight, offset}] (as `graph run --trace`).");
+  cls.def_property_readonly("dropped_events", [](const PyGraph& g) { return g.instance.dropped_events(); },
+                            "Crossings of the last update past the event buffer's capacity.");
   cls.def_property_readonly("state", [](const PyGraph& g) { return graph::state_path(g.instance); }, "Active state path, e.g. \"ground/walk\".");
   cls.def_property_readonly("status", &PyGraph::status, "Root machine: \"normal\", \"transitioning\" or \"finished\".");
   cls.def_property_readonly("transition", &PyGraph::transition, "Root machine's fade: {from, to, weight} or None.");

@@ -52,6 +52,20 @@ nlohmann::ordered_json actor_json(const ActorMotion& actor) {
   return out;
 }
 
+nlohmann::ordered_json events_json(const Definition& def, std::span<const FiredEvent> events) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const FiredEvent& e : events) {
+    nlohmann::ordered_json entry;
+    entry["name"] = def.event_names()[e.event];
+    entry["clip"] = def.clips()[e.clip_node].clip;
+    entry["time"] = e.clip_time_s;
+    entry["weight"] = shortest_double(e.weight);
+    entry["offset"] = e.offset_s;
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
 nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const ActorMotion* actor) {
   const Definition& def = instance.definition();
   nlohmann::ordered_json line;
@@ -114,6 +128,8 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
     line["root_motion"] = root_motion_json(instance.root_motion());
     if (actor != nullptr) line["actor"] = actor_json(*actor);
   }
+  line["events"] = events_json(def, instance.events());
+  if (instance.dropped_events() > 0) line["events_dropped"] = instance.dropped_events();
   return line;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <utility>
+#include <vector>
 
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/scene/actor.hpp"
@@ -32,6 +33,12 @@ void AnimationComponent::tick(TickPhase phase, double dt_s) {
         const graph::RootMotion& delta = instance_.root_motion();
         if (scene_ != nullptr) scene_->add_actor_space_motion(delta.translation, delta.yaw_rad);
       }
+      if (!listeners_.empty()) {
+        const auto names = definition().event_names();
+        for (const graph::FiredEvent& event : instance_.events()) {
+          for (AnimationEventListener* listener : listeners_) listener->on_animation_event(*this, names[event.event], event);
+        }
+      }
       break;
     case TickPhase::kAnimationEvaluate:
       instance_.evaluate(local_);
@@ -40,6 +47,10 @@ void AnimationComponent::tick(TickPhase phase, double dt_s) {
     default:
       break;
   }
+}
+
+void AnimationComponent::remove_event_listener(const AnimationEventListener& listener) {
+  std::erase(listeners_, &listener);
 }
 
 const graph::MachineNode* AnimationComponent::root_machine() const {

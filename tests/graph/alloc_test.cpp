@@ -33,6 +33,8 @@ TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
   add_transition(m, "move", "sub", "hit", 0.3);
   add_transition(m, "sub", "move", "hit", 0.3);
   g.root(machine_motion("m"));
+  g.clip_settings("A").events = {{"a", 0.25, std::nullopt}, {"a_end", 1.0, 0.0}};
+  g.clip_settings("C").events = {{"c", 0.0, std::nullopt}, {"c_mid", 0.3, 0.1}};
   const Rig rig = make_rig();
   const auto binding = bind_or_die(g.desc(), rig);
   ASSERT_NE(binding, nullptr);
@@ -45,15 +47,18 @@ TEST(GraphAllocation, NoAllocationPerFrameAndOneBlockPerInstance) {
 
   std::vector<Transform> local(rig.skeleton.joint_count());
   std::vector<glm::mat4> model(rig.skeleton.joint_count());
+  std::size_t events = 0;
   const long before_frames = g_allocations.load();
   for (int frame = 0; frame < 2000; ++frame) {
     instance.set_number(0, (frame % 300) / 100.0);
     if (frame % 37 == 0) instance.fire(1);
     instance.update(1.0 / 60.0);
+    events += instance.events().size();
     instance.evaluate(local);
     local_to_model(rig.skeleton.parents(), local, model);
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
+  EXPECT_GT(events, 50u);  // events fired all along
 }
 
 TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
@@ -78,6 +83,7 @@ TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
   for (const char* clip : {"Walk", "Run", "Sprint", "Turn"}) {
     ClipSettingsDesc& c = extract(g, clip);
     c.markers = {{"L", 0.05}, {"R", 0.3}};
+    c.events = {{"step_l", 0.05, std::nullopt}, {"step_r", 0.3, 0.0}};
   }
   const Rig rig = make_locomotion_rig();
   const auto binding = bind_or_die(g.desc(), rig);
@@ -86,17 +92,20 @@ TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
   EXPECT_EQ(g_allocations.load() - before_create, 1);
   std::vector<Transform> local(rig.skeleton.joint_count());
   ActorMotion actor;
+  std::size_t events = 0;
   const long before_frames = g_allocations.load();
   for (int frame = 0; frame < 2000; ++frame) {
     instance.set_number(0, (frame % 300) / 100.0 - 0.5);
     instance.set_number(1, (frame % 170) / 60.0 - 0.3);
     instance.set_bool(2, (frame / 97) % 2 == 1);
     instance.update(1.0 / 60.0);
+    events += instance.events().size();
     actor.apply(instance.root_motion());
     instance.evaluate(local);
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
   EXPECT_GT(actor.position.z, 1.0);  // it went somewhere
+  EXPECT_GT(events, 50u);
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ def main() -> int:
             })
         if "clips" in graph:
             bad_cases["unknown root motion mode"] = lambda g: g["clips"][0].update({"root_motion": "fly"})
+            bad_cases["unknown event key"] = lambda g: g["clips"][0].update({"events": [{"name": "e", "time": 0.1, "weight": 1}]})
+            bad_cases["negative event time"] = lambda g: g["clips"][0].update({"events": [{"name": "e", "time": -0.1}]})
+            bad_cases["event without a name"] = lambda g: g["clips"][0].update({"events": [{"time": 0.1}]})
+            bad_cases["negative event threshold"] = lambda g: g.update({"event_min_weight": -1})
         for name, spoil in bad_cases.items():
             bad = copy.deepcopy(graph)
             spoil(bad)

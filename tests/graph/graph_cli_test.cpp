@@ -3,7 +3,9 @@
 // byte-identical reruns, and malformed graphs failing with file + JSON path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -328,6 +330,77 @@ TEST(GraphRun, PabLocomotionRootMotionAndFootSkate) {
   const CliRun bad = run_sinew("graph run " + graph + " --duration 1 --foot-skate LeftFot");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_EQ(bad.err, "sinew graph run: --foot-skate: the skeleton has no joint 'LeftFot'\n");
+}
+
+}  // namespace
+
+namespace {
+
+// Events (docs/graph-format.md, "Events"): Walking (loops) with step_l at 0.23 s and step_r at
+// 0.71 s. The trace lists each crossing on the frame whose update crossed it; --pose-times
+// samples list every crossing since the previous requested time, at any frame rate.
+TEST(GraphRun, EventsInTheTraceAndBetweenRequestedPoseTimes) {
+  const std::string graph = write_graph("events.json", R"({"format": "sinew-graph", "version": 2, "asset": ")" + kSource +
+                                                           R"(/assets/RobotExpressive/RobotExpressive.glb",
+    "clips": [{"clip": "Walking", "events": [{"name": "step_l", "time": 0.23}, {"name": "step_r", "time": 0.71}]}],
+    "root": {"clip": "Walking"}})");
+  const CliRun check = run_sinew("graph check " + graph);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  const double duration_s = json::parse(check.out)["clips"][0]["duration"].get<double>();
+  ASSERT_NEAR(duration_s, 0.9583333, 1e-6);
+
+  // Trace at 10 fps for 2 s: image x = t + n * duration fires on frame ceil(10 x) / 10, at
+  // offset x - (frame - 0.1).
+  const CliRun trace = run_sinew("graph run " + graph + " --fps 10 --duration 2 --trace");
+  ASSERT_EQ(trace.exit_code, 0) << trace.err;
+  struct Expected {
+    std::size_t frame;
+    std::string name;
+    double time_s, offset_s;
+  };
+  std::vector<Expected> expected;
+  for (int n = 0; n < 3; ++n) {
+    for (const auto& [name, t] : {std::pair<std::string, double>{"step_l", 0.23}, {"step_r", 0.71}}) {
+      const double x = t + n * duration_s;
+      const auto frame = static_cast<std::size_t>(std::ceil(x * 10.0));
+      if (frame <= 20) expected.push_back({frame, name, t, x - (frame - 1) / 10.0});
+    }
+  }
+  std::sort(expected.begin(), expected.end(), [](const Expected& a, const Expected& b) { return a.frame < b.frame; });
+  ASSERT_EQ(expected.size(), 4u);  // 0.23, 0.71, 1.188, 1.668 (2.147 is past the run)
+  const std::vector<json> lines = trace_lines(trace.out);
+  ASSERT_EQ(lines.size(), 21u);
+  std::size_t next = 0;
+  for (std::size_t f = 0; f < lines.size(); ++f) {
+    for (const json& e : lines[f]["events"]) {
+      ASSERT_LT(next, expected.size()) << lines[f].dump();
+      EXPECT_EQ(f, expected[next].frame) << lines[f].dump();
+      EXPECT_EQ(e["name"], expected[next].name);
+      EXPECT_EQ(e["clip"], "Walking");
+      EXPECT_DOUBLE_EQ(e["time"].get<double>(), expected[next].time_s);
+      EXPECT_NEAR(e["offset"].get<double>(), expected[next].offset_s, 1e-6);
+      EXPECT_EQ(e["weight"].get<double>(), 1.0);
+      ++next;
+    }
+  }
+  EXPECT_EQ(next, expected.size());
+
+  // Pose times, unsorted, between frames and on one (0.5 at 10 fps): (0, 0.15] none, (0.15, 0.25]
+  // step_l, (0.25, 0.5] and (0.5, 0.65] none, (0.65, 0.75] step_r, (0.75, 1.9] the next cycle's
+  // step_l (1.188) and step_r (1.668).
+  const std::vector<std::vector<std::string>> wanted = {{"step_l", "step_r"}, {}, {}, {"step_l"}, {}, {"step_r"}};
+  for (const int fps : {10, 7, 60}) {
+    const CliRun poses =
+        run_sinew("graph run " + graph + " --fps " + std::to_string(fps) + " --pose-times 1.9,0.15,0.5,0.25,0.65,0.75");
+    ASSERT_EQ(poses.exit_code, 0) << poses.err;
+    const json samples = json::parse(poses.out)["samples"];
+    ASSERT_EQ(samples.size(), wanted.size());
+    for (std::size_t i = 0; i < wanted.size(); ++i) {
+      std::vector<std::string> names;
+      for (const json& e : samples[i]["graph"]["trace"]["events"]) names.push_back(e["name"].get<std::string>());
+      EXPECT_EQ(names, wanted[i]) << "sample " << i << " at " << fps << " fps";
+    }
+  }
 }
 
 }  // namespace

@@ -30,14 +30,14 @@ TEST(Trace, LineHasTheDocumentedKeysInOrder) {
   Instance instance(bind_or_die(two_level_graph(), rig));
   EXPECT_EQ(trace_json(0.0, instance).dump(),
             R"({"t":0.0,"state":"ground/walk","status":"normal","transition":null,)"
-            R"("params":{"speed":0.0,"lives":3,"hit":false}})");
+            R"("params":{"speed":0.0,"lives":3,"hit":false},"events":[]})");
   instance.fire(2);
   instance.update(0.1);  // ground -> air fires, consuming hit
   instance.update(0.125);
   EXPECT_EQ(trace_json(0.225, instance).dump(),
             R"({"t":0.225,"state":"air","status":"transitioning",)"
             R"("transition":{"from":"ground","to":"air","weight":0.25},)"
-            R"("params":{"speed":0.0,"lives":3,"hit":false}})");
+            R"("params":{"speed":0.0,"lives":3,"hit":false},"events":[]})");
 }
 
 TEST(Trace, NestedStatePath) {

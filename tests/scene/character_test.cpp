@@ -182,3 +182,54 @@ TEST(AnimationComponent, MachineViewShowsTheLiveState) {
 
 }  // namespace
 }  // namespace sinew::scene::test
+
+namespace sinew::scene::test {
+namespace {
+
+// Records every event it hears, as (name, clip time, weight).
+struct EventLog final : AnimationEventListener {
+  struct Entry {
+    std::string name;
+    double clip_time_s;
+    float weight;
+    const AnimationComponent* source;
+  };
+  std::vector<Entry> heard;
+  void on_animation_event(const AnimationComponent& source, std::string_view name,
+                          const graph::FiredEvent& event) override {
+    heard.push_back({std::string(name), event.clip_time_s, event.weight, &source});
+  }
+};
+
+TEST(AnimationComponent, EventListenersHearEachCrossingOnceInOrder) {
+  // Clip A (1 s, loops) with "step" at 0.25 and "land" at 0.75. Ticks of 0.5 s: (0, 0.5] crosses
+  // step, (0.5, 1.0] land, (1.0, 1.5] step again.
+  const Rig rig = make_rig();
+  graph::GraphBuilder g;
+  g.root(graph::clip_motion("A"));
+  g.clip_settings("A").events = {{"step", 0.25, std::nullopt}, {"land", 0.75, std::nullopt}};
+  World world;
+  Result<Character> c = spawn_character(world, "c", rig.assets(), compile_or_throw(g.desc()));
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EventLog log, second;
+  c->animation->add_event_listener(log);
+  c->animation->add_event_listener(second);
+  world.tick(0.5);
+  ASSERT_EQ(log.heard.size(), 1u);
+  EXPECT_EQ(log.heard[0].name, "step");
+  EXPECT_DOUBLE_EQ(log.heard[0].clip_time_s, 0.25);
+  EXPECT_FLOAT_EQ(log.heard[0].weight, 1.0f);
+  EXPECT_EQ(log.heard[0].source, c->animation);
+  world.tick(0.5);
+  c->animation->remove_event_listener(second);
+  world.tick(0.5);
+  ASSERT_EQ(log.heard.size(), 3u);
+  EXPECT_EQ(log.heard[1].name, "land");
+  EXPECT_EQ(log.heard[2].name, "step");
+  EXPECT_EQ(second.heard.size(), 2u);  // removed before the third tick
+  world.tick(0.1);                     // (1.5, 1.6]: nothing
+  EXPECT_EQ(log.heard.size(), 3u);
+}
+
+}  // namespace
+}  // namespace sinew::scene::test

@@ -21,7 +21,12 @@ std::string state_path(const Instance& instance);
 // (phase for synced spaces), and when a clip extracts root motion
 // "root_motion":{"translation":[x,y,z],"yaw_deg":a} (the last update's delta) and, given an actor,
 // "actor":{"position":[x,y,z],"yaw_deg":a} (its accumulated placement).
+// Every line ends with "events":[{"name","clip","time","weight","offset"}, ...]: the events the
+// last update fired (docs/graph-format.md, "Events"), and "events_dropped":n when some did not fit.
 nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const ActorMotion* actor = nullptr);
+// One entry of "events" per fired event: name, clip (the clip node's clip as the graph names it),
+// time (clip seconds), weight, offset (graph seconds into the update that fired it).
+nlohmann::ordered_json events_json(const Definition& def, std::span<const FiredEvent> events);
 nlohmann::ordered_json root_motion_json(const RootMotion& delta);
 nlohmann::ordered_json actor_json(const ActorMotion& actor);
 

@@ -20,6 +20,19 @@
 namespace sinew::scene {
 
 class SceneComponent;
+class AnimationComponent;
+
+// Receives the events (notifies) of an AnimationComponent's graph (docs/graph-format.md,
+// "Events"): called in kAnimationUpdate, right after the instance's update, once per fired event
+// in firing order. Another component of the actor (footstep sounds, dust) typically implements it.
+class AnimationEventListener {
+ public:
+  virtual ~AnimationEventListener() = default;
+  // `name` points into the Definition; `event` is the instance's record (its weight, clip time,
+  // offset into the update).
+  virtual void on_animation_event(const AnimationComponent& source, std::string_view name,
+                                  const graph::FiredEvent& event) = 0;
+};
 
 // One state machine's live state, for tools (names point into the Definition).
 struct MachineView {
@@ -60,6 +73,11 @@ class AnimationComponent final : public Component {
   double time_scale() const { return time_scale_; }
   void set_time_scale(double time_scale) { time_scale_ = time_scale; }
 
+  // Listeners of the graph's events, called in the order added. Not owned: a listener must outlive
+  // the component or be removed first. Adding the same listener twice calls it twice.
+  void add_event_listener(AnimationEventListener& listener) { listeners_.push_back(&listener); }
+  void remove_event_listener(const AnimationEventListener& listener);
+
   // Live state of machine `machine_index` (index into Definition::machines()).
   MachineView machine_view(std::size_t machine_index) const;
   // The machine the graph's root plays, or none when the root is a clip or a blend.
@@ -72,6 +90,7 @@ class AnimationComponent final : public Component {
   std::vector<glm::mat4> model_;
   double time_scale_ = 1.0;
   SceneComponent* scene_ = nullptr;  // the owner's, found on the first root motion
+  std::vector<AnimationEventListener*> listeners_;
 };
 
 }  // namespace sinew::scene
