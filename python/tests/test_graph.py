@@ -197,3 +197,23 @@ def test_root_motion_and_actor_match_sinew_graph_run_trace():
     # It walked: several metres forward (centimetre units), straight on.
     assert mine[-1][1]["position"][2] > 300.0
     assert abs(mine[-1][1]["yaw_deg"]) < 1e-9
+
+
+def test_events_match_sinew_graph_run_trace():
+    """The PAB example's footstep events, frame by frame, as `graph run --trace` lists them."""
+    graph_file = SOURCE_DIR / "examples" / "pab-locomotion.json"
+    script = SOURCE_DIR / "examples" / "scripts" / "pab-speeds.json"
+    out = run_cli("graph", "run", graph_file, "--script", script, "--fps", FPS, "--duration", 8.0, "--trace").stdout
+    expected = [json.loads(line)["events"] for line in out.splitlines()]
+    graph = sinew.Graph(str(graph_file))
+    mine = []
+    run(graph, script_events(script), 8.0, lambda t, g: mine.append(g.events))
+    assert len(mine) == len(expected)
+    for a, b in zip(mine, expected):
+        assert [(e["name"], e["clip"], e["time"]) for e in a] == [(e["name"], e["clip"], e["time"]) for e in b]
+        for x, y in zip(a, b):
+            assert x["weight"] == pytest.approx(y["weight"], abs=1e-6)
+            assert x["offset"] == pytest.approx(y["offset"], abs=1e-9)
+    fired = [e["name"] for frame in expected for e in frame]
+    assert len(fired) >= 10 and {"footstep_l", "footstep_r"} <= set(fired)
+    assert graph.dropped_events == 0
