@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ const char* const kClips[] = {"walk", "jog", "run"};
 struct Pab {
   sinew::Asset asset;
   std::shared_ptr<const sinew::graph::Binding> binding;
+  std::shared_ptr<const sinew::graph::Binding> with_events;  // the same graph, two footsteps per clip
   std::vector<const sinew::Clip*> clips;
 };
 
@@ -55,12 +57,19 @@ const Pab& pab() {
     GraphDesc desc = std::move(g).take();
     desc.meters_per_unit = 0.01;
     desc.root = blend_space_motion("move");
-    auto def = compile(desc, "locomotion_bench");
-    if (!def) die(def.error().message);
-    auto binding = Binding::bind(std::make_shared<const Definition>(std::move(def).value()), p->asset.skeleton,
-                                 p->asset.clips);
-    if (!binding) die(binding.error().message);
-    p->binding = std::make_shared<const Binding>(std::move(binding).value());
+    const auto bind = [&](const GraphDesc& d) {
+      auto def = compile(d, "locomotion_bench");
+      if (!def) die(def.error().message);
+      auto binding = Binding::bind(std::make_shared<const Definition>(std::move(def).value()), p->asset.skeleton,
+                                   p->asset.clips);
+      if (!binding) die(binding.error().message);
+      return std::make_shared<const Binding>(std::move(binding).value());
+    };
+    p->binding = bind(desc);
+    for (ClipSettingsDesc& settings : desc.clip_settings) {
+      settings.events = {{"footstep_r", 0.27, std::nullopt}, {"footstep_l", 0.6, std::nullopt}};
+    }
+    p->with_events = bind(desc);
     for (const char* name : kClips) {
       const long index = find_clip_index(p->asset.clips, name);
       if (index < 0) die(std::string("no clip ") + name);
@@ -93,6 +102,24 @@ void BM_PabBlendSpaceSyncedRootMotion(benchmark::State& state) {
   benchmark::DoNotOptimize(distance);
 }
 BENCHMARK(BM_PabBlendSpaceSyncedRootMotion);
+
+// update() alone (the clocks, weights, root motion and events), without and with footstep events.
+void update_only(benchmark::State& state, const std::shared_ptr<const sinew::graph::Binding>& binding) {
+  sinew::graph::Instance instance(binding);
+  long frame = 0;
+  std::size_t events = 0;
+  for (auto _ : state) {
+    instance.set_number(0, speed_at(frame++));
+    instance.update(kFrame_s);
+    events += instance.events().size();
+  }
+  benchmark::DoNotOptimize(events);
+  state.counters["events_per_frame"] = static_cast<double>(events) / static_cast<double>(frame);
+}
+void BM_PabUpdateOnly(benchmark::State& state) { update_only(state, pab().binding); }
+BENCHMARK(BM_PabUpdateOnly);
+void BM_PabUpdateOnlyWithEvents(benchmark::State& state) { update_only(state, pab().with_events); }
+BENCHMARK(BM_PabUpdateOnlyWithEvents);
 
 void BM_PabSampleThreeClips(benchmark::State& state) {
   const Pab& p = pab();

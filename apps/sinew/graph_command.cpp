@@ -241,7 +241,11 @@ int run_graph(const GraphRunArgs& args) {
     }
   }
   const double run_s = std::max(args.duration_s, pose_times.empty() ? 0.0 : *std::max_element(pose_times.begin(), pose_times.end()));
-  const double frames = std::floor(run_s * args.fps + kFrameTimeTolerance_s) + 1.0;
+  // The run goes on to the first frame at or after the last pose time: a pose time between two
+  // frames is sub-stepped from the frame before it when the frame after it runs.
+  const double last_pose_frame =
+      pose_times.empty() ? 0.0 : std::ceil(*std::max_element(pose_times.begin(), pose_times.end()) * args.fps - kFrameTimeTolerance_s);
+  const double frames = std::max(std::floor(run_s * args.fps + kFrameTimeTolerance_s), last_pose_frame) + 1.0;
   if (frames > static_cast<double>(graph::kMaxRunFrames)) {
     return fail(kCommand, "the run would take " + std::to_string(static_cast<long long>(frames)) +
                               " frames, more than " + std::to_string(graph::kMaxRunFrames) +
@@ -304,7 +308,7 @@ int run_graph(const GraphRunArgs& args) {
   graph::Instance instance(shared_binding);
   graph::ActorMotion actor;  // the character's placement, moved by root motion
   PoseSampler poses(asset, shared_binding, pose_times);
-  const auto last_frame = static_cast<long>(std::floor(run_s * args.fps + kFrameTimeTolerance_s));
+  const auto last_frame = static_cast<long>(frames) - 1;
   std::size_t next_event = 0;
   std::string last_state;
   nlohmann::ordered_json states = nlohmann::ordered_json::array();

@@ -391,7 +391,7 @@ TEST(GraphRun, EventsInTheTraceAndBetweenRequestedPoseTimes) {
   const std::vector<std::vector<std::string>> wanted = {{"step_l", "step_r"}, {}, {}, {"step_l"}, {}, {"step_r"}};
   for (const int fps : {10, 7, 60}) {
     const CliRun poses =
-        run_sinew("graph run " + graph + " --fps " + std::to_string(fps) + " --pose-times 1.9,0.15,0.5,0.25,0.65,0.75");
+        run_sinew("graph run " + graph + " --fps " + std::to_string(fps) + " --duration 0 --pose-times 1.9,0.15,0.5,0.25,0.65,0.75");
     ASSERT_EQ(poses.exit_code, 0) << poses.err;
     const json samples = json::parse(poses.out)["samples"];
     ASSERT_EQ(samples.size(), wanted.size());

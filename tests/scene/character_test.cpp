@@ -206,6 +206,7 @@ TEST(AnimationComponent, EventListenersHearEachCrossingOnceInOrder) {
   // step, (0.5, 1.0] land, (1.0, 1.5] step again.
   const Rig rig = make_rig();
   graph::GraphBuilder g;
+  g.parameter("speed", graph::ParamType::kFloat).parameter("jump", graph::ParamType::kTrigger);  // the input map's
   g.root(graph::clip_motion("A"));
   g.clip_settings("A").events = {{"step", 0.25, std::nullopt}, {"land", 0.75, std::nullopt}};
   World world;
