@@ -9,6 +9,7 @@
 
 #include "nodes/node_ops.hpp"
 #include "sinew/graph/limits.hpp"
+#include "sync_groups.hpp"
 
 namespace sinew::graph {
 namespace {
@@ -59,6 +60,8 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   std::size_t cursor_groups = 0;
   for (std::size_t i = 0; i < def.clips().size(); ++i) cursor_groups += SamplingCursors::group_count(binding_->clip(i));
   std::span<CursorGroup> cursor_storage;
+  const auto grouped_clips = static_cast<std::size_t>(std::count_if(
+      def.clips().begin(), def.clips().end(), [](const ClipNode& clip) { return clip.sync_group != kNoIndex; }));
   const auto carve = [&](BlockCarver& c) {
     st.params = c.take<double>(def.parameters().size());
     st.clips = c.take<ClipRuntime>(def.clips().size());
@@ -66,10 +69,14 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
     st.blend_spaces = c.take<BlendSpaceRuntime>(def.blend_spaces().size());
     st.sample_weights = c.take<float>(def.blend_space_samples().size());
     st.snapshots = c.take<Transform>(def.machines().size() * st.joint_count);
+    st.last_outputs = c.take<Transform>(def.inertial_machine_count() * st.joint_count);
+    st.inertial = c.take<InertialJoint>(def.inertial_machine_count() * st.joint_count);
     st.scratch = c.take<Transform>(scratch_depth * st.joint_count);
     st.cursors = c.take<SamplingCursors>(def.clips().size());
     cursor_storage = c.take<CursorGroup>(cursor_groups);
     st.fired = c.take<FiredEvent>(event_capacity(*binding_));
+    st.sync_groups = c.take<SyncGroupRuntime>(def.sync_groups().size());
+    st.sync_members = c.take<detail::SyncMember>(grouped_clips);
   };
   BlockCarver measure(nullptr);
   carve(measure);
@@ -97,6 +104,8 @@ void Instance::reset() {
   state_.root_motion = {};
   state_.fired_count = 0;
   state_.dropped_events = 0;
+  state_.update_count = 0;
+  std::fill(state_.sync_groups.begin(), state_.sync_groups.end(), SyncGroupRuntime{});
   detail::enter_node(state_, 0);
 }
 
@@ -108,7 +117,10 @@ void Instance::update(double dt_s) {
   ctx.dt_s = std::max(0.0, dt_s);
   ctx.weight = 1.0f;
   ctx.root_motion = &state_.root_motion;
+  ++state_.update_count;
+  state_.sync_member_count = 0;
   detail::update_node(state_, 0, ctx);
+  detail::advance_sync_groups(state_, ctx.dt_s);
 }
 
 void Instance::evaluate(std::span<Transform> out_local) { detail::evaluate_node(state_, 0, out_local); }
@@ -122,6 +134,10 @@ void Instance::copy_state_from(const Instance& other) {
   std::copy(o.blend_spaces.begin(), o.blend_spaces.end(), state_.blend_spaces.begin());
   std::copy(o.sample_weights.begin(), o.sample_weights.end(), state_.sample_weights.begin());
   std::copy(o.snapshots.begin(), o.snapshots.end(), state_.snapshots.begin());
+  std::copy(o.last_outputs.begin(), o.last_outputs.end(), state_.last_outputs.begin());
+  std::copy(o.inertial.begin(), o.inertial.end(), state_.inertial.begin());
+  std::copy(o.sync_groups.begin(), o.sync_groups.end(), state_.sync_groups.begin());
+  state_.update_count = o.update_count;
   state_.root_motion = o.root_motion;
   std::copy_n(o.fired.begin(), o.fired_count, state_.fired.begin());
   state_.fired_count = o.fired_count;

@@ -264,6 +264,28 @@ TEST(Events, SyncedBlendSpaceSamplesFireAlongThePhase) {
   EXPECT_NEAR(fired(instance)[0].offset_s, (0.9 - 0.8 / 1.5) / 0.4 * 0.5, 1e-9);
 }
 
+TEST(Events, SyncGroupMembersFireOnTheirMoveAfterTheTree) {
+  // A (1 s) and B (2 s) blended 50 / 50, both in group "g": T = 0.5 x 1 + 0.5 x 2 = 1.5 s, so
+  // update(0.8) moves the phase 0 -> 0.5333: A 0 -> 0.5333 crosses 0.5, B 0 -> 1.0667 crosses
+  // 1.0, both at weight 0.5, offset 0.75, in recorded order (the blend's from, then its to).
+  const Rig rig = make_rig();
+  GraphBuilder g;
+  g.parameter("w", ParamType::kFloat, 0.5);
+  MotionDesc a = clip_motion("A"), b = clip_motion("B");
+  a.sync_group = b.sync_group = "g";
+  g.blend("ab", "w", 0.0, 1.0, a, b);
+  g.root(blend_motion("ab"));
+  g.clip_settings("A").events = {event("a_half", 0.5), event("a_late", 0.9)};
+  g.clip_settings("B").events = {event("b_half", 1.0)};
+  Instance instance(bind_or_die(g.desc(), rig));
+  instance.update(0.0);
+  EXPECT_TRUE(instance.events().empty());
+  instance.update(0.8);
+  ASSERT_EQ(names(instance), (std::vector<std::string>{"a_half", "b_half"}));
+  expect_offsets(instance, {0.75, 0.75});
+  EXPECT_FLOAT_EQ(fired(instance)[0].weight, 0.5f);
+}
+
 TEST(Events, ASyncedTransitionJumpsWithoutFiring) {
   // a (A) -> b (B) with "sync": b starts at a's phase. a at 0.75 s (phase 0.75) -> b enters at
   // 1.5 s: B's event at 1.0, jumped over, does not fire; its event at 1.5, where b starts, does
