@@ -224,6 +224,27 @@ TEST(Events, AFrozenFadeSourceFiresNothing) {
   EXPECT_EQ(names(instance), std::vector<std::string>{"b_late"});
 }
 
+TEST(Events, DuringAnInertializedTransitionOnlyTheTargetFires) {
+  // a -> b inertialized over 1 s: b has the whole weight from the switch, a is not updated (even
+  // its min_weight 0 event stays silent).
+  const Rig rig = make_rig();
+  GraphBuilder g;
+  g.parameter("go", ParamType::kTrigger);
+  MachineDesc& m = g.machine("m");
+  add_state(m, "a", clip_motion("A"));
+  add_state(m, "b", clip_motion("B"));
+  add_transition(m, "a", "b", "go", 1.0).blend = TransitionBlend::kInertialize;
+  g.root(machine_motion("m"));
+  g.clip_settings("A").events = {event("a_always", 0.1, 0.0)};
+  g.clip_settings("B").events = {event("b_early", 0.1)};
+  Instance instance(bind_or_die(g.desc(), rig));
+  instance.fire(0);
+  instance.update(0.0);
+  instance.update(0.2);
+  ASSERT_EQ(names(instance), std::vector<std::string>{"b_early"});
+  EXPECT_FLOAT_EQ(fired(instance)[0].weight, 1.0f);
+}
+
 TEST(Events, TheGraphDefaultThresholdApplies) {
   const Rig rig = make_rig();
   Instance instance(fade_graph(rig, FadeSource::kPlay, 0.0));  // every playing clip with weight > 0
