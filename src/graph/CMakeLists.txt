@@ -9,6 +9,9 @@ add_library(sinew_graph STATIC
   compile.cpp
   compile_locomotion.cpp
   compile_layers.cpp
+  compile_events.cpp
+  bind_events.cpp
+  events.cpp
   load_json.cpp
   load_json_layers.cpp
   binding.cpp

@@ -55,6 +55,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   if (auto error = BindSteps::root_motion(b)) return *error;
   if (auto error = BindSteps::blend_spaces(b)) return *error;
   if (auto error = BindSteps::layers(b)) return *error;
+  if (auto error = BindSteps::events(b)) return *error;
   b.asset_clips_ = nullptr;
   return b;
 }

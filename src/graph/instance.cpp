@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "nodes/node_ops.hpp"
+#include "sinew/graph/limits.hpp"
 #include "sync_groups.hpp"
 
 namespace sinew::graph {
@@ -75,6 +76,7 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
     cursor_storage = c.take<CursorGroup>(cursor_groups);
     const bool pose_ops = !def.layers().empty() || !def.additives().empty();
     st.rotation_scratch = c.take<glm::quat>(pose_ops ? 2 * st.joint_count : 0);
+    st.fired = c.take<FiredEvent>(event_capacity(*binding_));
     st.sync_groups = c.take<SyncGroupRuntime>(def.sync_groups().size());
     st.sync_members = c.take<detail::SyncMember>(grouped_clips);
   };
@@ -92,10 +94,18 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   reset();
 }
 
+std::size_t Instance::event_capacity(const Binding& binding) {
+  const std::size_t bound = binding.bound_event_count();
+  if (bound == 0) return 0;
+  return std::min(kMaxFiredEvents, std::max<std::size_t>(16, 4 * bound));
+}
+
 void Instance::reset() {
   const auto params = definition().parameters();
   for (std::size_t i = 0; i < params.size(); ++i) state_.params[i] = params[i].default_value;
   state_.root_motion = {};
+  state_.fired_count = 0;
+  state_.dropped_events = 0;
   state_.update_count = 0;
   std::fill(state_.sync_groups.begin(), state_.sync_groups.end(), SyncGroupRuntime{});
   detail::enter_node(state_, 0);
@@ -103,6 +113,8 @@ void Instance::reset() {
 
 void Instance::update(double dt_s) {
   state_.root_motion = {};
+  state_.fired_count = 0;
+  state_.dropped_events = 0;
   detail::UpdateContext ctx;
   ctx.dt_s = std::max(0.0, dt_s);
   ctx.weight = 1.0f;
@@ -129,6 +141,9 @@ void Instance::copy_state_from(const Instance& other) {
   std::copy(o.sync_groups.begin(), o.sync_groups.end(), state_.sync_groups.begin());
   state_.update_count = o.update_count;
   state_.root_motion = o.root_motion;
+  std::copy_n(o.fired.begin(), o.fired_count, state_.fired.begin());
+  state_.fired_count = o.fired_count;
+  state_.dropped_events = o.dropped_events;
 }
 
 void Instance::set_number(ParamIndex param, double value) {

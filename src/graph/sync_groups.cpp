@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "events_eval.hpp"
 #include "root_motion_eval.hpp"
 
 namespace sinew::graph::detail {
@@ -24,12 +25,26 @@ double cycle_length_s(const Player& player) { return player.duration_s() / std::
 
 // Places a member at phase0, then moves it to the new phase over `cycles` wraps, with its root
 // motion weighted into its accumulator.
-void place_member(InstanceState& s, const SyncMember& m, double phase0, double phase1, std::int64_t cycles) {
+void place_member(InstanceState& s, const SyncMember& m, double phase0, double phase1, std::int64_t cycles,
+                  double dt_s) {
   ClipRuntime& rt = s.clips[m.clip];
   const double d = rt.player.duration_s();
   rt.player.set_time(phase0 * d);  // a joining member jumps (no root motion); others are there already
   const double before_s = rt.player.time_s();
   rt.player.set_time(phase1 * d);
+  if (!s.binding->events(m.clip).empty()) {
+    // The move, unfolded over its wraps, crosses events; the jump to phase0 does not.
+    PlayheadSweep sweep;
+    sweep.from_s = before_s;
+    sweep.to_s = (static_cast<double>(cycles) + phase1) * d;
+    sweep.period_s = d;
+    sweep.duration_s = d;
+    sweep.include_start = rt.entered;
+    sweep.dt_s = dt_s;
+    sweep.graph_s_per_clip_s = sweep.to_s != sweep.from_s ? dt_s / std::fabs(sweep.to_s - sweep.from_s) : 0.0;
+    fire_clip_events(s, m.clip, m.weight, sweep);
+  }
+  rt.entered = false;
   rt.events = {};
   rt.events.looped = static_cast<std::uint32_t>(std::min<std::int64_t>(std::abs(cycles), 0xFFFFFFFF));
   const BoundRootMotion& rm = s.binding->root_motion(m.clip);
@@ -87,7 +102,7 @@ void advance_sync_groups(InstanceState& s, double dt_s) {
       if (!(g.phase < 1.0)) g.phase = 0.0;
       g.advanced = true;
     }
-    place_member(s, m, g.phase_before, g.phase, g.cycles);
+    place_member(s, m, g.phase_before, g.phase, g.cycles, dt_s);
   }
 }
 

@@ -91,6 +91,14 @@ struct MarkerFromJointDesc {
   std::string joint;
 };
 
+// A named event (a notify) at a clip time, fired when a clip node's playhead crosses it
+// (docs/graph-format.md, "Events").
+struct EventDesc {
+  std::string name;
+  double time_s = 0.0;                // clip seconds, in [0, duration] (checked by bind)
+  std::optional<double> min_weight;   // none: the graph's event_min_weight
+};
+
 // Settings of one asset clip, shared by every clip node that plays it.
 struct ClipSettingsDesc {
   std::string clip;  // asset clip name (or "#N")
@@ -100,6 +108,7 @@ struct ClipSettingsDesc {
   bool extract_vertical = false;
   std::vector<MarkerDesc> markers;
   std::vector<MarkerFromJointDesc> markers_from_joints;
+  std::vector<EventDesc> events;
 };
 
 // Layers, bone masks and additives (docs/graph-format.md, "Layers", "Bone masks", "Additive").
@@ -226,6 +235,9 @@ struct GraphDesc {
   std::vector<MaskDesc> masks;          // version 2: named bone masks
   std::vector<LayerDesc> layers;        // version 2
   std::vector<AdditiveDesc> additives;  // version 2
+  // Version 2: the weight an event's clip node needs in the output for the event to fire, unless
+  // the event gives its own min_weight (docs/graph-format.md, "Events").
+  double event_min_weight = 0.5;
   MotionDesc root;  // what the graph outputs; usually a machine
 };
 

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "sinew/graph/binding.hpp"
+#include "sinew/graph/events.hpp"
 #include "sinew/graph/player.hpp"
 #include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/inertialization.hpp"
@@ -50,6 +51,9 @@ struct MachineRuntime {
 struct ClipRuntime {
   Player player;
   PlayerEvents events;  // what the last update crossed
+  // Entered and not updated since: its first update fires an event exactly at its start position
+  // (docs/graph-format.md, "Events").
+  bool entered = true;
 };
 
 // Runtime state of one named sync group (Instance::sync_group), as of the last update.
@@ -104,6 +108,9 @@ struct InstanceState {
   std::uint64_t update_count = 0;           // updates since creation or reset
   std::size_t joint_count = 0;
   RootMotion root_motion;            // of the last update
+  std::span<FiredEvent> fired;       // the event buffer: capacity events, the first fired_count of the last update
+  std::size_t fired_count = 0;
+  std::uint64_t dropped_events = 0;  // crossings of the last update past the buffer's capacity
 
   std::span<Transform> snapshot(std::size_t machine) { return snapshots.subspan(machine * joint_count, joint_count); }
   std::span<Transform> last_output(std::uint32_t slot) { return last_outputs.subspan(slot * joint_count, joint_count); }

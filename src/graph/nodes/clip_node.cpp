@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../events_eval.hpp"
 #include "../root_motion_eval.hpp"
 #include "../sync_groups.hpp"
 #include "node_ops.hpp"
@@ -14,6 +15,7 @@ void enter(InstanceState& s, std::uint32_t i) {
   ClipRuntime& rt = s.clips[i];
   rt.player.reset(static_cast<double>(s.binding->clip(i).duration_s()), clip.mode, clip.speed, clip.start_time_s);
   rt.events = {};
+  rt.entered = true;
 }
 
 void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
@@ -22,7 +24,13 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   // update (sync_groups.cpp); with no weight it keeps its own clock.
   if (s.def->clips()[i].sync_group != kNoIndex && ctx.weight > 0.0f) return record_sync_member(s, i, ctx);
   const double before_s = rt.player.time_s();
+  const bool was_reflected = rt.player.reflected();
+  const bool entered = rt.entered;
+  rt.entered = false;
   rt.events = rt.player.advance(ctx.dt_s);
+  if (!s.binding->events(i).empty()) {
+    fire_clip_events(s, i, ctx.weight, player_sweep(rt.player, ctx.dt_s, before_s, was_reflected, entered));
+  }
   const BoundRootMotion& rm = s.binding->root_motion(i);
   if (rm.mode != RootMotionMode::kExtract || ctx.weight <= 0.0f || ctx.root_motion == nullptr) return;
   // Loops cross whole cycles; ping-pong and once retrace clip time, so only the ends matter.
