@@ -8,10 +8,14 @@ add_library(sinew_graph STATIC
   expression.cpp
   compile.cpp
   compile_locomotion.cpp
+  compile_ik.cpp
   load_json.cpp
+  load_ik.cpp
+  ik_desc.cpp
   binding.cpp
   bind_root_motion.cpp
   bind_blend_space.cpp
+  bind_ik.cpp
   blend_space_math.cpp
   root_motion.cpp
   instance.cpp
@@ -20,6 +24,9 @@ add_library(sinew_graph STATIC
   nodes/blend_node.cpp
   nodes/machine_node.cpp
   nodes/blend_space_node.cpp
+  nodes/two_bone_ik_node.cpp
+  nodes/aim_node.cpp
+  nodes/foot_placement_node.cpp
   script.cpp
   trace.cpp
   inspect.cpp)

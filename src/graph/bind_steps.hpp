@@ -16,6 +16,7 @@ struct BindSteps {
                                               const std::string& path);
   static std::optional<Error> blend_spaces(Binding& b);
   static std::optional<Error> sync_markers(Binding& b, std::size_t space);
+  static std::optional<Error> ik(Binding& b);  // bind_ik.cpp
 };
 
 }  // namespace sinew::graph

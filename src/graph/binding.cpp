@@ -54,6 +54,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   b.asset_clips_ = &clips;
   if (auto error = BindSteps::root_motion(b)) return *error;
   if (auto error = BindSteps::blend_spaces(b)) return *error;
+  if (auto error = BindSteps::ik(b)) return *error;
   b.asset_clips_ = nullptr;
   return b;
 }

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "compile_ik.hpp"
 #include "compile_support.hpp"
 #include "number_text.hpp"
 #include "sinew/graph/definition.hpp"
@@ -27,6 +28,9 @@ const char* motion_key(MotionDesc::Kind kind) {
     case MotionDesc::Kind::kBlend: return "blend";
     case MotionDesc::Kind::kMachine: return "machine";
     case MotionDesc::Kind::kBlendSpace: return "blend_space";
+    case MotionDesc::Kind::kTwoBoneIk: return "two_bone_ik";
+    case MotionDesc::Kind::kAim: return "aim";
+    case MotionDesc::Kind::kFootPlacement: return "foot_placement";
   }
   return "clip";
 }
@@ -45,7 +49,7 @@ struct PreparedMachine {
 class Compiler {
  public:
   explicit Compiler(const GraphDesc& desc)
-      : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces) {}
+      : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces), ik_names_(desc) {}
 
   Definition run(std::string source) {
     def_.source_ = std::move(source);
@@ -63,6 +67,7 @@ class Compiler {
       check_blend_space(desc_, def_.parameter_names_, space_names_, b);
     }
     check_clip_settings(desc_);
+    IkCompiler::check(desc_, def_, ik_names_);
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) prepared_.push_back(prepare_machine(m));
     // Cycles are errors even in blends and machines the root does not use.
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
@@ -70,6 +75,19 @@ class Compiler {
     }
     for (std::size_t b = 0; b < desc_.blends.size(); ++b) {
       check_acyclic(blend_motion(desc_.blends[b].name), "/blends/" + std::to_string(b));
+    }
+    for (const auto kind : {MotionDesc::Kind::kTwoBoneIk, MotionDesc::Kind::kAim, MotionDesc::Kind::kFootPlacement}) {
+      const std::size_t count = kind == MotionDesc::Kind::kTwoBoneIk ? desc_.two_bone_iks.size()
+                                : kind == MotionDesc::Kind::kAim     ? desc_.aims.size()
+                                                                     : desc_.foot_placements.size();
+      for (std::uint32_t i = 0; i < count; ++i) {
+        MotionDesc m;
+        m.kind = kind;
+        m.name = kind == MotionDesc::Kind::kTwoBoneIk ? desc_.two_bone_iks[i].name
+                 : kind == MotionDesc::Kind::kAim     ? desc_.aims[i].name
+                                                      : desc_.foot_placements[i].name;
+        check_acyclic(m, detail::ik_path(kind, i));
+      }
     }
     expand(desc_.root, "/root");
     return std::move(def_);
@@ -136,6 +154,11 @@ class Compiler {
         break;
       case MotionDesc::Kind::kBlendSpace:
         if (!space_names_.find(m.name)) fail(path, "unknown blend space " + quoted(m.name));
+        break;
+      case MotionDesc::Kind::kTwoBoneIk:
+      case MotionDesc::Kind::kAim:
+      case MotionDesc::Kind::kFootPlacement:
+        if (!ik_names_.find(m.kind, m.name)) fail(path, "unknown " + std::string(motion_key(m.kind)) + " " + quoted(m.name));
         break;
     }
   }
@@ -335,6 +358,9 @@ class Compiler {
     };
     if (m.kind == MotionDesc::Kind::kBlendSpace) {
       // Samples are clips (check_blend_space).
+    } else if (detail::is_ik_kind(m.kind)) {
+      const std::uint32_t i = *ik_names_.find(m.kind, m.name);
+      inner(detail::ik_input(desc_, m.kind, i), detail::ik_path(m.kind, i) + "/input");
     } else if (m.kind == MotionDesc::Kind::kBlend) {
       const std::uint32_t b = *blend_names_.find(m.name);
       const std::string path = "/blends/" + std::to_string(b);
@@ -363,8 +389,22 @@ class Compiler {
       case MotionDesc::Kind::kBlend: return expand_blend(m, path);
       case MotionDesc::Kind::kMachine: return expand_machine(m, path);
       case MotionDesc::Kind::kBlendSpace: return expand_blend_space(m, path);
+      case MotionDesc::Kind::kTwoBoneIk:
+      case MotionDesc::Kind::kAim:
+      case MotionDesc::Kind::kFootPlacement: return expand_ik(m, path);
     }
     return 0;
+  }
+
+  // An IK node (compile_ik.cpp): its compiled struct, then its one input below it.
+  NodeIndex expand_ik(const MotionDesc& m, const std::string& path) {
+    enter(m, path);
+    const std::uint32_t i = *ik_names_.find(m.kind, m.name);
+    const std::uint32_t index = IkCompiler::add(desc_, def_, m.kind, i);
+    const NodeIndex node = add_node(IkCompiler::node_kind(m.kind), index, path);
+    IkCompiler::set_input(def_, m.kind, index, expand(detail::ik_input(desc_, m.kind, i), detail::ik_path(m.kind, i) + "/input"));
+    open_.pop_back();
+    return node;
   }
 
   NodeIndex expand_blend_space(const MotionDesc& m, const std::string& path) {
@@ -457,6 +497,7 @@ class Compiler {
   const NameIndex blend_names_;
   const NameIndex machine_names_;
   const NameIndex space_names_;
+  const detail::IkNames ik_names_;
   Definition def_;
   std::vector<PreparedMachine> prepared_;
   std::size_t declared_candidates_ = 0;          // over prepared_

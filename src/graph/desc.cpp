@@ -10,6 +10,7 @@ const char* param_type_name(ParamType type) {
     case ParamType::kInt: return "int";
     case ParamType::kBool: return "bool";
     case ParamType::kTrigger: return "trigger";
+    case ParamType::kVec3: return "vec3";
   }
   return "float";
 }

@@ -238,8 +238,12 @@ class Parser {
     const std::optional<std::uint16_t> found = names_.find(name);
     if (!found || *found >= params_.size()) return fail_type(at, "unknown parameter '" + std::string(name) + "'");
     const std::uint16_t index = *found;
-    emit(OpCode::kParam, 1, index);
     const ParamType type = params_[index].type;
+    if (type == ParamType::kVec3) {
+      return fail_type(at, "parameter '" + std::string(name) +
+                               "' is a vec3: conditions take numbers and true/false, not vectors");
+    }
+    emit(OpCode::kParam, 1, index);
     // Linear in the triggers read so far; an expression is at most kMaxExpressionLength bytes.
     if (type == ParamType::kTrigger &&
         std::find(out_->triggers.begin(), out_->triggers.end(), index) == out_->triggers.end()) {

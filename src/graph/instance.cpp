@@ -60,6 +60,8 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   std::span<CursorGroup> cursor_storage;
   const auto carve = [&](BlockCarver& c) {
     st.params = c.take<double>(def.parameters().size());
+    st.vec3s = c.take<glm::dvec3>(def.vec3_count());
+    st.model = c.take<glm::mat4>(def.has_ik() ? st.joint_count : 0);
     st.clips = c.take<ClipRuntime>(def.clips().size());
     st.machines = c.take<MachineRuntime>(def.machines().size());
     st.blend_spaces = c.take<BlendSpaceRuntime>(def.blend_spaces().size());
@@ -85,7 +87,13 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
 
 void Instance::reset() {
   const auto params = definition().parameters();
-  for (std::size_t i = 0; i < params.size(); ++i) state_.params[i] = params[i].default_value;
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    state_.params[i] = params[i].default_value;
+    if (params[i].type == ParamType::kVec3) {
+      const auto& v = params[i].default_vec3;
+      state_.vec3s[definition().vec3_slot(static_cast<ParamIndex>(i))] = glm::dvec3(v[0], v[1], v[2]);
+    }
+  }
   state_.root_motion = {};
   detail::enter_node(state_, 0);
 }
@@ -105,6 +113,7 @@ void Instance::copy_state_from(const Instance& other) {
   assert(other.binding_ == binding_);
   const detail::InstanceState& o = other.state_;
   std::copy(o.params.begin(), o.params.end(), state_.params.begin());
+  std::copy(o.vec3s.begin(), o.vec3s.end(), state_.vec3s.begin());
   std::copy(o.clips.begin(), o.clips.end(), state_.clips.begin());
   std::copy(o.machines.begin(), o.machines.end(), state_.machines.begin());
   std::copy(o.blend_spaces.begin(), o.blend_spaces.end(), state_.blend_spaces.begin());
@@ -122,7 +131,19 @@ void Instance::set_number(ParamIndex param, double value) {
     case ParamType::kInt: state_.params[param] = std::clamp(std::round(value), kMinInteger, kMaxIntegerExclusive - 1.0); break;
     case ParamType::kBool:
     case ParamType::kTrigger: state_.params[param] = value != 0.0 ? 1.0 : 0.0; break;
+    case ParamType::kVec3: assert(false && "set_number on a vec3 parameter: use set_vec3"); break;
   }
+}
+
+void Instance::set_vec3(ParamIndex param, const glm::dvec3& value) {
+  assert(definition().parameters()[param].type == ParamType::kVec3);
+  assert(std::isfinite(value.x) && std::isfinite(value.y) && std::isfinite(value.z));
+  state_.vec3s[definition().vec3_slot(param)] = value;
+}
+
+const glm::dvec3& Instance::vec3(ParamIndex param) const {
+  assert(definition().parameters()[param].type == ParamType::kVec3);
+  return state_.vec3s[definition().vec3_slot(param)];
 }
 
 void Instance::set_bool(ParamIndex param, bool value) { state_.params[param] = value ? 1.0 : 0.0; }

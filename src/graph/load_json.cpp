@@ -11,116 +11,18 @@
 #include "number_text.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sinew/graph/load.hpp"
+#include "load_support.hpp"
 
 namespace sinew::graph {
 namespace {
 
 using nlohmann::json;
-
-// Thrown inside this file only; parse_graph_json() turns it into an Error.
-struct ShapeError {
-  std::string path;
-  std::string message;
-};
-
-[[noreturn]] void fail(const std::string& path, std::string message) {
-  throw ShapeError{path.empty() ? "/" : path, std::move(message)};
-}
-
-// The pointer of the value being read, for an nlohmann exception that would escape a reader
-// (none should: every access checks the type first; this is the net under them).
-thread_local std::string t_reading;
-// The file's format version while it is read (1 or 2): version-2 keys are errors in version 1.
-thread_local int t_version = 1;
-
-const char* json_type(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::discarded: return "nothing";
-    default: return "a number";
-  }
-}
-
-// A JSON object being read: remembers its path and rejects keys it was not asked about.
-class Object {
- public:
-  Object(const json& j, std::string path, std::initializer_list<const char*> allowed)
-      : j_(j), path_(std::move(path)) {
-    if (!j.is_object()) fail(path_, std::string("expected an object, got ") + json_type(j));
-    for (const auto& [key, value] : j.items()) {
-      bool known = false;
-      for (const char* a : allowed) known = known || key == a;
-      if (!known) fail(at(key), "unknown key '" + key + "'");
-    }
-  }
-
-  std::string at(std::string_view key) const { return path_ + "/" + detail::pointer_token(key); }
-  const std::string& path() const { return path_; }
-  bool has(const char* key) const { return j_.contains(key); }
-  const json& get(const char* key) const {
-    if (!has(key)) fail(path_, std::string("missing key '") + key + "'");
-    t_reading = at(key);
-    return j_.at(key);
-  }
-
-  std::string string(const char* key) const {
-    const json& v = get(key);
-    if (!v.is_string()) fail(at(key), std::string("expected a string, got ") + json_type(v));
-    return v.get<std::string>();
-  }
-  std::string string_or(const char* key, std::string fallback) const {
-    return has(key) ? string(key) : std::move(fallback);
-  }
-  double number(const char* key) const {
-    const json& v = get(key);
-    if (!v.is_number()) fail(at(key), std::string("expected a number, got ") + json_type(v));
-    return v.get<double>();
-  }
-  double number_or(const char* key, double fallback) const { return has(key) ? number(key) : fallback; }
-  bool boolean_or(const char* key, bool fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = get(key);
-    if (!v.is_boolean()) fail(at(key), std::string("expected true or false, got ") + json_type(v));
-    return v.get<bool>();
-  }
-  // A whole number in [-2^31, 2^31), written as an integer or not (2, 2.0, 2e0).
-  int integer_or(const char* key, int fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = get(key);
-    if (!v.is_number()) fail(at(key), std::string("expected an integer, got ") + json_type(v));
-    const double d = v.get<double>();
-    if (!detail::is_int32(d)) fail(at(key), detail::not_int32(d));
-    return static_cast<int>(d);
-  }
-  const json& array_or_empty(const char* key) const {
-    static const json kEmpty = json::array();
-    if (!has(key)) return kEmpty;
-    const json& v = get(key);
-    if (!v.is_array()) fail(at(key), std::string("expected an array, got ") + json_type(v));
-    return v;
-  }
-
-  // One of `names` spelled in the file -> its enum value.
-  template <typename E>
-  E choice(const char* key, std::initializer_list<std::pair<const char*, E>> names, E fallback) const {
-    if (!has(key)) return fallback;
-    const std::string value = string(key);
-    std::string options;
-    for (const auto& [name, e] : names) {
-      if (value == name) return e;
-      options += options.empty() ? std::string("'") + name + "'" : std::string(", '") + name + "'";
-    }
-    fail(at(key), "unknown value '" + value + "' (expected " + options + ")");
-  }
-
- private:
-  const json& j_;
-  std::string path_;
-};
+using detail::fail;
+using detail::json_type;
+using detail::Object;
+using detail::ShapeError;
+using detail::t_reading;
+using detail::t_version;
 
 ParamDesc read_parameter(const json& j, const std::string& path) {
   const Object o(j, path, {"name", "type", "default"});
@@ -129,8 +31,14 @@ ParamDesc read_parameter(const json& j, const std::string& path) {
   if (!o.has("type")) fail(path, "missing key 'type'");
   p.type = o.choice<ParamType>("type",
                                {{"float", ParamType::kFloat}, {"int", ParamType::kInt},
-                                {"bool", ParamType::kBool}, {"trigger", ParamType::kTrigger}},
+                                {"bool", ParamType::kBool}, {"trigger", ParamType::kTrigger},
+                                {"vec3", ParamType::kVec3}},
                                ParamType::kFloat);
+  if (p.type == ParamType::kVec3) {
+    if (t_version < 2) fail(o.at("type"), "vec3 parameters need \"version\": 2");
+    if (o.has("default")) p.default_vec3 = detail::read_vec3(o.get("default"), o.at("default"));
+    return p;
+  }
   if (o.has("default")) {
     const json& v = o.get("default");
     const bool numeric = p.type == ParamType::kFloat || p.type == ParamType::kInt;
@@ -152,17 +60,22 @@ MotionDesc read_motion(const Object& o) {
   for (const auto& [key, kind] : {std::pair{"clip", MotionDesc::Kind::kClip},
                                   std::pair{"blend", MotionDesc::Kind::kBlend},
                                   std::pair{"machine", MotionDesc::Kind::kMachine},
-                                  std::pair{"blend_space", MotionDesc::Kind::kBlendSpace}}) {
+                                  std::pair{"blend_space", MotionDesc::Kind::kBlendSpace},
+                                  std::pair{"two_bone_ik", MotionDesc::Kind::kTwoBoneIk},
+                                  std::pair{"aim", MotionDesc::Kind::kAim},
+                                  std::pair{"foot_placement", MotionDesc::Kind::kFootPlacement}}) {
     if (!o.has(key)) continue;
     ++kinds;
     m.kind = kind;
     m.name = o.string(key);
   }
   if (kinds != 1) {
-    fail(o.path(), t_version >= 2 ? "needs exactly one of 'clip', 'blend', 'machine' or 'blend_space'"
+    fail(o.path(), t_version >= 2 ? "needs exactly one of 'clip', 'blend', 'machine', 'blend_space', 'two_bone_ik', "
+                                    "'aim' or 'foot_placement'"
                                   : "needs exactly one of 'clip', 'blend' or 'machine'");
   }
   if (m.kind == MotionDesc::Kind::kBlendSpace && t_version < 2) fail(o.at("blend_space"), "blend spaces need \"version\": 2");
+  detail::check_ik_motion_version(o, m.kind);
   const bool clip = m.kind == MotionDesc::Kind::kClip;
   for (const char* key : {"mode", "speed", "start_time"}) {
     if (!clip && o.has(key)) fail(o.at(key), std::string("'") + key + "' applies to clips only");
@@ -176,9 +89,15 @@ MotionDesc read_motion(const Object& o) {
   return m;
 }
 
-MotionDesc read_motion_object(const json& j, const std::string& path) {
-  return read_motion(Object(j, path, {"clip", "blend", "machine", "blend_space", "mode", "speed", "start_time"}));
+}  // namespace
+
+MotionDesc detail::read_motion_object(const json& j, const std::string& path) {
+  return read_motion(Object(j, path, {"clip", "blend", "machine", "blend_space", "two_bone_ik", "aim", "foot_placement",
+                                      "mode", "speed", "start_time"}));
 }
+
+namespace {
+using detail::read_motion_object;
 
 BlendDesc read_blend(const json& j, const std::string& path) {
   const Object o(j, path, {"name", "parameter", "range", "from", "to"});
@@ -197,7 +116,8 @@ BlendDesc read_blend(const json& j, const std::string& path) {
 }
 
 StateDesc read_state(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "mode", "speed", "start_time"});
+  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "two_bone_ik", "aim", "foot_placement",
+                           "mode", "speed", "start_time"});
   return {o.string("name"), read_motion(o)};
 }
 
@@ -335,13 +255,15 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
 GraphDesc read_graph(const json& j) {
   const Object o(j, "",
                  {"$schema", "format", "version", "asset", "clips_from", "parameters", "blends", "machines", "root",
-                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit"});
+                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "two_bone_iks", "aims",
+                  "foot_placements"});
   if (o.string("format") != "sinew-graph") fail(o.at("format"), "expected \"sinew-graph\"");
   const double version = o.number("version");
   if (version != 1.0 && version != 2.0) fail(o.at("version"), "unsupported version (this build reads versions 1 and 2)");
   t_version = static_cast<int>(version);
   if (t_version < 2) {
-    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit"}) {
+    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "two_bone_iks", "aims",
+                            "foot_placements"}) {
       if (o.has(key)) fail(o.at(key), std::string("'") + key + "' needs \"version\": 2");
     }
   }
@@ -375,6 +297,7 @@ GraphDesc read_graph(const json& j) {
   for (std::size_t i = 0; i < machines.size(); ++i) {
     g.machines.push_back(read_machine(machines[i], "/machines/" + std::to_string(i)));
   }
+  detail::read_ik_nodes(o, g);
   g.root = read_motion_object(o.get("root"), "/root");
   return g;
 }

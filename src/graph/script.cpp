@@ -65,6 +65,19 @@ Script read_script(const json& doc, const Definition& definition) {
         const auto p = definition.find_parameter(name);
         if (!p) fail(vpath, "unknown parameter '" + name + "'");
         const ParamType type = definition.parameters()[*p].type;
+        if (type == ParamType::kVec3) {
+          if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
+              !value[2].is_number()) {
+            fail(vpath, "type mismatch: '" + name + "' takes [x, y, z], three numbers");
+          }
+          ScriptEvent event{t_s, *p, 0.0};
+          for (std::size_t c = 0; c < 3; ++c) {
+            event.vec3[c] = value[c].get<double>();
+            if (!std::isfinite(event.vec3[c])) fail(vpath + "/" + std::to_string(c), "expected a finite number");
+          }
+          add_event(script, vpath, event);
+          continue;
+        }
         const bool numeric = type == ParamType::kFloat || type == ParamType::kInt;
         if (numeric && !value.is_number()) fail(vpath, "type mismatch: '" + name + "' takes a number");
         if (!numeric && !value.is_boolean()) fail(vpath, "type mismatch: '" + name + "' takes true/false");
@@ -97,7 +110,12 @@ Result<Script> parse_script(std::string_view text, const std::string& source, co
 
 std::size_t apply_script(const Script& script, std::size_t next, double t_s, Instance& instance) {
   for (; next < script.events.size() && script.events[next].t_s <= t_s; ++next) {
-    instance.set_number(script.events[next].param, script.events[next].value);
+    const ScriptEvent& e = script.events[next];
+    if (instance.definition().parameters()[e.param].type == ParamType::kVec3) {
+      instance.set_vec3(e.param, glm::dvec3(e.vec3[0], e.vec3[1], e.vec3[2]));
+    } else {
+      instance.set_number(e.param, e.value);
+    }
   }
   return next;
 }

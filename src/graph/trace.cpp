@@ -90,6 +90,11 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
       case ParamType::kInt: entries.emplace_back(descs[i].name, static_cast<long long>(v)); break;
       case ParamType::kBool:
       case ParamType::kTrigger: entries.emplace_back(descs[i].name, v != 0.0); break;
+      case ParamType::kVec3: {
+        const glm::dvec3& p = instance.vec3(static_cast<ParamIndex>(i));
+        entries.emplace_back(descs[i].name, vec3_json(p.x, p.y, p.z));
+        break;
+      }
     }
   }
   line["params"] = std::move(params);

@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "sinew/graph/definition.hpp"
+#include "sinew/graph/ik_binding.hpp"
 #include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/clip.hpp"
 #include "sinew/runtime/result.hpp"
@@ -78,6 +79,10 @@ class Binding {
   // Markers of clip node `clip_node`, sorted by time (may be empty).
   std::span<const BoundMarker> markers(std::size_t clip_node) const { return markers_[clip_node]; }
   const BlendSpaceLayout& blend_space_layout(std::size_t space) const { return layouts_[space]; }
+  // Joints of IK node `i` (indices into Definition::two_bone_iks() / aims() / foot_placements()).
+  const BoundTwoBoneIk& two_bone_ik(std::size_t i) const { return two_bone_iks_[i]; }
+  const BoundAim& aim(std::size_t i) const { return aims_[i]; }
+  const BoundFootPlacement& foot_placement(std::size_t i) const { return foot_placements_[i]; }
   // True when some clip node extracts root motion (tools then report it).
   bool extracts_root_motion() const { return extracts_root_motion_; }
 
@@ -91,6 +96,9 @@ class Binding {
   std::vector<std::vector<BoundMarker>> markers_;
   std::vector<BlendSpaceLayout> layouts_;
   bool extracts_root_motion_ = false;
+  std::vector<BoundTwoBoneIk> two_bone_iks_;
+  std::vector<BoundAim> aims_;
+  std::vector<BoundFootPlacement> foot_placements_;
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
 };
 

@@ -12,6 +12,7 @@
 
 #include "sinew/graph/desc.hpp"
 #include "sinew/graph/expression.hpp"
+#include "sinew/graph/ik_definition.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sinew/graph/param_names.hpp"
 #include "sinew/runtime/result.hpp"
@@ -23,8 +24,8 @@ using ParamIndex = std::uint16_t;
 inline constexpr std::uint32_t kAnyStateIndex = 0xFFFFFFFFu;
 
 // One per file under src/graph/nodes/ (nodes/node_ops.hpp: what each kind implements).
-enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace };
-inline constexpr std::size_t kNodeKindCount = 4;
+enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace, kTwoBoneIk, kAim, kFootPlacement };
+inline constexpr std::size_t kNodeKindCount = 7;
 
 // A node of the expanded tree: its kind and its index into that kind's array.
 struct Node {
@@ -127,12 +128,22 @@ class Definition {
   const std::string& root_motion_joint() const { return root_motion_joint_; }
   double meters_per_unit() const { return meters_per_unit_; }
 
+  // IK node kinds (ik_definition.hpp), one entry per use in the expanded tree.
+  std::span<const TwoBoneIkNode> two_bone_iks() const { return two_bone_iks_; }
+  std::span<const AimNode> aims() const { return aims_; }
+  std::span<const FootPlacementNode> foot_placements() const { return foot_placements_; }
+  bool has_ik() const { return !two_bone_iks_.empty() || !aims_.empty() || !foot_placements_.empty(); }
+  // vec3 parameters: their values live apart from the numbers, slot vec3_slot(p) of vec3_count().
+  std::uint16_t vec3_slot(ParamIndex param) const { return vec3_slots_[param]; }
+  std::size_t vec3_count() const { return vec3_count_; }
+
   const StateNode& state(const MachineNode& machine, std::uint32_t state_index) const {
     return states_[machine.first_state + state_index];
   }
 
  private:
   friend class Compiler;
+  friend struct IkCompiler;
   std::string source_;
   std::string asset_;
   std::vector<std::string> clip_files_;
@@ -150,6 +161,11 @@ class Definition {
   std::vector<ClipSettingsDesc> clip_settings_;
   std::string root_motion_joint_;
   double meters_per_unit_ = 1.0;
+  std::vector<TwoBoneIkNode> two_bone_iks_;
+  std::vector<AimNode> aims_;
+  std::vector<FootPlacementNode> foot_placements_;
+  std::vector<std::uint16_t> vec3_slots_;  // per parameter; kNoParameter for non-vec3
+  std::size_t vec3_count_ = 0;
 };
 
 // Validates `desc` and expands it. Errors read "<source>: <json pointer>: <what>", e.g.

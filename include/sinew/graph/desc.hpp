@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "sinew/graph/ik_desc.hpp"
 #include "sinew/graph/player.hpp"
 
 namespace sinew::graph {
 
-enum class ParamType : std::uint8_t { kFloat, kInt, kBool, kTrigger };
-// "float", "int", "bool" or "trigger": the spelling of the graph file format.
+enum class ParamType : std::uint8_t { kFloat, kInt, kBool, kTrigger, kVec3 };
+// "float", "int", "bool", "trigger" or "vec3": the spelling of the graph file format.
 const char* param_type_name(ParamType type);
 
 struct ParamDesc {
@@ -22,11 +23,13 @@ struct ParamDesc {
   ParamType type = ParamType::kFloat;
   // Initial value: the number for float/int (int: whole numbers only), 0 or 1 for bool/trigger.
   double default_value = 0.0;
+  // vec3 (version 2) only: the initial value; default_value stays 0.
+  std::array<double, 3> default_vec3{0.0, 0.0, 0.0};
 };
 
 // What a state or a blend input plays: a clip, a named blend or a named state machine.
 struct MotionDesc {
-  enum class Kind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace };
+  enum class Kind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace, kTwoBoneIk, kAim, kFootPlacement };
   Kind kind = Kind::kClip;
   std::string name;  // clip name in the asset, or the blend's / machine's / blend space's name
   // Clip only:
@@ -146,6 +149,9 @@ struct GraphDesc {
   std::vector<ClipSettingsDesc> clip_settings;  // version 2: "clips"
   std::string root_motion_joint;  // version 2: default root joint of every clip; empty = the rule
   double meters_per_unit = 1.0;   // version 2: asset length unit, for derived positions in m/s
+  std::vector<TwoBoneIkDesc> two_bone_iks;          // version 2: "two_bone_iks"
+  std::vector<AimDesc> aims;                        // version 2: "aims"
+  std::vector<FootPlacementDesc> foot_placements;   // version 2: "foot_placements"
   MotionDesc root;  // what the graph outputs; usually a machine
 };
 
@@ -155,6 +161,7 @@ MotionDesc clip_motion(std::string clip, PlayMode mode = PlayMode::kLoop, double
 MotionDesc blend_motion(std::string blend);
 MotionDesc machine_motion(std::string machine);
 MotionDesc blend_space_motion(std::string blend_space);
+MotionDesc ik_motion(MotionDesc::Kind kind, std::string name);  // kTwoBoneIk, kAim or kFootPlacement
 
 // Fluent helpers over GraphDesc. References returned stay valid until the next add of the
 // same kind.
@@ -169,6 +176,10 @@ class GraphBuilder {
   MachineDesc& machine(std::string name);
   BlendSpaceDesc& blend_space(std::string name, std::vector<std::string> parameters);
   ClipSettingsDesc& clip_settings(std::string clip);
+  GraphBuilder& vec3_parameter(std::string name, std::array<double, 3> default_value);
+  TwoBoneIkDesc& two_bone_ik(std::string name, MotionDesc input);
+  AimDesc& aim(std::string name, MotionDesc input);
+  FootPlacementDesc& foot_placement(std::string name, MotionDesc input);
 
   const GraphDesc& desc() const { return desc_; }
   GraphDesc take() && { return std::move(desc_); }

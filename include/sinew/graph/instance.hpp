@@ -26,6 +26,8 @@
 #include <span>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance_state.hpp"
 #include "sinew/graph/player.hpp"
@@ -56,6 +58,10 @@ class Instance {
   void set_bool(ParamIndex param, bool value);
   void fire(ParamIndex trigger) { set_bool(trigger, true); }
   double param(ParamIndex param) const { return state_.params[param]; }
+  // vec3 parameters (docs/graph-format.md, "Vector parameters"): model space of the graph's output
+  // pose, asset units. `value` must be finite. param() of a vec3 parameter reads 0.
+  void set_vec3(ParamIndex param, const glm::dvec3& value);
+  const glm::dvec3& vec3(ParamIndex param) const;
   std::span<const double> params() const { return state_.params; }
 
   // Advances graph time by dt_s >= 0 seconds and takes transitions.

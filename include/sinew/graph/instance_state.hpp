@@ -12,6 +12,9 @@
 #include "sinew/runtime/sampler.hpp"
 #include "sinew/runtime/transform.hpp"
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
 namespace sinew::graph {
 
 inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
@@ -55,6 +58,8 @@ struct InstanceState {
   const Binding* binding = nullptr;
   const Definition* def = nullptr;
   std::span<double> params;
+  std::span<glm::dvec3> vec3s;       // one per vec3 parameter, at Definition::vec3_slot
+  std::span<glm::mat4> model;        // joint_count matrices when the graph has IK nodes (their scratch)
   std::span<ClipRuntime> clips;
   std::span<MachineRuntime> machines;
   std::span<BlendSpaceRuntime> blend_spaces;

@@ -26,6 +26,7 @@ inline constexpr std::size_t kMaxBlendSpaces = 4096;
 inline constexpr std::size_t kMaxBlendSpaceSamples = 64;
 inline constexpr std::size_t kMaxMarkersPerClip = 64;
 inline constexpr std::size_t kMaxClipSettings = 65536;
+inline constexpr std::size_t kMaxIkNodes = 4096;  // per IK array (two_bone_iks, aims, foot_placements)
 inline constexpr std::size_t kMaxExpandedTransitions = 262144;
 // A candidate is one transition checked from one state (an any-state transition is a candidate
 // of every state it may leave); counted per declared machine and in the expansion.

@@ -1,6 +1,7 @@
 // Parameter scripts for headless runs: {"events":[{"t":1.0,"set":{"speed":1.5}},{"t":4.2,"fire":"jump"}]}.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -16,6 +17,7 @@ struct ScriptEvent {
   double t_s = 0.0;        // graph seconds since the run started
   ParamIndex param = 0;
   double value = 0.0;      // the value to set (1 for "fire")
+  std::array<double, 3> vec3{0.0, 0.0, 0.0};  // vec3 parameters: the value to set
 };
 
 // Events in time order (file order among equal times).

@@ -49,6 +49,9 @@ extern const NodeOps kClipOps;
 extern const NodeOps kBlendOps;
 extern const NodeOps kMachineOps;
 extern const NodeOps kBlendSpaceOps;
+extern const NodeOps kTwoBoneIkOps;
+extern const NodeOps kAimOps;
+extern const NodeOps kFootPlacementOps;
 
 const NodeOps& ops_of(NodeKind kind);
 

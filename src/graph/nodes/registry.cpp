@@ -4,7 +4,8 @@
 namespace sinew::graph::detail {
 
 namespace {
-constexpr const NodeOps* kOps[kNodeKindCount] = {&kClipOps, &kBlendOps, &kMachineOps, &kBlendSpaceOps};
+constexpr const NodeOps* kOps[kNodeKindCount] = {&kClipOps,      &kBlendOps, &kMachineOps,      &kBlendSpaceOps,
+                                                  &kTwoBoneIkOps, &kAimOps,   &kFootPlacementOps};
 }  // namespace
 
 const NodeOps& ops_of(NodeKind kind) { return *kOps[static_cast<std::size_t>(kind)]; }

@@ -1,0 +1,134 @@
+// Internal to load_json.cpp and load_ik.cpp: the JSON object reader with JSON-pointer error
+// paths (shape errors only; meaning is compile()'s).
+#pragma once
+
+#include <array>
+#include <initializer_list>
+#include <string>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "common/json_guard.hpp"
+#include "number_text.hpp"
+#include "sinew/graph/desc.hpp"
+
+namespace sinew::graph::detail {
+
+using nlohmann::json;
+
+// Thrown inside this file only; parse_graph_json() turns it into an Error.
+struct ShapeError {
+  std::string path;
+  std::string message;
+};
+
+[[noreturn]] inline void fail(const std::string& path, std::string message) {
+  throw ShapeError{path.empty() ? "/" : path, std::move(message)};
+}
+
+// The pointer of the value being read, for an nlohmann exception that would escape a reader
+// (none should: every access checks the type first; this is the net under them).
+inline thread_local std::string t_reading;
+// The file's format version while it is read (1 or 2): version-2 keys are errors in version 1.
+inline thread_local int t_version = 1;
+
+inline const char* json_type(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+// A JSON object being read: remembers its path and rejects keys it was not asked about.
+class Object {
+ public:
+  Object(const json& j, std::string path, std::initializer_list<const char*> allowed)
+      : j_(j), path_(std::move(path)) {
+    if (!j.is_object()) fail(path_, std::string("expected an object, got ") + json_type(j));
+    for (const auto& [key, value] : j.items()) {
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) fail(at(key), "unknown key '" + key + "'");
+    }
+  }
+
+  std::string at(std::string_view key) const { return path_ + "/" + detail::pointer_token(key); }
+  const std::string& path() const { return path_; }
+  bool has(const char* key) const { return j_.contains(key); }
+  const json& get(const char* key) const {
+    if (!has(key)) fail(path_, std::string("missing key '") + key + "'");
+    t_reading = at(key);
+    return j_.at(key);
+  }
+
+  std::string string(const char* key) const {
+    const json& v = get(key);
+    if (!v.is_string()) fail(at(key), std::string("expected a string, got ") + json_type(v));
+    return v.get<std::string>();
+  }
+  std::string string_or(const char* key, std::string fallback) const {
+    return has(key) ? string(key) : std::move(fallback);
+  }
+  double number(const char* key) const {
+    const json& v = get(key);
+    if (!v.is_number()) fail(at(key), std::string("expected a number, got ") + json_type(v));
+    return v.get<double>();
+  }
+  double number_or(const char* key, double fallback) const { return has(key) ? number(key) : fallback; }
+  bool boolean_or(const char* key, bool fallback) const {
+    if (!has(key)) return fallback;
+    const json& v = get(key);
+    if (!v.is_boolean()) fail(at(key), std::string("expected true or false, got ") + json_type(v));
+    return v.get<bool>();
+  }
+  // A whole number in [-2^31, 2^31), written as an integer or not (2, 2.0, 2e0).
+  int integer_or(const char* key, int fallback) const {
+    if (!has(key)) return fallback;
+    const json& v = get(key);
+    if (!v.is_number()) fail(at(key), std::string("expected an integer, got ") + json_type(v));
+    const double d = v.get<double>();
+    if (!detail::is_int32(d)) fail(at(key), detail::not_int32(d));
+    return static_cast<int>(d);
+  }
+  const json& array_or_empty(const char* key) const {
+    static const json kEmpty = json::array();
+    if (!has(key)) return kEmpty;
+    const json& v = get(key);
+    if (!v.is_array()) fail(at(key), std::string("expected an array, got ") + json_type(v));
+    return v;
+  }
+
+  // One of `names` spelled in the file -> its enum value.
+  template <typename E>
+  E choice(const char* key, std::initializer_list<std::pair<const char*, E>> names, E fallback) const {
+    if (!has(key)) return fallback;
+    const std::string value = string(key);
+    std::string options;
+    for (const auto& [name, e] : names) {
+      if (value == name) return e;
+      options += options.empty() ? std::string("'") + name + "'" : std::string(", '") + name + "'";
+    }
+    fail(at(key), "unknown value '" + value + "' (expected " + options + ")");
+  }
+
+ private:
+  const json& j_;
+  std::string path_;
+};
+
+// load_json.cpp: a motion object ("clip" / "blend" / ... with the clip's playback keys).
+MotionDesc read_motion_object(const json& j, const std::string& path);
+
+// load_ik.cpp: [x, y, z], three finite numbers; the IK arrays of a version 2 file; the version
+// check of a motion that names an IK node.
+std::array<double, 3> read_vec3(const json& j, const std::string& path);
+void read_ik_nodes(const Object& graph, GraphDesc& out);
+void check_ik_motion_version(const Object& motion, MotionDesc::Kind kind);
+
+}  // namespace sinew::graph::detail
