@@ -66,6 +66,7 @@ int check_graph(const std::string& graph_file) {
     if (p.type == graph::ParamType::kFloat) entry["default"] = p.default_value;
     if (p.type == graph::ParamType::kInt) entry["default"] = static_cast<long long>(p.default_value);
     if (p.type == graph::ParamType::kBool || p.type == graph::ParamType::kTrigger) entry["default"] = p.default_value != 0.0;
+    if (p.type == graph::ParamType::kVec3) entry["default"] = {p.default_vec3[0], p.default_vec3[1], p.default_vec3[2]};
     params.push_back(std::move(entry));
   }
   doc["parameters"] = std::move(params);

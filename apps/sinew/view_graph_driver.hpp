@@ -305,6 +305,13 @@ class GraphViewDriver {
           ImGui::SameLine();
           ImGui::TextDisabled(value != 0.0 ? "trigger (set)" : "trigger");
           break;
+        case graph::ParamType::kVec3: {
+          glm::dvec3 v = instance.vec3(index);
+          if (ImGui::DragScalarN(p.name.c_str(), ImGuiDataType_Double, &v.x, 3, 0.02f, nullptr, nullptr, "%.2f")) {
+            instance.set_vec3(index, v);
+          }
+          break;
+        }
       }
     }
     ImGui::PopID();

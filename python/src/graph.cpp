@@ -49,12 +49,24 @@ struct PyGraph {
       case graph::ParamType::kInt: return py::int_(static_cast<long long>(v));
       case graph::ParamType::kBool:
       case graph::ParamType::kTrigger: return py::bool_(v != 0.0);
+      case graph::ParamType::kVec3: {
+        const glm::dvec3& x = instance.vec3(p);
+        return py::make_tuple(x.x, x.y, x.z);
+      }
     }
     return py::none();
   }
 
   void set(const std::string& name, const py::object& value) {
     const graph::ParamIndex p = param(name);
+    if (definition().parameters()[p].type == graph::ParamType::kVec3) {
+      const auto xyz = value.cast<std::vector<double>>();
+      if (xyz.size() != 3 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) {
+        throw py::value_error(definition().source() + ": parameter '" + name + "' is a vec3: set it to three finite numbers");
+      }
+      instance.set_vec3(p, glm::dvec3(xyz[0], xyz[1], xyz[2]));
+      return;
+    }
     if (py::isinstance<py::bool_>(value)) {
       instance.set_bool(p, value.cast<bool>());
       return;

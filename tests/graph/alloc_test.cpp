@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <vector>
 
 #include "sinew/runtime/pose_ops.hpp"
+#include "ik_rig.hpp"
 #include "locomotion_rig.hpp"
 #include "test_rig.hpp"
 
@@ -97,6 +99,63 @@ TEST(GraphAllocation, BlendSpacesSyncAndRootMotionAllocateNothingPerFrame) {
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
   EXPECT_GT(actor.position.z, 1.0);  // it went somewhere
+}
+
+TEST(GraphAllocation, IkNodesAllocateNothingPerFrame) {
+  // Two-bone IK over aim over foot placement over a blend, every target a vec3 parameter (the arm
+  // last: the pelvis and spine turns before it move the shoulder).
+  GraphBuilder g;
+  g.parameter("sway", ParamType::kFloat).parameter("w", ParamType::kFloat, 1.0);
+  g.vec3_parameter("hand", {0.5, 1.4, 0.2}).vec3_parameter("look", {0.5, 2.0, 2.0});
+  g.vec3_parameter("ground", {0.0, -0.05, 0.0}).vec3_parameter("normal", {-0.2, 1.0, 0.0});
+  g.blend("stand_sway", "sway", 0.0, 1.0, clip_motion("Stand"), clip_motion("Sway"));
+  TwoBoneIkDesc& arm = g.two_bone_ik("reach", ik_motion(MotionDesc::Kind::kAim, "look_at"));
+  arm.root = "shoulder";
+  arm.mid = "elbow";
+  arm.end = "wrist";
+  arm.target.parameter = "hand";
+  arm.pole.value = {0.3, 1.6, -1.0};
+  arm.weight.parameter = "w";
+  AimDesc& aim = g.aim("look_at", ik_motion(MotionDesc::Kind::kFootPlacement, "feet"));
+  aim.chain = {"spine", "neck", "head"};
+  aim.shares = {1.0, 1.0, 2.0};
+  aim.target.parameter = "look";
+  aim.max_angle_deg = 50.0;
+  FootPlacementDesc& feet = g.foot_placement("feet", blend_motion("stand_sway"));
+  feet.pelvis = "pelvis";
+  for (const char* side : {"L", "R"}) {
+    FootLegDesc& leg = feet.legs.emplace_back();
+    leg.hip = std::string("hip.") + side;
+    leg.knee = std::string("knee.") + side;
+    leg.ankle = std::string("ankle.") + side;
+    leg.ankle_height = 0.1;
+    leg.ground_point.parameter = "ground";
+    leg.ground_normal.parameter = "normal";
+  }
+  g.root(ik_motion(MotionDesc::Kind::kTwoBoneIk, "reach"));
+  const IkRig rig = make_ik_rig();
+  Result<Definition> def = compile(g.desc(), "ik");
+  ASSERT_TRUE(def.ok()) << def.error().message;
+  auto shared = std::make_shared<const Definition>(std::move(def).value());
+  Result<Binding> bound = Binding::bind(shared, rig.skeleton, rig.clips);
+  ASSERT_TRUE(bound.ok()) << bound.error().message;
+  const auto binding = std::make_shared<const Binding>(std::move(bound).value());
+  const long before_create = g_allocations.load();
+  Instance instance(binding);
+  EXPECT_EQ(g_allocations.load() - before_create, 1);
+  std::vector<Transform> local(rig.skeleton.joint_count());
+  const long before_frames = g_allocations.load();
+  for (int frame = 0; frame < 2000; ++frame) {
+    instance.set_number(0, (frame % 120) / 120.0);
+    instance.set_number(1, (frame % 50) / 40.0);
+    instance.set_vec3(2, glm::dvec3(0.4 + 0.1 * std::sin(frame * 0.05), 1.4, 0.2));
+    instance.set_vec3(3, glm::dvec3(2.0 * std::cos(frame * 0.02), 2.0, 2.0 * std::sin(frame * 0.02)));
+    instance.update(1.0 / 60.0);
+    instance.evaluate(local);
+  }
+  EXPECT_EQ(g_allocations.load() - before_frames, 0);
+  const auto model = model_pose(instance);
+  EXPECT_LT(glm::length(position(model, kWrist) - glm::vec3(instance.vec3(2))), 1e-3f);  // it reached
 }
 
 }  // namespace
