@@ -25,7 +25,8 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
                      ${PROJECT_SOURCE_DIR}/docs/graph.schema.json ${PROJECT_SOURCE_DIR}/examples/robot-locomotion.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-nested.json
-                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json)
+                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json
+                     ${PROJECT_SOURCE_DIR}/examples/robot-ik.json)
   endif()
 endif()
 

@@ -35,6 +35,21 @@ def main() -> int:
                 "unknown derived position": lambda g: g["blend_spaces"][0]["samples"][0].update({"position": "fast"}),
                 "version 3": lambda g: g.update({"version": 3}),
             })
+        if any(p.get("type") == "vec3" for p in graph.get("parameters", [])):
+            bad_cases["vec3 default of two numbers"] = lambda g: next(
+                p for p in g["parameters"] if p["type"] == "vec3").update({"default": [1, 2]})
+        if "two_bone_iks" in graph:
+            bad_cases.update({
+                "unknown two-bone key": lambda g: g["two_bone_iks"][0].update({"reach": 1}),
+                "bad bend": lambda g: g["two_bone_iks"][0].update({"bend": "twist"}),
+                "pole with a hinge": lambda g: g["two_bone_iks"][0].update({"bend": "hinge"}),
+                "target of four numbers": lambda g: g["two_bone_iks"][0].update({"target": [1, 2, 3, 4]}),
+            })
+        if "aims" in graph:
+            bad_cases["empty aim chain"] = lambda g: g["aims"][0].update({"chain": []})
+            bad_cases["mode on an aim motion"] = lambda g: g["aims"][0]["input"].update({"aim": "x", "mode": "once"})
+        if "foot_placements" in graph:
+            bad_cases["five legs"] = lambda g: g["foot_placements"][0].update({"legs": g["foot_placements"][0]["legs"] * 5})
         if "clips" in graph:
             bad_cases["unknown root motion mode"] = lambda g: g["clips"][0].update({"root_motion": "fly"})
         for name, spoil in bad_cases.items():
