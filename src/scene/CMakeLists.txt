@@ -7,6 +7,7 @@ add_library(sinew_scene STATIC
   scene_component.cpp
   input_component.cpp
   animation_component.cpp
+  ground.cpp
   skeletal_mesh_component.cpp
   character.cpp
   draw.cpp)

@@ -3,8 +3,13 @@
 #include <cassert>
 #include <utility>
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/scene/actor.hpp"
+#include "sinew/scene/world.hpp"
 #include "sinew/scene/scene_component.hpp"
 
 namespace sinew::scene {
@@ -17,6 +22,30 @@ AnimationComponent::AnimationComponent(std::shared_ptr<const graph::Binding> bin
   local_.assign(skel.rest_local().begin(), skel.rest_local().end());
   model_.resize(skel.joint_count());
   local_to_model(skel.parents(), local_, model_);
+  const auto feet = definition().foot_placements();
+  for (std::size_t f = 0; f < feet.size(); ++f) {
+    for (std::size_t l = 0; l < feet[f].legs.size(); ++l) {
+      const graph::FootLegNode& leg = feet[f].legs[l];
+      if (leg.ground_point.parameter == graph::kNoParameter) continue;
+      ground_legs_.push_back({instance_.binding().foot_placement(f).legs[l].chain.end, leg.ground_point.parameter,
+                              leg.ground_normal.parameter});
+    }
+  }
+}
+
+void AnimationComponent::sample_ground() {
+  const Ground* ground = owner().world().ground();
+  if (ground == nullptr || ground_legs_.empty()) return;
+  if (scene_ == nullptr) scene_ = owner().find<SceneComponent>();
+  const glm::dmat4 world_from_model = scene_ != nullptr ? glm::dmat4(scene_->world_from_actor()) : glm::dmat4(1.0);
+  const glm::dmat4 model_from_world = glm::inverse(world_from_model);
+  const glm::dmat3 normal_to_model = glm::transpose(glm::dmat3(world_from_model));
+  for (const GroundLeg& leg : ground_legs_) {
+    const glm::dvec3 ankle_world(world_from_model * glm::dvec4(glm::dvec3(model_[leg.ankle][3]), 1.0));
+    const GroundSample below = ground->sample(ankle_world.x, ankle_world.z);
+    instance_.set_vec3(leg.point, glm::dvec3(model_from_world * glm::dvec4(below.point, 1.0)));
+    if (leg.normal != graph::kNoParameter) instance_.set_vec3(leg.normal, glm::normalize(normal_to_model * below.normal));
+  }
 }
 
 AnimationComponent::~AnimationComponent() = default;
@@ -25,6 +54,7 @@ void AnimationComponent::tick(TickPhase phase, double dt_s) {
   switch (phase) {
     case TickPhase::kAnimationUpdate:
       assert(time_scale_ >= 0.0);
+      sample_ground();
       instance_.update(dt_s * time_scale_);
       // Root motion moves the actor (in kTransform, after this phase).
       if (instance_.binding().extracts_root_motion()) {

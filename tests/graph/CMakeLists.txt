@@ -10,7 +10,7 @@ sinew_add_test(graph_alloc_tests SOURCES alloc_test.cpp LIBS sinew::graph)
 # Runs the sinew program on examples/robot-locomotion.json (needs the importer and the CLI).
 find_package(nlohmann_json REQUIRED)
 if(TARGET sinew AND TARGET sinew::import)
-  sinew_add_test(graph_cli_tests GL SOURCES graph_cli_test.cpp LIBS sinew::import sinew::runtime nlohmann_json::nlohmann_json)
+  sinew_add_test(graph_cli_tests GL SOURCES graph_cli_test.cpp ik_cli_test.cpp LIBS sinew::import sinew::runtime nlohmann_json::nlohmann_json)
   target_compile_definitions(graph_cli_tests PRIVATE SINEW_CLI="$<TARGET_FILE:sinew>")
   add_dependencies(graph_cli_tests sinew)
 endif()
@@ -26,7 +26,7 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/docs/graph.schema.json ${PROJECT_SOURCE_DIR}/examples/robot-locomotion.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-nested.json
                      ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json
-                     ${PROJECT_SOURCE_DIR}/examples/robot-ik.json)
+                     ${PROJECT_SOURCE_DIR}/examples/robot-ik.json ${PROJECT_SOURCE_DIR}/examples/pab-feet.json)
   endif()
 endif()
 

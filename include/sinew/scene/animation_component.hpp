@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -66,10 +67,24 @@ class AnimationComponent final : public Component {
   const graph::MachineNode* root_machine() const;
   std::size_t root_machine_index() const;  // valid when root_machine() != nullptr
 
+  // Foot placement legs whose ground_point is a vec3 parameter: when the World has a ground, each
+  // kAnimationUpdate first samples it under the leg's ankle (its world position in the last
+  // evaluated pose) and writes the point, and the normal if ground_normal is a parameter, to
+  // those parameters in model space (docs/scene.md, "Ground").
+  struct GroundLeg {
+    JointIndex ankle = kNoJoint;
+    graph::ParamIndex point = 0;
+    std::uint16_t normal = graph::kNoParameter;
+  };
+  std::span<const GroundLeg> ground_legs() const { return ground_legs_; }
+
  private:
+  void sample_ground();
+
   graph::Instance instance_;
   std::vector<Transform> local_;
   std::vector<glm::mat4> model_;
+  std::vector<GroundLeg> ground_legs_;
   double time_scale_ = 1.0;
   SceneComponent* scene_ = nullptr;  // the owner's, found on the first root motion
 };

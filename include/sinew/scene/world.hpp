@@ -21,6 +21,7 @@
 
 #include "sinew/scene/actor.hpp"
 #include "sinew/scene/component.hpp"
+#include "sinew/scene/ground.hpp"
 
 namespace sinew::parallel {
 class Pool;
@@ -86,6 +87,11 @@ class World {
   // order, before the run starts.
   void set_tick_listener(TickListener* listener) { listener_ = listener; }
 
+  // The ground foot placement stands on (ground.hpp; docs/scene.md, "Ground"); nullptr = none.
+  // Not allowed while ticking.
+  void set_ground(std::shared_ptr<const Ground> ground) { ground_ = std::move(ground); }
+  const Ground* ground() const { return ground_.get(); }
+
  private:
   struct Slot {
     std::unique_ptr<Actor> actor;
@@ -99,6 +105,7 @@ class World {
   std::uint64_t frame_ = 0;
   double time_s_ = 0.0;
   TickListener* listener_ = nullptr;
+  std::shared_ptr<const Ground> ground_;
   bool ticking_ = false;
 
   void tick_actor(Actor& actor, TickPhase phase, double dt_s);
