@@ -197,3 +197,16 @@ def test_root_motion_and_actor_match_sinew_graph_run_trace():
     # It walked: several metres forward (centimetre units), straight on.
     assert mine[-1][1]["position"][2] > 300.0
     assert abs(mine[-1][1]["yaw_deg"]) < 1e-9
+
+
+def test_vec3_parameters_drive_the_ik_example():
+    """graph.set takes three numbers for a vec3 parameter; the hand lands on it (examples/robot-ik.json)."""
+    graph = sinew.Graph(str(SOURCE_DIR / "examples" / "robot-ik.json"))
+    assert graph.params["hand_target"] == (-0.9, 2.0, 1.2)
+    graph.set("hand_target", (-1.0, 2.2, 1.0))
+    graph.update(0.1)
+    assert graph.params["hand_target"] == (-1.0, 2.2, 1.0)
+    palm = graph.asset.joint_names.index("Palm2.R")
+    np.testing.assert_allclose(graph.pose()[palm][:3, 3], [-1.0, 2.2, 1.0], atol=1e-4)
+    with pytest.raises(ValueError, match="is a vec3"):
+        graph.set("hand_target", (1.0, 2.0))

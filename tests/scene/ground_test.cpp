@@ -59,7 +59,7 @@ TEST(SceneGround, FeetOfAMovedTurnedActorLandOnTheWorldSlope) {
   const glm::mat4 world_from_model = scene.world_from_actor();
   for (const JointIndex ankle : {JointIndex{graph::test::kAnkleL}, JointIndex{graph::test::kAnkleR}}) {
     const glm::mat4 m = world_from_model * animation.model_pose()[ankle];
-    const glm::dvec3 at(glm::vec3(m[3]));
+    const glm::dvec3 at{glm::vec3(m[3])};
     // 0.1 (the ankle height) from the plane along its normal, the sole along the normal.
     EXPECT_NEAR(glm::dot(at - glm::dvec3(3.0, -0.05, 1.0), normal), 0.1, 1e-4) << ankle;
     const glm::dvec3 sole(glm::normalize(glm::mat3(m) * glm::vec3(0, 1, 0)));
