@@ -76,19 +76,7 @@ class Compiler {
     for (std::size_t b = 0; b < desc_.blends.size(); ++b) {
       check_acyclic(blend_motion(desc_.blends[b].name), "/blends/" + std::to_string(b));
     }
-    for (const auto kind : {MotionDesc::Kind::kTwoBoneIk, MotionDesc::Kind::kAim, MotionDesc::Kind::kFootPlacement}) {
-      const std::size_t count = kind == MotionDesc::Kind::kTwoBoneIk ? desc_.two_bone_iks.size()
-                                : kind == MotionDesc::Kind::kAim     ? desc_.aims.size()
-                                                                     : desc_.foot_placements.size();
-      for (std::uint32_t i = 0; i < count; ++i) {
-        MotionDesc m;
-        m.kind = kind;
-        m.name = kind == MotionDesc::Kind::kTwoBoneIk ? desc_.two_bone_iks[i].name
-                 : kind == MotionDesc::Kind::kAim     ? desc_.aims[i].name
-                                                      : desc_.foot_placements[i].name;
-        check_acyclic(m, detail::ik_path(kind, i));
-      }
-    }
+    for (const detail::IkMotion& ik : detail::ik_motions(desc_)) check_acyclic(ik.motion, ik.path);
     expand(desc_.root, "/root");
     return std::move(def_);
   }

@@ -168,6 +168,19 @@ const MotionDesc& ik_input(const GraphDesc& desc, MotionDesc::Kind kind, std::ui
   }
 }
 
+std::vector<IkMotion> ik_motions(const GraphDesc& desc) {
+  std::vector<IkMotion> out;
+  const auto add = [&](MotionDesc::Kind kind, std::uint32_t i, const std::string& name) {
+    out.push_back({ik_motion(kind, name), ik_path(kind, i)});
+  };
+  for (std::uint32_t i = 0; i < desc.two_bone_iks.size(); ++i) add(MotionDesc::Kind::kTwoBoneIk, i, desc.two_bone_iks[i].name);
+  for (std::uint32_t i = 0; i < desc.aims.size(); ++i) add(MotionDesc::Kind::kAim, i, desc.aims[i].name);
+  for (std::uint32_t i = 0; i < desc.foot_placements.size(); ++i) {
+    add(MotionDesc::Kind::kFootPlacement, i, desc.foot_placements[i].name);
+  }
+  return out;
+}
+
 }  // namespace detail
 
 void IkCompiler::check(const GraphDesc& desc, Definition& def, const detail::IkNames& names) {

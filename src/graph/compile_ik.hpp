@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "compile_support.hpp"
 #include "sinew/graph/definition.hpp"
@@ -28,6 +29,13 @@ bool is_ik_kind(MotionDesc::Kind kind);
 std::string ik_path(MotionDesc::Kind kind, std::uint32_t index);
 // The node's one input motion.
 const MotionDesc& ik_input(const GraphDesc& desc, MotionDesc::Kind kind, std::uint32_t index);
+
+// A motion naming each entry of the IK arrays, with the entry's path (for the cycle checks).
+struct IkMotion {
+  MotionDesc motion;
+  std::string path;
+};
+std::vector<IkMotion> ik_motions(const GraphDesc& desc);
 
 }  // namespace detail
 

@@ -119,6 +119,23 @@ TEST(GraphIk, TwoBoneWeightZeroIsTheInputAndHalfHalvesEachTurn) {
   }
 }
 
+TEST(GraphIk, TwoBoneHingeTurnsTheElbowAboutItsAxisOnly) {
+  // The elbow is bent 30 degrees about its +y; a target in the arm's plane (y = 1.6) at 0.45.
+  const IkRig rig = make_ik_rig();
+  const glm::vec3 a(0.2f, 1.6f, 0.0f);
+  const glm::vec3 t = a + 0.45f * glm::normalize(glm::vec3(1.0f, 0.0f, 0.3f));
+  const std::string hand = "[" + std::to_string(t.x) + ", " + std::to_string(t.y) + ", " + std::to_string(t.z) + "]";
+  Instance instance(bind_ok(arm_graph(R"(, "bend": "hinge", "hinge_axis": [0, 2, 0])", hand), rig));
+  std::vector<Transform> local;
+  const auto model = model_pose(instance, &local);
+  EXPECT_LT(glm::length(position(model, kWrist) - glm::vec3(std::stof(std::to_string(t.x)), t.y,
+                                                             std::stof(std::to_string(t.z)))),
+            1e-4f);
+  const glm::quat turn = glm::inverse(rig.skeleton.rest_local()[kElbow].rotation) * local[kElbow].rotation;
+  EXPECT_GT(quat_angle(turn), 0.05f);
+  EXPECT_GT(std::abs(glm::dot(glm::axis(turn), glm::vec3(0, 1, 0))), 0.99999f);
+}
+
 TEST(GraphIk, ScriptEventsSetVec3TargetsAndTheTracePrintsThem) {
   const IkRig rig = make_ik_rig();
   Instance instance(bind_ok(arm_graph(R"(, "pole": [0.35, 1.6, -1])"), rig));
@@ -266,6 +283,9 @@ TEST(GraphIk, ErrorsNameTheFileThePointerAndTheJoint) {
   std::string v1 = ik_graph(R"({"name": "hand", "type": "vec3"})", R"("blends": [])", R"({"clip": "Stand"})");
   v1.replace(v1.find(R"("version": 2)"), 12, R"("version": 1)");
   EXPECT_EQ(bind_error(v1, rig), "ik.json: /parameters/0/type: vec3 parameters need \"version\": 2");
+  EXPECT_EQ(bind_error(with(R"("input": {"clip": "Stand"})", R"("input": {"two_bone_ik": "reach"})"), rig),
+            "ik.json: /two_bone_iks/0/input/two_bone_ik: sub-graph cycle: two_bone_ik 'reach' contains itself "
+            "('reach' -> 'reach')");
   // A vec3 in a condition.
   EXPECT_EQ(bind_error(ik_graph(R"({"name": "hand", "type": "vec3"})",
                                 R"("machines": [{"name": "m", "states": [{"name": "a", "clip": "Stand"},
