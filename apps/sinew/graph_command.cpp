@@ -60,6 +60,7 @@ int check_graph(const std::string& graph_file) {
   nlohmann::ordered_json doc;
   doc["graph"] = graph_file;
   doc["asset"] = def.asset();
+  if (!def.clip_files().empty()) doc["clips_from"] = def.clip_files();
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   for (const graph::ParamDesc& p : def.parameters()) {
     nlohmann::ordered_json entry = {{"name", p.name}, {"type", graph::param_type_name(p.type)}};
@@ -81,6 +82,7 @@ int check_graph(const std::string& graph_file) {
   for (std::size_t c = 0; c < def.clips().size(); ++c) {
     nlohmann::ordered_json entry = {{"clip", def.clips()[c].clip},
                                     {"duration", static_cast<double>(binding.clip(c).duration_s())}};
+    if (def.clips()[c].sync_group != graph::kNoIndex) entry["sync_group"] = def.sync_groups()[def.clips()[c].sync_group];
     const graph::BoundRootMotion& rm = binding.root_motion(c);
     if (rm.joint != kNoJoint) {
       entry["root_joint"] = binding.skeleton().names()[rm.joint];
@@ -281,6 +283,10 @@ int run_graph(const GraphRunArgs& args) {
   }
 
   graph::Instance instance(shared_binding);
+  // Inertialized transitions take the source's velocity from the last evaluated output: like a
+  // game, the run then evaluates every frame (docs/graph-format.md, "Inertialized transitions").
+  const bool evaluate_every_frame = definition.inertial_machine_count() > 0;
+  std::vector<Transform> frame_local(evaluate_every_frame ? asset.skeleton.joint_count() : 0);
   graph::ActorMotion actor;  // the character's placement, moved by root motion
   PoseSampler poses(asset, shared_binding, pose_times);
   const auto last_frame = static_cast<long>(std::floor(run_s * args.fps + kFrameTimeTolerance_s));
@@ -301,6 +307,7 @@ int run_graph(const GraphRunArgs& args) {
       driven.translation.z = static_cast<float>(instance.param(*drive) * dt_s / definition.meters_per_unit());
       actor.apply(driven);
     }
+    if (evaluate_every_frame) instance.evaluate(frame_local);
     poses.at_frame(t, instance);
     if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) {
       std::cout << dump_json(graph::trace_json(t, instance, &actor)) << "\n";

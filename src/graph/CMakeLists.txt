@@ -17,6 +17,7 @@ add_library(sinew_graph STATIC
   bind_blend_space.cpp
   bind_ik.cpp
   blend_space_math.cpp
+  sync_groups.cpp
   root_motion.cpp
   instance.cpp
   nodes/registry.cpp

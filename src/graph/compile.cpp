@@ -273,6 +273,7 @@ class Compiler {
       node.interruptible = desc.interruptible;
       node.source = desc.source;
       node.sync = desc.sync;
+      node.blend = desc.blend;
       out.transitions.push_back(std::move(node));
     }
   }
@@ -372,6 +373,11 @@ class Compiler {
     switch (m.kind) {
       case MotionDesc::Kind::kClip: {
         def_.clips_.push_back({m.name, path, m.mode, m.speed, m.start_time_s});
+        if (!m.sync_group.empty()) {
+          const auto [at, added] = sync_group_index_.try_emplace(m.sync_group, def_.sync_groups_.size());
+          if (added) def_.sync_groups_.push_back(m.sync_group);
+          def_.clips_.back().sync_group = at->second;
+        }
         return add_node(NodeKind::kClip, static_cast<std::uint32_t>(def_.clips_.size() - 1), path);
       }
       case MotionDesc::Kind::kBlend: return expand_blend(m, path);
@@ -461,6 +467,10 @@ class Compiler {
     machine.first_state = static_cast<std::uint32_t>(def_.states_.size());
     machine.state_count = static_cast<std::uint32_t>(desc.states.size());
     machine.initial = prepared.initial;
+    const bool inertializes = std::any_of(prepared.transitions.begin(), prepared.transitions.end(), [](const TransitionNode& t) {
+      return t.blend == TransitionBlend::kInertialize && t.duration_s > 0.0;
+    });
+    if (inertializes) machine.inertial_slot = def_.inertial_machine_count_++;
     def_.machines_.push_back(machine);
     const NodeIndex node = add_node(NodeKind::kMachine, machine_index, path);
 
@@ -492,6 +502,7 @@ class Compiler {
   std::vector<const MotionDesc*> open_;          // blends/machines being walked, outermost first
   // "blend:name" / "machine:name" known free of cycles -> height (check_acyclic).
   std::unordered_map<std::string, std::size_t> heights_;
+  std::unordered_map<std::string, std::uint32_t> sync_group_index_;  // name -> Definition::sync_groups()
 };
 
 Result<Definition> compile(const GraphDesc& desc, std::string source) {

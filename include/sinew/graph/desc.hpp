@@ -36,6 +36,9 @@ struct MotionDesc {
   PlayMode mode = PlayMode::kLoop;
   double speed = 1.0;         // clip seconds per graph second; negative plays backwards
   double start_time_s = 0.0;  // clip time when the motion is entered
+  // Version 2: the named sync group the clip plays in (empty: none). The clips of a group that
+  // play in an update share one normalized phase (docs/graph-format.md, "Sync groups").
+  std::string sync_group;
 };
 
 // Blend of two motions by a float/int parameter: weight of `to` =
@@ -115,6 +118,12 @@ enum class FadeSource : std::uint8_t {
   kPlay,    // the source state keeps playing during the fade
 };
 
+// How a transition moves from the source pose to the target's.
+enum class TransitionBlend : std::uint8_t {
+  kCrossfade,    // a weighted blend of the source (snapshot or playing) and the target over the duration
+  kInertialize,  // the target at once, plus the source's offset and velocity decaying to zero (Bollo)
+};
+
 inline constexpr const char* kAnyState = "*";
 
 struct TransitionDesc {
@@ -129,6 +138,7 @@ struct TransitionDesc {
   bool interruptible = true;        // other transitions may cut in while this one fades
   FadeSource source = FadeSource::kFreeze;
   bool sync = false;  // the target starts at the source's phase (markers when both have them)
+  TransitionBlend blend = TransitionBlend::kCrossfade;  // version 2: "blend"
 };
 
 struct MachineDesc {

@@ -9,6 +9,7 @@
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/player.hpp"
 #include "sinew/graph/root_motion.hpp"
+#include "sinew/runtime/inertialization.hpp"
 #include "sinew/runtime/sampler.hpp"
 #include "sinew/runtime/transform.hpp"
 
@@ -37,12 +38,33 @@ struct MachineRuntime {
   double fade_elapsed_s = 0.0;         // graph seconds since the active transition fired
   double fade_duration_s = 0.0;
   float weight = 1.0f;                 // weight of `current` in the machine's output (1 when not fading)
+  // Inertialized transitions: the active one decays the source's offset over fade_duration_s
+  // (fade_elapsed_s counts it); `current` has the whole weight and nothing else is evaluated.
+  bool inertializing = false;
+  // Machines with an inertial slot: graph seconds since the machine was entered, and that clock
+  // when its output was last evaluated (its last output pose is in the slot), < 0 if never.
+  double clock_s = 0.0;
+  double output_clock_s = -1.0;
 };
 
 // Runtime state of one clip node.
 struct ClipRuntime {
   Player player;
   PlayerEvents events;  // what the last update crossed
+};
+
+// Runtime state of one named sync group (Instance::sync_group), as of the last update.
+struct SyncGroupRuntime {
+  double phase = 0.0;               // the shared normalized phase in [0, 1)
+  double phase_before = 0.0;        // the phase the last update started from
+  std::int64_t cycles = 0;          // whole cycles the last update crossed (signed)
+  double cycle_s = 0.0;             // the blended cycle length: sum w_i T_i / sum w_i (graph seconds)
+  float weight = 0.0f;              // the members' summed weight in the output
+  float leader_weight = 0.0f;
+  std::uint32_t leader = kNoIndex;  // clip node index of the heaviest member
+  std::uint32_t members = 0;        // clip nodes that played in it
+  std::uint64_t active_update = 0;  // Instance update number it last had members in (0: never)
+  bool advanced = false;            // this update's phase is computed (during the pass)
 };
 
 // Runtime state of one blend space node; its sample weights are in Instance::blend_space_weights.
@@ -52,6 +74,13 @@ struct BlendSpaceRuntime {
 };
 
 namespace detail {
+
+// A clip node of a sync group that played in this update, recorded in tree order.
+struct SyncMember {
+  std::uint32_t clip = 0;
+  float weight = 0.0f;
+  RootMotion* root_motion = nullptr;
+};
 
 // Every span points into the Instance's one block.
 struct InstanceState {
@@ -65,13 +94,21 @@ struct InstanceState {
   std::span<BlendSpaceRuntime> blend_spaces;
   std::span<float> sample_weights;   // one per blend space sample, Definition::blend_space_samples() order
   std::span<Transform> snapshots;    // one pose per machine: the frozen source of its fades
+  std::span<Transform> last_outputs;   // one pose per inertial slot: the machine's last output
+  std::span<InertialJoint> inertial;   // one decay state per joint per inertial slot
   std::span<Transform> scratch;      // the pose pool: scratch_depth poses, used as a stack
   std::size_t scratch_used = 0;
   std::span<SamplingCursors> cursors;  // one per clip node
+  std::span<SyncGroupRuntime> sync_groups;  // one per Definition::sync_groups()
+  std::span<SyncMember> sync_members;       // capacity: the clip nodes that name a group
+  std::size_t sync_member_count = 0;        // recorded in this update
+  std::uint64_t update_count = 0;           // updates since creation or reset
   std::size_t joint_count = 0;
   RootMotion root_motion;            // of the last update
 
   std::span<Transform> snapshot(std::size_t machine) { return snapshots.subspan(machine * joint_count, joint_count); }
+  std::span<Transform> last_output(std::uint32_t slot) { return last_outputs.subspan(slot * joint_count, joint_count); }
+  std::span<InertialJoint> inertial_state(std::uint32_t slot) { return inertial.subspan(slot * joint_count, joint_count); }
 };
 
 }  // namespace detail
