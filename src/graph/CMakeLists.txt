@@ -18,6 +18,10 @@ add_library(sinew_graph STATIC
   bind_root_motion.cpp
   bind_blend_space.cpp
   bind_layers.cpp
+  compile_ik.cpp
+  load_ik.cpp
+  ik_desc.cpp
+  bind_ik.cpp
   blend_space_math.cpp
   sync_groups.cpp
   root_motion.cpp
@@ -29,6 +33,9 @@ add_library(sinew_graph STATIC
   nodes/blend_space_node.cpp
   nodes/layer_node.cpp
   nodes/additive_node.cpp
+  nodes/two_bone_ik_node.cpp
+  nodes/aim_node.cpp
+  nodes/foot_placement_node.cpp
   script.cpp
   trace.cpp
   inspect.cpp)

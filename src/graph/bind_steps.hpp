@@ -19,6 +19,7 @@ struct BindSteps {
   static std::optional<Error> sync_markers(Binding& b, std::size_t space);
   // bind_layers.cpp: mask weights, the layer root joint, additive references and baked clips.
   static std::optional<Error> layers(Binding& b);
+  static std::optional<Error> ik(Binding& b);  // bind_ik.cpp
 };
 
 }  // namespace sinew::graph

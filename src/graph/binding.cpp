@@ -56,6 +56,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   if (auto error = BindSteps::blend_spaces(b)) return *error;
   if (auto error = BindSteps::layers(b)) return *error;
   if (auto error = BindSteps::events(b)) return *error;
+  if (auto error = BindSteps::ik(b)) return *error;
   b.asset_clips_ = nullptr;
   return b;
 }

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "compile_ik.hpp"
 #include "compile_support.hpp"
 #include "number_text.hpp"
 #include "sinew/graph/definition.hpp"
@@ -30,6 +31,9 @@ const char* motion_key(MotionDesc::Kind kind) {
     case MotionDesc::Kind::kBlendSpace: return "blend_space";
     case MotionDesc::Kind::kLayer: return "layer";
     case MotionDesc::Kind::kAdditive: return "additive";
+    case MotionDesc::Kind::kTwoBoneIk: return "two_bone_ik";
+    case MotionDesc::Kind::kAim: return "aim";
+    case MotionDesc::Kind::kFootPlacement: return "foot_placement";
   }
   return "clip";
 }
@@ -50,6 +54,7 @@ class Compiler {
   explicit Compiler(const GraphDesc& desc)
       : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces),
         layer_names_(desc.layers), additive_names_(desc.additives) {}
+      : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces), ik_names_(desc) {}
 
   Definition run(std::string source) {
     def_.source_ = std::move(source);
@@ -70,6 +75,7 @@ class Compiler {
     check_layer_motions();
     def_.event_names_ = check_events(desc_);
     def_.event_min_weight_ = desc_.event_min_weight;
+    IkCompiler::check(desc_, def_, ik_names_);
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) prepared_.push_back(prepare_machine(m));
     // Cycles are errors even in blends and machines the root does not use.
     for (std::size_t m = 0; m < desc_.machines.size(); ++m) {
@@ -85,6 +91,7 @@ class Compiler {
       check_acyclic(additive_motion(desc_.additives[a].name), "/additives/" + std::to_string(a));
     }
     def_.masks_ = layer_plan_.masks;
+    for (const detail::IkMotion& ik : detail::ik_motions(desc_)) check_acyclic(ik.motion, ik.path);
     expand(desc_.root, "/root");
     return std::move(def_);
   }
@@ -159,6 +166,11 @@ class Compiler {
         break;
       case MotionDesc::Kind::kAdditive:
         if (!additive_names_.find(m.name)) fail(path, "unknown additive " + quoted(m.name));
+        break;
+      case MotionDesc::Kind::kTwoBoneIk:
+      case MotionDesc::Kind::kAim:
+      case MotionDesc::Kind::kFootPlacement:
+        if (!ik_names_.find(m.kind, m.name)) fail(path, "unknown " + std::string(motion_key(m.kind)) + " " + quoted(m.name));
         break;
     }
   }
@@ -384,6 +396,9 @@ class Compiler {
     } else if (m.kind == MotionDesc::Kind::kAdditive) {
       const std::uint32_t a = *additive_names_.find(m.name);
       inner(desc_.additives[a].base, "/additives/" + std::to_string(a) + "/base");
+    } else if (detail::is_ik_kind(m.kind)) {
+      const std::uint32_t i = *ik_names_.find(m.kind, m.name);
+      inner(detail::ik_input(desc_, m.kind, i), detail::ik_path(m.kind, i) + "/input");
     } else if (m.kind == MotionDesc::Kind::kBlend) {
       const std::uint32_t b = *blend_names_.find(m.name);
       const std::string path = "/blends/" + std::to_string(b);
@@ -419,6 +434,9 @@ class Compiler {
       case MotionDesc::Kind::kBlendSpace: return expand_blend_space(m, path);
       case MotionDesc::Kind::kLayer: return expand_layer(m, path);
       case MotionDesc::Kind::kAdditive: return expand_additive(m, path);
+      case MotionDesc::Kind::kTwoBoneIk:
+      case MotionDesc::Kind::kAim:
+      case MotionDesc::Kind::kFootPlacement: return expand_ik(m, path);
     }
     return 0;
   }
@@ -471,6 +489,17 @@ class Compiler {
     const NodeIndex clip_node = expand(desc.clip, base);
     def_.additives_[index].base = base_node;
     def_.additives_[index].clip_node = clip_node;
+    open_.pop_back();
+    return node;
+  }
+
+  // An IK node (compile_ik.cpp): its compiled struct, then its one input below it.
+  NodeIndex expand_ik(const MotionDesc& m, const std::string& path) {
+    enter(m, path);
+    const std::uint32_t i = *ik_names_.find(m.kind, m.name);
+    const std::uint32_t index = IkCompiler::add(desc_, def_, m.kind, i);
+    const NodeIndex node = add_node(IkCompiler::node_kind(m.kind), index, path);
+    IkCompiler::set_input(def_, m.kind, index, expand(detail::ik_input(desc_, m.kind, i), detail::ik_path(m.kind, i) + "/input"));
     open_.pop_back();
     return node;
   }
@@ -572,6 +601,7 @@ class Compiler {
   const NameIndex layer_names_;
   const NameIndex additive_names_;
   detail::LayerPlan layer_plan_;
+  const detail::IkNames ik_names_;
   Definition def_;
   std::vector<PreparedMachine> prepared_;
   std::size_t declared_candidates_ = 0;          // over prepared_

@@ -23,8 +23,14 @@ ParamDesc read_parameter(const json& j, const std::string& path) {
   if (!o.has("type")) fail(path, "missing key 'type'");
   p.type = o.choice<ParamType>("type",
                                {{"float", ParamType::kFloat}, {"int", ParamType::kInt},
-                                {"bool", ParamType::kBool}, {"trigger", ParamType::kTrigger}},
+                                {"bool", ParamType::kBool}, {"trigger", ParamType::kTrigger},
+                                {"vec3", ParamType::kVec3}},
                                ParamType::kFloat);
+  if (p.type == ParamType::kVec3) {
+    if (t_version < 2) fail(o.at("type"), "vec3 parameters need \"version\": 2");
+    if (o.has("default")) p.default_vec3 = read_vec3(o.get("default"), o.at("default"));
+    return p;
+  }
   if (o.has("default")) {
     const json& v = o.get("default");
     const bool numeric = p.type == ParamType::kFloat || p.type == ParamType::kInt;
@@ -48,19 +54,24 @@ MotionDesc read_motion(const Object& o) {
                                   std::pair{"machine", MotionDesc::Kind::kMachine},
                                   std::pair{"blend_space", MotionDesc::Kind::kBlendSpace},
                                   std::pair{"layer", MotionDesc::Kind::kLayer},
-                                  std::pair{"additive", MotionDesc::Kind::kAdditive}}) {
+                                  std::pair{"additive", MotionDesc::Kind::kAdditive},
+                                  std::pair{"two_bone_ik", MotionDesc::Kind::kTwoBoneIk},
+                                  std::pair{"aim", MotionDesc::Kind::kAim},
+                                  std::pair{"foot_placement", MotionDesc::Kind::kFootPlacement}}) {
     if (!o.has(key)) continue;
     ++kinds;
     m.kind = kind;
     m.name = o.string(key);
   }
   if (kinds != 1) {
-    fail(o.path(), t_version >= 2 ? "needs exactly one of 'clip', 'blend', 'machine', 'blend_space', 'layer' or 'additive'"
+    fail(o.path(), t_version >= 2 ? "needs exactly one of 'clip', 'blend', 'machine', 'blend_space', 'layer', 'additive', "
+                                    "'two_bone_ik', 'aim' or 'foot_placement'"
                                   : "needs exactly one of 'clip', 'blend' or 'machine'");
   }
   if (m.kind == MotionDesc::Kind::kBlendSpace && t_version < 2) fail(o.at("blend_space"), "blend spaces need \"version\": 2");
   if (m.kind == MotionDesc::Kind::kLayer && t_version < 2) fail(o.at("layer"), "layers need \"version\": 2");
   if (m.kind == MotionDesc::Kind::kAdditive && t_version < 2) fail(o.at("additive"), "additives need \"version\": 2");
+  check_ik_motion_version(o, m.kind);
   const bool clip = m.kind == MotionDesc::Kind::kClip;
   for (const char* key : {"mode", "speed", "start_time", "sync_group"}) {
     if (!clip && o.has(key)) fail(o.at(key), std::string("'") + key + "' applies to clips only");
@@ -78,7 +89,7 @@ MotionDesc read_motion(const Object& o) {
 
 MotionDesc read_motion_object(const json& j, const std::string& path) {
   return read_motion(
-      Object(j, path, {"clip", "blend", "machine", "blend_space", "layer", "additive", "mode", "speed", "start_time",
+      Object(j, path, {"clip", "blend", "machine", "blend_space", "layer", "additive", "two_bone_ik", "aim", "foot_placement", "mode", "speed", "start_time",
                        "sync_group"}));
 }
 
@@ -99,7 +110,8 @@ BlendDesc read_blend(const json& j, const std::string& path) {
 }
 
 StateDesc read_state(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "layer", "additive", "mode", "speed",
+  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "layer", "additive", "two_bone_ik", "aim",
+                           "foot_placement", "mode", "speed",
                            "start_time", "sync_group"});
   return {o.string("name"), read_motion(o)};
 }
@@ -256,13 +268,13 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
 GraphDesc read_graph(const json& j) {
   const Object o(j, "",
                  {"$schema", "format", "version", "asset", "clips_from", "parameters", "blends", "machines", "root",
-                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "masks", "layers", "additives", "event_min_weight"});
+                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "masks", "layers", "additives", "event_min_weight", "two_bone_iks", "aims", "foot_placements"});
   if (o.string("format") != "sinew-graph") fail(o.at("format"), "expected \"sinew-graph\"");
   const double version = o.number("version");
   if (version != 1.0 && version != 2.0) fail(o.at("version"), "unsupported version (this build reads versions 1 and 2)");
   t_version = static_cast<int>(version);
   if (t_version < 2) {
-    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "masks", "layers", "additives", "event_min_weight"}) {
+    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "masks", "layers", "additives", "event_min_weight", "two_bone_iks", "aims", "foot_placements"}) {
       if (o.has(key)) fail(o.at(key), std::string("'") + key + "' needs \"version\": 2");
     }
   }
@@ -305,6 +317,7 @@ GraphDesc read_graph(const json& j) {
   for (std::size_t i = 0; i < machines.size(); ++i) {
     g.machines.push_back(read_machine(machines[i], "/machines/" + std::to_string(i)));
   }
+  read_ik_nodes(o, g);
   g.root = read_motion_object(o.get("root"), "/root");
   return g;
 }

@@ -1,7 +1,8 @@
-// Internal to load_json*.cpp: the JSON object reader with JSON-pointer errors, and the readers
+// Internal to load_json*.cpp and load_ik.cpp: the JSON object reader with JSON-pointer errors, and the readers
 // the loader's files share.
 #pragma once
 
+#include <array>
 #include <initializer_list>
 #include <string>
 #include <utility>
@@ -128,5 +129,11 @@ MotionDesc read_motion_object(const json& j, const std::string& path);
 MaskDesc read_mask(const json& j, const std::string& path);
 LayerDesc read_layer(const json& j, const std::string& path);
 AdditiveDesc read_additive(const json& j, const std::string& path);
+
+// load_ik.cpp: [x, y, z], three finite numbers; the IK arrays of a version 2 file; the version
+// check of a motion that names an IK node.
+std::array<double, 3> read_vec3(const json& j, const std::string& path);
+void read_ik_nodes(const Object& graph, GraphDesc& out);
+void check_ik_motion_version(const Object& motion, MotionDesc::Kind kind);
 
 }  // namespace sinew::graph::load_detail

@@ -2,6 +2,7 @@ sinew_add_test(graph_tests
   SOURCES player_test.cpp expression_test.cpp machine_test.cpp load_errors_test.cpp builder_bind_test.cpp trace_script_test.cpp
           hostile_input_test.cpp root_motion_test.cpp blend_space_test.cpp inertialization_test.cpp events_test.cpp sync_group_test.cpp
           layer_test.cpp additive_test.cpp layer_errors_test.cpp
+          ik_test.cpp
   LIBS sinew::graph)
 
 # Replaces global operator new to count allocations: its own binary.
@@ -10,7 +11,7 @@ sinew_add_test(graph_alloc_tests SOURCES alloc_test.cpp LIBS sinew::graph)
 # Runs the sinew program on examples/robot-locomotion.json (needs the importer and the CLI).
 find_package(nlohmann_json REQUIRED)
 if(TARGET sinew AND TARGET sinew::import)
-  sinew_add_test(graph_cli_tests GL SOURCES graph_cli_test.cpp LIBS sinew::import sinew::runtime nlohmann_json::nlohmann_json)
+  sinew_add_test(graph_cli_tests GL SOURCES graph_cli_test.cpp ik_cli_test.cpp LIBS sinew::import sinew::runtime nlohmann_json::nlohmann_json)
   target_compile_definitions(graph_cli_tests PRIVATE SINEW_CLI="$<TARGET_FILE:sinew>")
   add_dependencies(graph_cli_tests sinew)
   sinew_add_test(graph_layers_cli_tests GL SOURCES graph_layers_cli_test.cpp LIBS sinew::import sinew::runtime nlohmann_json::nlohmann_json)
@@ -30,7 +31,8 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/examples/robot-nested.json
                      ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-inertialize.json
-                     ${PROJECT_SOURCE_DIR}/examples/robot-layers.json)
+                     ${PROJECT_SOURCE_DIR}/examples/robot-layers.json
+                     ${PROJECT_SOURCE_DIR}/examples/robot-ik.json ${PROJECT_SOURCE_DIR}/examples/pab-feet.json)
   endif()
 endif()
 

@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "sinew/graph/definition.hpp"
+#include "sinew/graph/ik_binding.hpp"
 #include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/clip.hpp"
 #include "sinew/runtime/result.hpp"
@@ -104,6 +105,10 @@ class Binding {
   std::span<const BoundEvent> events(std::size_t clip_node) const { return events_[clip_node]; }
   // The sum over clip nodes of their events (sizes the Instance's event buffer).
   std::size_t bound_event_count() const { return bound_event_count_; }
+  // Joints of IK node `i` (indices into Definition::two_bone_iks() / aims() / foot_placements()).
+  const BoundTwoBoneIk& two_bone_ik(std::size_t i) const { return two_bone_iks_[i]; }
+  const BoundAim& aim(std::size_t i) const { return aims_[i]; }
+  const BoundFootPlacement& foot_placement(std::size_t i) const { return foot_placements_[i]; }
   // True when some clip node extracts root motion (tools then report it).
   bool extracts_root_motion() const { return extracts_root_motion_; }
 
@@ -125,6 +130,9 @@ class Binding {
   std::vector<Transform> identity_pose_;
   // Baked local-space additives, played by their clip nodes (shared: copies of a Binding point at them).
   std::vector<std::shared_ptr<const Clip>> additive_clips_;
+  std::vector<BoundTwoBoneIk> two_bone_iks_;
+  std::vector<BoundAim> aims_;
+  std::vector<BoundFootPlacement> foot_placements_;
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
 };
 

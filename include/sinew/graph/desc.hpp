@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "sinew/graph/ik_desc.hpp"
 #include "sinew/graph/player.hpp"
 
 namespace sinew::graph {
 
-enum class ParamType : std::uint8_t { kFloat, kInt, kBool, kTrigger };
-// "float", "int", "bool" or "trigger": the spelling of the graph file format.
+enum class ParamType : std::uint8_t { kFloat, kInt, kBool, kTrigger, kVec3 };
+// "float", "int", "bool", "trigger" or "vec3": the spelling of the graph file format.
 const char* param_type_name(ParamType type);
 
 struct ParamDesc {
@@ -22,11 +23,13 @@ struct ParamDesc {
   ParamType type = ParamType::kFloat;
   // Initial value: the number for float/int (int: whole numbers only), 0 or 1 for bool/trigger.
   double default_value = 0.0;
+  // vec3 (version 2) only: the initial value; default_value stays 0.
+  std::array<double, 3> default_vec3{0.0, 0.0, 0.0};
 };
 
 // What a state or a blend input plays: a clip, a named blend or a named state machine.
 struct MotionDesc {
-  enum class Kind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace, kLayer, kAdditive };
+  enum class Kind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace, kLayer, kAdditive, kTwoBoneIk, kAim, kFootPlacement };
   Kind kind = Kind::kClip;
   std::string name;  // clip name in the asset, or the blend's / machine's / blend space's / layer's / additive's name
   // Clip only:
@@ -238,6 +241,9 @@ struct GraphDesc {
   // Version 2: the weight an event's clip node needs in the output for the event to fire, unless
   // the event gives its own min_weight (docs/graph-format.md, "Events").
   double event_min_weight = 0.5;
+  std::vector<TwoBoneIkDesc> two_bone_iks;          // version 2: "two_bone_iks"
+  std::vector<AimDesc> aims;                        // version 2: "aims"
+  std::vector<FootPlacementDesc> foot_placements;   // version 2: "foot_placements"
   MotionDesc root;  // what the graph outputs; usually a machine
 };
 
@@ -249,6 +255,7 @@ MotionDesc machine_motion(std::string machine);
 MotionDesc blend_space_motion(std::string blend_space);
 MotionDesc layer_motion(std::string layer);
 MotionDesc additive_motion(std::string additive);
+MotionDesc ik_motion(MotionDesc::Kind kind, std::string name);  // kTwoBoneIk, kAim or kFootPlacement
 
 // Fluent helpers over GraphDesc. References returned stay valid until the next add of the
 // same kind.
@@ -266,6 +273,10 @@ class GraphBuilder {
   MaskDesc& mask(std::string name, std::string branch = {}, int blend_depth = 0);
   LayerDesc& layer(std::string name, MotionDesc base);
   AdditiveDesc& additive(std::string name, MotionDesc base, MotionDesc clip, WeightDesc weight = {});
+  GraphBuilder& vec3_parameter(std::string name, std::array<double, 3> default_value);
+  TwoBoneIkDesc& two_bone_ik(std::string name, MotionDesc input);
+  AimDesc& aim(std::string name, MotionDesc input);
+  FootPlacementDesc& foot_placement(std::string name, MotionDesc input);
 
   const GraphDesc& desc() const { return desc_; }
   GraphDesc take() && { return std::move(desc_); }

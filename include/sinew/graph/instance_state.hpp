@@ -15,6 +15,8 @@
 #include "sinew/runtime/transform.hpp"
 
 #include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 
 namespace sinew::graph {
 
@@ -90,6 +92,8 @@ struct InstanceState {
   const Binding* binding = nullptr;
   const Definition* def = nullptr;
   std::span<double> params;
+  std::span<glm::dvec3> vec3s;       // one per vec3 parameter, at Definition::vec3_slot
+  std::span<glm::mat4> model;        // joint_count matrices when the graph has IK nodes (their scratch)
   std::span<ClipRuntime> clips;
   std::span<MachineRuntime> machines;
   std::span<BlendSpaceRuntime> blend_spaces;

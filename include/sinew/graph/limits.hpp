@@ -30,6 +30,7 @@ inline constexpr std::size_t kMaxMarkersPerClip = 64;
 inline constexpr std::size_t kMaxEventsPerClip = 256;
 inline constexpr std::size_t kMaxFiredEvents = 4096;
 inline constexpr std::size_t kMaxClipSettings = 65536;
+inline constexpr std::size_t kMaxIkNodes = 4096;  // per IK array (two_bone_iks, aims, foot_placements)
 inline constexpr std::size_t kMaxExpandedTransitions = 262144;
 // Layers and additives (version 2): declared masks, layer nodes, additives; layers per layer
 // node; joints listed per mask.

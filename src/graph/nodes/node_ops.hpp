@@ -51,6 +51,9 @@ extern const NodeOps kMachineOps;
 extern const NodeOps kBlendSpaceOps;
 extern const NodeOps kLayerOps;
 extern const NodeOps kAdditiveOps;
+extern const NodeOps kTwoBoneIkOps;
+extern const NodeOps kAimOps;
+extern const NodeOps kFootPlacementOps;
 
 const NodeOps& ops_of(NodeKind kind);
 
