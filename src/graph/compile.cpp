@@ -53,8 +53,7 @@ class Compiler {
  public:
   explicit Compiler(const GraphDesc& desc)
       : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces),
-        layer_names_(desc.layers), additive_names_(desc.additives) {}
-      : desc_(desc), blend_names_(desc.blends), machine_names_(desc.machines), space_names_(desc.blend_spaces), ik_names_(desc) {}
+        layer_names_(desc.layers), additive_names_(desc.additives), ik_names_(desc) {}
 
   Definition run(std::string source) {
     def_.source_ = std::move(source);

@@ -193,7 +193,7 @@ TEST(GraphAllocation, IkNodesAllocateNothingPerFrame) {
     leg.ground_normal.parameter = "normal";
   }
   g.root(ik_motion(MotionDesc::Kind::kTwoBoneIk, "reach"));
-  const IkRig rig = make_ik_rig();
+  const ikrig::IkRig rig = ikrig::make_ik_rig();
   Result<Definition> def = compile(g.desc(), "ik");
   ASSERT_TRUE(def.ok()) << def.error().message;
   auto shared = std::make_shared<const Definition>(std::move(def).value());
@@ -214,8 +214,8 @@ TEST(GraphAllocation, IkNodesAllocateNothingPerFrame) {
     instance.evaluate(local);
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
-  const auto model = model_pose(instance);
-  EXPECT_LT(glm::length(position(model, kWrist) - glm::vec3(instance.vec3(2))), 1e-3f);  // it reached
+  const auto model = ikrig::model_pose(instance);
+  EXPECT_LT(glm::length(ikrig::position(model, ikrig::kWrist) - glm::vec3(instance.vec3(2))), 1e-3f);  // it reached
 }
 
 }  // namespace

@@ -16,7 +16,8 @@
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/skeleton.hpp"
 
-namespace sinew::graph::test {
+// Its own namespace: other rigs (layer_rig.hpp) name joints kSpine, kHead too.
+namespace sinew::graph::test::ikrig {
 
 enum IkJoint : JointIndex {
   kPelvis, kHipL, kKneeL, kAnkleL, kHipR, kKneeR, kAnkleR, kSpine, kShoulder, kElbow, kWrist, kNeck, kHead, kTail,
@@ -90,4 +91,4 @@ inline std::vector<glm::mat4> model_pose(Instance& instance, std::vector<Transfo
 
 inline glm::vec3 position(const std::vector<glm::mat4>& model, JointIndex j) { return glm::vec3(model[j][3]); }
 
-}  // namespace sinew::graph::test
+}  // namespace sinew::graph::test::ikrig

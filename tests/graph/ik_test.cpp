@@ -13,6 +13,7 @@
 #include "sinew/graph/trace.hpp"
 
 namespace sinew::graph::test {
+using namespace sinew::graph::test::ikrig;
 namespace {
 
 constexpr float kReach = 1e-4f;    // asset units: effector vs target

@@ -17,7 +17,7 @@
 namespace sinew::scene::test {
 namespace {
 
-using graph::test::IkRig;
+using graph::test::ikrig::IkRig;
 
 constexpr const char* kFeet = R"({"format": "sinew-graph", "version": 2,
   "parameters": [{"name": "ground", "type": "vec3"}, {"name": "normal", "type": "vec3", "default": [0, 1, 0]}],
@@ -41,8 +41,8 @@ TEST(SceneGround, PlaneAndHeightFieldSamples) {
 }
 
 TEST(SceneGround, FeetOfAMovedTurnedActorLandOnTheWorldSlope) {
-  const IkRig rig = graph::test::make_ik_rig();
-  auto binding = graph::test::load_ik_binding(kFeet, rig);
+  const IkRig rig = graph::test::ikrig::make_ik_rig();
+  auto binding = graph::test::ikrig::load_ik_binding(kFeet, rig);
   ASSERT_TRUE(binding.ok()) << binding.error().message;
   const double slope = 15.0 * 3.14159265358979323846 / 180.0;
   const glm::dvec3 normal(-std::sin(slope), std::cos(slope), 0.0);  // rising toward world +x
@@ -57,7 +57,7 @@ TEST(SceneGround, FeetOfAMovedTurnedActorLandOnTheWorldSlope) {
   EXPECT_EQ(animation.ground_legs().size(), 2u);
   for (int frame = 0; frame < 3; ++frame) world.tick(1.0 / 60.0);
   const glm::mat4 world_from_model = scene.world_from_actor();
-  for (const JointIndex ankle : {JointIndex{graph::test::kAnkleL}, JointIndex{graph::test::kAnkleR}}) {
+  for (const JointIndex ankle : {JointIndex{graph::test::ikrig::kAnkleL}, JointIndex{graph::test::ikrig::kAnkleR}}) {
     const glm::mat4 m = world_from_model * animation.model_pose()[ankle];
     const glm::dvec3 at{glm::vec3(m[3])};
     // 0.1 (the ankle height) from the plane along its normal, the sole along the normal.
