@@ -72,6 +72,11 @@ void GraphDebugger::observe(const graph::Instance& instance) {
     seen_state_[m] = rt.current;
     seen_state_time_[m] = rt.state_time_s;
   }
+  // The clip events the last update fired (logged at the frame time), with their clip's weight.
+  for (const graph::FiredEvent& e : instance.events()) {
+    std::snprintf(name, sizeof(name), "%s (%s)", def.event_names()[e.event].c_str(), def.clips()[e.clip_node].clip.c_str());
+    log_.add(time_s_, name, e.weight, EventSource::kClipEvent);
+  }
 }
 
 void GraphDebugger::after_live_tick(const graph::Instance& instance, const Transform& actor, double dt_s) {

@@ -278,15 +278,13 @@ const char* node_kind_name(NodeKind kind) {
     case NodeKind::kBlend: return "blend";
     case NodeKind::kMachine: return "machine";
     case NodeKind::kBlendSpace: return "blend space";
-    default: {
-      // Kinds appended to NodeKind after this viewer: "kind N" until the lead names them.
-      static const char* const kNames[] = {"kind 0", "kind 1", "kind 2",  "kind 3",  "kind 4",  "kind 5",
-                                           "kind 6", "kind 7", "kind 8",  "kind 9",  "kind 10", "kind 11",
-                                           "kind 12", "kind 13", "kind 14", "kind 15"};
-      const auto k = static_cast<std::size_t>(kind);
-      return k < std::size(kNames) ? kNames[k] : "kind ?";
-    }
+    case NodeKind::kLayer: return "layer";
+    case NodeKind::kAdditive: return "additive";
+    case NodeKind::kTwoBoneIk: return "two-bone IK";
+    case NodeKind::kAim: return "aim";
+    case NodeKind::kFootPlacement: return "foot placement";
   }
+  return "kind ?";
 }
 
 std::string condition_text(const graph::Expression& condition, const Definition& definition) {

@@ -87,7 +87,7 @@ struct PyGraph {
 
   // {"from", "to", "weight"} of the root machine's active transition, or None (trace_json).
   py::object transition() const {
-    const graph::Node& root = definition().nodes()[0];
+    const graph::Node& root = definition().nodes()[graph::through_pose_operations(definition(), 0)];
     if (root.kind != graph::NodeKind::kMachine) return py::none();
     const graph::MachineRuntime& rt = instance.machine(root.index);
     if (rt.transition == graph::kNoIndex) return py::none();
@@ -100,7 +100,7 @@ struct PyGraph {
   }
 
   std::string status() const {
-    const graph::Node& root = definition().nodes()[0];
+    const graph::Node& root = definition().nodes()[graph::through_pose_operations(definition(), 0)];
     if (root.kind != graph::NodeKind::kMachine) return graph::status_name(graph::MachineStatus::kNormal);
     return graph::status_name(instance.machine(root.index).status);
   }

@@ -13,22 +13,23 @@ double shortest_double(float value) {
   return std::strtod(text, nullptr);
 }
 
-namespace {
-
-// Layer and additive nodes speak through their base (its state, its facts).
-NodeIndex through_bases(const Definition& def, NodeIndex node) {
+NodeIndex through_pose_operations(const Definition& def, NodeIndex node) {
   for (;;) {
     const Node& n = def.nodes()[node];
-    if (n.kind == NodeKind::kLayer) {
-      node = def.layers()[n.index].base;
-    } else if (n.kind == NodeKind::kAdditive) {
-      node = def.additives()[n.index].base;
-    } else {
-      return node;
+    switch (n.kind) {
+      case NodeKind::kLayer: node = def.layers()[n.index].base; break;
+      case NodeKind::kAdditive: node = def.additives()[n.index].base; break;
+      case NodeKind::kTwoBoneIk: node = def.two_bone_iks()[n.index].input; break;
+      case NodeKind::kAim: node = def.aims()[n.index].input; break;
+      case NodeKind::kFootPlacement: node = def.foot_placements()[n.index].input; break;
+      default: return node;
     }
   }
 }
 
+namespace {
+// Layer, additive and IK nodes speak through their base or input (its state, its facts).
+NodeIndex through_bases(const Definition& def, NodeIndex node) { return through_pose_operations(def, node); }
 }  // namespace
 
 std::string state_path(const Instance& instance) {

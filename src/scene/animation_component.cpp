@@ -8,6 +8,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "sinew/graph/trace.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/scene/actor.hpp"
 #include "sinew/scene/world.hpp"
@@ -85,13 +86,14 @@ void AnimationComponent::remove_event_listener(const AnimationEventListener& lis
 
 const graph::MachineNode* AnimationComponent::root_machine() const {
   const graph::Definition& def = definition();
-  if (def.nodes().empty() || def.nodes()[0].kind != graph::NodeKind::kMachine) return nullptr;
-  return &def.machines()[def.nodes()[0].index];
+  if (def.nodes().empty()) return nullptr;
+  const graph::Node& root = def.nodes()[graph::through_pose_operations(def, 0)];
+  return root.kind == graph::NodeKind::kMachine ? &def.machines()[root.index] : nullptr;
 }
 
 std::size_t AnimationComponent::root_machine_index() const {
   assert(root_machine() != nullptr);
-  return definition().nodes()[0].index;
+  return definition().nodes()[graph::through_pose_operations(definition(), 0)].index;
 }
 
 MachineView AnimationComponent::machine_view(std::size_t machine_index) const {

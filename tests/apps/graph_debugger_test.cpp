@@ -222,10 +222,15 @@ TEST(GraphDiagramLayout, RootBlendSpaceGetsAPlot) {
   EXPECT_GT(layout.root_space.box.width, 100.0f);
 }
 
-TEST(GraphDiagramLayout, UnknownNodeKindsHaveAGenericName) {
+TEST(GraphDiagramLayout, EveryNodeKindHasAName) {
   EXPECT_STREQ(cli::node_kind_name(graph::NodeKind::kBlend), "blend");
   EXPECT_STREQ(cli::node_kind_name(graph::NodeKind::kBlendSpace), "blend space");
-  EXPECT_STREQ(cli::node_kind_name(static_cast<graph::NodeKind>(9)), "kind 9");
+  EXPECT_STREQ(cli::node_kind_name(graph::NodeKind::kLayer), "layer");
+  EXPECT_STREQ(cli::node_kind_name(graph::NodeKind::kFootPlacement), "foot placement");
+  for (std::size_t k = 0; k < graph::kNodeKindCount; ++k) {
+    EXPECT_STRNE(cli::node_kind_name(static_cast<graph::NodeKind>(k)), "kind ?") << k;
+  }
+  EXPECT_STREQ(cli::node_kind_name(static_cast<graph::NodeKind>(graph::kNodeKindCount)), "kind ?");
 }
 
 // The text reads back to the same code, with parentheses only where precedence needs them.

@@ -9,6 +9,11 @@
 
 namespace sinew::graph {
 
+// The node that a layer, additive or IK node (or a chain of them) shows the state of: their base
+// or input, followed down; `node` itself for other kinds. The graph's "root machine" is
+// through_pose_operations(def, 0) when that is a machine.
+NodeIndex through_pose_operations(const Definition& def, NodeIndex node);
+
 // The current state of the root machine, with nested machines' states appended after '/'
 // ("ground/walk"); "" when the root is not a machine.
 std::string state_path(const Instance& instance);
