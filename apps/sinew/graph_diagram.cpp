@@ -239,8 +239,19 @@ void GraphDiagram::draw_child(const ChildBox& child, const graph::Instance& inst
       break;
     }
     default:
-      // Other kinds: the lead adds their live weights here after merging.
-      std::snprintf(text, sizeof(text), "share %.2f", static_cast<double>(share));
+      if (child.kind == graph::NodeKind::kLayer) {
+        // The layers' live weights over the base, in order.
+        const graph::LayerNode& layer = def.layers()[child.index];
+        int used = std::snprintf(text, sizeof(text), "layers");
+        for (std::uint32_t e = 0; e < layer.entry_count && used > 0 && used < static_cast<int>(sizeof(text)); ++e) {
+          used += std::snprintf(text + used, sizeof(text) - static_cast<std::size_t>(used), " %.2f",
+                                static_cast<double>(instance.layer_weight(layer.first_entry + e)));
+        }
+      } else if (child.kind == graph::NodeKind::kAdditive) {
+        std::snprintf(text, sizeof(text), "additive %.2f", static_cast<double>(instance.additive_weight(child.index)));
+      } else {
+        std::snprintf(text, sizeof(text), "share %.2f", static_cast<double>(share));
+      }
       break;
   }
   box_text(list, ImVec2(p0.x, p0.y + 1.0f + ImGui::GetFontSize()), child.box.width, kTextDim, text);
