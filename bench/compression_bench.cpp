@@ -2,7 +2,8 @@
 // random times, and the whole frame of `sinew bench` (two clips sampled forward, a 50/50 blend,
 // local-to-model, the skinning palettes) on the Fox (Walk + Run), RobotExpressive (Walking +
 // Running), the PAB biped (walk + jog) and CMU 01_01 (its one clip twice). Clips compressed with
-// the default settings (0.01 cm at 10 cm). Run:
+// the default settings (0.01 cm at 3 cm) in each file's unit (metres for glTF, centimetres for
+// the PAB's FBX, 1/0.45 inch for CMU's BVH: tests/runtime/compressed_clip_assets_test.cpp). Run:
 //   build/dev/bench/compression_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -26,6 +27,13 @@ struct Model {
   std::vector<sinew::CompressedClip> compressed;  // per clip of the asset (empty where it failed)
 };
 
+// The length of one unit of the file in metres.
+double unit_m(const std::string& path) {
+  if (path.find("PabLocomotion") != std::string::npos) return 0.01;
+  if (path.find("CMU_01_01") != std::string::npos) return 0.0254 / 0.45;
+  return 1.0;
+}
+
 const Model& model(const std::string& path) {
   static std::map<std::string, std::unique_ptr<Model>> cache;
   auto& slot = cache[path];
@@ -37,8 +45,11 @@ const Model& model(const std::string& path) {
     }
     slot = std::make_unique<Model>();
     slot->asset = std::move(a.value());
+    sinew::CompressionSettings settings;
+    settings.tolerance = static_cast<float>(static_cast<double>(settings.tolerance) / unit_m(path));
+    settings.virtual_vertex_distance = static_cast<float>(static_cast<double>(settings.virtual_vertex_distance) / unit_m(path));
     for (const sinew::Clip& clip : slot->asset.clips) {
-      auto c = sinew::compress_clip(slot->asset.skeleton, clip);
+      auto c = sinew::compress_clip(slot->asset.skeleton, clip, settings);
       slot->compressed.push_back(c ? std::move(c.value()) : sinew::CompressedClip{});
     }
   }

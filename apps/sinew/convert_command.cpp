@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,9 @@ struct ConvertArgs {
   std::string input;
   std::string output;
   std::string keys = "reduced";
-  float tolerance_m = KeyReductionSettings{}.tolerance_m;
-  float distance_m = KeyReductionSettings{}.virtual_vertex_distance_m;
+  // Unset: the mode's default (reduced: 1 mm at 10 cm, ozz's; compressed: 0.01 cm at 3 cm, ACL's).
+  std::optional<float> tolerance_m;
+  std::optional<float> distance_m;
   float unit_m = 1.0f;  // the length of one unit of the file, in metres
   bool no_meshes = false;
   bool report = false;
@@ -45,7 +47,9 @@ std::size_t key_bytes(const Clip& clip) {
 struct ClipReport {
   std::string name;
   std::size_t keys_before = 0, keys_after = 0, bytes_before = 0, bytes_after = 0;
-  ClipError error;  // of the clip read back from OUT against the source
+  ClipError error;  // of the clip read back from OUT against the source (compressed: the compressor's)
+  bool measured = false;  // error already known (compressed clips: measured on the compressed samples)
+  std::size_t raw_pose_bytes = 0;  // compressed: ACL's raw size (raw_pose_bytes)
   int passes = 0;
   double reduce_seconds = 0;
 };
@@ -58,7 +62,12 @@ int run_convert(const ConvertArgs& args) {
   }
   if (!(args.unit_m > 0.0f) || !std::isfinite(args.unit_m)) return fail("convert", "--unit must be a positive number of metres");
   // The reduction works in the file's unit; the report speaks metres.
-  const KeyReductionSettings settings{args.tolerance_m / args.unit_m, args.distance_m / args.unit_m};
+  const float tolerance_m = args.tolerance_m.value_or(compress ? CompressionSettings{}.tolerance : KeyReductionSettings{}.tolerance_m);
+  const float distance_m = args.distance_m.value_or(compress ? CompressionSettings{}.virtual_vertex_distance
+                                                             : KeyReductionSettings{}.virtual_vertex_distance_m);
+  if (!(tolerance_m > 0.0f) || !std::isfinite(tolerance_m)) return fail("convert", "--tolerance must be a positive number of metres");
+  if (!(distance_m > 0.0f) || !std::isfinite(distance_m)) return fail("convert", "--distance must be a positive number of metres");
+  const KeyReductionSettings settings{tolerance_m / args.unit_m, distance_m / args.unit_m};
   const double unit = args.unit_m;
   ImportOptions options;
   options.all_nodes = args.all_nodes;
@@ -95,12 +104,12 @@ int run_convert(const ConvertArgs& args) {
     if (compress) {
       // A kind-7 section with the compressed blob (what the runtime samples), and as the clip
       // section the blob decompressed (one LINEAR key per sample), which every command reads.
-      // The compressor's default tolerance (0.01 cm) unless --tolerance was given.
       CompressionSettings cs;
-      if (args.tolerance_m != KeyReductionSettings{}.tolerance_m) cs.tolerance = args.tolerance_m / args.unit_m;
-      cs.virtual_vertex_distance = args.distance_m / args.unit_m;
+      cs.tolerance = settings.tolerance_m;
+      cs.virtual_vertex_distance = settings.virtual_vertex_distance_m;
       const auto start = Clock::now();
-      Result<CompressedClip> compressed = compress_clip(source.skeleton, clip, cs);
+      CompressionReport report;
+      Result<CompressedClip> compressed = compress_clip(source.skeleton, clip, cs, &report);
       rep.reduce_seconds = seconds_since(start);
       Result<Clip> decompressed = compressed ? decompress_clip(*compressed) : Result<Clip>(compressed.error());
       if (!decompressed) {
@@ -109,6 +118,9 @@ int run_convert(const ConvertArgs& args) {
         write_options.clip_origins.push_back({});
       } else {
         rep.bytes_after = compressed->bytes().size();
+        rep.error = report.error;
+        rep.measured = true;
+        rep.raw_pose_bytes = report.raw_pose_bytes;
         write_options.extra_sections.push_back({static_cast<std::uint32_t>(NativeSectionKind::kCompressedClip),
                                                 {compressed->bytes().begin(), compressed->bytes().end()}});
         out_asset.clips.push_back(std::move(decompressed.value()));
@@ -155,8 +167,10 @@ int run_convert(const ConvertArgs& args) {
   float max_error = 0, max_p99 = 0;
   for (std::size_t c = 0; c < reports.size(); ++c) {
     const Clip& clip = source.clips[c];
-    reports[c].error = measure_clip_error(source.skeleton, rest, clip, clip_pose_sampler(loaded->clips[c], rest),
-                                          settings.virtual_vertex_distance_m, error_sample_times(clip));
+    if (!reports[c].measured) {
+      reports[c].error = measure_clip_error(source.skeleton, rest, clip, clip_pose_sampler(loaded->clips[c], rest),
+                                            settings.virtual_vertex_distance_m, error_sample_times(clip));
+    }
     keys_before += reports[c].keys_before;
     keys_after += reports[c].keys_after;
     bytes_before += reports[c].bytes_before;
@@ -172,6 +186,7 @@ int run_convert(const ConvertArgs& args) {
     for (const ClipReport& r : reports) {
       clips.push_back({{"name", r.name}, {"keys_before", r.keys_before}, {"keys_after", r.keys_after},
                        {"ratio", ratio(r.bytes_before, r.bytes_after)}, {"max_error_m", r.error.max_m},
+                       {"pose_ratio", compress && r.raw_pose_bytes > 0 ? nlohmann::json(ratio(r.raw_pose_bytes, r.bytes_after)) : nlohmann::json(nullptr)},
                        {"p99_error_m", r.error.p99_m},
                        {"worst_joint", r.error.worst_joint == kNoJoint ? nlohmann::json(nullptr)
                                                                        : nlohmann::json(source.skeleton.names()[static_cast<std::size_t>(r.error.worst_joint)])},
@@ -180,7 +195,7 @@ int run_convert(const ConvertArgs& args) {
     }
     const nlohmann::json doc = {
         {"input", args.input}, {"output", args.output}, {"bytes", *written}, {"keys", args.keys},
-        {"tolerance_m", args.tolerance_m}, {"virtual_vertex_distance_m", args.distance_m}, {"unit_m", args.unit_m},
+        {"tolerance_m", tolerance_m}, {"virtual_vertex_distance_m", distance_m}, {"unit_m", args.unit_m},
         {"keys_before", keys_before}, {"keys_after", keys_after}, {"ratio", ratio(bytes_before, bytes_after)},
         {"max_error_m", max_error}, {"p99_error_m", max_p99},
         {"import_seconds", import_seconds}, {"write_seconds", write_seconds}, {"load_seconds", load_seconds},
@@ -189,12 +204,15 @@ int run_convert(const ConvertArgs& args) {
     return 0;
   }
   std::printf("%s -> %s: %zu bytes, keys %s", args.input.c_str(), args.output.c_str(), *written, args.keys.c_str());
-  if (reduce) std::printf(" (tolerance %g m at %g m)", static_cast<double>(args.tolerance_m), static_cast<double>(args.distance_m));
+  if (reduce || compress) std::printf(" (tolerance %g m at %g m)", static_cast<double>(tolerance_m), static_cast<double>(distance_m));
   if (args.unit_m != 1.0f) std::printf(", 1 file unit = %g m", unit);
-  std::printf("\n%-24s %10s %10s %7s %12s %12s %8s\n", "clip", "keys", "kept", "ratio", "max err (m)", "p99 err (m)", "time (s)");
+  std::printf("\n%-24s %10s %10s %7s %12s %12s %8s%s\n", "clip", "keys", "kept", "ratio", "max err (m)", "p99 err (m)", "time (s)",
+              compress ? "  ACL ratio (40 B per joint and sample)" : "");
   for (const ClipReport& r : reports) {
-    std::printf("%-24s %10zu %10zu %6.2f:1 %12.3g %12.3g %8.3f\n", r.name.c_str(), r.keys_before, r.keys_after,
+    std::printf("%-24s %10zu %10zu %6.2f:1 %12.3g %12.3g %8.3f", r.name.c_str(), r.keys_before, r.keys_after,
                 ratio(r.bytes_before, r.bytes_after), static_cast<double>(r.error.max_m), static_cast<double>(r.error.p99_m), r.reduce_seconds);
+    if (compress && r.raw_pose_bytes > 0) std::printf("  %6.2f:1", ratio(r.raw_pose_bytes, r.bytes_after));
+    std::printf("\n");
   }
   std::printf("%-24s %10zu %10zu %6.2f:1 %12.3g %12.3g\n", "all", keys_before, keys_after, ratio(bytes_before, bytes_after),
               static_cast<double>(max_error), static_cast<double>(max_p99));
@@ -211,8 +229,8 @@ void register_convert(CLI::App& app, int& exit_code) {
   cmd->add_option("IN", args->input, "Model file (.glb, .gltf, .fbx, .dae, .bvh, .sinew, ...)")->required();
   cmd->add_option("OUT", args->output, "The .sinew file to write")->required();
   cmd->add_option("--keys", args->keys, "raw (every key), reduced (error-bounded key reduction; the default) or compressed (docs/clip-formats.md, Compressed clips: kind-7 sections, the clips decompressed for the tools)");
-  cmd->add_option("--tolerance", args->tolerance_m, "Largest virtual-vertex error of a reduced clip, in metres (default 0.001)");
-  cmd->add_option("--distance", args->distance_m, "Distance of the virtual vertices from each joint, in metres (default 0.1)");
+  cmd->add_option("--tolerance", args->tolerance_m, "Largest virtual-vertex error, in metres (default: reduced 0.001, compressed 0.0001)");
+  cmd->add_option("--distance", args->distance_m, "Distance of the virtual vertices from each joint, in metres (default: reduced 0.1, compressed 0.03)");
   cmd->add_option("--unit", args->unit_m, "Length of one unit of IN in metres (0.01 for centimetres; default 1, as glTF)");
   cmd->add_flag("--no-meshes", args->no_meshes, "Write the skeleton and clips only (no skins, meshes, materials, images)");
   cmd->add_flag("--report", args->report, "Print keys kept, ratio, max and 99th-percentile error per clip, and times");

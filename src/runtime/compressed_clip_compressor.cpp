@@ -23,6 +23,8 @@ constexpr double kStripFraction = 0.01;
 // beyond it the sample rate doubles.
 constexpr double kResampleFraction = 0.5;
 constexpr std::uint32_t kMaxRateMultiplier = 16;
+// Densely keyed clips are tried at every 2nd .. kMaxCoarsening-th sample.
+constexpr std::uint32_t kMaxCoarsening = 4;
 constexpr std::uint32_t kMaxSamples = 1u << 22;
 
 glm::vec4 property(const Transform& t, TrackTarget target) {
@@ -47,7 +49,8 @@ class Compressor {
  private:
   void compute_radii();
   void choose_grid();
-  void resample(std::uint32_t m);
+  void resample(std::uint32_t m, std::uint32_t coarsening);
+  Result<CompressedClip> finish(ClipError& error);
   double estimate_error(const TrackId& id, const glm::vec4& exact, const glm::vec4& approx) const;
   void classify();
   void set_ranges();
@@ -88,6 +91,7 @@ class Compressor {
   std::vector<float> times_;  // non-uniform sample times (samples_per_second_ 0), or empty
   std::vector<float> keys_;   // the clip's distinct joint key times, 0 and the duration
   double step_ = 0.0;         // the uniform grid's step, or 0 for a table of times
+  std::size_t source_samples_ = 1;  // samples at the key rate (before any doubling)
   std::vector<std::vector<Transform>> reference_;  // [sample][joint]
   std::vector<TrackId> constant_ids_, animated_;
   std::vector<glm::vec4> constant_values_;
@@ -148,18 +152,21 @@ void Compressor::choose_grid() {
   }
 }
 
-// Samples at the grid subdivided `m` times, and the reference pose at each.
-void Compressor::resample(std::uint32_t m) {
+// Samples at the grid subdivided `m` times, or every `coarsening`-th point of it, and the
+// reference pose at each.
+void Compressor::resample(std::uint32_t m, std::uint32_t coarsening) {
   times_.clear();
   if (keys_.size() < 2) {
     n_ = 1;
     samples_per_second_ = 0.0f;
   } else if (step_ > 0.0) {
-    const double step = step_ / m;
-    n_ = static_cast<std::uint32_t>(std::round(static_cast<double>(keys_.back()) / step)) + 1;
+    const double step = step_ * coarsening / m;
+    // The last sample at or past the last key (a coarser grid need not end on it).
+    const double u = static_cast<double>(keys_.back()) / step;
+    n_ = static_cast<std::uint32_t>(std::abs(u - std::round(u)) < 1e-6 ? std::round(u) : std::ceil(u)) + 1;
     samples_per_second_ = static_cast<float>(1.0 / step);
   } else {
-    for (std::size_t i = 0; i + 1 < keys_.size(); ++i) {
+    for (std::size_t i = 0; i + 1 < keys_.size(); i += coarsening) {
       for (std::uint32_t j = 0; j < m; ++j) {
         const float t = keys_[i] + (keys_[i + 1] - keys_[i]) * (static_cast<float>(j) / static_cast<float>(m));
         if (times_.empty() || t > times_.back()) times_.push_back(t);
@@ -479,19 +486,25 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
   compute_radii();
   error_times_ = error_sample_times(clip_);
   choose_grid();
+  source_samples_ = keys_.size() < 2 ? 1
+                    : step_ > 0.0   ? static_cast<std::size_t>(std::round(static_cast<double>(keys_.back()) / step_)) + 1
+                                    : keys_.size();
   // The sample rate: the key rate, doubled while resampling alone (every track at the highest
   // bit rate) costs more than a share of the tolerance and doubling still helps.
   float previous_error = std::numeric_limits<float>::infinity();
+  std::uint32_t rate_multiplier = 1;
   for (std::uint32_t m = 1;; m *= 2) {
-    resample(m);
+    resample(m, 1);
     classify();
     set_ranges();
     const ClipError e = measure(error_times_);
+    rate_multiplier = m;
     if (static_cast<double>(e.max_m) <= kResampleFraction * static_cast<double>(settings_.tolerance) || n_ == 1) break;
     if (e.max_m >= 0.9f * previous_error || m * 2 > kMaxRateMultiplier || std::uint64_t{n_} * 2 > kMaxSamples) {
       // No better at twice the rate (a floor of float precision): back to the lower rate.
       if (m > 1 && e.max_m >= 0.9f * previous_error) {
-        resample(m / 2);
+        rate_multiplier = m / 2;
+        resample(rate_multiplier, 1);
         classify();
         set_ranges();
       }
@@ -499,23 +512,50 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
     }
     previous_error = e.max_m;
   }
-  for (std::uint32_t seg = 0; seg < segments_; ++seg) choose_rates(seg);
+  ClipError error;
+  Result<CompressedClip> best = finish(error);
+  if (!best) return Error{where + best.error().message};
+  // Densely keyed clips (mocap at 120 Hz) may need fewer samples: every 2nd, 3rd or 4th sample,
+  // kept when resampling alone stays within the same share of the tolerance and the finished
+  // blob is smaller.
+  if (rate_multiplier == 1 && n_ > 2 * per_segment_) {
+    for (std::uint32_t d = 2; d <= kMaxCoarsening; ++d) {
+      resample(1, d);
+      classify();
+      set_ranges();
+      if (static_cast<double>(measure(error_times_).max_m) > kResampleFraction * static_cast<double>(settings_.tolerance)) break;
+      ClipError e;
+      Result<CompressedClip> candidate = finish(e);
+      if (candidate && candidate->bytes().size() < best->bytes().size()) {
+        best = std::move(candidate);
+        error = e;
+      }
+    }
+  }
+  if (report != nullptr) {
+    report->raw_bytes = raw_key_bytes(clip_);
+    report->source_samples = source_samples_;
+    report->raw_pose_bytes = raw_pose_bytes(skeleton_, source_samples_);
+    report->compressed_bytes = best->bytes().size();
+    report->samples_per_second = best->samples_per_second();
+    report->error = error;
+    report->default_tracks = defaults_;
+  }
+  return best;
+}
 
-  // The finished blob, read back and measured; where it misses (segments interact at their
-  // boundaries), one more bit for the worst joint's chain there, until it does not.
+// Bit rates for the current samples, then the finished blob, read back and measured; where it
+// misses (segments interact at their boundaries), one more bit for the worst joint's chain
+// there, until it does not.
+Result<CompressedClip> Compressor::finish(ClipError& error) {
+  for (std::uint32_t seg = 0; seg < segments_; ++seg) choose_rates(seg);
   for (int attempt = 0;; ++attempt) {
     auto clip = CompressedClip::from_bytes(write_blob(encoded()), skeleton_.joint_count());
-    if (!clip) return Error{where + "internal error: " + clip.error().message};
+    if (!clip) return Error{"internal error: " + clip.error().message};
     const ClipError e = measure_clip_error(skeleton_, rest_, clip_, compressed_pose_sampler(*clip, rest_),
                                            settings_.virtual_vertex_distance, error_times_);
     if (e.max_m <= settings_.tolerance) {
-      if (report != nullptr) {
-        report->raw_bytes = raw_key_bytes(clip_);
-        report->compressed_bytes = clip->bytes().size();
-        report->samples_per_second = samples_per_second_;
-        report->error = e;
-        report->default_tracks = defaults_;
-      }
+      error = e;
       return clip;
     }
     std::uint32_t k;
@@ -533,7 +573,7 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
       }
     }
     if (!raised || attempt > 1000) {
-      return Error{where + "cannot meet the tolerance " + std::to_string(settings_.tolerance) + ": error " +
+      return Error{"cannot meet the tolerance " + std::to_string(settings_.tolerance) + ": error " +
                    std::to_string(e.max_m) + " at joint " + std::to_string(e.worst_joint) + ", " +
                    std::to_string(e.worst_time_s) + " s"};
     }

@@ -136,6 +136,10 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
 
 }  // namespace compressed
 
+std::size_t raw_pose_bytes(const Skeleton& skeleton, std::size_t samples) {
+  return skeleton.joint_count() * samples * 10 * sizeof(float);
+}
+
 std::size_t raw_key_bytes(const Clip& clip) {
   std::size_t bytes = 0;
   for (const JointTrack& t : clip.joint_tracks()) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ostream>
 #include <string>
 
 #include "sinew/import/asset.hpp"
@@ -18,8 +19,23 @@ namespace {
 
 struct AssetCase {
   const char* path;                   // under assets/
+  double unit_m;                      // the length of one of its units in metres (see below)
   const char* known_floor = nullptr;  // the clip whose error floor is above the tolerance
 };
+
+void PrintTo(const AssetCase& c, std::ostream* os) { *os << c.path << " (unit " << c.unit_m << " m)"; }
+
+// The goal is 0.01 cm at 3 cm, so the settings are those metres in the file's unit. glTF's unit
+// is the metre (spec, 3.4); COLLADA states its own (<unit meter="1"> in stormtrooper.dae); FBX
+// gives UnitScaleFactor (1.0, centimetres, in both FBX files); BVH has no unit: pirouette.bvh is
+// in centimetres (its spine 54 units, its forearm 28), and CMU's own capture unit is 1/0.45 inch
+// (its ASF files' `length 0.45`), 0.0564444 m, with legs 14 units long.
+CompressionSettings settings_in_unit(double unit_m) {
+  CompressionSettings s;
+  s.tolerance = static_cast<float>(1e-4 / unit_m);
+  s.virtual_vertex_distance = static_cast<float>(0.03 / unit_m);
+  return s;
+}
 
 class CompressedAssets : public ::testing::TestWithParam<AssetCase> {};
 
@@ -28,7 +44,7 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
   auto asset = import_asset(file);
   ASSERT_TRUE(asset) << asset.error().message;
   const Skeleton& skeleton = asset->skeleton;
-  const CompressionSettings settings;  // 1e-4 at 0.1
+  const CompressionSettings settings = settings_in_unit(GetParam().unit_m);
   for (std::size_t c = 0; c < asset->clips.size(); ++c) {
     const Clip& clip = asset->clips[c];
     const auto start = std::chrono::steady_clock::now();
@@ -42,7 +58,7 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
       const bool known = GetParam().known_floor != nullptr && asset->clip_label(c) == GetParam().known_floor;
       EXPECT_TRUE(known) << compressed.error().message;
       EXPECT_NE(compressed.error().message.find("cannot meet the tolerance"), std::string::npos) << compressed.error().message;
-      std::printf("| %s | %s | %zu | - | %zu | - | - | (%s) |\n", GetParam().path, asset->clip_label(c).c_str(),
+      std::printf("| %s | %s | %zu | - | - | %zu | - | - | - | - | (%s) |\n", GetParam().path, asset->clip_label(c).c_str(),
                   clip.joint_tracks().size(), raw_key_bytes(clip), compressed.error().message.c_str());
       continue;
     }
@@ -55,22 +71,39 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
                                            settings.virtual_vertex_distance, times);
     EXPECT_LE(e.max_m, settings.tolerance) << GetParam().path << " " << asset->clip_label(c);
     EXPECT_EQ(e.max_m, report.error.max_m);
-    std::printf("| %s | %s | %zu | %.0f | %zu | %zu | %.1f:1 | %.5f | %.5f | %.2f |\n", GetParam().path,
-                asset->clip_label(c).c_str(), clip.joint_tracks().size(), static_cast<double>(report.samples_per_second),
-                report.raw_bytes, report.compressed_bytes, report.ratio(), static_cast<double>(e.max_m) * 100.0,
-                static_cast<double>(e.p99_m) * 100.0, seconds);
+    EXPECT_EQ(report.raw_pose_bytes, raw_pose_bytes(skeleton, report.source_samples));
+    // Mean bits per stored component of rotations and of translations/scales, over samples.
+    double rot_bits = 0.0, vec_bits = 0.0, rot_n = 0.0, vec_n = 0.0;
+    for (std::uint32_t seg = 0; seg < copy->segment_count(); ++seg) {
+      const double samples = std::min<double>(copy->samples_per_segment(), copy->sample_count() - seg * copy->samples_per_segment());
+      for (std::size_t t = 0; t < copy->animated_track_count(); ++t) {
+        const bool rot = t < copy->rotation_track_count();
+        (rot ? rot_bits : vec_bits) += samples * copy->bit_rate(seg, t);
+        (rot ? rot_n : vec_n) += samples;
+      }
+    }
+    // Error in cm: the file's unit x unit_m x 100.
+    const double to_cm = GetParam().unit_m * 100.0;
+    const std::string rate = copy->samples_per_second() > 0.0f ? std::to_string(static_cast<int>(std::lround(copy->samples_per_second())))
+                             : copy->sample_count() > 1           ? std::string("key times")
+                                                                  : std::string("-");
+    std::printf("| %s | %s | %zu | %s | %.1f / %.1f | %zu | %zu | %zu | %.1f:1 | %.1f:1 | %.5f | %.5f | %.2f |\n", GetParam().path,
+                asset->clip_label(c).c_str(), clip.joint_tracks().size(), rate.c_str(), rot_n > 0 ? rot_bits / rot_n : 0.0,
+                vec_n > 0 ? vec_bits / vec_n : 0.0,
+                report.raw_bytes, report.raw_pose_bytes, report.compressed_bytes, report.ratio(), report.pose_ratio(),
+                static_cast<double>(e.max_m) * to_cm, static_cast<double>(e.p99_m) * to_cm, seconds);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, CompressedAssets,
-                         ::testing::Values(AssetCase{"Fox/Fox.glb"}, AssetCase{"CesiumMan/CesiumMan.glb"},
-                                           AssetCase{"RobotExpressive/RobotExpressive.glb"},
-                                           AssetCase{"Greenman/greenman.glb"}, AssetCase{"RiggedSimple/RiggedSimple.glb"},
-                                           AssetCase{"RiggedFigure/RiggedFigure.glb"}, AssetCase{"SimpleSkin/SimpleSkin.gltf"},
-                                           AssetCase{"PabLocomotion/locomotions.fbx", "run"},
-                                           AssetCase{"AssimpAnimationWithSkeleton/animation_with_skeleton.fbx", "Armature|ArmatureAction"},
-                                           AssetCase{"Stormtrooper/stormtrooper.dae"}, AssetCase{"Pirouette/pirouette.bvh"},
-                                           AssetCase{"CMU_01_01/01_01.bvh"}),
+                         ::testing::Values(AssetCase{"Fox/Fox.glb", 1.0}, AssetCase{"CesiumMan/CesiumMan.glb", 1.0},
+                                           AssetCase{"RobotExpressive/RobotExpressive.glb", 1.0},
+                                           AssetCase{"Greenman/greenman.glb", 1.0}, AssetCase{"RiggedSimple/RiggedSimple.glb", 1.0},
+                                           AssetCase{"RiggedFigure/RiggedFigure.glb", 1.0}, AssetCase{"SimpleSkin/SimpleSkin.gltf", 1.0},
+                                           AssetCase{"PabLocomotion/locomotions.fbx", 0.01},
+                                           AssetCase{"AssimpAnimationWithSkeleton/animation_with_skeleton.fbx", 0.01},
+                                           AssetCase{"Stormtrooper/stormtrooper.dae", 1.0}, AssetCase{"Pirouette/pirouette.bvh", 0.01},
+                                           AssetCase{"CMU_01_01/01_01.bvh", 0.0254 / 0.45}),
                          [](const ::testing::TestParamInfo<AssetCase>& param) {
                            std::string name = param.param.path;
                            name = name.substr(0, name.find('/'));

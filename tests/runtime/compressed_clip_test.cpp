@@ -179,6 +179,51 @@ TEST(CompressedClip, RawKeyBytesCountTimesAndValuesAsFloat32) {
   EXPECT_EQ(raw_key_bytes(clip), 2u * 20 + 3u * 16 + 1u * 40 + 2u * 16);
 }
 
+TEST(CompressedClip, RawPoseBytesAreTenFloatsPerJointAndSample) {
+  // ACL's raw size: 3 joints x 61 samples (2 s at 30 Hz) x 40 bytes, whatever is animated.
+  const Skeleton s = chain();
+  CompressionReport report;
+  auto c = compress_clip(s, chain_clip(), {}, &report);
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(report.source_samples, 61u);
+  EXPECT_EQ(report.raw_pose_bytes, 3u * 61u * 40u);
+  EXPECT_EQ(raw_pose_bytes(s, 61), 3u * 61u * 40u);
+}
+
+TEST(CompressedClip, AnOversampledClipIsStoredAtFewerSamples) {
+  // A translation moving at constant speed, keyed at 120 Hz for 2 s: lerp between every 4th key
+  // is exact, so the compressor keeps one sample in four (30 Hz), the coarsest it tries; the
+  // same motion keyed with a kink every 1/40 s (a zig-zag of 2 cm at 1/40 s) keeps every key.
+  const Skeleton s = single_joint();
+  const auto make = [](bool zigzag) {
+    ClipBuilder b("dense");
+    std::vector<float> t;
+    std::vector<glm::vec3> v;
+    for (int k = 0; k <= 240; ++k) {
+      t.push_back(static_cast<float>(k) / 120.0f);
+      const float kink = zigzag && (k % 3 == 1) ? 0.02f : 0.0f;
+      v.push_back(glm::vec3(0.5f * t.back(), kink, 0));
+    }
+    b.add_translation(0, Interpolation::kLinear, t, v);
+    return std::move(b).build(1).value();
+  };
+  CompressionReport smooth, kinked;
+  auto a = compress_clip(s, make(false), {}, &smooth);
+  auto b = compress_clip(s, make(true), {}, &kinked);
+  ASSERT_TRUE(a) << a.error().message;
+  ASSERT_TRUE(b) << b.error().message;
+  EXPECT_FLOAT_EQ(a->samples_per_second(), 30.0f);
+  EXPECT_EQ(a->sample_count(), 61u);
+  EXPECT_FLOAT_EQ(b->samples_per_second(), 120.0f);
+  EXPECT_EQ(b->sample_count(), 241u);
+  EXPECT_FLOAT_EQ(smooth.samples_per_second, 30.0f);
+  // Both are raw 241 samples of one joint for ACL's ratio.
+  EXPECT_EQ(smooth.source_samples, 241u);
+  EXPECT_EQ(kinked.source_samples, 241u);
+  EXPECT_LE(smooth.error.max_m, CompressionSettings{}.tolerance);
+  EXPECT_LE(kinked.error.max_m, CompressionSettings{}.tolerance);
+}
+
 void expect_same_pose(std::span<const Transform> a, std::span<const Transform> b) {
   for (std::size_t j = 0; j < a.size(); ++j) {
     EXPECT_EQ(a[j].translation, b[j].translation) << j;
