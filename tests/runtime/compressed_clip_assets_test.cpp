@@ -84,11 +84,13 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
     }
     // Error in cm: the file's unit x unit_m x 100.
     const double to_cm = GetParam().unit_m * 100.0;
+    std::string label = asset->clip_label(c);  // '|' escaped for the markdown table
+    for (std::size_t at = label.find('|'); at != std::string::npos; at = label.find('|', at + 2)) label.replace(at, 1, "\\|");
     const std::string rate = copy->samples_per_second() > 0.0f ? std::to_string(static_cast<int>(std::lround(copy->samples_per_second())))
                              : copy->sample_count() > 1           ? std::string("key times")
                                                                   : std::string("-");
     std::printf("| %s | %s | %zu | %s | %.1f / %.1f | %zu | %zu | %zu | %.1f:1 | %.1f:1 | %.5f | %.5f | %.2f |\n", GetParam().path,
-                asset->clip_label(c).c_str(), clip.joint_tracks().size(), rate.c_str(), rot_n > 0 ? rot_bits / rot_n : 0.0,
+                label.c_str(), clip.joint_tracks().size(), rate.c_str(), rot_n > 0 ? rot_bits / rot_n : 0.0,
                 vec_n > 0 ? vec_bits / vec_n : 0.0,
                 report.raw_bytes, report.raw_pose_bytes, report.compressed_bytes, report.ratio(), report.pose_ratio(),
                 static_cast<double>(e.max_m) * to_cm, static_cast<double>(e.p99_m) * to_cm, seconds);
