@@ -3,6 +3,9 @@
 which wants clips named walk and run:
 
     tools/glb_rename_clips.py assets/RobotExpressive/RobotExpressive.glb robot-walkrun.glb Walking=walk Running=run
+    tools/glb_rename_clips.py assets/CesiumMan/CesiumMan.glb cesium-walk.glb '#0=walk'
+
+`#N=name` names the N-th animation (0-based), named or not.
 
 Only the JSON chunk changes (padded with spaces to 4 bytes, as the spec asks); the binary chunk
 is copied as it is.
@@ -26,10 +29,11 @@ def main() -> int:
         return 1
     doc = json.loads(data[20:20 + json_len])
     found = set()
-    for anim in doc.get("animations", []):
-        if anim.get("name") in renames:
-            found.add(anim["name"])
-            anim["name"] = renames[anim["name"]]
+    for index, anim in enumerate(doc.get("animations", [])):
+        key = f"#{index}" if f"#{index}" in renames else anim.get("name")
+        if key in renames:
+            found.add(key)
+            anim["name"] = renames[key]
     missing = set(renames) - found
     if missing:
         print(f"{src}: no animation named {', '.join(sorted(missing))}", file=sys.stderr)
