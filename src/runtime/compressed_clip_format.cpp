@@ -1,6 +1,7 @@
 // The CompressedClip blob: writing it (for the compressor) and reading it back with every size,
 // offset, count, index, bit rate and range checked (compressed_clip_layout.hpp has the layout).
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,29 @@ std::uint32_t out_offset(const CompressedClip::TrackId& id) {
 Error fail(const std::string& what) { return Error{"compressed clip: " + what}; }
 
 std::size_t values_per_key(Interpolation i) { return i == Interpolation::kCubicSpline ? 3 : 1; }
+
+// The keys of a morph-weights track the blob keeps, losslessly: a LINEAR or STEP key whose
+// weights equal, bit for bit, those of both neighbours lies inside a run that interpolates to the
+// same values without it; a track whose keys are all equal keeps its first. CUBICSPLINE keeps
+// every key.
+void kept_weight_keys(const Clip& clip, const WeightsTrack& t, std::vector<std::uint32_t>& keys) {
+  keys.clear();
+  const std::size_t n = t.weight_count;
+  const auto key = [&](std::uint32_t k) { return clip.weight_values().subspan(t.values_offset + std::size_t{k} * n, n); };
+  const auto same = [&](std::uint32_t a, std::uint32_t b) {
+    const auto x = key(a), y = key(b);
+    return std::memcmp(x.data(), y.data(), n * sizeof(float)) == 0;
+  };
+  if (t.interpolation == Interpolation::kCubicSpline || t.key_count < 3) {
+    for (std::uint32_t k = 0; k < t.key_count; ++k) keys.push_back(k);
+  } else {
+    for (std::uint32_t k = 0; k < t.key_count; ++k) {
+      const bool interior = k > 0 && k + 1 < t.key_count && same(k - 1, k) && same(k, k + 1);
+      if (!interior) keys.push_back(k);
+    }
+  }
+  if (keys.size() == 2 && t.interpolation != Interpolation::kCubicSpline && same(keys[0], keys[1])) keys.pop_back();
+}
 
 }  // namespace
 
@@ -118,14 +142,18 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
   const std::size_t weights_begin = w.size();
   if (c.weights != nullptr) {
     const Clip& clip = *c.weights;
+    std::vector<std::uint32_t> keys;
     for (const WeightsTrack& t : clip.weights_tracks()) {
+      kept_weight_keys(clip, t, keys);
       w.u32(t.mesh);
       w.u32(t.weight_count);
       w.u32(static_cast<std::uint32_t>(t.interpolation));
-      w.u32(t.key_count);
-      for (std::uint32_t k = 0; k < t.key_count; ++k) w.f32(clip.times()[t.times_offset + k]);
-      const std::size_t values = std::size_t{t.key_count} * t.weight_count * values_per_key(t.interpolation);
-      for (std::size_t v = 0; v < values; ++v) w.f32(clip.weight_values()[t.values_offset + v]);
+      w.u32(static_cast<std::uint32_t>(keys.size()));
+      for (std::uint32_t k : keys) w.f32(clip.times()[t.times_offset + k]);
+      const std::size_t per_key = std::size_t{t.weight_count} * values_per_key(t.interpolation);
+      for (std::uint32_t k : keys) {
+        for (std::size_t v = 0; v < per_key; ++v) w.f32(clip.weight_values()[t.values_offset + k * per_key + v]);
+      }
     }
   }
   w.put_u32(kHeaderWeightsBytes, static_cast<std::uint32_t>(w.size() - weights_begin));

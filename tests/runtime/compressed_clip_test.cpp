@@ -224,6 +224,34 @@ TEST(CompressedClip, AnOversampledClipIsStoredAtFewerSamples) {
   EXPECT_LE(kinked.error.max_m, CompressionSettings{}.tolerance);
 }
 
+TEST(CompressedClip, MorphWeightRunsAreStoredOnceAndSampleBitForBit) {
+  // Two weights, keys at 0..5 s: (0, 1) three times then (0.5, 1) three times. Keys 1 and 4 lie
+  // inside runs of equal keys, so the blob keeps 0, 2, 3 and 5; a second, constant track keeps
+  // one key. Every sample equals the original's exactly.
+  const Skeleton s = single_joint();
+  ClipBuilder b("faces");
+  const std::vector<float> t = {0, 1, 2, 3, 4, 5};
+  const std::vector<float> runs = {0, 1, 0, 1, 0, 1, 0.5f, 1, 0.5f, 1, 0.5f, 1};
+  const std::vector<float> flat(12, 0.25f);
+  b.add_weights(0, 2, Interpolation::kLinear, t, runs);
+  b.add_weights(1, 2, Interpolation::kLinear, t, flat);
+  b.add_rotation(0, Interpolation::kLinear, t,
+                 std::vector<glm::quat>(6, glm::angleAxis(0.3f, glm::vec3(0, 0, 1))));
+  const Clip clip = std::move(b).build(1).value();
+  auto c = compress_clip(s, clip);
+  ASSERT_TRUE(c) << c.error().message;
+  ASSERT_EQ(c->weights().weights_tracks().size(), 2u);
+  EXPECT_EQ(c->weights().weights_tracks()[0].key_count, 4u);
+  EXPECT_EQ(c->weights().weights_tracks()[1].key_count, 1u);
+  for (int k = 0; k <= 60; ++k) {
+    const float time = 0.0913f * static_cast<float>(k);
+    std::vector<float> want(4), got(4);
+    sample_weights(clip, time, want);
+    sample_weights(c->weights(), time, got);
+    EXPECT_EQ(want, got) << "at " << time;
+  }
+}
+
 void expect_same_pose(std::span<const Transform> a, std::span<const Transform> b) {
   for (std::size_t j = 0; j < a.size(); ++j) {
     EXPECT_EQ(a[j].translation, b[j].translation) << j;
