@@ -366,16 +366,15 @@ void Compressor::sample_candidate(float t, std::span<Transform> out) const {
   locate(tc, k, alpha);
   const std::uint32_t k1 = std::min(k + 1, n_ - 1);
   const std::size_t a = animated_.size();
-  for (std::size_t i = 0; i < a; ++i) {
-    const simd::f4 lo = simd::load(&decoded_[k * a + i].x);
-    simd::f4 hi = simd::load(&decoded_[k1 * a + i].x);
-    float* p = at(animated_[i]);
-    if (i < rotations_) {
-      hi = align_to(hi, lo);
-      simd::store(p, nlerp(lo, hi, alpha));
-    } else {
-      simd::store3(p, lerp(lo, hi, alpha));
-    }
+  slerp_rotations(
+      rotations_, alpha,
+      [&](std::size_t i, simd::f4& lo, simd::f4& hi) {
+        lo = simd::load(&decoded_[k * a + i].x);
+        hi = align_to(simd::load(&decoded_[k1 * a + i].x), lo);
+      },
+      [&](std::size_t i, simd::f4 q) { simd::store(at(animated_[i]), q); });
+  for (std::size_t i = rotations_; i < a; ++i) {
+    simd::store3(at(animated_[i]), lerp(simd::load(&decoded_[k * a + i].x), simd::load(&decoded_[k1 * a + i].x), alpha));
   }
 }
 
@@ -484,7 +483,19 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
   }
   if (rest_.size() != skeleton_.joint_count()) return Error{where + "skeleton has no rest pose"};
   compute_radii();
+  // The metric's times (every key and midpoint), and the quarter points of every key interval:
+  // the samples are slerped as the keys are, but the error of two quantised samples peaks
+  // anywhere between them, not only at the middle.
   error_times_ = error_sample_times(clip_);
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t n = error_times_.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const float a = error_times_[i], b = error_times_[i + 1];
+      error_times_.push_back(a + 0.5f * (b - a));
+    }
+    std::sort(error_times_.begin(), error_times_.end());
+    error_times_.erase(std::unique(error_times_.begin(), error_times_.end()), error_times_.end());
+  }
   choose_grid();
   source_samples_ = keys_.size() < 2 ? 1
                     : step_ > 0.0   ? static_cast<std::size_t>(std::round(static_cast<double>(keys_.back()) / step_)) + 1

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "simd4.hpp"
+#include "slerp_series.hpp"
 #include "sinew/runtime/compressed_clip.hpp"
 
 namespace sinew::compressed {
@@ -161,11 +162,21 @@ inline void locate_sample(float time_s, const float* times, std::uint32_t sample
   alpha = std::clamp((time_s - times[k]) / (times[k + 1] - times[k]), 0.0f, 1.0f);
 }
 
-// Normalised lerp of two quaternions (b already on a's hemisphere) and lerp of two vec3s, as
-// the sampler evaluates them.
-inline simd::f4 nlerp(simd::f4 a, simd::f4 b, float alpha) {
-  const simd::f4 r = a + (b - a) * alpha;
-  return r * (1.0f / std::sqrt(simd::dot(r, r)));
+// Between two samples, as the sampler evaluates them: slerp for rotations (the trig-free series of
+// slerp_series.hpp, four tracks at a time; `pair(i, a, b)` gives track i's two samples, b on a's
+// hemisphere, `store(i, q)` takes the result), lerp for vec3s. Slerp, like the clips compressed
+// (glTF LINEAR rotations are slerped), so the error between samples is that of the samples
+// themselves: normalised lerp would turn 44 degrees of the Fox's Walk by 0.1 degree less at a
+// quarter of an interval and exact at its middle, where the error is measured.
+template <typename Pair, typename Store>
+inline void slerp_rotations(std::size_t count, float alpha, Pair pair, Store store) {
+  for (std::size_t first = 0; first < count; first += 4) {
+    const std::size_t lanes = std::min<std::size_t>(4, count - first);
+    simd::f4 a[4], b[4], r[4];
+    for (std::size_t k = 0; k < 4; ++k) pair(first + std::min(k, lanes - 1), a[k], b[k]);
+    slerp_four(a, b, alpha, r);
+    for (std::size_t k = 0; k < lanes; ++k) store(first + k, r[k]);
+  }
 }
 inline simd::f4 lerp(simd::f4 a, simd::f4 b, float alpha) { return a + (b - a) * alpha; }
 

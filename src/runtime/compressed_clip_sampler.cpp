@@ -89,9 +89,13 @@ void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_loc
   }
   const std::size_t rotations = clip.rotation_track_count();
   offsets += constant_count;
-  for (std::size_t i = 0; i < rotations; ++i) {
-    simd::store(reinterpret_cast<float*>(out + offsets[i]), nlerp(simd::load(&lo[i].x), simd::load(&hi[i].x), alpha));
-  }
+  slerp_rotations(
+      rotations, alpha,
+      [&](std::size_t i, simd::f4& a, simd::f4& b) {
+        a = simd::load(&lo[i].x);
+        b = simd::load(&hi[i].x);  // decoded onto lo's hemisphere
+      },
+      [&](std::size_t i, simd::f4 q) { simd::store(reinterpret_cast<float*>(out + offsets[i]), q); });
   for (std::size_t i = rotations; i < animated; ++i) {
     simd::store3(reinterpret_cast<float*>(out + offsets[i]), lerp(simd::load(&lo[i].x), simd::load(&hi[i].x), alpha));
   }

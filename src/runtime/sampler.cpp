@@ -1,6 +1,7 @@
 #include "sinew/runtime/sampler.hpp"
 
 #include "simd4.hpp"
+#include "slerp_series.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -11,49 +12,6 @@
 
 namespace sinew {
 namespace {
-
-// Slerp weights without trigonometry: Eberly's series for sin(t theta) / sin(theta) in powers of
-// (cos(theta) - 1) ("A Fast and Accurate Algorithm for Computing SLERP", 2011). How many terms
-// keep the weights exact to 1e-8 depends on the angle between the keys:
-constexpr float kThreeTermsMinCos = 0.9659258f;  // cos 15 deg: keys up to 30 deg apart
-constexpr float kFiveTermsMinCos = 0.8660254f;   // cos 30 deg: up to 60 deg
-constexpr float kEightTermsMinCos = 0.5f;        // cos 60 deg: up to 120 deg (end-corrected)
-// Beyond 120 degrees the series loses precision and the trigonometric form takes over.
-
-// One slerp weight, sin(s theta) / sin(theta) = s (1 + c), from the first N terms of c in powers of
-// x - 1 = cos(theta) - 1: the weight of the first key is the weight at s = 1 - t, of the second
-// at s = t. With N = 8 the last term carries Eberly's end correction mu, which keeps the
-// truncation error below float precision to 120 deg. F is float, or a vector of floats (8 lanes
-// take both weights of four pairs at once).
-template <int N, typename F>
-inline F series_weight(F s, F x_minus_1) {
-  static_assert(N >= 1 && N <= 8);
-  // u_i = 1 / (i (2i + 1)), v_i = i / (2i + 1), i = 1..8.
-  static constexpr float u[8] = {1.0f / 3, 1.0f / 10, 1.0f / 21, 1.0f / 36, 1.0f / 55, 1.0f / 78, 1.0f / 105, 1.0f / 136};
-  static constexpr float v[8] = {1.0f / 3, 2.0f / 5, 3.0f / 7, 4.0f / 9, 5.0f / 11, 6.0f / 13, 7.0f / 15, 8.0f / 17};
-  constexpr float mu = N == 8 ? 1.85298109240830f : 1.0f;
-  const F s2 = s * s;
-  F c = (mu * u[N - 1] * s2 - mu * v[N - 1]) * x_minus_1;
-  for (int i = N - 2; i >= 0; --i) {
-    const F term = (u[i] * s2 - v[i]) * x_minus_1;
-    c = term * c + term;  // term (1 + c), one fused multiply-add
-  }
-  return s * c + s;
-}
-
-template <int N>
-inline void series_weights(float t, float x_minus_1, float& wa, float& wb) {
-  wa = series_weight<N>(1.0f - t, x_minus_1);
-  wb = series_weight<N>(t, x_minus_1);
-}
-
-// Both weights of four pairs: the lanes of wa and of wb evaluated as one 8-wide vector.
-template <int N>
-inline void series_weights(simd::f4 t, simd::f4 x_minus_1, simd::f4& wa, simd::f4& wb) {
-  const simd::f8 w = series_weight<N>(simd::concat(1.0f - t, t), simd::concat(x_minus_1, x_minus_1));
-  wa = simd::low(w);
-  wb = simd::high(w);
-}
 
 // Finds k with times[k] <= t < times[k + 1], starting from the cached k. Expects
 // times[0] <= t < times[n - 1], n >= 2.
@@ -111,30 +69,6 @@ inline V sample_step_or_cubic(const JointTrack& track, const Segment& seg, const
 }
 
 constexpr float kMaxFloat = std::numeric_limits<float>::max();
-
-// Slerp weights for one pair at any angle: the series up to 120 degrees, trigonometry beyond.
-// Returns true when the result needs renormalising (the end-corrected series and the
-// trigonometric form round more than the 3- and 5-term series).
-inline bool slerp_weights(float t, float x_minus_1, float& wa, float& wb) {
-  const float cos_theta = x_minus_1 + 1.0f;
-  if (cos_theta >= kThreeTermsMinCos) {
-    series_weights<3>(t, x_minus_1, wa, wb);
-    return false;
-  }
-  if (cos_theta >= kFiveTermsMinCos) {
-    series_weights<5>(t, x_minus_1, wa, wb);
-    return false;
-  }
-  if (cos_theta >= kEightTermsMinCos) {
-    series_weights<8>(t, x_minus_1, wa, wb);
-    return true;
-  }
-  const float theta = std::acos(cos_theta);
-  const float inv_sin = 1.0f / std::sin(theta);
-  wa = std::sin((1.0f - t) * theta) * inv_sin;
-  wb = std::sin(t * theta) * inv_sin;
-  return true;
-}
 
 // Slerp of unit quaternions with dot(a, b) >= 0.
 inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) {

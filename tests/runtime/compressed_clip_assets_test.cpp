@@ -70,6 +70,17 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
                                            compressed_pose_sampler(*copy, skeleton.rest_local()),
                                            settings.virtual_vertex_distance, times);
     EXPECT_LE(e.max_m, settings.tolerance) << GetParam().path << " " << asset->clip_label(c);
+    // And where nobody chose the times: every 1/240 s, as a game samples it (normalised lerp
+    // between samples, before slerp, gave 0.40 units here on the Fox's Run).
+    std::vector<float> dense;
+    for (int k = 0; static_cast<float>(k) / 240.0f <= clip.duration_s(); ++k) dense.push_back(static_cast<float>(k) / 240.0f);
+    const ClipError d = measure_clip_error(skeleton, skeleton.rest_local(), clip,
+                                           compressed_pose_sampler(*copy, skeleton.rest_local()),
+                                           settings.virtual_vertex_distance, dense);
+    // The compressor checks every key and seven points between each two (every 1/8 of a key
+    // interval); between those the error may pass the tolerance by a little (the Fox's Walk:
+    // 1.01x), never by more than 5%.
+    EXPECT_LE(d.max_m, 1.05f * settings.tolerance) << GetParam().path << " " << asset->clip_label(c) << " every 1/240 s";
     EXPECT_EQ(e.max_m, report.error.max_m);
     EXPECT_EQ(report.raw_pose_bytes, raw_pose_bytes(skeleton, report.source_samples));
     // Mean bits per stored component of rotations and of translations/scales, over samples.

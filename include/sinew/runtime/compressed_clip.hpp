@@ -188,7 +188,7 @@ class CompressedSamplingCache {
 
 // The local pose of `clip` at `time_s` (seconds since clip start, clamped to [0, duration]; NaN
 // reads as 0) into `out_local`, unstored properties from `rest_local`; both spans have the
-// skeleton's joint count. Between samples: lerp for translation and scale, normalised lerp for
+// skeleton's joint count. Between samples: lerp for translation and scale, slerp for
 // rotations. No allocation; `cursors` must be bound to `clip`.
 void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_local, float time_s,
                  CompressedCursors& cursors, std::span<Transform> out_local);
@@ -201,7 +201,7 @@ LocalPoseSampler compressed_pose_sampler(const CompressedClip& clip, std::span<c
 
 // The whole clip decompressed into a Clip of LINEAR tracks, one key per sample (for tools that
 // take a Clip: inspect, pose, render). Sampling it equals sampling `clip` at the sample times and
-// within float rounding of nlerp between them.
+// within float rounding between them (both slerp).
 Result<Clip> decompress_clip(const CompressedClip& clip);
 
 }  // namespace sinew
