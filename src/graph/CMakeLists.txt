@@ -7,6 +7,7 @@ add_library(sinew_graph STATIC
   desc.cpp
   expression.cpp
   compile.cpp
+  compile_machines.cpp
   compile_locomotion.cpp
   compile_layers.cpp
   compile_events.cpp

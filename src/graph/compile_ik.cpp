@@ -1,9 +1,11 @@
 // Compiling the IK node kinds (docs/graph-format.md, "Vector parameters", "Two-bone IK", "Aim",
-// "Foot placement"): field checks, vec3 parameter slots, and the compiled node structs.
+// "Foot placement"): field checks, vec3 parameter slots, the compiled node structs, and the
+// Compiler's expansion of an IK node (compiler.hpp).
 #include <cmath>
 #include <string>
 
 #include "compile_ik.hpp"
+#include "compiler.hpp"
 #include "sinew/runtime/aim.hpp"
 #include "sinew/runtime/foot_placement.hpp"
 
@@ -273,6 +275,17 @@ NodeKind IkCompiler::node_kind(MotionDesc::Kind kind) {
     case MotionDesc::Kind::kAim: return NodeKind::kAim;
     default: return NodeKind::kFootPlacement;
   }
+}
+
+// An IK node: its compiled struct (IkCompiler::add), then its one input below it.
+NodeIndex Compiler::expand_ik(const MotionDesc& m, const std::string& path) {
+  enter(m, path);
+  const std::uint32_t i = *ik_names_.find(m.kind, m.name);
+  const std::uint32_t index = IkCompiler::add(desc_, def_, m.kind, i);
+  const NodeIndex node = add_node(IkCompiler::node_kind(m.kind), index, path);
+  IkCompiler::set_input(def_, m.kind, index, expand(detail::ik_input(desc_, m.kind, i), detail::ik_path(m.kind, i) + "/input"));
+  open_.pop_back();
+  return node;
 }
 
 }  // namespace sinew::graph

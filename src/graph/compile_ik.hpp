@@ -1,5 +1,5 @@
-// Internal to compile*.cpp: the IK node kinds' checks and expansion (compile_ik.cpp). compile.cpp
-// calls these from its motion switch; everything specific to the kinds is here.
+// Internal to compile*.cpp: the IK node kinds' checks and expansion (compile_ik.cpp). The Compiler
+// (compiler.hpp) calls these from its motion switch; everything specific to the kinds is here.
 #pragma once
 
 #include <cstdint>

@@ -1,11 +1,13 @@
 // Compiling, layer parts: bone masks, layer nodes and additives (docs/graph-format.md, "Layers",
-// "Bone masks", "Additive"). The expansion into nodes is compile.cpp's (expand_layer / expand_additive).
+// "Bone masks", "Additive"), then the Compiler's part (compiler.hpp): the motions layers and
+// additives name, and their expansion into nodes.
 #include <cmath>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 
 #include "compile_support.hpp"
+#include "compiler.hpp"
 #include "sinew/graph/limits.hpp"
 
 namespace sinew::graph::detail {
@@ -112,3 +114,74 @@ LayerPlan check_layers(const GraphDesc& desc, const ParamNames& names) {
 }
 
 }  // namespace sinew::graph::detail
+
+namespace sinew::graph {
+
+// Layers and additives: their own fields (check_layers above), then the motions they name.
+void Compiler::check_layer_motions() {
+  layer_plan_ = detail::check_layers(desc_, def_.parameter_names_);
+  for (std::size_t l = 0; l < desc_.layers.size(); ++l) {
+    const std::string path = "/layers/" + std::to_string(l);
+    check_motion(desc_.layers[l].base, path + "/base");
+    for (std::size_t e = 0; e < desc_.layers[l].layers.size(); ++e) {
+      check_motion(desc_.layers[l].layers[e].motion, path + "/layers/" + std::to_string(e) + "/motion");
+    }
+  }
+  for (std::size_t a = 0; a < desc_.additives.size(); ++a) {
+    check_motion(desc_.additives[a].base, "/additives/" + std::to_string(a) + "/base");
+  }
+}
+
+NodeIndex Compiler::expand_layer(const MotionDesc& m, const std::string& path) {
+  enter(m, path);
+  const std::uint32_t l = *layer_names_.find(m.name);
+  const LayerDesc& desc = desc_.layers[l];
+  const std::string base = "/layers/" + std::to_string(l);
+  LayerNode layer;
+  layer.name = desc.name;
+  layer.json_path = base;
+  layer.first_entry = static_cast<std::uint32_t>(def_.layer_entries_.size());
+  layer.entry_count = static_cast<std::uint32_t>(desc.layers.size());
+  const auto index = static_cast<std::uint32_t>(def_.layers_.size());
+  def_.layers_.push_back(std::move(layer));
+  const NodeIndex node = add_node(NodeKind::kLayer, index, path);
+  def_.layer_entries_.resize(def_.layer_entries_.size() + desc.layers.size());
+  const NodeIndex base_node = expand(desc.base, base + "/base");
+  def_.layers_[index].base = base_node;
+  for (std::size_t e = 0; e < desc.layers.size(); ++e) {
+    LayerEntryNode entry;
+    entry.weight = layer_plan_.entry_weights[l][e];
+    entry.mask = layer_plan_.entry_masks[l][e];
+    entry.rotation_space = desc.layers[e].rotation_space;
+    entry.root_motion = desc.layers[e].root_motion;
+    entry.motion = expand(desc.layers[e].motion, base + "/layers/" + std::to_string(e) + "/motion");
+    def_.layer_entries_[def_.layers_[index].first_entry + e] = entry;
+  }
+  open_.pop_back();
+  return node;
+}
+
+NodeIndex Compiler::expand_additive(const MotionDesc& m, const std::string& path) {
+  enter(m, path);
+  const std::uint32_t a = *additive_names_.find(m.name);
+  const AdditiveDesc& desc = desc_.additives[a];
+  const std::string base = "/additives/" + std::to_string(a);
+  AdditiveNode add;
+  add.name = desc.name;
+  add.json_path = base;
+  add.reference = desc.reference;
+  add.rotation_space = desc.rotation_space;
+  add.weight = layer_plan_.additive_weights[a];
+  add.mask = layer_plan_.additive_masks[a];
+  const auto index = static_cast<std::uint32_t>(def_.additives_.size());
+  def_.additives_.push_back(std::move(add));
+  const NodeIndex node = add_node(NodeKind::kAdditive, index, path);
+  const NodeIndex base_node = expand(desc.base, base + "/base");
+  const NodeIndex clip_node = expand(desc.clip, base);
+  def_.additives_[index].base = base_node;
+  def_.additives_[index].clip_node = clip_node;
+  open_.pop_back();
+  return node;
+}
+
+}  // namespace sinew::graph

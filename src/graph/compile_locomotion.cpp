@@ -1,11 +1,12 @@
 // Compiling, version 2 parts: blend spaces and the per-clip settings (docs/graph-format.md,
-// "Version 2: locomotion"). The rest of the compiler is compile.cpp.
+// "Version 2: locomotion"), and the Compiler's expansion of a blend space (compiler.hpp).
 #include <cmath>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 
 #include "compile_support.hpp"
+#include "compiler.hpp"
 #include "sinew/graph/limits.hpp"
 
 namespace sinew::graph::detail {
@@ -115,3 +116,38 @@ void check_clip_settings(const GraphDesc& desc) {
 }
 
 }  // namespace sinew::graph::detail
+
+namespace sinew::graph {
+
+NodeIndex Compiler::expand_blend_space(const MotionDesc& m, const std::string& path) {
+  enter(m, path);
+  const std::uint32_t b = *space_names_.find(m.name);
+  const BlendSpaceDesc& desc = desc_.blend_spaces[b];
+  const std::string base = "/blend_spaces/" + std::to_string(b);
+  BlendSpaceNode space;
+  space.name = desc.name;
+  space.json_path = base;
+  space.axis_count = static_cast<std::uint32_t>(desc.parameters.size());
+  for (std::size_t a = 0; a < desc.parameters.size(); ++a) space.parameters[a] = *def_.find_parameter(desc.parameters[a]);
+  space.first_sample = static_cast<std::uint32_t>(def_.blend_space_samples_.size());
+  space.sample_count = static_cast<std::uint32_t>(desc.samples.size());
+  space.sync = desc.sync;
+  space.smoothing_s = desc.smoothing_s;
+  space.speed = desc.speed;
+  const auto space_index = static_cast<std::uint32_t>(def_.blend_spaces_.size());
+  def_.blend_spaces_.push_back(std::move(space));
+  const NodeIndex node = add_node(NodeKind::kBlendSpace, space_index, path);
+  def_.blend_space_samples_.resize(def_.blend_space_samples_.size() + desc.samples.size());
+  for (std::size_t s = 0; s < desc.samples.size(); ++s) {
+    const std::string spath = base + "/samples/" + std::to_string(s);
+    BlendSampleNode sample;
+    sample.clip_node = expand(desc.samples[s].motion, spath);
+    sample.position = desc.samples[s].position;
+    sample.json_path = spath;
+    def_.blend_space_samples_[def_.blend_spaces_[space_index].first_sample + s] = std::move(sample);
+  }
+  open_.pop_back();
+  return node;
+}
+
+}  // namespace sinew::graph

@@ -69,7 +69,8 @@ struct LayerPlan {
   std::vector<std::uint32_t> additive_masks;
   std::vector<NodeWeight> additive_weights;
 };
-// Checks masks, layers and additives apart from the motions they name (compile.cpp checks those).
+// Checks masks, layers and additives apart from the motions they name (Compiler::check_layer_motions
+// checks those).
 LayerPlan check_layers(const GraphDesc& desc, const ParamNames& names);
 // A weight: a float/int parameter (`what` names its user) or a finite number.
 NodeWeight check_weight(const GraphDesc& desc, const ParamNames& names, const WeightDesc& weight,
