@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,43 +18,21 @@
 #include "sinew/runtime/inertialization.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
+#include "run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+using CliRun = sinew::test::ProgramResult;
+using sinew::test::run_sinew_line;
+
 const std::string kSource = SINEW_SOURCE_DIR;
 const std::string kGraph = kSource + "/examples/robot-locomotion.json";
 const std::string kScript = kSource + "/examples/scripts/robot-demo.json";
 constexpr double kCrossfade_s = 0.2;  // every transition of the example
 constexpr float kMatrixTolerance = 2e-5f;
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs the sinew binary with `args` (paths without spaces or quotes) through the shell.
-CliRun run_sinew(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("graph_cli_test_" + std::to_string(::getpid()) + ".err");
-  const std::string command = std::string("\"") + SINEW_CLI + "\" " + args + " 2>\"" + err_file.string() + "\"";
-  CliRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::ostringstream text;
-  text << err.rdbuf();
-  run.err = text.str();
-  fs::remove(err_file);
-  return run;
-}
 
 std::vector<json> trace_lines(const std::string& out) {
   std::vector<json> lines;
@@ -87,8 +64,8 @@ class GraphRunAtFps : public ::testing::TestWithParam<int> {};
 
 TEST_P(GraphRunAtFps, StateSequenceTransitionFramesAndDurations) {
   const int fps = GetParam();
-  const CliRun run = run_sinew("graph run " + kGraph + " --script " + kScript + " --fps " + std::to_string(fps) +
-                            " --duration 10 --trace");
+  const CliRun run = run_sinew_line("graph run " + kGraph + " --script " + kScript + " --fps " + std::to_string(fps) +
+                                 " --duration 10 --trace");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::vector<json> lines = trace_lines(run.out);
   ASSERT_EQ(lines.size(), static_cast<std::size_t>(10 * fps + 1));
@@ -129,8 +106,8 @@ INSTANTIATE_TEST_SUITE_P(Fps, GraphRunAtFps, ::testing::Values(30, 60, 144));
 TEST(GraphRun, RepeatedRunsAreByteIdentical) {
   const std::string args = "graph run " + kGraph + " --script " + kScript +
                            " --fps 60 --duration 8 --trace --pose-times 1.05,4.3,6.1";
-  const CliRun first = run_sinew(args);
-  const CliRun second = run_sinew(args);
+  const CliRun first = run_sinew_line(args);
+  const CliRun second = run_sinew_line(args);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_FALSE(first.out.empty());
   EXPECT_EQ(first.out, second.out);
@@ -146,8 +123,8 @@ TEST(GraphRun, MidCrossfadePoseIsTheBlendOfBothStates) {
   const sinew::Skeleton& skeleton = asset->skeleton;
 
   for (const int fps : {30, 144}) {
-    const CliRun run = run_sinew("graph run " + kGraph + " --script " + kScript + " --fps " + std::to_string(fps) +
-                              " --duration 2 --pose-times 1.05,1.1,1.15");
+    const CliRun run = run_sinew_line("graph run " + kGraph + " --script " + kScript + " --fps " + std::to_string(fps) +
+                                   " --duration 2 --pose-times 1.05,1.1,1.15");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const json doc = json::parse(run.out);
     ASSERT_EQ(doc["samples"].size(), 3u);
@@ -206,8 +183,9 @@ TEST(GraphRun, InertializedTransitionPosesFollowTheDocumentedRule) {
     return out;
   };
 
-  const CliRun run = run_sinew("graph run " + kSource + "/examples/robot-inertialize.json --script " + kSource +
-                               "/examples/scripts/robot-punch.json --fps 30 --duration 1.2 --pose-times 0.5,0.6,0.9");
+  const CliRun run = run_sinew_line("graph run " + kSource + "/examples/robot-inertialize.json --script " +
+                                    kSource + "/examples/scripts/robot-punch.json --fps 30 --duration 1.2" +
+                                    " --pose-times 0.5,0.6,0.9");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json doc = json::parse(run.out);
   ASSERT_EQ(doc["samples"].size(), 3u);
@@ -281,7 +259,7 @@ TEST(GraphRun, MalformedGraphsFailWithFileAndJsonPath) {
     ASSERT_NE(at, std::string::npos) << cases[i].from;
     bad.replace(at, cases[i].from.size(), cases[i].to);
     const std::string file = write_graph("bad" + std::to_string(i) + ".json", bad);
-    const CliRun run = run_sinew("graph run " + file + " --fps 30 --duration 1");
+    const CliRun run = run_sinew_line("graph run " + file + " --fps 30 --duration 1");
     EXPECT_NE(run.exit_code, 0) << cases[i].to;
     EXPECT_NE(run.err.find(file + ": " + cases[i].message), std::string::npos) << run.err;
   }
@@ -289,8 +267,8 @@ TEST(GraphRun, MalformedGraphsFailWithFileAndJsonPath) {
 
 // Nested machine + blend: the trace's state is the path through the machines.
 TEST(GraphRun, NestedExampleReportsStatePaths) {
-  const CliRun run = run_sinew("graph run " + kSource + "/examples/robot-nested.json --script " + kSource +
-                               "/examples/scripts/robot-nested-demo.json --fps 60 --duration 6 --trace");
+  const CliRun run = run_sinew_line("graph run " + kSource + "/examples/robot-nested.json --script " + kSource +
+                                    "/examples/scripts/robot-nested-demo.json --fps 60 --duration 6 --trace");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   std::vector<std::string> sequence;
   for (const Switch& s : switches(trace_lines(run.out))) sequence.push_back(s.to);
@@ -301,7 +279,7 @@ TEST(GraphRun, NestedExampleReportsStatePaths) {
 }
 
 TEST(GraphCheck, PrintsTheBoundGraphOrTheError) {
-  CliRun run = run_sinew("graph check " + kGraph);
+  CliRun run = run_sinew_line("graph check " + kGraph);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json doc = json::parse(run.out);
   EXPECT_EQ(doc["machines"][0]["name"], "locomotion");
@@ -313,19 +291,19 @@ TEST(GraphCheck, PrintsTheBoundGraphOrTheError) {
     "asset": ")" + kSource + R"(/assets/RobotExpressive/RobotExpressive.glb",
     "machines": [{"name": "m", "states": [{"name": "a", "clip": "Idle"}, {"name": "b", "clip": "Walking"}]}],
     "root": {"machine": "m"}})");
-  run = run_sinew("graph check " + file);
+  run = run_sinew_line("graph check " + file);
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find(file + ": /machines/0/states/1: state 'b' is unreachable"), std::string::npos) << run.err;
 }
 
 TEST(GraphRun, ScriptErrorsAndRenderWithoutRenderer) {
   const std::string script = write_graph("bad-script.json", R"({"events": [{"t": 1, "set": {"sped": 1}}]})");
-  CliRun run = run_sinew("graph run " + kGraph + " --script " + script + " --fps 30 --duration 1");
+  CliRun run = run_sinew_line("graph run " + kGraph + " --script " + script + " --fps 30 --duration 1");
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find(script + ": /events/0/set/sped: unknown parameter 'sped'"), std::string::npos) << run.err;
   // A .png is refused with a message naming --render, with or without the renderer (with it, a
   // .gif works: tests/apps/view_graph_test.cpp).
-  run = run_sinew("graph run " + kGraph + " --fps 30 --duration 1 --render out.png");
+  run = run_sinew_line("graph run " + kGraph + " --fps 30 --duration 1 --render out.png");
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find("--render"), std::string::npos) << run.err;
 }
@@ -349,12 +327,12 @@ TEST(GraphRun, RunLengthIsBounded) {
        "--pose-times, times --fps, plus 1)\n"},
   };
   for (const Case& c : cases) {
-    const CliRun run = run_sinew("graph run " + kGraph + " " + c.options);
+    const CliRun run = run_sinew_line("graph run " + kGraph + " " + c.options);
     EXPECT_EQ(run.exit_code, 1) << c.options;
     EXPECT_EQ(run.err, c.message) << c.options;
   }
   // The largest run allowed starts (one frame: 0 s).
-  const CliRun one = run_sinew("graph run " + kGraph + " --fps 1000 --duration 0");
+  const CliRun one = run_sinew_line("graph run " + kGraph + " --fps 1000 --duration 0");
   EXPECT_EQ(one.exit_code, 0) << one.err;
 }
 
@@ -363,7 +341,7 @@ TEST(GraphRun, RunLengthIsBounded) {
 TEST(GraphRun, PabLocomotionRootMotionAndFootSkate) {
   const std::string graph = kSource + "/examples/pab-locomotion.json";
   const std::string script = kSource + "/examples/scripts/pab-speeds.json";
-  const CliRun check = run_sinew("graph check " + graph);
+  const CliRun check = run_sinew_line("graph check " + graph);
   ASSERT_EQ(check.exit_code, 0) << check.err;
   const json doc = json::parse(check.out);
   ASSERT_EQ(doc["blend_spaces"].size(), 1u);
@@ -374,7 +352,7 @@ TEST(GraphRun, PabLocomotionRootMotionAndFootSkate) {
   EXPECT_EQ(doc["blend_spaces"][0]["markers"], json::array({"foot_r_down", "foot_l_down"}));
   EXPECT_EQ(doc["clips_from"], json::array({"../assets/PabLocomotion/locomotions.fbx"}));
 
-  const CliRun trace = run_sinew("graph run " + graph + " --script " + script + " --fps 60 --duration 8 --trace");
+  const CliRun trace = run_sinew_line("graph run " + graph + " --script " + script + " --fps 60 --duration 8 --trace");
   ASSERT_EQ(trace.exit_code, 0) << trace.err;
   std::istringstream lines(trace.out);
   double z = 0.0;
@@ -389,15 +367,15 @@ TEST(GraphRun, PabLocomotionRootMotionAndFootSkate) {
   EXPECT_GT(z, 1500.0);
   EXPECT_LT(std::fabs(last["actor"]["position"][0].get<double>()), 50.0);  // a few cm of drift at most
 
-  const CliRun skate = run_sinew("graph run " + graph + " --script " + script +
-                                 " --fps 60 --duration 8 --foot-skate LeftFootThumb1,RightFootThumb1");
+  const CliRun skate = run_sinew_line("graph run " + graph + " --script " + script +
+                                      " --fps 60 --duration 8 --foot-skate LeftFootThumb1,RightFootThumb1");
   ASSERT_EQ(skate.exit_code, 0) << skate.err;
   const json report = json::parse(skate.out)["foot_skate"];
   ASSERT_EQ(report["feet"].size(), 2u);
   EXPECT_GT(report["feet"][0]["planted_pairs"].get<int>(), 50);
   // At the level of the clips themselves (7-22 cm/s, docs/graph-format.md); far below the swing.
   EXPECT_LT(report["mean_cm_s"].get<double>(), 25.0);
-  const CliRun bad = run_sinew("graph run " + graph + " --duration 1 --foot-skate LeftFot");
+  const CliRun bad = run_sinew_line("graph run " + graph + " --duration 1 --foot-skate LeftFot");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_EQ(bad.err, "sinew graph run: --foot-skate: the skeleton has no joint 'LeftFot'\n");
 }
@@ -414,14 +392,14 @@ TEST(GraphRun, EventsInTheTraceAndBetweenRequestedPoseTimes) {
                                                            R"(/assets/RobotExpressive/RobotExpressive.glb",
     "clips": [{"clip": "Walking", "events": [{"name": "step_l", "time": 0.23}, {"name": "step_r", "time": 0.71}]}],
     "root": {"clip": "Walking"}})");
-  const CliRun check = run_sinew("graph check " + graph);
+  const CliRun check = run_sinew_line("graph check " + graph);
   ASSERT_EQ(check.exit_code, 0) << check.err;
   const double duration_s = json::parse(check.out)["clips"][0]["duration"].get<double>();
   ASSERT_NEAR(duration_s, 0.9583333, 1e-6);
 
   // Trace at 10 fps for 2 s: image x = t + n * duration fires on frame ceil(10 x) / 10, at
   // offset x - (frame - 0.1).
-  const CliRun trace = run_sinew("graph run " + graph + " --fps 10 --duration 2 --trace");
+  const CliRun trace = run_sinew_line("graph run " + graph + " --fps 10 --duration 2 --trace");
   ASSERT_EQ(trace.exit_code, 0) << trace.err;
   struct Expected {
     std::size_t frame;
@@ -460,8 +438,8 @@ TEST(GraphRun, EventsInTheTraceAndBetweenRequestedPoseTimes) {
   // step_l (1.188) and step_r (1.668).
   const std::vector<std::vector<std::string>> wanted = {{"step_l", "step_r"}, {}, {}, {"step_l"}, {}, {"step_r"}};
   for (const int fps : {10, 7, 60}) {
-    const CliRun poses =
-        run_sinew("graph run " + graph + " --fps " + std::to_string(fps) + " --duration 0 --pose-times 1.9,0.15,0.5,0.25,0.65,0.75");
+    const CliRun poses = run_sinew_line("graph run " + graph + " --fps " + std::to_string(fps) +
+                                        " --duration 0 --pose-times 1.9,0.15,0.5,0.25,0.65,0.75");
     ASSERT_EQ(poses.exit_code, 0) << poses.err;
     const json samples = json::parse(poses.out)["samples"];
     ASSERT_EQ(samples.size(), wanted.size());

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +20,7 @@
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
+#include "run_program.hpp"
 
 namespace {
 
@@ -28,19 +28,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::string kSource = SINEW_SOURCE_DIR;
-
-std::string run_sinew(const std::string& args, int& exit_code) {
-  const std::string command = std::string("\"") + SINEW_CLI + "\" " + args + " 2>&1";
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
 
 std::vector<sinew::Transform> sample(const sinew::Clip& clip, const sinew::Skeleton& skeleton, double time_s) {
   std::vector<sinew::Transform> pose(skeleton.joint_count());
@@ -89,12 +76,11 @@ TEST(GraphRunLayers, LegsFollowTheWalkUpperBodyTheLayerAndTheHeadNods) {
   const sinew::JointIndex torso = skeleton.parents()[neck];
   ASSERT_NE(torso, sinew::kNoJoint);
 
-  int exit_code = -1;
-  const std::string out =
-      run_sinew("graph run " + kSource + "/examples/robot-layers.json --script " + kSource +
-                    "/examples/scripts/robot-layers.json --fps 30 --duration 6.5 --pose-times 2.5,4.1,5.8",
-                exit_code);
-  ASSERT_EQ(exit_code, 0) << out;
+  const sinew::test::ProgramResult run = sinew::test::run_sinew_line(
+      "graph run " + kSource + "/examples/robot-layers.json --script " + kSource + "/examples/scripts/robot-layers.json" +
+      " --fps 30 --duration 6.5 --pose-times 2.5,4.1,5.8");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string& out = run.out;
   const json doc = json::parse(out);
   ASSERT_EQ(doc["samples"].size(), 3u);
   // Reported joint j -> skeleton joint.

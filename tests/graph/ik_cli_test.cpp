@@ -4,39 +4,27 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "run_program.hpp"
+
 namespace {
 
 using nlohmann::json;
 const std::string kSource = SINEW_SOURCE_DIR;
 
-std::string run_stdout(const std::string& args, int& exit_code) {
-  const std::string command = std::string("\"") + SINEW_CLI + "\" " + args + " 2>/dev/null";
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
-
 glm::vec3 vec3_of(const json& a) { return {a[0].get<float>(), a[1].get<float>(), a[2].get<float>()}; }
 
 TEST(GraphRunIk, HandOnTargetAndHeadAtTheLookTargetAtPoseTimes) {
-  int code = -1;
-  const std::string out = run_stdout("graph run " + kSource + "/examples/robot-ik.json --script " + kSource +
-                                         "/examples/scripts/robot-ik.json --fps 30 --duration 3 --pose-times 0.2,0.5,1.0,1.25",
-                                     code);
-  ASSERT_EQ(code, 0);
+  const sinew::test::ProgramResult run = sinew::test::run_sinew_line(
+      "graph run " + kSource + "/examples/robot-ik.json --script " + kSource + "/examples/scripts/robot-ik.json" +
+      " --fps 30 --duration 3 --pose-times 0.2,0.5,1.0,1.25");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string& out = run.out;
   const json doc = json::parse(out);
   ASSERT_EQ(doc["samples"].size(), 4u);
   int hand = -1, head = -1;

@@ -55,4 +55,11 @@ ProgramResult run_sinew(const std::vector<std::string>& args) {
   return run_program(argv);
 }
 
+ProgramResult run_sinew_line(const std::string& args) {
+  std::vector<std::string> words;
+  std::istringstream in(args);
+  for (std::string word; in >> word;) words.push_back(word);
+  return run_sinew(words);
+}
+
 }  // namespace sinew::test

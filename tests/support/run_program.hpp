@@ -18,4 +18,8 @@ ProgramResult run_program(const std::vector<std::string>& argv, bool keep_displa
 // `sinew` built with the tests (SINEW_CLI), with `args`; no DISPLAY.
 ProgramResult run_sinew(const std::vector<std::string>& args);
 
+// The same with `args` split at spaces: "graph run a.json --fps 30". No quoting, so no argument
+// may contain a space.
+ProgramResult run_sinew_line(const std::string& args);
+
 }  // namespace sinew::test
