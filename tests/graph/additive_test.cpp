@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "layer_rig.hpp"
+#include "quat_power.hpp"
 #include "sinew/graph/load.hpp"
 #include "sinew/runtime/additive.hpp"
 
@@ -13,16 +14,6 @@ namespace sinew::graph::test {
 namespace {
 
 constexpr float kTolerance = 2e-6f;
-
-// q^w for a unit quaternion: w times its angle about its axis (taken with w >= 0).
-glm::quat power(glm::quat q, float w) {
-  if (q.w < 0.0f) q = -q;
-  const float v = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  if (v == 0.0f) return {1, 0, 0, 0};
-  const float h = std::atan2(v, q.w);
-  const float k = std::sin(w * h) / v;
-  return {std::cos(w * h), q.x * k, q.y * k, q.z * k};
-}
 
 // base + w (pose - reference), per joint, local space (the formulas of docs/graph-format.md).
 std::vector<Transform> compose(const std::vector<Transform>& base, const std::vector<Transform>& pose,
@@ -59,14 +50,6 @@ GraphBuilder walk_nod(AdditiveReferenceDesc reference, double weight, LayerSpace
   return g;
 }
 
-std::vector<Transform> run(const std::shared_ptr<const Binding>& binding, double dt_s) {
-  Instance instance(binding);
-  instance.update(dt_s);
-  std::vector<Transform> pose(binding->skeleton().joint_count());
-  instance.evaluate(pose);
-  return pose;
-}
-
 TEST(AdditiveNode, FirstFrameReferenceAtSeveralWeights) {
   const Rig rig = make_body_rig();
   const auto walk = clip_pose(rig, "Walk", 0.4f);
@@ -74,12 +57,12 @@ TEST(AdditiveNode, FirstFrameReferenceAtSeveralWeights) {
   const auto first = clip_pose(rig, "Nod", 0.0f);
   for (const double w : {1.0, 0.5, 2.0, -1.0, 0.0}) {
     SCOPED_TRACE("weight " + std::to_string(w));
-    const auto pose = run(bind_or_die(walk_nod({}, w).desc(), rig), 0.4);
+    const auto pose = pose_after(bind_or_die(walk_nod({}, w).desc(), rig), 0.4);
     expect_pose(pose, compose(walk, nod, first, static_cast<float>(w)), "first frame");
   }
   // By hand at weight 2: the head turns 2 x 12 deg about x, the chest rises 2 x 0.08, the arm's x
   // scale is 1 + 2 x 0.4.
-  const auto pose = run(bind_or_die(walk_nod({}, 2.0).desc(), rig), 0.4);
+  const auto pose = pose_after(bind_or_die(walk_nod({}, 2.0).desc(), rig), 0.4);
   EXPECT_TRUE(same_rotation(pose[kHead].rotation, about_x(24.0f), 1e-6f));
   EXPECT_NEAR(pose[kChest].translation.y, 1.0f + 2.0f * 0.08f, 1e-6f);
   EXPECT_NEAR(pose[kArm].scale.x, 1.8f, 1e-6f);
@@ -92,12 +75,12 @@ TEST(AdditiveNode, RestAndClipFrameReferences) {
   AdditiveReferenceDesc rest;
   rest.kind = AdditiveReferenceDesc::Kind::kRest;
   const std::vector<Transform> rest_pose(rig.skeleton.rest_local().begin(), rig.skeleton.rest_local().end());
-  expect_pose(run(bind_or_die(walk_nod(rest, 1.5).desc(), rig), 0.4), compose(walk, nod, rest_pose, 1.5f), "rest");
+  expect_pose(pose_after(bind_or_die(walk_nod(rest, 1.5).desc(), rig), 0.4), compose(walk, nod, rest_pose, 1.5f), "rest");
   AdditiveReferenceDesc frame;
   frame.kind = AdditiveReferenceDesc::Kind::kClipFrame;
   frame.clip = "Ref";
   frame.time_s = 0.5;
-  const auto pose = run(bind_or_die(walk_nod(frame, 1.0).desc(), rig), 0.4);
+  const auto pose = pose_after(bind_or_die(walk_nod(frame, 1.0).desc(), rig), 0.4);
   expect_pose(pose, compose(walk, nod, clip_pose(rig, "Ref", 0.5f), 1.0f), "Ref frame");
   // Head: 12 deg - 10 deg of Ref = 2 deg; chest: 1.08 - 1.1 = -0.02 over the walk's 1.
   EXPECT_TRUE(same_rotation(pose[kHead].rotation, about_x(2.0f), 1e-6f));
@@ -110,7 +93,7 @@ TEST(AdditiveNode, AMaskScalesTheWeightPerJoint) {
   g.mask("head", "head");
   GraphDesc desc = std::move(g).take();
   desc.additives[0].mask = named_mask("head");
-  const auto pose = run(bind_or_die(desc, rig), 0.4);
+  const auto pose = pose_after(bind_or_die(desc, rig), 0.4);
   const std::vector<float> mask = {0, 0, 0, 1, 0, 0};
   expect_pose(pose, compose(clip_pose(rig, "Walk", 0.4f), clip_pose(rig, "Nod", 0.4f), clip_pose(rig, "Nod", 0.0f), 1.0f, mask),
               "masked");
@@ -119,7 +102,7 @@ TEST(AdditiveNode, AMaskScalesTheWeightPerJoint) {
 TEST(AdditiveNode, ModelSpaceMatchesTheRuntimeComposition) {
   const Rig rig = make_body_rig();
   // Walk has the spine at 30 deg x; Nod's head delta turns about model-space x in this space.
-  const auto pose = run(bind_or_die(walk_nod({}, 0.75, LayerSpace::kModel).desc(), rig), 0.4);
+  const auto pose = pose_after(bind_or_die(walk_nod({}, 0.75, LayerSpace::kModel).desc(), rig), 0.4);
   const auto walk = clip_pose(rig, "Walk", 0.4f);
   const auto nod = clip_pose(rig, "Nod", 0.4f);
   const auto first = clip_pose(rig, "Nod", 0.0f);
@@ -159,7 +142,7 @@ TEST(AdditiveNode, OverALayerAsInTheRobotExample) {
   add_layer(g.layer("walk_wave", clip_motion("Walk")), clip_motion("Wave")).mask = named_mask("upper");
   g.additive("nod", layer_motion("walk_wave"), clip_motion("Nod"), weight_value(1.0));
   g.root(additive_motion("nod"));
-  const auto pose = run(bind_or_die(g.desc(), rig), 0.4);
+  const auto pose = pose_after(bind_or_die(g.desc(), rig), 0.4);
   auto layered = clip_pose(rig, "Walk", 0.4f);
   const auto wave = clip_pose(rig, "Wave", 0.4f);
   for (const JointIndex j : {kChest, kHead, kArm}) layered[j] = wave[j];

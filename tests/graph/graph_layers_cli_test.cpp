@@ -20,12 +20,14 @@
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
+#include "quat_power.hpp"
 #include "run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using sinew::graph::test::power;
 
 const std::string kSource = SINEW_SOURCE_DIR;
 
@@ -40,16 +42,6 @@ std::vector<glm::mat4> model_of(const sinew::Skeleton& skeleton, const std::vect
   std::vector<glm::mat4> model(skeleton.joint_count());
   sinew::local_to_model(skeleton.parents(), local, model);
   return model;
-}
-
-// q^w: w times q's angle about its axis (q taken with w >= 0).
-glm::quat power(glm::quat q, float w) {
-  if (q.w < 0.0f) q = -q;
-  const float v = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  if (v == 0.0f) return {1, 0, 0, 0};
-  const float h = std::atan2(v, q.w);
-  const float k = std::sin(w * h) / v;
-  return {std::cos(w * h), q.x * k, q.y * k, q.z * k};
 }
 
 bool in_subtree(const sinew::Skeleton& skeleton, sinew::JointIndex j, sinew::JointIndex root) {

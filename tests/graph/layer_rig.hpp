@@ -110,6 +110,15 @@ inline std::vector<glm::quat> model_rotations(const Rig& rig, const std::vector<
   return model;
 }
 
+// A fresh Instance of `binding` updated once by `dt_s`, then evaluated: its local pose.
+inline std::vector<Transform> pose_after(const std::shared_ptr<const Binding>& binding, double dt_s) {
+  Instance instance(binding);
+  instance.update(dt_s);
+  std::vector<Transform> pose(binding->skeleton().joint_count());
+  instance.evaluate(pose);
+  return pose;
+}
+
 // Same rotation (q or -q) within `tolerance` per component.
 inline bool same_rotation(glm::quat a, glm::quat b, float tolerance) {
   if (glm::dot(a, b) < 0.0f) b = -b;

@@ -35,14 +35,6 @@ GraphBuilder walk_wave(MaskRefDesc mask, LayerSpace space = LayerSpace::kLocal, 
   return g;
 }
 
-std::vector<Transform> run(const std::shared_ptr<const Binding>& binding, double dt_s) {
-  Instance instance(binding);
-  instance.update(dt_s);
-  std::vector<Transform> pose(binding->skeleton().joint_count());
-  instance.evaluate(pose);
-  return pose;
-}
-
 TEST(LayerNode, MaskedJointsTakeTheLayerAndTheOthersKeepTheBase) {
   const Rig rig = make_body_rig();
   GraphBuilder g = walk_wave(named_mask("upper"));
@@ -50,7 +42,7 @@ TEST(LayerNode, MaskedJointsTakeTheLayerAndTheOthersKeepTheBase) {
   const auto binding = bind_or_die(g.desc(), rig);
   const auto mask = binding->mask_weights(0);
   EXPECT_EQ(std::vector<float>(mask.begin(), mask.end()), (std::vector<float>{0, 0, 1, 1, 1, 0}));
-  const auto pose = run(binding, 0.4);
+  const auto pose = pose_after(binding, 0.4);
   const auto walk = clip_pose(rig, "Walk", 0.4f);
   const auto wave = clip_pose(rig, "Wave", 0.4f);
   for (const JointIndex j : {kHips, kSpine, kLeg}) expect_joint(pose[j], walk[j], kExact, "base", j);
@@ -73,7 +65,7 @@ TEST(LayerNode, BlendDepthRampsTheWeightBelowTheBranchRoot) {
   EXPECT_FLOAT_EQ(mask[kArm], 1.0f);
   EXPECT_FLOAT_EQ(mask[kLeg], 0.0f);
   // The spine: nlerp(30 deg x, -20 deg z, 1/3), by hand.
-  const auto pose = run(binding, 0.25);
+  const auto pose = pose_after(binding, 0.25);
   const glm::quat a = about_x(30), b = about_z(-20);
   const glm::quat want = glm::normalize(a * (2.0f / 3.0f) + b * (1.0f / 3.0f));
   EXPECT_TRUE(same_rotation(pose[kSpine].rotation, want, 1e-6f));
@@ -95,7 +87,7 @@ TEST(LayerNode, ListedJointsOverrideTheBranch) {
   const auto only = bind_or_die(walk_wave(inline_mask(list)).desc(), rig);
   const auto wl = only->mask_weights(0);
   EXPECT_EQ(std::vector<float>(wl.begin(), wl.end()), (std::vector<float>{0, 0, 0, 0, 0.25f, 0}));
-  const auto pose = run(only, 0.5);
+  const auto pose = pose_after(only, 0.5);
   // arm: nlerp(identity, 45 deg z, 0.25).
   const glm::quat want = glm::normalize(glm::quat(1, 0, 0, 0) * 0.75f + about_z(45) * 0.25f);
   EXPECT_TRUE(same_rotation(pose[kArm].rotation, want, 1e-6f));
@@ -106,10 +98,10 @@ TEST(LayerNode, ModelSpaceKeepsTheLayersOrientationWhileTheSpineBelowMoves) {
   const Rig rig = make_body_rig();
   GraphBuilder g = walk_wave(named_mask("upper"), LayerSpace::kModel);
   g.mask("upper", "chest");
-  const auto model_pose = run(bind_or_die(g.desc(), rig), 0.4);
+  const auto model_pose = pose_after(bind_or_die(g.desc(), rig), 0.4);
   GraphBuilder local = walk_wave(named_mask("upper"), LayerSpace::kLocal);
   local.mask("upper", "chest");
-  const auto local_pose = run(bind_or_die(local.desc(), rig), 0.4);
+  const auto local_pose = pose_after(bind_or_die(local.desc(), rig), 0.4);
   const auto walk = clip_pose(rig, "Walk", 0.4f);
   const auto wave = clip_pose(rig, "Wave", 0.4f);
   const auto wave_model = model_rotations(rig, wave);
@@ -157,7 +149,7 @@ TEST(LayerNode, LayersApplyInOrderOverTheResultSoFar) {
   add_layer(l, clip_motion("Nod"), weight_value(0.5)).mask = named_mask("arm");
   g.mask("arm", "arm");
   g.root(layer_motion("two"));
-  const auto pose = run(bind_or_die(g.desc(), rig), 0.5);
+  const auto pose = pose_after(bind_or_die(g.desc(), rig), 0.5);
   // arm: Wave's 45 deg z, then halfway to Nod's arm (rest rotation, scale (1.5, 1, 1)).
   const glm::quat want = glm::normalize(about_z(45) * 0.5f + glm::quat(1, 0, 0, 0) * 0.5f);
   EXPECT_TRUE(same_rotation(pose[kArm].rotation, want, 1e-6f));
@@ -242,14 +234,14 @@ TEST(LayerNode, JsonGraphMatchesTheBuiltOne) {
   ASSERT_TRUE(def.ok()) << def.error().message;
   GraphBuilder g = walk_wave(named_mask("upper"), LayerSpace::kModel, 0.7);
   g.mask("upper", "spine", 1).joints = {{"head", 0.25}};
-  const auto built = run(bind_or_die(g.desc(), rig), 0.3);
+  const auto built = pose_after(bind_or_die(g.desc(), rig), 0.3);
   auto shared = std::make_shared<const Definition>(std::move(def).value());
   Result<Binding> bound = Binding::bind(shared, rig.skeleton, rig.clips);
   ASSERT_TRUE(bound.ok()) << bound.error().message;
   const auto binding = std::make_shared<const Binding>(std::move(bound).value());
   const auto w = binding->mask_weights(0);
   EXPECT_EQ(std::vector<float>(w.begin(), w.end()), (std::vector<float>{0, 0.5f, 1, 0.25f, 1, 0}));
-  const auto loaded = run(binding, 0.3);
+  const auto loaded = pose_after(binding, 0.3);
   for (std::size_t j = 0; j < kBodyJoints; ++j) expect_joint(loaded[j], built[j], kExact, "json", j);
 }
 
