@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/utf8.hpp"
+#include "sinew/import/pose_joints.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/skin.hpp"
 
@@ -35,12 +36,10 @@ Result<std::vector<double>> parse_time_list(std::string_view text) {
 ReportedJoints reported_joints(const Asset& asset, bool all_nodes) {
   const Skeleton& s = asset.skeleton;
   ReportedJoints r;
-  // A file without skins (BVH, a skeleton-only FBX) reports its whole skeleton.
-  const bool any_skin_joint = std::find(asset.is_skin_joint.begin(), asset.is_skin_joint.end(), true) != asset.is_skin_joint.end();
-  const bool report_all = all_nodes || !any_skin_joint;
+  r.joints = pose_joints(asset, all_nodes);
   std::vector<int> report_index(s.joint_count(), -1);
-  for (std::size_t j = 0; j < s.joint_count(); ++j) {
-    if (!report_all && !asset.is_skin_joint[j]) continue;
+  for (std::size_t i = 0; i < r.joints.size(); ++i) {
+    const auto j = static_cast<std::size_t>(r.joints[i]);
     int parent = -1;
     for (JointIndex p = s.parents()[j]; p != kNoJoint; p = s.parents()[static_cast<std::size_t>(p)]) {
       if (report_index[static_cast<std::size_t>(p)] >= 0) {
@@ -48,8 +47,7 @@ ReportedJoints reported_joints(const Asset& asset, bool all_nodes) {
         break;
       }
     }
-    report_index[j] = static_cast<int>(r.joints.size());
-    r.joints.push_back(static_cast<JointIndex>(j));
+    report_index[j] = static_cast<int>(i);
     r.parents.push_back(parent);
   }
   return r;

@@ -18,7 +18,7 @@ namespace sinew::cli {
 // "0,0.5,1.25" -> {0, 0.5, 1.25}. Every element must be a finite decimal number.
 Result<std::vector<double>> parse_time_list(std::string_view text);
 
-// The joints `sinew pose` reports (shared/golden/CONTRACT.md): the skins' joints, or every joint
+// The joints `sinew pose` reports (pose_joints.hpp): the skins' joints, or every joint
 // with --all-nodes or when the file has no skin; parent = nearest reported ancestor or -1.
 struct ReportedJoints {
   std::vector<JointIndex> joints;  // skeleton joint per reported joint

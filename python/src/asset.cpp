@@ -8,6 +8,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "common.hpp"
+#include "sinew/import/pose_joints.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
 namespace sinew::python {
@@ -15,17 +16,6 @@ namespace {
 
 constexpr auto kFloat = static_cast<py::ssize_t>(sizeof(float));
 constexpr auto kTransformStride = static_cast<py::ssize_t>(sizeof(Transform));
-
-// The joints `sinew pose` reports (tests/data/golden/CONTRACT.md): the skins' joints, or every
-// joint when no skin lists any.
-std::vector<std::int32_t> pose_joints(const Asset& a) {
-  std::vector<std::int32_t> out;
-  const bool any = std::find(a.is_skin_joint.begin(), a.is_skin_joint.end(), true) != a.is_skin_joint.end();
-  for (std::size_t j = 0; j < a.skeleton.joint_count(); ++j) {
-    if (!any || a.is_skin_joint[j]) out.push_back(static_cast<std::int32_t>(j));
-  }
-  return out;
-}
 
 // One component of the rest pose (translation, rotation or scale) as a (joints, n) view.
 py::array rest_component(const py::object& self, std::size_t offset_bytes, py::ssize_t components) {
@@ -75,8 +65,10 @@ void bind_asset_class(py::module_& m) {
           "bool (joints,), copy: True for joints some skin lists (False for non-joint ancestors).")
       .def_property_readonly("pose_joints",
           [](const PyAsset& a) {
-            const std::vector<std::int32_t> joints = pose_joints(*a.asset);
-            return py::array_t<std::int32_t>(ssize(joints.size()), joints.data());
+            const std::vector<JointIndex> joints = pose_joints(*a.asset);
+            py::array_t<std::int32_t> out(ssize(joints.size()));
+            std::copy(joints.begin(), joints.end(), out.mutable_data());
+            return out;
           },
           "int32 array, copy: the joints `sinew pose` reports (the skins' joints, or all when no skin).")
       .def_property_readonly("rest_translations",

@@ -7,6 +7,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(sinew_import STATIC
   asset.cpp
+  pose_joints.cpp
   gltf_accessor.cpp
   gltf_document.cpp
   gltf_importer.cpp
