@@ -9,6 +9,7 @@
 
 #include "common/utf8.hpp"
 #include "sinew/import/pose_joints.hpp"
+#include "sinew/runtime/mesh_pose.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/skin.hpp"
 
@@ -81,31 +82,15 @@ nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints
 nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model, const Clip* morph_clip,
                                      float time_s) {
   nlohmann::json out = nlohmann::json::array();
-  std::vector<glm::mat4> palette;
-  std::vector<glm::vec3> morphed, skinned;
-  std::vector<float> weights;
+  MeshPoseScratch scratch;
+  std::vector<glm::vec3> skinned;
   for (const Mesh& mesh : asset.meshes) {
     // The contract's vertices are the skinned meshes'; with morph targets, rigid meshes too (a
     // face on its head joint), placed by their joint.
     if (mesh.skin < 0 && morph_clip == nullptr) continue;
-    std::span<const glm::vec3> positions = mesh.positions;
-    if (morph_clip != nullptr && !mesh.morph_targets.empty()) {
-      weights.resize(mesh.morph_targets.size());
-      morph_weights_at(mesh, *morph_clip, time_s, weights);
-      morphed.resize(mesh.positions.size());
-      morph_vertices(mesh.positions, {}, mesh.morph_targets, weights, morphed, {});
-      positions = morphed;
-    }
     skinned.resize(mesh.positions.size());
-    if (mesh.skin >= 0) {
-      const Skin& skin = asset.skins[static_cast<std::size_t>(mesh.skin)];
-      palette.resize(skin.joints.size());
-      compute_skinning_palette(skin, model, palette);
-      skin_vertices(positions, {}, mesh.influences, palette, skinned, {});
-    } else {
-      const glm::mat4 place = mesh.rigid_joint == kNoJoint ? glm::mat4(1.0f) : model[static_cast<std::size_t>(mesh.rigid_joint)];
-      for (std::size_t v = 0; v < positions.size(); ++v) skinned[v] = glm::vec3(place * glm::vec4(positions[v], 1.0f));
-    }
+    const Skin* skin = mesh.skin >= 0 ? &asset.skins[static_cast<std::size_t>(mesh.skin)] : nullptr;
+    mesh_vertices_at(mesh, skin, model, morph_clip, time_s, scratch, skinned);
     for (const glm::vec3& v : skinned) out.push_back({v.x, v.y, v.z});
   }
   return out;

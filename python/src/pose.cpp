@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "sinew/runtime/mesh_pose.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
 #include "sinew/runtime/skin.hpp"
@@ -49,9 +50,7 @@ py::array_t<float> skinned_vertices(const Asset& asset, std::size_t clip_index, 
     const Clip& clip = asset.clips[clip_index];
     std::vector<Transform> local(skeleton.joint_count());
     std::vector<glm::mat4> model(skeleton.joint_count());
-    std::vector<glm::mat4> palette;
-    std::vector<glm::vec3> morphed;
-    std::vector<float> weights;
+    MeshPoseScratch scratch;
     SamplingCache cache(clip);
     for (std::size_t t = 0; t < times.size(); ++t) {
       const auto time_s = static_cast<float>(times[t]);
@@ -60,25 +59,10 @@ py::array_t<float> skinned_vertices(const Asset& asset, std::size_t clip_index, 
       glm::vec3* cursor = positions_out + t * vertices;
       for (const Mesh& mesh : asset.meshes) {
         if (!reported(mesh, morph_targets)) continue;
-        std::span<const glm::vec3> positions = mesh.positions;
-        if (morph_targets && !mesh.morph_targets.empty()) {
-          weights.resize(mesh.morph_targets.size());
-          morph_weights_at(mesh, clip, time_s, weights);
-          morphed.resize(mesh.positions.size());
-          morph_vertices(mesh.positions, {}, mesh.morph_targets, weights, morphed, {});
-          positions = morphed;
-        }
-        const std::span<glm::vec3> skinned(cursor, positions.size());
-        if (mesh.skin >= 0) {
-          const Skin& skin = asset.skins[static_cast<std::size_t>(mesh.skin)];
-          palette.resize(skin.joints.size());
-          compute_skinning_palette(skin, model, palette);
-          skin_vertices(positions, {}, mesh.influences, palette, skinned, {});
-        } else {
-          const glm::mat4 place = mesh.rigid_joint == kNoJoint ? glm::mat4(1.0f) : model[static_cast<std::size_t>(mesh.rigid_joint)];
-          for (std::size_t v = 0; v < positions.size(); ++v) skinned[v] = glm::vec3(place * glm::vec4(positions[v], 1.0f));
-        }
-        cursor += positions.size();
+        const Skin* skin = mesh.skin >= 0 ? &asset.skins[static_cast<std::size_t>(mesh.skin)] : nullptr;
+        mesh_vertices_at(mesh, skin, model, morph_targets ? &clip : nullptr, time_s, scratch,
+                         std::span<glm::vec3>(cursor, mesh.positions.size()));
+        cursor += mesh.positions.size();
       }
     }
   }

@@ -18,6 +18,7 @@ add_library(sinew_runtime STATIC
   skin.cpp
   matrix_kernels.cpp
   mesh.cpp
+  mesh_pose.cpp
   clip_error.cpp
   compressed_clip_format.cpp
   compressed_clip_compressor.cpp
