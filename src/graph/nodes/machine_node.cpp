@@ -74,6 +74,19 @@ void capture_snapshot(InstanceState& s, std::uint32_t m) {
   blend_two(snapshot, scratch.pose(), rt.weight, snapshot);
 }
 
+// The machine's current state becomes the transition's target, entered from its start or, for
+// a synced transition, at the phase the source state had.
+void switch_state(InstanceState& s, std::uint32_t m, const TransitionNode& tr) {
+  MachineRuntime& rt = s.machines[m];
+  SyncPhase phase;
+  const bool synced = tr.sync && get_phase(s, state_node(s, m, rt.current), phase);
+  rt.from = rt.current;
+  rt.current = tr.to;
+  rt.state_time_s = 0.0;
+  enter_node(s, state_node(s, m, tr.to));
+  if (synced) set_phase(s, state_node(s, m, tr.to), phase);
+}
+
 // An inertialized switch (docs/graph-format.md, "Inertialized transitions"): the source is the
 // machine's output now, its velocity the difference from the last output over the clock between
 // them (zero when there is none); the target is the new state at its entry, with no velocity.
@@ -83,14 +96,7 @@ void fire_inertialized(InstanceState& s, std::uint32_t m, std::uint32_t transiti
   MachineRuntime& rt = s.machines[m];
   const ScratchPose source(s);
   evaluate_output(s, m, source.pose());  // reads rt as it is now
-  SyncPhase phase;
-  const bool synced = tr.sync && get_phase(s, state_node(s, m, rt.current), phase);
-
-  rt.from = rt.current;
-  rt.current = tr.to;
-  rt.state_time_s = 0.0;
-  enter_node(s, state_node(s, m, tr.to));
-  if (synced) set_phase(s, state_node(s, m, tr.to), phase);
+  switch_state(s, m, tr);
   const ScratchPose target(s);
   evaluate_node(s, state_node(s, m, tr.to), target.pose());
 
@@ -122,14 +128,7 @@ void fire_transition(InstanceState& s, std::uint32_t m, std::uint32_t transition
   const bool mid_fade = rt.transition != kNoIndex;
   const bool play = !cut && !mid_fade && tr.source == FadeSource::kPlay && tr.to != rt.current;
   if (!cut && !play) capture_snapshot(s, m);  // reads rt as it is now
-  SyncPhase phase;
-  const bool synced = tr.sync && get_phase(s, state_node(s, m, rt.current), phase);
-
-  rt.from = rt.current;
-  rt.current = tr.to;
-  rt.state_time_s = 0.0;
-  enter_node(s, state_node(s, m, tr.to));
-  if (synced) set_phase(s, state_node(s, m, tr.to), phase);
+  switch_state(s, m, tr);
   if (cut) {
     end_fade(rt);
     return;
