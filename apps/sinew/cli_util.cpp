@@ -8,6 +8,8 @@
 #include <string>
 
 #include "common/utf8.hpp"
+#include "sinew/import/pose_joints.hpp"
+#include "sinew/runtime/mesh_pose.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/skin.hpp"
 
@@ -35,12 +37,10 @@ Result<std::vector<double>> parse_time_list(std::string_view text) {
 ReportedJoints reported_joints(const Asset& asset, bool all_nodes) {
   const Skeleton& s = asset.skeleton;
   ReportedJoints r;
-  // A file without skins (BVH, a skeleton-only FBX) reports its whole skeleton.
-  const bool any_skin_joint = std::find(asset.is_skin_joint.begin(), asset.is_skin_joint.end(), true) != asset.is_skin_joint.end();
-  const bool report_all = all_nodes || !any_skin_joint;
+  r.joints = pose_joints(asset, all_nodes);
   std::vector<int> report_index(s.joint_count(), -1);
-  for (std::size_t j = 0; j < s.joint_count(); ++j) {
-    if (!report_all && !asset.is_skin_joint[j]) continue;
+  for (std::size_t i = 0; i < r.joints.size(); ++i) {
+    const auto j = static_cast<std::size_t>(r.joints[i]);
     int parent = -1;
     for (JointIndex p = s.parents()[j]; p != kNoJoint; p = s.parents()[static_cast<std::size_t>(p)]) {
       if (report_index[static_cast<std::size_t>(p)] >= 0) {
@@ -48,8 +48,7 @@ ReportedJoints reported_joints(const Asset& asset, bool all_nodes) {
         break;
       }
     }
-    report_index[j] = static_cast<int>(r.joints.size());
-    r.joints.push_back(static_cast<JointIndex>(j));
+    report_index[j] = static_cast<int>(i);
     r.parents.push_back(parent);
   }
   return r;
@@ -83,31 +82,15 @@ nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints
 nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model, const Clip* morph_clip,
                                      float time_s) {
   nlohmann::json out = nlohmann::json::array();
-  std::vector<glm::mat4> palette;
-  std::vector<glm::vec3> morphed, skinned;
-  std::vector<float> weights;
+  MeshPoseScratch scratch;
+  std::vector<glm::vec3> skinned;
   for (const Mesh& mesh : asset.meshes) {
     // The contract's vertices are the skinned meshes'; with morph targets, rigid meshes too (a
     // face on its head joint), placed by their joint.
     if (mesh.skin < 0 && morph_clip == nullptr) continue;
-    std::span<const glm::vec3> positions = mesh.positions;
-    if (morph_clip != nullptr && !mesh.morph_targets.empty()) {
-      weights.resize(mesh.morph_targets.size());
-      morph_weights_at(mesh, *morph_clip, time_s, weights);
-      morphed.resize(mesh.positions.size());
-      morph_vertices(mesh.positions, {}, mesh.morph_targets, weights, morphed, {});
-      positions = morphed;
-    }
     skinned.resize(mesh.positions.size());
-    if (mesh.skin >= 0) {
-      const Skin& skin = asset.skins[static_cast<std::size_t>(mesh.skin)];
-      palette.resize(skin.joints.size());
-      compute_skinning_palette(skin, model, palette);
-      skin_vertices(positions, {}, mesh.influences, palette, skinned, {});
-    } else {
-      const glm::mat4 place = mesh.rigid_joint == kNoJoint ? glm::mat4(1.0f) : model[static_cast<std::size_t>(mesh.rigid_joint)];
-      for (std::size_t v = 0; v < positions.size(); ++v) skinned[v] = glm::vec3(place * glm::vec4(positions[v], 1.0f));
-    }
+    const Skin* skin = mesh.skin >= 0 ? &asset.skins[static_cast<std::size_t>(mesh.skin)] : nullptr;
+    mesh_vertices_at(mesh, skin, model, morph_clip, time_s, scratch, skinned);
     for (const glm::vec3& v : skinned) out.push_back({v.x, v.y, v.z});
   }
   return out;

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,26 +20,16 @@
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
+#include "quat_power.hpp"
+#include "run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using sinew::graph::test::power;
 
 const std::string kSource = SINEW_SOURCE_DIR;
-
-std::string run_sinew(const std::string& args, int& exit_code) {
-  const std::string command = std::string("\"") + SINEW_CLI + "\" " + args + " 2>&1";
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
 
 std::vector<sinew::Transform> sample(const sinew::Clip& clip, const sinew::Skeleton& skeleton, double time_s) {
   std::vector<sinew::Transform> pose(skeleton.joint_count());
@@ -53,16 +42,6 @@ std::vector<glm::mat4> model_of(const sinew::Skeleton& skeleton, const std::vect
   std::vector<glm::mat4> model(skeleton.joint_count());
   sinew::local_to_model(skeleton.parents(), local, model);
   return model;
-}
-
-// q^w: w times q's angle about its axis (q taken with w >= 0).
-glm::quat power(glm::quat q, float w) {
-  if (q.w < 0.0f) q = -q;
-  const float v = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  if (v == 0.0f) return {1, 0, 0, 0};
-  const float h = std::atan2(v, q.w);
-  const float k = std::sin(w * h) / v;
-  return {std::cos(w * h), q.x * k, q.y * k, q.z * k};
 }
 
 bool in_subtree(const sinew::Skeleton& skeleton, sinew::JointIndex j, sinew::JointIndex root) {
@@ -89,12 +68,11 @@ TEST(GraphRunLayers, LegsFollowTheWalkUpperBodyTheLayerAndTheHeadNods) {
   const sinew::JointIndex torso = skeleton.parents()[neck];
   ASSERT_NE(torso, sinew::kNoJoint);
 
-  int exit_code = -1;
-  const std::string out =
-      run_sinew("graph run " + kSource + "/examples/robot-layers.json --script " + kSource +
-                    "/examples/scripts/robot-layers.json --fps 30 --duration 6.5 --pose-times 2.5,4.1,5.8",
-                exit_code);
-  ASSERT_EQ(exit_code, 0) << out;
+  const sinew::test::ProgramResult run = sinew::test::run_sinew_line(
+      "graph run " + kSource + "/examples/robot-layers.json --script " + kSource + "/examples/scripts/robot-layers.json" +
+      " --fps 30 --duration 6.5 --pose-times 2.5,4.1,5.8");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string& out = run.out;
   const json doc = json::parse(out);
   ASSERT_EQ(doc["samples"].size(), 3u);
   // Reported joint j -> skeleton joint.
