@@ -1,8 +1,9 @@
 // sinew bench FILE --clips A,B --frames N [--fps 60] [--weight 0.5] [--characters K] [--threads T]
-//                  [--random] [--draw [--draw-separate]] --json
+//                  [--random] [--compressed] [--draw [--draw-separate]] --json
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "blend_character.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "sinew/import/native_compressed.hpp"
 #include "sinew/parallel/pool.hpp"
 #ifdef SINEW_HAVE_RENDER
 #include "bench_draw.hpp"
@@ -34,38 +36,27 @@ struct BenchArgs {
   long characters = 1;
   long threads = 0;  // 0: every hardware thread
   bool random = false;
+  bool compressed = false;  // sample the file's compressed clips (kind-7 sections) instead of its clips
   bool draw = false;
   bool draw_separate = false;
   bool json = false;
 };
 
-int run_bench(const BenchArgs& args) {
-  if (args.frames < 0) return fail("bench", "--frames must be >= 0");
-  if (args.characters < 1) return fail("bench", "--characters must be >= 1");
-  if (args.threads < 0) return fail("bench", "--threads must be >= 0 (0: every hardware thread)");
-  if (!(args.fps > 0.0)) return fail("bench", "--fps must be > 0");
-  if (!(args.weight >= 0.0 && args.weight <= 1.0)) return fail("bench", "--weight must be in [0, 1]");
-  const std::size_t comma = args.clips.find(',');
-  if (comma == std::string::npos) return fail("bench", "--clips wants two clip names: A,B");
-  auto asset = import_asset(args.file);
-  if (!asset) return fail("bench", asset.error().message);
-  const std::string names[2] = {args.clips.substr(0, comma), args.clips.substr(comma + 1)};
-  const Clip* clips[2];
-  for (int i = 0; i < 2; ++i) {
-    const auto index = find_clip_or_error(*asset, names[i]);
-    if (!index) return fail("bench", index.error().message);
-    clips[i] = &asset->clips[*index];
-  }
+// The timed crowd of characters sampling clips `a` and `b` (Clip or CompressedClip); `raw_a` is
+// clip A's keys, for --draw's layout.
+template <class ClipT>
+int time_crowd(const BenchArgs& args, const Asset& asset, const ClipT& a, const ClipT& b, const Clip& raw_a) {
+  using Character = BasicBlendCharacter<ClipT>;
   parallel::Pool pool(static_cast<std::size_t>(args.threads));
-  std::vector<BlendCharacter> characters;
+  std::vector<Character> characters;
   characters.reserve(static_cast<std::size_t>(args.characters));
   for (long k = 0; k < args.characters; ++k) {
-    characters.emplace_back(*asset, *clips[0], *clips[1], static_cast<float>(args.weight), 0.037 * static_cast<double>(k),
+    characters.emplace_back(asset, a, b, static_cast<float>(args.weight), 0.037 * static_cast<double>(k),
                             static_cast<std::uint32_t>(k + 1));
   }
   std::vector<BlendScratch> scratch;
   scratch.reserve(pool.threads());
-  for (std::size_t t = 0; t < pool.threads(); ++t) scratch.emplace_back(asset->skeleton);
+  for (std::size_t t = 0; t < pool.threads(); ++t) scratch.emplace_back(asset.skeleton);
 
 #ifdef SINEW_HAVE_RENDER
   std::unique_ptr<BenchDraw> drawer;
@@ -73,13 +64,14 @@ int run_bench(const BenchArgs& args) {
   if (args.draw || args.draw_separate) {
     BenchDrawOptions options;
     options.separate = args.draw_separate;
-    auto made = BenchDraw::create(*asset, *clips[0], characters.size(), options);
+    auto made = BenchDraw::create(asset, raw_a, characters.size(), options);
     if (!made) return fail("bench", "--draw: " + made.error().message);
     drawer = std::move(*made);
-    drawer->draw(characters);  // warm-up: the driver's first-use work, not timed
+    drawer->draw(std::span<const Character>(characters));  // warm-up: the driver's first-use work, not timed
     drawn.reserve(static_cast<std::size_t>(args.frames));
   }
 #else
+  (void)raw_a;
   if (args.draw || args.draw_separate) return fail("bench", "--draw needs a build with the renderer");
 #endif
   std::chrono::steady_clock::duration drawing{0};
@@ -105,7 +97,7 @@ int run_bench(const BenchArgs& args) {
 #ifdef SINEW_HAVE_RENDER
     if (drawer != nullptr) {
       const auto before = std::chrono::steady_clock::now();
-      drawn.push_back(drawer->draw(characters));
+      drawn.push_back(drawer->draw(std::span<const Character>(characters)));
       drawing += std::chrono::steady_clock::now() - before;
     }
 #endif
@@ -123,9 +115,10 @@ int run_bench(const BenchArgs& args) {
   }
   nlohmann::json out = {{"frames", args.frames},
                         {"characters", args.characters},
-                        {"joints", asset->skeleton.joint_count()},
+                        {"joints", asset.skeleton.joint_count()},
                         {"threads", pool.threads()},
                         {"mode", args.random ? "random" : "forward"},
+                        {"clips", args.compressed ? "compressed" : "raw"},
                         {"state_bytes_per_character", characters.front().state_bytes()},
                         {"scratch_bytes_per_thread", scratch.front().bytes()},
                         {"ns_per_frame", per_frame},
@@ -156,12 +149,49 @@ int run_bench(const BenchArgs& args) {
   if (args.json) {
     std::cout << dump_json(out) << "\n";
   } else {
-    std::cout << args.frames << " frames x " << args.characters << " characters, " << asset->skeleton.joint_count()
-              << " joints, " << pool.threads() << " threads" << (args.random ? ", random times" : "") << ": "
+    std::cout << args.frames << " frames x " << args.characters << " characters, " << asset.skeleton.joint_count()
+              << " joints, " << pool.threads() << " threads" << (args.random ? ", random times" : "") << (args.compressed ? ", compressed clips" : "") << ": "
               << per_character_frame << " ns per character-frame, " << characters.front().state_bytes()
               << " bytes per character\n";
   }
   return 0;
+}
+
+
+int run_bench(const BenchArgs& args) {
+  if (args.frames < 0) return fail("bench", "--frames must be >= 0");
+  if (args.characters < 1) return fail("bench", "--characters must be >= 1");
+  if (args.threads < 0) return fail("bench", "--threads must be >= 0 (0: every hardware thread)");
+  if (!(args.fps > 0.0)) return fail("bench", "--fps must be > 0");
+  if (!(args.weight >= 0.0 && args.weight <= 1.0)) return fail("bench", "--weight must be in [0, 1]");
+  const std::size_t comma = args.clips.find(',');
+  if (comma == std::string::npos) return fail("bench", "--clips wants two clip names: A,B");
+  auto asset = import_asset(args.file);
+  if (!asset) return fail("bench", asset.error().message);
+  const std::string names[2] = {args.clips.substr(0, comma), args.clips.substr(comma + 1)};
+  std::size_t indices[2];
+  for (int i = 0; i < 2; ++i) {
+    const auto index = find_clip_or_error(*asset, names[i]);
+    if (!index) return fail("bench", index.error().message);
+    indices[i] = *index;
+  }
+  if (!args.compressed) return time_crowd(args, *asset, asset->clips[indices[0]], asset->clips[indices[1]], asset->clips[indices[0]]);
+  // The file's kind-7 sections (sinew convert --keys compressed), matched to its clips.
+  const std::string hint = " (write them with: sinew convert IN OUT.sinew --keys compressed)";
+  if (std::filesystem::path(args.file).extension() != ".sinew") {
+    return fail("bench", args.file + ": --compressed reads the compressed clips of a .sinew file" + hint);
+  }
+  const auto compressed = load_compressed_clips(args.file, *asset);
+  if (!compressed) return fail("bench", compressed.error().message);
+  const CompressedClip* twins[2];
+  for (int i = 0; i < 2; ++i) {
+    twins[i] = compressed->twin_of(indices[i]);
+    if (twins[i] == nullptr) {
+      return fail("bench", args.file + ": clip '" + asset->clip_label(indices[i]) + "' has no compressed twin (no kind-7 section" +
+                               (compressed->clips.empty() ? " in the file" : "; the compressor kept it raw") + ")" + hint);
+    }
+  }
+  return time_crowd(args, *asset, *twins[0], *twins[1], asset->clips[indices[0]]);
 }
 
 }  // namespace
@@ -177,6 +207,8 @@ void register_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--characters", args->characters, "Characters updated per frame");
   cmd->add_option("--threads", args->threads, "Threads updating the characters (default 0: every hardware thread)");
   cmd->add_flag("--random", args->random, "Sample both clips at random times every frame (random access)");
+  cmd->add_flag("--compressed", args->compressed,
+                "Sample the clips' compressed twins: FILE is a .sinew file from sinew convert --keys compressed");
   cmd->add_flag("--draw", args->draw,
                 "Also draw the crowd every frame, headless at 1280x720: one instanced draw per submesh (timed apart)");
   cmd->add_flag("--draw-separate", args->draw_separate, "Like --draw, with one draw per character and submesh");

@@ -69,7 +69,7 @@ Result<std::unique_ptr<BenchDraw>> BenchDraw::create(const Asset& asset, const C
   return std::unique_ptr<BenchDraw>(new BenchDraw(std::move(state)));
 }
 
-BenchDrawFrame BenchDraw::draw(std::span<const BlendCharacter> characters) {
+BenchDrawFrame BenchDraw::draw(std::size_t count, const std::function<std::span<const glm::mat4>(std::size_t)>& palettes_of) {
   State& s = *state_;
   const auto start = std::chrono::steady_clock::now();
   s.target.bind();
@@ -77,8 +77,8 @@ BenchDrawFrame BenchDraw::draw(std::span<const BlendCharacter> characters) {
   BenchDrawFrame frame;
   if (s.options.separate) {
     std::vector<std::span<const glm::mat4>> palettes(s.skin_offset.size());
-    for (std::size_t i = 0; i < characters.size(); ++i) {
-      const std::span<const glm::mat4> all = characters[i].palettes();
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::span<const glm::mat4> all = palettes_of(i);
       for (std::size_t k = 0; k < palettes.size(); ++k) {
         const std::size_t end = k + 1 < palettes.size() ? s.skin_offset[k + 1] : s.palette_joints;
         palettes[k] = all.subspan(s.skin_offset[k], end - s.skin_offset[k]);
@@ -88,7 +88,7 @@ BenchDrawFrame BenchDraw::draw(std::span<const BlendCharacter> characters) {
     frame.draw_calls = s.renderer.stats().draw_calls;
   } else {
     s.crowd.begin(s.model);
-    for (std::size_t i = 0; i < characters.size(); ++i) s.crowd.add(s.world_from_model[i], characters[i].palettes());
+    for (std::size_t i = 0; i < count; ++i) s.crowd.add(s.world_from_model[i], palettes_of(i));
     s.crowd.draw(s.clip_from_world);
     frame.draw_calls = s.crowd.stats().draw_calls;
   }

@@ -3,6 +3,7 @@
 // Renderer::draw_model per character. The characters stand on a square grid framed by the camera.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -32,7 +33,12 @@ class BenchDraw {
                                                     const BenchDrawOptions& options);
   ~BenchDraw();
   // Draws every character's palettes of this frame and waits for the GPU (glFinish).
-  BenchDrawFrame draw(std::span<const BlendCharacter> characters);
+  template <class ClipT>
+  BenchDrawFrame draw(std::span<const BasicBlendCharacter<ClipT>> characters) {
+    return draw(characters.size(), [characters](std::size_t i) { return characters[i].palettes(); });
+  }
+  // The same for `count` characters, the palettes of character i (every skin's, back to back) from `palettes_of`.
+  BenchDrawFrame draw(std::size_t count, const std::function<std::span<const glm::mat4>(std::size_t)>& palettes_of);
   std::string renderer_name() const;  // GL_RENDERER
 
  private:

@@ -1,5 +1,7 @@
 // The per-character work of `sinew bench`: sample two clips (forward, or at random times), blend
-// them, convert to model space and build the skinning palettes.
+// them, convert to model space and build the skinning palettes. BlendCharacter samples Clips
+// (their keys), CompressedBlendCharacter CompressedClips (`sinew bench --compressed`); the two
+// differ only in their cursors (ClipSampling below).
 //
 // A character owns only what lasts from one frame to the next: its clock, its sampling cursors
 // and its palettes (state_bytes()). The poses a frame passes through (both clips' local poses,
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "sinew/import/asset.hpp"
+#include "sinew/runtime/compressed_clip.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
 #include "sinew/runtime/skin.hpp"
@@ -32,25 +35,47 @@ struct BlendScratch {
   std::vector<glm::mat4> model;
 };
 
-class BlendCharacter {
+// The cursors of one kind of clip and the caller-owned storage they point into.
+template <class ClipT>
+struct ClipSampling;
+template <>
+struct ClipSampling<Clip> {  // a cursor group per track group (sampler.hpp)
+  using Cursors = SamplingCursors;
+  using Storage = CursorGroup;
+  static std::size_t storage_size(const Clip& clip) { return SamplingCursors::group_count(clip); }
+  static Cursors bind(const Clip& clip, std::span<Storage> storage) { return SamplingCursors::bind(clip, storage); }
+};
+template <>
+struct ClipSampling<CompressedClip> {  // two decoded samples per animated track (compressed_clip.hpp)
+  using Cursors = CompressedCursors;
+  using Storage = glm::vec4;
+  static std::size_t storage_size(const CompressedClip& clip) { return CompressedCursors::storage_size(clip); }
+  static Cursors bind(const CompressedClip& clip, std::span<Storage> storage) { return CompressedCursors::bind(clip, storage); }
+};
+
+template <class ClipT>
+class BasicBlendCharacter {
+  using Sampling = ClipSampling<ClipT>;
+  using Storage = typename Sampling::Storage;
+
  public:
   // `seed` starts the character's own random sequence (update_random).
-  BlendCharacter(const Asset& asset, const Clip& a, const Clip& b, float weight_b, double start_time_s,
-                 std::uint32_t seed = 1)
+  BasicBlendCharacter(const Asset& asset, const ClipT& a, const ClipT& b, float weight_b, double start_time_s,
+                      std::uint32_t seed = 1)
       : asset_(&asset), weight_b_(weight_b), seed_(seed), time_s_(start_time_s) {
-    const std::size_t groups_a = SamplingCursors::group_count(a);
-    groups_.resize(groups_a + SamplingCursors::group_count(b));
-    cursors_a_ = SamplingCursors::bind(a, std::span<CursorGroup>(groups_).first(groups_a));
-    cursors_b_ = SamplingCursors::bind(b, std::span<CursorGroup>(groups_).subspan(groups_a));
+    const std::size_t storage_a = Sampling::storage_size(a);
+    cursor_storage_.resize(storage_a + Sampling::storage_size(b));
+    cursors_a_ = Sampling::bind(a, std::span<Storage>(cursor_storage_).first(storage_a));
+    cursors_b_ = Sampling::bind(b, std::span<Storage>(cursor_storage_).subspan(storage_a));
     std::size_t total = 0;
     for (const Skin& skin : asset.skins) total += skin.joints.size();
     palettes_.resize(total);
   }
-  // The cursors point into groups_, which a copy would not carry along; moves keep the buffer.
-  BlendCharacter(BlendCharacter&&) noexcept = default;
-  BlendCharacter& operator=(BlendCharacter&&) noexcept = default;
-  BlendCharacter(const BlendCharacter&) = delete;
-  BlendCharacter& operator=(const BlendCharacter&) = delete;
+  // The cursors point into cursor_storage_, which a copy would not carry along; moves keep the buffer.
+  BasicBlendCharacter(BasicBlendCharacter&&) noexcept = default;
+  BasicBlendCharacter& operator=(BasicBlendCharacter&&) noexcept = default;
+  BasicBlendCharacter(const BasicBlendCharacter&) = delete;
+  BasicBlendCharacter& operator=(const BasicBlendCharacter&) = delete;
 
   // Advances by dt_s and evaluates the frame. Both clips loop.
   void update(double dt_s, BlendScratch& scratch) {
@@ -59,7 +84,8 @@ class BlendCharacter {
   }
 
   // Evaluates both clips at times drawn uniformly from [0, duration): the times jump every frame,
-  // so nearly every track's cursor misses and searches (the random-access figure). The
+  // so nearly every track's cursor misses and searches (compressed: decodes two samples) (the
+  // random-access figure). The
   // generator is the ozz harness's LCG, one sequence per character.
   void update_random(BlendScratch& scratch) {
     const float ratio_a = next_ratio();
@@ -72,7 +98,7 @@ class BlendCharacter {
   std::span<const glm::mat4> palettes() const { return palettes_; }
   // Bytes this character holds between frames: the object, its cursors and its palettes.
   std::size_t state_bytes() const {
-    return sizeof(*this) + groups_.capacity() * sizeof(CursorGroup) + palettes_.capacity() * sizeof(glm::mat4);
+    return sizeof(*this) + cursor_storage_.capacity() * sizeof(Storage) + palettes_.capacity() * sizeof(glm::mat4);
   }
 
  private:
@@ -88,7 +114,7 @@ class BlendCharacter {
       offset += skin.joints.size();
     }
   }
-  float loop_time(const Clip& clip) const {
+  float loop_time(const ClipT& clip) const {
     const double d = clip.duration_s();
     if (d <= 0.0) return 0.0f;
     return static_cast<float>(time_s_ - d * static_cast<double>(static_cast<long long>(time_s_ / d)));
@@ -99,12 +125,15 @@ class BlendCharacter {
   }
 
   const Asset* asset_;
-  SamplingCursors cursors_a_, cursors_b_;
+  typename Sampling::Cursors cursors_a_, cursors_b_;
   float weight_b_;
   std::uint32_t seed_;
   double time_s_;
-  std::vector<CursorGroup> groups_;  // both clips' cursors
-  std::vector<glm::mat4> palettes_;  // every skin's palette
+  std::vector<Storage> cursor_storage_;  // both clips' cursors
+  std::vector<glm::mat4> palettes_;      // every skin's palette
 };
+
+using BlendCharacter = BasicBlendCharacter<Clip>;
+using CompressedBlendCharacter = BasicBlendCharacter<CompressedClip>;
 
 }  // namespace sinew::cli
