@@ -3,13 +3,18 @@
 2 threads, forward and random, for the Fox, the PAB biped and RobotExpressive, in two builds (v3
 and v1), with ozz-animation 0.16 (shared/anchors/ozz) side by side where its harness has the model.
 
+With --keys raw,reduced,compressed each model is first converted to .sinew files (`sinew convert
+MODEL OUT.sinew --keys K --unit U`, in a temporary directory) and every sinew row is run on each,
+labelled by its keys (compressed: `sinew bench --compressed`, the kind-7 clips sampled); without
+--keys, sinew samples the model file itself.
+
 Every round runs every program once per configuration, the order rotating from round to round, so
 a slow spell of the shared machine hits all of them alike. Prints markdown; --raw FILE keeps every
 JSON line. Wall-clock medians (minima) of ns per character-frame; `cpu` is the CPU time of all
 threads per character-frame (bench --json's cpu_ns_per_character_frame), median.
 
   bench/crowds.py --v3 build/dev/apps/sinew/sinew --v1 build/v1/apps/sinew/sinew \
-      [--ozz /work/ozz-build] [--rounds 5] [--ks 1,100,1024,8192] [--raw out.jsonl]
+      [--ozz /work/ozz-build] [--rounds 5] [--ks 1,100,1024,8192] [--keys raw,reduced,compressed] [--raw out.jsonl]
 """
 import argparse
 import json
@@ -17,13 +22,15 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 
-MODELS = [  # name, file, clips, ozz data dir (None: not in ozz's harness), ozz glTF, budget
-    ("Fox", "assets/Fox/Fox.glb", "Walk,Run", "fox", "assets/Fox/Fox.glb", 4e5),
-    ("PAB biped", "assets/PabLocomotion/locomotions.fbx", "walk,run", None, None, 1.2e5),
+MODELS = [  # name, file, clips, ozz data dir (None: not in ozz's harness), ozz glTF, budget, unit (m)
+    ("Fox", "assets/Fox/Fox.glb", "Walk,Run", "fox", "assets/Fox/Fox.glb", 4e5, 1.0),
+    ("PAB biped", "assets/PabLocomotion/locomotions.fbx", "walk,run", None, None, 1.2e5, 0.01),
     ("RobotExpressive", "assets/RobotExpressive/RobotExpressive.glb", "Walking,Running", "extra",
-     "robot-walkrun.glb", 2.5e5),
+     "robot-walkrun.glb", 2.5e5, 1.0),
 ]
+KEYS = ("raw", "reduced", "compressed")
 
 
 def frames_for(k, budget, random):
@@ -57,24 +64,60 @@ def main():
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--ks", default="1,100,1024,8192")
     ap.add_argument("--models", default="Fox,PAB biped,RobotExpressive")
+    ap.add_argument("--keys", help="comma-separated raw,reduced,compressed: convert each model first and "
+                    "run the sinew rows on each .sinew file (default: the model file as it is)")
     ap.add_argument("--raw")
     ap.add_argument("--callgrind-only", action="store_true", help="only the instruction table")
     args = ap.parse_args()
     ks = [int(k) for k in args.ks.split(",")]
     wanted = args.models.split(",")
     builds = [("v3", args.v3)] + ([("v1", args.v1)] if args.v1 else [])
+    keys = args.keys.split(",") if args.keys else [None]
+    for k in keys:
+        if k is not None and k not in KEYS:
+            ap.error(f"--keys: '{k}' is not one of {', '.join(KEYS)}")
     raw = open(args.raw, "w") if args.raw else None
     results = {}  # (model, program, k, threads, mode) -> [json]
+    models = [m for m in MODELS if m[0] in wanted]
+    tmp = tempfile.TemporaryDirectory(prefix="sinew-crowds-")
+    files = {}  # (model, keys) -> the file sinew benches
+    for model in models:
+        for kind in keys:
+            if kind is None:
+                files[(model[0], kind)] = model[1]
+                continue
+            out = os.path.join(tmp.name, f"{model[0].replace(' ', '-')}-{kind}.sinew")
+            c = subprocess.run([args.v3, "convert", model[1], out, "--keys", kind, "--unit", str(model[6])],
+                               capture_output=True, text=True)
+            if c.returncode != 0:
+                sys.exit(f"{model[0]}: sinew convert --keys {kind} failed: {c.stderr.strip()}")
+            # A clip the compressor kept raw has no kind-7 twin: bench --compressed refuses the file.
+            probe = [args.v3, "bench", out, "--clips", model[2], "--frames", "1", "--json"]
+            p = subprocess.run(probe + (["--compressed"] if kind == "compressed" else []), capture_output=True, text=True)
+            if p.returncode != 0:
+                print(f"{model[0]}, keys {kind}: skipped: {p.stderr.strip()}", file=sys.stderr)
+                continue
+            files[(model[0], kind)] = out
+
+    def sinew_programs(model):
+        """(label, build, keys kind) of every sinew row of `model`."""
+        for build, _ in builds:
+            for kind in keys:
+                if (model[0], kind) in files:
+                    yield (f"sinew {build}" + (f" {kind}" if kind else ""), build, kind)
 
     def programs(model):
-        name, path, clips, ozz_dir, ozz_gltf, _ = model
-        for build, binary in builds:
+        name, path, clips, ozz_dir, ozz_gltf, _, _ = model
+        binaries = dict(builds)
+        for label, build, kind in sinew_programs(model):
             for threads in (1, 2):
                 for mode in ("forward", "random"):
-                    cmd = [binary, "bench", path, "--clips", clips, "--threads", str(threads), "--json"]
+                    cmd = [binaries[build], "bench", files[(name, kind)], "--clips", clips, "--threads", str(threads), "--json"]
+                    if kind == "compressed":
+                        cmd.append("--compressed")
                     if mode == "random":
                         cmd.append("--random")
-                    yield (f"sinew {build}", threads, mode, cmd)
+                    yield (label, threads, mode, cmd)
         if ozz_dir is None:
             return
         data = os.path.join(args.ozz, "data", ozz_dir)
@@ -90,7 +133,6 @@ def main():
             yield (f"ozz {variant}", 1, "random", base + ["--random", "--no-reset"])  # context kept
             yield (f"ozz {variant} reset", 1, "random", base + ["--random"])  # context reset
 
-    models = [m for m in MODELS if m[0] in wanted]
     if args.callgrind_only:
         print("| model | program | forward Ir / character-frame | random Ir / character-frame |")
         print("|---|---|---|---|")
@@ -143,8 +185,8 @@ def main():
                         cell += f"; cpu {statistics.median(cpu):,.0f}"
                     row += cell + " |"
                 print(row)
-        for build, _ in builds:
-            print(f"\n{model[0]}, sinew {build}: 2 threads / 1 thread, wall-clock median speedup; "
+        for label, _, _ in sinew_programs(model):
+            print(f"\n{model[0]}, {label}: 2 threads / 1 thread, wall-clock median speedup; "
                   "and 2 x cpu(1) / cpu(2), the speedup two free cores would give\n")
             print("| K | forward wall | forward cpu-based | random wall | random cpu-based |")
             print("|---|---|---|---|---|")
@@ -153,8 +195,8 @@ def main():
                     continue  # one character runs on the calling thread at any thread count
                 cells = []
                 for mode in ("forward", "random"):
-                    one = results.get((model[0], f"sinew {build}", k, 1, mode))
-                    two = results.get((model[0], f"sinew {build}", k, 2, mode))
+                    one = results.get((model[0], label, k, 1, mode))
+                    two = results.get((model[0], label, k, 2, mode))
                     if not one or not two:
                         cells += ["", ""]
                         continue
@@ -167,10 +209,11 @@ def main():
     state = {}
     for (m, p, k, t, mode), v in results.items():
         if p.startswith("sinew") and "state_bytes_per_character" in v[0]:
-            state[m] = (v[0]["state_bytes_per_character"], v[0]["scratch_bytes_per_thread"])
-    print("\n| model | state bytes per character | scratch bytes per thread |\n|---|---|---|")
-    for m, (s, sc) in state.items():
-        print(f"| {m} | {s:,} | {sc:,} |")
+            state[(m, v[0].get("clips", "raw"), p.split(" ", 2)[2] if p.count(" ") >= 2 else "")] = (
+                v[0]["state_bytes_per_character"], v[0]["scratch_bytes_per_thread"])
+    print("\n| model | keys | clips sampled | state bytes per character | scratch bytes per thread |\n|---|---|---|---|---|")
+    for (m, clips, kind), (s, sc) in state.items():
+        print(f"| {m} | {kind or 'file'} | {clips} | {s:,} | {sc:,} |")
 
 
 if __name__ == "__main__":
