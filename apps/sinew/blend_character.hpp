@@ -115,7 +115,7 @@ class BasicBlendCharacter {
     }
   }
   float loop_time(const ClipT& clip) const {
-    const double d = clip.duration_s();
+    const double d = static_cast<double>(clip.duration_s());
     if (d <= 0.0) return 0.0f;
     return static_cast<float>(time_s_ - d * static_cast<double>(static_cast<long long>(time_s_ / d)));
   }

@@ -240,7 +240,10 @@ TEST_F(CompressedCrowd, EachCharacterIsTheCompressedClipsSampledDirectly) {
     s = s * 1664525u + 1013904223u;
     return static_cast<float>(s >> 8) / static_cast<float>(1u << 24);
   };
-  auto loop = [](double time_s, float d) { return time_s - d * static_cast<double>(static_cast<long long>(time_s / d)); };
+  auto loop = [](double time_s, float duration_s) {
+    const double d = static_cast<double>(duration_s);
+    return time_s - d * static_cast<double>(static_cast<long long>(time_s / d));
+  };
   std::vector<Transform> la(n), lb(n);
   std::vector<glm::mat4> model(n), palette(asset->skins[0].joints.size());
   for (int f = 0; f < 150; ++f) {
