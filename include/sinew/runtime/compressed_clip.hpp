@@ -117,7 +117,7 @@ struct CompressionReport {
   std::size_t source_samples = 0;    // samples of the clip at its own key rate (see raw_pose_bytes)
   std::size_t compressed_bytes = 0;  // bytes().size()
   float samples_per_second = 0.0f;
-  ClipError error;                   // measure_clip_error over error_sample_times(clip)
+  ClipError error;                   // measure_clip_error at every 1/8 of each key interval
   std::size_t default_tracks = 0;    // tracks stripped as equal to the rest pose
   double ratio() const { return compressed_bytes == 0 ? 0.0 : static_cast<double>(raw_bytes) / static_cast<double>(compressed_bytes); }
   // Against ACL's raw size (10 float32 per joint and sample), the ratio ACL publishes.
@@ -140,8 +140,9 @@ std::size_t raw_pose_bytes(const Skeleton& skeleton, std::size_t samples);
 // Compresses `clip` of `skeleton` (offline; allocates): uniform resampling at the clip's key rate
 // (doubled up to 16x while resampling alone exceeds half the tolerance), rest-pose and constant
 // tracks stripped, then per segment the lowest bit rates for which the virtual-vertex error
-// (measure_clip_error) stays within the tolerance, checked on the finished blob over
-// error_sample_times(clip). Fails when the settings are unusable or the tolerance cannot be met.
+// (measure_clip_error) stays within the tolerance, checked on the finished blob at every key and
+// every 1/8 of each key interval. Fails when the settings are unusable or the tolerance cannot be
+// met.
 Result<CompressedClip> compress_clip(const Skeleton& skeleton, const Clip& clip,
                                      const CompressionSettings& settings = {},
                                      CompressionReport* report = nullptr);
