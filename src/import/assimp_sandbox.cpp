@@ -281,7 +281,10 @@ std::optional<Error> run_in_child(const std::string& path, const SandboxLimits& 
   while (!reaped) {
     int wait_ms = 50;
     if (timed) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+      // Rounded up: truncating killed the child up to 1 ms before the limit (a test saw 0.19998 s
+      // for a 0.2 s limit, and the message says "longer than 0.2 s").
+      const auto now = Clock::now();
+      const auto left = now >= deadline ? 0 : std::chrono::ceil<std::chrono::milliseconds>(deadline - now).count();
       if (left <= 0) {
         ::kill(pid, SIGKILL);
         timed_out = true;
