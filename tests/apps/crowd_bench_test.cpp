@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -310,9 +311,9 @@ TEST_F(CompressedCrowd, PoseAtTheSampleTimesWithinTheToleranceOfTheRawCharacters
 }
 
 // Walk and Run blended 0.3 at 60 frames a second, forward then at random times, against the raw
-// crowd: between samples the compressed sampler's nlerp departs from the raw clips' slerp by more
-// than the tolerance (measured: up to 0.4 Fox units on Run alone, whose samples are on no uniform
-// grid), so this bound is 1% of the Fox's extent, which a wrong clip or a wrong time breaks by far.
+// crowd: both samplers slerp between samples, so every joint stays within twice the tolerance
+// (each clip within it, the blend between them). With normalised lerp between samples, as before
+// 2026-12-16, this failed by far: up to 0.4 Fox units on Run alone.
 TEST_F(CompressedCrowd, BlendedPoseCloseToTheRawCharacters) {
   const Asset& fox = load("Fox/Fox.glb");
   Crowd raw(fox, "Walk", "Run", 32, 1);
@@ -322,6 +323,7 @@ TEST_F(CompressedCrowd, BlendedPoseCloseToTheRawCharacters) {
   packed.frame(false);
   for (const glm::vec3& p : joint_positions(fox, raw.characters[0].palettes())) extent = std::max(extent, glm::length(p));
   ASSERT_GT(extent, 10.0f);  // the Fox is about 100 units long
+  const float bound = 2.0f * twin("Walk").tolerance();
   float largest = 0.0f;
   for (int f = 1; f < 180; ++f) {
     const bool random = f >= 120;
@@ -330,7 +332,7 @@ TEST_F(CompressedCrowd, BlendedPoseCloseToTheRawCharacters) {
     for (std::size_t k = 0; k < raw.characters.size(); ++k) {
       const float d = largest_distance(joint_positions(fox, raw.characters[k].palettes()),
                                        joint_positions(*asset, packed.characters[k].palettes()));
-      ASSERT_LE(d, 0.01f * extent) << "character " << k << " frame " << f;
+      ASSERT_LE(d, bound) << "character " << k << " frame " << f;
       largest = std::max(largest, d);
     }
   }
@@ -345,6 +347,8 @@ TEST_F(CompressedCrowd, BlendedPoseCloseToTheRawCharacters) {
   EXPECT_GT(largest_distance(joint_positions(fox, reference.characters[0].palettes()),
                              joint_positions(*asset, swapped.characters[0].palettes())),
             0.01f * extent);
+  std::printf("largest joint distance, compressed against raw: %g (bound %g)\n", static_cast<double>(largest),
+              static_cast<double>(bound));
 }
 
 TEST_F(CompressedCrowd, StateBytesCountTheCompressedCursors) {
