@@ -7,25 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "compressed_clip_layout.hpp"
+#include "compressed_clip_compressor.hpp"
 #include "sinew/runtime/sampler.hpp"
 
-namespace sinew {
+namespace sinew::compressed {
 namespace {
 
-using namespace compressed;
-using TrackId = CompressedClip::TrackId;
-
-// Tracks whose samples all lie within this fraction of the tolerance (by the per-track estimate
-// below) of the rest pose are stripped, and of their first sample stored as constants.
-constexpr double kStripFraction = 0.01;
-// Resampling alone (every track at the highest bit rate) may use this fraction of the tolerance;
-// beyond it the sample rate doubles.
-constexpr double kResampleFraction = 0.5;
-constexpr std::uint32_t kMaxRateMultiplier = 16;
-// Densely keyed clips are tried at every 2nd .. kMaxCoarsening-th sample.
-constexpr std::uint32_t kMaxCoarsening = 4;
-constexpr std::uint32_t kMaxSamples = 1u << 22;
 
 glm::vec4 property(const Transform& t, TrackTarget target) {
   switch (target) {
@@ -39,69 +26,8 @@ glm::vec4 property(const Transform& t, TrackTarget target) {
   return {};
 }
 
-class Compressor {
- public:
-  Compressor(const Skeleton& skeleton, const Clip& clip, const CompressionSettings& settings)
-      : skeleton_(skeleton), clip_(clip), settings_(settings), rest_(skeleton.rest_local()) {}
 
-  Result<CompressedClip> run(CompressionReport* report);
-
- private:
-  void compute_radii();
-  void choose_grid();
-  void resample(std::uint32_t m, std::uint32_t coarsening);
-  Result<CompressedClip> finish(ClipError& error);
-  double estimate_error(const TrackId& id, const glm::vec4& exact, const glm::vec4& approx) const;
-  void classify();
-  void set_ranges();
-  void quantize(std::uint32_t seg, std::size_t track);
-  void set_rate(std::uint32_t seg, std::size_t track, std::uint32_t rate) {
-    heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields] = static_cast<std::uint8_t>(rate);
-    quantize(seg, track);
-  }
-  std::uint32_t rate(std::uint32_t seg, std::size_t track) const {
-    return heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
-  }
-  // Seconds of sample s (the last may lie past the duration; sampling clamps to it).
-  float sample_time(std::uint32_t s) const {
-    return !times_.empty() ? times_[s] : s == 0 ? 0.0f : static_cast<float>(s) / samples_per_second_;
-  }
-  void locate(float t, std::uint32_t& k, float& alpha) const {
-    if (times_.empty()) {
-      locate_sample(t, samples_per_second_, n_, k, alpha);
-    } else {
-      locate_sample(t, times_.data(), n_, 0, k, alpha);
-    }
-  }
-  void sample_candidate(float t, std::span<Transform> out) const;
-  ClipError measure(std::span<const float> times) const;
-  void choose_rates(std::uint32_t seg);
-  std::vector<float> window_times(std::uint32_t seg) const;
-  EncodedClip encoded() const;
-
-  const Skeleton& skeleton_;
-  const Clip& clip_;
-  CompressionSettings settings_;
-  std::span<const Transform> rest_;
-  std::vector<float> error_times_;
-  std::vector<double> radius_;  // per joint: the virtual-vertex distance plus the farthest descendant (rest pose)
-
-  std::uint32_t n_ = 1, per_segment_ = 16, segments_ = 1;
-  float samples_per_second_ = 0.0f;
-  std::vector<float> times_;  // non-uniform sample times (samples_per_second_ 0), or empty
-  std::vector<float> keys_;   // the clip's distinct joint key times, 0 and the duration
-  double step_ = 0.0;         // the uniform grid's step, or 0 for a table of times
-  std::size_t source_samples_ = 1;  // samples at the key rate (before any doubling)
-  std::vector<std::vector<Transform>> reference_;  // [sample][joint]
-  std::vector<TrackId> constant_ids_, animated_;
-  std::vector<glm::vec4> constant_values_;
-  std::size_t rotations_ = 0, defaults_ = 0;
-  std::vector<glm::vec4> exact_;    // [sample][animated track]; rotations with their segment's dropped component >= 0
-  std::vector<glm::vec4> decoded_;  // [sample][animated track], as the sampler decodes them
-  std::vector<float> ranges_;       // [animated track][8]
-  std::vector<std::uint8_t> heads_; // [segment][animated track][kHeadFields]
-  std::vector<std::uint32_t> codes_;  // [sample][animated track][3]
-};
+}  // namespace
 
 void Compressor::compute_radii() {
   const std::size_t joints = skeleton_.joint_count();
@@ -347,109 +273,6 @@ void Compressor::quantize(std::uint32_t seg, std::size_t track) {
   }
 }
 
-// The pose the finished blob will give at `t` (sample_clip on a CompressedClip, in the same
-// float operations); `out` holds the rest pose.
-void Compressor::sample_candidate(float t, std::span<Transform> out) const {
-  const auto at = [&](const TrackId& id) -> float* {
-    Transform& x = out[static_cast<std::size_t>(id.joint)];
-    return id.target == TrackTarget::kRotation ? &x.rotation.x : id.target == TrackTarget::kTranslation ? &x.translation.x : &x.scale.x;
-  };
-  for (std::size_t i = 0; i < constant_ids_.size(); ++i) {
-    float* p = at(constant_ids_[i]);
-    const glm::vec4 v = constant_values_[i];
-    p[0] = v.x, p[1] = v.y, p[2] = v.z;
-    if (constant_ids_[i].target == TrackTarget::kRotation) p[3] = v.w;
-  }
-  const float tc = t > 0.0f ? std::min(t, clip_.duration_s()) : 0.0f;
-  std::uint32_t k;
-  float alpha;
-  locate(tc, k, alpha);
-  const std::uint32_t k1 = std::min(k + 1, n_ - 1);
-  const std::size_t a = animated_.size();
-  slerp_rotations(
-      rotations_, alpha,
-      [&](std::size_t i, simd::f4& lo, simd::f4& hi) {
-        lo = simd::load(&decoded_[k * a + i].x);
-        hi = align_to(simd::load(&decoded_[k1 * a + i].x), lo);
-      },
-      [&](std::size_t i, simd::f4 q) { simd::store(at(animated_[i]), q); });
-  for (std::size_t i = rotations_; i < a; ++i) {
-    simd::store3(at(animated_[i]), lerp(simd::load(&decoded_[k * a + i].x), simd::load(&decoded_[k1 * a + i].x), alpha));
-  }
-}
-
-ClipError Compressor::measure(std::span<const float> times) const {
-  return measure_clip_error(skeleton_, rest_, clip_, [this](float t, std::span<Transform> out) { sample_candidate(t, out); },
-                            settings_.virtual_vertex_distance, times);
-}
-
-// The metric's times that segment `seg` can change: those between the last sample before it and
-// the first sample after it, with its own sample times.
-std::vector<float> Compressor::window_times(std::uint32_t seg) const {
-  const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_) - 1;
-  const float lo = s0 == 0 ? -1.0f : sample_time(s0 - 1);
-  const float hi = s1 + 1 >= n_ ? std::numeric_limits<float>::max() : sample_time(s1 + 1);
-  std::vector<float> times;
-  for (float t : error_times_) {
-    if (t > lo && t < hi) times.push_back(t);
-  }
-  for (std::uint32_t s = s0; s <= s1; ++s) times.push_back(sample_time(s));
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
-  return times;
-}
-
-// Bit rates of one segment: first every track at the lowest rate whose estimated error is within
-// a share of the tolerance, the share as large as the measured error allows; then each track one
-// bit lower at a time while the measured error stays within the tolerance.
-void Compressor::choose_rates(std::uint32_t seg) {
-  const std::size_t a = animated_.size();
-  if (a == 0) return;
-  const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
-  const std::vector<float> times = window_times(seg);
-  const double tol = static_cast<double>(settings_.tolerance);
-  // Estimated error of each track at each rate.
-  std::vector<double> estimate(a * (kMaxCompressedBitRate + 1));
-  for (std::size_t t = 0; t < a; ++t) {
-    for (std::uint32_t r = 0; r <= kMaxCompressedBitRate; ++r) {
-      set_rate(seg, t, r);
-      double e = 0.0;
-      for (std::uint32_t s = s0; s < s1; ++s) e = std::max(e, estimate_error(animated_[t], exact_[s * a + t], decoded_[s * a + t]));
-      estimate[t * (kMaxCompressedBitRate + 1) + r] = e;
-    }
-  }
-  const auto rates_for = [&](double budget) {
-    for (std::size_t t = 0; t < a; ++t) {
-      std::uint32_t r = 0;
-      while (r < kMaxCompressedBitRate && estimate[t * (kMaxCompressedBitRate + 1) + r] > budget) ++r;
-      set_rate(seg, t, r);
-    }
-  };
-  double share = 1.0;
-  for (; share > 1e-4; share *= 0.7) {
-    rates_for(tol * share);
-    if (static_cast<double>(measure(times).max_m) <= tol) break;
-  }
-  if (!(share > 1e-4)) {
-    for (std::size_t t = 0; t < a; ++t) set_rate(seg, t, kMaxCompressedBitRate);
-    return;  // the clip-wide check below reports what remains
-  }
-  // Lower each track while the error allows, the highest rates first.
-  std::vector<std::size_t> order(a);
-  for (std::size_t t = 0; t < a; ++t) order[t] = t;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return rate(seg, x) > rate(seg, y); });
-  for (std::size_t t : order) {
-    while (rate(seg, t) > 0) {
-      const std::uint32_t r = rate(seg, t);
-      set_rate(seg, t, r - 1);
-      if (static_cast<double>(measure(times).max_m) > tol) {
-        set_rate(seg, t, r);
-        break;
-      }
-    }
-  }
-}
-
 EncodedClip Compressor::encoded() const {
   EncodedClip e;
   e.name = clip_.name();
@@ -591,11 +414,13 @@ Result<CompressedClip> Compressor::finish(ClipError& error) {
   }
 }
 
-}  // namespace
+}  // namespace sinew::compressed
+
+namespace sinew {
 
 Result<CompressedClip> compress_clip(const Skeleton& skeleton, const Clip& clip, const CompressionSettings& settings,
                                      CompressionReport* report) {
-  return Compressor(skeleton, clip, settings).run(report);
+  return compressed::Compressor(skeleton, clip, settings).run(report);
 }
 
 }  // namespace sinew

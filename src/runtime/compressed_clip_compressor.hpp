@@ -1,0 +1,93 @@
+// The compressor behind compress_clip (internal to sinew::runtime, offline, allocates): one
+// object per clip. compressed_clip_compressor.cpp resamples, strips, range-reduces and drives
+// the search; compressed_clip_bit_rates.cpp models the sampler and chooses each segment's bit
+// rates against the virtual-vertex error.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "compressed_clip_layout.hpp"
+#include "sinew/runtime/clip_error.hpp"
+
+namespace sinew::compressed {
+
+using TrackId = CompressedClip::TrackId;
+
+// Tracks whose samples all lie within this fraction of the tolerance (by the per-track estimate
+// below) of the rest pose are stripped, and of their first sample stored as constants.
+constexpr double kStripFraction = 0.01;
+// Resampling alone (every track at the highest bit rate) may use this fraction of the tolerance;
+// beyond it the sample rate doubles.
+constexpr double kResampleFraction = 0.5;
+constexpr std::uint32_t kMaxRateMultiplier = 16;
+// Densely keyed clips are tried at every 2nd .. kMaxCoarsening-th sample.
+constexpr std::uint32_t kMaxCoarsening = 4;
+constexpr std::uint32_t kMaxSamples = 1u << 22;
+
+class Compressor {
+ public:
+  Compressor(const Skeleton& skeleton, const Clip& clip, const CompressionSettings& settings)
+      : skeleton_(skeleton), clip_(clip), settings_(settings), rest_(skeleton.rest_local()) {}
+
+  Result<CompressedClip> run(CompressionReport* report);
+
+ private:
+  void compute_radii();
+  void choose_grid();
+  void resample(std::uint32_t m, std::uint32_t coarsening);
+  Result<CompressedClip> finish(ClipError& error);
+  double estimate_error(const TrackId& id, const glm::vec4& exact, const glm::vec4& approx) const;
+  void classify();
+  void set_ranges();
+  void quantize(std::uint32_t seg, std::size_t track);
+  void set_rate(std::uint32_t seg, std::size_t track, std::uint32_t rate) {
+    heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields] = static_cast<std::uint8_t>(rate);
+    quantize(seg, track);
+  }
+  std::uint32_t rate(std::uint32_t seg, std::size_t track) const {
+    return heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
+  }
+  // Seconds of sample s (the last may lie past the duration; sampling clamps to it).
+  float sample_time(std::uint32_t s) const {
+    return !times_.empty() ? times_[s] : s == 0 ? 0.0f : static_cast<float>(s) / samples_per_second_;
+  }
+  void locate(float t, std::uint32_t& k, float& alpha) const {
+    if (times_.empty()) {
+      locate_sample(t, samples_per_second_, n_, k, alpha);
+    } else {
+      locate_sample(t, times_.data(), n_, 0, k, alpha);
+    }
+  }
+  void sample_candidate(float t, std::span<Transform> out) const;
+  ClipError measure(std::span<const float> times) const;
+  void choose_rates(std::uint32_t seg);
+  std::vector<float> window_times(std::uint32_t seg) const;
+  EncodedClip encoded() const;
+
+  const Skeleton& skeleton_;
+  const Clip& clip_;
+  CompressionSettings settings_;
+  std::span<const Transform> rest_;
+  std::vector<float> error_times_;
+  std::vector<double> radius_;  // per joint: the virtual-vertex distance plus the farthest descendant (rest pose)
+
+  std::uint32_t n_ = 1, per_segment_ = 16, segments_ = 1;
+  float samples_per_second_ = 0.0f;
+  std::vector<float> times_;  // non-uniform sample times (samples_per_second_ 0), or empty
+  std::vector<float> keys_;   // the clip's distinct joint key times, 0 and the duration
+  double step_ = 0.0;         // the uniform grid's step, or 0 for a table of times
+  std::size_t source_samples_ = 1;  // samples at the key rate (before any doubling)
+  std::vector<std::vector<Transform>> reference_;  // [sample][joint]
+  std::vector<TrackId> constant_ids_, animated_;
+  std::vector<glm::vec4> constant_values_;
+  std::size_t rotations_ = 0, defaults_ = 0;
+  std::vector<glm::vec4> exact_;    // [sample][animated track]; rotations with their segment's dropped component >= 0
+  std::vector<glm::vec4> decoded_;  // [sample][animated track], as the sampler decodes them
+  std::vector<float> ranges_;       // [animated track][8]
+  std::vector<std::uint8_t> heads_; // [segment][animated track][kHeadFields]
+  std::vector<std::uint32_t> codes_;  // [sample][animated track][3]
+};
+
+}  // namespace sinew::compressed
