@@ -13,46 +13,54 @@
 #include "matrix_kernels.hpp"
 #include "simd4.hpp"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace sinew::kernels::SINEW_KERNELS_NS {
 namespace {
 
-// out = parent * TRS(local), for an affine parent, two columns per 8-wide vector. The rotation
-// matrix's columns come from the quaternion: column c = e_c + a * u + b * v, with u and v
-// lane-permuted, sign-flipped copies of 2q (e.g. column 0 = e_0 + y (-2y, 2x, -2w, .) +
-// z (-2z, 2w, 2x, .)); lane 3 of each column is never read. Then [out_0 | out_1] =
-// sum_k [p_k | p_k] * [R_0[k] s.x | R_1[k] s.y] and [out_2 | out_3] = [0 | p_3] +
-// sum_k [p_k | p_k] * [R_2[k] s.z | t[k]].
-inline void compose(const float* parent, const Transform& local, float* out) {
+// Four joints' rotation-and-scale matrices R * diag(s), structure of arrays: lane j of
+// column[c][r] is row r of column c for joint j. The quaternion-to-matrix arithmetic is then
+// plain lane-wise products, four joints per instruction; the single-joint form it replaced built
+// each joint's columns by permuting one quaternion's lanes (two columns per 8-wide vector), 114
+// instructions per joint at SSE2 and more than this at AVX2 too. `group` points at four
+// transforms (the last repeated where fewer remain).
+struct RotationScaleFour {
+  simd::f4 column[3][3];
+};
+
+inline RotationScaleFour rotation_scale_four(const float* const group[4]) {
   using simd::f4;
-  using simd::f8;
-  static_assert(offsetof(Transform, rotation) == 12 && offsetof(Transform, scale) == 28);
-  const f4 q = simd::load(&local.rotation.x);  // x, y, z, w
-  const f4 q2 = q + q;
-  const f8 r01 = simd::concat(f4{1, 0, 0, 0}, f4{0, 1, 0, 0}) +
-                 simd::spread<1, 1, 1, 1, 0, 0, 0, 0>(q) *  // [y | x]
-                     (simd::spread<1, 0, 3, 3, 1, 0, 3, 3>(q2) * simd::concat(f4{-1, 1, -1, 0}, f4{1, -1, 1, 0})) +
-                 simd::spread<2, 2, 2, 2, 2, 2, 2, 2>(q) *  // [z | z]
-                     (simd::spread<2, 3, 0, 3, 3, 2, 1, 3>(q2) * simd::concat(f4{-1, 1, 1, 0}, f4{-1, -1, 1, 0}));
-  const f4 r2 = f4{0, 0, 1, 0} + simd::splat(local.rotation.x) * (simd::shuffle<2, 3, 0, 3>(q2) * f4{1, -1, -1, 0}) +
-                simd::splat(local.rotation.y) * (simd::shuffle<3, 2, 1, 3>(q2) * f4{1, 1, -1, 0});
-  const f8 pp0 = simd::load_dup(parent + 0), pp1 = simd::load_dup(parent + 4);
-  const f8 pp2 = simd::load_dup(parent + 8);
-  const f4 w_scale = simd::load(&local.rotation.w);  // w, s.x, s.y, s.z: inside the Transform
-  const f8 scale_01 = simd::spread<1, 1, 1, 1, 2, 2, 2, 2>(w_scale);
-  // Scale the local columns before the product: the chain from the parent's matrix (just
-  // written by the previous joint) to this one's is then three fused multiply-adds.
-  const f8 r01s = r01 * scale_01;
-  const f8 r2ts = simd::concat(r2 * simd::shuffle<3, 3, 3, 3>(w_scale), simd::load(&local.translation.x));  // [R_2 s.z | t, (rotation.x)]
-  const f8 c01 = pp0 * simd::shuffle_halves<0, 0, 0, 0>(r01s) + pp1 * simd::shuffle_halves<1, 1, 1, 1>(r01s) +
-                 pp2 * simd::shuffle_halves<2, 2, 2, 2>(r01s);
-  const f8 c23 = simd::concat(f4{0, 0, 0, 0}, simd::load(parent + 12)) + pp0 * simd::shuffle_halves<0, 0, 0, 0>(r2ts) +
-                 pp1 * simd::shuffle_halves<1, 1, 1, 1>(r2ts) + pp2 * simd::shuffle_halves<2, 2, 2, 2>(r2ts);
-  simd::store8(out, c01);
-  simd::store8(out + 8, c23);
+  f4 x = simd::load(group[0] + 3), y = simd::load(group[1] + 3), z = simd::load(group[2] + 3),
+     w = simd::load(group[3] + 3);
+  simd::transpose(x, y, z, w);
+  f4 w_again = simd::load(group[0] + 6), sx = simd::load(group[1] + 6), sy = simd::load(group[2] + 6),
+     sz = simd::load(group[3] + 6);  // w, s.x, s.y, s.z: inside the Transform
+  simd::transpose(w_again, sx, sy, sz);
+  const f4 x2 = x + x, y2 = y + y, z2 = z + z;
+  const f4 xx = x * x2, yy = y * y2, zz = z * z2, xy = x * y2, xz = x * z2, yz = y * z2;
+  const f4 wx = w * x2, wy = w * y2, wz = w * z2;
+  const f4 one = simd::splat(1.0f);
+  return {{{(one - (yy + zz)) * sx, (xy + wz) * sx, (xz - wy) * sx},
+           {(xy - wz) * sy, (one - (xx + zz)) * sy, (yz + wx) * sy},
+           {(xz + wy) * sz, (yz - wx) * sz, (one - (xx + yy)) * sz}}};
 }
 
+// out = parent * [lane J of m | t], for an affine parent: column c = sum_k parent_k * m[c][k]
+// lane J (a broadcast each), column 3 = parent_3 + sum_k parent_k * t[k].
+template <int J>
+inline void compose_from_four(const float* parent, const RotationScaleFour& m, const float* translation, float* out) {
+  using simd::f4;
+  const f4 p0 = simd::load(parent), p1 = simd::load(parent + 4), p2 = simd::load(parent + 8),
+           p3 = simd::load(parent + 12);
+  for (int c = 0; c < 3; ++c) {
+    simd::store(out + 4 * c, p0 * simd::shuffle<J, J, J, J>(m.column[c][0]) + p1 * simd::shuffle<J, J, J, J>(m.column[c][1]) +
+                                 p2 * simd::shuffle<J, J, J, J>(m.column[c][2]));
+  }
+  const f4 t = simd::load(translation);  // x, y, z, (rotation.x)
+  simd::store(out + 12, p3 + p0 * simd::shuffle<0, 0, 0, 0>(t) + p1 * simd::shuffle<1, 1, 1, 1>(t) +
+                            p2 * simd::shuffle<2, 2, 2, 2>(t));
+}
 
 // Transform is translation (bytes 0-11), rotation x y z w (12-27), scale (28-39). Translation is
 // blended as the 4 floats at byte 0 and scale as the 4 at byte 24; the lanes that overlap the
@@ -118,9 +126,30 @@ void local_to_model(const JointIndex* __restrict parents, const Transform* __res
                     std::size_t count, const glm::mat4& model_from_root) {
   float* out = reinterpret_cast<float*>(model);
   const float* root = reinterpret_cast<const float*>(&model_from_root);
-  for (std::size_t i = 0; i < count; ++i) {
+  const auto parent_of = [&](std::size_t i) {
     const JointIndex p = parents[i];
-    compose(p == kNoJoint ? root : out + 16 * static_cast<std::size_t>(p), local[i], out + 16 * i);
+    return p == kNoJoint ? root : out + 16 * static_cast<std::size_t>(p);
+  };
+  // Four joints' rotations at a time, then each joint's product with its parent in order (a
+  // parent may be in the same group: it is stored before its child reads it).
+  std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    const float* first = &local[i].translation.x;
+    const float* const group[4] = {first, first + kFloatsPerTransform, first + 2 * kFloatsPerTransform,
+                                   first + 3 * kFloatsPerTransform};
+    const RotationScaleFour m = rotation_scale_four(group);
+    compose_from_four<0>(parent_of(i), m, group[0], out + 16 * i);
+    compose_from_four<1>(parent_of(i + 1), m, group[1], out + 16 * (i + 1));
+    compose_from_four<2>(parent_of(i + 2), m, group[2], out + 16 * (i + 2));
+    compose_from_four<3>(parent_of(i + 3), m, group[3], out + 16 * (i + 3));
+  }
+  if (i < count) {  // one to three left: the last one repeated to fill the group
+    const float* const group[4] = {&local[i].translation.x, &local[std::min(i + 1, count - 1)].translation.x,
+                                   &local[std::min(i + 2, count - 1)].translation.x, &local[count - 1].translation.x};
+    const RotationScaleFour m = rotation_scale_four(group);
+    compose_from_four<0>(parent_of(i), m, group[0], out + 16 * i);
+    if (i + 1 < count) compose_from_four<1>(parent_of(i + 1), m, group[1], out + 16 * (i + 1));
+    if (i + 2 < count) compose_from_four<2>(parent_of(i + 2), m, group[2], out + 16 * (i + 2));
   }
 }
 

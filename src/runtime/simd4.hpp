@@ -48,10 +48,33 @@ inline void store(float* p, f4 v) { std::memcpy(p, &v, sizeof v); }
 // Lanes 0-2 to three floats (a glm::vec3), leaving p[3] alone.
 inline void store3(float* p, f4 v) { std::memcpy(p, &v, 3 * sizeof(float)); }
 inline f4 splat(float x) { return f4{x, x, x, x}; }
-// (v[A], v[B], v[C], v[D]): one shufps / pshufd / vpermilps.
+// (v[A], v[B], v[C], v[D]): one pshufd (SSE2) or vpermilps (AVX). Without AVX, shufps would
+// overwrite its source, so every shuffle of a value still needed would cost a register copy too
+// (12 of the palette's 76 instructions per joint); pshufd writes a separate register.
 template <int A, int B, int C, int D>
 inline f4 shuffle(f4 v) {
+#if defined(__SSE2__) && !defined(__AVX__)
+  static_assert(A >= 0 && A < 4 && B >= 0 && B < 4 && C >= 0 && C < 4 && D >= 0 && D < 4);
+  return reinterpret_cast<f4>(__builtin_ia32_pshufd(reinterpret_cast<i4>(v), A | (B << 2) | (C << 4) | (D << 6)));
+#else
   return __builtin_shufflevector(v, v, A, B, C, D);
+#endif
+}
+// Lanes of a (0-3) and b (4-7): (a | b)[A], [B], [C], [D]; unpcklps, unpckhps, movlhps, movhlps or
+// shufps for the patterns used here.
+template <int A, int B, int C, int D>
+inline f4 shuffle2(f4 a, f4 b) {
+  return __builtin_shufflevector(a, b, A, B, C, D);
+}
+// Rows to columns: afterwards lane j of a is the old lane 0 of the j-th vector, and so on. Eight
+// two-input shuffles.
+inline void transpose(f4& a, f4& b, f4& c, f4& d) {
+  const f4 ab_low = shuffle2<0, 4, 1, 5>(a, b), ab_high = shuffle2<2, 6, 3, 7>(a, b);
+  const f4 cd_low = shuffle2<0, 4, 1, 5>(c, d), cd_high = shuffle2<2, 6, 3, 7>(c, d);
+  a = shuffle2<0, 1, 4, 5>(ab_low, cd_low);
+  b = shuffle2<2, 3, 6, 7>(ab_low, cd_low);
+  c = shuffle2<0, 1, 4, 5>(ab_high, cd_high);
+  d = shuffle2<2, 3, 6, 7>(ab_high, cd_high);
 }
 // Lane-wise square root (sqrtps; per lane where no vector square root exists).
 inline f4 sqrt(f4 v) {

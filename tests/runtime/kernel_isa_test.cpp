@@ -20,7 +20,7 @@ namespace sinew {
 namespace {
 
 struct Results {
-  std::vector<Transform> blended;     // 9 joints: four pairs and the odd one
+  std::vector<Transform> blended;     // 9 joints: four pairs and the odd one, two groups of four and one
   std::vector<glm::mat4> model;       // local_to_model of `blended`
   std::vector<glm::mat4> palette;     // every other joint, reversed
 };
@@ -32,10 +32,9 @@ struct Inputs {
   Skin skin;
 };
 
-Inputs make_inputs() {
+Inputs make_inputs(std::size_t n = 9) {
   std::mt19937 rng(17);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  const std::size_t n = 9;
   auto pose = [&] {
     std::vector<Transform> p(n);
     for (Transform& t : p) {
@@ -143,6 +142,19 @@ TEST_F(KernelIsaTest, TheV3CopyMatchesTheReferenceAndTheBuildsCopy) {
   }
   for (std::size_t k = 0; k < base.palette.size(); ++k) {
     expect_near(v3.palette[k], glm::dmat4(base.palette[k]), 1e-6, "palette v3 vs build", k);
+  }
+}
+
+// local_to_model takes four joints at a time: every count of full groups and a tail of one to three,
+// with parents in the same group (i - 1), in an earlier group (i / 3) and the root, in each copy.
+TEST_F(KernelIsaTest, EveryJointCountMatchesTheReferenceInEachCopy) {
+  for (const KernelIsa isa : {KernelIsa::kBuild, KernelIsa::kX86_64_v3}) {
+    if (!set_kernel_isa(isa)) continue;
+    for (std::size_t n = 1; n <= 13; ++n) {
+      SCOPED_TRACE(testing::Message() << (isa == KernelIsa::kBuild ? "build" : "x86-64-v3") << ", " << n << " joints");
+      const Inputs in = make_inputs(n);
+      expect_matches_reference(in, run(in));
+    }
   }
 }
 
