@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <tuple>
+
+#include "sinew/runtime/transform.hpp"
 
 namespace sinew {
 namespace {
@@ -220,6 +223,29 @@ Result<Clip> ClipBuilder::build(std::size_t joint_count) && {
   clip_.constant_track_count_ = static_cast<std::size_t>(constants_end - tracks.begin());
   clip_.linear_rotation_track_count_ = static_cast<std::size_t>(rotations_end - constants_end);
   clip_.linear_vec3_track_count_ = static_cast<std::size_t>(vec3_end - rotations_end);
+  // The constants' values where sampling writes them, so that it copies floats without looking
+  // at targets and interpolations: rotations, then translations and scales.
+  static_assert(sizeof(Transform) == 10 * sizeof(float) && offsetof(Transform, rotation) == 3 * sizeof(float) &&
+                offsetof(Transform, scale) == 7 * sizeof(float));
+  clip_.constant_values_.clear();
+  for (const bool rotations : {true, false}) {
+    for (auto t = tracks.begin(); t != constants_end; ++t) {
+      if ((t->target == TrackTarget::kRotation) != rotations) continue;
+      const std::uint32_t value = t->values_offset + (t->interpolation == Interpolation::kCubicSpline ? 1 : 0);
+      ConstantTrackValue c;
+      c.float_offset = static_cast<std::uint32_t>(t->joint) * 10u +
+                       (t->target == TrackTarget::kTranslation ? 0u : t->target == TrackTarget::kRotation ? 3u : 7u);
+      if (rotations) {
+        const glm::quat& q = clip_.quat_values_[value];
+        c.value[0] = q.x, c.value[1] = q.y, c.value[2] = q.z, c.value[3] = q.w;
+      } else {
+        const glm::vec3& v = clip_.vec3_values_[value];
+        c.value[0] = v.x, c.value[1] = v.y, c.value[2] = v.z;
+      }
+      clip_.constant_values_.push_back(c);
+    }
+    if (rotations) clip_.constant_rotation_count_ = clip_.constant_values_.size();
+  }
   return std::move(clip_);
 }
 

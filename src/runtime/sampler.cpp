@@ -301,16 +301,9 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
   const std::span<const JointTrack> tracks = clip.joint_tracks();
   Transform* out = out_local.data();
   const std::size_t constants = clip.constant_track_count();
-  for (std::size_t i = 0; i < constants; ++i) {
-    const JointTrack& track = tracks[i];
-    const std::uint32_t value = track.values_offset + (track.interpolation == Interpolation::kCubicSpline ? 1 : 0);
-    Transform& o = out[static_cast<std::size_t>(track.joint)];
-    switch (track.target) {
-      case TrackTarget::kTranslation: o.translation = vec3_values[value]; break;
-      case TrackTarget::kScale: o.scale = vec3_values[value]; break;
-      case TrackTarget::kRotation: o.rotation = quat_values[value]; break;
-    }
-  }
+  float* out_floats = reinterpret_cast<float*>(out);
+  for (const ConstantTrackValue& c : clip.constant_rotation_values()) std::memcpy(out_floats + c.float_offset, c.value, 16);
+  for (const ConstantTrackValue& c : clip.constant_vec3_values()) std::memcpy(out_floats + c.float_offset, c.value, 12);
   const std::size_t rotations = clip.linear_rotation_track_count();
   const std::size_t vec3s = clip.linear_vec3_track_count();
   CursorGroup* groups = cursors.groups.data();

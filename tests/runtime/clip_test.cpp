@@ -62,6 +62,37 @@ TEST(ClipBuilder, OrdersTracksConstantThenLinearRotationsThenLinearVec3ThenTheRe
   EXPECT_EQ(tr[6].target, TrackTarget::kRotation);
 }
 
+// Sampling writes constant tracks as floats at their place in a Transform array: joint * 10 plus
+// 0 (translation), 3 (rotation x y z w) or 7 (scale); rotations first. A constant CUBICSPLINE
+// track's value is the middle of its (in-tangent, value, out-tangent) triple.
+TEST(ClipBuilder, ListsConstantValuesAtTheirFloatOffsets) {
+  ClipBuilder b("c");
+  const std::vector<float> t = {0.0f, 1.0f};
+  const glm::quat r = glm::normalize(glm::quat(0.5f, 0.1f, -0.2f, 0.3f));
+  b.add_rotation(3, Interpolation::kLinear, t, std::vector<glm::quat>{r, r});
+  b.add_scale(1, Interpolation::kStep, t, std::vector<glm::vec3>{glm::vec3(2, 3, 4), glm::vec3(2, 3, 4)});
+  b.add_translation(2, Interpolation::kCubicSpline, t,
+                    std::vector<glm::vec3>{glm::vec3(0), glm::vec3(5, 6, 7), glm::vec3(0), glm::vec3(0), glm::vec3(5, 6, 7),
+                                           glm::vec3(0)});
+  b.add_translation(0, Interpolation::kLinear, t, std::vector<glm::vec3>{glm::vec3(0), glm::vec3(1)});  // animated
+  auto clip = std::move(b).build(4);
+  ASSERT_TRUE(clip) << clip.error().message;
+  ASSERT_EQ(clip->constant_track_count(), 3u);
+  const auto rotations = clip->constant_rotation_values();
+  ASSERT_EQ(rotations.size(), 1u);
+  EXPECT_EQ(rotations[0].float_offset, 33u);
+  const glm::quat stored = clip->quat_values()[clip->joint_tracks()[2].values_offset];  // constants by joint: 1, 2, 3
+  EXPECT_EQ(rotations[0].value[0], stored.x);
+  EXPECT_EQ(rotations[0].value[3], stored.w);
+  const auto vec3s = clip->constant_vec3_values();
+  ASSERT_EQ(vec3s.size(), 2u);
+  EXPECT_EQ(vec3s[0].float_offset, 17u);  // joint 1's scale (tracks by joint)
+  EXPECT_EQ(vec3s[0].value[1], 3.0f);
+  EXPECT_EQ(vec3s[1].float_offset, 20u);  // joint 2's translation, the cubic triple's middle
+  EXPECT_EQ(vec3s[1].value[0], 5.0f);
+  EXPECT_EQ(vec3s[1].value[2], 7.0f);
+}
+
 TEST(ClipBuilder, FlushesComponentsTooSmallToMatterToZero) {
   // Exporter noise like 3e-25 makes subnormal products (a hundred cycles each on x86).
   ClipBuilder b("c");

@@ -44,6 +44,14 @@ struct WeightsTrack {
   std::uint32_t values_offset = 0;  // into Clip::weight_values(), in floats
 };
 
+// The value of one constant track (every key the same) where sampling writes it: the float
+// offset of its first component in an array of Transforms (joint * 10, plus 0 for the
+// translation, 3 for the rotation's x, y, z, w, 7 for the scale) and its three or four floats.
+struct ConstantTrackValue {
+  std::uint32_t float_offset = 0;
+  float value[4] = {0, 0, 0, 0};
+};
+
 // Immutable animation clip. Unanimated joint properties keep the skeleton's rest values when
 // sampled. Build it with ClipBuilder.
 class Clip {
@@ -60,6 +68,14 @@ class Clip {
   std::size_t constant_track_count() const { return constant_track_count_; }
   std::size_t linear_rotation_track_count() const { return linear_rotation_track_count_; }
   std::size_t linear_vec3_track_count() const { return linear_vec3_track_count_; }
+  // The constant tracks' values as sampling writes them, rotations first (four floats each), then
+  // translations and scales (three): constant_track_count() in all.
+  std::span<const ConstantTrackValue> constant_rotation_values() const {
+    return std::span<const ConstantTrackValue>(constant_values_).first(constant_rotation_count_);
+  }
+  std::span<const ConstantTrackValue> constant_vec3_values() const {
+    return std::span<const ConstantTrackValue>(constant_values_).subspan(constant_rotation_count_);
+  }
   std::span<const WeightsTrack> weights_tracks() const { return weights_tracks_; }
   std::span<const float> times() const { return times_; }
   std::span<const glm::vec3> vec3_values() const {
@@ -78,6 +94,8 @@ class Clip {
   std::size_t constant_track_count_ = 0;
   std::size_t linear_rotation_track_count_ = 0;
   std::size_t linear_vec3_track_count_ = 0;
+  std::vector<ConstantTrackValue> constant_values_;
+  std::size_t constant_rotation_count_ = 0;
   std::vector<WeightsTrack> weights_tracks_;
   std::vector<float> times_;
   std::vector<glm::vec3> vec3_values_;  // and one zero past the end: 16-byte loads of any value stay inside
