@@ -194,6 +194,7 @@ void Compressor::set_ranges() {
     }
   }
   ranges_.assign(a * 8, 0.0f);
+  rotation_range_codes_.assign(rotations_ * 8, 0);
   codes_.assign(std::size_t{n_} * a * 3, 0);
   decoded_.assign(std::size_t{n_} * a, glm::vec4(0.0f));
   for (std::size_t t = 0; t < a; ++t) {
@@ -204,8 +205,21 @@ void Compressor::set_ranges() {
         hi = std::max(hi, exact_[s * a + t][c]);
       }
       float extent = hi - lo;
-      // Round the extent up until min + extent reaches the largest value in float arithmetic.
-      while (lo + extent < hi) extent = std::nextafter(extent, std::numeric_limits<float>::max());
+      if (t < rotations_) {
+        // u16 codes: the min rounded down, the extent up until min + extent reaches the largest
+        // value in float arithmetic (a unit quaternion's components lie in [-1, 1]).
+        auto min_code = static_cast<std::uint16_t>(std::clamp(std::floor(static_cast<double>(lo) * 32768.0) + 32768.0, 0.0, 65535.0));
+        while (min_code > 0 && rotation_range_min(min_code) > lo) --min_code;
+        lo = rotation_range_min(min_code);
+        auto extent_code = static_cast<std::uint16_t>(std::clamp(std::ceil((static_cast<double>(hi) - static_cast<double>(lo)) * 32768.0), 0.0, 65535.0));
+        while (extent_code < 65535 && lo + rotation_range_extent(extent_code) < hi) ++extent_code;
+        extent = rotation_range_extent(extent_code);
+        rotation_range_codes_[t * 8 + static_cast<std::size_t>(c)] = min_code;
+        rotation_range_codes_[t * 8 + 4 + static_cast<std::size_t>(c)] = extent_code;
+      } else {
+        // Round the extent up until min + extent reaches the largest value in float arithmetic.
+        while (lo + extent < hi) extent = std::nextafter(extent, std::numeric_limits<float>::max());
+      }
       ranges_[t * 8 + static_cast<std::size_t>(c)] = lo;
       ranges_[t * 8 + 4 + static_cast<std::size_t>(c)] = extent;
     }
@@ -218,7 +232,9 @@ void Compressor::set_ranges() {
       for (unsigned c = 0; c < 3; ++c) {
         const unsigned rc = range_component(t < rotations_, head[7], c);
         const float lo = ranges_[t * 8 + rc], extent = ranges_[t * 8 + 4 + rc];
-        unsigned rmin = 0, rmax = 0;
+        // A component constant over the clip decodes to its clip minimum whatever its segment
+        // range: the whole clip range, which the head stores in no bytes.
+        unsigned rmin = 0, rmax = 255;
         if (extent > 0.0f) {
           double xmin = 1.0, xmax = 0.0;
           for (std::uint32_t s = s0; s < s1; ++s) {
@@ -289,6 +305,7 @@ EncodedClip Compressor::encoded() const {
   e.animated_tracks = animated_;
   e.rotation_count = static_cast<std::uint32_t>(rotations_);
   e.clip_ranges = ranges_;
+  e.rotation_range_codes = rotation_range_codes_;
   e.segment_heads = heads_;
   e.codes = codes_;
   e.weights = &clip_;
@@ -305,6 +322,10 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
     return Error{where + "samples per segment must be in 1..65536"};
   }
   if (rest_.size() != skeleton_.joint_count()) return Error{where + "skeleton has no rest pose"};
+  if (skeleton_.joint_count() > kMaxTrackJoints) {
+    return Error{where + "compressed clips hold skeletons of up to " + std::to_string(kMaxTrackJoints) + " joints, not " +
+                 std::to_string(skeleton_.joint_count())};
+  }
   compute_radii();
   // The metric's times (every key and midpoint), and the quarter points of every key interval:
   // the samples are slerped as the keys are, but the error of two quantised samples peaks

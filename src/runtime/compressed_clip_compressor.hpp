@@ -86,6 +86,7 @@ class Compressor {
   std::vector<glm::vec4> exact_;    // [sample][animated track]; rotations with their segment's dropped component >= 0
   std::vector<glm::vec4> decoded_;  // [sample][animated track], as the sampler decodes them
   std::vector<float> ranges_;       // [animated track][8]
+  std::vector<std::uint16_t> rotation_range_codes_;  // [rotation track][8]: the u16 codes of ranges_
   std::vector<std::uint8_t> heads_; // [segment][animated track][kHeadFields]
   std::vector<std::uint32_t> codes_;  // [sample][animated track][3]
 };

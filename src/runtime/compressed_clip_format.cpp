@@ -86,6 +86,9 @@ void kept_weight_keys(const Clip& clip, const WeightsTrack& t, std::vector<std::
 
 namespace compressed {
 
+float rotation_range_min(std::uint16_t code) { return static_cast<float>(static_cast<int>(code) - 32768) * (1.0f / 32768.0f); }
+float rotation_range_extent(std::uint16_t code) { return static_cast<float>(code) * (1.0f / 32768.0f); }
+
 std::vector<std::byte> write_blob(const EncodedClip& c) {
   Writer w;
   const std::size_t animated = c.animated_tracks.size();
@@ -110,17 +113,30 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
   w.pad4();
   for (float t : c.sample_times) w.f32(t);
   const auto track = [&](const CompressedClip::TrackId& id) {
-    w.u16(static_cast<std::uint16_t>(id.joint));
-    w.u8(target_code(id.target));
-    w.u8(0);
+    w.u16(static_cast<std::uint16_t>(static_cast<std::uint32_t>(id.joint) | (std::uint32_t{target_code(id.target)} << kTrackJointBits)));
   };
   for (const auto& id : c.constant_tracks) track(id);
   for (const auto& id : c.animated_tracks) track(id);
-  for (const glm::vec4& v : c.constant_values) w.f32(v.x), w.f32(v.y), w.f32(v.z), w.f32(v.w);
-  for (float f : c.clip_ranges) w.f32(f);
-  for (std::size_t i = 0; i < c.segment_heads.size(); i += kHeadFields) {
-    for (std::size_t f = 0; f < kHeadFields; ++f) w.u8(c.segment_heads[i + f]);
+  w.pad4();
+  for (std::size_t i = 0; i < c.constant_tracks.size(); ++i) {
+    const glm::vec4& v = c.constant_values[i];
+    w.f32(v.x), w.f32(v.y), w.f32(v.z);
+    if (c.constant_tracks[i].target == TrackTarget::kRotation) w.f32(v.w);
   }
+  for (std::uint16_t code : c.rotation_range_codes) w.u16(code);
+  for (std::size_t t = c.rotation_count; t < animated; ++t) {
+    for (std::size_t f : {0, 1, 2, 4, 5, 6}) w.f32(c.clip_ranges[t * 8 + f]);
+  }
+  for (std::size_t i = 0; i < c.segment_heads.size(); i += kHeadFields) {
+    const std::uint8_t* h = &c.segment_heads[i];
+    const unsigned rate = h[0];
+    const bool clip_range = h[1] == 0 && h[2] == 0 && h[3] == 0 && (rate == 0 || (h[4] == 255 && h[5] == 255 && h[6] == 255));
+    w.u8(static_cast<std::uint8_t>(rate | (unsigned{h[7]} << kHeadDroppedShift) | (clip_range ? kHeadClipRange : 0u)));
+    if (clip_range) continue;
+    w.u8(h[1]), w.u8(h[2]), w.u8(h[3]);
+    if (rate > 0) w.u8(h[4]), w.u8(h[5]), w.u8(h[6]);
+  }
+  w.pad4();
   // Sample bits, LSB first.
   std::vector<std::uint8_t> bits;
   std::uint64_t bit = 0;
@@ -181,8 +197,9 @@ std::size_t raw_key_bytes(const Clip& clip) {
 }
 
 std::uint32_t CompressedClip::bit_rate(std::size_t segment, std::size_t track) const {
-  return std::to_integer<std::uint32_t>(
-      blob_[segment_headers_offset_ + (segment * animated_track_count() + track) * kSegmentHeadBytes]);
+  const std::byte* head = blob_.data() + segment_heads_offset_[segment];
+  for (std::size_t t = 0; t < track; ++t) head += head_bytes(std::to_integer<unsigned>(*head));
+  return std::to_integer<std::uint32_t>(*head) & kHeadRateMask;
 }
 
 Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blob, std::size_t joint_count) {
@@ -259,11 +276,8 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
   const std::uint64_t times_at = name_at + align4(name_bytes);
   const std::uint64_t tracks_at = times_at + (has_times ? std::uint64_t{c.sample_count_} * 4 : 0);
   const std::uint64_t constants_at = tracks_at + align4(tracks * kTrackBytes);
-  const std::uint64_t ranges_at = constants_at + std::uint64_t{c.constant_count_} * kConstantBytes;
-  const std::uint64_t heads_at = ranges_at + animated * kRangeBytes;
-  const std::uint64_t bits_at = heads_at + std::uint64_t{c.segment_count_} * animated * kSegmentHeadBytes;
-  if (bits_at > size) {
-    return fail("track tables need " + std::to_string(bits_at) + " bytes but the blob has " + std::to_string(size));
+  if (constants_at > size) {
+    return fail("track table needs " + std::to_string(constants_at) + " bytes but the blob has " + std::to_string(size));
   }
   c.name_.assign(reinterpret_cast<const char*>(p + name_at), name_bytes);
   if (has_times) {
@@ -284,80 +298,119 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
   std::vector<std::uint8_t> seen(joint_count * 3, 0);
   c.tracks_.resize(tracks);
   c.out_offset_.resize(tracks);
+  std::uint64_t constant_bytes = 0;
   for (std::uint64_t i = 0; i < tracks; ++i) {
-    const std::byte* t = p + tracks_at + i * kTrackBytes;
-    const std::int16_t joint = load_i16(t);
-    const unsigned target = std::to_integer<unsigned>(t[2]);
+    const unsigned code = static_cast<std::uint16_t>(load_i16(p + tracks_at + i * kTrackBytes));
+    const unsigned joint = code & (kMaxTrackJoints - 1u);
+    const unsigned target = code >> kTrackJointBits;
     const std::string which = "track " + std::to_string(i);
-    if (joint < 0 || static_cast<std::size_t>(joint) >= joint_count) {
+    if (joint >= joint_count) {
       return fail(which + " targets joint " + std::to_string(joint) + " of a " + std::to_string(joint_count) + "-joint skeleton");
     }
     if (target > 2) return fail(which + " has an unknown target " + std::to_string(target));
     const TrackTarget tt = target == 0 ? TrackTarget::kTranslation : target == 1 ? TrackTarget::kRotation : TrackTarget::kScale;
     const bool is_rotation_group = i >= c.constant_count_ && i < c.constant_count_ + c.rotation_count_;
-    if (std::to_integer<unsigned>(t[3]) != 0) return fail(which + " has a non-zero pad byte");
     const bool is_vec3_group = i >= c.constant_count_ + c.rotation_count_;
     if ((is_rotation_group && tt != TrackTarget::kRotation) || (is_vec3_group && tt == TrackTarget::kRotation)) {
       return fail(which + " is in the wrong group for its target");
     }
-    std::uint8_t& s = seen[static_cast<std::size_t>(joint) * 3 + target];
+    std::uint8_t& s = seen[std::size_t{joint} * 3 + target];
     if (s != 0) return fail(which + ": joint " + std::to_string(joint) + " has this property twice");
     s = 1;
-    c.tracks_[i] = {joint, tt};
+    c.tracks_[i] = {static_cast<JointIndex>(joint), tt};
     c.out_offset_[i] = out_offset(c.tracks_[i]);
+    if (i < c.constant_count_) constant_bytes += tt == TrackTarget::kRotation ? kConstantRotationBytes : kConstantVec3Bytes;
+  }
+  if (tracks % 2 != 0 && load_i16(p + tracks_at + tracks * kTrackBytes) != 0) return fail("track table padding is not zero");
+  const std::uint64_t ranges_at = constants_at + constant_bytes;
+  const std::uint64_t heads_at = ranges_at + std::uint64_t{c.rotation_count_} * kRotationRangeBytes +
+                                 std::uint64_t{c.vec3_count_} * kVec3RangeBytes;
+  if (heads_at > size) {
+    return fail("constants and clip ranges need " + std::to_string(heads_at) + " bytes but the blob has " + std::to_string(size));
   }
   c.constant_values_.resize(c.constant_count_);
+  std::uint64_t at_constant = constants_at;
   for (std::size_t i = 0; i < c.constant_count_; ++i) {
-    const std::byte* v = p + constants_at + i * kConstantBytes;
-    glm::vec4 value(load_f32(v), load_f32(v + 4), load_f32(v + 8), load_f32(v + 12));
+    const std::byte* v = p + at_constant;
+    const bool rotation = c.tracks_[i].target == TrackTarget::kRotation;
+    glm::vec4 value(load_f32(v), load_f32(v + 4), load_f32(v + 8), rotation ? load_f32(v + 12) : 0.0f);
+    at_constant += rotation ? kConstantRotationBytes : kConstantVec3Bytes;
     if (!std::isfinite(value.x) || !std::isfinite(value.y) || !std::isfinite(value.z) || !std::isfinite(value.w)) {
       return fail("constant track " + std::to_string(i) + " has a non-finite value");
     }
-    if (c.tracks_[i].target == TrackTarget::kRotation) {
+    if (rotation) {
       const float len = std::sqrt(value.x * value.x + value.y * value.y + value.z * value.z + value.w * value.w);
       if (std::abs(len - 1.0f) > 1e-3f) return fail("constant track " + std::to_string(i) + " is not a unit quaternion");
-    } else if (value.w != 0.0f) {
-      return fail("constant track " + std::to_string(i) + " has a non-zero fourth component");
     }
     c.constant_values_[i] = value;
   }
-  c.clip_ranges_.resize(animated * 8);
-  for (std::size_t i = 0; i < animated * 8; ++i) {
-    const float f = load_f32(p + ranges_at + i * 4);
-    if (!std::isfinite(f) || (i % 8 >= 4 && f < 0.0f) || std::abs(f) > 1e30f) {
-      return fail("clip range " + std::to_string(i / 8) + " has a bad " + (i % 8 >= 4 ? "extent" : "minimum"));
+  // Clip ranges: rotations from u16 codes (any code is a range inside [-1, 1] and [0, 2]), vec3s
+  // as float32.
+  c.clip_ranges_.assign(animated * 8, 0.0f);
+  for (std::size_t t = 0; t < c.rotation_count_; ++t) {
+    const std::byte* r = p + ranges_at + t * kRotationRangeBytes;
+    for (std::size_t f = 0; f < 4; ++f) {
+      c.clip_ranges_[t * 8 + f] = rotation_range_min(static_cast<std::uint16_t>(load_i16(r + 2 * f)));
+      c.clip_ranges_[t * 8 + 4 + f] = rotation_range_extent(static_cast<std::uint16_t>(load_i16(r + 8 + 2 * f)));
     }
-    c.clip_ranges_[i] = f;
   }
-  // Segments: bit rates and ranges, and where each segment's samples start.
-  c.segment_headers_offset_ = static_cast<std::size_t>(heads_at);
+  for (std::size_t t = c.rotation_count_; t < animated; ++t) {
+    const std::byte* r = p + ranges_at + std::uint64_t{c.rotation_count_} * kRotationRangeBytes + (t - c.rotation_count_) * kVec3RangeBytes;
+    for (std::size_t f = 0; f < 6; ++f) {
+      const float v = load_f32(r + 4 * f);
+      const bool extent = f >= 3;
+      if (!std::isfinite(v) || (extent && v < 0.0f) || std::abs(v) > 1e30f) {
+        return fail("clip range " + std::to_string(t) + " has a bad " + (extent ? "extent" : "minimum"));
+      }
+      c.clip_ranges_[t * 8 + (extent ? 4 + f - 3 : f)] = v;
+    }
+  }
+  // Segments: heads (bit rates, dropped components, ranges), and where each segment's heads and
+  // samples start.
+  c.segment_heads_offset_.resize(c.segment_count_);
   c.segment_data_bit_.resize(c.segment_count_);
   c.sample_bits_.resize(c.segment_count_);
-  std::uint64_t bit = 0;
+  std::uint64_t head_at = heads_at;
   for (std::uint32_t s = 0; s < c.segment_count_; ++s) {
-    std::uint64_t sample_bits = 0;
+    c.segment_heads_offset_[s] = static_cast<std::uint32_t>(head_at);
+    std::uint64_t bits = 0;
     for (std::uint64_t t = 0; t < animated; ++t) {
-      const std::byte* h = p + heads_at + (s * animated + t) * kSegmentHeadBytes;
-      const unsigned rate = std::to_integer<unsigned>(h[0]);
       const std::string which = "segment " + std::to_string(s) + " track " + std::to_string(t);
+      if (head_at >= size) return fail(which + " head runs past the blob's " + std::to_string(size) + " bytes");
+      const std::byte* h = p + head_at;
+      const unsigned first = std::to_integer<unsigned>(h[0]);
+      const unsigned rate = first & kHeadRateMask;
       if (rate > kMaxCompressedBitRate) {
         return fail(which + " has bit rate " + std::to_string(rate) + " (at most " + std::to_string(kMaxCompressedBitRate) + ")");
       }
-      for (int comp = 0; comp < 3; ++comp) {
-        if (std::to_integer<unsigned>(h[1 + comp]) + std::to_integer<unsigned>(h[4 + comp]) > 255) {
-          return fail(which + " has a range past 255");
-        }
-      }
-      const unsigned dropped = std::to_integer<unsigned>(h[7]);
-      if (t < c.rotation_count_ ? dropped > 3 : dropped != 0) {
+      const unsigned dropped = (first >> kHeadDroppedShift) & 3u;
+      if (t >= c.rotation_count_ && dropped != 0) {
         return fail(which + " has a bad dropped component " + std::to_string(dropped));
       }
-      sample_bits += 3 * std::uint64_t{rate};
+      const std::size_t n = head_bytes(first);
+      if (head_at + n > size) return fail(which + " head runs past the blob's " + std::to_string(size) + " bytes");
+      if (n == 7) {
+        for (int comp = 0; comp < 3; ++comp) {
+          if (std::to_integer<unsigned>(h[1 + comp]) + std::to_integer<unsigned>(h[4 + comp]) > 255) {
+            return fail(which + " has a range past 255");
+          }
+        }
+      }
+      head_at += n;
+      bits += 3 * std::uint64_t{rate};
     }
+    c.sample_bits_[s] = static_cast<std::uint32_t>(bits);
+  }
+  const std::uint64_t bits_at = align4(head_at);
+  if (bits_at > size) return fail("segment heads need " + std::to_string(bits_at) + " bytes but the blob has " + std::to_string(size));
+  for (std::uint64_t i = head_at; i < bits_at; ++i) {
+    if (p[i] != std::byte{0}) return fail("segment heads padding is not zero");
+  }
+  std::uint64_t bit = 0;
+  for (std::uint32_t s = 0; s < c.segment_count_; ++s) {
     const std::uint64_t samples = std::min<std::uint64_t>(c.samples_per_segment_, c.sample_count_ - std::uint64_t{s} * c.samples_per_segment_);
     c.segment_data_bit_[s] = bits_at * 8 + bit;
-    c.sample_bits_[s] = static_cast<std::uint32_t>(sample_bits);
-    bit += samples * sample_bits;
+    bit += samples * c.sample_bits_[s];
   }
   const std::uint64_t weights_at = bits_at + align4((bit + 7) / 8);
   if (weights_at + weights_bytes + kPaddingBytes != size) {

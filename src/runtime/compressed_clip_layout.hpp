@@ -6,11 +6,20 @@
 //   name                               name_bytes of UTF-8, padded to 4
 //   sample times  N x 4 when the sample rate is 0 and N > 1: float32 seconds, the first 0,
 //                                      increasing, the last at or past the duration
-//   tracks        (C + R + V) x 4      i16 joint, u8 target (0 T, 1 R, 2 S), u8 0
-//   constants     C x 16               x, y, z, w float32 (w 0 for translation and scale)
-//   clip ranges   (R + V) x 32         min x, y, z, w then extent x, y, z, w, float32 (w 0 for vec3s)
-//   segment heads S x (R + V) x 8      u8 bit rate, u8 range min a, b, c, u8 range extent a, b, c,
-//                                      u8 dropped component (rotations: 0 x, 1 y, 2 z, 3 w; else 0)
+//   tracks        (C + R + V) x 2      u16: joint (bits 0-13) | target << 14 (0 T, 1 R, 2 S),
+//                                      padded to 4
+//   constants     per constant track   rotations x, y, z, w float32 (16 bytes); translations and
+//                                      scales x, y, z float32 (12 bytes)
+//   clip ranges   R x 16 + V x 24      rotations: u16 min code x, y, z, w then u16 extent code x,
+//                                      y, z, w (rotation_range_min / _extent below); vec3s: min x,
+//                                      y, z then extent x, y, z, float32
+//   segment heads per segment, per animated track, 1, 4 or 7 bytes, padded to 4 after the last:
+//                                      u8 rate (bits 0-4, 0..24) | dropped component << 5
+//                                      (rotations: 0 x, 1 y, 2 z, 3 w; else 0) | kHeadClipRange;
+//                                      without kHeadClipRange u8 range min a, b, c, and when the
+//                                      rate is > 0 u8 range extent a, b, c. kHeadClipRange: the
+//                                      segment range is the clip range (min 0, extent 255), no
+//                                      range bytes; a rate of 0 without it: min only (extent unused)
 //   sample bits   ceil(bits / 8), padded to 4
 //   weights       weights_bytes        per track: u32 mesh, u32 weight count, u32 interpolation,
 //                                      u32 key count, key times float32, values float32
@@ -46,7 +55,7 @@
 namespace sinew::compressed {
 
 inline constexpr char kMagic[4] = {'S', 'N', 'C', 'C'};
-inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kVersion = 2;
 inline constexpr std::size_t kHeaderBytes = 64;
 // Header fields (byte offsets).
 inline constexpr std::size_t kHeaderVersion = 4, kHeaderTotalBytes = 8, kHeaderJointCount = 12,
@@ -54,7 +63,21 @@ inline constexpr std::size_t kHeaderVersion = 4, kHeaderTotalBytes = 8, kHeaderJ
                              kHeaderSegmentCount = 28, kHeaderConstantCount = 32, kHeaderRotationCount = 36,
                              kHeaderVec3Count = 40, kHeaderWeightsBytes = 44, kHeaderTolerance = 48,
                              kHeaderDistance = 52, kHeaderNameBytes = 56, kHeaderSampleRate = 60;
-inline constexpr std::size_t kTrackBytes = 4, kConstantBytes = 16, kRangeBytes = 32, kSegmentHeadBytes = 8;
+inline constexpr std::size_t kTrackBytes = 2, kConstantRotationBytes = 16, kConstantVec3Bytes = 12,
+                             kRotationRangeBytes = 16, kVec3RangeBytes = 24;
+// The track table's u16: joint index in the low 14 bits, target above.
+inline constexpr std::uint32_t kTrackJointBits = 14, kMaxTrackJoints = 1u << kTrackJointBits;
+// A segment head's first byte.
+inline constexpr unsigned kHeadRateMask = 0x1F, kHeadDroppedShift = 5, kHeadClipRange = 0x80;
+// Bytes of a segment head from its first byte: 1 (clip range), 4 (rate 0: range min) or 7.
+inline constexpr std::size_t head_bytes(unsigned first) {
+  return (first & kHeadClipRange) != 0 ? 1 : (first & kHeadRateMask) == 0 ? 4 : 7;
+}
+
+// A rotation component's clip range from its u16 codes, exact in float32: min = (code - 32768) /
+// 32768 in [-1, 1), extent = code / 32768 in [0, 2).
+float rotation_range_min(std::uint16_t code);
+float rotation_range_extent(std::uint16_t code);
 inline constexpr std::size_t kPaddingBytes = 8;
 
 inline constexpr std::size_t align4(std::size_t n) { return (n + 3) & ~std::size_t{3}; }
@@ -195,7 +218,8 @@ struct EncodedClip {
   std::vector<glm::vec4> constant_values;
   std::vector<CompressedClip::TrackId> animated_tracks;  // rotations first
   std::uint32_t rotation_count = 0;
-  std::vector<float> clip_ranges;             // 8 per animated track
+  std::vector<float> clip_ranges;             // 8 per animated track (rotations: decoded from the codes)
+  std::vector<std::uint16_t> rotation_range_codes;  // 8 per rotation track: min codes x, y, z, w, extent codes
   std::vector<std::uint8_t> segment_heads;    // per segment per animated track: the 8 bytes of its head
   std::vector<std::uint32_t> codes;           // [sample][animated track][component]
   const Clip* weights = nullptr;              // its WeightsTracks are stored as they are
@@ -218,7 +242,7 @@ struct CompressedClipAccess {
   static const float* clip_ranges(const CompressedClip& c) { return c.clip_ranges_.data(); }
   static const std::uint64_t* segment_data_bits(const CompressedClip& c) { return c.segment_data_bit_.data(); }
   static const std::uint32_t* sample_bits(const CompressedClip& c) { return c.sample_bits_.data(); }
-  static std::size_t segment_headers_offset(const CompressedClip& c) { return c.segment_headers_offset_; }
+  static const std::uint32_t* segment_heads(const CompressedClip& c) { return c.segment_heads_offset_.data(); }
 };
 
 }  // namespace sinew

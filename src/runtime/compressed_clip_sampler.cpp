@@ -21,18 +21,27 @@ void decode_sample(const CompressedClip& clip, std::uint32_t s, glm::vec4* slot,
   const std::uint32_t seg = s / per_segment;
   const std::size_t animated = clip.animated_track_count();
   const std::size_t rotations = clip.rotation_track_count();
-  const std::byte* head = blob + A::segment_headers_offset(clip) + std::size_t{seg} * animated * kSegmentHeadBytes;
+  const std::byte* head = blob + A::segment_heads(clip)[seg];
   const float* ranges = A::clip_ranges(clip);
   std::uint64_t bit = A::segment_data_bits(clip)[seg] + std::uint64_t{s - seg * per_segment} * A::sample_bits(clip)[seg];
-  for (std::size_t t = 0; t < animated; ++t, head += kSegmentHeadBytes, ranges += 8) {
-    const std::uint32_t rate = std::to_integer<std::uint32_t>(head[0]);
-    const unsigned dropped = std::to_integer<unsigned>(head[7]);
+  for (std::size_t t = 0; t < animated; ++t, ranges += 8) {
+    const unsigned first = std::to_integer<unsigned>(head[0]);
+    const std::uint32_t rate = first & kHeadRateMask;
+    const unsigned dropped = (first >> kHeadDroppedShift) & 3u;
+    // The segment range: the clip range (no bytes), or min (and extent when the rate is > 0).
+    unsigned range_min[3] = {0, 0, 0}, range_extent[3] = {255, 255, 255};
+    if ((first & kHeadClipRange) == 0) {
+      for (unsigned c = 0; c < 3; ++c) {
+        range_min[c] = std::to_integer<unsigned>(head[1 + c]);
+        range_extent[c] = rate == 0 ? 0u : std::to_integer<unsigned>(head[4 + c]);
+      }
+    }
+    head += head_bytes(first);
     const bool rotation = t < rotations;
     float v[4];
     for (unsigned c = 0; c < 3; ++c) {
       const unsigned rc = range_component(rotation, dropped, c);
-      const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], std::to_integer<unsigned>(head[1 + c]),
-                                                std::to_integer<unsigned>(head[4 + c]), rate);
+      const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], range_min[c], range_extent[c], rate);
       v[c] = code.offset + code.scale * static_cast<float>(read_bits(blob, bit, rate));
       bit += rate;
     }

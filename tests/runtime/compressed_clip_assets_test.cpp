@@ -81,7 +81,7 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
     // interval); between those the error may pass the tolerance by a little (the Fox's Walk:
     // 1.01x), never by more than 5%.
     EXPECT_LE(d.max_m, 1.05f * settings.tolerance) << GetParam().path << " " << asset->clip_label(c) << " every 1/240 s";
-    EXPECT_EQ(e.max_m, report.error.max_m);
+    EXPECT_LE(e.max_m, report.error.max_m);  // the compressor measures at these times and more
     EXPECT_EQ(report.raw_pose_bytes, raw_pose_bytes(skeleton, report.source_samples));
     // Mean bits per stored component of rotations and of translations/scales, over samples.
     double rot_bits = 0.0, vec_bits = 0.0, rot_n = 0.0, vec_n = 0.0;

@@ -341,21 +341,40 @@ std::string error_of(const std::vector<std::byte>& blob, std::size_t joints = 3)
   return r ? std::string("accepted") : r.error().message;
 }
 
-// Offsets of the sections of valid_blob (the layout of docs/clip-formats.md).
+// Offsets of the sections of a blob and of segment 0's track heads (the layout of
+// docs/clip-formats.md, version 2).
 struct Sections {
-  std::size_t tracks, constants, ranges, heads, bits;
+  std::size_t tracks, constants, ranges, heads, heads_end, bits;
+  std::vector<std::size_t> head;  // segment 0's heads, one per animated track
 };
+std::size_t head_size(std::byte first) {
+  const unsigned b = std::to_integer<unsigned>(first);
+  return (b & 0x80) != 0 ? 1 : (b & 0x1F) == 0 ? 4 : 7;
+}
 Sections sections_of(const std::vector<std::byte>& b) {
   const std::size_t name = (get_u32(b, 56) + 3) / 4 * 4;
   const std::size_t n = get_u32(b, 20), segments = get_u32(b, 28);
-  const std::size_t constants = get_u32(b, 32), animated = get_u32(b, 36) + get_u32(b, 40);
+  const std::size_t constants = get_u32(b, 32), rotations = get_u32(b, 36), vec3s = get_u32(b, 40);
+  const std::size_t animated = rotations + vec3s;
   const bool times = get_u32(b, 60) == 0 && n > 1;
   Sections s{};
   s.tracks = 64 + name + (times ? 4 * n : 0);
-  s.constants = s.tracks + (constants + animated) * 4;
-  s.ranges = s.constants + constants * 16;
-  s.heads = s.ranges + animated * 32;
-  s.bits = s.heads + segments * animated * 8;
+  s.constants = s.tracks + ((constants + animated) * 2 + 3) / 4 * 4;
+  s.ranges = s.constants;
+  for (std::size_t i = 0; i < constants; ++i) {
+    const unsigned target = std::to_integer<unsigned>(b[s.tracks + 2 * i + 1]) >> 6;
+    s.ranges += target == 1 ? 16 : 12;
+  }
+  s.heads = s.ranges + rotations * 16 + vec3s * 24;
+  std::size_t at = s.heads;
+  for (std::size_t seg = 0; seg < segments; ++seg) {
+    for (std::size_t t = 0; t < animated; ++t) {
+      if (seg == 0) s.head.push_back(at);
+      at += head_size(b[at]);
+    }
+  }
+  s.heads_end = at;
+  s.bits = (at + 3) / 4 * 4;
   return s;
 }
 
@@ -368,11 +387,79 @@ TEST(CompressedClipFromBytes, AcceptsItsOwnBlob) {
   EXPECT_EQ(c->name(), "wave");
 }
 
+// The sections of valid_blob, byte for byte: 64-byte header, "wave", 4 tracks of 2 bytes (joint 2
+// translation constant, rotations of joints 0 and 1, translation of joint 0), the constant's
+// 12 bytes, 2 x 16 bytes of rotation ranges and 24 of the translation's, then the heads.
+TEST(CompressedClipFromBytes, SectionsLieWhereTheLayoutSays) {
+  const Skeleton s = chain();
+  const auto b = valid_blob(s);
+  const Sections at = sections_of(b);
+  EXPECT_EQ(at.tracks, 68u);
+  EXPECT_EQ(std::to_integer<unsigned>(b[68]) | (std::to_integer<unsigned>(b[69]) << 8), 2u);              // joint 2, T
+  EXPECT_EQ(std::to_integer<unsigned>(b[70]) | (std::to_integer<unsigned>(b[71]) << 8), 0u | (1u << 14));  // joint 0, R
+  EXPECT_EQ(std::to_integer<unsigned>(b[72]) | (std::to_integer<unsigned>(b[73]) << 8), 1u | (1u << 14));  // joint 1, R
+  EXPECT_EQ(std::to_integer<unsigned>(b[74]) | (std::to_integer<unsigned>(b[75]) << 8), 0u);              // joint 0, T
+  EXPECT_EQ(at.constants, 76u);
+  float x, y, z;
+  std::memcpy(&x, &b[76], 4), std::memcpy(&y, &b[80], 4), std::memcpy(&z, &b[84], 4);
+  EXPECT_EQ(glm::vec3(x, y, z), glm::vec3(0.5f, 0.25f, 0));
+  EXPECT_EQ(at.ranges, 88u);
+  EXPECT_EQ(at.heads, 88u + 2 * 16 + 24);
+  // The translation's clip range: x from 0 to 0.2 over 2 s (0.1 per second), as float32.
+  float min_x, extent_x;
+  std::memcpy(&min_x, &b[at.ranges + 32], 4), std::memcpy(&extent_x, &b[at.ranges + 32 + 12], 4);
+  EXPECT_EQ(min_x, 0.0f);
+  EXPECT_NEAR(extent_x, 0.2f, 1e-6f);
+  // Every head's size follows from its first byte, and the sections end where the header says.
+  auto c = CompressedClip::from_bytes(b, 3);
+  ASSERT_TRUE(c) << c.error().message;
+  for (std::size_t t = 0; t < at.head.size(); ++t) EXPECT_EQ(std::to_integer<unsigned>(b[at.head[t]]) & 0x1F, c->bit_rate(0, t));
+  std::size_t bits = 0;
+  for (std::uint32_t seg = 0; seg < c->segment_count(); ++seg) {
+    std::size_t per_sample = 0;
+    for (std::size_t t = 0; t < c->animated_track_count(); ++t) per_sample += 3 * c->bit_rate(seg, t);
+    bits += per_sample * std::min<std::size_t>(8, c->sample_count() - seg * 8u);
+  }
+  EXPECT_EQ(at.bits + ((bits + 7) / 8 + 3) / 4 * 4 + get_u32(b, 44) + 8, b.size());
+}
+
+// The chain's two rotations and the root's translation in one segment: 3 tracks, so the track
+// table has 2 bytes of padding, and 3 heads of 1 byte each (the segment's ranges are the clip's).
+std::vector<std::byte> odd_track_blob(const Skeleton& s) {
+  const Clip full = chain_clip();
+  ClipBuilder b("odd");
+  for (const JointTrack& t : full.joint_tracks()) {
+    if (!(t.joint == 0 || (t.joint == 1 && t.target == TrackTarget::kRotation))) continue;
+    const auto times = full.times().subspan(t.times_offset, t.key_count);
+    if (t.target == TrackTarget::kRotation) {
+      std::vector<glm::quat> q(t.key_count);
+      std::memcpy(q.data(), full.quat_values().data() + t.values_offset, q.size() * sizeof(glm::quat));
+      b.add_rotation(t.joint, Interpolation::kLinear, times, q);
+    } else {
+      std::vector<glm::vec3> v(t.key_count);
+      std::memcpy(v.data(), full.vec3_values().data() + t.values_offset, v.size() * sizeof(glm::vec3));
+      b.add_translation(t.joint, Interpolation::kLinear, times, v);
+    }
+  }
+  CompressionSettings settings;
+  settings.samples_per_segment = 64;
+  auto c = compress_clip(s, std::move(b).build(3).value(), settings);
+  EXPECT_TRUE(c) << c.error().message;
+  return {c->bytes().begin(), c->bytes().end()};
+}
+
 TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
   const Skeleton s = chain();
   const auto good = valid_blob(s);
   const Sections at = sections_of(good);
   ASSERT_EQ(get_u32(good, 32), 1u);  // one constant (joint 2 translation), then rotations 0 and 1, translation 0
+  ASSERT_EQ(at.head.size(), 3u);
+  // A head with a range (7 bytes) to corrupt, and the translation's head.
+  std::size_t ranged = 0;
+  for (std::size_t h : at.head) {
+    if (head_size(good[h]) == 7) ranged = h;
+  }
+  ASSERT_NE(ranged, 0u);
   struct Case {
     const char* what;
     std::function<void(std::vector<std::byte>&)> corrupt;
@@ -380,7 +467,7 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
   };
   const std::vector<Case> cases = {
       {"magic", [](auto& b) { b[0] = std::byte{'X'}; }, "bad magic"},
-      {"version", [](auto& b) { put_u32(b, 4, 2); }, "version 2"},
+      {"version", [](auto& b) { put_u32(b, 4, 1); }, "version 1"},
       {"total bytes", [](auto& b) { put_u32(b, 8, get_u32(b, 8) + 4); }, "total_bytes"},
       {"joint count", [](auto& b) { put_u32(b, 12, 4); }, "4-joint skeleton"},
       {"duration", [](auto& b) { put_f32(b, 16, std::nanf("")); }, "duration"},
@@ -389,25 +476,21 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
       {"samples per segment", [](auto& b) { put_u32(b, 24, 0); }, "samples_per_segment"},
       {"segment count", [](auto& b) { put_u32(b, 28, get_u32(b, 28) + 1); }, "segment_count"},
       {"track count", [](auto& b) { put_u32(b, 36, 9); }, "more tracks"},
-      {"tables past the end", [](auto& b) { put_u32(b, 24, 1); put_u32(b, 28, get_u32(b, 20)); }, "track tables need"},
       {"tolerance", [](auto& b) { put_f32(b, 48, INFINITY); }, "not finite"},
       {"sample rate", [](auto& b) { put_f32(b, 60, -1.0f); }, "sample rate"},
       {"sample rate span", [](auto& b) { put_f32(b, 60, 300.0f); }, "do not span"},
-      {"name length", [](auto& b) { put_u32(b, 56, 1u << 30); }, "bytes"},
+      {"name length", [](auto& b) { put_u32(b, 56, 1u << 30); }, "track table needs"},
       {"joint index", [&](auto& b) { b[at.tracks] = std::byte{7}; }, "targets joint 7"},
-      {"negative joint", [&](auto& b) { b[at.tracks + 1] = std::byte{0x80}; }, "targets joint -"},
-      {"target", [&](auto& b) { b[at.tracks + 2] = std::byte{3}; }, "unknown target"},
-      {"track pad", [&](auto& b) { b[at.tracks + 3] = std::byte{1}; }, "pad byte"},
-      {"rotation group", [&](auto& b) { b[at.tracks + 4 + 2] = std::byte{0}; }, "wrong group"},
-      {"duplicate property", [&](auto& b) { b[at.tracks + 8] = std::byte{0}; }, "twice"},
+      {"joint high bits", [&](auto& b) { b[at.tracks + 1] = std::byte{0x3F}; }, "targets joint 16130"},
+      {"target", [&](auto& b) { b[at.tracks + 1] = std::byte{0xC0}; }, "unknown target"},
+      {"rotation group", [&](auto& b) { b[at.tracks + 2 + 1] = std::byte{0}; }, "wrong group"},
+      {"duplicate property", [&](auto& b) { b[at.tracks + 4] = std::byte{0}; }, "twice"},
       {"constant value", [&](auto& b) { put_f32(b, at.constants, std::nanf("")); }, "non-finite"},
-      {"constant w", [&](auto& b) { put_f32(b, at.constants + 12, 1.0f); }, "fourth component"},
-      {"clip range", [&](auto& b) { put_f32(b, at.ranges, std::nanf("")); }, "bad minimum"},
-      {"clip extent", [&](auto& b) { put_f32(b, at.ranges + 16, -1.0f); }, "bad extent"},
-      {"bit rate", [&](auto& b) { b[at.heads] = std::byte{25}; }, "bit rate 25"},
-      {"segment range", [&](auto& b) { b[at.heads + 1] = std::byte{200}; b[at.heads + 4] = std::byte{100}; }, "past 255"},
-      {"dropped component", [&](auto& b) { b[at.heads + 7] = std::byte{4}; }, "dropped component"},
-      {"vec3 dropped", [&](auto& b) { b[at.heads + 2 * 8 + 7] = std::byte{1}; }, "dropped component"},
+      {"clip range", [&](auto& b) { put_f32(b, at.ranges + 32, std::nanf("")); }, "bad minimum"},
+      {"clip extent", [&](auto& b) { put_f32(b, at.ranges + 32 + 12, -1.0f); }, "bad extent"},
+      {"bit rate", [&](auto& b) { b[at.head[0]] = std::byte{25}; }, "bit rate 25"},
+      {"segment range", [&](auto& b) { b[ranged + 1] = std::byte{200}; b[ranged + 4] = std::byte{100}; }, "past 255"},
+      {"vec3 dropped", [&](auto& b) { b[at.head[2]] |= std::byte{0x20}; }, "dropped component"},
       {"end padding", [](auto& b) { b[b.size() - 1] = std::byte{1}; }, "padding"},
   };
   for (const Case& c : cases) {
@@ -418,6 +501,20 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
     EXPECT_EQ(e.rfind("compressed clip: ", 0), 0u) << c.what << ": " << e;
   }
   EXPECT_NE(error_of(good, 4).find("3-joint skeleton"), std::string::npos);
+  // The track table's padding (3 tracks of 2 bytes).
+  auto odd = odd_track_blob(s);
+  ASSERT_EQ(get_u32(odd, 32) + get_u32(odd, 36) + get_u32(odd, 40), 3u);
+  ASSERT_EQ(error_of(odd), "accepted");
+  const Sections odd_at = sections_of(odd);
+  auto bad = odd;
+  bad[odd_at.tracks + 6] = std::byte{1};
+  EXPECT_NE(error_of(bad).find("track table padding"), std::string::npos) << error_of(bad);
+  // The segment heads' padding after 3 one-byte heads.
+  ASSERT_EQ(odd_at.heads_end, odd_at.heads + 3);
+  ASSERT_EQ(odd_at.bits, odd_at.heads + 4);
+  bad = odd;
+  bad[odd_at.heads_end] = std::byte{1};
+  EXPECT_NE(error_of(bad).find("segment heads padding"), std::string::npos) << error_of(bad);
 }
 
 TEST(CompressedClipFromBytes, RejectsEveryTruncation) {

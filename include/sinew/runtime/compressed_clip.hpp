@@ -94,7 +94,7 @@ class CompressedClip {
   std::vector<float> clip_ranges_;          // per animated track: min x, y, z, w, extent x, y, z, w
   std::vector<std::uint64_t> segment_data_bit_;  // per segment: first bit of its samples in blob_
   std::vector<std::uint32_t> sample_bits_;       // per segment: bits of one sample (all tracks)
-  std::size_t segment_headers_offset_ = 0;       // byte offset of the per-segment track headers
+  std::vector<std::uint32_t> segment_heads_offset_;  // per segment: byte offset of its track heads in blob_
   Clip weights_;
 };
 
