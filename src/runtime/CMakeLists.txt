@@ -23,6 +23,7 @@ add_library(sinew_runtime STATIC
   compressed_clip_format.cpp
   compressed_clip_compressor.cpp
   compressed_clip_bit_rates.cpp
+  compressed_clip_descent.cpp
   compressed_clip_sampler.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
 target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -96,20 +96,7 @@ void Compressor::choose_rates(std::uint32_t seg) {
     for (std::size_t t = 0; t < a; ++t) set_rate(seg, t, kMaxCompressedBitRate);
     return;  // the clip-wide check below reports what remains
   }
-  // Lower each track while the error allows, the highest rates first.
-  std::vector<std::size_t> order(a);
-  for (std::size_t t = 0; t < a; ++t) order[t] = t;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return rate(seg, x) > rate(seg, y); });
-  for (std::size_t t : order) {
-    while (rate(seg, t) > 0) {
-      const std::uint32_t r = rate(seg, t);
-      set_rate(seg, t, r - 1);
-      if (static_cast<double>(measure(times).max_m) > tol) {
-        set_rate(seg, t, r);
-        break;
-      }
-    }
-  }
+  descend(seg, times);
 }
 
 }  // namespace sinew::compressed

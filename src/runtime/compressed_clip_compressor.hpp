@@ -63,6 +63,7 @@ class Compressor {
   void sample_candidate(float t, std::span<Transform> out) const;
   ClipError measure(std::span<const float> times) const;
   void choose_rates(std::uint32_t seg);
+  void descend(std::uint32_t seg, std::span<const float> times);  // compressed_clip_descent.cpp
   std::vector<float> window_times(std::uint32_t seg) const;
   EncodedClip encoded() const;
 
