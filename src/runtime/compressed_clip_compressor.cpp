@@ -248,6 +248,12 @@ void Compressor::set_ranges() {
         head[1 + c] = static_cast<std::uint8_t>(rmin);
         head[4 + c] = static_cast<std::uint8_t>(rmax - rmin);
       }
+      // A segment range at least half the clip range in every component saves at most a bit per
+      // component and sample, no more than the 6 bytes it costs in a segment of 16 samples: the
+      // clip range instead (a 1-byte head).
+      if (std::min({head[4], head[5], head[6]}) >= 128) {
+        for (unsigned c = 0; c < 3; ++c) head[1 + c] = 0, head[4 + c] = 255;
+      }
       quantize(seg, t);
     }
   }
