@@ -228,7 +228,7 @@ void Compressor::set_ranges() {
     const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
     for (std::size_t t = 0; t < a; ++t) {
       std::uint8_t* head = &heads_[(std::size_t{seg} * a + t) * kHeadFields];
-      head[0] = static_cast<std::uint8_t>(kMaxCompressedBitRate);
+      head[0] = head[8] = head[9] = head[10] = static_cast<std::uint8_t>(kMaxCompressedBitRate);
       for (unsigned c = 0; c < 3; ++c) {
         const unsigned rc = range_component(t < rotations_, head[7], c);
         const float lo = ranges_[t * 8 + rc], extent = ranges_[t * 8 + 4 + rc];
@@ -264,12 +264,13 @@ void Compressor::set_ranges() {
 void Compressor::quantize(std::uint32_t seg, std::size_t track) {
   const std::size_t a = animated_.size();
   const std::uint8_t* head = &heads_[(std::size_t{seg} * a + track) * kHeadFields];
-  const std::uint32_t r = head[0];
-  const std::uint32_t max_code = r == 0 ? 0 : (1u << r) - 1u;
   const bool rotation = track < rotations_;
   ComponentCode codes[3];
   unsigned rc[3];
+  std::uint32_t max_code[3];
   for (unsigned c = 0; c < 3; ++c) {
+    const std::uint32_t r = head[8 + c];
+    max_code[c] = r == 0 ? 0 : (1u << r) - 1u;
     rc[c] = range_component(rotation, head[7], c);
     codes[c] = component_code(ranges_[track * 8 + rc[c]], ranges_[track * 8 + 4 + rc[c]], head[1 + c], head[4 + c], r);
   }
@@ -280,7 +281,7 @@ void Compressor::quantize(std::uint32_t seg, std::size_t track) {
       std::uint32_t q = 0;
       if (codes[c].scale > 0.0f) {
         const double x = std::round((static_cast<double>(exact_[s * a + track][static_cast<int>(rc[c])]) - static_cast<double>(codes[c].offset)) / static_cast<double>(codes[c].scale));
-        q = static_cast<std::uint32_t>(std::clamp(x, 0.0, static_cast<double>(max_code)));
+        q = static_cast<std::uint32_t>(std::clamp(x, 0.0, static_cast<double>(max_code[c])));
       }
       codes_[(s * a + track) * 3 + c] = q;
       v[c] = codes[c].offset + codes[c].scale * static_cast<float>(q);

@@ -4,6 +4,7 @@
 // rates against the virtual-vertex error.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,12 +43,24 @@ class Compressor {
   void classify();
   void set_ranges();
   void quantize(std::uint32_t seg, std::size_t track);
+  // Every component of `track` in `seg` at `rate`.
   void set_rate(std::uint32_t seg, std::size_t track, std::uint32_t rate) {
-    heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields] = static_cast<std::uint8_t>(rate);
+    std::uint8_t* head = &heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
+    head[0] = head[8] = head[9] = head[10] = static_cast<std::uint8_t>(rate);
+    quantize(seg, track);
+  }
+  // Component c of `track` in `seg` at `rate` (the track's rate the largest of its components').
+  void set_component_rate(std::uint32_t seg, std::size_t track, unsigned c, std::uint32_t rate) {
+    std::uint8_t* head = &heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
+    head[8 + c] = static_cast<std::uint8_t>(rate);
+    head[0] = std::max({head[8], head[9], head[10]});
     quantize(seg, track);
   }
   std::uint32_t rate(std::uint32_t seg, std::size_t track) const {
     return heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
+  }
+  std::uint32_t component_rate(std::uint32_t seg, std::size_t track, unsigned c) const {
+    return heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields + 8 + c];
   }
   // Seconds of sample s (the last may lie past the duration; sampling clamps to it).
   float sample_time(std::uint32_t s) const {

@@ -1,9 +1,9 @@
 // The bit-rate descent of compress_clip: in one segment, starting from rates within the
-// tolerance, one bit less at a time for the track whose drop leaves the smallest error in its
-// joint's subtree (the largest virtual-vertex error there over the segment's window), until no
-// drop keeps the window within the tolerance. Every drop saves the same bits (three components of
-// every sample of the segment), so the cheapest drop is the one that uses the least of the
-// tolerance where it lands; a chain whose error is close to the tolerance keeps its bits while
+// tolerance, one bit less at a time for the track component whose drop leaves the smallest error
+// in its joint's subtree (the largest virtual-vertex error there over the segment's window), until
+// no drop keeps the window within the tolerance. Every drop saves the same bits (one per sample of
+// the segment), so the cheapest drop is the one that uses the least of the tolerance where it
+// lands; a chain whose error is close to the tolerance keeps its bits while
 // tracks with room lose theirs, instead of the first tracks tried taking all the room.
 //
 // The window's error is kept per (time, joint), and a drop recomputes only the subtree of the
@@ -140,42 +140,53 @@ void Compressor::descend(std::uint32_t seg, std::span<const float> times) {
     return worst;
   };
   constexpr double kNone = std::numeric_limits<double>::infinity();
-  const auto try_drop = [&](std::size_t t) {
-    const std::uint32_t r = rate(seg, t);
+  // Moves: one bit less for one component of one track (a component at most kMaxRateDrop bits
+  // below the track's largest).
+  const std::size_t moves = 3 * a;
+  const auto try_drop = [&](std::size_t move) {
+    const std::size_t t = move / 3;
+    const auto c = static_cast<unsigned>(move % 3);
+    const std::uint32_t r = component_rate(seg, t, c);
     if (r == 0) return kNone;
-    set_rate(seg, t, r - 1);
+    std::uint32_t others = 0;
+    for (unsigned o = 0; o < 3; ++o) others = o == c ? others : std::max(others, component_rate(seg, t, o));
+    if (others > r - 1 + kMaxRateDrop) return kNone;
+    set_component_rate(seg, t, c, r - 1);
     const double e = evaluate(t, false);
-    set_rate(seg, t, r);
+    set_component_rate(seg, t, c, r);
     return e;
   };
   // Costs are the subtree errors a drop would leave; after other drops they are lower bounds
   // (errors only grow as bits go), so the cheapest is evaluated again before it is taken.
-  std::vector<double> cost(a);
-  std::vector<bool> fresh(a, true);
-  for (std::size_t t = 0; t < a; ++t) cost[t] = try_drop(t);
+  std::vector<double> cost(moves);
+  std::vector<bool> fresh(moves, true);
+  for (std::size_t m = 0; m < moves; ++m) cost[m] = try_drop(m);
   for (;;) {
-    std::size_t best = a;
-    for (std::size_t t = 0; t < a; ++t) {
-      if (cost[t] <= tol && (best == a || cost[t] < cost[best])) best = t;
+    std::size_t best = moves;
+    for (std::size_t m = 0; m < moves; ++m) {
+      if (cost[m] <= tol && (best == moves || cost[m] < cost[best])) best = m;
     }
-    if (best == a) break;
+    if (best == moves) break;
     if (!fresh[best]) {
       cost[best] = try_drop(best);
       fresh[best] = true;
       continue;  // the cheapest again, with this cost
     }
-    set_rate(seg, best, rate(seg, best) - 1);
-    evaluate(best, true);
-    const std::vector<std::uint32_t>& below = subtree[static_cast<std::size_t>(animated_[best].joint)];
-    for (std::size_t t = 0; t < a; ++t) {
-      // Tracks whose subtree meets the changed one see other errors now.
-      const auto& theirs = subtree[static_cast<std::size_t>(animated_[t].joint)];
-      if (t != best && (std::binary_search(below.begin(), below.end(), theirs.front()) ||
-                        std::binary_search(theirs.begin(), theirs.end(), below.front()))) {
-        fresh[t] = false;
+    const std::size_t track = best / 3;
+    const auto c = static_cast<unsigned>(best % 3);
+    set_component_rate(seg, track, c, component_rate(seg, track, c) - 1);
+    evaluate(track, true);
+    const std::vector<std::uint32_t>& below = subtree[static_cast<std::size_t>(animated_[track].joint)];
+    for (std::size_t m = 0; m < moves; ++m) {
+      // Moves whose subtree meets the changed one see other errors now; those of the same track,
+      // other bounds on their rates.
+      const auto& theirs = subtree[static_cast<std::size_t>(animated_[m / 3].joint)];
+      if (std::binary_search(below.begin(), below.end(), theirs.front()) ||
+          std::binary_search(theirs.begin(), theirs.end(), below.front())) {
+        fresh[m] = false;
       }
+      if (m / 3 == track) cost[m] = try_drop(m), fresh[m] = true;
     }
-    cost[best] = try_drop(best);
   }
 }
 

@@ -132,6 +132,7 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
     const unsigned rate = h[0];
     const bool clip_range = h[1] == 0 && h[2] == 0 && h[3] == 0 && (rate == 0 || (h[4] == 255 && h[5] == 255 && h[6] == 255));
     w.u8(static_cast<std::uint8_t>(rate | (unsigned{h[7]} << kHeadDroppedShift) | (clip_range ? kHeadClipRange : 0u)));
+    if (rate > 0) w.u8(static_cast<std::uint8_t>((rate - h[8]) | ((rate - h[9]) << 2) | ((rate - h[10]) << 4)));
     if (clip_range) continue;
     w.u8(h[1]), w.u8(h[2]), w.u8(h[3]);
     if (rate > 0) w.u8(h[4]), w.u8(h[5]), w.u8(h[6]);
@@ -149,8 +150,8 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
   for (std::uint32_t s = 0; s < c.sample_count; ++s) {
     const std::size_t seg = s / c.samples_per_segment;
     for (std::size_t t = 0; t < animated; ++t) {
-      const std::uint32_t rate = c.segment_heads[(seg * animated + t) * kHeadFields];
-      for (std::size_t comp = 0; comp < 3; ++comp) put(c.codes[(s * animated + t) * 3 + comp], rate);
+      const std::uint8_t* h = &c.segment_heads[(seg * animated + t) * kHeadFields];
+      for (std::size_t comp = 0; comp < 3; ++comp) put(c.codes[(s * animated + t) * 3 + comp], h[8 + comp]);
     }
   }
   for (std::uint8_t b : bits) w.u8(b);
@@ -200,6 +201,13 @@ std::uint32_t CompressedClip::bit_rate(std::size_t segment, std::size_t track) c
   const std::byte* head = blob_.data() + segment_heads_offset_[segment];
   for (std::size_t t = 0; t < track; ++t) head += head_bytes(std::to_integer<unsigned>(*head));
   return std::to_integer<std::uint32_t>(*head) & kHeadRateMask;
+}
+
+std::uint32_t CompressedClip::bit_rate(std::size_t segment, std::size_t track, std::size_t component) const {
+  const std::byte* head = blob_.data() + segment_heads_offset_[segment];
+  for (std::size_t t = 0; t < track; ++t) head += head_bytes(std::to_integer<unsigned>(*head));
+  const unsigned first = std::to_integer<unsigned>(head[0]);
+  return (first & kHeadRateMask) == 0 ? 0u : compressed::component_rate(first, std::to_integer<unsigned>(head[1]), static_cast<unsigned>(component));
 }
 
 Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blob, std::size_t joint_count) {
@@ -389,15 +397,25 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
       }
       const std::size_t n = head_bytes(first);
       if (head_at + n > size) return fail(which + " head runs past the blob's " + std::to_string(size) + " bytes");
-      if (n == 7) {
+      if (rate > 0) {
+        const unsigned drops = std::to_integer<unsigned>(h[1]);
+        if ((drops >> 6) != 0) return fail(which + " has non-zero high bits in its component rates");
+        for (unsigned comp = 0; comp < 3; ++comp) {
+          const unsigned drop = (drops >> (2 * comp)) & 3u;
+          if (drop > rate) {
+            return fail(which + " has component " + std::to_string(comp) + " " + std::to_string(drop) + " bits below rate " + std::to_string(rate));
+          }
+          bits += rate - drop;
+        }
+      }
+      if (n == 8) {
         for (int comp = 0; comp < 3; ++comp) {
-          if (std::to_integer<unsigned>(h[1 + comp]) + std::to_integer<unsigned>(h[4 + comp]) > 255) {
+          if (std::to_integer<unsigned>(h[2 + comp]) + std::to_integer<unsigned>(h[5 + comp]) > 255) {
             return fail(which + " has a range past 255");
           }
         }
       }
       head_at += n;
-      bits += 3 * std::uint64_t{rate};
     }
     c.sample_bits_[s] = static_cast<std::uint32_t>(bits);
   }

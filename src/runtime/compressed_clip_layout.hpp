@@ -67,11 +67,19 @@ inline constexpr std::size_t kTrackBytes = 2, kConstantRotationBytes = 16, kCons
                              kRotationRangeBytes = 16, kVec3RangeBytes = 24;
 // The track table's u16: joint index in the low 14 bits, target above.
 inline constexpr std::uint32_t kTrackJointBits = 14, kMaxTrackJoints = 1u << kTrackJointBits;
-// A segment head's first byte.
+// A segment head's first byte; when its rate is > 0 a second byte holds, in bits 0-1, 2-3 and 4-5,
+// how many bits below that rate each of the components a, b, c is stored (0..kMaxRateDrop).
 inline constexpr unsigned kHeadRateMask = 0x1F, kHeadDroppedShift = 5, kHeadClipRange = 0x80;
-// Bytes of a segment head from its first byte: 1 (clip range), 4 (rate 0: range min) or 7.
+inline constexpr unsigned kMaxRateDrop = 3;
+// Bytes of a segment head from its first byte: with the clip range 1 (rate 0) or 2; else 4 (rate
+// 0: range min) or 8.
 inline constexpr std::size_t head_bytes(unsigned first) {
-  return (first & kHeadClipRange) != 0 ? 1 : (first & kHeadRateMask) == 0 ? 4 : 7;
+  const bool moving = (first & kHeadRateMask) != 0;
+  return (first & kHeadClipRange) != 0 ? (moving ? 2 : 1) : moving ? 8 : 4;
+}
+// The rate of component c (0..2) from the first two bytes of a head.
+inline std::uint32_t component_rate(unsigned first, unsigned drops, unsigned c) {
+  return (first & kHeadRateMask) - ((drops >> (2 * c)) & 3u);
 }
 
 // A rotation component's clip range from its u16 codes, exact in float32: min = (code - 32768) /
@@ -224,7 +232,10 @@ struct EncodedClip {
   std::vector<std::uint32_t> codes;           // [sample][animated track][component]
   const Clip* weights = nullptr;              // its WeightsTracks are stored as they are
 };
-inline constexpr std::size_t kHeadFields = 8;  // rate, min x3, extent x3, dropped in EncodedClip::segment_heads
+// EncodedClip::segment_heads per segment and track: [0] the track's rate (the largest of its
+// components'), [1..3] range min, [4..6] range extent, [7] dropped component, [8..10] the rates
+// of components a, b, c (each at most kMaxRateDrop below [0]).
+inline constexpr std::size_t kHeadFields = 11;
 
 std::vector<std::byte> write_blob(const EncodedClip& clip);
 

@@ -28,12 +28,15 @@ void decode_sample(const CompressedClip& clip, std::uint32_t s, glm::vec4* slot,
     const unsigned first = std::to_integer<unsigned>(head[0]);
     const std::uint32_t rate = first & kHeadRateMask;
     const unsigned dropped = (first >> kHeadDroppedShift) & 3u;
-    // The segment range: the clip range (no bytes), or min (and extent when the rate is > 0).
+    // The components' rates (a second byte when the track's rate is > 0), then the segment
+    // range: the clip range (no bytes), or min (and extent when the rate is > 0).
+    const unsigned drops = rate == 0 ? 0u : std::to_integer<unsigned>(head[1]);
+    const std::byte* range = head + (rate == 0 ? 1 : 2);
     unsigned range_min[3] = {0, 0, 0}, range_extent[3] = {255, 255, 255};
     if ((first & kHeadClipRange) == 0) {
       for (unsigned c = 0; c < 3; ++c) {
-        range_min[c] = std::to_integer<unsigned>(head[1 + c]);
-        range_extent[c] = rate == 0 ? 0u : std::to_integer<unsigned>(head[4 + c]);
+        range_min[c] = std::to_integer<unsigned>(range[c]);
+        range_extent[c] = rate == 0 ? 0u : std::to_integer<unsigned>(range[3 + c]);
       }
     }
     head += head_bytes(first);
@@ -41,9 +44,10 @@ void decode_sample(const CompressedClip& clip, std::uint32_t s, glm::vec4* slot,
     float v[4];
     for (unsigned c = 0; c < 3; ++c) {
       const unsigned rc = range_component(rotation, dropped, c);
-      const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], range_min[c], range_extent[c], rate);
-      v[c] = code.offset + code.scale * static_cast<float>(read_bits(blob, bit, rate));
-      bit += rate;
+      const std::uint32_t component_bits = rate == 0 ? 0u : component_rate(first, drops, c);
+      const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], range_min[c], range_extent[c], component_bits);
+      v[c] = code.offset + code.scale * static_cast<float>(read_bits(blob, bit, component_bits));
+      bit += component_bits;
     }
     if (rotation) {
       float r[4];

@@ -349,7 +349,8 @@ struct Sections {
 };
 std::size_t head_size(std::byte first) {
   const unsigned b = std::to_integer<unsigned>(first);
-  return (b & 0x80) != 0 ? 1 : (b & 0x1F) == 0 ? 4 : 7;
+  const bool moving = (b & 0x1F) != 0;  // a second byte of component rates
+  return (b & 0x80) != 0 ? (moving ? 2 : 1) : moving ? 8 : 4;
 }
 Sections sections_of(const std::vector<std::byte>& b) {
   const std::size_t name = (get_u32(b, 56) + 3) / 4 * 4;
@@ -413,18 +414,30 @@ TEST(CompressedClipFromBytes, SectionsLieWhereTheLayoutSays) {
   // Every head's size follows from its first byte, and the sections end where the header says.
   auto c = CompressedClip::from_bytes(b, 3);
   ASSERT_TRUE(c) << c.error().message;
-  for (std::size_t t = 0; t < at.head.size(); ++t) EXPECT_EQ(std::to_integer<unsigned>(b[at.head[t]]) & 0x1F, c->bit_rate(0, t));
+  for (std::size_t t = 0; t < at.head.size(); ++t) {
+    const unsigned first = std::to_integer<unsigned>(b[at.head[t]]), rate = first & 0x1F;
+    EXPECT_EQ(rate, c->bit_rate(0, t));
+    const unsigned drops = rate == 0 ? 0 : std::to_integer<unsigned>(b[at.head[t] + 1]);
+    unsigned largest = 0;
+    for (unsigned k = 0; k < 3; ++k) {
+      EXPECT_EQ(rate - ((drops >> (2 * k)) & 3), c->bit_rate(0, t, k));
+      largest = std::max(largest, c->bit_rate(0, t, k));
+    }
+    EXPECT_EQ(largest, rate);
+  }
   std::size_t bits = 0;
   for (std::uint32_t seg = 0; seg < c->segment_count(); ++seg) {
     std::size_t per_sample = 0;
-    for (std::size_t t = 0; t < c->animated_track_count(); ++t) per_sample += 3 * c->bit_rate(seg, t);
+    for (std::size_t t = 0; t < c->animated_track_count(); ++t) {
+      for (std::size_t k = 0; k < 3; ++k) per_sample += c->bit_rate(seg, t, k);
+    }
     bits += per_sample * std::min<std::size_t>(8, c->sample_count() - seg * 8u);
   }
   EXPECT_EQ(at.bits + ((bits + 7) / 8 + 3) / 4 * 4 + get_u32(b, 44) + 8, b.size());
 }
 
 // The chain's two rotations and the root's translation in one segment: 3 tracks, so the track
-// table has 2 bytes of padding, and 3 heads of 1 byte each (the segment's ranges are the clip's).
+// table has 2 bytes of padding, and 3 heads of 2 bytes each (the segment's ranges are the clip's).
 std::vector<std::byte> odd_track_blob(const Skeleton& s) {
   const Clip full = chain_clip();
   ClipBuilder b("odd");
@@ -454,10 +467,10 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
   const Sections at = sections_of(good);
   ASSERT_EQ(get_u32(good, 32), 1u);  // one constant (joint 2 translation), then rotations 0 and 1, translation 0
   ASSERT_EQ(at.head.size(), 3u);
-  // A head with a range (7 bytes) to corrupt, and the translation's head.
+  // A head with a range (8 bytes) to corrupt, and the translation's head.
   std::size_t ranged = 0;
   for (std::size_t h : at.head) {
-    if (head_size(good[h]) == 7) ranged = h;
+    if (head_size(good[h]) == 8) ranged = h;
   }
   ASSERT_NE(ranged, 0u);
   struct Case {
@@ -489,7 +502,10 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
       {"clip range", [&](auto& b) { put_f32(b, at.ranges + 32, std::nanf("")); }, "bad minimum"},
       {"clip extent", [&](auto& b) { put_f32(b, at.ranges + 32 + 12, -1.0f); }, "bad extent"},
       {"bit rate", [&](auto& b) { b[at.head[0]] = std::byte{25}; }, "bit rate 25"},
-      {"segment range", [&](auto& b) { b[ranged + 1] = std::byte{200}; b[ranged + 4] = std::byte{100}; }, "past 255"},
+      {"segment range", [&](auto& b) { b[ranged + 2] = std::byte{200}; b[ranged + 5] = std::byte{100}; }, "past 255"},
+      {"component rates", [&](auto& b) { b[ranged + 1] |= std::byte{0x40}; }, "high bits in its component rates"},
+      {"component below 0", [&](auto& b) { b[ranged] = (b[ranged] & std::byte{0xE0}) | std::byte{1}; b[ranged + 1] = std::byte{3}; },
+       "component 0 3 bits below rate 1"},
       {"vec3 dropped", [&](auto& b) { b[at.head[2]] |= std::byte{0x20}; }, "dropped component"},
       {"end padding", [](auto& b) { b[b.size() - 1] = std::byte{1}; }, "padding"},
   };
@@ -509,9 +525,9 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
   auto bad = odd;
   bad[odd_at.tracks + 6] = std::byte{1};
   EXPECT_NE(error_of(bad).find("track table padding"), std::string::npos) << error_of(bad);
-  // The segment heads' padding after 3 one-byte heads.
-  ASSERT_EQ(odd_at.heads_end, odd_at.heads + 3);
-  ASSERT_EQ(odd_at.bits, odd_at.heads + 4);
+  // The segment heads' padding after 3 two-byte heads (rate and component rates).
+  ASSERT_EQ(odd_at.heads_end, odd_at.heads + 6);
+  ASSERT_EQ(odd_at.bits, odd_at.heads + 8);
   bad = odd;
   bad[odd_at.heads_end] = std::byte{1};
   EXPECT_NE(error_of(bad).find("segment heads padding"), std::string::npos) << error_of(bad);

@@ -64,8 +64,10 @@ class CompressedClip {
     TrackTarget target;
   };
   std::span<const TrackId> tracks() const { return tracks_; }
-  // Bit rate of animated track `track` (0-based among animated ones) in `segment`.
+  // Bit rate of animated track `track` (0-based among animated ones) in `segment`: the largest of
+  // its three stored components'; and that of one component (0..2, in stored order).
   std::uint32_t bit_rate(std::size_t segment, std::size_t track) const;
+  std::uint32_t bit_rate(std::size_t segment, std::size_t track, std::size_t component) const;
   // The tolerance and virtual-vertex distance it was compressed for (skeleton length units).
   float tolerance() const { return tolerance_; }
   float virtual_vertex_distance() const { return virtual_vertex_distance_; }
