@@ -377,6 +377,22 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
   ClipError error;
   Result<CompressedClip> best = finish(error);
   if (!best) return Error{where + best.error().message};
+  // A clip of two segments is also tried as one: its heads and ranges cost more than the range
+  // reduction of two segments saves on short clips (the robot's 18-sample Jump: 2,068 -> 2,032 bytes).
+  if (n_ > per_segment_ && n_ <= 2 * per_segment_) {
+    const std::uint32_t configured = per_segment_;
+    per_segment_ = n_;
+    segments_ = 1;
+    set_ranges();
+    ClipError e;
+    Result<CompressedClip> candidate = finish(e);
+    if (candidate && candidate->bytes().size() < best->bytes().size()) {
+      best = std::move(candidate);
+      error = e;
+    }
+    per_segment_ = configured;
+    segments_ = 2;
+  }
   // Densely keyed clips (mocap at 120 Hz) may need fewer samples: every 2nd, 3rd or 4th sample,
   // kept when resampling alone stays within the same share of the tolerance and the finished
   // blob is smaller.
