@@ -89,8 +89,10 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
       const double samples = std::min<double>(copy->samples_per_segment(), copy->sample_count() - seg * copy->samples_per_segment());
       for (std::size_t t = 0; t < copy->animated_track_count(); ++t) {
         const bool rot = t < copy->rotation_track_count();
-        (rot ? rot_bits : vec_bits) += samples * copy->bit_rate(seg, t);
-        (rot ? rot_n : vec_n) += samples;
+        for (std::size_t k = 0; k < 3; ++k) {
+          (rot ? rot_bits : vec_bits) += samples * copy->bit_rate(seg, t, k);
+          (rot ? rot_n : vec_n) += samples;
+        }
       }
     }
     // Error in cm: the file's unit x unit_m x 100.
