@@ -135,6 +135,7 @@ double Compressor::estimate_error(const TrackId& id, const glm::vec4& exact, con
 void Compressor::classify() {
   constant_ids_.clear();
   constant_values_.clear();
+  constant_packed_.clear();
   animated_.clear();
   defaults_ = 0;
   std::vector<TrackId> rotations, vec3s;
@@ -154,7 +155,12 @@ void Compressor::classify() {
       ++defaults_;
     } else if (is_constant) {
       constant_ids_.push_back(id);
-      constant_values_.push_back(first);
+      // A rotation packed in 8 bytes (20 bits per component) when that moves it by no more than
+      // the stripping allows; else float32.
+      const glm::vec4 packed = unpack_rotation(pack_rotation(first));
+      const bool pack = t.target == TrackTarget::kRotation && estimate_error(id, first, packed) <= strip;
+      constant_values_.push_back(pack ? packed : first);
+      constant_packed_.push_back(pack ? 1 : 0);
     } else {
       (t.target == TrackTarget::kRotation ? rotations : vec3s).push_back(id);
     }
@@ -309,6 +315,7 @@ EncodedClip Compressor::encoded() const {
   e.virtual_vertex_distance = settings_.virtual_vertex_distance;
   e.constant_tracks = constant_ids_;
   e.constant_values = constant_values_;
+  e.packed_constants = constant_packed_;
   e.animated_tracks = animated_;
   e.rotation_count = static_cast<std::uint32_t>(rotations_);
   e.clip_ranges = ranges_;

@@ -96,6 +96,7 @@ class Compressor {
   std::vector<std::vector<Transform>> reference_;  // [sample][joint]
   std::vector<TrackId> constant_ids_, animated_;
   std::vector<glm::vec4> constant_values_;
+  std::vector<std::uint8_t> constant_packed_;  // per constant: 1 when packed (a rotation in 8 bytes)
   std::size_t rotations_ = 0, defaults_ = 0;
   std::vector<glm::vec4> exact_;    // [sample][animated track]; rotations with their segment's dropped component >= 0
   std::vector<glm::vec4> decoded_;  // [sample][animated track], as the sampler decodes them

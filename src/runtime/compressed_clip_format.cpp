@@ -1,5 +1,6 @@
 // The CompressedClip blob: writing it (for the compressor) and reading it back with every size,
 // offset, count, index, bit rate and range checked (compressed_clip_layout.hpp has the layout).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -89,6 +90,30 @@ namespace compressed {
 float rotation_range_min(std::uint16_t code) { return static_cast<float>(static_cast<int>(code) - 32768) * (1.0f / 32768.0f); }
 float rotation_range_extent(std::uint16_t code) { return static_cast<float>(code) * (1.0f / 32768.0f); }
 
+std::uint64_t pack_rotation(const glm::vec4& q) {
+  unsigned dropped = 0;
+  for (unsigned c = 1; c < 4; ++c) {
+    if (std::abs(q[static_cast<int>(c)]) > std::abs(q[static_cast<int>(dropped)])) dropped = c;
+  }
+  const glm::vec4 p = q[static_cast<int>(dropped)] < 0.0f ? -q : q;
+  std::uint64_t bits = dropped;
+  for (unsigned c = 0; c < 3; ++c) {
+    const double x = (static_cast<double>(p[kKeptComponents[dropped][c]]) + 1.0) * 524288.0;
+    bits |= static_cast<std::uint64_t>(std::clamp(std::round(x), 0.0, 1048575.0)) << (2 + 20 * c);
+  }
+  return bits;
+}
+
+glm::vec4 unpack_rotation(std::uint64_t bits) {
+  const auto dropped = static_cast<unsigned>(bits & 3u);
+  float v[3], q[4];
+  for (unsigned c = 0; c < 3; ++c) {
+    v[c] = static_cast<float>((bits >> (2 + 20 * c)) & 0xFFFFFu) * (1.0f / 524288.0f) - 1.0f;
+  }
+  rebuild_rotation(v, dropped, q);
+  return {q[0], q[1], q[2], q[3]};
+}
+
 std::vector<std::byte> write_blob(const EncodedClip& c) {
   Writer w;
   const std::size_t animated = c.animated_tracks.size();
@@ -112,14 +137,20 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
   for (char ch : c.name) w.u8(static_cast<std::uint8_t>(ch));
   w.pad4();
   for (float t : c.sample_times) w.f32(t);
-  const auto track = [&](const CompressedClip::TrackId& id) {
-    w.u16(static_cast<std::uint16_t>(static_cast<std::uint32_t>(id.joint) | (std::uint32_t{target_code(id.target)} << kTrackJointBits)));
+  const auto track = [&](const CompressedClip::TrackId& id, bool packed) {
+    const std::uint32_t target = packed ? kTargetPackedRotation : target_code(id.target);
+    w.u16(static_cast<std::uint16_t>(static_cast<std::uint32_t>(id.joint) | (target << kTrackJointBits)));
   };
-  for (const auto& id : c.constant_tracks) track(id);
-  for (const auto& id : c.animated_tracks) track(id);
+  for (std::size_t i = 0; i < c.constant_tracks.size(); ++i) track(c.constant_tracks[i], c.packed_constants[i] != 0);
+  for (const auto& id : c.animated_tracks) track(id, false);
   w.pad4();
   for (std::size_t i = 0; i < c.constant_tracks.size(); ++i) {
     const glm::vec4& v = c.constant_values[i];
+    if (c.packed_constants[i] != 0) {
+      const std::uint64_t bits = pack_rotation(v);
+      w.u32(static_cast<std::uint32_t>(bits)), w.u32(static_cast<std::uint32_t>(bits >> 32));
+      continue;
+    }
     w.f32(v.x), w.f32(v.y), w.f32(v.z);
     if (c.constant_tracks[i].target == TrackTarget::kRotation) w.f32(v.w);
   }
@@ -307,6 +338,7 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
   c.tracks_.resize(tracks);
   c.out_offset_.resize(tracks);
   std::uint64_t constant_bytes = 0;
+  std::vector<bool> packed_constant(c.constant_count_, false);
   for (std::uint64_t i = 0; i < tracks; ++i) {
     const unsigned code = static_cast<std::uint16_t>(load_i16(p + tracks_at + i * kTrackBytes));
     const unsigned joint = code & (kMaxTrackJoints - 1u);
@@ -315,19 +347,23 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
     if (joint >= joint_count) {
       return fail(which + " targets joint " + std::to_string(joint) + " of a " + std::to_string(joint_count) + "-joint skeleton");
     }
-    if (target > 2) return fail(which + " has an unknown target " + std::to_string(target));
-    const TrackTarget tt = target == 0 ? TrackTarget::kTranslation : target == 1 ? TrackTarget::kRotation : TrackTarget::kScale;
+    const bool packed = target == kTargetPackedRotation;
+    if (packed && i >= c.constant_count_) return fail(which + " is a packed rotation but not a constant");
+    const TrackTarget tt = target == 0 ? TrackTarget::kTranslation : target == 2 ? TrackTarget::kScale : TrackTarget::kRotation;
     const bool is_rotation_group = i >= c.constant_count_ && i < c.constant_count_ + c.rotation_count_;
     const bool is_vec3_group = i >= c.constant_count_ + c.rotation_count_;
     if ((is_rotation_group && tt != TrackTarget::kRotation) || (is_vec3_group && tt == TrackTarget::kRotation)) {
       return fail(which + " is in the wrong group for its target");
     }
-    std::uint8_t& s = seen[std::size_t{joint} * 3 + target];
+    std::uint8_t& s = seen[std::size_t{joint} * 3 + (packed ? 1 : target)];
     if (s != 0) return fail(which + ": joint " + std::to_string(joint) + " has this property twice");
     s = 1;
     c.tracks_[i] = {static_cast<JointIndex>(joint), tt};
     c.out_offset_[i] = out_offset(c.tracks_[i]);
-    if (i < c.constant_count_) constant_bytes += tt == TrackTarget::kRotation ? kConstantRotationBytes : kConstantVec3Bytes;
+    if (i < c.constant_count_) {
+      constant_bytes += packed ? kConstantPackedBytes : tt == TrackTarget::kRotation ? kConstantRotationBytes : kConstantVec3Bytes;
+      packed_constant[i] = packed;
+    }
   }
   if (tracks % 2 != 0 && load_i16(p + tracks_at + tracks * kTrackBytes) != 0) return fail("track table padding is not zero");
   const std::uint64_t ranges_at = constants_at + constant_bytes;
@@ -341,6 +377,13 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
   for (std::size_t i = 0; i < c.constant_count_; ++i) {
     const std::byte* v = p + at_constant;
     const bool rotation = c.tracks_[i].target == TrackTarget::kRotation;
+    if (packed_constant[i]) {
+      const std::uint64_t bits = load_u64(v);
+      if ((bits >> 62) != 0) return fail("constant track " + std::to_string(i) + " is a packed rotation with non-zero high bits");
+      c.constant_values_[i] = unpack_rotation(bits);
+      at_constant += kConstantPackedBytes;
+      continue;
+    }
     glm::vec4 value(load_f32(v), load_f32(v + 4), load_f32(v + 8), rotation ? load_f32(v + 12) : 0.0f);
     at_constant += rotation ? kConstantRotationBytes : kConstantVec3Bytes;
     if (!std::isfinite(value.x) || !std::isfinite(value.y) || !std::isfinite(value.z) || !std::isfinite(value.w)) {

@@ -48,6 +48,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "simd4.hpp"
 #include "slerp_series.hpp"
 #include "sinew/runtime/compressed_clip.hpp"
@@ -65,8 +67,17 @@ inline constexpr std::size_t kHeaderVersion = 4, kHeaderTotalBytes = 8, kHeaderJ
                              kHeaderDistance = 52, kHeaderNameBytes = 56, kHeaderSampleRate = 60;
 inline constexpr std::size_t kTrackBytes = 2, kConstantRotationBytes = 16, kConstantVec3Bytes = 12,
                              kRotationRangeBytes = 16, kVec3RangeBytes = 24;
-// The track table's u16: joint index in the low 14 bits, target above.
+// The track table's u16: joint index in the low 14 bits, target above (0 T, 1 R, 2 S, and for
+// constants 3: a rotation packed in 8 bytes).
 inline constexpr std::uint32_t kTrackJointBits = 14, kMaxTrackJoints = 1u << kTrackJointBits;
+inline constexpr unsigned kTargetPackedRotation = 3;
+inline constexpr std::size_t kConstantPackedBytes = 8;
+// A packed constant rotation, u64: bits 0-1 the dropped component (the largest in magnitude, made
+// >= 0 by the quaternion's sign), bits 2-21, 22-41, 42-61 the other three in x, y, z, w order as
+// 20-bit codes, value = code / 2^19 - 1 (exact in float32); bits 62-63 zero. The dropped one is
+// rebuilt as rotation_w of the three. Out of line, so that the compressor and the reader agree.
+std::uint64_t pack_rotation(const glm::vec4& q);
+glm::vec4 unpack_rotation(std::uint64_t bits);
 // A segment head's first byte; when its rate is > 0 a second byte holds, in bits 0-1, 2-3 and 4-5,
 // how many bits below that rate each of the components a, b, c is stored (0..kMaxRateDrop).
 inline constexpr unsigned kHeadRateMask = 0x1F, kHeadDroppedShift = 5, kHeadClipRange = 0x80;
@@ -224,6 +235,7 @@ struct EncodedClip {
   float tolerance = 0.0f, virtual_vertex_distance = 0.0f;
   std::vector<CompressedClip::TrackId> constant_tracks;
   std::vector<glm::vec4> constant_values;
+  std::vector<std::uint8_t> packed_constants;  // per constant: 1 for a rotation packed in 8 bytes
   std::vector<CompressedClip::TrackId> animated_tracks;  // rotations first
   std::uint32_t rotation_count = 0;
   std::vector<float> clip_ranges;             // 8 per animated track (rotations: decoded from the codes)

@@ -364,7 +364,7 @@ Sections sections_of(const std::vector<std::byte>& b) {
   s.ranges = s.constants;
   for (std::size_t i = 0; i < constants; ++i) {
     const unsigned target = std::to_integer<unsigned>(b[s.tracks + 2 * i + 1]) >> 6;
-    s.ranges += target == 1 ? 16 : 12;
+    s.ranges += target == 3 ? 8 : target == 1 ? 16 : 12;  // 3: a packed rotation
   }
   s.heads = s.ranges + rotations * 16 + vec3s * 24;
   std::size_t at = s.heads;
@@ -495,7 +495,7 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
       {"name length", [](auto& b) { put_u32(b, 56, 1u << 30); }, "track table needs"},
       {"joint index", [&](auto& b) { b[at.tracks] = std::byte{7}; }, "targets joint 7"},
       {"joint high bits", [&](auto& b) { b[at.tracks + 1] = std::byte{0x3F}; }, "targets joint 16130"},
-      {"target", [&](auto& b) { b[at.tracks + 1] = std::byte{0xC0}; }, "unknown target"},
+      {"packed animated", [&](auto& b) { b[at.tracks + 2 + 1] = std::byte{0xC0}; }, "packed rotation but not a constant"},
       {"rotation group", [&](auto& b) { b[at.tracks + 2 + 1] = std::byte{0}; }, "wrong group"},
       {"duplicate property", [&](auto& b) { b[at.tracks + 4] = std::byte{0}; }, "twice"},
       {"constant value", [&](auto& b) { put_f32(b, at.constants, std::nanf("")); }, "non-finite"},
@@ -531,6 +531,55 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
   bad = odd;
   bad[odd_at.heads_end] = std::byte{1};
   EXPECT_NE(error_of(bad).find("segment heads padding"), std::string::npos) << error_of(bad);
+}
+
+// A constant rotation of a leaf joint (its vertices 3 cm away) is packed in 8 bytes: 20 bits
+// per component move it by about 1e-7 m, within the 1% of the tolerance that stripping allows.
+// Decoded here from the layout's words alone: the dropped component in bits 0-1, the others
+// code / 2^19 - 1, the dropped one sqrt(1 - a^2 - b^2 - c^2).
+TEST(CompressedClipFromBytes, AConstantRotationIsPackedInEightBytes) {
+  const Skeleton s = chain();
+  ClipBuilder b("held");
+  const std::vector<float> t = {0.0f, 1.0f};
+  const glm::quat held = glm::angleAxis(2.5f, glm::normalize(glm::vec3(1, 2, 3)));  // w = cos(1.25) = 0.32
+  const std::vector<glm::quat> q = {held, held};
+  const std::vector<glm::vec3> x = {glm::vec3(0), glm::vec3(0.1f, 0, 0)};
+  b.add_rotation(2, Interpolation::kLinear, t, q);
+  b.add_translation(0, Interpolation::kLinear, t, x);
+  auto c = compress_clip(s, std::move(b).build(3).value());
+  ASSERT_TRUE(c) << c.error().message;
+  ASSERT_EQ(c->constant_track_count(), 1u);
+  EXPECT_EQ(c->tracks()[0].target, TrackTarget::kRotation);
+  std::vector<std::byte> blob(c->bytes().begin(), c->bytes().end());
+  const Sections at = sections_of(blob);
+  EXPECT_EQ(std::to_integer<unsigned>(blob[at.tracks + 1]) >> 6, 3u);  // target 3: packed rotation
+  EXPECT_EQ(at.ranges, at.constants + 8);
+  std::uint64_t bits = 0;
+  for (int i = 0; i < 8; ++i) bits |= std::uint64_t{std::to_integer<unsigned>(blob[at.constants + static_cast<std::size_t>(i)])} << (8 * i);
+  EXPECT_EQ(bits >> 62, 0u);
+  const unsigned dropped = bits & 3u;
+  EXPECT_EQ(dropped, 2u);  // z: the axis (1, 2, 3) sin(1.25) has the largest component
+  float v[4];
+  float sum = 0.0f;
+  for (unsigned k = 0, c3 = 0; k < 4; ++k) {
+    if (k == dropped) continue;
+    v[k] = static_cast<float>((bits >> (2 + 20 * c3++)) & 0xFFFFF) / 524288.0f - 1.0f;
+    sum += v[k] * v[k];
+  }
+  v[dropped] = std::sqrt(1.0f - sum);
+  std::vector<Transform> out(3);
+  CompressedSamplingCache cache(*c);
+  sample_clip(*c, s.rest_local(), 0.5f, cache, out);
+  const glm::quat r = out[2].rotation;
+  EXPECT_NEAR(r.x, v[0], 1e-7f);
+  EXPECT_NEAR(r.y, v[1], 1e-7f);
+  EXPECT_NEAR(r.z, v[2], 1e-7f);
+  EXPECT_NEAR(r.w, v[3], 1e-7f);
+  // And within a code of the original (the sign of the packed quaternion made z >= 0).
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(std::abs(r[k]), std::abs(held[k]), 4e-6f) << k;
+  // Its high bits must be zero.
+  blob[at.constants + 7] |= std::byte{0x40};
+  EXPECT_NE(error_of(blob).find("constant track 0 is a packed rotation with non-zero high bits"), std::string::npos) << error_of(blob);
 }
 
 TEST(CompressedClipFromBytes, RejectsEveryTruncation) {
