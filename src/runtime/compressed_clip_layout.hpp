@@ -6,20 +6,24 @@
 //   name                               name_bytes of UTF-8, padded to 4
 //   sample times  N x 4 when the sample rate is 0 and N > 1: float32 seconds, the first 0,
 //                                      increasing, the last at or past the duration
-//   tracks        (C + R + V) x 2      u16: joint (bits 0-13) | target << 14 (0 T, 1 R, 2 S),
-//                                      padded to 4
-//   constants     per constant track   rotations x, y, z, w float32 (16 bytes); translations and
-//                                      scales x, y, z float32 (12 bytes)
+//   tracks        (C + R + V) x 2      u16: joint (bits 0-13) | target << 14 (0 T, 1 R, 2 S, 3 a
+//                                      constant rotation packed in 8 bytes), padded to 4
+//   constants     per constant track   rotations x, y, z, w float32 (16 bytes); packed rotations
+//                                      one u64 (pack_rotation below); translations and scales
+//                                      x, y, z float32 (12 bytes)
 //   clip ranges   R x 16 + V x 24      rotations: u16 min code x, y, z, w then u16 extent code x,
 //                                      y, z, w (rotation_range_min / _extent below); vec3s: min x,
 //                                      y, z then extent x, y, z, float32
-//   segment heads per segment, per animated track, 1, 4 or 7 bytes, padded to 4 after the last:
-//                                      u8 rate (bits 0-4, 0..24) | dropped component << 5
-//                                      (rotations: 0 x, 1 y, 2 z, 3 w; else 0) | kHeadClipRange;
-//                                      without kHeadClipRange u8 range min a, b, c, and when the
-//                                      rate is > 0 u8 range extent a, b, c. kHeadClipRange: the
-//                                      segment range is the clip range (min 0, extent 255), no
-//                                      range bytes; a rate of 0 without it: min only (extent unused)
+//   segment heads per segment, per animated track, 1, 2, 4 or 8 bytes, padded to 4 after the last:
+//                                      u8 rate (bits 0-4, 0..24, the largest of the track's
+//                                      components') | dropped component << 5 (rotations: 0 x, 1 y,
+//                                      2 z, 3 w; else 0) | kHeadClipRange; when the rate is > 0 u8
+//                                      component drops (a, b, c stored 0..3 bits below the rate,
+//                                      2 bits each); without kHeadClipRange u8 range min a, b, c,
+//                                      and when the rate is > 0 u8 range extent a, b, c.
+//                                      kHeadClipRange: the segment range is the clip range (min 0,
+//                                      extent 255), no range bytes; a rate of 0 without it: min
+//                                      only (extent unused)
 //   sample bits   ceil(bits / 8), padded to 4
 //   weights       weights_bytes        per track: u32 mesh, u32 weight count, u32 interpolation,
 //                                      u32 key count, key times float32, values float32
@@ -28,8 +32,8 @@
 // Sample i is at i / sample_rate seconds (header offset 60, float32; the last may lie past the
 // duration), or, with a sample rate of 0, at the time the sample-times table gives (clips whose
 // keys lie on no uniform grid: FBX curves, mixed rates). Segment s holds samples [s * P, min((s + 1) * P, N)) of P samples per segment; its samples
-// follow each other, each `3 * (sum of the segment's bit rates)` bits: per animated track in
-// track order, three components, each `rate` bits, least significant bit first. Rotations store
+// follow each other, each `sum of the segment's component rates` bits: per animated track in
+// track order, three components, each of its own rate's bits, least significant bit first. Rotations store
 // three of the four quaternion components a, b, c in x, y, z, w order, without the segment's
 // dropped one, which is >= 0 (the sign of the quaternion chosen so) and is sqrt(1 - a^2 - b^2 -
 // c^2). The compressor drops, per segment, the component farthest from 0 in it: rebuilding one

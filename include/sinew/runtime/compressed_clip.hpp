@@ -1,5 +1,5 @@
 // CompressedClip: a clip's joint tracks resampled uniformly and quantised with per-segment,
-// per-track bit rates chosen against the virtual-vertex error of clip_error.hpp, sampled directly
+// per-component bit rates chosen against the virtual-vertex error of clip_error.hpp, sampled directly
 // from the compressed bytes. The format, its bit layout and the figures are in
 // docs/clip-formats.md, "Compressed clips".
 #pragma once
