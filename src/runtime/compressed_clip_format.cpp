@@ -516,6 +516,7 @@ CompressedCursors CompressedCursors::bind(const CompressedClip& clip, std::span<
   c.clip = &clip;
   c.decoded = storage.first(storage_size(clip));
   c.low_sample = ~0u;
+  c.segment = ~0u;
   return c;
 }
 

@@ -13,17 +13,15 @@ namespace {
 using namespace compressed;
 using A = CompressedClipAccess;
 
-// Decodes sample `s` of every animated track into `slot` (x, y, z, w per track); rotations
-// are put on the hemisphere of `align` (the other decoded sample) when it is not null.
-void decode_sample(const CompressedClip& clip, std::uint32_t s, glm::vec4* slot, const glm::vec4* align) {
-  const std::byte* blob = A::blob(clip);
-  const std::uint32_t per_segment = clip.samples_per_segment();
-  const std::uint32_t seg = s / per_segment;
+// The component codes of every animated track in segment `seg`, two vec4s per track: offsets a,
+// b, c and the three rates packed as r_a + 32 r_b + 1024 r_c (exact in float), then scales a, b,
+// c and the dropped component. Computed once per segment a cursor enters, so that decoding a
+// sample is three reads and multiply-adds per track.
+void load_codes(const CompressedClip& clip, std::uint32_t seg, glm::vec4* codes) {
+  const std::byte* head = A::blob(clip) + A::segment_heads(clip)[seg];
+  const float* ranges = A::clip_ranges(clip);
   const std::size_t animated = clip.animated_track_count();
   const std::size_t rotations = clip.rotation_track_count();
-  const std::byte* head = blob + A::segment_heads(clip)[seg];
-  const float* ranges = A::clip_ranges(clip);
-  std::uint64_t bit = A::segment_data_bits(clip)[seg] + std::uint64_t{s - seg * per_segment} * A::sample_bits(clip)[seg];
   for (std::size_t t = 0; t < animated; ++t, ranges += 8) {
     const unsigned first = std::to_integer<unsigned>(head[0]);
     const std::uint32_t rate = first & kHeadRateMask;
@@ -41,17 +39,45 @@ void decode_sample(const CompressedClip& clip, std::uint32_t s, glm::vec4* slot,
     }
     head += head_bytes(first);
     const bool rotation = t < rotations;
-    float v[4];
+    float offset[3], scale[3];
+    std::uint32_t packed = 0;
     for (unsigned c = 0; c < 3; ++c) {
       const unsigned rc = range_component(rotation, dropped, c);
       const std::uint32_t component_bits = rate == 0 ? 0u : component_rate(first, drops, c);
       const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], range_min[c], range_extent[c], component_bits);
-      v[c] = code.offset + code.scale * static_cast<float>(read_bits(blob, bit, component_bits));
-      bit += component_bits;
+      offset[c] = code.offset;
+      scale[c] = code.scale;
+      packed |= component_bits << (5 * c);
     }
-    if (rotation) {
+    codes[2 * t] = glm::vec4(offset[0], offset[1], offset[2], static_cast<float>(packed));
+    codes[2 * t + 1] = glm::vec4(scale[0], scale[1], scale[2], static_cast<float>(dropped));
+  }
+}
+
+// Decodes sample `s` (in the segment whose codes `codes` holds) of every animated track into
+// `slot` (x, y, z, w per track); rotations are put on the hemisphere of `align` (the other decoded
+// sample) when it is not null.
+void decode_sample(const CompressedClip& clip, std::uint32_t s, const glm::vec4* codes, glm::vec4* slot,
+                   const glm::vec4* align) {
+  const std::byte* blob = A::blob(clip);
+  const std::uint32_t per_segment = clip.samples_per_segment();
+  const std::uint32_t seg = s / per_segment;
+  const std::size_t animated = clip.animated_track_count();
+  const std::size_t rotations = clip.rotation_track_count();
+  std::uint64_t bit = A::segment_data_bits(clip)[seg] + std::uint64_t{s - seg * per_segment} * A::sample_bits(clip)[seg];
+  for (std::size_t t = 0; t < animated; ++t) {
+    const glm::vec4& offset = codes[2 * t];
+    const glm::vec4& scale = codes[2 * t + 1];
+    const auto packed = static_cast<std::uint32_t>(offset.w);
+    float v[4];
+    for (unsigned c = 0; c < 3; ++c) {
+      const std::uint32_t rate = (packed >> (5 * c)) & kHeadRateMask;
+      v[c] = offset[static_cast<int>(c)] + scale[static_cast<int>(c)] * static_cast<float>(read_bits(blob, bit, rate));
+      bit += rate;
+    }
+    if (t < rotations) {
       float r[4];
-      rebuild_rotation(v, dropped, r);
+      rebuild_rotation(v, static_cast<unsigned>(scale.w), r);
       simd::f4 q = simd::load(r);
       if (align != nullptr) q = align_to(q, simd::load(&align[t].x));
       simd::store(&slot[t].x, q);
@@ -60,6 +86,18 @@ void decode_sample(const CompressedClip& clip, std::uint32_t s, glm::vec4* slot,
       std::memcpy(&slot[t].x, v, sizeof v);
     }
   }
+}
+
+// Sample `s` into `slot` through the cursors' codes, loading them when `s` is in another segment.
+void decode_sample(const CompressedClip& clip, std::uint32_t s, CompressedCursors& cursors, glm::vec4* slot,
+                   const glm::vec4* align) {
+  const std::uint32_t seg = s / clip.samples_per_segment();
+  glm::vec4* codes = cursors.decoded.data() + 2 * clip.animated_track_count();
+  if (cursors.segment != seg) {
+    load_codes(clip, seg, codes);
+    cursors.segment = seg;
+  }
+  decode_sample(clip, s, codes, slot, align);
 }
 
 }  // namespace
@@ -96,8 +134,8 @@ void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_loc
   glm::vec4* hi = slots[(k + 1) & 1];
   if (cursors.low_sample != k) {
     // Forward by one interval: the old high sample is the new low one, already decoded.
-    if (cursors.low_sample == ~0u || cursors.low_sample + 1 != k) decode_sample(clip, k, lo, nullptr);
-    decode_sample(clip, std::min(k + 1, last), hi, lo);
+    if (cursors.low_sample == ~0u || cursors.low_sample + 1 != k) decode_sample(clip, k, cursors, lo, nullptr);
+    decode_sample(clip, std::min(k + 1, last), cursors, hi, lo);
     cursors.low_sample = k;
   }
   const std::size_t rotations = clip.rotation_track_count();
@@ -134,9 +172,10 @@ Result<Clip> decompress_clip(const CompressedClip& clip) {
   for (std::uint32_t s = 0; s < n; ++s) {
     times[s] = clip.sample_time(s);
   }
-  std::vector<glm::vec4> decoded(std::size_t{n} * animated);
+  std::vector<glm::vec4> decoded(std::size_t{n} * animated), codes(2 * animated);
   for (std::uint32_t s = 0; s < n; ++s) {
-    decode_sample(clip, s, decoded.data() + std::size_t{s} * animated,
+    if (s % clip.samples_per_segment() == 0) load_codes(clip, s / clip.samples_per_segment(), codes.data());
+    decode_sample(clip, s, codes.data(), decoded.data() + std::size_t{s} * animated,
                   s > 0 ? decoded.data() + std::size_t{s - 1} * animated : nullptr);
   }
   // A last sample past the duration becomes a key at the duration with the value sampled there.

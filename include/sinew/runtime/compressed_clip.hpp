@@ -156,9 +156,11 @@ struct CompressedCursors {
   const CompressedClip* clip = nullptr;
   std::span<glm::vec4> decoded;       // storage_size(*clip) elements
   std::uint32_t low_sample = ~0u;     // decoded holds samples low_sample and low_sample + 1
+  std::uint32_t segment = ~0u;        // and after them the component codes of this segment
 
-  // Elements of storage `bind` needs: two decoded samples of every animated track.
-  static std::size_t storage_size(const CompressedClip& clip) { return 2 * clip.animated_track_count(); }
+  // Elements of storage `bind` needs: two decoded samples of every animated track, and two
+  // vec4s of one segment's component codes per track (offsets, scales).
+  static std::size_t storage_size(const CompressedClip& clip) { return 4 * clip.animated_track_count(); }
   static CompressedCursors bind(const CompressedClip& clip, std::span<glm::vec4> storage);
 };
 
