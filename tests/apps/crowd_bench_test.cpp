@@ -356,8 +356,10 @@ TEST_F(CompressedCrowd, StateBytesCountTheCompressedCursors) {
   const CompressedClip& run = twin("Run");
   const CompressedBlendCharacter c(*asset, walk, run, 0.5f, 0.0);
   const std::size_t decoded = CompressedCursors::storage_size(walk) + CompressedCursors::storage_size(run);
-  EXPECT_EQ(decoded, 2 * (walk.animated_track_count() + run.animated_track_count()));
+  // Per animated track: two decoded samples and one segment's component codes (two vec4s).
+  EXPECT_EQ(decoded, 4 * (walk.animated_track_count() + run.animated_track_count()));
   EXPECT_EQ(c.state_bytes(), sizeof(CompressedBlendCharacter) + decoded * sizeof(glm::vec4) + 24 * sizeof(glm::mat4));
+  EXPECT_LE(c.state_bytes(), 6u * 1024u);  // issue 11's goal for the Fox's two-clip character
 }
 
 TEST_F(CompressedCrowd, CommandRunsForwardAndRandomAtOneAndTwoThreads) {
