@@ -135,6 +135,7 @@ double Compressor::estimate_error(const TrackId& id, const glm::vec4& exact, con
 void Compressor::classify() {
   constant_ids_.clear();
   constant_values_.clear();
+  constant_packed_.clear();
   animated_.clear();
   defaults_ = 0;
   std::vector<TrackId> rotations, vec3s;
@@ -154,7 +155,12 @@ void Compressor::classify() {
       ++defaults_;
     } else if (is_constant) {
       constant_ids_.push_back(id);
-      constant_values_.push_back(first);
+      // A rotation packed in 8 bytes (20 bits per component) when that moves it by no more than
+      // the stripping allows; else float32.
+      const glm::vec4 packed = unpack_rotation(pack_rotation(first));
+      const bool pack = t.target == TrackTarget::kRotation && estimate_error(id, first, packed) <= strip;
+      constant_values_.push_back(pack ? packed : first);
+      constant_packed_.push_back(pack ? 1 : 0);
     } else {
       (t.target == TrackTarget::kRotation ? rotations : vec3s).push_back(id);
     }
@@ -194,6 +200,7 @@ void Compressor::set_ranges() {
     }
   }
   ranges_.assign(a * 8, 0.0f);
+  rotation_range_codes_.assign(rotations_ * 8, 0);
   codes_.assign(std::size_t{n_} * a * 3, 0);
   decoded_.assign(std::size_t{n_} * a, glm::vec4(0.0f));
   for (std::size_t t = 0; t < a; ++t) {
@@ -204,8 +211,21 @@ void Compressor::set_ranges() {
         hi = std::max(hi, exact_[s * a + t][c]);
       }
       float extent = hi - lo;
-      // Round the extent up until min + extent reaches the largest value in float arithmetic.
-      while (lo + extent < hi) extent = std::nextafter(extent, std::numeric_limits<float>::max());
+      if (t < rotations_) {
+        // u16 codes: the min rounded down, the extent up until min + extent reaches the largest
+        // value in float arithmetic (a unit quaternion's components lie in [-1, 1]).
+        auto min_code = static_cast<std::uint16_t>(std::clamp(std::floor(static_cast<double>(lo) * 32768.0) + 32768.0, 0.0, 65535.0));
+        while (min_code > 0 && rotation_range_min(min_code) > lo) --min_code;
+        lo = rotation_range_min(min_code);
+        auto extent_code = static_cast<std::uint16_t>(std::clamp(std::ceil((static_cast<double>(hi) - static_cast<double>(lo)) * 32768.0), 0.0, 65535.0));
+        while (extent_code < 65535 && lo + rotation_range_extent(extent_code) < hi) ++extent_code;
+        extent = rotation_range_extent(extent_code);
+        rotation_range_codes_[t * 8 + static_cast<std::size_t>(c)] = min_code;
+        rotation_range_codes_[t * 8 + 4 + static_cast<std::size_t>(c)] = extent_code;
+      } else {
+        // Round the extent up until min + extent reaches the largest value in float arithmetic.
+        while (lo + extent < hi) extent = std::nextafter(extent, std::numeric_limits<float>::max());
+      }
       ranges_[t * 8 + static_cast<std::size_t>(c)] = lo;
       ranges_[t * 8 + 4 + static_cast<std::size_t>(c)] = extent;
     }
@@ -214,11 +234,13 @@ void Compressor::set_ranges() {
     const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
     for (std::size_t t = 0; t < a; ++t) {
       std::uint8_t* head = &heads_[(std::size_t{seg} * a + t) * kHeadFields];
-      head[0] = static_cast<std::uint8_t>(kMaxCompressedBitRate);
+      head[0] = head[8] = head[9] = head[10] = static_cast<std::uint8_t>(kMaxCompressedBitRate);
       for (unsigned c = 0; c < 3; ++c) {
         const unsigned rc = range_component(t < rotations_, head[7], c);
         const float lo = ranges_[t * 8 + rc], extent = ranges_[t * 8 + 4 + rc];
-        unsigned rmin = 0, rmax = 0;
+        // A component constant over the clip decodes to its clip minimum whatever its segment
+        // range: the whole clip range, which the head stores in no bytes.
+        unsigned rmin = 0, rmax = 255;
         if (extent > 0.0f) {
           double xmin = 1.0, xmax = 0.0;
           for (std::uint32_t s = s0; s < s1; ++s) {
@@ -232,6 +254,12 @@ void Compressor::set_ranges() {
         head[1 + c] = static_cast<std::uint8_t>(rmin);
         head[4 + c] = static_cast<std::uint8_t>(rmax - rmin);
       }
+      // A segment range at least half the clip range in every component saves at most a bit per
+      // component and sample, no more than the 6 bytes it costs in a segment of 16 samples: the
+      // clip range instead (a 1-byte head).
+      if (std::min({head[4], head[5], head[6]}) >= 128) {
+        for (unsigned c = 0; c < 3; ++c) head[1 + c] = 0, head[4 + c] = 255;
+      }
       quantize(seg, t);
     }
   }
@@ -242,12 +270,13 @@ void Compressor::set_ranges() {
 void Compressor::quantize(std::uint32_t seg, std::size_t track) {
   const std::size_t a = animated_.size();
   const std::uint8_t* head = &heads_[(std::size_t{seg} * a + track) * kHeadFields];
-  const std::uint32_t r = head[0];
-  const std::uint32_t max_code = r == 0 ? 0 : (1u << r) - 1u;
   const bool rotation = track < rotations_;
   ComponentCode codes[3];
   unsigned rc[3];
+  std::uint32_t max_code[3];
   for (unsigned c = 0; c < 3; ++c) {
+    const std::uint32_t r = head[8 + c];
+    max_code[c] = r == 0 ? 0 : (1u << r) - 1u;
     rc[c] = range_component(rotation, head[7], c);
     codes[c] = component_code(ranges_[track * 8 + rc[c]], ranges_[track * 8 + 4 + rc[c]], head[1 + c], head[4 + c], r);
   }
@@ -258,7 +287,7 @@ void Compressor::quantize(std::uint32_t seg, std::size_t track) {
       std::uint32_t q = 0;
       if (codes[c].scale > 0.0f) {
         const double x = std::round((static_cast<double>(exact_[s * a + track][static_cast<int>(rc[c])]) - static_cast<double>(codes[c].offset)) / static_cast<double>(codes[c].scale));
-        q = static_cast<std::uint32_t>(std::clamp(x, 0.0, static_cast<double>(max_code)));
+        q = static_cast<std::uint32_t>(std::clamp(x, 0.0, static_cast<double>(max_code[c])));
       }
       codes_[(s * a + track) * 3 + c] = q;
       v[c] = codes[c].offset + codes[c].scale * static_cast<float>(q);
@@ -286,9 +315,11 @@ EncodedClip Compressor::encoded() const {
   e.virtual_vertex_distance = settings_.virtual_vertex_distance;
   e.constant_tracks = constant_ids_;
   e.constant_values = constant_values_;
+  e.packed_constants = constant_packed_;
   e.animated_tracks = animated_;
   e.rotation_count = static_cast<std::uint32_t>(rotations_);
   e.clip_ranges = ranges_;
+  e.rotation_range_codes = rotation_range_codes_;
   e.segment_heads = heads_;
   e.codes = codes_;
   e.weights = &clip_;
@@ -305,6 +336,10 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
     return Error{where + "samples per segment must be in 1..65536"};
   }
   if (rest_.size() != skeleton_.joint_count()) return Error{where + "skeleton has no rest pose"};
+  if (skeleton_.joint_count() > kMaxTrackJoints) {
+    return Error{where + "compressed clips hold skeletons of up to " + std::to_string(kMaxTrackJoints) + " joints, not " +
+                 std::to_string(skeleton_.joint_count())};
+  }
   compute_radii();
   // The metric's times (every key and midpoint), and the quarter points of every key interval:
   // the samples are slerped as the keys are, but the error of two quantised samples peaks
@@ -349,6 +384,22 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
   ClipError error;
   Result<CompressedClip> best = finish(error);
   if (!best) return Error{where + best.error().message};
+  // A clip of two segments is also tried as one: its heads and ranges cost more than the range
+  // reduction of two segments saves on short clips (the robot's 18-sample Jump: 2,068 -> 2,032 bytes).
+  if (n_ > per_segment_ && n_ <= 2 * per_segment_) {
+    const std::uint32_t configured = per_segment_;
+    per_segment_ = n_;
+    segments_ = 1;
+    set_ranges();
+    ClipError e;
+    Result<CompressedClip> candidate = finish(e);
+    if (candidate && candidate->bytes().size() < best->bytes().size()) {
+      best = std::move(candidate);
+      error = e;
+    }
+    per_segment_ = configured;
+    segments_ = 2;
+  }
   // Densely keyed clips (mocap at 120 Hz) may need fewer samples: every 2nd, 3rd or 4th sample,
   // kept when resampling alone stays within the same share of the tolerance and the finished
   // blob is smaller.

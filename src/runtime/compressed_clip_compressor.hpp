@@ -4,6 +4,7 @@
 // rates against the virtual-vertex error.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,12 +43,24 @@ class Compressor {
   void classify();
   void set_ranges();
   void quantize(std::uint32_t seg, std::size_t track);
+  // Every component of `track` in `seg` at `rate`.
   void set_rate(std::uint32_t seg, std::size_t track, std::uint32_t rate) {
-    heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields] = static_cast<std::uint8_t>(rate);
+    std::uint8_t* head = &heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
+    head[0] = head[8] = head[9] = head[10] = static_cast<std::uint8_t>(rate);
+    quantize(seg, track);
+  }
+  // Component c of `track` in `seg` at `rate` (the track's rate the largest of its components').
+  void set_component_rate(std::uint32_t seg, std::size_t track, unsigned c, std::uint32_t rate) {
+    std::uint8_t* head = &heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
+    head[8 + c] = static_cast<std::uint8_t>(rate);
+    head[0] = std::max({head[8], head[9], head[10]});
     quantize(seg, track);
   }
   std::uint32_t rate(std::uint32_t seg, std::size_t track) const {
     return heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields];
+  }
+  std::uint32_t component_rate(std::uint32_t seg, std::size_t track, unsigned c) const {
+    return heads_[(std::size_t{seg} * animated_.size() + track) * kHeadFields + 8 + c];
   }
   // Seconds of sample s (the last may lie past the duration; sampling clamps to it).
   float sample_time(std::uint32_t s) const {
@@ -63,6 +76,7 @@ class Compressor {
   void sample_candidate(float t, std::span<Transform> out) const;
   ClipError measure(std::span<const float> times) const;
   void choose_rates(std::uint32_t seg);
+  void descend(std::uint32_t seg, std::span<const float> times);  // compressed_clip_descent.cpp
   std::vector<float> window_times(std::uint32_t seg) const;
   EncodedClip encoded() const;
 
@@ -82,10 +96,12 @@ class Compressor {
   std::vector<std::vector<Transform>> reference_;  // [sample][joint]
   std::vector<TrackId> constant_ids_, animated_;
   std::vector<glm::vec4> constant_values_;
+  std::vector<std::uint8_t> constant_packed_;  // per constant: 1 when packed (a rotation in 8 bytes)
   std::size_t rotations_ = 0, defaults_ = 0;
   std::vector<glm::vec4> exact_;    // [sample][animated track]; rotations with their segment's dropped component >= 0
   std::vector<glm::vec4> decoded_;  // [sample][animated track], as the sampler decodes them
   std::vector<float> ranges_;       // [animated track][8]
+  std::vector<std::uint16_t> rotation_range_codes_;  // [rotation track][8]: the u16 codes of ranges_
   std::vector<std::uint8_t> heads_; // [segment][animated track][kHeadFields]
   std::vector<std::uint32_t> codes_;  // [sample][animated track][3]
 };

@@ -6,11 +6,24 @@
 //   name                               name_bytes of UTF-8, padded to 4
 //   sample times  N x 4 when the sample rate is 0 and N > 1: float32 seconds, the first 0,
 //                                      increasing, the last at or past the duration
-//   tracks        (C + R + V) x 4      i16 joint, u8 target (0 T, 1 R, 2 S), u8 0
-//   constants     C x 16               x, y, z, w float32 (w 0 for translation and scale)
-//   clip ranges   (R + V) x 32         min x, y, z, w then extent x, y, z, w, float32 (w 0 for vec3s)
-//   segment heads S x (R + V) x 8      u8 bit rate, u8 range min a, b, c, u8 range extent a, b, c,
-//                                      u8 dropped component (rotations: 0 x, 1 y, 2 z, 3 w; else 0)
+//   tracks        (C + R + V) x 2      u16: joint (bits 0-13) | target << 14 (0 T, 1 R, 2 S, 3 a
+//                                      constant rotation packed in 8 bytes), padded to 4
+//   constants     per constant track   rotations x, y, z, w float32 (16 bytes); packed rotations
+//                                      one u64 (pack_rotation below); translations and scales
+//                                      x, y, z float32 (12 bytes)
+//   clip ranges   R x 16 + V x 24      rotations: u16 min code x, y, z, w then u16 extent code x,
+//                                      y, z, w (rotation_range_min / _extent below); vec3s: min x,
+//                                      y, z then extent x, y, z, float32
+//   segment heads per segment, per animated track, 1, 2, 4 or 8 bytes, padded to 4 after the last:
+//                                      u8 rate (bits 0-4, 0..24, the largest of the track's
+//                                      components') | dropped component << 5 (rotations: 0 x, 1 y,
+//                                      2 z, 3 w; else 0) | kHeadClipRange; when the rate is > 0 u8
+//                                      component drops (a, b, c stored 0..3 bits below the rate,
+//                                      2 bits each); without kHeadClipRange u8 range min a, b, c,
+//                                      and when the rate is > 0 u8 range extent a, b, c.
+//                                      kHeadClipRange: the segment range is the clip range (min 0,
+//                                      extent 255), no range bytes; a rate of 0 without it: min
+//                                      only (extent unused)
 //   sample bits   ceil(bits / 8), padded to 4
 //   weights       weights_bytes        per track: u32 mesh, u32 weight count, u32 interpolation,
 //                                      u32 key count, key times float32, values float32
@@ -19,8 +32,8 @@
 // Sample i is at i / sample_rate seconds (header offset 60, float32; the last may lie past the
 // duration), or, with a sample rate of 0, at the time the sample-times table gives (clips whose
 // keys lie on no uniform grid: FBX curves, mixed rates). Segment s holds samples [s * P, min((s + 1) * P, N)) of P samples per segment; its samples
-// follow each other, each `3 * (sum of the segment's bit rates)` bits: per animated track in
-// track order, three components, each `rate` bits, least significant bit first. Rotations store
+// follow each other, each `sum of the segment's component rates` bits: per animated track in
+// track order, three components, each of its own rate's bits, least significant bit first. Rotations store
 // three of the four quaternion components a, b, c in x, y, z, w order, without the segment's
 // dropped one, which is >= 0 (the sign of the quaternion chosen so) and is sqrt(1 - a^2 - b^2 -
 // c^2). The compressor drops, per segment, the component farthest from 0 in it: rebuilding one
@@ -39,6 +52,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "simd4.hpp"
 #include "slerp_series.hpp"
 #include "sinew/runtime/compressed_clip.hpp"
@@ -46,7 +61,7 @@
 namespace sinew::compressed {
 
 inline constexpr char kMagic[4] = {'S', 'N', 'C', 'C'};
-inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kVersion = 2;
 inline constexpr std::size_t kHeaderBytes = 64;
 // Header fields (byte offsets).
 inline constexpr std::size_t kHeaderVersion = 4, kHeaderTotalBytes = 8, kHeaderJointCount = 12,
@@ -54,7 +69,38 @@ inline constexpr std::size_t kHeaderVersion = 4, kHeaderTotalBytes = 8, kHeaderJ
                              kHeaderSegmentCount = 28, kHeaderConstantCount = 32, kHeaderRotationCount = 36,
                              kHeaderVec3Count = 40, kHeaderWeightsBytes = 44, kHeaderTolerance = 48,
                              kHeaderDistance = 52, kHeaderNameBytes = 56, kHeaderSampleRate = 60;
-inline constexpr std::size_t kTrackBytes = 4, kConstantBytes = 16, kRangeBytes = 32, kSegmentHeadBytes = 8;
+inline constexpr std::size_t kTrackBytes = 2, kConstantRotationBytes = 16, kConstantVec3Bytes = 12,
+                             kRotationRangeBytes = 16, kVec3RangeBytes = 24;
+// The track table's u16: joint index in the low 14 bits, target above (0 T, 1 R, 2 S, and for
+// constants 3: a rotation packed in 8 bytes).
+inline constexpr std::uint32_t kTrackJointBits = 14, kMaxTrackJoints = 1u << kTrackJointBits;
+inline constexpr unsigned kTargetPackedRotation = 3;
+inline constexpr std::size_t kConstantPackedBytes = 8;
+// A packed constant rotation, u64: bits 0-1 the dropped component (the largest in magnitude, made
+// >= 0 by the quaternion's sign), bits 2-21, 22-41, 42-61 the other three in x, y, z, w order as
+// 20-bit codes, value = code / 2^19 - 1 (exact in float32); bits 62-63 zero. The dropped one is
+// rebuilt as rotation_w of the three. Out of line, so that the compressor and the reader agree.
+std::uint64_t pack_rotation(const glm::vec4& q);
+glm::vec4 unpack_rotation(std::uint64_t bits);
+// A segment head's first byte; when its rate is > 0 a second byte holds, in bits 0-1, 2-3 and 4-5,
+// how many bits below that rate each of the components a, b, c is stored (0..kMaxRateDrop).
+inline constexpr unsigned kHeadRateMask = 0x1F, kHeadDroppedShift = 5, kHeadClipRange = 0x80;
+inline constexpr unsigned kMaxRateDrop = 3;
+// Bytes of a segment head from its first byte: with the clip range 1 (rate 0) or 2; else 4 (rate
+// 0: range min) or 8.
+inline constexpr std::size_t head_bytes(unsigned first) {
+  const bool moving = (first & kHeadRateMask) != 0;
+  return (first & kHeadClipRange) != 0 ? (moving ? 2 : 1) : moving ? 8 : 4;
+}
+// The rate of component c (0..2) from the first two bytes of a head.
+inline std::uint32_t component_rate(unsigned first, unsigned drops, unsigned c) {
+  return (first & kHeadRateMask) - ((drops >> (2 * c)) & 3u);
+}
+
+// A rotation component's clip range from its u16 codes, exact in float32: min = (code - 32768) /
+// 32768 in [-1, 1), extent = code / 32768 in [0, 2).
+float rotation_range_min(std::uint16_t code);
+float rotation_range_extent(std::uint16_t code);
 inline constexpr std::size_t kPaddingBytes = 8;
 
 inline constexpr std::size_t align4(std::size_t n) { return (n + 3) & ~std::size_t{3}; }
@@ -193,14 +239,19 @@ struct EncodedClip {
   float tolerance = 0.0f, virtual_vertex_distance = 0.0f;
   std::vector<CompressedClip::TrackId> constant_tracks;
   std::vector<glm::vec4> constant_values;
+  std::vector<std::uint8_t> packed_constants;  // per constant: 1 for a rotation packed in 8 bytes
   std::vector<CompressedClip::TrackId> animated_tracks;  // rotations first
   std::uint32_t rotation_count = 0;
-  std::vector<float> clip_ranges;             // 8 per animated track
+  std::vector<float> clip_ranges;             // 8 per animated track (rotations: decoded from the codes)
+  std::vector<std::uint16_t> rotation_range_codes;  // 8 per rotation track: min codes x, y, z, w, extent codes
   std::vector<std::uint8_t> segment_heads;    // per segment per animated track: the 8 bytes of its head
   std::vector<std::uint32_t> codes;           // [sample][animated track][component]
   const Clip* weights = nullptr;              // its WeightsTracks are stored as they are
 };
-inline constexpr std::size_t kHeadFields = 8;  // rate, min x3, extent x3, dropped in EncodedClip::segment_heads
+// EncodedClip::segment_heads per segment and track: [0] the track's rate (the largest of its
+// components'), [1..3] range min, [4..6] range extent, [7] dropped component, [8..10] the rates
+// of components a, b, c (each at most kMaxRateDrop below [0]).
+inline constexpr std::size_t kHeadFields = 11;
 
 std::vector<std::byte> write_blob(const EncodedClip& clip);
 
@@ -218,7 +269,7 @@ struct CompressedClipAccess {
   static const float* clip_ranges(const CompressedClip& c) { return c.clip_ranges_.data(); }
   static const std::uint64_t* segment_data_bits(const CompressedClip& c) { return c.segment_data_bit_.data(); }
   static const std::uint32_t* sample_bits(const CompressedClip& c) { return c.sample_bits_.data(); }
-  static std::size_t segment_headers_offset(const CompressedClip& c) { return c.segment_headers_offset_; }
+  static const std::uint32_t* segment_heads(const CompressedClip& c) { return c.segment_heads_offset_.data(); }
 };
 
 }  // namespace sinew

@@ -81,7 +81,7 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
     // interval); between those the error may pass the tolerance by a little (the Fox's Walk:
     // 1.01x), never by more than 5%.
     EXPECT_LE(d.max_m, 1.05f * settings.tolerance) << GetParam().path << " " << asset->clip_label(c) << " every 1/240 s";
-    EXPECT_EQ(e.max_m, report.error.max_m);
+    EXPECT_LE(e.max_m, report.error.max_m);  // the compressor measures at these times and more
     EXPECT_EQ(report.raw_pose_bytes, raw_pose_bytes(skeleton, report.source_samples));
     // Mean bits per stored component of rotations and of translations/scales, over samples.
     double rot_bits = 0.0, vec_bits = 0.0, rot_n = 0.0, vec_n = 0.0;
@@ -89,8 +89,10 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
       const double samples = std::min<double>(copy->samples_per_segment(), copy->sample_count() - seg * copy->samples_per_segment());
       for (std::size_t t = 0; t < copy->animated_track_count(); ++t) {
         const bool rot = t < copy->rotation_track_count();
-        (rot ? rot_bits : vec_bits) += samples * copy->bit_rate(seg, t);
-        (rot ? rot_n : vec_n) += samples;
+        for (std::size_t k = 0; k < 3; ++k) {
+          (rot ? rot_bits : vec_bits) += samples * copy->bit_rate(seg, t, k);
+          (rot ? rot_n : vec_n) += samples;
+        }
       }
     }
     // Error in cm: the file's unit x unit_m x 100.

@@ -1,5 +1,5 @@
 // CompressedClip: a clip's joint tracks resampled uniformly and quantised with per-segment,
-// per-track bit rates chosen against the virtual-vertex error of clip_error.hpp, sampled directly
+// per-component bit rates chosen against the virtual-vertex error of clip_error.hpp, sampled directly
 // from the compressed bytes. The format, its bit layout and the figures are in
 // docs/clip-formats.md, "Compressed clips".
 #pragma once
@@ -64,8 +64,10 @@ class CompressedClip {
     TrackTarget target;
   };
   std::span<const TrackId> tracks() const { return tracks_; }
-  // Bit rate of animated track `track` (0-based among animated ones) in `segment`.
+  // Bit rate of animated track `track` (0-based among animated ones) in `segment`: the largest of
+  // its three stored components'; and that of one component (0..2, in stored order).
   std::uint32_t bit_rate(std::size_t segment, std::size_t track) const;
+  std::uint32_t bit_rate(std::size_t segment, std::size_t track, std::size_t component) const;
   // The tolerance and virtual-vertex distance it was compressed for (skeleton length units).
   float tolerance() const { return tolerance_; }
   float virtual_vertex_distance() const { return virtual_vertex_distance_; }
@@ -94,7 +96,7 @@ class CompressedClip {
   std::vector<float> clip_ranges_;          // per animated track: min x, y, z, w, extent x, y, z, w
   std::vector<std::uint64_t> segment_data_bit_;  // per segment: first bit of its samples in blob_
   std::vector<std::uint32_t> sample_bits_;       // per segment: bits of one sample (all tracks)
-  std::size_t segment_headers_offset_ = 0;       // byte offset of the per-segment track headers
+  std::vector<std::uint32_t> segment_heads_offset_;  // per segment: byte offset of its track heads in blob_
   Clip weights_;
 };
 
@@ -154,9 +156,11 @@ struct CompressedCursors {
   const CompressedClip* clip = nullptr;
   std::span<glm::vec4> decoded;       // storage_size(*clip) elements
   std::uint32_t low_sample = ~0u;     // decoded holds samples low_sample and low_sample + 1
+  std::uint32_t segment = ~0u;        // and after them the component codes of this segment
 
-  // Elements of storage `bind` needs: two decoded samples of every animated track.
-  static std::size_t storage_size(const CompressedClip& clip) { return 2 * clip.animated_track_count(); }
+  // Elements of storage `bind` needs: two decoded samples of every animated track, and two
+  // vec4s of one segment's component codes per track (offsets, scales).
+  static std::size_t storage_size(const CompressedClip& clip) { return 4 * clip.animated_track_count(); }
   static CompressedCursors bind(const CompressedClip& clip, std::span<glm::vec4> storage);
 };
 
