@@ -21,6 +21,7 @@ add_library(sinew_runtime STATIC
   mesh_pose.cpp
   clip_error.cpp
   compressed_clip_format.cpp
+  compressed_clip_reading.cpp
   compressed_clip_compressor.cpp
   compressed_clip_bit_rates.cpp
   compressed_clip_descent.cpp
