@@ -22,5 +22,5 @@ if(SINEW_X86_64_LEVEL STREQUAL "v1" OR SINEW_X86_64_LEVEL STREQUAL "v2")
 endif()
 # Compressed clips: the format, quantisation and sampler on hand cases (runtime only), and every
 # asset clip compressed and measured (needs the importers).
-sinew_add_test(compressed_clip_test SOURCES compressed_clip_test.cpp LIBS sinew::runtime)
+sinew_add_test(compressed_clip_test SOURCES compressed_clip_test.cpp compressed_clip_from_bytes_test.cpp LIBS sinew::runtime)
 sinew_add_test(compressed_clip_assets_test SOURCES compressed_clip_assets_test.cpp LIBS sinew::runtime sinew::import)
