@@ -8,21 +8,12 @@
 #include <glm/mat4x4.hpp>
 
 #include "sinew/runtime/sampler.hpp"
+#include "transform_double.hpp"
 
 namespace sinew {
 namespace {
 
-// T * R * S in double precision.
-glm::dmat4 dmatrix_from_transform(const Transform& t) {
-  const glm::dquat q(static_cast<double>(t.rotation.w), static_cast<double>(t.rotation.x),
-                     static_cast<double>(t.rotation.y), static_cast<double>(t.rotation.z));
-  glm::dmat4 m(glm::mat3_cast(q));
-  m[0] *= static_cast<double>(t.scale.x);
-  m[1] *= static_cast<double>(t.scale.y);
-  m[2] *= static_cast<double>(t.scale.z);
-  m[3] = glm::dvec4(glm::dvec3(t.translation), 1.0);
-  return m;
-}
+using detail::dmatrix_from_transform;
 
 void model_from_local(std::span<const JointIndex> parents, std::span<const Transform> local,
                       std::vector<glm::dmat4>& out) {

@@ -19,21 +19,12 @@
 
 #include "compressed_clip_compressor.hpp"
 #include "sinew/runtime/sampler.hpp"
+#include "transform_double.hpp"
 
 namespace sinew::compressed {
 namespace {
 
-// T * R * S in double precision (as clip_error.cpp computes it).
-glm::dmat4 dmatrix_from_transform(const Transform& t) {
-  const glm::dquat q(static_cast<double>(t.rotation.w), static_cast<double>(t.rotation.x),
-                     static_cast<double>(t.rotation.y), static_cast<double>(t.rotation.z));
-  glm::dmat4 m(glm::mat3_cast(q));
-  m[0] *= static_cast<double>(t.scale.x);
-  m[1] *= static_cast<double>(t.scale.y);
-  m[2] *= static_cast<double>(t.scale.z);
-  m[3] = glm::dvec4(glm::dvec3(t.translation), 1.0);
-  return m;
-}
+using detail::dmatrix_from_transform;
 
 // The largest distance of the three virtual vertices at `d` (measure_clip_error's per-joint error).
 double vertex_error(const glm::dmat4& reference, const glm::dmat4& test, double d) {
