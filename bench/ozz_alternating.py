@@ -28,7 +28,8 @@ models = {
     'robot': (f'{D}/extra/skeleton.ozz', f'{D}/extra/walk.ozz', f'{D}/extra/run.ozz',
               f'{a.assets}/RobotExpressive/RobotExpressive.glb', 'Walking,Running'),
 }
-for name, clips in {'cesium': '#0,#0', 'greenman': 'walk,run', 'rsimple': '#0,#0', 'rfigure': '#0,#0'}.items():
+for name, clips in {'cesium': '#0,#0', 'greenman': 'walk,run', 'rsimple': '#0,#0', 'rfigure': '#0,#0',
+                    'pab': 'walk,run'}.items():
     if a.extra:
         x = f'{a.extra}/{name}'
         models[name] = (f'{x}/skeleton.ozz', f'{x}/a.ozz', f'{x}/b.ozz', f'{x}-red-mesh.sinew', clips)
