@@ -6,7 +6,7 @@ and v1), with ozz-animation 0.16 (shared/anchors/ozz) side by side where its har
 With --keys raw,reduced,compressed each model is first converted to .sinew files (`sinew convert
 MODEL OUT.sinew --keys K --unit U`, in a temporary directory) and every sinew row is run on each,
 labelled by its keys (compressed: `sinew bench --compressed`, the kind-7 clips sampled); without
---keys, sinew samples the model file itself.
+--keys, sinew samples the model file itself with every key (`sinew bench --keys raw`).
 
 Every round runs every program once per configuration, the order rotating from round to round, so
 a slow spell of the shared machine hits all of them alike. Prints markdown; --raw FILE keeps every
@@ -115,6 +115,8 @@ def main():
                     cmd = [binaries[build], "bench", files[(name, kind)], "--clips", clips, "--threads", str(threads), "--json"]
                     if kind == "compressed":
                         cmd.append("--compressed")
+                    if kind is None:
+                        cmd += ["--keys", "raw"]
                     if mode == "random":
                         cmd.append("--random")
                     yield (label, threads, mode, cmd)

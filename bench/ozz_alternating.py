@@ -44,8 +44,9 @@ def command(name, model, k):
         return [f'{a.ozz}/bin/ozz_frame_bench_{name[4:]}', '--skeleton', skeleton, '--anim-a', anim_a, '--anim-b', anim_b,
                 '--frames', frames, '--characters', str(k)], {}
     env = {'SINEW_KERNEL_ISA': 'build'} if name == 'v1-sse2' else {}
+    keys = [] if sinew_file.endswith('.sinew') else ['--keys', 'raw']  # a model file: every key, as the tables say
     return [a.v3 if name == 'v3' else a.v1, 'bench', sinew_file, '--clips', clips, '--frames', frames,
-            '--characters', str(k), '--threads', '1', '--json'], env
+            '--characters', str(k), '--threads', '1', '--json'] + keys, env
 
 
 ks = [int(k) for k in a.ks.split(',')]

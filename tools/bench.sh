@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The numbers of bench/README.md: `sinew bench` wall-clock medians and callgrind instruction
-# counts per character-frame (difference of two frame counts, so loading is excluded).
+# counts per character-frame (difference of two frame counts, so loading is excluded), every key of
+# the model files (`--keys raw`; bench's default reduces them on load).
 # Usage: tools/bench.sh BUILD_DIR
 set -euo pipefail
 build=${1:-build/dev}
@@ -9,7 +10,7 @@ cd "$(dirname "$0")/.."
 
 median_ns() {  # FILE CLIPS CHARACTERS -> median ns per character-frame of 5 runs
   for _ in 1 2 3 4 5; do
-    "$sinew" bench "$1" --clips "$2" --frames $((20000 / $3)) --characters "$3" --threads 1 --json
+    "$sinew" bench "$1" --clips "$2" --frames $((20000 / $3)) --characters "$3" --threads 1 --keys raw --json
   done | python3 -c 'import json,sys; v=sorted(json.loads(l)["ns_per_character_frame"] for l in sys.stdin); print(f"{v[2]:.0f}")'
 }
 
@@ -17,7 +18,7 @@ instructions() {  # FILE CLIPS -> instructions per character-frame
   local total=()
   for frames in 1000 3000; do
     total+=("$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$sinew" bench "$1" --clips "$2" \
-      --frames "$frames" --threads 1 --json 2>&1 | sed -n 's/.*refs: *//p' | tr -d ,)")
+      --frames "$frames" --threads 1 --keys raw --json 2>&1 | sed -n 's/.*refs: *//p' | tr -d ,)")
   done
   echo $(( (total[1] - total[0]) / 2000 ))
 }

@@ -1,10 +1,12 @@
 // sinew bench FILE --clips A,B --frames N [--fps 60] [--weight 0.5] [--characters K] [--threads T]
-//                  [--random] [--compressed] [--draw [--draw-separate]] --json
+//                  [--keys reduced|raw] [--unit M] [--random] [--compressed] [--draw [--draw-separate]] --json
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "commands.hpp"
 #include "sinew/import/native_compressed.hpp"
 #include "sinew/parallel/pool.hpp"
+#include "sinew/tools/key_reduction.hpp"
 #ifdef SINEW_HAVE_RENDER
 #include "bench_draw.hpp"
 #endif
@@ -35,6 +38,8 @@ struct BenchArgs {
   double weight = 0.5;
   long characters = 1;
   long threads = 0;  // 0: every hardware thread
+  std::optional<std::string> keys;  // unset: reduced for a model file, as written for a .sinew file
+  float unit_m = 1.0f;               // the length of one unit of FILE, in metres (for --keys reduced)
   bool random = false;
   bool compressed = false;  // sample the file's compressed clips (kind-7 sections) instead of its clips
   bool draw = false;
@@ -45,7 +50,8 @@ struct BenchArgs {
 // The timed crowd of characters sampling clips `a` and `b` (Clip or CompressedClip); `raw_a` is
 // clip A's keys, for --draw's layout.
 template <class ClipT>
-int time_crowd(const BenchArgs& args, const Asset& asset, const ClipT& a, const ClipT& b, const Clip& raw_a) {
+int time_crowd(const BenchArgs& args, const Asset& asset, const ClipT& a, const ClipT& b, const Clip& raw_a,
+               const nlohmann::json& keys) {
   using Character = BasicBlendCharacter<ClipT>;
   parallel::Pool pool(static_cast<std::size_t>(args.threads));
   std::vector<Character> characters;
@@ -119,6 +125,7 @@ int time_crowd(const BenchArgs& args, const Asset& asset, const ClipT& a, const 
                         {"threads", pool.threads()},
                         {"mode", args.random ? "random" : "forward"},
                         {"clips", args.compressed ? "compressed" : "raw"},
+                        {"keys", keys},
                         {"state_bytes_per_character", characters.front().state_bytes()},
                         {"scratch_bytes_per_thread", scratch.front().bytes()},
                         {"ns_per_frame", per_frame},
@@ -150,7 +157,8 @@ int time_crowd(const BenchArgs& args, const Asset& asset, const ClipT& a, const 
     std::cout << dump_json(out) << "\n";
   } else {
     std::cout << args.frames << " frames x " << args.characters << " characters, " << asset.skeleton.joint_count()
-              << " joints, " << pool.threads() << " threads" << (args.random ? ", random times" : "") << (args.compressed ? ", compressed clips" : "") << ": "
+              << " joints, " << pool.threads() << " threads, keys " << keys["mode"].get<std::string>()
+              << (args.random ? ", random times" : "") << (args.compressed ? ", compressed clips" : "") << ": "
               << per_character_frame << " ns per character-frame, " << characters.front().state_bytes()
               << " bytes per character\n";
   }
@@ -175,10 +183,41 @@ int run_bench(const BenchArgs& args) {
     if (!index) return fail("bench", index.error().message);
     indices[i] = *index;
   }
-  if (!args.compressed) return time_crowd(args, *asset, asset->clips[indices[0]], asset->clips[indices[1]], asset->clips[indices[0]]);
+  const bool native = std::filesystem::path(args.file).extension() == ".sinew";
+  if (args.compressed) {
+    if (args.keys) return fail("bench", "--keys and --compressed: the compressed clips are sampled as written");
+  } else {
+    if (native && args.keys) {
+      return fail("bench", args.file + ": a .sinew file's clips are sampled as written (--keys is for model files; "
+                                       "choose the keys with sinew convert --keys)");
+    }
+    const std::string mode = native ? "as written" : args.keys.value_or("reduced");
+    if (mode != "as written" && mode != "reduced" && mode != "raw") {
+      return fail("bench", "--keys must be reduced or raw, not '" + mode + "'");
+    }
+    if (!(args.unit_m > 0.0f) || !std::isfinite(args.unit_m)) return fail("bench", "--unit must be a positive number of metres");
+    nlohmann::json keys = {{"mode", mode}};
+    if (mode == "reduced") {
+      // What sinew convert's default gives (and ozz's gltf2ozz, by default): 1 mm at 10 cm, in the file's unit.
+      const KeyReductionSettings defaults;
+      const KeyReductionSettings settings{defaults.tolerance_m / args.unit_m, defaults.virtual_vertex_distance_m / args.unit_m};
+      keys["tolerance_m"] = defaults.tolerance_m;
+      keys["virtual_vertex_distance_m"] = defaults.virtual_vertex_distance_m;
+      keys["unit_m"] = args.unit_m;
+      for (int i = 0; i < 2; ++i) {
+        if (i == 1 && indices[1] == indices[0]) break;  // A,A: reduced once
+        Clip& clip = asset->clips[indices[i]];
+        auto reduced = reduce_keys(asset->skeleton, asset->skeleton.rest_local(), clip, settings);
+        if (!reduced) return fail("bench", args.file + ": clip '" + asset->clip_label(indices[i]) + "': " + reduced.error().message);
+        clip = std::move(reduced->clip);
+      }
+    }
+    keys["key_counts"] = {asset->clips[indices[0]].key_count(), asset->clips[indices[1]].key_count()};
+    return time_crowd(args, *asset, asset->clips[indices[0]], asset->clips[indices[1]], asset->clips[indices[0]], keys);
+  }
   // The file's kind-7 sections (sinew convert --keys compressed), matched to its clips.
   const std::string hint = " (write them with: sinew convert IN OUT.sinew --keys compressed)";
-  if (std::filesystem::path(args.file).extension() != ".sinew") {
+  if (!native) {
     return fail("bench", args.file + ": --compressed reads the compressed clips of a .sinew file" + hint);
   }
   const auto compressed = load_compressed_clips(args.file, *asset);
@@ -191,7 +230,7 @@ int run_bench(const BenchArgs& args) {
                                (compressed->clips.empty() ? " in the file" : "; the compressor kept it raw") + ")" + hint);
     }
   }
-  return time_crowd(args, *asset, *twins[0], *twins[1], asset->clips[indices[0]]);
+  return time_crowd(args, *asset, *twins[0], *twins[1], asset->clips[indices[0]], nlohmann::json{{"mode", "compressed"}});
 }
 
 }  // namespace
@@ -206,6 +245,10 @@ void register_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--weight", args->weight, "Blend weight of the second clip, 0..1");
   cmd->add_option("--characters", args->characters, "Characters updated per frame");
   cmd->add_option("--threads", args->threads, "Threads updating the characters (default 0: every hardware thread)");
+  cmd->add_option("--keys", args->keys,
+                  "Keys of a model file's clips: reduced (the default: error-bounded reduction on load, 1 mm at 10 cm as "
+                  "sinew convert and ozz's gltf2ozz do by default) or raw (every key); a .sinew file's clips are sampled as written");
+  cmd->add_option("--unit", args->unit_m, "Length of one unit of FILE in metres, for --keys reduced (0.01 for centimetres; default 1, as glTF)");
   cmd->add_flag("--random", args->random, "Sample both clips at random times every frame (random access)");
   cmd->add_flag("--compressed", args->compressed,
                 "Sample the clips' compressed twins: FILE is a .sinew file from sinew convert --keys compressed");

@@ -54,6 +54,6 @@ sinew_add_test(compressed_clips_file_test SOURCES compressed_clips_file_test.cpp
 add_dependencies(compressed_clips_file_test sinew)
 
 # `sinew bench`'s crowd on several threads (apps/sinew/blend_character.hpp compiled in).
-sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel sinew_test_run)
+sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel sinew::tools sinew_test_run)
 target_include_directories(crowd_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 add_dependencies(crowd_bench_test sinew)

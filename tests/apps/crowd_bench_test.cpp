@@ -23,6 +23,7 @@
 #include "run_program.hpp"
 #include "sinew/import/native_compressed.hpp"
 #include "sinew/parallel/pool.hpp"
+#include "sinew/tools/key_reduction.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -158,16 +159,58 @@ TEST(CrowdBenchCommand, JsonReportsThreadsModeAndStateBytes) {
   EXPECT_EQ(j["threads"], 1);
   EXPECT_EQ(j["mode"], "random");
   EXPECT_EQ(j["characters"], 40);
-  // The same number BlendCharacter::state_bytes gives in-process.
+  // The same number BlendCharacter::state_bytes gives in-process, for the clips key-reduced as
+  // `sinew convert` reduces them by default (bench's default for a model file).
   const Asset& a = load("Fox/Fox.glb");
-  const BlendCharacter c(a, clip(a, "Walk"), clip(a, "Run"), 0.5f, 0.0);
+  auto walk = reduce_keys(a.skeleton, a.skeleton.rest_local(), clip(a, "Walk"));
+  auto run = reduce_keys(a.skeleton, a.skeleton.rest_local(), clip(a, "Run"));
+  ASSERT_TRUE(walk && run);
+  const BlendCharacter c(a, walk->clip, run->clip, 0.5f, 0.0);
   EXPECT_EQ(j["state_bytes_per_character"], c.state_bytes());
+  EXPECT_EQ(j["keys"]["mode"], "reduced");
+  EXPECT_EQ(j["keys"]["key_counts"], nlohmann::json::array({walk->keys_after, run->keys_after}));
   EXPECT_EQ(j["scratch_bytes_per_thread"], BlendScratch(a.skeleton).bytes());
   EXPECT_GT(j["cpu_ns_per_character_frame"].get<double>(), 0.0);
 
   const ProgramResult all = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "2", "--json"});
   ASSERT_EQ(all.exit_code, 0) << all.err;
   EXPECT_EQ(nlohmann::json::parse(all.out)["threads"], parallel::hardware_threads());  // default: every core
+}
+
+// --keys: reduced by default (fewer keys than the file's, none of them new), raw keeps every key;
+// a .sinew file is sampled as written, and says so.
+TEST(CrowdBenchCommand, KeysAreReducedByDefaultAndRawOnRequest) {
+  const std::string fox = std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb";
+  const Asset& a = load("Fox/Fox.glb");
+  const std::size_t walk_keys = clip(a, "Walk").key_count(), run_keys = clip(a, "Run").key_count();
+  const ProgramResult raw = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "1", "--keys", "raw", "--json"});
+  ASSERT_EQ(raw.exit_code, 0) << raw.err;
+  const nlohmann::json r = nlohmann::json::parse(raw.out)["keys"];
+  EXPECT_EQ(r["mode"], "raw");
+  EXPECT_EQ(r["key_counts"], nlohmann::json::array({walk_keys, run_keys}));
+  const ProgramResult reduced = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "1", "--json"});
+  ASSERT_EQ(reduced.exit_code, 0) << reduced.err;
+  const nlohmann::json k = nlohmann::json::parse(reduced.out)["keys"];
+  EXPECT_LT(k["key_counts"][0].get<std::size_t>(), walk_keys);
+  EXPECT_LT(k["key_counts"][1].get<std::size_t>(), run_keys);
+  EXPECT_FLOAT_EQ(k["tolerance_m"].get<float>(), 0.001f);
+  EXPECT_FLOAT_EQ(k["virtual_vertex_distance_m"].get<float>(), 0.1f);
+
+  const ProgramResult bad = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "1", "--keys", "some"});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--keys must be reduced or raw, not 'some'"), std::string::npos) << bad.err;
+
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("bench_keys_" + std::to_string(getpid()) + ".sinew");
+  ASSERT_EQ(run_sinew({"convert", fox, file.string(), "--keys", "raw"}).exit_code, 0);
+  const ProgramResult written = run_sinew({"bench", file.string(), "--clips", "Walk,Run", "--frames", "1", "--json"});
+  ASSERT_EQ(written.exit_code, 0) << written.err;
+  const nlohmann::json w = nlohmann::json::parse(written.out)["keys"];
+  EXPECT_EQ(w["mode"], "as written");
+  EXPECT_EQ(w["key_counts"], nlohmann::json::array({walk_keys, run_keys}));
+  const ProgramResult refused = run_sinew({"bench", file.string(), "--clips", "Walk,Run", "--frames", "1", "--keys", "raw"});
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("a .sinew file's clips are sampled as written"), std::string::npos) << refused.err;
+  std::filesystem::remove(file);
 }
 
 TEST(CrowdBenchCommand, NegativeThreadsIsAnError) {
