@@ -99,12 +99,49 @@ inline void blend_pair(const float* pa, const float* pb, float wa, float wb, flo
   simd::store(po + n + 3, simd::high(unit));
 }
 
+// Four joints at once, the rotations structure of arrays (lane j = joint j, after a transpose):
+// the hemisphere test, the weighted sum and the normalisation are then lane-wise, four joints per
+// instruction, where blend_pair needs in-register sums across lanes; translation and scale are
+// plain per-joint vectors. Sums in the order of blend_pair's (x + y) + (z + w), so both give the
+// same bits.
+inline void blend_four(const float* pa, const float* pb, float wa, float wb, float* po) {
+  using simd::f4;
+  constexpr std::size_t n = kFloatsPerTransform;
+  f4 xa = simd::load(pa + 3), ya = simd::load(pa + n + 3), za = simd::load(pa + 2 * n + 3), qwa = simd::load(pa + 3 * n + 3);
+  f4 xb = simd::load(pb + 3), yb = simd::load(pb + n + 3), zb = simd::load(pb + 2 * n + 3), qwb = simd::load(pb + 3 * n + 3);
+  simd::transpose(xa, ya, za, qwa);
+  simd::transpose(xb, yb, zb, qwb);
+  for (std::size_t j = 0; j < 4; ++j) {
+    simd::store(po + j * n, simd::load(pa + j * n) * wa + simd::load(pb + j * n) * wb);
+    simd::store(po + j * n + 6, simd::load(pa + j * n + 6) * wa + simd::load(pb + j * n + 6) * wb);
+  }
+  const f4 dots = (xa * xb + ya * yb) + (za * zb + qwa * qwb);
+  const f4 signed_wb = simd::select(dots < 0.0f, simd::splat(-wb), simd::splat(wb));  // hemisphere of a
+  f4 x = xa * wa + xb * signed_wb, y = ya * wa + yb * signed_wb, z = za * wa + zb * signed_wb,
+     w = qwa * wa + qwb * signed_wb;
+  const f4 len2 = (x * x + y * y) + (z * z + w * w);
+  const auto nonzero = len2 > 0.0f;
+  const f4 inverse_length = 1.0f / simd::sqrt(len2);
+  x = simd::select(nonzero, x * inverse_length, simd::splat(0.0f));
+  y = simd::select(nonzero, y * inverse_length, simd::splat(0.0f));
+  z = simd::select(nonzero, z * inverse_length, simd::splat(0.0f));
+  w = simd::select(nonzero, w * inverse_length, simd::splat(1.0f));
+  simd::transpose(x, y, z, w);
+  simd::store(po + 3, x);
+  simd::store(po + n + 3, y);
+  simd::store(po + 2 * n + 3, z);
+  simd::store(po + 3 * n + 3, w);
+}
+
 }  // namespace
 
 void blend_two(const Transform* a, const Transform* b, float weight_b, Transform* out, std::size_t count) {
   using simd::f4;
   const float wa = 1.0f - weight_b;
   std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    blend_four(&a[i].translation.x, &b[i].translation.x, wa, weight_b, &out[i].translation.x);
+  }
   for (; i + 2 <= count; i += 2) {
     blend_pair(&a[i].translation.x, &b[i].translation.x, wa, weight_b, &out[i].translation.x);
   }

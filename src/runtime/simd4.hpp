@@ -48,6 +48,7 @@ inline void store(float* p, f4 v) { std::memcpy(p, &v, sizeof v); }
 // Lanes 0-2 to three floats (a glm::vec3), leaving p[3] alone.
 inline void store3(float* p, f4 v) { std::memcpy(p, &v, 3 * sizeof(float)); }
 inline f4 splat(float x) { return f4{x, x, x, x}; }
+inline f4 select(i4 mask, f4 if_true, f4 if_false) { return mask ? if_true : if_false; }
 // (v[A], v[B], v[C], v[D]): one pshufd (SSE2) or vpermilps (AVX). Without AVX, shufps would
 // overwrite its source, so every shuffle of a value still needed would cost a register copy too
 // (12 of the palette's 76 instructions per joint); pshufd writes a separate register.
