@@ -155,6 +155,43 @@ TEST(Sampler, ConstantTracksHoldTheirValueNotTheRestPose) {
   EXPECT_EQ(pose[0].scale, glm::vec3(7));
 }
 
+// Unanimated properties are the rest pose's, bit for bit, at every pose size: small poses are
+// copied inline (16 bytes at a time, the last 8 bytes of an odd joint count apart), larger ones
+// by memcpy; nothing past the pose is written.
+TEST(Sampler, UnanimatedPropertiesAreTheRestPoseAtEveryPoseSize) {
+  for (std::size_t joints = 1; joints <= 12; ++joints) {
+    SCOPED_TRACE(testing::Message() << joints << " joints");
+    std::vector<Transform> rest(joints);
+    for (std::size_t j = 0; j < joints; ++j) {
+      const float f = static_cast<float>(j + 1);
+      rest[j] = {glm::vec3(f, -f, 0.5f * f), glm::normalize(glm::quat(1.0f, 0.1f * f, -0.2f, 0.3f)), glm::vec3(1.0f + f)};
+    }
+    const std::vector<float> times = {0.0f, 1.0f};
+    const std::vector<glm::quat> keys = {glm::quat(1, 0, 0, 0), axis_angle(1.0f, 0, 0, 1)};
+    ClipBuilder b("rest");
+    b.add_rotation(static_cast<JointIndex>(joints - 1), Interpolation::kLinear, times, keys);
+    auto clip = std::move(b).build(joints);
+    ASSERT_TRUE(clip) << clip.error().message;
+    SamplingCache cache(*clip);
+    std::vector<Transform> out(joints + 1);
+    const Transform sentinel{glm::vec3(-7.0f), glm::quat(0.0f, 1.0f, 0.0f, 0.0f), glm::vec3(-9.0f)};
+    for (Transform& t : out) t = sentinel;
+    sample_clip(*clip, rest, 0.5f, cache, std::span<Transform>(out).first(joints));
+    for (std::size_t j = 0; j < joints; ++j) {
+      EXPECT_EQ(out[j].translation, rest[j].translation) << j;
+      EXPECT_EQ(out[j].scale, rest[j].scale) << j;
+      if (j + 1 < joints) {
+        EXPECT_EQ(out[j].rotation, rest[j].rotation) << j;
+      }
+    }
+    const glm::quat half = axis_angle(0.5f, 0, 0, 1);
+    EXPECT_NEAR(glm::abs(glm::dot(out[joints - 1].rotation, half)), 1.0f, 1e-6f);
+    EXPECT_EQ(out[joints].translation, sentinel.translation);
+    EXPECT_EQ(out[joints].rotation, sentinel.rotation);
+    EXPECT_EQ(out[joints].scale, sentinel.scale);
+  }
+}
+
 // A double-precision reference for one LINEAR or STEP track: the interval by linear scan, slerp
 // along the shortest path, clamping at both ends (glTF 2.0 Appendix C).
 struct ReferenceTrack {
