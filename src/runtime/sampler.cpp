@@ -1,5 +1,6 @@
 #include "sinew/runtime/sampler.hpp"
 
+#include "pose_copy.hpp"
 #include "simd4.hpp"
 #include "slerp_series.hpp"
 
@@ -222,25 +223,6 @@ void sample_vec3_lanes(std::span<const JointTrack> tracks, CursorGroup* groups, 
 
 std::size_t groups_for(std::size_t tracks) { return (tracks + 3) / 4; }
 
-// The rest pose into out. A pose of a few joints is copied inline, 16 bytes at a time: through
-// memcpy (a call into glibc's AVX copy) RiggedSimple's 4-joint frame took 141 instead of 115 ns at
-// SSE2 and 133 instead of 103 at x86-64-v3 (two copies per frame; bench/README.md, "Small
-// rigs"). From 13 joints (Greenman) on, memcpy was level or faster (CesiumMan's 21: 515 against
-// 558 ns), and it runs fewer instructions.
-constexpr std::size_t kInlineCopyMaxJoints = 8;
-
-void copy_pose(std::span<const Transform> from, std::span<Transform> to) {
-  if (from.size() > kInlineCopyMaxJoints) {
-    std::memcpy(static_cast<void*>(to.data()), from.data(), from.size_bytes());
-    return;
-  }
-  const float* in = &from.data()->translation.x;
-  float* out = &to.data()->translation.x;
-  const std::size_t floats = from.size() * 10;
-  std::size_t f = 0;
-  for (; f + 4 <= floats; f += 4) simd::store(out + f, simd::load(in + f));
-  if (f < floats) std::memcpy(out + f, in + f, (floats - f) * sizeof(float));  // the last 8 bytes of an odd count
-}
 
 }  // namespace
 
@@ -310,7 +292,7 @@ void sample_clip(const Clip& clip, std::span<const Transform> rest_local, float 
                  SamplingCursors& cursors, std::span<Transform> out_local) {
   assert(rest_local.size() == out_local.size());
   assert(cursors.clip == &clip && "cursors bound to another clip");
-  if (rest_local.data() != out_local.data()) copy_pose(rest_local, out_local);
+  if (rest_local.data() != out_local.data()) detail::copy_pose(rest_local, out_local);
   const float t = time_s > 0.0f ? std::min(time_s, clip.duration_s()) : 0.0f;  // NaN -> 0
   const float* times = clip.times().data();
   const glm::vec3* vec3_values = clip.vec3_values().data();
