@@ -3,13 +3,15 @@
 
 One thread, ns per character-frame, medians (minima) of RUNS rounds, the programs' order rotating
 each round. Models: the Fox and RobotExpressive from the ozz harness's build directory
-(shared/anchors/ozz/build.sh), and glTF models converted for both sides (bench/README.md, "Every
-glTF model in assets/ against ozz"): EXTRA/NAME/{skeleton,a,b}.ozz beside EXTRA/NAME-red-mesh.sinew.
+(shared/anchors/ozz/build.sh), and glTF models converted for both sides: bench/ozz_models.py.
+Instruction counts of the same runs: bench/ozz_instructions.py.
 
   bench/ozz_alternating.py --ozz /work/ozz-build --v3 build/dev/apps/sinew/sinew \
       --v1 build/v1/apps/sinew/sinew [--extra /work/ozzx] [--models fox,robot,cesium] [--runs 7]
 """
 import argparse, json, os, statistics, subprocess
+
+import ozz_models
 
 p = argparse.ArgumentParser()
 p.add_argument('--ozz', required=True, help='the ozz harness build directory (bin/, data/)')
@@ -22,31 +24,12 @@ p.add_argument('--ks', default='1,100')
 p.add_argument('--runs', type=int, default=7)
 a = p.parse_args()
 
-D = f'{a.ozz}/data'
-models = {
-    'fox': (f'{D}/fox/skeleton.ozz', f'{D}/fox/Walk.ozz', f'{D}/fox/Run.ozz', f'{a.assets}/Fox/Fox.glb', 'Walk,Run'),
-    'robot': (f'{D}/extra/skeleton.ozz', f'{D}/extra/walk.ozz', f'{D}/extra/run.ozz',
-              f'{a.assets}/RobotExpressive/RobotExpressive.glb', 'Walking,Running'),
-}
-for name, clips in {'cesium': '#0,#0', 'greenman': 'walk,run', 'rsimple': '#0,#0', 'rfigure': '#0,#0',
-                    'pab': 'walk,run'}.items():
-    if a.extra:
-        x = f'{a.extra}/{name}'
-        models[name] = (f'{x}/skeleton.ozz', f'{x}/a.ozz', f'{x}/b.ozz', f'{x}-red-mesh.sinew', clips)
-
-names = ['ozz-sse2', 'ozz-avx2', 'v3', 'v1', 'v1-sse2']
+models = ozz_models.models(a.ozz, a.assets, a.extra)
+names = ozz_models.PROGRAMS
 
 
 def command(name, model, k):
-    skeleton, anim_a, anim_b, sinew_file, clips = models[model]
-    frames = str(max(200, 200000 // k))
-    if name.startswith('ozz'):
-        return [f'{a.ozz}/bin/ozz_frame_bench_{name[4:]}', '--skeleton', skeleton, '--anim-a', anim_a, '--anim-b', anim_b,
-                '--frames', frames, '--characters', str(k)], {}
-    env = {'SINEW_KERNEL_ISA': 'build'} if name == 'v1-sse2' else {}
-    keys = [] if sinew_file.endswith('.sinew') else ['--keys', 'raw']  # a model file: every key, as the tables say
-    return [a.v3 if name == 'v3' else a.v1, 'bench', sinew_file, '--clips', clips, '--frames', frames,
-            '--characters', str(k), '--threads', '1', '--json'] + keys, env
+    return ozz_models.command(models, name, model, k, max(200, 200000 // k), a.ozz, a.v3, a.v1)
 
 
 ks = [int(k) for k in a.ks.split(',')]
