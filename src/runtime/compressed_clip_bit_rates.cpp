@@ -23,10 +23,9 @@ void Compressor::sample_candidate(float t, std::span<Transform> out) const {
     if (constant_ids_[i].target == TrackTarget::kRotation) p[3] = v.w;
   }
   const float tc = t > 0.0f ? std::min(t, clip_.duration_s()) : 0.0f;
-  std::uint32_t k;
+  std::uint32_t k, k1;
   float alpha;
-  locate(tc, k, alpha);
-  const std::uint32_t k1 = std::min(k + 1, n_ - 1);
+  bracket(tc, k, k1, alpha);
   const std::size_t a = animated_.size();
   slerp_rotations(
       rotations_, alpha,
@@ -49,7 +48,9 @@ ClipError Compressor::measure(std::span<const float> times) const {
 // the first sample after it, with its own sample times.
 std::vector<float> Compressor::window_times(std::uint32_t seg) const {
   const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_) - 1;
-  const float lo = s0 == 0 ? -1.0f : sample_time(s0 - 1);
+  std::uint32_t before = s0 == 0 ? 0 : s0 - 1;  // the stored sample before the segment
+  while (before > 0 && stored_[before] == 0) --before;
+  const float lo = s0 == 0 ? -1.0f : sample_time(before);
   const float hi = s1 + 1 >= n_ ? std::numeric_limits<float>::max() : sample_time(s1 + 1);
   std::vector<float> times;
   for (float t : error_times_) {
@@ -76,7 +77,9 @@ void Compressor::choose_rates(std::uint32_t seg) {
     for (std::uint32_t r = 0; r <= kMaxCompressedBitRate; ++r) {
       set_rate(seg, t, r);
       double e = 0.0;
-      for (std::uint32_t s = s0; s < s1; ++s) e = std::max(e, estimate_error(animated_[t], exact_[s * a + t], decoded_[s * a + t]));
+      for (std::uint32_t s = s0; s < s1; ++s) {
+        if (stored_[s] != 0) e = std::max(e, estimate_error(animated_[t], exact_[s * a + t], decoded_[s * a + t]));
+      }
       estimate[t * (kMaxCompressedBitRate + 1) + r] = e;
     }
   }
@@ -97,6 +100,37 @@ void Compressor::choose_rates(std::uint32_t seg) {
     return;  // the clip-wide check below reports what remains
   }
   descend(seg, times);
+}
+
+}  // namespace sinew::compressed
+
+namespace sinew::compressed {
+
+// Samples left out: in each segment, left to right, a sample (not the segment's first, nor the
+// clip's last) whose removal keeps the error between the stored samples around it within
+// kStripSampleFraction of the tolerance, every track at the highest bit rate (set_ranges's), is
+// not stored; the bit rates then spend what is left.
+void Compressor::strip_samples() {
+  stored_.assign(n_, 1);
+  if (n_ < 3 || per_segment_ > kMaxMaskedSamplesPerSegment || animated_.empty()) return;
+  const double budget = kStripSampleFraction * static_cast<double>(settings_.tolerance);
+  std::vector<float> times;
+  for (std::uint32_t seg = 0; seg < segments_; ++seg) {
+    const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
+    for (std::uint32_t s = s0 + 1; s < s1 && s + 1 < n_; ++s) {
+      stored_[s] = 0;
+      std::uint32_t lo = s - 1, hi = s + 1;
+      while (stored_[lo] == 0) --lo;
+      while (stored_[hi] == 0) ++hi;
+      const float t0 = sample_time(lo), t1 = sample_time(hi);
+      times.clear();
+      for (auto it = std::upper_bound(error_times_.begin(), error_times_.end(), t0); it != error_times_.end() && *it < t1; ++it) {
+        times.push_back(*it);
+      }
+      const double e = times.empty() ? 0.0 : static_cast<double>(measure(times).max_m);
+      if (e > budget) stored_[s] = 1;
+    }
+  }
 }
 
 }  // namespace sinew::compressed

@@ -202,6 +202,7 @@ void Compressor::set_ranges() {
   ranges_.assign(a * 8, 0.0f);
   rotation_range_codes_.assign(rotations_ * 8, 0);
   codes_.assign(std::size_t{n_} * a * 3, 0);
+  stored_.assign(n_, 1);
   decoded_.assign(std::size_t{n_} * a, glm::vec4(0.0f));
   for (std::size_t t = 0; t < a; ++t) {
     for (int c = 0; c < (t < rotations_ ? 4 : 3); ++c) {
@@ -322,6 +323,7 @@ EncodedClip Compressor::encoded() const {
   e.rotation_range_codes = rotation_range_codes_;
   e.segment_heads = heads_;
   e.codes = codes_;
+  if (std::find(stored_.begin(), stored_.end(), 0) != stored_.end()) e.stored = stored_;
   e.weights = &clip_;
   return e;
 }
@@ -433,6 +435,7 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
 // misses (segments interact at their boundaries), one more bit for the worst joint's chain
 // there, until it does not.
 Result<CompressedClip> Compressor::finish(ClipError& error) {
+  strip_samples();
   for (std::uint32_t seg = 0; seg < segments_; ++seg) choose_rates(seg);
   for (int attempt = 0;; ++attempt) {
     auto clip = CompressedClip::from_bytes(write_blob(encoded()), skeleton_.joint_count());
@@ -443,11 +446,11 @@ Result<CompressedClip> Compressor::finish(ClipError& error) {
       error = e;
       return clip;
     }
-    std::uint32_t k;
+    std::uint32_t k, k1;
     float alpha;
-    locate(std::clamp(e.worst_time_s, 0.0f, clip_.duration_s()), k, alpha);
+    bracket(std::clamp(e.worst_time_s, 0.0f, clip_.duration_s()), k, k1, alpha);
     bool raised = false;
-    for (const std::uint32_t seg : {k / per_segment_, std::min(k + 1, n_ - 1) / per_segment_}) {
+    for (const std::uint32_t seg : {k / per_segment_, k1 / per_segment_}) {
       for (JointIndex j = e.worst_joint; j != kNoJoint; j = skeleton_.parents()[static_cast<std::size_t>(j)]) {
         for (std::size_t t = 0; t < animated_.size(); ++t) {
           if (animated_[t].joint == j && rate(seg, t) < kMaxCompressedBitRate) {

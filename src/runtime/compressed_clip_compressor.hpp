@@ -26,6 +26,9 @@ constexpr std::uint32_t kMaxRateMultiplier = 16;
 // Densely keyed clips are tried at every 2nd .. kMaxCoarsening-th sample.
 constexpr std::uint32_t kMaxCoarsening = 4;
 constexpr std::uint32_t kMaxSamples = 1u << 22;
+// A sample is left out when interpolating across it, every track at the highest bit rate, keeps
+// the error within this fraction of the tolerance.
+constexpr double kStripSampleFraction = 0.5;
 
 class Compressor {
  public:
@@ -73,6 +76,20 @@ class Compressor {
       locate_sample(t, times_.data(), n_, 0, k, alpha);
     }
   }
+  // The stored samples around `t` (already clamped to [0, duration]) and alpha between them, as
+  // the sampler finds them (bracket_stored, gap_alpha).
+  void bracket(float t, std::uint32_t& lo, std::uint32_t& hi, float& alpha) const {
+    std::uint32_t k;
+    locate(t, k, alpha);
+    lo = k, hi = std::min(k + 1, n_ - 1);
+    if (n_ < 2) return;
+    while (stored_[lo] == 0) --lo;
+    while (stored_[hi] == 0) ++hi;
+    if (lo == k && hi == k + 1) return;
+    alpha = times_.empty() ? gap_alpha(static_cast<double>(t) * static_cast<double>(samples_per_second_), lo, hi)
+                           : gap_alpha(t, times_.data(), lo, hi);
+  }
+  void strip_samples();
   void sample_candidate(float t, std::span<Transform> out) const;
   ClipError measure(std::span<const float> times) const;
   void choose_rates(std::uint32_t seg);
@@ -104,6 +121,7 @@ class Compressor {
   std::vector<std::uint16_t> rotation_range_codes_;  // [rotation track][8]: the u16 codes of ranges_
   std::vector<std::uint8_t> heads_; // [segment][animated track][kHeadFields]
   std::vector<std::uint32_t> codes_;  // [sample][animated track][3]
+  std::vector<std::uint8_t> stored_;  // per sample: 1 when stored (strip_samples leaves some out)
 };
 
 }  // namespace sinew::compressed

@@ -66,7 +66,7 @@ void Compressor::descend(std::uint32_t seg, std::span<const float> times) {
   std::vector<glm::dmat4> reference(nt * joints), model(nt * joints), scratch(joints);
   std::vector<Transform> local(nt * joints);
   std::vector<double> error(nt * joints);
-  std::vector<std::uint32_t> interval(nt);
+  std::vector<std::uint32_t> low(nt), high(nt);  // the stored samples around each time
   std::vector<float> alpha(nt);
   {
     SamplingCache cache(clip_);
@@ -84,7 +84,7 @@ void Compressor::descend(std::uint32_t seg, std::span<const float> times) {
         error[i * joints + j] = vertex_error(reference[i * joints + j], model[i * joints + j], d);
       }
       const float t = times[i] > 0.0f ? std::min(times[i], clip_.duration_s()) : 0.0f;
-      locate(t, interval[i], alpha[i]);
+      bracket(t, low[i], high[i], alpha[i]);
     }
   }
 
@@ -97,7 +97,7 @@ void Compressor::descend(std::uint32_t seg, std::span<const float> times) {
     for (std::size_t i = 0; i < nt; ++i) {
       Transform* l = &local[i * joints];
       const Transform saved = l[j];
-      const std::uint32_t k = interval[i], k1 = std::min(k + 1, n_ - 1);
+      const std::uint32_t k = low[i], k1 = high[i];
       if (t < rotations_) {
         // Its group of four, as the sampler slerps them (the series' terms depend on all four).
         const std::size_t first = t / 4 * 4;

@@ -112,7 +112,7 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
   w.u32(c.joint_count);
   w.f32(c.duration_s);
   w.u32(c.sample_count);
-  w.u32(c.samples_per_segment);
+  w.u32(c.samples_per_segment | (c.stored.empty() ? 0u : kStoredMasksFlag));
   w.u32(segments);
   w.u32(static_cast<std::uint32_t>(c.constant_tracks.size()));
   w.u32(c.rotation_count);
@@ -146,16 +146,53 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
   for (std::size_t t = c.rotation_count; t < animated; ++t) {
     for (std::size_t f : {0, 1, 2, 4, 5, 6}) w.f32(c.clip_ranges[t * 8 + f]);
   }
-  for (std::size_t i = 0; i < c.segment_heads.size(); i += kHeadFields) {
-    const std::uint8_t* h = &c.segment_heads[i];
-    const unsigned rate = h[0];
-    const bool clip_range = h[1] == 0 && h[2] == 0 && h[3] == 0 && (rate == 0 || (h[4] == 255 && h[5] == 255 && h[6] == 255));
-    w.u8(static_cast<std::uint8_t>(rate | (unsigned{h[7]} << kHeadDroppedShift) | (clip_range ? kHeadClipRange : 0u)));
-    if (rate > 0) w.u8(static_cast<std::uint8_t>((rate - h[8]) | ((rate - h[9]) << 2) | ((rate - h[10]) << 4)));
-    if (clip_range) continue;
-    w.u8(h[1]), w.u8(h[2]), w.u8(h[3]);
-    if (rate > 0) w.u8(h[4]), w.u8(h[5]), w.u8(h[6]);
+  if (!c.stored.empty()) {
+    // Stored-sample masks: per segment ceil(P / 8) bytes, bit i (byte i / 8, bit i % 8) sample s0 + i.
+    const std::size_t mask_bytes = (c.samples_per_segment + 7) / 8;
+    for (std::uint32_t seg = 0; seg < segments; ++seg) {
+      for (std::size_t byte = 0; byte < mask_bytes; ++byte) {
+        unsigned v = 0;
+        for (unsigned b = 0; b < 8; ++b) {
+          const std::size_t s = std::size_t{seg} * c.samples_per_segment + byte * 8 + b;
+          if (byte * 8 + b < c.samples_per_segment && s < c.sample_count && c.stored[s] != 0) v |= 1u << b;
+        }
+        w.u8(static_cast<std::uint8_t>(v));
+      }
+    }
+    w.pad4();
   }
+  // Segment heads: a bit stream per segment (SegmentHead in the layout header), each from a byte.
+  std::vector<std::uint8_t> head_bits;
+  std::uint64_t head_bit = 0;
+  const auto put_head = [&](std::uint32_t value, std::uint32_t n) {
+    for (std::uint32_t b = 0; b < n; ++b, ++head_bit) {
+      if (head_bit / 8 >= head_bits.size()) head_bits.push_back(0);
+      if ((value >> b) & 1u) head_bits[head_bit / 8] = static_cast<std::uint8_t>(head_bits[head_bit / 8] | (1u << (head_bit % 8)));
+    }
+  };
+  for (std::uint32_t seg = 0; seg < segments; ++seg) {
+    for (std::size_t t = 0; t < animated; ++t) {
+      const std::uint8_t* h = &c.segment_heads[(std::size_t{seg} * animated + t) * kHeadFields];
+      const unsigned rate = h[0];
+      const bool clip_range = h[1] == 0 && h[2] == 0 && h[3] == 0 && (rate == 0 || (h[4] == 255 && h[5] == 255 && h[6] == 255));
+      put_head(rate, 5);
+      if (t < c.rotation_count) put_head(h[7], 2);
+      put_head(clip_range ? 1u : 0u, 1);
+      if (rate > 0) {
+        for (unsigned k = 0; k < 3; ++k) put_head(rate - h[8 + k], drop_bits(rate));
+      }
+      if (clip_range) continue;
+      for (unsigned k = 0; k < 3; ++k) put_head(h[1 + k], 8);
+      if (rate > 0) {
+        const unsigned widest = std::max({h[4], h[5], h[6]});
+        const auto width = std::max(1u, static_cast<unsigned>(std::bit_width(widest)));
+        put_head(width - 1, 3);
+        for (unsigned k = 0; k < 3; ++k) put_head(h[4 + k], width);
+      }
+    }
+    head_bit = head_bits.size() * 8;  // the next segment from a byte
+  }
+  for (std::uint8_t b : head_bits) w.u8(b);
   w.pad4();
   // Sample bits, LSB first.
   std::vector<std::uint8_t> bits;
@@ -167,6 +204,7 @@ std::vector<std::byte> write_blob(const EncodedClip& c) {
     }
   };
   for (std::uint32_t s = 0; s < c.sample_count; ++s) {
+    if (!c.stored.empty() && c.stored[s] == 0) continue;
     const std::size_t seg = s / c.samples_per_segment;
     for (std::size_t t = 0; t < animated; ++t) {
       const std::uint8_t* h = &c.segment_heads[(seg * animated + t) * kHeadFields];

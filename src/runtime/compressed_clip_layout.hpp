@@ -14,16 +14,11 @@
 //   clip ranges   R x 16 + V x 24      rotations: u16 min code x, y, z, w then u16 extent code x,
 //                                      y, z, w (rotation_range_min / _extent below); vec3s: min x,
 //                                      y, z then extent x, y, z, float32
-//   segment heads per segment, per animated track, 1, 2, 4 or 8 bytes, padded to 4 after the last:
-//                                      u8 rate (bits 0-4, 0..24, the largest of the track's
-//                                      components') | dropped component << 5 (rotations: 0 x, 1 y,
-//                                      2 z, 3 w; else 0) | kHeadClipRange; when the rate is > 0 u8
-//                                      component drops (a, b, c stored 0..3 bits below the rate,
-//                                      2 bits each); without kHeadClipRange u8 range min a, b, c,
-//                                      and when the rate is > 0 u8 range extent a, b, c.
-//                                      kHeadClipRange: the segment range is the clip range (min 0,
-//                                      extent 255), no range bytes; a rate of 0 without it: min
-//                                      only (extent unused)
+//   stored masks  when the header's samples-per-segment field has kStoredMasksFlag: per segment
+//                                      ceil(P / 8) bytes, bit i (byte i / 8, bit i % 8) set when
+//                                      sample s0 + i is stored; padded to 4
+//   segment heads per segment, a bit stream of one head per animated track (SegmentHead below),
+//                                      starting on a byte; padded to 4 after the last
 //   sample bits   ceil(bits / 8), padded to 4
 //   weights       weights_bytes        per track: u32 mesh, u32 weight count, u32 interpolation,
 //                                      u32 key count, key times float32, values float32
@@ -31,8 +26,8 @@
 // C constant tracks, R animated rotations, V animated translations and scales, S segments.
 // Sample i is at i / sample_rate seconds (header offset 60, float32; the last may lie past the
 // duration), or, with a sample rate of 0, at the time the sample-times table gives (clips whose
-// keys lie on no uniform grid: FBX curves, mixed rates). Segment s holds samples [s * P, min((s + 1) * P, N)) of P samples per segment; its samples
-// follow each other, each `sum of the segment's component rates` bits: per animated track in
+// keys lie on no uniform grid: FBX curves, mixed rates). Segment s holds samples [s * P, min((s + 1) * P, N)) of P samples per segment; its stored
+// samples (all, without masks) follow each other, each `sum of the segment's component rates` bits: per animated track in
 // track order, three components, each of its own rate's bits, least significant bit first. Rotations store
 // three of the four quaternion components a, b, c in x, y, z, w order, without the segment's
 // dropped one, which is >= 0 (the sign of the quaternion chosen so) and is sqrt(1 - a^2 - b^2 -
@@ -61,7 +56,7 @@
 namespace sinew::compressed {
 
 inline constexpr char kMagic[4] = {'S', 'N', 'C', 'C'};
-inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kVersion = 3;
 inline constexpr std::size_t kHeaderBytes = 64;
 // Header fields (byte offsets).
 inline constexpr std::size_t kHeaderVersion = 4, kHeaderTotalBytes = 8, kHeaderJointCount = 12,
@@ -69,6 +64,8 @@ inline constexpr std::size_t kHeaderVersion = 4, kHeaderTotalBytes = 8, kHeaderJ
                              kHeaderSegmentCount = 28, kHeaderConstantCount = 32, kHeaderRotationCount = 36,
                              kHeaderVec3Count = 40, kHeaderWeightsBytes = 44, kHeaderTolerance = 48,
                              kHeaderDistance = 52, kHeaderNameBytes = 56, kHeaderSampleRate = 60;
+// The samples-per-segment field: P in bits 0-16, and in bit 31 "segments have stored-sample masks".
+inline constexpr std::uint32_t kStoredMasksFlag = 0x80000000u, kSamplesPerSegmentMask = 0x1FFFFu;
 inline constexpr std::size_t kTrackBytes = 2, kConstantRotationBytes = 16, kConstantVec3Bytes = 12,
                              kRotationRangeBytes = 16, kVec3RangeBytes = 24;
 // The track table's u16: joint index in the low 14 bits, target above (0 T, 1 R, 2 S, and for
@@ -82,21 +79,6 @@ inline constexpr std::size_t kConstantPackedBytes = 8;
 // rebuilt as rotation_w of the three. Out of line, so that the compressor and the reader agree.
 std::uint64_t pack_rotation(const glm::vec4& q);
 glm::vec4 unpack_rotation(std::uint64_t bits);
-// A segment head's first byte; when its rate is > 0 a second byte holds, in bits 0-1, 2-3 and 4-5,
-// how many bits below that rate each of the components a, b, c is stored (0..kMaxRateDrop).
-inline constexpr unsigned kHeadRateMask = 0x1F, kHeadDroppedShift = 5, kHeadClipRange = 0x80;
-inline constexpr unsigned kMaxRateDrop = 3;
-// Bytes of a segment head from its first byte: with the clip range 1 (rate 0) or 2; else 4 (rate
-// 0: range min) or 8.
-inline constexpr std::size_t head_bytes(unsigned first) {
-  const bool moving = (first & kHeadRateMask) != 0;
-  return (first & kHeadClipRange) != 0 ? (moving ? 2 : 1) : moving ? 8 : 4;
-}
-// The rate of component c (0..2) from the first two bytes of a head.
-inline std::uint32_t component_rate(unsigned first, unsigned drops, unsigned c) {
-  return (first & kHeadRateMask) - ((drops >> (2 * c)) & 3u);
-}
-
 // A rotation component's clip range from its u16 codes, exact in float32: min = (code - 32768) /
 // 32768 in [-1, 1), extent = code / 32768 in [0, 2).
 float rotation_range_min(std::uint16_t code);
@@ -127,6 +109,60 @@ inline std::uint64_t load_u64(const std::byte* p) {
 inline std::uint32_t read_bits(const std::byte* data, std::uint64_t bit, std::uint32_t rate) {
   const std::uint64_t word = load_u64(data + (bit >> 3));
   return static_cast<std::uint32_t>(word >> (bit & 7)) & ((1u << rate) - 1u);
+}
+
+// A segment's track heads (version 3): one bit stream per segment, starting on a byte, track
+// after track, least significant bit first, fields in this order:
+//   5 bits  rate R, 0..24: the largest of the track's component rates
+//   2 bits  rotations only: the dropped component (0 x, 1 y, 2 z, 3 w)
+//   1 bit   kHeadClipRange: the segment range is the clip range (min 0, extent 255), no range fields
+//   3 x D   when R > 0: how many bits below R components a, b, c are stored (0..min(R, 7)), each
+//           in D = drop_bits(R) bits: 1 for R = 1, 2 for R = 2 or 3, 3 above
+//   3 x 8   without the flag: range min a, b, c
+//   3       without the flag and R > 0: W - 1, the width W (1..8) of each extent
+//   3 x W   without the flag and R > 0: range extent a, b, c, with min + extent <= 255
+// A rate of 0 without the flag: min only (the value is the range min). After the last head of a
+// segment, zero bits to the next byte; after the last segment's, zero bytes to a multiple of 4.
+inline constexpr unsigned kMaxRateDrop = 7;
+inline constexpr std::uint32_t drop_bits(std::uint32_t rate) {
+  return static_cast<std::uint32_t>(std::bit_width(std::min<std::uint32_t>(rate, kMaxRateDrop)));
+}
+struct SegmentHead {
+  std::uint32_t rate = 0;        // the largest component rate
+  std::uint32_t dropped = 0;     // rotations: the component rebuilt from the others
+  bool clip_range = false;
+  std::uint32_t component_rate[3] = {0, 0, 0};
+  std::uint32_t range_min[3] = {0, 0, 0}, range_extent[3] = {255, 255, 255};
+};
+// Reads one head at bit `bit` of `data` (8 readable bytes past every field) and advances `bit`;
+// `ok` false when a drop exceeds the rate or an extent runs past 255 (from_bytes rejects those).
+inline SegmentHead read_head(const std::byte* data, std::uint64_t& bit, bool rotation, bool& ok) {
+  const auto take = [&](std::uint32_t n) {
+    const std::uint32_t v = static_cast<std::uint32_t>(load_u64(data + (bit >> 3)) >> (bit & 7)) & ((1u << n) - 1u);
+    bit += n;
+    return v;
+  };
+  SegmentHead h;
+  ok = true;
+  h.rate = take(5);
+  h.dropped = rotation ? take(2) : 0;
+  h.clip_range = take(1) != 0;
+  for (unsigned c = 0; c < 3; ++c) {
+    const std::uint32_t drop = h.rate > 0 ? take(drop_bits(h.rate)) : 0;
+    ok = ok && drop <= h.rate;
+    h.component_rate[c] = drop <= h.rate ? h.rate - drop : 0;
+  }
+  if (!h.clip_range) {
+    for (unsigned c = 0; c < 3; ++c) h.range_min[c] = take(8), h.range_extent[c] = 0;
+    if (h.rate > 0) {
+      const std::uint32_t width = take(3) + 1;
+      for (unsigned c = 0; c < 3; ++c) {
+        h.range_extent[c] = take(width);
+        ok = ok && h.range_min[c] + h.range_extent[c] <= 255;
+      }
+    }
+  }
+  return h;
 }
 
 // 1 / (2^rate - 1), 0 for rate 0.
@@ -208,6 +244,33 @@ inline void locate_sample(float time_s, const float* times, std::uint32_t sample
   alpha = std::clamp((time_s - times[k]) / (times[k + 1] - times[k]), 0.0f, 1.0f);
 }
 
+// Stored samples (version 3): a segment may leave out samples that interpolation between the
+// stored ones around them reproduces within the tolerance; a mask per segment (bit i: sample
+// s0 + i stored, the segment's first always, and the clip's last) says which. The stored samples
+// around interval k (k <= sample_count - 2): lo <= k < hi, lo in k's segment, hi the next stored
+// one (in the next segment, its first, when none is left in k's).
+inline void bracket_stored(std::uint32_t k, const std::uint64_t* masks, std::uint32_t per_segment, std::uint32_t& lo,
+                           std::uint32_t& hi) {
+  const std::uint32_t seg = k / per_segment, s0 = seg * per_segment, i = k - s0;
+  const std::uint64_t m = masks[seg];
+  lo = s0 + 63u - static_cast<std::uint32_t>(std::countl_zero(m & (~std::uint64_t{0} >> (63u - i))));
+  const std::uint64_t above = i >= 63 ? 0 : m >> (i + 1);
+  hi = above != 0 ? k + 1 + static_cast<std::uint32_t>(std::countr_zero(above)) : s0 + per_segment;
+}
+// Alpha across stored samples lo < hi at `u` = time x sample rate (uniform samples), or at
+// `time_s` in a table of times; with hi = lo + 1 the same as locate_sample's.
+inline float gap_alpha(double u, std::uint32_t lo, std::uint32_t hi) {
+  return static_cast<float>(std::clamp((u - static_cast<double>(lo)) / static_cast<double>(hi - lo), 0.0, 1.0));
+}
+inline float gap_alpha(float time_s, const float* times, std::uint32_t lo, std::uint32_t hi) {
+  return std::clamp((time_s - times[lo]) / (times[hi] - times[lo]), 0.0f, 1.0f);
+}
+// Bits of stored samples before sample i of a segment with mask m.
+inline std::uint32_t stored_before(std::uint64_t m, std::uint32_t i) {
+  return static_cast<std::uint32_t>(std::popcount(i >= 64 ? m : m & ((std::uint64_t{1} << i) - 1u)));
+}
+inline constexpr std::uint32_t kMaxMaskedSamplesPerSegment = 64;
+
 // Between two samples, as the sampler evaluates them: slerp for rotations (the trig-free series of
 // slerp_series.hpp, four tracks at a time; `pair(i, a, b)` gives track i's two samples, b on a's
 // hemisphere, `store(i, q)` takes the result), lerp for vec3s. Slerp, like the clips compressed
@@ -246,6 +309,7 @@ struct EncodedClip {
   std::vector<std::uint16_t> rotation_range_codes;  // 8 per rotation track: min codes x, y, z, w, extent codes
   std::vector<std::uint8_t> segment_heads;    // per segment per animated track: the 8 bytes of its head
   std::vector<std::uint32_t> codes;           // [sample][animated track][component]
+  std::vector<std::uint8_t> stored;           // per sample: 1 when stored; empty when all are
   const Clip* weights = nullptr;              // its WeightsTracks are stored as they are
 };
 // EncodedClip::segment_heads per segment and track: [0] the track's rate (the largest of its
@@ -270,6 +334,10 @@ struct CompressedClipAccess {
   static const std::uint64_t* segment_data_bits(const CompressedClip& c) { return c.segment_data_bit_.data(); }
   static const std::uint32_t* sample_bits(const CompressedClip& c) { return c.sample_bits_.data(); }
   static const std::uint32_t* segment_heads(const CompressedClip& c) { return c.segment_heads_offset_.data(); }
+  // Per segment, the stored-sample mask; null when every sample is stored.
+  static const std::uint64_t* segment_masks(const CompressedClip& c) {
+    return c.segment_masks_.empty() ? nullptr : c.segment_masks_.data();
+  }
 };
 
 }  // namespace sinew

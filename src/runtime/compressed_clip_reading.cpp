@@ -2,6 +2,7 @@
 // bit rate, range and sample time before the sampler may trust it (compressed_clip_layout.hpp
 // has the layout; compressed_clip_format.cpp writes it), and the cursors' storage.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -33,15 +34,37 @@ std::size_t values_per_key(Interpolation i) { return i == Interpolation::kCubicS
 
 std::uint32_t CompressedClip::bit_rate(std::size_t segment, std::size_t track) const {
   const std::byte* head = blob_.data() + segment_heads_offset_[segment];
-  for (std::size_t t = 0; t < track; ++t) head += head_bytes(std::to_integer<unsigned>(*head));
-  return std::to_integer<std::uint32_t>(*head) & kHeadRateMask;
+  std::uint64_t bit = 0;
+  bool ok;
+  for (std::size_t t = 0; t < track; ++t) read_head(head, bit, t < rotation_count_, ok);
+  return read_head(head, bit, track < rotation_count_, ok).rate;
 }
 
 std::uint32_t CompressedClip::bit_rate(std::size_t segment, std::size_t track, std::size_t component) const {
   const std::byte* head = blob_.data() + segment_heads_offset_[segment];
-  for (std::size_t t = 0; t < track; ++t) head += head_bytes(std::to_integer<unsigned>(*head));
-  const unsigned first = std::to_integer<unsigned>(head[0]);
-  return (first & kHeadRateMask) == 0 ? 0u : compressed::component_rate(first, std::to_integer<unsigned>(head[1]), static_cast<unsigned>(component));
+  std::uint64_t bit = 0;
+  bool ok;
+  for (std::size_t t = 0; t < track; ++t) read_head(head, bit, t < rotation_count_, ok);
+  return read_head(head, bit, track < rotation_count_, ok).component_rate[component];
+}
+
+CompressedClip::SectionBytes CompressedClip::section_bytes() const {
+  SectionBytes b{};
+  const std::byte* p = blob_.data();
+  b.header = kHeaderBytes;
+  b.name = align4(load_u32(p + kHeaderNameBytes));
+  b.sample_times = sample_times_.size() * 4;
+  const std::size_t tracks = constant_count_ + rotation_count_ + vec3_count_;
+  b.tracks = align4(tracks * kTrackBytes);
+  const std::size_t heads_at = segment_heads_offset_.front();
+  b.clip_ranges = rotation_count_ * kRotationRangeBytes + vec3_count_ * kVec3RangeBytes;
+  b.stored_masks = segment_masks_.empty() ? 0 : align4(std::size_t{segment_count_} * ((samples_per_segment_ + 7) / 8));
+  b.constants = heads_at - b.stored_masks - b.clip_ranges - b.tracks - b.sample_times - b.name - b.header;
+  const std::size_t bits_at = static_cast<std::size_t>(segment_data_bit_.front() / 8);
+  b.segment_heads = bits_at - heads_at;
+  b.weights = load_u32(p + kHeaderWeightsBytes) + kPaddingBytes;
+  b.sample_bits = blob_.size() - bits_at - b.weights;
+  return b;
 }
 
 Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blob, std::size_t joint_count) {
@@ -70,7 +93,16 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
   c.duration_s_ = load_f32(p + kHeaderDuration);
   if (!std::isfinite(c.duration_s_) || c.duration_s_ < 0.0f) return fail("duration is not a finite number >= 0");
   c.sample_count_ = u32(kHeaderSampleCount);
-  c.samples_per_segment_ = u32(kHeaderSamplesPerSegment);
+  const std::uint32_t per_segment_field = u32(kHeaderSamplesPerSegment);
+  c.samples_per_segment_ = per_segment_field & kSamplesPerSegmentMask;
+  const bool has_masks = (per_segment_field & kStoredMasksFlag) != 0;
+  if ((per_segment_field & ~(kStoredMasksFlag | kSamplesPerSegmentMask)) != 0) {
+    return fail("samples_per_segment field has non-zero bits 17-30");
+  }
+  if (has_masks && c.samples_per_segment_ > kMaxMaskedSamplesPerSegment) {
+    return fail("stored-sample masks with " + std::to_string(c.samples_per_segment_) + " samples per segment (at most " +
+                std::to_string(kMaxMaskedSamplesPerSegment) + ")");
+  }
   c.segment_count_ = u32(kHeaderSegmentCount);
   if (c.sample_count_ == 0) return fail("sample_count is 0");
   if (c.sample_count_ > 1 && !(c.duration_s_ > 0.0f)) return fail("several samples over a zero duration");
@@ -170,10 +202,35 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
   }
   if (tracks % 2 != 0 && load_i16(p + tracks_at + tracks * kTrackBytes) != 0) return fail("track table padding is not zero");
   const std::uint64_t ranges_at = constants_at + constant_bytes;
-  const std::uint64_t heads_at = ranges_at + std::uint64_t{c.rotation_count_} * kRotationRangeBytes +
+  std::uint64_t heads_at = ranges_at + std::uint64_t{c.rotation_count_} * kRotationRangeBytes +
                                  std::uint64_t{c.vec3_count_} * kVec3RangeBytes;
+  const std::uint64_t mask_bytes = (std::uint64_t{c.samples_per_segment_} + 7) / 8;
+  const std::uint64_t masks_at = heads_at;
+  if (has_masks) heads_at += align4(std::uint64_t{c.segment_count_} * mask_bytes);
   if (heads_at > size) {
-    return fail("constants and clip ranges need " + std::to_string(heads_at) + " bytes but the blob has " + std::to_string(size));
+    return fail(std::string(has_masks ? "constants, clip ranges and stored-sample masks" : "constants and clip ranges") +
+                " need " + std::to_string(heads_at) + " bytes but the blob has " + std::to_string(size));
+  }
+  // Stored-sample masks: each segment's first sample and the clip's last stored, no bit past the
+  // segment's samples, zero padding.
+  c.stored_sample_count_ = c.sample_count_;
+  if (has_masks) {
+    c.segment_masks_.resize(c.segment_count_);
+    c.stored_sample_count_ = 0;
+    for (std::uint32_t s = 0; s < c.segment_count_; ++s) {
+      std::uint64_t m = 0;
+      for (std::uint64_t b = 0; b < mask_bytes; ++b) m |= std::uint64_t{std::to_integer<std::uint8_t>(p[masks_at + s * mask_bytes + b])} << (8 * b);
+      const std::uint64_t samples = std::min<std::uint64_t>(c.samples_per_segment_, c.sample_count_ - std::uint64_t{s} * c.samples_per_segment_);
+      const std::string which = "segment " + std::to_string(s) + " stored-sample mask";
+      if ((m & 1u) == 0) return fail(which + " leaves out the segment's first sample");
+      if (samples < 64 && (m >> samples) != 0) return fail(which + " has bits past the segment's " + std::to_string(samples) + " samples");
+      if (s + 1 == c.segment_count_ && ((m >> (samples - 1)) & 1u) == 0) return fail(which + " leaves out the clip's last sample");
+      c.segment_masks_[s] = m;
+      c.stored_sample_count_ += static_cast<std::uint32_t>(std::popcount(m));
+    }
+    for (std::uint64_t i = masks_at + std::uint64_t{c.segment_count_} * mask_bytes; i < heads_at; ++i) {
+      if (p[i] != std::byte{0}) return fail("stored-sample masks padding is not zero");
+    }
   }
   c.constant_values_.resize(c.constant_count_);
   std::uint64_t at_constant = constants_at;
@@ -227,42 +284,31 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
   std::uint64_t head_at = heads_at;
   for (std::uint32_t s = 0; s < c.segment_count_; ++s) {
     c.segment_heads_offset_[s] = static_cast<std::uint32_t>(head_at);
-    std::uint64_t bits = 0;
+    std::uint64_t bits = 0, bit = 0;
     for (std::uint64_t t = 0; t < animated; ++t) {
       const std::string which = "segment " + std::to_string(s) + " track " + std::to_string(t);
-      if (head_at >= size) return fail(which + " head runs past the blob's " + std::to_string(size) + " bytes");
-      const std::byte* h = p + head_at;
-      const unsigned first = std::to_integer<unsigned>(h[0]);
-      const unsigned rate = first & kHeadRateMask;
-      if (rate > kMaxCompressedBitRate) {
-        return fail(which + " has bit rate " + std::to_string(rate) + " (at most " + std::to_string(kMaxCompressedBitRate) + ")");
+      // A head is at most 67 bits: read from a zero-padded copy of the bytes before the end
+      // padding, then checked to lie within them.
+      const std::uint64_t at = head_at + bit / 8;
+      const std::uint64_t avail = at < size - kPaddingBytes ? size - kPaddingBytes - at : 0;
+      std::byte copy[24] = {};
+      std::memcpy(copy, p + at, static_cast<std::size_t>(std::min<std::uint64_t>(avail, 16)));
+      std::uint64_t local = bit % 8;
+      bool ok;
+      const SegmentHead h = read_head(copy, local, t < c.rotation_count_, ok);
+      if ((local + 7) / 8 > avail) return fail(which + " head runs past the blob's " + std::to_string(size) + " bytes");
+      bit += local - bit % 8;
+      if (h.rate > kMaxCompressedBitRate) {
+        return fail(which + " has bit rate " + std::to_string(h.rate) + " (at most " + std::to_string(kMaxCompressedBitRate) + ")");
       }
-      const unsigned dropped = (first >> kHeadDroppedShift) & 3u;
-      if (t >= c.rotation_count_ && dropped != 0) {
-        return fail(which + " has a bad dropped component " + std::to_string(dropped));
-      }
-      const std::size_t n = head_bytes(first);
-      if (head_at + n > size) return fail(which + " head runs past the blob's " + std::to_string(size) + " bytes");
-      if (rate > 0) {
-        const unsigned drops = std::to_integer<unsigned>(h[1]);
-        if ((drops >> 6) != 0) return fail(which + " has non-zero high bits in its component rates");
-        for (unsigned comp = 0; comp < 3; ++comp) {
-          const unsigned drop = (drops >> (2 * comp)) & 3u;
-          if (drop > rate) {
-            return fail(which + " has component " + std::to_string(comp) + " " + std::to_string(drop) + " bits below rate " + std::to_string(rate));
-          }
-          bits += rate - drop;
-        }
-      }
-      if (n == 8) {
-        for (int comp = 0; comp < 3; ++comp) {
-          if (std::to_integer<unsigned>(h[2 + comp]) + std::to_integer<unsigned>(h[5 + comp]) > 255) {
-            return fail(which + " has a range past 255");
-          }
-        }
-      }
-      head_at += n;
+      if (!ok) return fail(which + " has a component rate below 0 or a range past 255");
+      for (unsigned comp = 0; comp < 3; ++comp) bits += h.component_rate[comp];
     }
+    const std::uint64_t end = head_at + (bit + 7) / 8;
+    if (bit % 8 != 0 && (std::to_integer<unsigned>(p[end - 1]) >> (bit % 8)) != 0) {
+      return fail("segment " + std::to_string(s) + " heads padding bits are not zero");
+    }
+    head_at = end;
     c.sample_bits_[s] = static_cast<std::uint32_t>(bits);
   }
   const std::uint64_t bits_at = align4(head_at);
@@ -272,7 +318,8 @@ Result<CompressedClip> CompressedClip::from_bytes(std::span<const std::byte> blo
   }
   std::uint64_t bit = 0;
   for (std::uint32_t s = 0; s < c.segment_count_; ++s) {
-    const std::uint64_t samples = std::min<std::uint64_t>(c.samples_per_segment_, c.sample_count_ - std::uint64_t{s} * c.samples_per_segment_);
+    const std::uint64_t samples = has_masks ? static_cast<std::uint64_t>(std::popcount(c.segment_masks_[s]))
+                                            : std::min<std::uint64_t>(c.samples_per_segment_, c.sample_count_ - std::uint64_t{s} * c.samples_per_segment_);
     c.segment_data_bit_[s] = bits_at * 8 + bit;
     bit += samples * c.sample_bits_[s];
   }
@@ -319,6 +366,8 @@ CompressedCursors CompressedCursors::bind(const CompressedClip& clip, std::span<
   c.clip = &clip;
   c.decoded = storage.first(storage_size(clip));
   c.low_sample = ~0u;
+  c.high_sample = ~0u;
+  c.low_slot = 0;
   c.segment = ~0u;
   return c;
 }

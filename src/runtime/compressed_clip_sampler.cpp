@@ -22,29 +22,18 @@ void load_codes(const CompressedClip& clip, std::uint32_t seg, glm::vec4* codes)
   const float* ranges = A::clip_ranges(clip);
   const std::size_t animated = clip.animated_track_count();
   const std::size_t rotations = clip.rotation_track_count();
+  std::uint64_t bit = 0;
+  bool ok;
   for (std::size_t t = 0; t < animated; ++t, ranges += 8) {
-    const unsigned first = std::to_integer<unsigned>(head[0]);
-    const std::uint32_t rate = first & kHeadRateMask;
-    const unsigned dropped = (first >> kHeadDroppedShift) & 3u;
-    // The components' rates (a second byte when the track's rate is > 0), then the segment
-    // range: the clip range (no bytes), or min (and extent when the rate is > 0).
-    const unsigned drops = rate == 0 ? 0u : std::to_integer<unsigned>(head[1]);
-    const std::byte* range = head + (rate == 0 ? 1 : 2);
-    unsigned range_min[3] = {0, 0, 0}, range_extent[3] = {255, 255, 255};
-    if ((first & kHeadClipRange) == 0) {
-      for (unsigned c = 0; c < 3; ++c) {
-        range_min[c] = std::to_integer<unsigned>(range[c]);
-        range_extent[c] = rate == 0 ? 0u : std::to_integer<unsigned>(range[3 + c]);
-      }
-    }
-    head += head_bytes(first);
     const bool rotation = t < rotations;
+    const SegmentHead h = read_head(head, bit, rotation, ok);  // from_bytes checked every head
+    const std::uint32_t dropped = h.dropped;
     float offset[3], scale[3];
     std::uint32_t packed = 0;
     for (unsigned c = 0; c < 3; ++c) {
       const unsigned rc = range_component(rotation, dropped, c);
-      const std::uint32_t component_bits = rate == 0 ? 0u : component_rate(first, drops, c);
-      const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], range_min[c], range_extent[c], component_bits);
+      const std::uint32_t component_bits = h.component_rate[c];
+      const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], h.range_min[c], h.range_extent[c], component_bits);
       offset[c] = code.offset;
       scale[c] = code.scale;
       packed |= component_bits << (5 * c);
@@ -64,14 +53,16 @@ void decode_sample(const CompressedClip& clip, std::uint32_t s, const glm::vec4*
   const std::uint32_t seg = s / per_segment;
   const std::size_t animated = clip.animated_track_count();
   const std::size_t rotations = clip.rotation_track_count();
-  std::uint64_t bit = A::segment_data_bits(clip)[seg] + std::uint64_t{s - seg * per_segment} * A::sample_bits(clip)[seg];
+  const std::uint64_t* masks = A::segment_masks(clip);
+  const std::uint32_t before = masks == nullptr ? s - seg * per_segment : stored_before(masks[seg], s - seg * per_segment);
+  std::uint64_t bit = A::segment_data_bits(clip)[seg] + std::uint64_t{before} * A::sample_bits(clip)[seg];
   for (std::size_t t = 0; t < animated; ++t) {
     const glm::vec4& offset = codes[2 * t];
     const glm::vec4& scale = codes[2 * t + 1];
     const auto packed = static_cast<std::uint32_t>(offset.w);
     float v[4];
     for (unsigned c = 0; c < 3; ++c) {
-      const std::uint32_t rate = (packed >> (5 * c)) & kHeadRateMask;
+      const std::uint32_t rate = (packed >> (5 * c)) & 31u;
       v[c] = offset[static_cast<int>(c)] + scale[static_cast<int>(c)] * static_cast<float>(read_bits(blob, bit, rate));
       bit += rate;
     }
@@ -123,21 +114,39 @@ void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_loc
   const float t = time_s > 0.0f ? std::min(time_s, clip.duration_s()) : 0.0f;  // NaN -> 0
   std::uint32_t k;
   float alpha;
-  if (clip.samples_per_second() > 0.0f || clip.sample_count() < 2) {
+  const bool uniform = clip.samples_per_second() > 0.0f || clip.sample_count() < 2;
+  if (uniform) {
     locate_sample(t, clip.samples_per_second(), clip.sample_count(), k, alpha);
   } else {
     locate_sample(t, A::sample_times(clip), clip.sample_count(), cursors.low_sample, k, alpha);
   }
-  const std::uint32_t last = clip.sample_count() - 1;
-  glm::vec4* slots[2] = {cursors.decoded.data(), cursors.decoded.data() + animated};
-  glm::vec4* lo = slots[k & 1];
-  glm::vec4* hi = slots[(k + 1) & 1];
-  if (cursors.low_sample != k) {
-    // Forward by one interval: the old high sample is the new low one, already decoded.
-    if (cursors.low_sample == ~0u || cursors.low_sample + 1 != k) decode_sample(clip, k, cursors, lo, nullptr);
-    decode_sample(clip, std::min(k + 1, last), cursors, hi, lo);
-    cursors.low_sample = k;
+  // The stored samples around the time: k and k + 1, or those around a gap of samples left out.
+  std::uint32_t low = k, high = std::min(k + 1, clip.sample_count() - 1);
+  if (const std::uint64_t* masks = A::segment_masks(clip); masks != nullptr && clip.sample_count() > 1) {
+    if (cursors.low_sample <= k && k < cursors.high_sample) {
+      low = cursors.low_sample, high = cursors.high_sample;
+    } else {
+      bracket_stored(k, masks, clip.samples_per_segment(), low, high);
+    }
+    if (high != low + 1) {
+      alpha = uniform ? gap_alpha(static_cast<double>(t) * static_cast<double>(clip.samples_per_second()), low, high)
+                      : gap_alpha(t, A::sample_times(clip), low, high);
+    }
   }
+  if (cursors.low_sample != low) {
+    // Forward by one stored interval: the old high sample is the new low one, already decoded.
+    if (cursors.low_sample != ~0u && cursors.high_sample == low) {
+      cursors.low_slot ^= 1u;
+    } else {
+      decode_sample(clip, low, cursors, cursors.decoded.data() + cursors.low_slot * animated, nullptr);
+    }
+    decode_sample(clip, high, cursors, cursors.decoded.data() + (cursors.low_slot ^ 1u) * animated,
+                  cursors.decoded.data() + cursors.low_slot * animated);
+    cursors.low_sample = low;
+    cursors.high_sample = high;
+  }
+  const glm::vec4* lo = cursors.decoded.data() + cursors.low_slot * animated;
+  const glm::vec4* hi = cursors.decoded.data() + (cursors.low_slot ^ 1u) * animated;
   const std::size_t rotations = clip.rotation_track_count();
   offsets += constant_count;
   slerp_rotations(
@@ -167,16 +176,20 @@ LocalPoseSampler compressed_pose_sampler(const CompressedClip& clip, std::span<c
 
 Result<Clip> decompress_clip(const CompressedClip& clip) {
   const std::size_t animated = clip.animated_track_count();
-  const std::uint32_t n = clip.sample_count();
-  std::vector<float> times(n);
-  for (std::uint32_t s = 0; s < n; ++s) {
-    times[s] = clip.sample_time(s);
+  // One key per stored sample: interpolating keys across a gap is what the sampler does.
+  std::vector<std::uint32_t> stored;
+  for (std::uint32_t s = 0; s < clip.sample_count(); ++s) {
+    if (clip.sample_stored(s)) stored.push_back(s);
   }
+  const auto n = static_cast<std::uint32_t>(stored.size());
+  std::vector<float> times(n);
+  for (std::uint32_t i = 0; i < n; ++i) times[i] = clip.sample_time(stored[i]);
   std::vector<glm::vec4> decoded(std::size_t{n} * animated), codes(2 * animated);
-  for (std::uint32_t s = 0; s < n; ++s) {
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t s = stored[i];
     if (s % clip.samples_per_segment() == 0) load_codes(clip, s / clip.samples_per_segment(), codes.data());
-    decode_sample(clip, s, codes.data(), decoded.data() + std::size_t{s} * animated,
-                  s > 0 ? decoded.data() + std::size_t{s - 1} * animated : nullptr);
+    decode_sample(clip, s, codes.data(), decoded.data() + std::size_t{i} * animated,
+                  i > 0 ? decoded.data() + std::size_t{i - 1} * animated : nullptr);
   }
   // A last sample past the duration becomes a key at the duration with the value sampled there.
   std::vector<Transform> at_end(clip.joint_count());

@@ -107,6 +107,14 @@ TEST_P(CompressedAssets, EveryClipWithinTheToleranceOnEveryKeyAndMidpoint) {
                 vec_n > 0 ? vec_bits / vec_n : 0.0,
                 report.raw_bytes, report.raw_pose_bytes, report.compressed_bytes, report.ratio(), report.pose_ratio(),
                 static_cast<double>(e.max_m) * to_cm, static_cast<double>(e.p99_m) * to_cm, seconds);
+    // Where the bytes go (the sections add up to the blob).
+    const CompressedClip::SectionBytes b = copy->section_bytes();
+    EXPECT_EQ(b.header + b.name + b.sample_times + b.tracks + b.constants + b.clip_ranges + b.stored_masks + b.segment_heads +
+                  b.sample_bits + b.weights,
+              copy->bytes().size());
+    std::printf("|   bytes: header %zu, name %zu, times %zu, tracks %zu, constants %zu, clip ranges %zu, stored-sample masks %zu, segment heads %zu, "
+                "sample bits %zu (%u of %u samples), weights %zu |\n",
+                b.header, b.name, b.sample_times, b.tracks, b.constants, b.clip_ranges, b.stored_masks, b.segment_heads, b.sample_bits, copy->stored_sample_count(), copy->sample_count(), b.weights);
   }
 }
 

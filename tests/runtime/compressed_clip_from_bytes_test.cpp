@@ -48,24 +48,68 @@ std::string error_of(const std::vector<std::byte>& blob, std::size_t joints = 3)
   return r ? std::string("accepted") : r.error().message;
 }
 
-// Offsets of the sections of a blob and of segment 0's track heads (the layout of
-// docs/clip-formats.md, version 2).
-struct Sections {
-  std::size_t tracks, constants, ranges, heads, heads_end, bits;
-  std::vector<std::size_t> head;  // segment 0's heads, one per animated track
+// The fields of one segment head, read from the layout of docs/clip-formats.md (version 3) alone:
+// a bit stream, least significant bit first; `at` the bit of each field.
+struct Head {
+  std::size_t begin_bit = 0, end_bit = 0;
+  unsigned rate = 0, dropped = 0, clip_range = 0, drops[3] = {0, 0, 0}, min[3] = {0, 0, 0}, width = 0, extent[3] = {0, 0, 0};
+  std::size_t rate_bit = 0, flag_bit = 0, drops_bit = 0, min_bit = 0, width_bit = 0, extent_bit = 0;
 };
-std::size_t head_size(std::byte first) {
-  const unsigned b = std::to_integer<unsigned>(first);
-  const bool moving = (b & 0x1F) != 0;  // a second byte of component rates
-  return (b & 0x80) != 0 ? (moving ? 2 : 1) : moving ? 8 : 4;
+unsigned bits_at(const std::vector<std::byte>& b, std::size_t bit, unsigned n) {
+  unsigned v = 0;
+  for (unsigned i = 0; i < n; ++i) v |= ((std::to_integer<unsigned>(b[(bit + i) / 8]) >> ((bit + i) % 8)) & 1u) << i;
+  return v;
 }
+void set_bits(std::vector<std::byte>& b, std::size_t bit, unsigned n, unsigned v) {
+  for (unsigned i = 0; i < n; ++i) {
+    const auto mask = std::byte{static_cast<unsigned char>(1u << ((bit + i) % 8))};
+    b[(bit + i) / 8] = ((v >> i) & 1u) != 0 ? (b[(bit + i) / 8] | mask) : (b[(bit + i) / 8] & ~mask);
+  }
+}
+Head read_head_of(const std::vector<std::byte>& b, std::size_t bit, bool rotation) {
+  Head h;
+  h.begin_bit = h.rate_bit = bit;
+  const auto take = [&](unsigned n) {
+    const unsigned v = bits_at(b, bit, n);
+    bit += n;
+    return v;
+  };
+  h.rate = take(5);
+  if (rotation) h.dropped = take(2);
+  h.flag_bit = bit;
+  h.clip_range = take(1);
+  h.drops_bit = bit;
+  const unsigned drop_width = h.rate == 0 ? 0 : h.rate == 1 ? 1 : h.rate <= 3 ? 2 : 3;
+  for (unsigned& d : h.drops) d = take(drop_width);
+  if (h.clip_range == 0) {
+    h.min_bit = bit;
+    for (unsigned& m : h.min) m = take(8);
+    if (h.rate > 0) {
+      h.width_bit = bit;
+      h.width = take(3) + 1;
+      h.extent_bit = bit;
+      for (unsigned& e : h.extent) e = take(h.width);
+    }
+  }
+  h.end_bit = bit;
+  return h;
+}
+
+// Offsets of the sections of a blob and every segment's track heads.
+struct Sections {
+  std::size_t tracks, constants, ranges, masks, heads, heads_end, bits;
+  bool has_masks = false;
+  std::vector<Head> head;  // segment 0's heads, one per animated track
+  std::vector<std::size_t> segment_end_bit;  // per segment, the bit after its last head
+};
 Sections sections_of(const std::vector<std::byte>& b) {
   const std::size_t name = (get_u32(b, 56) + 3) / 4 * 4;
-  const std::size_t n = get_u32(b, 20), segments = get_u32(b, 28);
+  const std::size_t n = get_u32(b, 20), per_segment = get_u32(b, 24) & 0x1FFFF, segments = get_u32(b, 28);
   const std::size_t constants = get_u32(b, 32), rotations = get_u32(b, 36), vec3s = get_u32(b, 40);
   const std::size_t animated = rotations + vec3s;
   const bool times = get_u32(b, 60) == 0 && n > 1;
   Sections s{};
+  s.has_masks = (get_u32(b, 24) >> 31) != 0;
   s.tracks = 64 + name + (times ? 4 * n : 0);
   s.constants = s.tracks + ((constants + animated) * 2 + 3) / 4 * 4;
   s.ranges = s.constants;
@@ -73,13 +117,18 @@ Sections sections_of(const std::vector<std::byte>& b) {
     const unsigned target = std::to_integer<unsigned>(b[s.tracks + 2 * i + 1]) >> 6;
     s.ranges += target == 3 ? 8 : target == 1 ? 16 : 12;  // 3: a packed rotation
   }
-  s.heads = s.ranges + rotations * 16 + vec3s * 24;
+  s.masks = s.ranges + rotations * 16 + vec3s * 24;
+  s.heads = s.masks + (s.has_masks ? (segments * ((per_segment + 7) / 8) + 3) / 4 * 4 : 0);
   std::size_t at = s.heads;
   for (std::size_t seg = 0; seg < segments; ++seg) {
+    std::size_t bit = at * 8;
     for (std::size_t t = 0; t < animated; ++t) {
-      if (seg == 0) s.head.push_back(at);
-      at += head_size(b[at]);
+      const Head h = read_head_of(b, bit, t < rotations);
+      if (seg == 0) s.head.push_back(h);
+      bit = h.end_bit;
     }
+    at = (bit + 7) / 8;
+    s.segment_end_bit.push_back(bit);
   }
   s.heads_end = at;
   s.bits = (at + 3) / 4 * 4;
@@ -118,19 +167,22 @@ TEST(CompressedClipFromBytes, SectionsLieWhereTheLayoutSays) {
   std::memcpy(&min_x, &b[at.ranges + 32], 4), std::memcpy(&extent_x, &b[at.ranges + 32 + 12], 4);
   EXPECT_EQ(min_x, 0.0f);
   EXPECT_NEAR(extent_x, 0.2f, 1e-6f);
-  // Every head's size follows from its first byte, and the sections end where the header says.
+  // Every head read from its bits gives the clip's rates, and the sections end where the header says.
   auto c = CompressedClip::from_bytes(b, 3);
   ASSERT_TRUE(c) << c.error().message;
+  ASSERT_FALSE(at.has_masks);
   for (std::size_t t = 0; t < at.head.size(); ++t) {
-    const unsigned first = std::to_integer<unsigned>(b[at.head[t]]), rate = first & 0x1F;
-    EXPECT_EQ(rate, c->bit_rate(0, t));
-    const unsigned drops = rate == 0 ? 0 : std::to_integer<unsigned>(b[at.head[t] + 1]);
+    const Head& h = at.head[t];
+    EXPECT_EQ(h.rate, c->bit_rate(0, t));
     unsigned largest = 0;
     for (unsigned k = 0; k < 3; ++k) {
-      EXPECT_EQ(rate - ((drops >> (2 * k)) & 3), c->bit_rate(0, t, k));
+      EXPECT_EQ(h.rate - h.drops[k], c->bit_rate(0, t, k));
       largest = std::max(largest, c->bit_rate(0, t, k));
+      if (h.clip_range == 0 && h.rate > 0) {
+        EXPECT_LT(h.extent[k], 1u << h.width);
+      }
     }
-    EXPECT_EQ(largest, rate);
+    EXPECT_EQ(largest, h.rate);
   }
   std::size_t bits = 0;
   for (std::uint32_t seg = 0; seg < c->segment_count(); ++seg) {
@@ -174,12 +226,18 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
   const Sections at = sections_of(good);
   ASSERT_EQ(get_u32(good, 32), 1u);  // one constant (joint 2 translation), then rotations 0 and 1, translation 0
   ASSERT_EQ(at.head.size(), 3u);
-  // A head with a range (8 bytes) to corrupt, and the translation's head.
-  std::size_t ranged = 0;
-  for (std::size_t h : at.head) {
-    if (head_size(good[h]) == 8) ranged = h;
+  // A head with a segment range and a rate to corrupt.
+  const Head* ranged = nullptr;
+  for (const Head& h : at.head) {
+    if (h.clip_range == 0 && h.rate > 0) ranged = &h;
   }
-  ASSERT_NE(ranged, 0u);
+  ASSERT_NE(ranged, nullptr);
+  // A segment whose heads end inside a byte, for the padding bits.
+  std::size_t unaligned = 0;
+  for (std::size_t seg = 0; seg < at.segment_end_bit.size(); ++seg) {
+    if (at.segment_end_bit[seg] % 8 != 0) unaligned = at.segment_end_bit[seg];
+  }
+  ASSERT_NE(unaligned, 0u);
   struct Case {
     const char* what;
     std::function<void(std::vector<std::byte>&)> corrupt;
@@ -208,12 +266,12 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
       {"constant value", [&](auto& b) { put_f32(b, at.constants, std::nanf("")); }, "non-finite"},
       {"clip range", [&](auto& b) { put_f32(b, at.ranges + 32, std::nanf("")); }, "bad minimum"},
       {"clip extent", [&](auto& b) { put_f32(b, at.ranges + 32 + 12, -1.0f); }, "bad extent"},
-      {"bit rate", [&](auto& b) { b[at.head[0]] = std::byte{25}; }, "bit rate 25"},
-      {"segment range", [&](auto& b) { b[ranged + 2] = std::byte{200}; b[ranged + 5] = std::byte{100}; }, "past 255"},
-      {"component rates", [&](auto& b) { b[ranged + 1] |= std::byte{0x40}; }, "high bits in its component rates"},
-      {"component below 0", [&](auto& b) { b[ranged] = (b[ranged] & std::byte{0xE0}) | std::byte{1}; b[ranged + 1] = std::byte{3}; },
-       "component 0 3 bits below rate 1"},
-      {"vec3 dropped", [&](auto& b) { b[at.head[2]] |= std::byte{0x20}; }, "dropped component"},
+      {"samples per segment high bits", [](auto& b) { put_u32(b, 24, get_u32(b, 24) | 0x20000u); }, "non-zero bits 17-30"},
+      {"bit rate", [&](auto& b) { set_bits(b, at.head[0].rate_bit, 5, 25); }, "bit rate 25"},
+      {"segment range", [&](auto& b) { set_bits(b, ranged->min_bit, 8, 255); set_bits(b, ranged->extent_bit, 1, 1); }, "range past 255"},
+      {"component below 0", [&](auto& b) { set_bits(b, ranged->rate_bit, 5, 2); set_bits(b, ranged->drops_bit, 2, 3); },
+       "component rate below 0"},
+      {"head padding bits", [&](auto& b) { set_bits(b, unaligned, 1, 1); }, "heads padding bits are not zero"},
       {"end padding", [](auto& b) { b[b.size() - 1] = std::byte{1}; }, "padding"},
   };
   for (const Case& c : cases) {
@@ -232,8 +290,8 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
   auto bad = odd;
   bad[odd_at.tracks + 6] = std::byte{1};
   EXPECT_NE(error_of(bad).find("track table padding"), std::string::npos) << error_of(bad);
-  // The segment heads' padding after 3 two-byte heads (rate and component rates).
-  ASSERT_EQ(odd_at.heads_end, odd_at.heads + 6);
+  // The segment heads' padding after 3 heads of the clip range (49 bits: rates and component rates).
+  ASSERT_EQ(odd_at.heads_end, odd_at.heads + 7);
   ASSERT_EQ(odd_at.bits, odd_at.heads + 8);
   bad = odd;
   bad[odd_at.heads_end] = std::byte{1};

@@ -51,6 +51,13 @@ class CompressedClip {
     return sample_times_.empty() ? (i == 0 ? 0.0f : static_cast<float>(i) / samples_per_second_) : sample_times_[i];
   }
   std::uint32_t samples_per_segment() const { return samples_per_segment_; }
+  // Whether sample i's values are stored: a segment may leave out samples that interpolation
+  // between the stored ones around them reproduces within the tolerance (the sampler
+  // interpolates across the gap); the first of each segment and the last are always stored.
+  bool sample_stored(std::uint32_t i) const {
+    return segment_masks_.empty() || ((segment_masks_[i / samples_per_segment_] >> (i % samples_per_segment_)) & 1u) != 0;
+  }
+  std::uint32_t stored_sample_count() const { return stored_sample_count_; }
   std::uint32_t segment_count() const { return segment_count_; }
   // Tracks by kind: constant (one float32 value), animated rotations, animated translations and
   // scales. Joint properties the source animated but that equal the rest pose are not stored.
@@ -73,6 +80,12 @@ class CompressedClip {
   float virtual_vertex_distance() const { return virtual_vertex_distance_; }
   // Morph-weight tracks, kept uncompressed (float32 keys): sample them with sample_weights.
   const Clip& weights() const { return weights_; }
+  // Bytes of each section of the blob, padding included (they add up to bytes().size()): for
+  // reports of where the bytes go.
+  struct SectionBytes {
+    std::size_t header, name, sample_times, tracks, constants, clip_ranges, stored_masks, segment_heads, sample_bits, weights;
+  };
+  SectionBytes section_bytes() const;
 
  private:
   friend struct CompressedClipAccess;  // the sampler's view (src/runtime/compressed_clip_layout.hpp)
@@ -97,6 +110,8 @@ class CompressedClip {
   std::vector<std::uint64_t> segment_data_bit_;  // per segment: first bit of its samples in blob_
   std::vector<std::uint32_t> sample_bits_;       // per segment: bits of one sample (all tracks)
   std::vector<std::uint32_t> segment_heads_offset_;  // per segment: byte offset of its track heads in blob_
+  std::vector<std::uint64_t> segment_masks_;  // per segment: bit i, sample s0 + i stored; empty when all are
+  std::uint32_t stored_sample_count_ = 0;
   Clip weights_;
 };
 
@@ -155,7 +170,9 @@ Result<CompressedClip> compress_clip(const Skeleton& skeleton, const Clip& clip,
 struct CompressedCursors {
   const CompressedClip* clip = nullptr;
   std::span<glm::vec4> decoded;       // storage_size(*clip) elements
-  std::uint32_t low_sample = ~0u;     // decoded holds samples low_sample and low_sample + 1
+  std::uint32_t low_sample = ~0u;     // decoded holds the stored samples low_sample and high_sample,
+  std::uint32_t high_sample = ~0u;    // the next stored one (low_sample + 1 when none is left out)
+  std::uint32_t low_slot = 0;         // low_sample in decoded's first (0) or second (1) half
   std::uint32_t segment = ~0u;        // and after them the component codes of this segment
 
   // Elements of storage `bind` needs: two decoded samples of every animated track, and two
