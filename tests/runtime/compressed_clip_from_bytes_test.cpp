@@ -298,6 +298,47 @@ TEST(CompressedClipFromBytes, RejectsEveryCorruptedField) {
   EXPECT_NE(error_of(bad).find("segment heads padding"), std::string::npos) << error_of(bad);
 }
 
+// The stored-sample masks of a clip of constant velocities in one segment of 46 samples: bit 31 of
+// the samples-per-segment field, then one mask of ceil(46 / 8) = 6 bytes after the clip ranges
+// (the first and last samples stored), 2 bytes of padding; each field corrupted is rejected.
+TEST(CompressedClipFromBytes, StoredSampleMasksAreWhereTheLayoutSaysAndChecked) {
+  const Skeleton s = chain();
+  CompressionSettings settings;
+  settings.samples_per_segment = 32;  // 46 samples: also tried as one segment, which is smaller
+  auto c = compress_clip(s, linear_clip(), settings);
+  ASSERT_TRUE(c) << c.error().message;
+  const std::vector<std::byte> good(c->bytes().begin(), c->bytes().end());
+  const Sections at = sections_of(good);
+  ASSERT_TRUE(at.has_masks);
+  ASSERT_EQ(get_u32(good, 24), 46u | 0x80000000u);
+  ASSERT_EQ(get_u32(good, 28), 1u);
+  EXPECT_EQ(at.heads, at.masks + 8);
+  // Bits 0 and 45: bytes 0x01, 0, 0, 0, 0, 0x20.
+  const std::vector<unsigned> mask = {0x01, 0, 0, 0, 0, 0x20, 0, 0};
+  for (std::size_t i = 0; i < mask.size(); ++i) EXPECT_EQ(std::to_integer<unsigned>(good[at.masks + i]), mask[i]) << i;
+  EXPECT_EQ(c->stored_sample_count(), 2u);
+  EXPECT_EQ(c->section_bytes().stored_masks, 8u);
+  struct Case {
+    const char* what;
+    std::function<void(std::vector<std::byte>&)> corrupt;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {"too many samples per segment", [](auto& b) { put_u32(b, 24, 65u | 0x80000000u); }, "stored-sample masks with 65 samples per segment"},
+      {"first sample", [&](auto& b) { b[at.masks] = std::byte{0}; }, "leaves out the segment's first sample"},
+      {"past the samples", [&](auto& b) { b[at.masks + 5] |= std::byte{0x40}; }, "bits past the segment's 46 samples"},
+      {"last sample", [&](auto& b) { b[at.masks + 5] = std::byte{0}; }, "leaves out the clip's last sample"},
+      {"padding", [&](auto& b) { b[at.masks + 7] = std::byte{1}; }, "stored-sample masks padding"},
+  };
+  for (const Case& k : cases) {
+    auto blob = good;
+    k.corrupt(blob);
+    const std::string e = error_of(blob);
+    EXPECT_NE(e.find(k.message), std::string::npos) << k.what << ": " << e;
+    EXPECT_EQ(e.rfind("compressed clip: ", 0), 0u) << k.what << ": " << e;
+  }
+}
+
 // A constant rotation of a leaf joint (its vertices 3 cm away) is packed in 8 bytes: 20 bits
 // per component move it by about 1e-7 m, within the 1% of the tolerance that stripping allows.
 // Decoded here from the layout's words alone: the dropped component in bits 0-1, the others

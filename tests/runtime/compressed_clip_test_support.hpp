@@ -49,6 +49,27 @@ inline Clip chain_clip() {
   return std::move(b).build(3).value();
 }
 
+// Motion that interpolation reproduces: over 1.5 s at 30 Hz, the root translated at a constant
+// velocity and turned at a constant angular velocity (slerp between any two of its keys gives
+// the keys between), the middle joint turned likewise.
+inline Clip linear_clip() {
+  ClipBuilder b("glide");
+  std::vector<float> t;
+  std::vector<glm::quat> r0, r1;
+  std::vector<glm::vec3> tr;
+  for (int k = 0; k <= 45; ++k) {
+    const float time = static_cast<float>(k) / 30.0f;
+    t.push_back(time);
+    r0.push_back(glm::angleAxis(0.6f * time, glm::vec3(0, 0, 1)));
+    r1.push_back(glm::angleAxis(-0.4f * time, glm::normalize(glm::vec3(0, 1, 1))));
+    tr.push_back(glm::vec3(0.1f * time, 0.02f * time, 0));
+  }
+  b.add_rotation(0, Interpolation::kLinear, t, r0);
+  b.add_rotation(1, Interpolation::kLinear, t, r1);
+  b.add_translation(0, Interpolation::kLinear, t, tr);
+  return std::move(b).build(3).value();
+}
+
 inline float rotation_distance(const glm::quat& a, const glm::quat& b) {
   return 1.0f - std::abs(a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w);
 }
