@@ -108,8 +108,8 @@ namespace sinew::compressed {
 
 // Samples left out: in each segment, left to right, a sample (not the segment's first, nor the
 // clip's last) whose removal keeps the error between the stored samples around it within
-// kStripSampleFraction of the tolerance, every track at the highest bit rate (set_ranges's), is
-// not stored; the bit rates then spend what is left.
+// kStripSampleFraction of the tolerance, every track at the highest bit rate (set_ranges's), is not
+// stored; the bit rates then spend what is left.
 void Compressor::strip_samples() {
   stored_.assign(n_, 1);
   if (n_ < 3 || per_segment_ > kMaxMaskedSamplesPerSegment || animated_.empty()) return;

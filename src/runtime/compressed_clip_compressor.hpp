@@ -27,8 +27,10 @@ constexpr std::uint32_t kMaxRateMultiplier = 16;
 constexpr std::uint32_t kMaxCoarsening = 4;
 constexpr std::uint32_t kMaxSamples = 1u << 22;
 // A sample is left out when interpolating across it, every track at the highest bit rate, keeps
-// the error within this fraction of the tolerance.
-constexpr double kStripSampleFraction = 0.5;
+// the error within this fraction of the tolerance (the bit rates spend the rest there). The 32
+// asset clips of docs/clip-formats.md total 336,848, 335,400, 334,388 and 334,312 bytes at 0.3,
+// 0.5, 0.7 and 0.85 (no clip larger at 0.85 than at 0.5).
+constexpr double kStripSampleFraction = 0.85;
 
 class Compressor {
  public:
