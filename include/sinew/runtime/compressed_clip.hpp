@@ -156,7 +156,8 @@ std::size_t raw_pose_bytes(const Skeleton& skeleton, std::size_t samples);
 
 // Compresses `clip` of `skeleton` (offline; allocates): uniform resampling at the clip's key rate
 // (doubled up to 16x while resampling alone exceeds half the tolerance), rest-pose and constant
-// tracks stripped, then per segment the lowest bit rates for which the virtual-vertex error
+// tracks stripped, samples that interpolation between their neighbours reproduces left out, then
+// per segment the lowest bit rates for which the virtual-vertex error
 // (measure_clip_error) stays within the tolerance, checked on the finished blob at every key and
 // every 1/8 of each key interval. Fails when the settings are unusable or the tolerance cannot be
 // met.
@@ -165,7 +166,7 @@ Result<CompressedClip> compress_clip(const Skeleton& skeleton, const Clip& clip,
                                      CompressionReport* report = nullptr);
 
 // The sampling state of one compressed clip in caller-owned storage: the two samples around the
-// last time sampled, decoded. Forward playback decodes one sample per key interval crossed;
+// last time sampled, decoded. Forward playback decodes one sample per stored interval crossed;
 // random access decodes two. Trivially copyable; embed it in your per-character block.
 struct CompressedCursors {
   const CompressedClip* clip = nullptr;
