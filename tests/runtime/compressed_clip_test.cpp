@@ -279,40 +279,54 @@ TEST(CompressedClip, DecompressedClipSamplesLikeTheCompressedOne) {
 // midpoint, forward as at random, and decompress_clip gives one key per stored sample.
 TEST(CompressedClip, SamplesInterpolationReproducesAreLeftOut) {
   const Skeleton s = chain();
-  const Clip clip = linear_clip();
-  for (const std::uint32_t per_segment : {8u, 16u, 32u}) {
-    CompressionSettings settings;
-    settings.samples_per_segment = per_segment;
-    CompressionReport report;
-    auto c = compress_clip(s, clip, settings, &report);
-    ASSERT_TRUE(c) << c.error().message;
-    const std::uint32_t n = c->sample_count(), p = c->samples_per_segment();
-    const bool last_alone = (n - 1) % p == 0;  // the last sample is a segment's first
-    EXPECT_EQ(c->stored_sample_count(), c->segment_count() + (last_alone ? 0u : 1u)) << per_segment;
-    for (std::uint32_t i = 0; i < n; ++i) EXPECT_EQ(c->sample_stored(i), i % p == 0 || i + 1 == n) << per_segment << " " << i;
-    EXPECT_LE(report.error.max_m, settings.tolerance);
-    const ClipError e = measure_clip_error(s, s.rest_local(), clip, compressed_pose_sampler(*c, s.rest_local()),
-                                           settings.virtual_vertex_distance, error_sample_times(clip));
-    EXPECT_LE(e.max_m, settings.tolerance) << per_segment;
-    std::vector<Transform> a(3), b(3);
-    CompressedSamplingCache forward(*c);
-    for (float t = 0.0f; t < 1.6f; t += 1.0f / 240.0f) {
-      sample_clip(*c, s.rest_local(), t, forward, a);
-      CompressedSamplingCache fresh(*c);
-      sample_clip(*c, s.rest_local(), t, fresh, b);
-      for (std::size_t j = 0; j < 3; ++j) {
-        EXPECT_EQ(a[j].translation, b[j].translation) << t;
-        EXPECT_TRUE(a[j].rotation == b[j].rotation || a[j].rotation == -b[j].rotation) << t;
+  for (const bool irregular : {false, true}) {
+    for (const std::uint32_t per_segment : {8u, 16u, 32u}) {
+      SCOPED_TRACE(irregular ? "table of times" : "uniform");
+      const Clip clip = linear_clip(irregular);
+      CompressionSettings settings;
+      settings.samples_per_segment = per_segment;
+      CompressionReport report;
+      auto c = compress_clip(s, clip, settings, &report);
+      ASSERT_TRUE(c) << c.error().message;
+      EXPECT_EQ(c->samples_per_second() == 0.0f, irregular);
+      const std::uint32_t n = c->sample_count(), p = c->samples_per_segment();
+      const bool last_alone = (n - 1) % p == 0;  // the last sample is a segment's first
+      EXPECT_EQ(c->stored_sample_count(), c->segment_count() + (last_alone ? 0u : 1u)) << per_segment;
+      for (std::uint32_t i = 0; i < n; ++i) EXPECT_EQ(c->sample_stored(i), i % p == 0 || i + 1 == n) << per_segment << " " << i;
+      EXPECT_LE(report.error.max_m, settings.tolerance);
+      const ClipError e = measure_clip_error(s, s.rest_local(), clip, compressed_pose_sampler(*c, s.rest_local()),
+                                             settings.virtual_vertex_distance, error_sample_times(clip));
+      EXPECT_LE(e.max_m, settings.tolerance) << per_segment;
+      std::vector<Transform> a(3), b(3);
+      CompressedSamplingCache forward(*c);
+      for (float t = 0.0f; t < 1.6f; t += 1.0f / 240.0f) {
+        sample_clip(*c, s.rest_local(), t, forward, a);
+        CompressedSamplingCache fresh(*c);
+        sample_clip(*c, s.rest_local(), t, fresh, b);
+        for (std::size_t j = 0; j < 3; ++j) {
+          EXPECT_EQ(a[j].translation, b[j].translation) << t;
+          EXPECT_TRUE(a[j].rotation == b[j].rotation || a[j].rotation == -b[j].rotation) << t;
+        }
+        // The root at a constant velocity: exact between any two stored samples, to float rounding
+        // and the quantisation (within the tolerance).
+        const float tc = std::min(t, clip.duration_s());
+        EXPECT_NEAR(a[0].translation.x, 0.1f * tc, 1e-4f) << t;
+        EXPECT_NEAR(a[0].translation.y, 0.02f * tc, 1e-4f) << t;
       }
-      // The root at a constant velocity: exact between any two stored samples, to float rounding
-      // and the quantisation (within the tolerance).
-      const float tc = std::min(t, clip.duration_s());
-      EXPECT_NEAR(a[0].translation.x, 0.1f * tc, 1e-4f) << t;
-      EXPECT_NEAR(a[0].translation.y, 0.02f * tc, 1e-4f) << t;
+      // Backwards and jumping, with the same cursors.
+      unsigned seed = 11;
+      for (int i = 0; i < 80; ++i) {
+        seed = seed * 1664525u + 1013904223u;
+        const float t = i < 40 ? 1.55f - static_cast<float>(i) * 0.037f : static_cast<float>(seed >> 8) / static_cast<float>(1u << 24) * 1.6f;
+        sample_clip(*c, s.rest_local(), t, forward, a);
+        CompressedSamplingCache fresh(*c);
+        sample_clip(*c, s.rest_local(), t, fresh, b);
+        for (std::size_t j = 0; j < 3; ++j) EXPECT_EQ(a[j].translation, b[j].translation) << t;
+      }
+      auto d = decompress_clip(*c);
+      ASSERT_TRUE(d) << d.error().message;
+      for (const JointTrack& track : d->joint_tracks()) EXPECT_EQ(track.key_count, c->stored_sample_count());
     }
-    auto d = decompress_clip(*c);
-    ASSERT_TRUE(d) << d.error().message;
-    for (const JointTrack& track : d->joint_tracks()) EXPECT_EQ(track.key_count, c->stored_sample_count());
   }
 }
 

@@ -52,13 +52,15 @@ inline Clip chain_clip() {
 // Motion that interpolation reproduces: over 1.5 s at 30 Hz, the root translated at a constant
 // velocity and turned at a constant angular velocity (slerp between any two of its keys gives
 // the keys between), the middle joint turned likewise.
-inline Clip linear_clip() {
+// With `irregular`, the keys lie on no uniform grid (k + 0.3 sin k thirtieths of a second), so
+// the blob keeps a table of sample times.
+inline Clip linear_clip(bool irregular = false) {
   ClipBuilder b("glide");
   std::vector<float> t;
   std::vector<glm::quat> r0, r1;
   std::vector<glm::vec3> tr;
   for (int k = 0; k <= 45; ++k) {
-    const float time = static_cast<float>(k) / 30.0f;
+    const float time = (static_cast<float>(k) + (irregular ? 0.3f * std::sin(static_cast<float>(k)) : 0.0f)) / 30.0f;
     t.push_back(time);
     r0.push_back(glm::angleAxis(0.6f * time, glm::vec3(0, 0, 1)));
     r1.push_back(glm::angleAxis(-0.4f * time, glm::normalize(glm::vec3(0, 1, 1))));
