@@ -231,6 +231,13 @@ void Compressor::set_ranges() {
       ranges_[t * 8 + 4 + static_cast<std::size_t>(c)] = extent;
     }
   }
+  set_segment_ranges();
+}
+
+// Per segment, the 8-bit range of each stored component inside its clip range, over the
+// segment's stored samples; every track at the highest bit rate.
+void Compressor::set_segment_ranges() {
+  const std::size_t a = animated_.size();
   for (std::uint32_t seg = 0; seg < segments_; ++seg) {
     const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
     for (std::size_t t = 0; t < a; ++t) {
@@ -245,6 +252,7 @@ void Compressor::set_ranges() {
         if (extent > 0.0f) {
           double xmin = 1.0, xmax = 0.0;
           for (std::uint32_t s = s0; s < s1; ++s) {
+            if (stored_[s] == 0) continue;
             const double x = (static_cast<double>(exact_[s * a + t][static_cast<int>(rc)]) - static_cast<double>(lo)) / static_cast<double>(extent);
             xmin = std::min(xmin, x);
             xmax = std::max(xmax, x);
@@ -436,6 +444,7 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
 // there, until it does not.
 Result<CompressedClip> Compressor::finish(ClipError& error) {
   strip_samples();
+  if (std::find(stored_.begin(), stored_.end(), 0) != stored_.end()) set_segment_ranges();  // over the stored samples
   for (std::uint32_t seg = 0; seg < segments_; ++seg) choose_rates(seg);
   for (int attempt = 0;; ++attempt) {
     auto clip = CompressedClip::from_bytes(write_blob(encoded()), skeleton_.joint_count());

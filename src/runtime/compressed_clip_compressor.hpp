@@ -47,6 +47,7 @@ class Compressor {
   double estimate_error(const TrackId& id, const glm::vec4& exact, const glm::vec4& approx) const;
   void classify();
   void set_ranges();
+  void set_segment_ranges();
   void quantize(std::uint32_t seg, std::size_t track);
   // Every component of `track` in `seg` at `rate`.
   void set_rate(std::uint32_t seg, std::size_t track, std::uint32_t rate) {
