@@ -410,6 +410,23 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
     per_segment_ = configured;
     segments_ = 2;
   }
+  // A short clip whose last segment holds a few samples is also tried with one segment fewer, its
+  // samples spread evenly (CesiumMan's 49: 17, 17 and 15 instead of 16, 16, 16 and 1): the last
+  // segment's heads can cost more than the wider ranges of the others.
+  if (segments_ > 2 && segments_ <= kMaxEvenedSegments && n_ - (segments_ - 1) * per_segment_ < per_segment_ / 4) {
+    const std::uint32_t configured = per_segment_, configured_segments = segments_;
+    per_segment_ = (n_ + segments_ - 2) / (segments_ - 1);
+    segments_ = (n_ + per_segment_ - 1) / per_segment_;
+    set_ranges();
+    ClipError e;
+    Result<CompressedClip> candidate = finish(e);
+    if (candidate && candidate->bytes().size() < best->bytes().size()) {
+      best = std::move(candidate);
+      error = e;
+    }
+    per_segment_ = configured;
+    segments_ = configured_segments;
+  }
   // Densely keyed clips (mocap at 120 Hz) may need fewer samples: every 2nd, 3rd or 4th sample,
   // kept when resampling alone stays within the same share of the tolerance and the finished
   // blob is smaller.

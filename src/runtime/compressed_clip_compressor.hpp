@@ -26,6 +26,9 @@ constexpr std::uint32_t kMaxRateMultiplier = 16;
 // Densely keyed clips are tried at every 2nd .. kMaxCoarsening-th sample.
 constexpr std::uint32_t kMaxCoarsening = 4;
 constexpr std::uint32_t kMaxSamples = 1u << 22;
+// Clips of at most this many segments whose last holds under a quarter of a segment are also
+// tried with one segment fewer (longer ones: a head set is a small share of their bytes).
+constexpr std::uint32_t kMaxEvenedSegments = 16;
 // A sample is left out when interpolating across it, every track at the highest bit rate, keeps
 // the error within this fraction of the tolerance (the bit rates spend the rest there). The 32
 // asset clips of docs/clip-formats.md total 336,848, 335,400, 334,388 and 334,312 bytes at 0.3,
