@@ -23,6 +23,7 @@ add_library(sinew_runtime STATIC
   compressed_clip_format.cpp
   compressed_clip_reading.cpp
   compressed_clip_compressor.cpp
+  compressed_clip_ranges.cpp
   compressed_clip_bit_rates.cpp
   compressed_clip_descent.cpp
   compressed_clip_sampler.cpp)

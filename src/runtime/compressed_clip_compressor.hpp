@@ -1,7 +1,8 @@
 // The compressor behind compress_clip (internal to sinew::runtime, offline, allocates): one
-// object per clip. compressed_clip_compressor.cpp resamples, strips, range-reduces and drives
-// the search; compressed_clip_bit_rates.cpp models the sampler and chooses each segment's bit
-// rates against the virtual-vertex error.
+// object per clip. compressed_clip_compressor.cpp resamples, strips and drives the search;
+// compressed_clip_ranges.cpp range-reduces and quantises; compressed_clip_bit_rates.cpp models
+// the sampler, leaves samples out and chooses each segment's bit rates against the
+// virtual-vertex error (the descent in compressed_clip_descent.cpp).
 #pragma once
 
 #include <algorithm>
