@@ -177,131 +177,6 @@ void Compressor::classify() {
   }
 }
 
-// Per segment, each rotation drops the component farthest from 0 in it (made >= 0 in its
-// samples); then the clip ranges of the four components, and per segment the 8-bit range of
-// each stored component inside its clip range. Every track starts at the highest bit rate.
-void Compressor::set_ranges() {
-  const std::size_t a = animated_.size();
-  heads_.assign(std::size_t{segments_} * a * kHeadFields, 0);
-  for (std::uint32_t seg = 0; seg < segments_; ++seg) {
-    const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
-    for (std::size_t t = 0; t < rotations_; ++t) {
-      float best = -1.0f;
-      std::uint8_t dropped = 3;
-      for (std::uint8_t d = 0; d < 4; ++d) {
-        float smallest = 1.0f;
-        for (std::uint32_t s = s0; s < s1; ++s) smallest = std::min(smallest, std::abs(exact_[s * a + t][d]));
-        if (smallest > best) best = smallest, dropped = d;
-      }
-      heads_[(std::size_t{seg} * a + t) * kHeadFields + 7] = dropped;
-      for (std::uint32_t s = s0; s < s1; ++s) {
-        if (exact_[s * a + t][dropped] < 0.0f) exact_[s * a + t] = -exact_[s * a + t];
-      }
-    }
-  }
-  ranges_.assign(a * 8, 0.0f);
-  rotation_range_codes_.assign(rotations_ * 8, 0);
-  codes_.assign(std::size_t{n_} * a * 3, 0);
-  decoded_.assign(std::size_t{n_} * a, glm::vec4(0.0f));
-  for (std::size_t t = 0; t < a; ++t) {
-    for (int c = 0; c < (t < rotations_ ? 4 : 3); ++c) {
-      float lo = std::numeric_limits<float>::max(), hi = -lo;
-      for (std::uint32_t s = 0; s < n_; ++s) {
-        lo = std::min(lo, exact_[s * a + t][c]);
-        hi = std::max(hi, exact_[s * a + t][c]);
-      }
-      float extent = hi - lo;
-      if (t < rotations_) {
-        // u16 codes: the min rounded down, the extent up until min + extent reaches the largest
-        // value in float arithmetic (a unit quaternion's components lie in [-1, 1]).
-        auto min_code = static_cast<std::uint16_t>(std::clamp(std::floor(static_cast<double>(lo) * 32768.0) + 32768.0, 0.0, 65535.0));
-        while (min_code > 0 && rotation_range_min(min_code) > lo) --min_code;
-        lo = rotation_range_min(min_code);
-        auto extent_code = static_cast<std::uint16_t>(std::clamp(std::ceil((static_cast<double>(hi) - static_cast<double>(lo)) * 32768.0), 0.0, 65535.0));
-        while (extent_code < 65535 && lo + rotation_range_extent(extent_code) < hi) ++extent_code;
-        extent = rotation_range_extent(extent_code);
-        rotation_range_codes_[t * 8 + static_cast<std::size_t>(c)] = min_code;
-        rotation_range_codes_[t * 8 + 4 + static_cast<std::size_t>(c)] = extent_code;
-      } else {
-        // Round the extent up until min + extent reaches the largest value in float arithmetic.
-        while (lo + extent < hi) extent = std::nextafter(extent, std::numeric_limits<float>::max());
-      }
-      ranges_[t * 8 + static_cast<std::size_t>(c)] = lo;
-      ranges_[t * 8 + 4 + static_cast<std::size_t>(c)] = extent;
-    }
-  }
-  for (std::uint32_t seg = 0; seg < segments_; ++seg) {
-    const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
-    for (std::size_t t = 0; t < a; ++t) {
-      std::uint8_t* head = &heads_[(std::size_t{seg} * a + t) * kHeadFields];
-      head[0] = head[8] = head[9] = head[10] = static_cast<std::uint8_t>(kMaxCompressedBitRate);
-      for (unsigned c = 0; c < 3; ++c) {
-        const unsigned rc = range_component(t < rotations_, head[7], c);
-        const float lo = ranges_[t * 8 + rc], extent = ranges_[t * 8 + 4 + rc];
-        // A component constant over the clip decodes to its clip minimum whatever its segment
-        // range: the whole clip range, which the head stores in no bytes.
-        unsigned rmin = 0, rmax = 255;
-        if (extent > 0.0f) {
-          double xmin = 1.0, xmax = 0.0;
-          for (std::uint32_t s = s0; s < s1; ++s) {
-            const double x = (static_cast<double>(exact_[s * a + t][static_cast<int>(rc)]) - static_cast<double>(lo)) / static_cast<double>(extent);
-            xmin = std::min(xmin, x);
-            xmax = std::max(xmax, x);
-          }
-          rmin = static_cast<unsigned>(std::clamp(std::floor(xmin * 255.0), 0.0, 255.0));
-          rmax = static_cast<unsigned>(std::clamp(std::ceil(xmax * 255.0), static_cast<double>(rmin), 255.0));
-        }
-        head[1 + c] = static_cast<std::uint8_t>(rmin);
-        head[4 + c] = static_cast<std::uint8_t>(rmax - rmin);
-      }
-      // A segment range at least half the clip range in every component saves at most a bit per
-      // component and sample, no more than the 6 bytes it costs in a segment of 16 samples: the
-      // clip range instead (a 1-byte head).
-      if (std::min({head[4], head[5], head[6]}) >= 128) {
-        for (unsigned c = 0; c < 3; ++c) head[1 + c] = 0, head[4 + c] = 255;
-      }
-      quantize(seg, t);
-    }
-  }
-}
-
-// Codes and decoded values of `track` in `seg` at its current bit rate, decoded exactly as
-// decode_sample in compressed_clip_sampler.cpp does.
-void Compressor::quantize(std::uint32_t seg, std::size_t track) {
-  const std::size_t a = animated_.size();
-  const std::uint8_t* head = &heads_[(std::size_t{seg} * a + track) * kHeadFields];
-  const bool rotation = track < rotations_;
-  ComponentCode codes[3];
-  unsigned rc[3];
-  std::uint32_t max_code[3];
-  for (unsigned c = 0; c < 3; ++c) {
-    const std::uint32_t r = head[8 + c];
-    max_code[c] = r == 0 ? 0 : (1u << r) - 1u;
-    rc[c] = range_component(rotation, head[7], c);
-    codes[c] = component_code(ranges_[track * 8 + rc[c]], ranges_[track * 8 + 4 + rc[c]], head[1 + c], head[4 + c], r);
-  }
-  const std::uint32_t s0 = seg * per_segment_, s1 = std::min(n_, s0 + per_segment_);
-  for (std::uint32_t s = s0; s < s1; ++s) {
-    float v[4];
-    for (std::size_t c = 0; c < 3; ++c) {
-      std::uint32_t q = 0;
-      if (codes[c].scale > 0.0f) {
-        const double x = std::round((static_cast<double>(exact_[s * a + track][static_cast<int>(rc[c])]) - static_cast<double>(codes[c].offset)) / static_cast<double>(codes[c].scale));
-        q = static_cast<std::uint32_t>(std::clamp(x, 0.0, static_cast<double>(max_code[c])));
-      }
-      codes_[(s * a + track) * 3 + c] = q;
-      v[c] = codes[c].offset + codes[c].scale * static_cast<float>(q);
-    }
-    if (rotation) {
-      float q[4];
-      rebuild_rotation(v, head[7], q);
-      decoded_[s * a + track] = glm::vec4(q[0], q[1], q[2], q[3]);
-    } else {
-      decoded_[s * a + track] = glm::vec4(v[0], v[1], v[2], 0.0f);
-    }
-  }
-}
-
 EncodedClip Compressor::encoded() const {
   EncodedClip e;
   e.name = clip_.name();
@@ -322,6 +197,7 @@ EncodedClip Compressor::encoded() const {
   e.rotation_range_codes = rotation_range_codes_;
   e.segment_heads = heads_;
   e.codes = codes_;
+  if (std::find(stored_.begin(), stored_.end(), 0) != stored_.end()) e.stored = stored_;
   e.weights = &clip_;
   return e;
 }
@@ -400,6 +276,23 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
     per_segment_ = configured;
     segments_ = 2;
   }
+  // A short clip whose last segment holds a few samples is also tried with one segment fewer, its
+  // samples spread evenly (CesiumMan's 49: 17, 17 and 15 instead of 16, 16, 16 and 1): the last
+  // segment's heads can cost more than the wider ranges of the others.
+  if (segments_ > 2 && segments_ <= kMaxEvenedSegments && n_ - (segments_ - 1) * per_segment_ < per_segment_ / 4) {
+    const std::uint32_t configured = per_segment_, configured_segments = segments_;
+    per_segment_ = (n_ + segments_ - 2) / (segments_ - 1);
+    segments_ = (n_ + per_segment_ - 1) / per_segment_;
+    set_ranges();
+    ClipError e;
+    Result<CompressedClip> candidate = finish(e);
+    if (candidate && candidate->bytes().size() < best->bytes().size()) {
+      best = std::move(candidate);
+      error = e;
+    }
+    per_segment_ = configured;
+    segments_ = configured_segments;
+  }
   // Densely keyed clips (mocap at 120 Hz) may need fewer samples: every 2nd, 3rd or 4th sample,
   // kept when resampling alone stays within the same share of the tolerance and the finished
   // blob is smaller.
@@ -433,6 +326,8 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
 // misses (segments interact at their boundaries), one more bit for the worst joint's chain
 // there, until it does not.
 Result<CompressedClip> Compressor::finish(ClipError& error) {
+  strip_samples();
+  if (std::find(stored_.begin(), stored_.end(), 0) != stored_.end()) set_segment_ranges();  // over the stored samples
   for (std::uint32_t seg = 0; seg < segments_; ++seg) choose_rates(seg);
   for (int attempt = 0;; ++attempt) {
     auto clip = CompressedClip::from_bytes(write_blob(encoded()), skeleton_.joint_count());
@@ -443,11 +338,11 @@ Result<CompressedClip> Compressor::finish(ClipError& error) {
       error = e;
       return clip;
     }
-    std::uint32_t k;
+    std::uint32_t k, k1;
     float alpha;
-    locate(std::clamp(e.worst_time_s, 0.0f, clip_.duration_s()), k, alpha);
+    bracket(std::clamp(e.worst_time_s, 0.0f, clip_.duration_s()), k, k1, alpha);
     bool raised = false;
-    for (const std::uint32_t seg : {k / per_segment_, std::min(k + 1, n_ - 1) / per_segment_}) {
+    for (const std::uint32_t seg : {k / per_segment_, k1 / per_segment_}) {
       for (JointIndex j = e.worst_joint; j != kNoJoint; j = skeleton_.parents()[static_cast<std::size_t>(j)]) {
         for (std::size_t t = 0; t < animated_.size(); ++t) {
           if (animated_[t].joint == j && rate(seg, t) < kMaxCompressedBitRate) {

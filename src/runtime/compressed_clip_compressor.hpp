@@ -1,7 +1,8 @@
 // The compressor behind compress_clip (internal to sinew::runtime, offline, allocates): one
-// object per clip. compressed_clip_compressor.cpp resamples, strips, range-reduces and drives
-// the search; compressed_clip_bit_rates.cpp models the sampler and chooses each segment's bit
-// rates against the virtual-vertex error.
+// object per clip. compressed_clip_compressor.cpp resamples, strips and drives the search;
+// compressed_clip_ranges.cpp range-reduces and quantises; compressed_clip_bit_rates.cpp models
+// the sampler, leaves samples out and chooses each segment's bit rates against the
+// virtual-vertex error (the descent in compressed_clip_descent.cpp).
 #pragma once
 
 #include <algorithm>
@@ -26,6 +27,14 @@ constexpr std::uint32_t kMaxRateMultiplier = 16;
 // Densely keyed clips are tried at every 2nd .. kMaxCoarsening-th sample.
 constexpr std::uint32_t kMaxCoarsening = 4;
 constexpr std::uint32_t kMaxSamples = 1u << 22;
+// Clips of at most this many segments whose last holds under a quarter of a segment are also
+// tried with one segment fewer (longer ones: a head set is a small share of their bytes).
+constexpr std::uint32_t kMaxEvenedSegments = 16;
+// A sample is left out when interpolating across it, every track at the highest bit rate, keeps
+// the error within this fraction of the tolerance (the bit rates spend the rest there). The 32
+// asset clips of docs/clip-formats.md total 336,848, 335,400, 334,388 and 334,312 bytes at 0.3,
+// 0.5, 0.7 and 0.85 (no clip larger at 0.85 than at 0.5).
+constexpr double kStripSampleFraction = 0.85;
 
 class Compressor {
  public:
@@ -42,6 +51,7 @@ class Compressor {
   double estimate_error(const TrackId& id, const glm::vec4& exact, const glm::vec4& approx) const;
   void classify();
   void set_ranges();
+  void set_segment_ranges();
   void quantize(std::uint32_t seg, std::size_t track);
   // Every component of `track` in `seg` at `rate`.
   void set_rate(std::uint32_t seg, std::size_t track, std::uint32_t rate) {
@@ -73,6 +83,20 @@ class Compressor {
       locate_sample(t, times_.data(), n_, 0, k, alpha);
     }
   }
+  // The stored samples around `t` (already clamped to [0, duration]) and alpha between them, as
+  // the sampler finds them (bracket_stored, gap_alpha).
+  void bracket(float t, std::uint32_t& lo, std::uint32_t& hi, float& alpha) const {
+    std::uint32_t k;
+    locate(t, k, alpha);
+    lo = k, hi = std::min(k + 1, n_ - 1);
+    if (n_ < 2) return;
+    while (stored_[lo] == 0) --lo;
+    while (stored_[hi] == 0) ++hi;
+    if (lo == k && hi == k + 1) return;
+    alpha = times_.empty() ? gap_alpha(static_cast<double>(t) * static_cast<double>(samples_per_second_), lo, hi)
+                           : gap_alpha(t, times_.data(), lo, hi);
+  }
+  void strip_samples();
   void sample_candidate(float t, std::span<Transform> out) const;
   ClipError measure(std::span<const float> times) const;
   void choose_rates(std::uint32_t seg);
@@ -104,6 +128,7 @@ class Compressor {
   std::vector<std::uint16_t> rotation_range_codes_;  // [rotation track][8]: the u16 codes of ranges_
   std::vector<std::uint8_t> heads_; // [segment][animated track][kHeadFields]
   std::vector<std::uint32_t> codes_;  // [sample][animated track][3]
+  std::vector<std::uint8_t> stored_;  // per sample: 1 when stored (strip_samples leaves some out)
 };
 
 }  // namespace sinew::compressed
