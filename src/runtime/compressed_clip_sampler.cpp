@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "compressed_clip_layout.hpp"
+#include "pose_copy.hpp"
 
 namespace sinew {
 namespace {
@@ -97,9 +98,7 @@ void sample_clip(const CompressedClip& clip, std::span<const Transform> rest_loc
                  CompressedCursors& cursors, std::span<Transform> out_local) {
   assert(rest_local.size() == out_local.size());
   assert(cursors.clip == &clip && "cursors bound to another clip");
-  if (rest_local.data() != out_local.data()) {
-    std::memcpy(static_cast<void*>(out_local.data()), rest_local.data(), rest_local.size_bytes());
-  }
+  if (rest_local.data() != out_local.data()) detail::copy_pose(rest_local, out_local);
   std::byte* out = reinterpret_cast<std::byte*>(out_local.data());
   const std::uint32_t* offsets = A::out_offsets(clip);
   const glm::vec4* constants = A::constant_values(clip);
