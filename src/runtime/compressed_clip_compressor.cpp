@@ -260,38 +260,33 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
   ClipError error;
   Result<CompressedClip> best = finish(error);
   if (!best) return Error{where + best.error().message};
-  // A clip of two segments is also tried as one: its heads and ranges cost more than the range
-  // reduction of two segments saves on short clips (the robot's 18-sample Jump: 2,068 -> 2,032 bytes).
-  if (n_ > per_segment_ && n_ <= 2 * per_segment_) {
-    const std::uint32_t configured = per_segment_;
-    per_segment_ = n_;
-    segments_ = 1;
-    set_ranges();
+  // The current samples finished again, kept when smaller than the best so far.
+  const auto keep_if_smaller = [&] {
     ClipError e;
     Result<CompressedClip> candidate = finish(e);
     if (candidate && candidate->bytes().size() < best->bytes().size()) {
       best = std::move(candidate);
       error = e;
     }
+  };
+  // The same samples cut into segments of `per_segment`, then the configured segmentation back.
+  const auto try_segments_of = [&](std::uint32_t per_segment) {
+    const std::uint32_t configured = per_segment_, configured_segments = segments_;
+    per_segment_ = per_segment;
+    segments_ = (n_ + per_segment_ - 1) / per_segment_;
+    set_ranges();
+    keep_if_smaller();
     per_segment_ = configured;
-    segments_ = 2;
-  }
+    segments_ = configured_segments;
+  };
+  // A clip of two segments is also tried as one: its heads and ranges cost more than the range
+  // reduction of two segments saves on short clips (the robot's 18-sample Jump: 2,068 -> 2,032 bytes).
+  if (n_ > per_segment_ && n_ <= 2 * per_segment_) try_segments_of(n_);
   // A short clip whose last segment holds a few samples is also tried with one segment fewer, its
   // samples spread evenly (CesiumMan's 49: 17, 17 and 15 instead of 16, 16, 16 and 1): the last
   // segment's heads can cost more than the wider ranges of the others.
   if (segments_ > 2 && segments_ <= kMaxEvenedSegments && n_ - (segments_ - 1) * per_segment_ < per_segment_ / 4) {
-    const std::uint32_t configured = per_segment_, configured_segments = segments_;
-    per_segment_ = (n_ + segments_ - 2) / (segments_ - 1);
-    segments_ = (n_ + per_segment_ - 1) / per_segment_;
-    set_ranges();
-    ClipError e;
-    Result<CompressedClip> candidate = finish(e);
-    if (candidate && candidate->bytes().size() < best->bytes().size()) {
-      best = std::move(candidate);
-      error = e;
-    }
-    per_segment_ = configured;
-    segments_ = configured_segments;
+    try_segments_of((n_ + segments_ - 2) / (segments_ - 1));
   }
   // Densely keyed clips (mocap at 120 Hz) may need fewer samples: every 2nd, 3rd or 4th sample,
   // kept when resampling alone stays within the same share of the tolerance and the finished
@@ -302,12 +297,7 @@ Result<CompressedClip> Compressor::run(CompressionReport* report) {
       classify();
       set_ranges();
       if (static_cast<double>(measure(error_times_).max_m) > kResampleFraction * static_cast<double>(settings_.tolerance)) break;
-      ClipError e;
-      Result<CompressedClip> candidate = finish(e);
-      if (candidate && candidate->bytes().size() < best->bytes().size()) {
-        best = std::move(candidate);
-        error = e;
-      }
+      keep_if_smaller();
     }
   }
   if (report != nullptr) {

@@ -138,7 +138,7 @@ struct SegmentHead {
 // `ok` false when a drop exceeds the rate or an extent runs past 255 (from_bytes rejects those).
 inline SegmentHead read_head(const std::byte* data, std::uint64_t& bit, bool rotation, bool& ok) {
   const auto take = [&](std::uint32_t n) {
-    const std::uint32_t v = static_cast<std::uint32_t>(load_u64(data + (bit >> 3)) >> (bit & 7)) & ((1u << n) - 1u);
+    const std::uint32_t v = read_bits(data, bit, n);
     bit += n;
     return v;
   };

@@ -14,6 +14,8 @@ namespace {
 using namespace compressed;
 using A = CompressedClipAccess;
 
+constexpr unsigned kPackedRateBits = 5;  // per component rate (0..24) in the packed rates below
+
 // The component codes of every animated track in segment `seg`, two vec4s per track: offsets a,
 // b, c and the three rates packed as r_a + 32 r_b + 1024 r_c (exact in float), then scales a, b,
 // c and the dropped component. Computed once per segment a cursor enters, so that decoding a
@@ -24,7 +26,7 @@ void load_codes(const CompressedClip& clip, std::uint32_t seg, glm::vec4* codes)
   const std::size_t animated = clip.animated_track_count();
   const std::size_t rotations = clip.rotation_track_count();
   std::uint64_t bit = 0;
-  bool ok;
+  bool ok = true;
   for (std::size_t t = 0; t < animated; ++t, ranges += 8) {
     const bool rotation = t < rotations;
     const SegmentHead h = read_head(head, bit, rotation, ok);  // from_bytes checked every head
@@ -37,7 +39,7 @@ void load_codes(const CompressedClip& clip, std::uint32_t seg, glm::vec4* codes)
       const ComponentCode code = component_code(ranges[rc], ranges[4 + rc], h.range_min[c], h.range_extent[c], component_bits);
       offset[c] = code.offset;
       scale[c] = code.scale;
-      packed |= component_bits << (5 * c);
+      packed |= component_bits << (kPackedRateBits * c);
     }
     codes[2 * t] = glm::vec4(offset[0], offset[1], offset[2], static_cast<float>(packed));
     codes[2 * t + 1] = glm::vec4(scale[0], scale[1], scale[2], static_cast<float>(dropped));
@@ -63,7 +65,7 @@ void decode_sample(const CompressedClip& clip, std::uint32_t s, const glm::vec4*
     const auto packed = static_cast<std::uint32_t>(offset.w);
     float v[4];
     for (unsigned c = 0; c < 3; ++c) {
-      const std::uint32_t rate = (packed >> (5 * c)) & 31u;
+      const std::uint32_t rate = (packed >> (kPackedRateBits * c)) & ((1u << kPackedRateBits) - 1u);
       v[c] = offset[static_cast<int>(c)] + scale[static_cast<int>(c)] * static_cast<float>(read_bits(blob, bit, rate));
       bit += rate;
     }
