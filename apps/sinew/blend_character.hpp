@@ -12,7 +12,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <new>
 #include <span>
 #include <vector>
 
@@ -24,22 +23,6 @@
 
 namespace sinew::cli {
 
-// Whole 64-byte cache lines, starting on one. Each thread's scratch buffers are written for every
-// character it updates; allocated back to back by malloc, the end of one thread's buffer and the
-// start of the next thread's shared a line, which the two cores then passed back and forth.
-template <class T>
-struct CacheLineAllocator {
-  using value_type = T;
-  static constexpr std::size_t kLineBytes = 64;
-  CacheLineAllocator() = default;
-  template <class U>
-  CacheLineAllocator(const CacheLineAllocator<U>&) {}  // NOLINT: rebinding, as allocators do
-  static std::size_t whole_lines(std::size_t n) { return (n * sizeof(T) + kLineBytes - 1) / kLineBytes * kLineBytes; }
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(whole_lines(n), std::align_val_t{kLineBytes})); }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{kLineBytes}); }
-  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
-};
-
 // One thread's poses for the frame of any character of `skeleton`.
 struct BlendScratch {
   explicit BlendScratch(const Skeleton& skeleton)
@@ -48,8 +31,8 @@ struct BlendScratch {
     return sizeof(*this) + (local_a.capacity() + local_b.capacity()) * sizeof(Transform) +
            model.capacity() * sizeof(glm::mat4);
   }
-  std::vector<Transform, CacheLineAllocator<Transform>> local_a, local_b;  // clip A's pose, then the blend; clip B's pose
-  std::vector<glm::mat4, CacheLineAllocator<glm::mat4>> model;
+  std::vector<Transform> local_a, local_b;  // clip A's pose, then the blend; clip B's pose
+  std::vector<glm::mat4> model;
 };
 
 // The cursors of one kind of clip and the caller-owned storage they point into.
