@@ -11,11 +11,11 @@
 
 namespace sinew::detail {
 
-// The rest pose into out. A pose of a few joints is copied inline, 16 bytes at a time: through
-// memcpy (a call into glibc's AVX copy) RiggedSimple's 4-joint frame took 141 instead of 115 ns at
-// SSE2 and 133 instead of 103 at x86-64-v3 (two copies per frame; bench/README.md, "Small
-// rigs"). From 13 joints (Greenman) on, memcpy was level or faster (CesiumMan's 21: 515 against
-// 558 ns), and it runs fewer instructions.
+// The rest pose into out. A pose of a few joints is copied inline, 16 bytes at a time, not through
+// a memcpy call: RiggedSimple's 4-joint frame (two copies) went from 1.07x to 0.87x ozz SSE2's
+// time at SSE2 forced, in one alternating run beside ozz (bench/README.md, "Small rigs"). From 13
+// joints on memcpy was level or faster (CesiumMan's 21 joints: 0.77x ozz inline-copied against
+// 0.84x), and it runs fewer instructions.
 constexpr std::size_t kInlineCopyMaxJoints = 8;
 
 inline void copy_pose(std::span<const Transform> from, std::span<Transform> to) {
