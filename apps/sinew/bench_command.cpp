@@ -174,6 +174,19 @@ int run_bench(const BenchArgs& args) {
   if (!(args.weight >= 0.0 && args.weight <= 1.0)) return fail("bench", "--weight must be in [0, 1]");
   const std::size_t comma = args.clips.find(',');
   if (comma == std::string::npos) return fail("bench", "--clips wants two clip names: A,B");
+  // The keys: reduced by default for a model file, as written for a .sinew file (checked before
+  // the file is read).
+  const bool native = std::filesystem::path(args.file).extension() == ".sinew";
+  if (args.compressed && args.keys) return fail("bench", "--keys and --compressed: the compressed clips are sampled as written");
+  if (native && args.keys) {
+    return fail("bench", args.file + ": a .sinew file's clips are sampled as written (--keys is for model files; "
+                                     "choose the keys with sinew convert --keys)");
+  }
+  const std::string mode = args.compressed ? "compressed" : native ? "as written" : args.keys.value_or("reduced");
+  if (mode != "compressed" && mode != "as written" && mode != "reduced" && mode != "raw") {
+    return fail("bench", "--keys must be reduced or raw, not '" + mode + "'");
+  }
+  if (!(args.unit_m > 0.0f) || !std::isfinite(args.unit_m)) return fail("bench", "--unit must be a positive number of metres");
   auto asset = import_asset(args.file);
   if (!asset) return fail("bench", asset.error().message);
   const std::string names[2] = {args.clips.substr(0, comma), args.clips.substr(comma + 1)};
@@ -183,19 +196,7 @@ int run_bench(const BenchArgs& args) {
     if (!index) return fail("bench", index.error().message);
     indices[i] = *index;
   }
-  const bool native = std::filesystem::path(args.file).extension() == ".sinew";
-  if (args.compressed) {
-    if (args.keys) return fail("bench", "--keys and --compressed: the compressed clips are sampled as written");
-  } else {
-    if (native && args.keys) {
-      return fail("bench", args.file + ": a .sinew file's clips are sampled as written (--keys is for model files; "
-                                       "choose the keys with sinew convert --keys)");
-    }
-    const std::string mode = native ? "as written" : args.keys.value_or("reduced");
-    if (mode != "as written" && mode != "reduced" && mode != "raw") {
-      return fail("bench", "--keys must be reduced or raw, not '" + mode + "'");
-    }
-    if (!(args.unit_m > 0.0f) || !std::isfinite(args.unit_m)) return fail("bench", "--unit must be a positive number of metres");
+  if (!args.compressed) {
     nlohmann::json keys = {{"mode", mode}};
     if (mode == "reduced") {
       // What sinew convert's default gives (and ozz's gltf2ozz, by default): 1 mm at 10 cm, in the file's unit.
@@ -230,7 +231,7 @@ int run_bench(const BenchArgs& args) {
                                (compressed->clips.empty() ? " in the file" : "; the compressor kept it raw") + ")" + hint);
     }
   }
-  return time_crowd(args, *asset, *twins[0], *twins[1], asset->clips[indices[0]], nlohmann::json{{"mode", "compressed"}});
+  return time_crowd(args, *asset, *twins[0], *twins[1], asset->clips[indices[0]], nlohmann::json{{"mode", mode}});
 }
 
 }  // namespace

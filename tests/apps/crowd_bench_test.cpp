@@ -199,6 +199,13 @@ TEST(CrowdBenchCommand, KeysAreReducedByDefaultAndRawOnRequest) {
   const ProgramResult bad = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "1", "--keys", "some"});
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("--keys must be reduced or raw, not 'some'"), std::string::npos) << bad.err;
+  // Checked before the file is read: a missing file with a bad --keys names the option.
+  const ProgramResult first = run_sinew({"bench", "no/such/file.glb", "--clips", "A,B", "--frames", "1", "--keys", "some"});
+  EXPECT_NE(first.exit_code, 0);
+  EXPECT_NE(first.err.find("--keys must be reduced or raw"), std::string::npos) << first.err;
+  const ProgramResult both = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "1", "--keys", "raw", "--compressed"});
+  EXPECT_NE(both.exit_code, 0);
+  EXPECT_NE(both.err.find("--keys and --compressed"), std::string::npos) << both.err;
 
   const std::filesystem::path file = std::filesystem::temp_directory_path() / ("bench_keys_" + std::to_string(getpid()) + ".sinew");
   ASSERT_EQ(run_sinew({"convert", fox, file.string(), "--keys", "raw"}).exit_code, 0);
