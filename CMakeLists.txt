@@ -13,6 +13,12 @@ option(SINEW_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SINEW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SINEW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SINEW_BUILD_RENDER "Build the OpenGL renderer and the viewer" ON)
+# ccache, when installed (tools/apt-packages.txt lists it): a second build of the same sources, in
+# another build directory or another worktree, compiles nothing that has not changed.
+find_program(SINEW_CCACHE ccache)
+if(SINEW_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SINEW_CCACHE})
+endif()
 option(SINEW_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang with -fsanitize=fuzzer-no-link: the fuzz preset)" OFF)
 
 include(cmake/warnings.cmake)
