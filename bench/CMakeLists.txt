@@ -10,3 +10,7 @@ add_executable(compression_bench compression_bench.cpp)
 target_link_libraries(compression_bench PRIVATE sinew::runtime sinew::import benchmark::benchmark)
 target_compile_definitions(compression_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 sinew_set_warnings(compression_bench)
+# Motion-matching search, boxes beside brute force (bench/README.md, "Motion matching").
+add_executable(motion_search_bench motion_search_bench.cpp)
+target_link_libraries(motion_search_bench PRIVATE sinew::runtime sinew::import)
+sinew_set_warnings(motion_search_bench)

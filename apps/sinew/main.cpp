@@ -1,4 +1,4 @@
-// sinew: the command-line program (inspect, pose, bench, convert, render, view, graph).
+// sinew: the command-line program (inspect, pose, bench, convert, mm, render, view, graph).
 #include <exception>
 #include <iostream>
 
@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   sinew::cli::register_pose(app, exit_code);
   sinew::cli::register_bench(app, exit_code);
   sinew::cli::register_convert(app, exit_code);
+  sinew::cli::register_mm(app, exit_code);
 #ifdef SINEW_HAVE_RENDER
   sinew::cli::register_render(app, exit_code);
   sinew::cli::register_view(app, exit_code);

@@ -27,7 +27,8 @@ add_library(sinew_import STATIC
   native_container.cpp
   native_reader.cpp
   native_writer.cpp
-  native_compressed.cpp)
+  native_compressed.cpp
+  motion_database_file.cpp)
 add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE $<BUILD_INTERFACE:sinew_json_guard> $<BUILD_INTERFACE:sinew_text> TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)

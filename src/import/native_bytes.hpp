@@ -27,6 +27,7 @@ inline const char* kind_name(std::uint32_t kind) {
     case NativeSectionKind::kMaterials: return "materials";
     case NativeSectionKind::kImages: return "images";
     case NativeSectionKind::kCompressedClip: return "compressed clip";
+    case NativeSectionKind::kMotionDatabase: return "motion database";
   }
   return "unknown";
 }

@@ -400,13 +400,14 @@ Result<Asset> decode_native(std::span<const std::byte> bytes, const std::filesys
         case NativeSectionKind::kSkin: read_skin(r, asset); break;
         case NativeSectionKind::kMesh: read_mesh(r, asset); break;
         case NativeSectionKind::kClip: read_clip(r, asset, options.limits); break;
-        case NativeSectionKind::kCompressedClip: break;
+        case NativeSectionKind::kCompressedClip:
+        case NativeSectionKind::kMotionDatabase: break;
       }
       if (!r.finish()) return Error{r.error()};
     }
   }
   for (std::size_t i = 0; i < sections.size(); ++i) {
-    if (sections[i].kind == 0 || sections[i].kind > static_cast<std::uint32_t>(NativeSectionKind::kCompressedClip)) {
+    if (sections[i].kind == 0 || sections[i].kind > static_cast<std::uint32_t>(NativeSectionKind::kMotionDatabase)) {
       asset.warnings.push_back(file + ": section " + std::to_string(i) + " has unknown kind " + std::to_string(sections[i].kind) +
                                " (skipped; written by a newer version?)");
     }

@@ -26,7 +26,9 @@ add_library(sinew_runtime STATIC
   compressed_clip_ranges.cpp
   compressed_clip_bit_rates.cpp
   compressed_clip_descent.cpp
-  compressed_clip_sampler.cpp)
+  compressed_clip_sampler.cpp
+  motion_database.cpp
+  motion_search.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
 target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sinew_runtime PUBLIC glm::glm)
@@ -45,6 +47,9 @@ endif()
 # SINEW_X86_64_LEVEL says otherwise ("v1" for any x86-64, "v2", "v4", or "" for the compiler's
 # default).
 target_compile_options(sinew_runtime PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+# The motion search's scalar and vector costs must round alike (docs/motion-matching.md, "Search"):
+# no fused multiply-add in either.
+set_source_files_properties(motion_search.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(SINEW_X86_64_LEVEL "v3" CACHE STRING "x86-64 micro-architecture level of the runtime (v1..v4, empty = compiler default)")
   if(SINEW_X86_64_LEVEL STREQUAL "v1")

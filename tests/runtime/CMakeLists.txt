@@ -24,3 +24,6 @@ endif()
 # asset clip compressed and measured (needs the importers).
 sinew_add_test(compressed_clip_test SOURCES compressed_clip_test.cpp compressed_clip_from_bytes_test.cpp LIBS sinew::runtime)
 sinew_add_test(compressed_clip_assets_test SOURCES compressed_clip_assets_test.cpp LIBS sinew::runtime sinew::import)
+# Motion matching: the database's checks and layout, the box search against brute force, no
+# allocation per query (its own binary: it counts operator new).
+sinew_add_test(motion_search_test SOURCES motion_search_test.cpp LIBS sinew::runtime)

@@ -26,6 +26,7 @@ enum class NativeSectionKind : std::uint32_t {
   kMaterials = 5,       // at most one: every material
   kImages = 6,          // at most one: every image, decoded RGBA8
   kCompressedClip = 7,  // opaque payload of the compressed-clip codec; not read by import_native
+  kMotionDatabase = 8,  // a motion-matching database (docs/motion-matching.md); not read by import_native
 };
 
 // One section of a validated container: its kind and its payload, a view into the file's bytes.
