@@ -57,3 +57,6 @@ add_dependencies(compressed_clips_file_test sinew)
 sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel sinew::tools sinew_test_run)
 target_include_directories(crowd_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 add_dependencies(crowd_bench_test sinew)
+# sinew mm build / info / features (docs/motion-matching.md).
+sinew_add_test(mm_cli_test SOURCES mm_cli_test.cpp LIBS sinew_test_run)
+add_dependencies(mm_cli_test sinew)

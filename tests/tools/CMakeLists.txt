@@ -3,3 +3,4 @@ sinew_add_test(key_reduction_test SOURCES key_reduction_test.cpp LIBS sinew::too
 # Motion matching: features and schema on hand-made clips (closed-form values), and databases of the
 # O3DE clips in assets/ (box search against brute force on recorded queries, the file's checks).
 sinew_add_test(motion_features_test SOURCES motion_features_test.cpp LIBS sinew::tools)
+sinew_add_test(motion_database_test SOURCES motion_database_test.cpp LIBS sinew::tools sinew::import)

@@ -1,0 +1,104 @@
+// `sinew mm build / info / features` on the two O3DE clips of assets/: the summary it prints, the
+// file it writes (read back by info and features), and its errors naming the file, the JSON
+// pointer or the option.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "run_program.hpp"
+
+namespace sinew {
+namespace {
+
+using test::run_sinew;
+
+const std::string kRun = std::string(SINEW_ASSETS_DIR) + "/O3DEMotionMatching/RunPivotTurn1.fbx";
+const std::string kWalk = std::string(SINEW_ASSETS_DIR) + "/O3DEMotionMatching/WalkPivotTurn1.fbx";
+const std::string kSchema = std::string(SINEW_SOURCE_DIR) + "/examples/motion-matching-schema.json";
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(MmCli, BuildInfoAndFeatures) {
+  const std::string out = ::testing::TempDir() + "two.mmdb";
+  const auto built = run_sinew({"mm", "build", kSchema, "--clips-from", kRun, kWalk, "--out", out, "--json"});
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  const auto summary = nlohmann::json::parse(built.out);
+  EXPECT_EQ(summary["clips"], 2);
+  EXPECT_EQ(summary["features"], 27);
+  EXPECT_EQ(summary["channels"], 7);
+  // RunPivotTurn1 35.8 s and WalkPivotTurn1 47.1 s at 60 Hz, less 62 keys each.
+  EXPECT_EQ(summary["frames"].get<int>(), summary["keys"].get<int>() - 124);
+  EXPECT_GT(summary["bytes"].get<int>(), 4 * 27 * summary["frames"].get<int>());
+  EXPECT_TRUE(built.err.empty()) << built.err;  // no progress line off a terminal
+
+  const auto plain = run_sinew({"mm", "build", kSchema, "--clips-from", kRun, "--out", out});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_NE(plain.out.find(" frames searchable of "), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find(" in 1 clips, 27 features in 7 channels, "), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find(" s, build "), std::string::npos) << plain.out;
+
+  const auto info = run_sinew({"mm", "info", out, "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto doc = nlohmann::json::parse(info.out);
+  EXPECT_EQ(doc["root"], "root");
+  EXPECT_EQ(doc["skeleton_joints"], 182);
+  EXPECT_EQ(doc["clips"][0]["name"], "RunPivotTurn1");
+  EXPECT_EQ(doc["channels"][6]["name"], "trajectory_direction");
+  EXPECT_EQ(doc["channels"][6]["first_dim"], 21);
+  EXPECT_EQ(doc["channels"][0]["group"], "foot_position");
+  EXPECT_EQ(doc["channels"][0]["scale"].size(), 3u);
+
+  const auto features = run_sinew({"mm", "features", out, "--frames", "0,10", "--json"});
+  ASSERT_EQ(features.exit_code, 0) << features.err;
+  const auto frames = nlohmann::json::parse(features.out);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0]["clip"], "RunPivotTurn1");
+  EXPECT_EQ(frames[0]["key"], 2);
+  EXPECT_EQ(frames[1]["key"], 12);
+  EXPECT_NEAR(frames[1]["time_s"].get<double>(), 0.2, 1e-9);
+  ASSERT_EQ(frames[0]["raw"].size(), 27u);
+  // normalised = (raw - mean) * scale, from info's numbers.
+  const double raw = frames[1]["raw"][4].get<double>();
+  const double mean = doc["channels"][1]["mean"][1].get<double>();
+  const double scale = doc["channels"][1]["scale"][1].get<double>();
+  EXPECT_NEAR(frames[1]["normalised"][4].get<double>(), (raw - mean) * scale, 1e-4);
+  const auto past = run_sinew({"mm", "features", out, "--frames", "9999999"});
+  EXPECT_EQ(past.exit_code, 1);
+  EXPECT_NE(past.err.find("--frames: "), std::string::npos) << past.err;
+}
+
+TEST(MmCli, ErrorsNameTheFileAndField) {
+  const std::string out = ::testing::TempDir() + "bad.mmdb";
+  const std::string missing_joint = write_temp("missing_joint.json", R"({"version": 1, "root": "root", "skip_first_keys": 1,
+    "channels": [{"name": "toe", "type": "bone_position", "joint": "L_toe"}]})");
+  auto r = run_sinew({"mm", "build", missing_joint, "--clips-from", kRun, "--out", out});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "sinew mm build: " + missing_joint + ": /channels/0/joint: no joint named 'L_toe' in the skeleton (182 joints)\n");
+  const std::string still = write_temp("still.json", R"({"version": 1, "root": "root", "skip_first_keys": 1,
+    "channels": [{"name": "root_position", "type": "bone_position", "joint": "root"}]})");
+  r = run_sinew({"mm", "build", still, "--clips-from", kRun, "--out", out});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(still + ": /channels/0: channel 'root_position' (group 'root_position') has no variance over the database"),
+            std::string::npos)
+      << r.err;
+  r = run_sinew({"mm", "build", kSchema, "--clips-from", "/nonexistent.fbx", "--out", out});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("sinew mm build: --clips-from: /nonexistent.fbx"), std::string::npos) << r.err;
+  r = run_sinew({"mm", "build", "/nonexistent.json", "--clips-from", kRun, "--out", out});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("sinew mm build: /nonexistent.json: cannot read it"), std::string::npos) << r.err;
+  // A model file is not a database.
+  r = run_sinew({"mm", "info", kRun});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("sinew mm info: " + kRun + ": header magic: not a .sinew file"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace sinew
