@@ -77,7 +77,7 @@ function(sinew_make_pic target)
     endif()
   endif()
 endfunction()
-foreach(lib sinew::runtime sinew::import sinew::graph sinew::render)
+foreach(lib sinew::runtime sinew::import sinew::graph sinew::render sinew::tools)
   sinew_make_pic(${lib})
 endforeach()
 
@@ -86,8 +86,9 @@ pybind11_add_module(_sinew MODULE
   src/asset.cpp
   src/pose.cpp
   src/graph.cpp
-  src/render.cpp)
-target_link_libraries(_sinew PRIVATE sinew::import sinew::graph sinew::render)
+  src/render.cpp
+  src/motion.cpp)
+target_link_libraries(_sinew PRIVATE sinew::import sinew::graph sinew::render sinew::tools)
 target_compile_definitions(_sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 sinew_set_warnings(_sinew)
 set(SINEW_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/sinew)

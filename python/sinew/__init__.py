@@ -13,6 +13,7 @@ from ._sinew import (  # noqa: F401  (the public API)
     Clip,
     Graph,
     Mesh,
+    MotionDatabase,
     Renderer,
     SinewError,
     Skin,
@@ -20,7 +21,7 @@ from ._sinew import (  # noqa: F401  (the public API)
     load,
 )
 
-__all__ = ["Asset", "Clip", "Graph", "Mesh", "Renderer", "SinewError", "Skin", "load", "render"]
+__all__ = ["Asset", "Clip", "Graph", "Mesh", "MotionDatabase", "Renderer", "SinewError", "Skin", "load", "render"]
 
 
 def render(asset, clip=None, time=0.0, **options):

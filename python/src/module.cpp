@@ -73,4 +73,5 @@ PYBIND11_MODULE(_sinew, m) {
   sp::bind_pose(m);
   sp::bind_graph(m);
   sp::bind_render(m);
+  sp::bind_motion(m);
 }

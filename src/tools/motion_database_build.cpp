@@ -38,6 +38,62 @@ std::uint32_t motion_key_count(const Clip& clip, float rate_hz) {
   return static_cast<std::uint32_t>(std::min(keys, 1e8)) + 1;
 }
 
+std::optional<Error> normalise_motion_features(MotionDatabaseDesc& desc, std::span<const std::string> channel_names) {
+  std::uint32_t dims = 0;
+  for (MotionChannel& ch : desc.channels) {
+    if (ch.group.empty()) ch.group = ch.name;
+    if (ch.first_dim != dims || ch.dims != motion_channel_dims(ch.kind, ch.offsets_s.size()) || ch.dims == 0) {
+      return Error{"channel '" + ch.name + "': dims " + std::to_string(ch.first_dim) + " + " + std::to_string(ch.dims) +
+                   " do not follow the channels before it or do not fit its type"};
+    }
+    dims += ch.dims;
+  }
+  const std::size_t n = desc.frames.size();
+  if (n == 0) return Error{"no frames to normalise"};
+  if (desc.raw_features.size() != n * dims) {
+    return Error{"features: " + std::to_string(desc.raw_features.size()) + " floats for " + std::to_string(n) + " frames of " +
+                 std::to_string(dims) + " dims"};
+  }
+  // Per dim: mean and population standard deviation, in double. Per group: the mean of its
+  // dims' deviations is the scale; scale[d] = weight / group scale.
+  std::vector<double> mean(dims, 0.0), deviation(dims, 0.0);
+  for (std::size_t f = 0; f < n; ++f) {
+    for (std::uint32_t d = 0; d < dims; ++d) mean[d] += static_cast<double>(desc.raw_features[f * dims + d]);
+  }
+  for (std::uint32_t d = 0; d < dims; ++d) mean[d] /= static_cast<double>(n);
+  for (std::size_t f = 0; f < n; ++f) {
+    for (std::uint32_t d = 0; d < dims; ++d) {
+      const double x = static_cast<double>(desc.raw_features[f * dims + d]) - mean[d];
+      deviation[d] += x * x;
+    }
+  }
+  for (std::uint32_t d = 0; d < dims; ++d) deviation[d] = std::sqrt(deviation[d] / static_cast<double>(n));
+  std::map<std::string, std::pair<double, std::uint32_t>> groups;  // group -> (sum of deviations, dims)
+  for (const MotionChannel& ch : desc.channels) {
+    auto& [sum, count] = groups[ch.group];
+    for (std::uint32_t d = ch.first_dim; d < ch.first_dim + ch.dims; ++d) sum += deviation[d];
+    count += ch.dims;
+  }
+  desc.mean.resize(dims);
+  desc.scale.resize(dims);
+  for (std::size_t c = 0; c < desc.channels.size(); ++c) {
+    const MotionChannel& ch = desc.channels[c];
+    const auto& [sum, count] = groups[ch.group];
+    const double group_scale = sum / count;
+    if (!(group_scale >= kMotionMinGroupScale)) {
+      const std::string where = c < channel_names.size() ? channel_names[c] : "channel " + std::to_string(c);
+      return Error{where + ": channel '" + ch.name + "' (group '" + ch.group +
+                   "') has no variance over the database (mean standard deviation " + std::to_string(group_scale) + " < " +
+                   std::to_string(kMotionMinGroupScale) + "); remove it, or group it with a channel that varies"};
+    }
+    for (std::uint32_t d = ch.first_dim; d < ch.first_dim + ch.dims; ++d) {
+      desc.mean[d] = static_cast<float>(mean[d]);
+      desc.scale[d] = static_cast<float>(static_cast<double>(ch.weight) / group_scale);
+    }
+  }
+  return std::nullopt;
+}
+
 Result<MotionDatabase> build_motion_database(const MotionSchema& schema, const Skeleton& skeleton, std::span<const Clip> clips,
                                              const MotionBuildProgress& progress) {
   const std::string& file = schema.source;
@@ -169,42 +225,9 @@ Result<MotionDatabase> build_motion_database(const MotionSchema& schema, const S
   if (n == 0) {
     return Error{file + ": no searchable frame: every clip is shorter than the keys its trajectory offsets, differences and skip_first_keys need, or excluded"};
   }
-  // Per dim: mean and population standard deviation, in double. Per group: the mean of its
-  // dims' deviations is the scale; scale[d] = weight / group scale.
-  std::vector<double> mean(dims, 0.0), deviation(dims, 0.0);
-  for (std::size_t f = 0; f < n; ++f) {
-    for (std::uint32_t d = 0; d < dims; ++d) mean[d] += static_cast<double>(desc.raw_features[f * dims + d]);
-  }
-  for (std::uint32_t d = 0; d < dims; ++d) mean[d] /= static_cast<double>(n);
-  for (std::size_t f = 0; f < n; ++f) {
-    for (std::uint32_t d = 0; d < dims; ++d) {
-      const double x = static_cast<double>(desc.raw_features[f * dims + d]) - mean[d];
-      deviation[d] += x * x;
-    }
-  }
-  for (std::uint32_t d = 0; d < dims; ++d) deviation[d] = std::sqrt(deviation[d] / static_cast<double>(n));
-  std::map<std::string, std::pair<double, std::uint32_t>> groups;  // group -> (sum of deviations, dims)
-  for (const MotionChannel& ch : desc.channels) {
-    auto& [sum, count] = groups[ch.group];
-    for (std::uint32_t d = ch.first_dim; d < ch.first_dim + ch.dims; ++d) sum += deviation[d];
-    count += ch.dims;
-  }
-  desc.mean.resize(dims);
-  desc.scale.resize(dims);
-  for (std::size_t c = 0; c < desc.channels.size(); ++c) {
-    const MotionChannel& ch = desc.channels[c];
-    const auto& [sum, count] = groups[ch.group];
-    const double group_scale = sum / count;
-    if (!(group_scale >= kMotionMinGroupScale)) {
-      return Error{file + ": " + schema.channels[c].pointer + ": channel '" + ch.name + "' (group '" + ch.group +
-                   "') has no variance over the database (mean standard deviation " + std::to_string(group_scale) + " < " +
-                   std::to_string(kMotionMinGroupScale) + "); remove it, or group it with a channel that varies"};
-    }
-    for (std::uint32_t d = ch.first_dim; d < ch.first_dim + ch.dims; ++d) {
-      desc.mean[d] = static_cast<float>(mean[d]);
-      desc.scale[d] = static_cast<float>(static_cast<double>(ch.weight) / group_scale);
-    }
-  }
+  std::vector<std::string> pointers;
+  for (const MotionSchemaChannel& c : schema.channels) pointers.push_back(c.pointer);
+  if (auto error = normalise_motion_features(desc, pointers)) return Error{file + ": " + error->message};
   Result<MotionDatabase> db = MotionDatabase::create(std::move(desc));
   if (!db) return Error{file + ": " + db.error().message};
   return db;

@@ -5,6 +5,8 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
+#include <string>
 #include <span>
 
 #include "sinew/runtime/clip.hpp"
@@ -28,6 +30,14 @@ using MotionBuildProgress = std::function<void(std::size_t, std::size_t)>;
 // channel group without variance.
 Result<MotionDatabase> build_motion_database(const MotionSchema& schema, const Skeleton& skeleton, std::span<const Clip> clips,
                                              const MotionBuildProgress& progress = {});
+
+// Fills desc.mean and desc.scale from desc.raw_features (frames x the channels' dims) by the
+// documented rule (per-dim mean and population deviation in double, group scale = mean deviation
+// of the group's dims, scale = weight / group scale); channels with an empty group get their own
+// name as group. Fails, naming channel_names[c] (a JSON pointer; "channel c" when absent), for a
+// group whose scale is below kMotionMinGroupScale. For databases whose features come from
+// elsewhere (Python, NumPy).
+std::optional<Error> normalise_motion_features(MotionDatabaseDesc& desc, std::span<const std::string> channel_names = {});
 
 // Number of keys of a clip sampled at `rate_hz`: key k at time k / rate for every k with
 // k / rate <= duration + 1e-4 s.
