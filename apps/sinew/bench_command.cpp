@@ -15,7 +15,7 @@
 #include "commands.hpp"
 #include "sinew/import/native_compressed.hpp"
 #include "sinew/parallel/pool.hpp"
-#include "sinew/tools/key_reduction.hpp"
+#include "sinew/offline/key_reduction.hpp"
 #ifdef SINEW_HAVE_RENDER
 #include "bench_draw.hpp"
 #endif

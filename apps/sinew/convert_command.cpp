@@ -16,7 +16,7 @@
 #include "sinew/import/native.hpp"
 #include "sinew/runtime/clip_error.hpp"
 #include "sinew/runtime/compressed_clip.hpp"
-#include "sinew/tools/key_reduction.hpp"
+#include "sinew/offline/key_reduction.hpp"
 
 namespace sinew::cli {
 namespace {

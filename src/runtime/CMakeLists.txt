@@ -20,15 +20,12 @@ add_library(sinew_runtime STATIC
   mesh.cpp
   mesh_pose.cpp
   clip_error.cpp
-  compressed_clip_format.cpp
-  compressed_clip_reading.cpp
-  compressed_clip_compressor.cpp
-  compressed_clip_ranges.cpp
-  compressed_clip_bit_rates.cpp
-  compressed_clip_descent.cpp
-  compressed_clip_sampler.cpp)
+  compressed/compressed_clip_format.cpp
+  compressed/compressed_clip_reading.cpp
+  compressed/compressed_clip_sampler.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
 target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(sinew_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_runtime PUBLIC glm::glm)
 target_compile_definitions(sinew_runtime PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 sinew_set_warnings(sinew_runtime)

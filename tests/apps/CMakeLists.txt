@@ -50,10 +50,10 @@ sinew_add_test(convert_test SOURCES convert_test.cpp LIBS sinew_test_run)
 add_dependencies(convert_test sinew)
 
 # load_compressed_clips on the files `sinew convert --keys compressed` writes.
-sinew_add_test(compressed_clips_file_test SOURCES compressed_clips_file_test.cpp LIBS sinew::runtime sinew::import sinew_test_run)
+sinew_add_test(compressed_clips_file_test SOURCES compressed_clips_file_test.cpp LIBS sinew::runtime sinew::offline sinew::import sinew_test_run)
 add_dependencies(compressed_clips_file_test sinew)
 
 # `sinew bench`'s crowd on several threads (apps/sinew/blend_character.hpp compiled in).
-sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel sinew::tools sinew_test_run)
+sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel sinew::offline sinew_test_run)
 target_include_directories(crowd_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 add_dependencies(crowd_bench_test sinew)

@@ -23,7 +23,7 @@
 #include "run_program.hpp"
 #include "sinew/import/native_compressed.hpp"
 #include "sinew/parallel/pool.hpp"
-#include "sinew/tools/key_reduction.hpp"
+#include "sinew/offline/key_reduction.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -20,7 +20,7 @@ if(SINEW_X86_64_LEVEL STREQUAL "v1" OR SINEW_X86_64_LEVEL STREQUAL "v2")
   add_test(NAME runtime_test_build_kernels COMMAND runtime_test)
   set_tests_properties(runtime_test_build_kernels PROPERTIES ENVIRONMENT SINEW_KERNEL_ISA=build)
 endif()
-# Compressed clips: the format, quantisation and sampler on hand cases (runtime only), and every
-# asset clip compressed and measured (needs the importers).
-sinew_add_test(compressed_clip_test SOURCES compressed_clip_test.cpp compressed_clip_from_bytes_test.cpp LIBS sinew::runtime)
-sinew_add_test(compressed_clip_assets_test SOURCES compressed_clip_assets_test.cpp LIBS sinew::runtime sinew::import)
+# Compressed clips: the format, quantisation and sampler on hand cases (the runtime's reader and
+# sampler, the offline encoder), and every asset clip compressed and measured (needs the importers).
+sinew_add_test(compressed_clip_test SOURCES compressed_clip_test.cpp compressed_clip_from_bytes_test.cpp LIBS sinew::runtime sinew::offline)
+sinew_add_test(compressed_clip_assets_test SOURCES compressed_clip_assets_test.cpp LIBS sinew::runtime sinew::offline sinew::import)

@@ -88,7 +88,7 @@ class CompressedClip {
   SectionBytes section_bytes() const;
 
  private:
-  friend struct CompressedClipAccess;  // the sampler's view (src/runtime/compressed_clip_layout.hpp)
+  friend struct CompressedClipAccess;  // the sampler's view (src/runtime/compressed/compressed_clip_layout.hpp)
   std::vector<std::byte> blob_;
   std::string name_;
   float duration_s_ = 0.0f;

@@ -8,7 +8,7 @@
 
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/clip_error.hpp"
-#include "sinew/tools/key_reduction.hpp"
+#include "sinew/offline/key_reduction.hpp"
 
 namespace sinew {
 namespace {

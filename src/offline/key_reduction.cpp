@@ -1,4 +1,4 @@
-#include "sinew/tools/key_reduction.hpp"
+#include "sinew/offline/key_reduction.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,19 @@
+# sinew::offline: what a build tool or an exporter runs on runtime data, never a game at run time:
+# key reduction and the clip compressor's encoder (resampling, ranges, bit rates, the error
+# descent, the blob writer). It allocates freely and needs nothing but the runtime (and GLM); the
+# runtime links nothing of it. The encoder shares the compressed format's one definition of the
+# byte layout with the runtime's reader (src/runtime/compressed/compressed_clip_layout.hpp), so
+# that what it measures is what the sampler produces: those two private folders are on its
+# include path.
+add_library(sinew_offline STATIC
+  key_reduction.cpp
+  compressed_clip_compressor.cpp
+  compressed_clip_ranges.cpp
+  compressed_clip_bit_rates.cpp
+  compressed_clip_descent.cpp)
+add_library(sinew::offline ALIAS sinew_offline)
+target_include_directories(sinew_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(sinew_offline PRIVATE ${PROJECT_SOURCE_DIR}/src/runtime/compressed ${PROJECT_SOURCE_DIR}/src/runtime)
+target_link_libraries(sinew_offline PUBLIC sinew::runtime)
+sinew_set_warnings(sinew_offline)
+sinew_install_module(sinew_offline offline)
