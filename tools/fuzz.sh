@@ -40,7 +40,7 @@ python3 "$root/tools/fuzz_corpus.py" "$corpus" >/dev/null
 declare -A extension=([gltf]=gltf [glb]=glb [fbx]=fbx [collada]=dae [bvh]=bvh [obj]=obj)
 sinew_exe="$build/apps/sinew/sinew"
 
-# Contained crashes: the Assimp targets import in a forked child first (src/import/assimp_sandbox.cpp).
+# Contained crashes: the Assimp targets import in a forked child first (src/import/assimp/assimp_sandbox.cpp).
 # When Assimp crashes there, libFuzzer's handlers, inherited by the child, save the input as a
 # crash file, while the fuzzing process itself carries on: the crash was contained and the import
 # failed with an error, as designed. Such a file is replayed through this build's `sinew inspect`,

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "../../src/import/assimp_importer.hpp"
-#include "../../src/import/assimp_sandbox.hpp"
+#include "../../src/import/assimp/assimp_importer.hpp"
+#include "../../src/import/assimp/assimp_sandbox.hpp"
 #include "sinew/import/asset.hpp"
 
 namespace sinew::test {

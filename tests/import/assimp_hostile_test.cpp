@@ -24,9 +24,9 @@
 #include <thread>
 #include <vector>
 
-#include "../../src/import/assimp_importer.hpp"
-#include "../../src/import/assimp_precheck.hpp"
-#include "../../src/import/assimp_sandbox.hpp"
+#include "../../src/import/assimp/assimp_importer.hpp"
+#include "../../src/import/assimp/assimp_precheck.hpp"
+#include "../../src/import/assimp/assimp_sandbox.hpp"
 #include "assimp_hostile_support.hpp"
 #include "sinew/import/asset.hpp"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "../../src/import/assimp_importer.hpp"
+#include "../../src/import/assimp/assimp_importer.hpp"
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
