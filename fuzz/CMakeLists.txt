@@ -1,6 +1,6 @@
 # libFuzzer targets (the fuzz preset: clang, ASan + UBSan, -fsanitize=fuzzer-no-link on all code).
-# Each links -fsanitize=fuzzer (libFuzzer's main). Seed corpora: tools/fuzz-corpus.sh; runs:
-# `./run fuzz [SECONDS]` (tools/fuzz.sh).
+# Each links -fsanitize=fuzzer (libFuzzer's main). Seed corpora: fuzz/fuzz_corpus.py; runs:
+# `./run fuzz [SECONDS]` (fuzz/fuzz.sh).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SINEW_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset")
 endif()

@@ -2,7 +2,7 @@
 # Replays every file in BUILD_DIR/crashes/<target>/ through its target and prints one line each:
 # the file, the sanitizer's summary, the top stack frame outside the sanitizers and the C/C++
 # runtime (Debian's Assimp has no symbols: module+offset) and the first frame in Sinew's code.
-#   tools/fuzz_triage.sh build/fuzz
+#   fuzz/fuzz_triage.sh build/fuzz
 set -uo pipefail
 build=$1
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Builds the libFuzzer seed corpora: OUT/<target>/ from assets/, examples/ and tests/data/hostile/.
 
-Usage: tools/fuzz_corpus.py OUT   (./run fuzz passes build/fuzz/corpus)
+Usage: fuzz/fuzz_corpus.py OUT   (./run fuzz passes build/fuzz/corpus)
 
 Nothing is copied into the repository. Besides the files as they are, it writes a few derived
 seeds that are small enough to mutate quickly: .glb files re-encoded as .gltf text with a base64

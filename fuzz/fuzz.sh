@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of a fuzz-preset build for SECONDS each and prints, per target,
 # the executions, executions per second and the crashes found (files in CRASHES/<target>/).
-#   tools/fuzz.sh BUILD_DIR SECONDS          explore: fork mode, keeps going after a crash / hang / OOM
-#   tools/fuzz.sh BUILD_DIR SECONDS --ci     CI: seed 1, a fixed number of executions per target
+#   fuzz/fuzz.sh BUILD_DIR SECONDS          explore: fork mode, keeps going after a crash / hang / OOM
+#   fuzz/fuzz.sh BUILD_DIR SECONDS --ci     CI: seed 1, a fixed number of executions per target
 #                                            (capped at SECONDS x 4); stops at the first crash and
 #                                            exits non-zero
-# SINEW_FUZZ_TARGETS="gltf bvh" limits the run to those targets. Seed corpora: BUILD_DIR/corpus/<target>/ (tools/fuzz_corpus.py, rebuilt on every run; libFuzzer
+# SINEW_FUZZ_TARGETS="gltf bvh" limits the run to those targets. Seed corpora: BUILD_DIR/corpus/<target>/ (fuzz/fuzz_corpus.py, rebuilt on every run; libFuzzer
 # adds the inputs it finds there).
 set -euo pipefail
 build=$1
@@ -35,7 +35,7 @@ if [[ "$mode" == --ci ]]; then
   corpus="$build/ci-corpus"
   rm -rf "$corpus"
 fi
-python3 "$root/tools/fuzz_corpus.py" "$corpus" >/dev/null
+python3 "$root/fuzz/fuzz_corpus.py" "$corpus" >/dev/null
 # The extension each target writes its input with (fuzz/fuzz_NAME.cpp), for replaying artifacts.
 declare -A extension=([gltf]=gltf [glb]=glb [fbx]=fbx [collada]=dae [bvh]=bvh [obj]=obj)
 sinew_exe="$build/apps/sinew/sinew"
