@@ -1,24 +1,45 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# The graph viewer's debugger (graph_view/): the machine diagram and its layout, the condition
+# text, the event log, the rewind ring and the `sinew view GRAPH.json` driver. A library that the
+# app and its tests link (tests/apps), compiled once.
+if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene)
+  add_library(sinew_graph_view STATIC
+    graph_view/graph_debugger.cpp
+    graph_view/graph_diagram.cpp
+    graph_view/graph_diagram_layout.cpp
+    graph_view/event_log.cpp
+    graph_view/rewind.cpp
+    graph_view/view_graph_driver.cpp)
+  # Dear ImGui's headers; its archive comes through sinew::render's link line (in the order the
+  # archive needs: imgui, then stb and glfw).
+  target_include_directories(sinew_graph_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/graph_view)
+  target_include_directories(sinew_graph_view SYSTEM PUBLIC ${SINEW_IMGUI_INCLUDE_DIR})
+  target_link_libraries(sinew_graph_view PUBLIC sinew::scene sinew::graph sinew::render)
+  sinew_set_warnings(sinew_graph_view)
+endif()
+
 add_executable(sinew
   main.cpp
-  inspect_command.cpp
-  pose_command.cpp
-  bench_command.cpp
-  convert_command.cpp
+  commands/inspect_command.cpp
+  commands/pose_command.cpp
+  commands/bench_command.cpp
+  commands/convert_command.cpp
   cli_util.cpp
   progress.cpp)
+# The commands (commands/) include the app's shared headers (cli_util.hpp, commands.hpp, ...).
+target_include_directories(sinew PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # `sinew --version` and inspect --json's "version": the CMake project version.
 target_compile_definitions(sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::offline sinew::import sinew_text CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sinew::render)
-  target_sources(sinew PRIVATE render_command.cpp view_command.cpp bench_draw.cpp)
+  target_sources(sinew PRIVATE commands/render_command.cpp commands/view_command.cpp bench_draw.cpp)
   target_link_libraries(sinew PRIVATE sinew::render)
   target_compile_definitions(sinew PRIVATE SINEW_HAVE_RENDER)
 endif()
 if(TARGET sinew::graph)
-  target_sources(sinew PRIVATE graph_command.cpp graph_loading.cpp foot_skate.cpp)
+  target_sources(sinew PRIVATE commands/graph_command.cpp graph_loading.cpp foot_skate.cpp)
   if(TARGET sinew::render)
     target_sources(sinew PRIVATE graph_render.cpp)
   endif()
@@ -28,12 +49,11 @@ endif()
 if(TARGET sinew::scene)
   target_link_libraries(sinew PRIVATE sinew::scene)
   target_compile_definitions(sinew PRIVATE SINEW_HAVE_SCENE)
-  if(TARGET sinew::render AND TARGET sinew::graph)
+  if(TARGET sinew_graph_view)
     # `sinew view GRAPH.json`: the viewer driven by a scene actor; its panel uses Dear ImGui
     # (the viewer's copy, src/render) and GLFW key codes.
-    target_sources(sinew PRIVATE view_graph.cpp view_graph_driver.cpp graph_debugger.cpp graph_diagram.cpp
-      graph_diagram_layout.cpp event_log.cpp rewind.cpp)
-    target_link_libraries(sinew PRIVATE sinew_imgui)
+    target_sources(sinew PRIVATE view_graph.cpp)
+    target_link_libraries(sinew PRIVATE sinew_graph_view)
     target_compile_definitions(sinew PRIVATE SINEW_HAVE_GRAPH_VIEW)
   endif()
 endif()

@@ -14,23 +14,14 @@ if(TARGET sinew::render)
   sinew_add_test(render_progress_test GL SOURCES render_progress_test.cpp LIBS sinew_test_run)
   add_dependencies(render_progress_test sinew)
 endif()
-if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene )
-  set(SINEW_GRAPH_DEBUGGER_SOURCES
-    ${PROJECT_SOURCE_DIR}/apps/sinew/graph_debugger.cpp ${PROJECT_SOURCE_DIR}/apps/sinew/graph_diagram.cpp
-    ${PROJECT_SOURCE_DIR}/apps/sinew/graph_diagram_layout.cpp ${PROJECT_SOURCE_DIR}/apps/sinew/event_log.cpp
-    ${PROJECT_SOURCE_DIR}/apps/sinew/rewind.cpp)
+if(TARGET sinew_graph_view)
   sinew_add_test(view_graph_test GL SOURCES view_graph_test.cpp LIBS sinew_test_run sinew::render)
   add_dependencies(view_graph_test sinew)
-  # The view command's driver (apps/sinew/view_graph_driver.cpp) compiled in, allocations counted.
-  sinew_add_test(view_graph_alloc_test GL
-    SOURCES view_graph_alloc_test.cpp ${PROJECT_SOURCE_DIR}/apps/sinew/view_graph_driver.cpp ${SINEW_GRAPH_DEBUGGER_SOURCES}
-    LIBS sinew_imgui sinew::scene sinew::import)
-  target_include_directories(view_graph_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
+  # The view command's driver (apps/sinew/graph_view/view_graph_driver.hpp), allocations counted.
+  sinew_add_test(view_graph_alloc_test GL SOURCES view_graph_alloc_test.cpp LIBS sinew_graph_view sinew::import)
   # The graph debugger without a window: the diagram's layout, the condition text, the event log
-  # and the rewind ring (apps/sinew/graph_diagram_layout.cpp, event_log.cpp, rewind.cpp).
-  sinew_add_test(graph_debugger_test SOURCES graph_debugger_test.cpp ${SINEW_GRAPH_DEBUGGER_SOURCES}
-    LIBS sinew_imgui sinew::scene sinew::import)
-  target_include_directories(graph_debugger_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
+  # and the rewind ring (apps/sinew/graph_view/: graph_diagram_layout.cpp, event_log.cpp, rewind.cpp).
+  sinew_add_test(graph_debugger_test SOURCES graph_debugger_test.cpp LIBS sinew_graph_view sinew::import)
 endif()
 
 # --clips-from and "clips_from" (docs/clips-from-files.md) through the command line.

@@ -191,7 +191,7 @@ TEST(GraphRunRender, APngIsRefusedForAManyFrameRun) {
 }
 
 
-// The graph debugger window (apps/sinew/graph_debugger.hpp) under Xvfb: --debugger-json gives
+// The graph debugger window (apps/sinew/graph_view/graph_debugger.hpp) under Xvfb: --debugger-json gives
 // its diagram's boxes in window pixels, the screenshot shows them.
 nlohmann::json load_json(const fs::path& file) {
   std::ifstream in(file);
