@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "sinew/import/asset.hpp"
+#include "sinew/offline/clip_compressor.hpp"
 #include "sinew/runtime/compressed_clip.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"

@@ -10,7 +10,8 @@ add_library(sinew_offline STATIC
   compressed_clip_compressor.cpp
   compressed_clip_ranges.cpp
   compressed_clip_bit_rates.cpp
-  compressed_clip_descent.cpp)
+  compressed_clip_descent.cpp
+  compressed_clip_writer.cpp)
 add_library(sinew::offline ALIAS sinew_offline)
 target_include_directories(sinew_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(sinew_offline PRIVATE ${PROJECT_SOURCE_DIR}/src/runtime/compressed ${PROJECT_SOURCE_DIR}/src/runtime)

@@ -1,4 +1,4 @@
-// The compressor behind compress_clip (internal to sinew::runtime, offline, allocates): one
+// The compressor behind compress_clip (internal to sinew::offline, allocates): one
 // object per clip. compressed_clip_compressor.cpp resamples, strips and drives the search;
 // compressed_clip_ranges.cpp range-reduces and quantises; compressed_clip_bit_rates.cpp models
 // the sampler, leaves samples out and chooses each segment's bit rates against the
@@ -11,11 +11,42 @@
 #include <vector>
 
 #include "compressed_clip_layout.hpp"
+#include "sinew/offline/clip_compressor.hpp"
 #include "sinew/runtime/clip_error.hpp"
 
 namespace sinew::compressed {
 
 using TrackId = CompressedClip::TrackId;
+
+// A packed constant rotation (compressed_clip_layout.hpp's format; unpack_rotation reads it).
+std::uint64_t pack_rotation(const glm::vec4& q);
+
+// Everything a blob holds, before it is written (the compressor's output).
+struct EncodedClip {
+  std::string name;
+  float duration_s = 0.0f;
+  std::uint32_t joint_count = 0, sample_count = 0, samples_per_segment = 1;
+  float samples_per_second = 0.0f;
+  std::vector<float> sample_times;  // when samples_per_second is 0 and sample_count > 1
+  float tolerance = 0.0f, virtual_vertex_distance = 0.0f;
+  std::vector<CompressedClip::TrackId> constant_tracks;
+  std::vector<glm::vec4> constant_values;
+  std::vector<std::uint8_t> packed_constants;  // per constant: 1 for a rotation packed in 8 bytes
+  std::vector<CompressedClip::TrackId> animated_tracks;  // rotations first
+  std::uint32_t rotation_count = 0;
+  std::vector<float> clip_ranges;             // 8 per animated track (rotations: decoded from the codes)
+  std::vector<std::uint16_t> rotation_range_codes;  // 8 per rotation track: min codes x, y, z, w, extent codes
+  std::vector<std::uint8_t> segment_heads;    // per segment per animated track: the 8 bytes of its head
+  std::vector<std::uint32_t> codes;           // [sample][animated track][component]
+  std::vector<std::uint8_t> stored;           // per sample: 1 when stored; empty when all are
+  const Clip* weights = nullptr;              // its WeightsTracks are stored as they are
+};
+// EncodedClip::segment_heads per segment and track: [0] the track's rate (the largest of its
+// components'), [1..3] range min, [4..6] range extent, [7] dropped component, [8..10] the rates
+// of components a, b, c (each at most kMaxRateDrop below [0]).
+inline constexpr std::size_t kHeadFields = 11;
+
+std::vector<std::byte> write_blob(const EncodedClip& clip);
 
 // Tracks whose samples all lie within this fraction of the tolerance (by the per-track estimate
 // below) of the rest pose are stripped, and of their first sample stored as constants.

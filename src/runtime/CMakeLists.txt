@@ -20,7 +20,6 @@ add_library(sinew_runtime STATIC
   mesh.cpp
   mesh_pose.cpp
   clip_error.cpp
-  compressed/compressed_clip_format.cpp
   compressed/compressed_clip_reading.cpp
   compressed/compressed_clip_sampler.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)

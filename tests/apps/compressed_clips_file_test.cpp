@@ -13,6 +13,7 @@
 #include "run_program.hpp"
 #include "sinew/import/native.hpp"
 #include "sinew/import/native_compressed.hpp"
+#include "sinew/offline/clip_compressor.hpp"
 #include "temp_dir_test.hpp"
 
 namespace sinew::test {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sinew/import/asset.hpp"
+#include "sinew/offline/clip_compressor.hpp"
 #include "sinew/runtime/compressed_clip.hpp"
 #include "sinew/runtime/sampler.hpp"
 

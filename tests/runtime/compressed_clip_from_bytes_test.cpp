@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sinew/offline/clip_compressor.hpp"
 #include "sinew/runtime/compressed_clip.hpp"
 #include "sinew/runtime/sampler.hpp"
 #include "compressed_clip_test_support.hpp"

@@ -14,9 +14,10 @@
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "sinew/import/native.hpp"
+#include "sinew/offline/clip_compressor.hpp"
+#include "sinew/offline/key_reduction.hpp"
 #include "sinew/runtime/clip_error.hpp"
 #include "sinew/runtime/compressed_clip.hpp"
-#include "sinew/offline/key_reduction.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -1,5 +1,7 @@
 // The byte layout of a CompressedClip blob and the arithmetic its encoder and decoder share, so
-// that the compressor measures exactly what the sampler will produce. Internal to the runtime.
+// that the compressor measures exactly what the sampler will produce. Internal to the runtime's
+// reader and sampler (src/runtime/compressed/) and the offline encoder (src/offline), which has
+// this folder on its private include path.
 //
 // All integers and floats little-endian; every section starts at a multiple of 4 bytes.
 //   header (64 bytes)                  see the kHeader* offsets below
@@ -76,8 +78,8 @@ inline constexpr std::size_t kConstantPackedBytes = 8;
 // A packed constant rotation, u64: bits 0-1 the dropped component (the largest in magnitude, made
 // >= 0 by the quaternion's sign), bits 2-21, 22-41, 42-61 the other three in x, y, z, w order as
 // 20-bit codes, value = code / 2^19 - 1 (exact in float32); bits 62-63 zero. The dropped one is
-// rebuilt as rotation_w of the three. Out of line, so that the compressor and the reader agree.
-std::uint64_t pack_rotation(const glm::vec4& q);
+// rebuilt as rotation_w of the three. Out of line (the encoder's pack_rotation is in src/offline,
+// unpack_rotation in compressed_clip_reading.cpp), so that the compressor and the reader agree.
 glm::vec4 unpack_rotation(std::uint64_t bits);
 // A rotation component's clip range from its u16 codes, exact in float32: min = (code - 32768) /
 // 32768 in [-1, 1), extent = code / 32768 in [0, 2).
@@ -292,32 +294,6 @@ inline simd::f4 lerp(simd::f4 a, simd::f4 b, float alpha) { return a + (b - a) *
 // b, or -b when it is on the other hemisphere from a.
 inline simd::f4 align_to(simd::f4 b, simd::f4 a) { return simd::dot(a, b) < 0.0f ? -b : b; }
 
-// Everything a blob holds, before it is written (the compressor's output).
-struct EncodedClip {
-  std::string name;
-  float duration_s = 0.0f;
-  std::uint32_t joint_count = 0, sample_count = 0, samples_per_segment = 1;
-  float samples_per_second = 0.0f;
-  std::vector<float> sample_times;  // when samples_per_second is 0 and sample_count > 1
-  float tolerance = 0.0f, virtual_vertex_distance = 0.0f;
-  std::vector<CompressedClip::TrackId> constant_tracks;
-  std::vector<glm::vec4> constant_values;
-  std::vector<std::uint8_t> packed_constants;  // per constant: 1 for a rotation packed in 8 bytes
-  std::vector<CompressedClip::TrackId> animated_tracks;  // rotations first
-  std::uint32_t rotation_count = 0;
-  std::vector<float> clip_ranges;             // 8 per animated track (rotations: decoded from the codes)
-  std::vector<std::uint16_t> rotation_range_codes;  // 8 per rotation track: min codes x, y, z, w, extent codes
-  std::vector<std::uint8_t> segment_heads;    // per segment per animated track: the 8 bytes of its head
-  std::vector<std::uint32_t> codes;           // [sample][animated track][component]
-  std::vector<std::uint8_t> stored;           // per sample: 1 when stored; empty when all are
-  const Clip* weights = nullptr;              // its WeightsTracks are stored as they are
-};
-// EncodedClip::segment_heads per segment and track: [0] the track's rate (the largest of its
-// components'), [1..3] range min, [4..6] range extent, [7] dropped component, [8..10] the rates
-// of components a, b, c (each at most kMaxRateDrop below [0]).
-inline constexpr std::size_t kHeadFields = 11;
-
-std::vector<std::byte> write_blob(const EncodedClip& clip);
 
 }  // namespace sinew::compressed
 

@@ -378,3 +378,21 @@ void CompressedSamplingCache::reset(const CompressedClip& clip) {
 }
 
 }  // namespace sinew
+
+// The codes the encoder (src/offline) and this reader share, compiled once, here.
+namespace sinew::compressed {
+
+float rotation_range_min(std::uint16_t code) { return static_cast<float>(static_cast<int>(code) - 32768) * (1.0f / 32768.0f); }
+float rotation_range_extent(std::uint16_t code) { return static_cast<float>(code) * (1.0f / 32768.0f); }
+
+glm::vec4 unpack_rotation(std::uint64_t bits) {
+  const auto dropped = static_cast<unsigned>(bits & 3u);
+  float v[3], q[4];
+  for (unsigned c = 0; c < 3; ++c) {
+    v[c] = static_cast<float>((bits >> (2 + 20 * c)) & 0xFFFFFu) * (1.0f / 524288.0f) - 1.0f;
+  }
+  rebuild_rotation(v, dropped, q);
+  return {q[0], q[1], q[2], q[3]};
+}
+
+}  // namespace sinew::compressed

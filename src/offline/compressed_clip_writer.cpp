@@ -1,12 +1,13 @@
 // The CompressedClip blob written (for the compressor), and the raw sizes its ratios are against
-// (compressed_clip_layout.hpp has the layout; compressed_clip_reading.cpp reads it back).
+// (the runtime's compressed_clip_layout.hpp has the layout; compressed_clip_reading.cpp reads it
+// back, and decodes the rotation codes both sides share).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
 
-#include "compressed_clip_layout.hpp"
+#include "compressed_clip_compressor.hpp"
 
 namespace sinew {
 namespace {
@@ -75,9 +76,6 @@ void kept_weight_keys(const Clip& clip, const WeightsTrack& t, std::vector<std::
 
 namespace compressed {
 
-float rotation_range_min(std::uint16_t code) { return static_cast<float>(static_cast<int>(code) - 32768) * (1.0f / 32768.0f); }
-float rotation_range_extent(std::uint16_t code) { return static_cast<float>(code) * (1.0f / 32768.0f); }
-
 std::uint64_t pack_rotation(const glm::vec4& q) {
   unsigned dropped = 0;
   for (unsigned c = 1; c < 4; ++c) {
@@ -90,16 +88,6 @@ std::uint64_t pack_rotation(const glm::vec4& q) {
     bits |= static_cast<std::uint64_t>(std::clamp(std::round(x), 0.0, 1048575.0)) << (2 + 20 * c);
   }
   return bits;
-}
-
-glm::vec4 unpack_rotation(std::uint64_t bits) {
-  const auto dropped = static_cast<unsigned>(bits & 3u);
-  float v[3], q[4];
-  for (unsigned c = 0; c < 3; ++c) {
-    v[c] = static_cast<float>((bits >> (2 + 20 * c)) & 0xFFFFFu) * (1.0f / 524288.0f) - 1.0f;
-  }
-  rebuild_rotation(v, dropped, q);
-  return {q[0], q[1], q[2], q[3]};
 }
 
 std::vector<std::byte> write_blob(const EncodedClip& c) {
