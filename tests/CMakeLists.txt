@@ -35,9 +35,9 @@ target_include_directories(sinew_test_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sup
 sinew_set_warnings(sinew_test_run)
 
 # Each test folder is added when its module is part of this build.
-foreach(dir runtime offline import graph render scene apps hostile)
+foreach(dir runtime offline import graph render scene apps hostile modules)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND
-     (dir MATCHES "^(runtime|offline|import|apps|hostile)$" OR TARGET sinew::${dir}))
+     (dir MATCHES "^(runtime|offline|import|apps|hostile|modules)$" OR TARGET sinew::${dir}))
     add_subdirectory(${dir})
   endif()
 endforeach()

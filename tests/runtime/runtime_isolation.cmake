@@ -1,6 +1,7 @@
-# Fails when the runtime's sources or headers include GL, an importer, a window system or file I/O.
+# Fails when the runtime's sources or headers include GL, an importer, a window system, JSON,
+# threads (oneTBB), file I/O or any other Sinew module (README "Layout": the runtime uses none).
 file(GLOB_RECURSE files ${SOURCE_DIR}/src/runtime/*.cpp ${SOURCE_DIR}/src/runtime/*.hpp ${SOURCE_DIR}/src/runtime/*.inl ${SOURCE_DIR}/include/sinew/runtime/*.hpp)
-set(forbidden "epoxy|GL/|GLFW|EGL|assimp|tiny_gltf|nlohmann|stb_|<fstream>|<filesystem>|<iostream>|<cstdio>|sinew/import|sinew/render|sinew/graph")
+set(forbidden "epoxy|GL/|GLFW|EGL|assimp|tiny_gltf|nlohmann|stb_|imgui|tbb|<fstream>|<filesystem>|<iostream>|<cstdio>|sinew/(import|render|graph|offline|scene|parallel)/|common/")
 set(bad "")
 foreach(f ${files})
   file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include")
