@@ -7,10 +7,14 @@ target_compile_definitions(runtime_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOU
 sinew_set_warnings(runtime_bench)
 # Raw against compressed clips (docs/clip-formats.md, "Compressed clips").
 add_executable(compression_bench compression_bench.cpp)
-target_link_libraries(compression_bench PRIVATE sinew::runtime sinew::import benchmark::benchmark)
+target_link_libraries(compression_bench PRIVATE sinew::runtime sinew::offline sinew::import benchmark::benchmark)
 target_compile_definitions(compression_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 sinew_set_warnings(compression_bench)
 # Motion-matching search, boxes beside brute force (bench/README.md, "Motion matching").
 add_executable(motion_search_bench motion_search_bench.cpp)
 target_link_libraries(motion_search_bench PRIVATE sinew::runtime sinew::import)
 sinew_set_warnings(motion_search_bench)
+# A motion-matching crowd's search cost per frame on 1 and 2 threads (sinew::parallel).
+add_executable(motion_crowd_bench motion_crowd_bench.cpp)
+target_link_libraries(motion_crowd_bench PRIVATE sinew::runtime sinew::import sinew::parallel)
+sinew_set_warnings(motion_crowd_bench)

@@ -11,7 +11,8 @@
 #include "common.hpp"
 #include "sinew/import/motion_database_file.hpp"
 #include "sinew/runtime/motion_search.hpp"
-#include "sinew/tools/motion_database_build.hpp"
+#include "sinew/import/motion_schema_file.hpp"
+#include "sinew/offline/motion_database_build.hpp"
 
 namespace sinew::python {
 namespace {

@@ -1,7 +1,7 @@
 // MotionDatabase: the in-memory form of a motion-matching database (docs/motion-matching.md): per
 // searchable frame its clip, key and tags, its raw feature vector, and the normalised features laid
 // out for the search (blocks of 16 frames, dimension-major, with bounding boxes). Immutable once
-// created; built offline (sinew/tools/motion_database_build.hpp) or read from a file
+// created; built offline (sinew/offline/motion_database_build.hpp) or read from a file
 // (sinew/import/motion_database_file.hpp). No files here.
 #pragma once
 

@@ -12,7 +12,8 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "sinew/import/motion_database_file.hpp"
-#include "sinew/tools/motion_database_build.hpp"
+#include "sinew/import/motion_schema_file.hpp"
+#include "sinew/offline/motion_database_build.hpp"
 
 namespace sinew::cli {
 namespace {

@@ -18,7 +18,8 @@
 #include "sinew/runtime/motion_search.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
-#include "sinew/tools/motion_database_build.hpp"
+#include "sinew/import/motion_schema_file.hpp"
+#include "sinew/offline/motion_database_build.hpp"
 
 namespace sinew {
 namespace {

@@ -1,7 +1,7 @@
 // build_motion_database: clips sampled at the schema's rate, raw features per searchable key in
 // the ground frame, statistics and normalisation (docs/motion-matching.md, "Features" and
 // "Normalisation").
-#include "sinew/tools/motion_database_build.hpp"
+#include "sinew/offline/motion_database_build.hpp"
 
 #include <algorithm>
 #include <cmath>

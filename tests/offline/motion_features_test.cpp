@@ -10,8 +10,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "sinew/tools/motion_database_build.hpp"
-#include "sinew/tools/motion_schema.hpp"
+#include "sinew/import/motion_schema_file.hpp"
+#include "sinew/offline/motion_database_build.hpp"
 
 namespace sinew {
 namespace {

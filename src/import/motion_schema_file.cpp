@@ -1,6 +1,6 @@
 // Reading a motion-matching schema from JSON (docs/motion-matching.md, "The schema file"): every
 // field checked, errors naming the file and the JSON pointer.
-#include "sinew/tools/motion_schema.hpp"
+#include "sinew/import/motion_schema_file.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 #include "sinew/runtime/motion_database.hpp"
 #include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
-#include "sinew/tools/motion_schema.hpp"
+#include "sinew/runtime/motion_schema.hpp"
 
 namespace sinew {
 

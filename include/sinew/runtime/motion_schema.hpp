@@ -1,18 +1,16 @@
-// The motion-matching schema (offline): which channels a database's feature vectors hold, their
-// weights and groups, the key rate, the root joint, tags and excluded ranges. Read from JSON
-// (docs/motion-matching.md, "The schema file").
+// The motion-matching schema: which channels a database's feature vectors hold, their weights and
+// groups, the key rate, the root joint, tags and excluded ranges (docs/motion-matching.md, "The
+// schema file"). Plain data: read from JSON by sinew/import/motion_schema_file.hpp, built into a
+// database by sinew/offline/motion_database_build.hpp.
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "sinew/runtime/motion_database.hpp"
-#include "sinew/runtime/result.hpp"
 
 namespace sinew {
 
@@ -46,10 +44,5 @@ struct MotionSchema {
   std::vector<MotionTimeRange> tag_ranges;
   std::vector<MotionTimeRange> exclude;
 };
-
-// Parses and checks a schema; errors start with `file_name` and give the JSON pointer of the field.
-Result<MotionSchema> parse_motion_schema(std::string_view json_text, const std::string& file_name);
-// Reads `file` (at most 16 MiB) and parses it.
-Result<MotionSchema> load_motion_schema(const std::filesystem::path& file);
 
 }  // namespace sinew
