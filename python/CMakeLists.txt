@@ -83,6 +83,7 @@ endforeach()
 
 pybind11_add_module(_sinew MODULE
   src/module.cpp
+  src/common.cpp
   src/asset.cpp
   src/pose.cpp
   src/graph.cpp

@@ -10,63 +10,12 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "mesh_upload.hpp"
 #include "shader_program.hpp"
 #include "shader_sources.hpp"
 
 namespace sinew::render {
 namespace {
-
-// The Renderer's skinning without morph targets, its matrices read per instance: world_from_bind
-// = world_from_model * palette[joint], premultiplied on the CPU and stored as three rows (the
-// bottom row of an affine matrix is 0 0 0 1), so a vertex fetches 12 texels, not 20.
-constexpr std::string_view kCrowdVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 a_position_model;
-layout(location = 1) in vec3 a_normal_model;
-layout(location = 2) in vec2 a_uv;
-layout(location = 3) in uvec4 a_joints;
-layout(location = 4) in vec4 a_weights;
-
-uniform mat4 u_clip_from_world;
-// Per instance, u_instance_stride matrices, three RGBA32F texels (rows) each: world_from_model,
-// then world_from_model * palette[k] for every skin's palette.
-uniform samplerBuffer u_instance_texels;
-uniform int u_instance_stride;
-uniform int u_palette_offset;  // this mesh's skin's first matrix within an instance; -1: unskinned
-
-out vec3 v_normal_world;
-out vec2 v_uv;
-
-void main() {
-  int base = gl_InstanceID * u_instance_stride;
-  vec4 r0, r1, r2;  // rows of world_from_bind
-  if (u_palette_offset >= 0) {
-    r0 = vec4(0.0); r1 = vec4(0.0); r2 = vec4(0.0);
-    for (int i = 0; i < 4; ++i) {
-      int t = 3 * (base + u_palette_offset + int(a_joints[i]));
-      float w = a_weights[i];
-      r0 += w * texelFetch(u_instance_texels, t);
-      r1 += w * texelFetch(u_instance_texels, t + 1);
-      r2 += w * texelFetch(u_instance_texels, t + 2);
-    }
-  } else {
-    int t = 3 * base;
-    r0 = texelFetch(u_instance_texels, t);
-    r1 = texelFetch(u_instance_texels, t + 1);
-    r2 = texelFetch(u_instance_texels, t + 2);
-  }
-  vec4 p = vec4(a_position_model, 1.0);
-  vec3 n = a_normal_model;
-  v_normal_world = vec3(dot(r0.xyz, n), dot(r1.xyz, n), dot(r2.xyz, n));
-  v_uv = a_uv;
-  gl_Position = u_clip_from_world * vec4(dot(r0, p), dot(r1, p), dot(r2, p), 1.0);
-}
-)";
-
-std::size_t max_texture_buffer_texels() {
-  GLint value = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &value);
-  return value > 0 ? static_cast<std::size_t>(value) : 0;
-}
 
 }  // namespace
 
@@ -95,7 +44,7 @@ CrowdRenderer::~CrowdRenderer() = default;
 Result<CrowdRenderer> CrowdRenderer::create() {
   auto state = std::make_unique<State>();
   auto program = detail::build_program(
-      {"crowd shader (instanced, texture buffer palettes)", kCrowdVertexShader, {}, detail::kMeshFragmentShader, {}});
+      {"crowd shader (instanced, texture buffer palettes)", detail::kCrowdVertexShader, {}, detail::kMeshFragmentShader, {}});
   if (!program) return program.error();
   state->program = std::move(*program);
   const GlObject& p = state->program;
@@ -106,15 +55,11 @@ Result<CrowdRenderer> CrowdRenderer::create() {
   glUseProgram(p.get());
   glUniform1i(detail::uniform_location(p, "u_instance_texels"), detail::kPaletteTextureUnit);
   glUniform1i(detail::uniform_location(p, "u_base_color_texture"), detail::kBaseColorTextureUnit);
-  // The Renderer's lights (renderer.cpp, build_mesh_program), so a crowd looks like single draws.
-  const glm::vec3 towards_light = glm::normalize(glm::vec3(0.45f, 0.8f, 0.55f));
-  glUniform3fv(detail::uniform_location(p, "u_light_direction_world"), 1, glm::value_ptr(towards_light));
-  glUniform3f(detail::uniform_location(p, "u_light_color"), 0.85f, 0.82f, 0.78f);
-  glUniform3f(detail::uniform_location(p, "u_sky_color"), 0.38f, 0.40f, 0.45f);
-  glUniform3f(detail::uniform_location(p, "u_ground_color"), 0.16f, 0.14f, 0.13f);
+  // The Renderer's lights, so a crowd looks like single draws.
+  detail::set_mesh_lights(p);
   glUseProgram(0);
 
-  state->max_texels = max_texture_buffer_texels();
+  state->max_texels = detail::gl_limit(GL_MAX_TEXTURE_BUFFER_SIZE);
   state->instance_buffer = GlObject::generate(GlKind::kBuffer);
   state->instance_texture = GlObject::generate(GlKind::kTexture);
   glBindBuffer(GL_TEXTURE_BUFFER, state->instance_buffer.get());
@@ -200,17 +145,7 @@ void CrowdRenderer::draw(const glm::mat4& clip_from_world) {
       glBindVertexArray(mesh.vertex_array.get());
       for (const Submesh& submesh : mesh.submeshes) {
         if (submesh.index_count == 0) continue;
-        const std::size_t material_index = submesh.material >= 0 ? static_cast<std::size_t>(submesh.material)
-                                                                 : model.materials().size() - 1;
-        const MaterialState& material = model.materials()[material_index];
-        glUniform4fv(s.base_color_factor, 1, glm::value_ptr(material.base_color_factor));
-        glBindTexture(GL_TEXTURE_2D, material.texture);
-        if (material.double_sided) {
-          glDisable(GL_CULL_FACE);
-        } else {
-          glEnable(GL_CULL_FACE);
-          glCullFace(GL_BACK);
-        }
+        detail::use_submesh_material(model.materials(), submesh, s.base_color_factor);
         glDrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(submesh.index_count), GL_UNSIGNED_INT,
                                 reinterpret_cast<const void*>(static_cast<std::uintptr_t>(submesh.first_index) *
                                                               sizeof(std::uint32_t)),

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "morph_buffer.hpp"
 #include "shader_sources.hpp"
@@ -206,6 +207,21 @@ MeshBuffers upload_mesh(const Mesh& mesh, std::size_t skin_joint_count, std::siz
   buffers.morph_buffer = std::move(morph.buffer);
   buffers.morph_texture = std::move(morph.texture);
   return buffers;
+}
+
+void use_submesh_material(std::span<const MaterialState> materials, const Submesh& submesh,
+                          int base_color_factor_location) {
+  const std::size_t index = submesh.material >= 0 ? static_cast<std::size_t>(submesh.material) : materials.size() - 1;
+  const MaterialState& material = materials[index];
+  glUniform4fv(base_color_factor_location, 1, glm::value_ptr(material.base_color_factor));
+  glActiveTexture(GL_TEXTURE0 + kBaseColorTextureUnit);
+  glBindTexture(GL_TEXTURE_2D, material.texture);
+  if (material.double_sided) {
+    glDisable(GL_CULL_FACE);
+  } else {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+  }
 }
 
 }  // namespace sinew::render::detail

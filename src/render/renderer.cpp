@@ -70,12 +70,7 @@ Result<MeshProgram> build_mesh_program(bool palette_in_uniform_block, std::size_
   } else {
     glUniform1i(detail::uniform_location(p, "u_palette_texels"), detail::kPaletteTextureUnit);
   }
-  // A key light from the upper front left, a sky/ground ambient.
-  const glm::vec3 towards_light = glm::normalize(glm::vec3(0.45f, 0.8f, 0.55f));
-  glUniform3fv(detail::uniform_location(p, "u_light_direction_world"), 1, glm::value_ptr(towards_light));
-  glUniform3f(detail::uniform_location(p, "u_light_color"), 0.85f, 0.82f, 0.78f);
-  glUniform3f(detail::uniform_location(p, "u_sky_color"), 0.38f, 0.40f, 0.45f);
-  glUniform3f(detail::uniform_location(p, "u_ground_color"), 0.16f, 0.14f, 0.13f);
+  detail::set_mesh_lights(p);
   glUseProgram(0);
   return mesh;
 }
@@ -96,12 +91,6 @@ Result<DebugProgram> build_debug_program(bool lines) {
 float srgb_from_linear(float c) {
   c = std::clamp(c, 0.0f, 1.0f);
   return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
-std::size_t query_limit(GLenum name) {
-  GLint value = 0;
-  glGetIntegerv(name, &value);
-  return value > 0 ? static_cast<std::size_t>(value) : 0;
 }
 
 }  // namespace
@@ -141,8 +130,8 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
   auto state = std::make_unique<State>();
   state->limits.uniform_palette_joints =
       std::min(options.max_uniform_palette_joints,
-               query_limit(GL_MAX_UNIFORM_BLOCK_SIZE) / sizeof(glm::mat4));
-  state->limits.texture_palette_joints = query_limit(GL_MAX_TEXTURE_BUFFER_SIZE) / 4;
+               detail::gl_limit(GL_MAX_UNIFORM_BLOCK_SIZE) / sizeof(glm::mat4));
+  state->limits.texture_palette_joints = detail::gl_limit(GL_MAX_TEXTURE_BUFFER_SIZE) / 4;
 
   auto uniform_program = build_mesh_program(true, state->limits.uniform_palette_joints);
   if (!uniform_program) return uniform_program.error();
@@ -387,18 +376,7 @@ void Renderer::State::draw_mesh(const RenderModel& model, MeshBuffers& mesh,
   glBindVertexArray(mesh.vertex_array.get());
   for (const Submesh& submesh : mesh.submeshes) {
     if (submesh.index_count == 0) continue;
-    const std::size_t material_index =
-        submesh.material >= 0 ? static_cast<std::size_t>(submesh.material) : model.materials_.size() - 1;
-    const MaterialState& material = model.materials_[material_index];
-    glUniform4fv(program->base_color_factor, 1, glm::value_ptr(material.base_color_factor));
-    glActiveTexture(GL_TEXTURE0 + detail::kBaseColorTextureUnit);
-    glBindTexture(GL_TEXTURE_2D, material.texture);
-    if (material.double_sided) {
-      glDisable(GL_CULL_FACE);
-    } else {
-      glEnable(GL_CULL_FACE);
-      glCullFace(GL_BACK);
-    }
+    detail::use_submesh_material(model.materials(), submesh, program->base_color_factor);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(submesh.index_count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(static_cast<std::uintptr_t>(submesh.first_index) *
                                                  sizeof(std::uint32_t)));

@@ -4,6 +4,10 @@
 
 #include <vector>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/vec3.hpp>
+
 namespace sinew::render::detail {
 namespace {
 
@@ -76,6 +80,21 @@ Result<GlObject> build_program(const ShaderSources& sources) {
 
 int uniform_location(const GlObject& program, const char* name) {
   return glGetUniformLocation(program.get(), name);
+}
+
+std::size_t gl_limit(unsigned int name) {
+  GLint value = 0;
+  glGetIntegerv(static_cast<GLenum>(name), &value);
+  return value > 0 ? static_cast<std::size_t>(value) : 0;
+}
+
+void set_mesh_lights(const GlObject& program) {
+  glUseProgram(program.get());
+  const glm::vec3 towards_light = glm::normalize(glm::vec3(0.45f, 0.8f, 0.55f));
+  glUniform3fv(uniform_location(program, "u_light_direction_world"), 1, glm::value_ptr(towards_light));
+  glUniform3f(uniform_location(program, "u_light_color"), 0.85f, 0.82f, 0.78f);
+  glUniform3f(uniform_location(program, "u_sky_color"), 0.38f, 0.40f, 0.45f);
+  glUniform3f(uniform_location(program, "u_ground_color"), 0.16f, 0.14f, 0.13f);
 }
 
 }  // namespace sinew::render::detail

@@ -2,13 +2,16 @@
 
 namespace sinew::render::detail {
 
-const std::string_view kMeshVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 a_position_model;
-layout(location = 1) in vec3 a_normal_model;
-layout(location = 2) in vec2 a_uv;
-layout(location = 3) in uvec4 a_joints;
-layout(location = 4) in vec4 a_weights;
+// The vertex attributes of every mesh program (the locations of shader_sources.hpp's
+// k*Attribute, which the vertex array setup binds), written once for the mesh and crowd shaders.
+#define SINEW_MESH_VERTEX_INPUTS                          \
+  "layout(location = 0) in vec3 a_position_model;\n"    \
+  "layout(location = 1) in vec3 a_normal_model;\n"      \
+  "layout(location = 2) in vec2 a_uv;\n"                \
+  "layout(location = 3) in uvec4 a_joints;\n"           \
+  "layout(location = 4) in vec4 a_weights;\n"
 
+const std::string_view kMeshVertexShader = "#version 330 core\n" SINEW_MESH_VERTEX_INPUTS R"(
 uniform mat4 u_world_from_model;
 uniform mat4 u_clip_from_world;
 uniform bool u_skinned;
@@ -159,5 +162,47 @@ vec3 srgb_from_linear(vec3 c) {
 }
 void main() { o_color = vec4(srgb_from_linear(f_color.rgb), f_color.a); }
 )";
+
+// The Renderer's skinning without morph targets, its matrices read per instance: world_from_bind
+// = world_from_model * palette[joint], premultiplied on the CPU and stored as three rows (the
+// bottom row of an affine matrix is 0 0 0 1), so a vertex fetches 12 texels, not 20.
+const std::string_view kCrowdVertexShader = "#version 330 core\n" SINEW_MESH_VERTEX_INPUTS R"(
+uniform mat4 u_clip_from_world;
+// Per instance, u_instance_stride matrices, three RGBA32F texels (rows) each: world_from_model,
+// then world_from_model * palette[k] for every skin's palette.
+uniform samplerBuffer u_instance_texels;
+uniform int u_instance_stride;
+uniform int u_palette_offset;  // this mesh's skin's first matrix within an instance; -1: unskinned
+
+out vec3 v_normal_world;
+out vec2 v_uv;
+
+void main() {
+  int base = gl_InstanceID * u_instance_stride;
+  vec4 r0, r1, r2;  // rows of world_from_bind
+  if (u_palette_offset >= 0) {
+    r0 = vec4(0.0); r1 = vec4(0.0); r2 = vec4(0.0);
+    for (int i = 0; i < 4; ++i) {
+      int t = 3 * (base + u_palette_offset + int(a_joints[i]));
+      float w = a_weights[i];
+      r0 += w * texelFetch(u_instance_texels, t);
+      r1 += w * texelFetch(u_instance_texels, t + 1);
+      r2 += w * texelFetch(u_instance_texels, t + 2);
+    }
+  } else {
+    int t = 3 * base;
+    r0 = texelFetch(u_instance_texels, t);
+    r1 = texelFetch(u_instance_texels, t + 1);
+    r2 = texelFetch(u_instance_texels, t + 2);
+  }
+  vec4 p = vec4(a_position_model, 1.0);
+  vec3 n = a_normal_model;
+  v_normal_world = vec3(dot(r0.xyz, n), dot(r1.xyz, n), dot(r2.xyz, n));
+  v_uv = a_uv;
+  gl_Position = u_clip_from_world * vec4(dot(r0, p), dot(r1, p), dot(r2, p), 1.0);
+}
+)";
+
+#undef SINEW_MESH_VERTEX_INPUTS
 
 }  // namespace sinew::render::detail

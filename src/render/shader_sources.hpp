@@ -30,5 +30,9 @@ extern const std::string_view kDebugVertexShader;
 extern const std::string_view kDebugLineGeometryShader;
 extern const std::string_view kDebugPointGeometryShader;
 extern const std::string_view kDebugFragmentShader;
+// The crowd's instanced skinning: the mesh shader's skinning without morph targets, its matrices
+// read per instance: world_from_bind = world_from_model * palette[joint], premultiplied on the
+// CPU and stored as three rows, so a vertex fetches 12 texels, not 20 (crowd_renderer.cpp).
+extern const std::string_view kCrowdVertexShader;
 
 }  // namespace sinew::render::detail

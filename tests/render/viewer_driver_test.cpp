@@ -17,9 +17,7 @@
 namespace sinew::render::test {
 namespace {
 
-using sinew::test::ProgramResult;
-using sinew::test::run_program;
-using sinew::test::run_sinew;
+using namespace sinew::test;  // run_program, run_sinew, ProgramResult (tests/support/run_program.hpp)
 
 namespace fs = std::filesystem;
 
