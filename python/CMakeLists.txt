@@ -91,6 +91,10 @@ pybind11_add_module(_sinew MODULE
 target_link_libraries(_sinew PRIVATE sinew::import sinew::graph sinew::render)
 target_compile_definitions(_sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 sinew_set_warnings(_sinew)
+# pybind11's templates make the bindings the slowest translation units of the build; line tables
+# (-g1) instead of full debug info compile python/src/graph.cpp in 21% less time (16.5 s against
+# 20.8 s of CPU here), and a traceback still has file:line.
+target_compile_options(_sinew PRIVATE $<$<CONFIG:RelWithDebInfo>:-g1>)
 set(SINEW_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/sinew)
 set_target_properties(_sinew PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SINEW_PYTHON_PACKAGE_DIR})
 
