@@ -105,6 +105,7 @@ Result<MotionDatabase> build_motion_database(const MotionSchema& schema, const S
   MotionDatabaseDesc desc;
   desc.sample_rate_hz = schema.sample_rate_hz;
   desc.root_joint = schema.root_joint;
+  desc.root_forward = schema.root_forward;
   desc.skeleton_joint_count = static_cast<std::uint32_t>(skeleton.joint_count());
   desc.skeleton_fingerprint = skeleton_fingerprint(skeleton);
   desc.tag_names = schema.tags;

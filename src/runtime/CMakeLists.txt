@@ -24,7 +24,8 @@ add_library(sinew_runtime STATIC
   compressed/compressed_clip_sampler.cpp
   motion_database.cpp
   motion_search.cpp
-  trajectory_prediction.cpp)
+  trajectory_prediction.cpp
+  motion_matcher.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
 target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(sinew_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

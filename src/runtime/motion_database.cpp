@@ -56,6 +56,12 @@ Result<MotionDatabase> MotionDatabase::create(MotionDatabaseDesc desc) {
   if (!(desc.sample_rate_hz > 0.0f) || !std::isfinite(desc.sample_rate_hz)) {
     return field_error("sample_rate_hz", std::to_string(desc.sample_rate_hz) + " is not a positive number");
   }
+  {
+    const glm::vec3 f = desc.root_forward;
+    if (!std::isfinite(f.x) || !std::isfinite(f.y) || !std::isfinite(f.z) || !(std::abs(f.x * f.x + f.y * f.y + f.z * f.z - 1.0f) < 1e-3f)) {
+      return field_error("root_forward", "not a unit vector");
+    }
+  }
   if (desc.channels.empty()) return field_error("channels", "none (a database needs at least one)");
   std::uint32_t dims = 0;
   for (std::size_t c = 0; c < desc.channels.size(); ++c) {

@@ -54,7 +54,12 @@ TrajectoryState predict_trajectory(const TrajectoryState& s, const TrajectoryGoa
   return out;
 }
 
-std::optional<Error> check_trajectory_goal(const TrajectoryGoal& goal, const std::string& what) {
+std::optional<Error> check_trajectory_goal(const TrajectoryGoal& goal, const char* what_text) {
+  if (finite(goal.velocity.x) && finite(goal.velocity.y) && finite(goal.facing_rad) && std::abs(goal.velocity.x) <= 1e6f &&
+      std::abs(goal.velocity.y) <= 1e6f) {
+    return std::nullopt;
+  }
+  const std::string what = what_text;
   if (!finite(goal.velocity.x)) return Error{what + "velocity.x: not a finite number"};
   if (!finite(goal.velocity.y)) return Error{what + "velocity.z: not a finite number"};
   if (!finite(goal.facing_rad)) return Error{what + "facing: not a finite number"};

@@ -212,10 +212,10 @@ TEST(MotionDatabaseFile, BadFilesAreNamed) {
   // Another payload version.
   {
     std::vector<std::byte> b = good;
-    const std::uint32_t v = 2;
+    const std::uint32_t v = 1;  // version 1 had no root_forward
     std::memcpy(b.data() + payload_offset(good), &v, 4);
     const std::string e = error_of(b);
-    EXPECT_NE(e.find("version: 2 (this reader reads motion database version 1; rebuild it with sinew mm build)"), std::string::npos) << e;
+    EXPECT_NE(e.find("version: 1 (this reader reads motion database version 2; rebuild it with sinew mm build)"), std::string::npos) << e;
   }
   // Another container version.
   {

@@ -18,7 +18,7 @@
 
 namespace sinew {
 
-inline constexpr std::uint32_t kMotionDatabaseVersion = 1;  // of the section's payload; others are rejected
+inline constexpr std::uint32_t kMotionDatabaseVersion = 2;  // of the section's payload; others are rejected
 
 // The file's bytes: `skeleton` (which must be the one the database was built for) and `db`.
 Result<std::vector<std::byte>> encode_motion_database(const MotionDatabase& db, const Skeleton& skeleton);

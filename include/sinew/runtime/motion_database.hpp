@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
 
@@ -59,6 +61,7 @@ struct MotionClipInfo {
 struct MotionDatabaseDesc {
   float sample_rate_hz = 60.0f;
   std::string root_joint;
+  glm::vec3 root_forward{0.0f, 0.0f, 1.0f};  // the root's facing axis in its own axes, unit length
   std::uint32_t skeleton_joint_count = 0;
   std::uint64_t skeleton_fingerprint = 0;  // skeleton_fingerprint() of the skeleton it was made for
   std::vector<MotionChannel> channels;     // in feature-vector order, dims contiguous

@@ -57,7 +57,7 @@ TrajectoryState predict_trajectory(const TrajectoryState& state, const Trajector
 
 // Checks a goal and spring settings as they come from parameters: every value finite, halflives
 // in [1e-3, 1e3] s. The error names the field (`what` + "velocity.x", "facing_rad", ...).
-std::optional<Error> check_trajectory_goal(const TrajectoryGoal& goal, const std::string& what);
+std::optional<Error> check_trajectory_goal(const TrajectoryGoal& goal, const char* what);  // allocates only on error
 std::optional<Error> check_trajectory_springs(const TrajectorySprings& springs, const std::string& what);
 
 // A placement of the character on the ground at a time.

@@ -24,6 +24,7 @@ std::vector<std::byte> payload(const MotionDatabase& db) {
   w.u32(d.skeleton_joint_count);
   w.u64(d.skeleton_fingerprint);
   w.string(d.root_joint);
+  w.f32s(&d.root_forward.x, 3);
   w.u32(db.dims());
   w.u32(static_cast<std::uint32_t>(d.channels.size()));
   for (const MotionChannel& ch : d.channels) {
@@ -71,6 +72,9 @@ bool read_payload(ByteReader& r, MotionDatabaseDesc& d, const std::string& file)
   r.u32(d.skeleton_joint_count, "skeleton_joint_count");
   r.u64(d.skeleton_fingerprint, "skeleton_fingerprint");
   r.string(d.root_joint, "root_joint");
+  r.f32(d.root_forward.x, "root_forward");
+  r.f32(d.root_forward.y, "root_forward");
+  r.f32(d.root_forward.z, "root_forward");
   r.u32(dims, "dims");
   if (r.ok() && (dims == 0 || dims > kMotionMaxDims)) r.fail("dims", std::to_string(dims) + " (1 to " + std::to_string(kMotionMaxDims) + ")");
   r.u32(channels, "channel_count");
