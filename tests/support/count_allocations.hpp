@@ -18,6 +18,13 @@ inline void* counted_malloc(std::size_t size) {
 }  // namespace sinew::test
 
 // Scalar, array and nothrow forms, so that every pair goes through malloc/free (sanitizers check pairs).
+// GCC 12 at -O1 and above inlines these into a test body and then warns that free() is called on
+// what operator new returned (-Wmismatched-new-delete): a false positive for a replaced operator
+// new that allocates with malloc, as these do.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t size) { return sinew::test::counted_malloc(size); }
 void* operator new[](std::size_t size) { return sinew::test::counted_malloc(size); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
@@ -29,3 +36,6 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
