@@ -16,12 +16,7 @@
 #include "sinew/runtime/motion_matcher.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
-// GCC (-O1) inlines the replaced sized delete into gtest's factories and takes its free() for a
-// mismatch with operator new: a false positive of the replacement, silenced for it alone.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #include "count_allocations.hpp"
-#pragma GCC diagnostic pop
 
 namespace sinew {
 namespace {
