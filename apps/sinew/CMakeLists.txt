@@ -27,6 +27,7 @@ add_executable(sinew
   commands/bench_command.cpp
   commands/convert_command.cpp
   commands/mm_command.cpp
+  commands/mm_run_command.cpp
   cli_util.cpp
   progress.cpp)
 # The commands (commands/) include the app's shared headers (cli_util.hpp, commands.hpp, ...).

@@ -100,5 +100,61 @@ TEST(MmCli, ErrorsNameTheFileAndField) {
   EXPECT_NE(r.err.find("sinew mm info: " + kRun + ": header magic: not a .sinew file"), std::string::npos) << r.err;
 }
 
+// `sinew mm run`: the controller on a scripted path, its figures, its trace, and its errors.
+TEST(MmCli, RunAScriptedPath) {
+  const std::string db = ::testing::TempDir() + "run.mmdb";
+  ASSERT_EQ(run_sinew({"mm", "build", kSchema, "--clips-from", kRun, kWalk, "--out", db}).exit_code, 0);
+  const auto ran = run_sinew({"mm", "run", db, "--clips-from", kRun, kWalk, "--path", "stop", "--speed", "1.5", "--json"});
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  const auto doc = nlohmann::json::parse(ran.out);
+  EXPECT_EQ(doc["path"], "stop");
+  EXPECT_EQ(doc["duration_s"], 9.0);
+  // A search every 0.1 s (6 updates at 60 fps) and at the two goal changes beyond the interval.
+  EXPECT_GE(doc["searches"].get<int>(), 90);
+  EXPECT_LE(doc["searches"].get<int>(), 93);
+  // 1 s windows [i, i + 60] of updates with no goal change inside (changes at updates 180 and 360 of
+  // 540): starts 0..119, 180..299 and 360..480.
+  EXPECT_EQ(doc["windows"], 120 + 120 + 121);
+  EXPECT_GT(doc["position_error_cm"]["mean"].get<double>(), 0.0);
+  EXPECT_LE(doc["position_error_cm"]["mean"].get<double>(), doc["position_error_cm"]["p95"].get<double>() + 1e-9);
+  EXPECT_LT(doc["position_error_cm"]["mean"].get<double>(), 50.0);
+  EXPECT_LT(doc["facing_error_deg"]["p95"].get<double>(), 30.0);
+  EXPECT_EQ(doc["longest_without_valid_match_s"], 0.0);
+  EXPECT_NEAR(doc["transitions_per_s"].get<double>(), doc["transitions"].get<double>() / 9.0, 1e-9);
+
+  const auto traced = run_sinew({"mm", "run", db, "--clips-from", kRun, kWalk, "--path", "straight", "--trace"});
+  ASSERT_EQ(traced.exit_code, 0) << traced.err;
+  std::size_t lines = 0;
+  for (std::size_t start = 0; start < traced.out.size();) {
+    const std::size_t end = traced.out.find('\n', start);
+    const std::string line = traced.out.substr(start, end - start);
+    start = end == std::string::npos ? traced.out.size() : end + 1;
+    if (line.empty() || line[0] != '{') continue;
+    const auto search = nlohmann::json::parse(line);
+    if (lines++ == 0) {
+      EXPECT_EQ(search["reason"], "input_change");  // the first update's goal differs from standing
+      EXPECT_NEAR(search["t"].get<double>(), 1.0 / 60.0, 1e-9);
+    }
+    double parts = 0.0;
+    for (const auto& [name, cost] : search["channel_costs"].items()) parts += cost.get<double>();
+    EXPECT_NEAR(parts, search["cost"].get<double>(), 1e-3 * (1.0 + search["cost"].get<double>()));
+    EXPECT_EQ(search["channel_costs"].size(), 7u);
+    EXPECT_GE(search["search_us"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(lines, 80u);
+  EXPECT_NE(traced.out.find("straight, 8.0 s at 60 fps, 3.50 m/s: position error 1 s ahead mean "), std::string::npos) << traced.out;
+
+  const auto bad_path = run_sinew({"mm", "run", db, "--clips-from", kRun, kWalk, "--path", "zigzag"});
+  EXPECT_NE(bad_path.exit_code, 0);
+  EXPECT_NE(bad_path.err.find("--path: 'zigzag' is not one of straight, turns, stop, strafe"), std::string::npos) << bad_path.err;
+  const auto nan_speed = run_sinew({"mm", "run", db, "--clips-from", kRun, kWalk, "--speed", "nan"});
+  EXPECT_NE(nan_speed.exit_code, 0);
+  EXPECT_NE(nan_speed.err.find("--speed: not in [0, 100] m/s"), std::string::npos) << nan_speed.err;
+  // The clips in another order than the database's.
+  const auto swapped = run_sinew({"mm", "run", db, "--clips-from", kWalk, kRun});
+  EXPECT_NE(swapped.exit_code, 0);
+  EXPECT_NE(swapped.err.find("motion matcher: clip 0 is 'WalkPivotTurn1'"), std::string::npos) << swapped.err;
+}
+
 }  // namespace
 }  // namespace sinew

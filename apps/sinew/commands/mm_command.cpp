@@ -1,6 +1,7 @@
 // sinew mm build SCHEMA.json --clips-from FILES... --out DB [--json]: a motion-matching database
 // from clip files (docs/motion-matching.md); sinew mm info DB [--json]: what a database holds;
-// sinew mm features DB --frames N,M,... [--json]: frames' clip, key and raw / normalised features.
+// sinew mm features DB --frames N,M,... [--json]: frames' clip, key and raw / normalised features;
+// sinew mm run: mm_run_command.cpp.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -16,6 +17,9 @@
 #include "sinew/offline/motion_database_build.hpp"
 
 namespace sinew::cli {
+
+void register_mm_run(CLI::App& mm, int& exit_code);  // mm_run_command.cpp
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -142,7 +146,7 @@ int run_features(const std::string& file, const std::string& frames_text, bool j
 }  // namespace
 
 void register_mm(CLI::App& app, int& exit_code) {
-  CLI::App* mm = app.add_subcommand("mm", "motion matching: build and inspect databases (docs/motion-matching.md)");
+  CLI::App* mm = app.add_subcommand("mm", "motion matching: build and inspect databases, run the controller on scripted paths (docs/motion-matching.md)");
   mm->require_subcommand(1);
 
   auto build = std::make_shared<BuildArgs>();
@@ -170,6 +174,8 @@ void register_mm(CLI::App& app, int& exit_code) {
   f->add_option("--frames", *feat_frames, "database frame indices, comma-separated")->required();
   f->add_flag("--json", *feat_json, "as one JSON array");
   f->callback([feat_file, feat_frames, feat_json, &exit_code] { exit_code = run_features(*feat_file, *feat_frames, *feat_json); });
+
+  register_mm_run(*mm, exit_code);
 }
 
 }  // namespace sinew::cli

@@ -1,0 +1,231 @@
+// sinew mm run DB --clips-from FILES... --path straight|turns|stop|strafe: the runtime controller
+// (sinew/runtime/motion_matcher.hpp) driven along a scripted path, and how well it follows
+// (docs/motion-matching.md, "Scripted paths and quality"): the root's position and facing against
+// the trajectory predicted 1 s earlier, transitions per second, the longest run with no valid
+// match, foot skate; --trace prints every search.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+#include "commands.hpp"
+#include "sinew/import/motion_database_file.hpp"
+#include "sinew/runtime/motion_matcher.hpp"
+#include "sinew/runtime/pose_ops.hpp"
+#ifdef SINEW_HAVE_GRAPH
+#include "foot_skate.hpp"
+#endif
+
+namespace sinew::cli {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct RunArgs {
+  std::string database;
+  std::vector<std::string> clip_files;
+  std::string path = "straight";
+  double speed_m_s = 3.5;
+  double meters_per_unit = 0.01;
+  double fps = 60.0;
+  float search_interval_s = 0.1f;
+  float transition_cost = 0.0f;
+  std::string foot_skate;
+  bool json = false;
+  bool trace = false;
+};
+
+// The scripted goal at time t (docs): a velocity in m/s along a heading in degrees (0 = +Z,
+// 90 = +X) and a facing in degrees.
+struct PathGoal {
+  double speed_m_s = 0.0;
+  double heading_deg = 0.0;
+  double facing_deg = 0.0;
+};
+
+double path_duration_s(const std::string& path) {
+  if (path == "straight") return 8.0;
+  if (path == "turns") return 12.0;
+  if (path == "stop") return 9.0;
+  if (path == "strafe") return 8.0;
+  return 0.0;
+}
+
+PathGoal path_goal(const std::string& path, double t, double speed) {
+  if (path == "straight") return {speed, 0.0, 0.0};
+  if (path == "turns") {
+    static constexpr double kHeadings[] = {0.0, 90.0, 0.0, -90.0, 0.0};
+    const double h = kHeadings[std::min<std::size_t>(4, static_cast<std::size_t>(t / 2.5))];
+    return {speed, h, h};
+  }
+  if (path == "stop") return {(t < 3.0 || t >= 6.0) ? speed : 0.0, 0.0, 0.0};
+  // strafe: facing +Z, moving sideways at half the speed, +X then -X.
+  return {0.5 * speed, t < 4.0 ? 90.0 : -90.0, 0.0};
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+int run_path(const RunArgs& args) {
+  const double duration = path_duration_s(args.path);
+  if (duration == 0.0) return fail("mm run", "--path: '" + args.path + "' is not one of straight, turns, stop, strafe");
+  if (!(args.speed_m_s >= 0.0 && args.speed_m_s <= 100.0)) return fail("mm run", "--speed: not in [0, 100] m/s");
+  if (!(args.meters_per_unit > 0.0 && args.meters_per_unit <= 1e3)) return fail("mm run", "--meters-per-unit: not in (0, 1000]");
+  if (!(args.fps >= 1.0 && args.fps <= 1000.0)) return fail("mm run", "--fps: not in [1, 1000]");
+  if (args.clip_files.empty()) return fail("mm run", "--clips-from: give the clip files the database was built from");
+  Result<Asset> asset = import_with_clips(args.clip_files[0], {},
+                                          std::vector<std::string>(args.clip_files.begin() + 1, args.clip_files.end()));
+  if (!asset) return fail("mm run", "--clips-from: " + asset.error().message);
+  Result<MotionDatabase> db = read_motion_database(args.database, &asset->skeleton);
+  if (!db) return fail("mm run", db.error().message);
+  const double units_per_m = 1.0 / args.meters_per_unit;
+  MotionMatcherSettings settings;
+  settings.search_interval_s = args.search_interval_s;
+  settings.transition_cost = args.transition_cost;
+  settings.input_change_speed = static_cast<float>(0.5 * units_per_m);
+  settings.max_simulation_lead = static_cast<float>(0.5 * units_per_m);
+  Result<MotionMatcher> made = MotionMatcher::create(*db, asset->skeleton, asset->clips, settings);
+  if (!made) return fail("mm run", args.database + ": " + made.error().message);
+  MotionMatcher& m = *made;
+#ifdef SINEW_HAVE_GRAPH
+  std::optional<FootSkateMeter> skate;
+  if (!args.foot_skate.empty()) {
+    Result<FootSkateMeter> meter = FootSkateMeter::create(asset->skeleton, args.foot_skate, args.meters_per_unit);
+    if (!meter) return fail("mm run", "--foot-skate: " + meter.error().message);
+    skate = std::move(meter).value();
+  }
+  std::vector<glm::mat4> model(asset->skeleton.joint_count());
+#else
+  if (!args.foot_skate.empty()) return fail("mm run", "--foot-skate: this build has no graph module (the meter lives with it)");
+#endif
+
+  const double dt = 1.0 / args.fps;
+  const int updates = static_cast<int>(std::lround(duration * args.fps));
+  const int ahead = static_cast<int>(std::lround(args.fps));  // 1 s
+  std::vector<GroundPlacement> predicted(static_cast<std::size_t>(updates) + 1), actual(static_cast<std::size_t>(updates) + 1);
+  std::vector<int> goal_change(static_cast<std::size_t>(updates) + 1, 0);  // goal changes up to update i
+  TrajectoryGoal last_goal;
+  double longest_invalid = 0.0, invalid = 0.0;
+  const auto& clips = db->desc().clips;
+  for (int i = 0; i <= updates; ++i) {
+    const double t = i * dt;
+    const PathGoal g = path_goal(args.path, t, args.speed_m_s);
+    TrajectoryGoal goal;
+    const double h = g.heading_deg * kPi / 180.0;
+    goal.velocity = glm::vec2(static_cast<float>(std::sin(h) * g.speed_m_s * units_per_m), static_cast<float>(std::cos(h) * g.speed_m_s * units_per_m));
+    goal.facing_rad = static_cast<float>(g.facing_deg * kPi / 180.0);
+    if (auto e = m.set_goal(goal)) return fail("mm run", e->message);
+    const bool changed = i == 0 || goal.velocity != last_goal.velocity || goal.facing_rad != last_goal.facing_rad;
+    goal_change[static_cast<std::size_t>(i)] = (i > 0 ? goal_change[static_cast<std::size_t>(i - 1)] : 0) + (changed && i > 0 ? 1 : 0);
+    last_goal = goal;
+    if (i > 0) {
+      if (auto e = m.update(static_cast<float>(dt))) return fail("mm run", e->message);
+    }
+    predicted[static_cast<std::size_t>(i)] = m.trajectory_at(1.0f);
+    actual[static_cast<std::size_t>(i)] = m.placement();
+    invalid = m.playing_frame() == kNoMotionFrame ? invalid + dt : 0.0;
+    longest_invalid = std::max(longest_invalid, invalid);
+#ifdef SINEW_HAVE_GRAPH
+    if (skate) {
+      local_to_model(asset->skeleton.parents(), m.pose(), model);
+      graph::ActorMotion actor;
+      actor.position = glm::dvec3(m.placement().position.x, 0.0, m.placement().position.y);
+      actor.yaw_rad = m.placement().facing_rad;
+      skate->frame(t, model, actor);
+    }
+#endif
+    if (args.trace && m.searched()) {
+      const MotionSearchRecord r = m.last_search();
+      nlohmann::ordered_json parts;
+      for (std::size_t c = 0; c < r.channel_costs.size(); ++c) parts[db->channels()[c].name] = r.channel_costs[c];
+      nlohmann::ordered_json line = {{"t", r.time_s}, {"reason", motion_search_reason_name(r.reason)}};
+      if (r.frame != kNoMotionFrame) {
+        line["frame"] = r.frame;
+        line["clip"] = clips[r.clip].name;
+        line["clip_time_s"] = r.clip_time_s;
+        line["cost"] = r.cost;
+        line["channel_costs"] = parts;
+      } else {
+        line["frame"] = nullptr;
+      }
+      line["continuing_cost"] = r.continuing_cost < 0.0f ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.continuing_cost);
+      line["switched"] = r.switched;
+      line["search_us"] = r.search_us;
+      std::cout << dump_json(line) << "\n";
+    }
+  }
+  // Errors 1 s ahead: the placement at t + 1 s against the trajectory predicted at t, over the
+  // windows [t, t + 1 s] in which the goal stays the same (the prediction is then the desired path).
+  std::vector<double> position_cm, facing_deg;
+  for (int i = 0; i + ahead <= updates; ++i) {
+    if (goal_change[static_cast<std::size_t>(i + ahead)] != goal_change[static_cast<std::size_t>(i)]) continue;
+    const GroundPlacement& p = predicted[static_cast<std::size_t>(i)];
+    const GroundPlacement& a = actual[static_cast<std::size_t>(i + ahead)];
+    const double dx = static_cast<double>(a.position.x - p.position.x), dz = static_cast<double>(a.position.y - p.position.y);
+    position_cm.push_back(std::sqrt(dx * dx + dz * dz) * args.meters_per_unit * 100.0);
+    facing_deg.push_back(std::abs(wrap_angle_rad(static_cast<double>(a.facing_rad) - static_cast<double>(p.facing_rad))) * 180.0 / kPi);
+  }
+  const double transitions_per_s = static_cast<double>(m.transition_count()) / duration;
+  nlohmann::ordered_json doc = {{"path", args.path},
+                                {"duration_s", duration},
+                                {"fps", args.fps},
+                                {"speed_m_s", args.speed_m_s},
+                                {"windows", position_cm.size()},
+                                {"position_error_cm", {{"mean", mean(position_cm)}, {"p95", percentile(position_cm, 0.95)}}},
+                                {"facing_error_deg", {{"mean", mean(facing_deg)}, {"p95", percentile(facing_deg, 0.95)}}},
+                                {"searches", m.search_count()},
+                                {"transitions", m.transition_count()},
+                                {"transitions_per_s", transitions_per_s},
+                                {"longest_without_valid_match_s", longest_invalid}};
+#ifdef SINEW_HAVE_GRAPH
+  if (skate) doc["foot_skate"] = skate->report();
+#endif
+  if (args.json) {
+    std::cout << dump_json(doc, 2) << "\n";
+    return 0;
+  }
+  std::printf("%s, %.1f s at %g fps, %.2f m/s: position error 1 s ahead mean %.1f cm, p95 %.1f cm; facing error mean %.1f deg, p95 %.1f deg; "
+              "%llu searches, %.2f transitions/s; longest without a valid match %.3f s",
+              args.path.c_str(), duration, args.fps, args.speed_m_s, mean(position_cm), percentile(position_cm, 0.95), mean(facing_deg),
+              percentile(facing_deg, 0.95), static_cast<unsigned long long>(m.search_count()), transitions_per_s, longest_invalid);
+#ifdef SINEW_HAVE_GRAPH
+  if (skate) std::printf("; foot skate %.2f cm/s", doc["foot_skate"]["mean_cm_s"].get<double>());
+#endif
+  std::printf("\n");
+  return 0;
+}
+
+}  // namespace
+
+void register_mm_run(CLI::App& mm, int& exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* r = mm.add_subcommand("run", "drive the motion-matching controller along a scripted path and measure how it follows");
+  r->add_option("database", args->database, "the database file")->required();
+  r->add_option("--clips-from", args->clip_files, "the clip files the database was built from, in the same order")->required();
+  r->add_option("--path", args->path, "straight, turns, stop or strafe (docs/motion-matching.md)");
+  r->add_option("--speed", args->speed_m_s, "the path's speed in m/s (default 3.5; strafe moves at half of it)");
+  r->add_option("--meters-per-unit", args->meters_per_unit, "the clips' unit in metres (default 0.01: centimetres, as the O3DE clips)");
+  r->add_option("--fps", args->fps, "updates per second (default 60)");
+  r->add_option("--search-interval", args->search_interval_s, "seconds between searches (default 0.1)");
+  r->add_option("--transition-cost", args->transition_cost, "the continuing-pose bias (default 0)");
+  r->add_option("--foot-skate", args->foot_skate, "comma-separated foot joints: report their sliding while planted");
+  r->add_flag("--json", args->json, "print the figures as JSON");
+  r->add_flag("--trace", args->trace, "print every search as a JSON line: time, reason, clip and time, cost and its channel parts, search time");
+  r->footer("Example:\n  sinew mm run o3de.mmdb --clips-from ../shared/mocap/o3de/*.fbx --path turns --foot-skate L_foot_JNT,R_foot_JNT");
+  r->callback([args, &exit_code] { exit_code = run_path(*args); });
+}
+
+}  // namespace sinew::cli
