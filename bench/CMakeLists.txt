@@ -14,7 +14,12 @@ sinew_set_warnings(compression_bench)
 add_executable(motion_search_bench motion_search_bench.cpp)
 target_link_libraries(motion_search_bench PRIVATE sinew::runtime sinew::import)
 sinew_set_warnings(motion_search_bench)
-# A motion-matching crowd's search cost per frame on 1 and 2 threads (sinew::parallel).
+# A crowd of motion-matching controllers against the same crowd on blend spaces, per frame on 1 and
+# 2 threads (sinew::parallel; the blend spaces need the graph module).
 add_executable(motion_crowd_bench motion_crowd_bench.cpp)
 target_link_libraries(motion_crowd_bench PRIVATE sinew::runtime sinew::import sinew::parallel)
+if(TARGET sinew::graph)
+  target_link_libraries(motion_crowd_bench PRIVATE sinew::graph)
+  target_compile_definitions(motion_crowd_bench PRIVATE SINEW_HAVE_GRAPH)
+endif()
 sinew_set_warnings(motion_crowd_bench)

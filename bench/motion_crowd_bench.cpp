@@ -1,39 +1,48 @@
-// The search cost of a motion-matching crowd (bench/README.md, "Motion matching"): K characters on
-// one database, each playing on frame by frame and searching every `interval` seconds (staggered,
-// so that about K * dt / interval search in each frame), on T threads through sinew::parallel.
-// Each character's desired trajectory is another frame's, changed every 2 s; its query is its
-// current frame's pose with that trajectory, continuing from its next frame. Prints the median
-// and 99th percentile of the frame's wall time over the frames, for 1 thread and for T.
+// A crowd of motion-matching characters against the same crowd on blend spaces (bench/README.md,
+// "Motion matching: crowds"). K characters, each a sinew::MotionMatcher on one shared database
+// (searching every `interval` seconds and on goal changes, playing with root motion and
+// inertialization), updated frame by frame through sinew::parallel on 1 thread and on T. Each
+// character's goal (a heading and a speed between walking and running) changes every 2 s,
+// staggered; the characters' searches are staggered over the interval. The blend-space crowd:
+// K graph instances of a 1D blend space over the database's Walk1, Jog1 and Run1 clips by root
+// speed (extracted root motion, the speed parameter following the same goals), update + evaluate.
+// Prints per-frame wall time (median and p99 over the frames) of each crowd on 1 and T threads,
+// their ratio, and the searches per frame.
 //
-//   motion_crowd_bench DB [--characters 1000] [--threads 2] [--seconds 10] [--fps 60] [--interval 0.1]
-//                         [--transition-cost 0.5] [--json]
+//   motion_crowd_bench DB --clips-from FILES... [--characters 1000] [--threads 2] [--seconds 10]
+//                      [--fps 60] [--interval 0.1]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sinew/import/asset.hpp"
 #include "sinew/import/motion_database_file.hpp"
 #include "sinew/parallel/pool.hpp"
-#include "sinew/runtime/motion_search.hpp"
+#include "sinew/runtime/motion_matcher.hpp"
+#ifdef SINEW_HAVE_GRAPH
+#include "sinew/graph/binding.hpp"
+#include "sinew/graph/instance.hpp"
+#endif
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;
 
-struct Character {
-  std::uint32_t frame = 0;
-  std::uint32_t desired = 0;     // the frame whose trajectory is the desired one
-  double search_clock_s = 0.0;   // seconds since the last search
-  double desire_clock_s = 0.0;   // seconds since the desired trajectory changed
-  std::uint32_t rng = 1;
-  std::uint32_t searches = 0;
-};
+[[noreturn]] void die(const std::string& message) {
+  std::fprintf(stderr, "motion_crowd_bench: %s\n", message.c_str());
+  std::exit(1);
+}
 
-std::uint32_t next_random(std::uint32_t& state) {
-  state = state * 1664525u + 1013904223u;
-  return state >> 8;
+double mean_of(const std::vector<double>& v) {
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return s / static_cast<double>(v.size());
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -41,115 +50,189 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
-struct Run {
+std::uint32_t next_random(std::uint32_t& state) {
+  state = state * 1664525u + 1013904223u;
+  return state >> 8;
+}
+
+// Character i's goal during its n-th 2 s period: a heading in [0, 360) degrees and a speed in
+// [1, 4] m/s, from a fixed-seed generator.
+struct Goal {
+  double heading_rad = 0.0;
+  double speed_m_s = 0.0;
+};
+Goal goal_of(std::size_t character, long period) {
+  std::uint32_t s = static_cast<std::uint32_t>(character * 2654435761u + static_cast<std::uint32_t>(period) * 40503u + 1u);
+  next_random(s);
+  const double heading = 2.0 * kPi * (next_random(s) % 3600) / 3600.0;
+  const double speed = 1.0 + 3.0 * (next_random(s) % 1000) / 1000.0;
+  return {heading, speed};
+}
+
+struct Timing {
   std::vector<double> frame_ms;
   std::uint64_t searches = 0;
 };
 
-Run run_crowd(const sinew::MotionDatabase& db, std::size_t characters, std::size_t threads, int frames, double dt, double interval,
-              float transition_cost) {
-  std::vector<Character> crowd(characters);
-  for (std::size_t i = 0; i < characters; ++i) {
-    Character& c = crowd[i];
-    c.rng = static_cast<std::uint32_t>(i * 2654435761u + 1);
-    c.frame = next_random(c.rng) % db.frame_count();
-    c.desired = next_random(c.rng) % db.frame_count();
-    c.search_clock_s = interval * static_cast<double>(i) / static_cast<double>(characters);  // staggered
-    c.desire_clock_s = 2.0 * static_cast<double>(i) / static_cast<double>(characters);
+struct Options {
+  std::size_t characters = 1000, threads = 2;
+  double seconds = 10.0, fps = 60.0, interval = 0.1;
+};
+
+// One frame of characters [begin, end), as named functions for callgrind's --toggle-collect.
+[[gnu::noinline]] void step_matchers(std::vector<sinew::MotionMatcher>& crowd, std::size_t begin, std::size_t end, int frame, double dt) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const double t = frame * dt + 2.0 * static_cast<double>(i) / static_cast<double>(crowd.size());
+    const Goal g = goal_of(i, static_cast<long>(t / 2.0));
+    sinew::TrajectoryGoal goal;
+    goal.velocity = glm::vec2(static_cast<float>(std::sin(g.heading_rad) * g.speed_m_s * 100.0),
+                              static_cast<float>(std::cos(g.heading_rad) * g.speed_m_s * 100.0));  // cm/s
+    goal.facing_rad = static_cast<float>(g.heading_rad);
+    (void)crowd[i].set_goal(goal);
+    (void)crowd[i].update(static_cast<float>(dt));
   }
-  // Per-thread query buffers, sized once.
+}
+
+Timing run_matchers(const sinew::MotionDatabase& db, const sinew::Asset& asset, const Options& o, std::size_t threads) {
+  sinew::MotionMatcherSettings settings;
+  settings.search_interval_s = static_cast<float>(o.interval);
+  std::vector<sinew::MotionMatcher> crowd;
+  crowd.reserve(o.characters);
+  std::uint32_t rng = 12345;
+  for (std::size_t i = 0; i < o.characters; ++i) {
+    auto m = sinew::MotionMatcher::create(db, asset.skeleton, asset.clips, settings, {}, next_random(rng) % db.frame_count());
+    if (!m) die(m.error().message);
+    crowd.push_back(std::move(m).value());
+  }
+  const double dt = 1.0 / o.fps;
+  const int frames = static_cast<int>(std::lround(o.seconds * o.fps));
+  const int stagger = std::max(1, static_cast<int>(std::lround(o.interval * o.fps)));
+  // Stagger the searches: character i first runs i % stagger updates.
+  for (std::size_t i = 0; i < o.characters; ++i) {
+    for (int k = 0; k < static_cast<int>(i % static_cast<std::size_t>(stagger)); ++k) (void)crowd[i].update(static_cast<float>(dt));
+  }
+  std::vector<std::uint64_t> before(o.characters);
+  for (std::size_t i = 0; i < o.characters; ++i) before[i] = crowd[i].search_count();
   sinew::parallel::Pool pool(threads);
-  std::vector<std::vector<float>> queries(pool.threads(), std::vector<float>(db.dims()));
-  std::vector<bool> trajectory(db.dims(), false);
-  for (const sinew::MotionChannel& ch : db.channels()) {
-    if (ch.kind == sinew::MotionChannelKind::kTrajectoryPosition || ch.kind == sinew::MotionChannelKind::kTrajectoryDirection) {
-      for (std::uint32_t d = ch.first_dim; d < ch.first_dim + ch.dims; ++d) trajectory[d] = true;
-    }
-  }
-  Run out;
-  auto body = [&](std::size_t begin, std::size_t end) {
-    std::vector<float>& q = queries[sinew::parallel::Pool::thread_index()];
-    for (std::size_t i = begin; i < end; ++i) {
-      Character& c = crowd[i];
-      c.desire_clock_s += dt;
-      if (c.desire_clock_s >= 2.0) {
-        c.desire_clock_s -= 2.0;
-        c.desired = next_random(c.rng) % db.frame_count();
-      }
-      const std::uint32_t next = db.next_frame(c.frame);
-      c.search_clock_s += dt;
-      if (c.search_clock_s < interval && next != sinew::kNoMotionFrame) {
-        c.frame = next;
-        continue;
-      }
-      c.search_clock_s = 0.0;
-      for (std::uint32_t d = 0; d < db.dims(); ++d) q[d] = trajectory[d] ? db.features(c.desired)[d] : db.features(c.frame)[d];
-      sinew::MotionSearchOptions o;
-      o.continuing_frame = next;
-      o.transition_cost = transition_cost;
-      const sinew::MotionMatch m = sinew::search_boxes(db, q, o);
-      c.frame = m.frame != sinew::kNoMotionFrame ? m.frame : c.frame;
-      ++c.searches;
-    }
-  };
-  for (int f = 0; f < frames; ++f) {
+  Timing out;
+  int frame = 0;
+  auto body = [&](std::size_t begin, std::size_t end) { step_matchers(crowd, begin, end, frame, dt); };
+  for (frame = 0; frame < frames; ++frame) {
     const auto start = Clock::now();
-    pool.for_ranges(characters, 8, body);
+    pool.for_ranges(o.characters, 8, body);
     out.frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
   }
-  for (const Character& c : crowd) out.searches += c.searches;
+  for (std::size_t i = 0; i < o.characters; ++i) out.searches += crowd[i].search_count() - before[i];
   return out;
 }
+
+#ifdef SINEW_HAVE_GRAPH
+std::shared_ptr<const sinew::graph::Binding> blend_space_binding(const sinew::Asset& asset) {
+  using namespace sinew::graph;
+  GraphBuilder g;
+  g.parameter("speed", ParamType::kFloat, 1.0);
+  BlendSpaceDesc& space = g.blend_space("move", {"speed"});
+  for (const char* clip : {"Walk1", "Jog1", "Run1"}) {
+    add_sample(space, clip_motion(clip), {0.0}).position[0].source = AxisValueDesc::Source::kSpeed;
+    ClipSettingsDesc& settings = g.clip_settings(clip);
+    settings.root_motion = RootMotionMode::kExtract;
+    settings.root_joint = "root";
+  }
+  GraphDesc desc = std::move(g).take();
+  desc.meters_per_unit = 0.01;
+  desc.root = blend_space_motion("move");
+  auto def = compile(desc, "motion_crowd_bench");
+  if (!def) die(def.error().message);
+  auto binding = Binding::bind(std::make_shared<const Definition>(std::move(def).value()), asset.skeleton, asset.clips);
+  if (!binding) die(binding.error().message);
+  return std::make_shared<const Binding>(std::move(binding).value());
+}
+
+[[gnu::noinline]] void step_blend_spaces(std::vector<sinew::graph::Instance>& crowd, std::size_t begin, std::size_t end, int frame,
+                                         double dt, std::vector<sinew::Transform>& local) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const double t = frame * dt + 2.0 * static_cast<double>(i) / static_cast<double>(crowd.size());
+    crowd[i].set_number(0, goal_of(i, static_cast<long>(t / 2.0)).speed_m_s);
+    crowd[i].update(dt);
+    crowd[i].evaluate(local);
+  }
+}
+
+Timing run_blend_spaces(const sinew::Asset& asset, const Options& o, std::size_t threads) {
+  const auto binding = blend_space_binding(asset);
+  std::vector<sinew::graph::Instance> crowd;
+  crowd.reserve(o.characters);
+  for (std::size_t i = 0; i < o.characters; ++i) crowd.emplace_back(binding);
+  sinew::parallel::Pool pool(threads);
+  std::vector<std::vector<sinew::Transform>> poses(pool.threads(), std::vector<sinew::Transform>(asset.skeleton.joint_count()));
+  const double dt = 1.0 / o.fps;
+  const int frames = static_cast<int>(std::lround(o.seconds * o.fps));
+  Timing out;
+  int frame = 0;
+  auto body = [&](std::size_t begin, std::size_t end) {
+    step_blend_spaces(crowd, begin, end, frame, dt, poses[sinew::parallel::Pool::thread_index()]);
+  };
+  for (frame = 0; frame < frames; ++frame) {
+    const auto start = Clock::now();
+    pool.for_ranges(o.characters, 8, body);
+    out.frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  return out;
+}
+#endif
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: motion_crowd_bench DB [--characters K] [--threads T] [--seconds S] [--fps F] [--interval I] [--transition-cost C] [--json]\n");
+    std::fprintf(stderr, "usage: motion_crowd_bench DB --clips-from FILES... [--characters K] [--threads T] [--seconds S] [--fps F] [--interval I]\n");
     return 2;
   }
-  std::size_t characters = 1000, threads = 2;
-  double seconds = 10.0, fps = 60.0, interval = 0.1;
-  float transition_cost = 0.5f;
-  bool json = false;
+  Options o;
+  std::vector<std::string> clip_files;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     const bool more = i + 1 < argc;
-    if (a == "--characters" && more) characters = static_cast<std::size_t>(std::atol(argv[++i]));
-    else if (a == "--threads" && more) threads = static_cast<std::size_t>(std::atol(argv[++i]));
-    else if (a == "--seconds" && more) seconds = std::atof(argv[++i]);
-    else if (a == "--fps" && more) fps = std::atof(argv[++i]);
-    else if (a == "--interval" && more) interval = std::atof(argv[++i]);
-    else if (a == "--transition-cost" && more) transition_cost = std::strtof(argv[++i], nullptr);
-    else if (a == "--json") json = true;
-    else {
-      std::fprintf(stderr, "motion_crowd_bench: unknown or incomplete argument '%s'\n", a.c_str());
-      return 2;
-    }
+    if (a == "--clips-from") {
+      while (i + 1 < argc && argv[i + 1][0] != '-') clip_files.emplace_back(argv[++i]);
+    } else if (a == "--characters" && more) o.characters = static_cast<std::size_t>(std::atol(argv[++i]));
+    else if (a == "--threads" && more) o.threads = static_cast<std::size_t>(std::atol(argv[++i]));
+    else if (a == "--seconds" && more) o.seconds = std::atof(argv[++i]);
+    else if (a == "--fps" && more) o.fps = std::atof(argv[++i]);
+    else if (a == "--interval" && more) o.interval = std::atof(argv[++i]);
+    else die("unknown or incomplete argument '" + a + "'");
   }
-  if (characters == 0 || !(fps > 0) || !(interval > 0) || !(seconds > 0)) {
-    std::fprintf(stderr, "motion_crowd_bench: --characters, --fps, --interval and --seconds must be positive\n");
-    return 2;
+  if (o.characters == 0 || !(o.fps > 0) || !(o.interval > 0) || !(o.seconds > 0)) die("--characters, --fps, --interval and --seconds must be positive");
+  if (clip_files.empty()) die("--clips-from: give the clip files the database was built from");
+  auto asset = sinew::import_asset(clip_files[0]);
+  if (!asset) die(asset.error().message);
+  for (std::size_t i = 1; i < clip_files.size(); ++i) {
+    auto more = sinew::import_asset(clip_files[i]);
+    if (!more) die(more.error().message);
+    if (auto e = sinew::add_clips_from(*asset, *more)) die(e->message);
   }
-  sinew::Result<sinew::MotionDatabase> db = sinew::read_motion_database(argv[1]);
-  if (!db) {
-    std::fprintf(stderr, "motion_crowd_bench: %s\n", db.error().message.c_str());
-    return 1;
-  }
-  const int frames = static_cast<int>(seconds * fps + 0.5);
-  const Run one = run_crowd(*db, characters, 1, frames, 1.0 / fps, interval, transition_cost);
-  const Run many = run_crowd(*db, characters, threads, frames, 1.0 / fps, interval, transition_cost);
-  const double per_frame = static_cast<double>(one.searches) / frames;
-  if (json) {
-    std::printf("{\"characters\": %zu, \"frames\": %d, \"fps\": %g, \"interval_s\": %g, \"searches_per_frame\": %.1f, "
-                "\"one_thread_ms\": {\"median\": %.3f, \"p99\": %.3f}, \"threads\": %zu, \"threads_ms\": {\"median\": %.3f, \"p99\": %.3f}}\n",
-                characters, frames, fps, interval, per_frame, percentile(one.frame_ms, 0.5), percentile(one.frame_ms, 0.99), threads,
-                percentile(many.frame_ms, 0.5), percentile(many.frame_ms, 0.99));
-  } else {
-    std::printf("%zu characters, %d frames at %g fps, a search every %g s each: %.1f searches per frame (%.1f us of frame per search at 1 thread)\n",
-                characters, frames, fps, interval, per_frame, 1000.0 * percentile(one.frame_ms, 0.5) / per_frame);
-    std::printf("  1 thread:  frame median %.3f ms, p99 %.3f ms\n", percentile(one.frame_ms, 0.5), percentile(one.frame_ms, 0.99));
-    std::printf("  %zu threads: frame median %.3f ms, p99 %.3f ms\n", threads, percentile(many.frame_ms, 0.5), percentile(many.frame_ms, 0.99));
-  }
+  auto db = sinew::read_motion_database(argv[1], &asset->skeleton);
+  if (!db) die(db.error().message);
+
+  const Timing mm_one = run_matchers(*db, *asset, o, 1);
+  const Timing mm_many = run_matchers(*db, *asset, o, o.threads);
+  const double searches_per_frame = static_cast<double>(mm_one.searches) / static_cast<double>(mm_one.frame_ms.size());
+  std::printf("%zu characters, %zu frames at %g fps, searches every %g s and on goal changes: %.1f searches per frame\n", o.characters,
+              mm_one.frame_ms.size(), o.fps, o.interval, searches_per_frame);
+  std::printf("  motion matching, 1 thread:  frame median %.3f ms, mean %.3f, p99 %.3f ms\n", percentile(mm_one.frame_ms, 0.5), mean_of(mm_one.frame_ms), percentile(mm_one.frame_ms, 0.99));
+  std::printf("  motion matching, %zu threads: frame median %.3f ms, mean %.3f, p99 %.3f ms\n", o.threads, percentile(mm_many.frame_ms, 0.5), mean_of(mm_many.frame_ms),
+              percentile(mm_many.frame_ms, 0.99));
+#ifdef SINEW_HAVE_GRAPH
+  const Timing bs_one = run_blend_spaces(*asset, o, 1);
+  const Timing bs_many = run_blend_spaces(*asset, o, o.threads);
+  std::printf("  blend spaces,    1 thread:  frame median %.3f ms, mean %.3f, p99 %.3f ms\n", percentile(bs_one.frame_ms, 0.5), mean_of(bs_one.frame_ms), percentile(bs_one.frame_ms, 0.99));
+  std::printf("  blend spaces,    %zu threads: frame median %.3f ms, mean %.3f, p99 %.3f ms\n", o.threads, percentile(bs_many.frame_ms, 0.5), mean_of(bs_many.frame_ms),
+              percentile(bs_many.frame_ms, 0.99));
+  std::printf("  motion matching / blend spaces (medians): %.2f at 1 thread, %.2f at %zu\n",
+              percentile(mm_one.frame_ms, 0.5) / percentile(bs_one.frame_ms, 0.5), percentile(mm_many.frame_ms, 0.5) / percentile(bs_many.frame_ms, 0.5),
+              o.threads);
+#else
+  std::printf("  blend spaces: not measured (this build has no graph module)\n");
+#endif
   return 0;
 }
