@@ -178,6 +178,15 @@ TEST(MotionDatabaseFile, ReadsBackBitForBit) {
   ASSERT_TRUE(as_sinew.ok()) << as_sinew.error().message;
   EXPECT_EQ(as_sinew->skeleton.joint_count(), 182u);
   EXPECT_TRUE(as_sinew->warnings.empty());
+  // root_forward (version 2) round-trips.
+  MotionDatabaseDesc turned = d.db.desc();
+  turned.root_forward = {0.6f, 0.0f, 0.8f};
+  Result<MotionDatabase> turned_db = MotionDatabase::create(std::move(turned));
+  ASSERT_TRUE(turned_db.ok()) << turned_db.error().message;
+  ASSERT_TRUE(write_motion_database(path, *turned_db, d.asset.skeleton).ok());
+  Result<MotionDatabase> turned_back = read_motion_database(path, &d.asset.skeleton);
+  ASSERT_TRUE(turned_back.ok()) << turned_back.error().message;
+  EXPECT_EQ(turned_back->desc().root_forward, glm::vec3(0.6f, 0.0f, 0.8f));
 }
 
 TEST(MotionDatabaseFile, BadFilesAreNamed) {
@@ -255,6 +264,16 @@ TEST(MotionDatabaseFile, BadFilesAreNamed) {
     std::memcpy(b.data() + b.size() - 8, &nan, 4);
     const std::string e = error_of(b);
     EXPECT_NE(e.find("motion database: frame " + std::to_string(d.db.frame_count() - 1) + ": feature 25 is not finite"), std::string::npos) << e;
+  }
+  // A NaN root_forward (payload: version, rate, joint count, fingerprint, "root" as 4 + 4 bytes).
+  {
+    std::vector<std::byte> b = good;
+    const float nan = std::nanf("");
+    std::memcpy(b.data() + payload_offset(good) + 28, &nan, 4);
+    const std::string e = error_of(b);
+    EXPECT_NE(e.find("root_forward: not a unit vector"), std::string::npos) << e;
+    // The builder's own: +Z, read back.
+    EXPECT_EQ(d.db.desc().root_forward, glm::vec3(0.0f, 0.0f, 1.0f));
   }
   // A frame count past the bytes: named before anything is allocated.
   {
