@@ -263,5 +263,87 @@ TEST(MotionMatcherO3de, BadInputIsAnErrorNamingTheField) {
   EXPECT_FALSE(e.ok());
 }
 
+// The query by the documented rule: the playing frame's raw features, with the trajectory channels
+// replaced by the prediction (future offsets) and the root history (past offsets), in the
+// character's frame. A schema with a past offset, built on the same clips.
+TEST(MotionMatcherO3de, TheQueryFollowsTheDocumentedRule) {
+  const O3de& d = o3de();
+  Result<MotionSchema> schema = parse_motion_schema(R"({
+    "version": 1, "sample_rate_hz": 60, "root": "root", "skip_first_keys": 1,
+    "channels": [
+      {"name": "left_foot_position", "type": "bone_position", "joint": "L_foot_JNT"},
+      {"name": "hips_velocity", "type": "bone_velocity", "joint": "C_pelvis_JNT"},
+      {"name": "trajectory_position", "type": "trajectory_position", "offsets_s": [-0.5, 0.5, 1.0]},
+      {"name": "trajectory_direction", "type": "trajectory_direction", "offsets_s": [-0.5, 1.0]}
+    ]})", "past.json");
+  ASSERT_TRUE(schema.ok()) << schema.error().message;
+  Result<MotionDatabase> db = build_motion_database(*schema, d.asset.skeleton, d.asset.clips);
+  ASSERT_TRUE(db.ok()) << db.error().message;
+  Result<MotionMatcher> made = MotionMatcher::create(*db, d.asset.skeleton, d.asset.clips, {});
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  MotionMatcher& m = *made;
+  TrajectoryGoal goal;
+  goal.velocity = {120.0f, 200.0f};
+  goal.facing_rad = 0.7f;
+  ASSERT_FALSE(m.set_goal(goal).has_value());
+  int checked = 0;
+  for (int i = 0; i < 150; ++i) {
+    // A switch moves neither the placement nor the springs nor the history: trajectory_at now
+    // reads what the search read.
+    ASSERT_FALSE(m.update(1.0f / 60.0f).has_value());
+    if (!m.searched() || m.last_search().continuing_frame == kNoMotionFrame) continue;
+    const std::span<const float> q = m.last_query();
+    const std::uint32_t pose = m.last_search().continuing_frame;
+    // Pose channels: the playing frame's raw features (dims 0..5).
+    for (std::uint32_t k = 0; k < 6; ++k) EXPECT_EQ(q[k], db->raw_features(pose)[k]);
+    const GroundPlacement& p = m.placement();
+    const glm::vec2 f(std::sin(p.facing_rad), std::cos(p.facing_rad)), side(f.y, -f.x);
+    const float offsets[] = {-0.5f, 0.5f, 1.0f};
+    for (int o = 0; o < 3; ++o) {
+      const glm::vec2 v = m.trajectory_at(offsets[o]).position - p.position;
+      EXPECT_NEAR(q[6 + 2 * o], glm::dot(v, side), 1e-3f) << o;
+      EXPECT_NEAR(q[7 + 2 * o], glm::dot(v, f), 1e-3f) << o;
+    }
+    // The past offset reads the history: where the character was 0.5 s ago (after 0.5 s of running).
+    if (m.time_s() > 0.6) {
+      EXPECT_LT(q[7], -20.0f);  // behind it
+    }
+    const float dir_offsets[] = {-0.5f, 1.0f};
+    for (int o = 0; o < 2; ++o) {
+      const float a = m.trajectory_at(dir_offsets[o]).facing_rad;
+      const glm::vec2 v(std::sin(a), std::cos(a));
+      EXPECT_NEAR(q[12 + 2 * o], glm::dot(v, side), 1e-5f) << o;
+      EXPECT_NEAR(q[13 + 2 * o], glm::dot(v, f), 1e-5f) << o;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+  // The future offset 1 s is the closed form from the simulated state.
+  const TrajectoryState s = predict_trajectory(m.simulated(), m.goal(), MotionMatcherSettings{}.springs, 1.0);
+  EXPECT_EQ(m.trajectory_at(1.0f).position, s.position);
+}
+
+// No candidate (a required tag no frame has): every search finds none, playback runs to the clip's
+// end and holds its last pose; nothing crashes and the pose stays finite.
+TEST(MotionMatcherO3de, NoCandidateHoldsTheClipEnd) {
+  const O3de& d = o3de();
+  MotionMatcherSettings s;
+  s.required_tags = 1;
+  const std::uint32_t last_of_first_clip = d.db.frame_of(0, d.db.desc().clips[0].key_count - 62);
+  ASSERT_NE(last_of_first_clip, kNoMotionFrame);
+  Result<MotionMatcher> made = MotionMatcher::create(d.db, d.asset.skeleton, d.asset.clips, s, {}, last_of_first_clip - 30);
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  MotionMatcher& m = *made;
+  for (int i = 0; i < 180; ++i) ASSERT_FALSE(m.update(1.0f / 60.0f).has_value());
+  EXPECT_EQ(m.last_search().frame, kNoMotionFrame);
+  EXPECT_EQ(m.last_search().reason, MotionSearchReason::kNoContinuation);
+  EXPECT_EQ(m.playing_frame(), kNoMotionFrame);
+  EXPECT_EQ(m.clip_time_s(), d.asset.clips[0].duration_s());
+  EXPECT_EQ(m.transition_count(), 0u);
+  for (const Transform& t : m.pose()) {
+    EXPECT_TRUE(std::isfinite(t.translation.x) && std::isfinite(t.rotation.w));
+  }
+}
+
 }  // namespace
 }  // namespace sinew
