@@ -18,3 +18,18 @@ target_include_directories(sinew_offline PRIVATE ${PROJECT_SOURCE_DIR}/src/runti
 target_link_libraries(sinew_offline PUBLIC sinew::runtime)
 sinew_set_warnings(sinew_offline)
 sinew_install_module(sinew_offline offline)
+
+# Compiled as the runtime is (-O3, the runtime's x86-64 level): the encoder measures each
+# candidate with the compressed format's inline decoding (compressed_clip_layout.hpp), and with
+# other flags (no FMA contraction) its measurement rounds differently from the sampler's, so the
+# bits it chose for a clip no longer hold at the runtime's own sampling (the Fox's Run sampled
+# every 1/240 s reached 1.0503x the tolerance with offline at -O2; within 1.05x at these flags,
+# as before the encoder left the runtime).
+target_compile_options(sinew_offline PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(SINEW_X86_64_LEVEL STREQUAL "v1")
+    target_compile_options(sinew_offline PRIVATE -march=x86-64)
+  elseif(SINEW_X86_64_LEVEL)
+    target_compile_options(sinew_offline PRIVATE -march=x86-64-${SINEW_X86_64_LEVEL})
+  endif()
+endif()
