@@ -34,3 +34,6 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     target_compile_options(sinew_offline PRIVATE -march=x86-64-${SINEW_X86_64_LEVEL})
   endif()
 endif()
+# Motion-matching features are documented product by product (docs/motion-matching.md): no fused
+# multiply-add, so that an independent implementation computes the same floats.
+set_source_files_properties(motion_database_build.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

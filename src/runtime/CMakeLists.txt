@@ -48,6 +48,8 @@ target_compile_options(sinew_runtime PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # The motion search's scalar and vector costs must round alike (docs/motion-matching.md, "Search"):
 # no fused multiply-add in either.
 set_source_files_properties(motion_search.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The controller's query and the trajectory's closed form likewise, as documented term by term.
+set_source_files_properties(motion_matcher.cpp trajectory_prediction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(SINEW_X86_64_LEVEL "v3" CACHE STRING "x86-64 micro-architecture level of the runtime (v1..v4, empty = compiler default)")
   if(SINEW_X86_64_LEVEL STREQUAL "v1")

@@ -156,5 +156,42 @@ TEST(MmCli, RunAScriptedPath) {
   EXPECT_NE(swapped.err.find("motion matcher: clip 0 is 'WalkPivotTurn1'"), std::string::npos) << swapped.err;
 }
 
+// `sinew mm run --script`: a path of one's own; the built-in 'stop' written as a script gives the
+// same figures; errors name the file and the JSON pointer.
+TEST(MmCli, RunAScript) {
+  const std::string db = ::testing::TempDir() + "script.mmdb";
+  ASSERT_EQ(run_sinew({"mm", "build", kSchema, "--clips-from", kRun, kWalk, "--out", db}).exit_code, 0);
+  const std::string stop = write_temp("stop.json", R"({"duration_s": 9, "goals": [
+    {"t": 0, "speed_m_s": 1.5, "heading_deg": 0}, {"t": 3, "speed_m_s": 0, "heading_deg": 0, "facing_deg": 0},
+    {"t": 6, "speed_m_s": 1.5, "heading_deg": 0}]})");
+  const auto scripted = run_sinew({"mm", "run", db, "--clips-from", kRun, kWalk, "--script", stop, "--json"});
+  ASSERT_EQ(scripted.exit_code, 0) << scripted.err;
+  const auto builtin = run_sinew({"mm", "run", db, "--clips-from", kRun, kWalk, "--path", "stop", "--speed", "1.5", "--json"});
+  ASSERT_EQ(builtin.exit_code, 0) << builtin.err;
+  auto a = nlohmann::json::parse(scripted.out), b = nlohmann::json::parse(builtin.out);
+  EXPECT_EQ(a["path"], stop);
+  for (const char* key : {"windows", "position_error_cm", "facing_error_deg", "searches", "transitions"}) EXPECT_EQ(a[key], b[key]) << key;
+
+  const auto zigzag = run_sinew({"mm", "run", db, "--clips-from", kRun, kWalk, "--script", std::string(SINEW_SOURCE_DIR) + "/examples/scripts/mm-zigzag.json", "--json"});
+  ASSERT_EQ(zigzag.exit_code, 0) << zigzag.err;
+  EXPECT_EQ(nlohmann::json::parse(zigzag.out)["duration_s"], 10.0);
+
+  const auto error_of = [&](const std::string& text) {
+    const std::string file = write_temp("bad.json", text);
+    const auto r = run_sinew({"mm", "run", db, "--clips-from", kRun, kWalk, "--script", file});
+    EXPECT_NE(r.exit_code, 0);
+    return r.err;
+  };
+  EXPECT_NE(error_of(R"({"duration_s": 2, "goals": [{"t": 0, "speed_m_s": 1, "heading_deg": 0}, {"t": 1, "speed_m_s": 500, "heading_deg": 0}]})")
+                .find("bad.json: /goals/1/speed_m_s: not a number in [0, 100]"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"duration_s": 2, "goals": [{"t": 0.5, "speed_m_s": 1, "heading_deg": 0}]})").find("bad.json: /goals/0/t: the first goal starts at 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"duration_s": 2, "goals": [{"t": 0, "speed": 1, "heading_deg": 0}]})").find("bad.json: /goals/0/speed: unknown field"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"goals": [{"t": 0, "speed_m_s": 1, "heading_deg": 0}]})").find("bad.json: /duration_s: missing"), std::string::npos);
+  EXPECT_NE(error_of("[1, 2").find("bad.json: not a JSON object"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sinew

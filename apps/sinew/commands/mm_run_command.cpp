@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <tuple>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -29,6 +32,7 @@ struct RunArgs {
   std::string database;
   std::vector<std::string> clip_files;
   std::string path = "straight";
+  std::string script;
   double speed_m_s = 3.5;
   double meters_per_unit = 0.01;
   double fps = 60.0;
@@ -39,32 +43,90 @@ struct RunArgs {
   bool trace = false;
 };
 
-// The scripted goal at time t (docs): a velocity in m/s along a heading in degrees (0 = +Z,
-// 90 = +X) and a facing in degrees.
+// A scripted goal from time t_s on (until the next): a speed in m/s along a heading in degrees
+// (0 = +Z, 90 = +X) and a facing in degrees.
 struct PathGoal {
+  double t_s = 0.0;
   double speed_m_s = 0.0;
   double heading_deg = 0.0;
   double facing_deg = 0.0;
 };
 
-double path_duration_s(const std::string& path) {
-  if (path == "straight") return 8.0;
-  if (path == "turns") return 12.0;
-  if (path == "stop") return 9.0;
-  if (path == "strafe") return 8.0;
-  return 0.0;
+struct Path {
+  std::string name;
+  double duration_s = 0.0;
+  std::vector<PathGoal> goals;  // t_s increasing, the first at 0
+};
+
+std::optional<Path> builtin_path(const std::string& name, double s) {
+  if (name == "straight") return Path{name, 8.0, {{0.0, s, 0.0, 0.0}}};
+  if (name == "turns") return Path{name, 12.0, {{0.0, s, 0.0, 0.0}, {2.5, s, 90.0, 90.0}, {5.0, s, 0.0, 0.0}, {7.5, s, -90.0, -90.0}, {10.0, s, 0.0, 0.0}}};
+  if (name == "stop") return Path{name, 9.0, {{0.0, s, 0.0, 0.0}, {3.0, 0.0, 0.0, 0.0}, {6.0, s, 0.0, 0.0}}};
+  if (name == "strafe") return Path{name, 8.0, {{0.0, 0.5 * s, 90.0, 0.0}, {4.0, 0.5 * s, -90.0, 0.0}}};
+  return std::nullopt;
 }
 
-PathGoal path_goal(const std::string& path, double t, double speed) {
-  if (path == "straight") return {speed, 0.0, 0.0};
-  if (path == "turns") {
-    static constexpr double kHeadings[] = {0.0, 90.0, 0.0, -90.0, 0.0};
-    const double h = kHeadings[std::min<std::size_t>(4, static_cast<std::size_t>(t / 2.5))];
-    return {speed, h, h};
+// {"duration_s": D, "goals": [{"t": T, "speed_m_s": S, "heading_deg": H, "facing_deg": F}, ...]}
+// (facing_deg defaults to heading_deg); errors name the file and the JSON pointer.
+Result<Path> read_path_script(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{file + ": cannot open"};
+  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) return Error{file + ": not a JSON object"};
+  const auto number = [&](const nlohmann::json& o, const std::string& key, const std::string& at, double lo, double hi,
+                          std::optional<double> fallback) -> Result<double> {
+    if (!o.contains(key)) {
+      if (fallback) return *fallback;
+      return Error{file + ": " + at + "/" + key + ": missing"};
+    }
+    const nlohmann::json& v = o.at(key);
+    if (!v.is_number() || !(v.get<double>() >= lo && v.get<double>() <= hi)) {
+      char range[64];
+      std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
+      return Error{file + ": " + at + "/" + key + ": not a number in " + range};
+    }
+    return v.get<double>();
+  };
+  for (const auto& [key, value] : doc.items()) {
+    if (key != "duration_s" && key != "goals") return Error{file + ": /" + key + ": unknown field (expected duration_s, goals)"};
   }
-  if (path == "stop") return {(t < 3.0 || t >= 6.0) ? speed : 0.0, 0.0, 0.0};
-  // strafe: facing +Z, moving sideways at half the speed, +X then -X.
-  return {0.5 * speed, t < 4.0 ? 90.0 : -90.0, 0.0};
+  Path path{file, 0.0, {}};
+  Result<double> duration = number(doc, "duration_s", "", 0.01, 3600.0, std::nullopt);
+  if (!duration) return duration.error();
+  path.duration_s = *duration;
+  if (!doc.contains("goals") || !doc.at("goals").is_array() || doc.at("goals").empty() || doc.at("goals").size() > 100000) {
+    return Error{file + ": /goals: an array of 1 to 100000 goals is required"};
+  }
+  for (std::size_t i = 0; i < doc.at("goals").size(); ++i) {
+    const nlohmann::json& g = doc.at("goals")[i];
+    const std::string at = "/goals/" + std::to_string(i);
+    if (!g.is_object()) return Error{file + ": " + at + ": not an object"};
+    for (const auto& [key, value] : g.items()) {
+      if (key != "t" && key != "speed_m_s" && key != "heading_deg" && key != "facing_deg") {
+        return Error{file + ": " + at + "/" + key + ": unknown field (expected t, speed_m_s, heading_deg, facing_deg)"};
+      }
+    }
+    PathGoal goal;
+    for (auto [field, lo, hi, out] : {std::tuple{"t", 0.0, 3600.0, &goal.t_s}, std::tuple{"speed_m_s", 0.0, 100.0, &goal.speed_m_s},
+                                      std::tuple{"heading_deg", -3600.0, 3600.0, &goal.heading_deg}}) {
+      Result<double> v = number(g, field, at, lo, hi, std::nullopt);
+      if (!v) return v.error();
+      *out = *v;
+    }
+    Result<double> facing = number(g, "facing_deg", at, -3600.0, 3600.0, goal.heading_deg);
+    if (!facing) return facing.error();
+    goal.facing_deg = *facing;
+    if (i == 0 && goal.t_s != 0.0) return Error{file + ": " + at + "/t: the first goal starts at 0"};
+    if (i > 0 && !(goal.t_s > path.goals.back().t_s)) return Error{file + ": " + at + "/t: not after the goal before it"};
+    path.goals.push_back(goal);
+  }
+  return path;
+}
+
+const PathGoal& goal_at(const Path& path, double t) {
+  std::size_t i = 0;
+  while (i + 1 < path.goals.size() && path.goals[i + 1].t_s <= t) ++i;
+  return path.goals[i];
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -80,9 +142,18 @@ double mean(const std::vector<double>& v) {
 }
 
 int run_path(const RunArgs& args) {
-  const double duration = path_duration_s(args.path);
-  if (duration == 0.0) return fail("mm run", "--path: '" + args.path + "' is not one of straight, turns, stop, strafe");
   if (!(args.speed_m_s >= 0.0 && args.speed_m_s <= 100.0)) return fail("mm run", "--speed: not in [0, 100] m/s");
+  Path path;
+  if (!args.script.empty()) {
+    Result<Path> read = read_path_script(args.script);
+    if (!read) return fail("mm run", "--script: " + read.error().message);
+    path = std::move(read).value();
+  } else if (std::optional<Path> builtin = builtin_path(args.path, args.speed_m_s)) {
+    path = std::move(*builtin);
+  } else {
+    return fail("mm run", "--path: '" + args.path + "' is not one of straight, turns, stop, strafe");
+  }
+  const double duration = path.duration_s;
   if (!(args.meters_per_unit > 0.0 && args.meters_per_unit <= 1e3)) return fail("mm run", "--meters-per-unit: not in (0, 1000]");
   if (!(args.fps >= 1.0 && args.fps <= 1000.0)) return fail("mm run", "--fps: not in [1, 1000]");
   if (args.clip_files.empty()) return fail("mm run", "--clips-from: give the clip files the database was built from");
@@ -122,7 +193,7 @@ int run_path(const RunArgs& args) {
   const auto& clips = db->desc().clips;
   for (int i = 0; i <= updates; ++i) {
     const double t = i * dt;
-    const PathGoal g = path_goal(args.path, t, args.speed_m_s);
+    const PathGoal& g = goal_at(path, t);
     TrajectoryGoal goal;
     const double h = g.heading_deg * kPi / 180.0;
     goal.velocity = glm::vec2(static_cast<float>(std::sin(h) * g.speed_m_s * units_per_m), static_cast<float>(std::cos(h) * g.speed_m_s * units_per_m));
@@ -179,7 +250,7 @@ int run_path(const RunArgs& args) {
     facing_deg.push_back(std::abs(wrap_angle_rad(static_cast<double>(a.facing_rad) - static_cast<double>(p.facing_rad))) * 180.0 / kPi);
   }
   const double transitions_per_s = static_cast<double>(m.transition_count()) / duration;
-  nlohmann::ordered_json doc = {{"path", args.path},
+  nlohmann::ordered_json doc = {{"path", path.name},
                                 {"duration_s", duration},
                                 {"fps", args.fps},
                                 {"speed_m_s", args.speed_m_s},
@@ -199,7 +270,7 @@ int run_path(const RunArgs& args) {
   }
   std::printf("%s, %.1f s at %g fps, %.2f m/s: position error 1 s ahead mean %.1f cm, p95 %.1f cm; facing error mean %.1f deg, p95 %.1f deg; "
               "%llu searches, %.2f transitions/s; longest without a valid match %.3f s",
-              args.path.c_str(), duration, args.fps, args.speed_m_s, mean(position_cm), percentile(position_cm, 0.95), mean(facing_deg),
+              path.name.c_str(), duration, args.fps, args.speed_m_s, mean(position_cm), percentile(position_cm, 0.95), mean(facing_deg),
               percentile(facing_deg, 0.95), static_cast<unsigned long long>(m.search_count()), transitions_per_s, longest_invalid);
 #ifdef SINEW_HAVE_GRAPH
   if (skate) std::printf("; foot skate %.2f cm/s", doc["foot_skate"]["mean_cm_s"].get<double>());
@@ -216,6 +287,7 @@ void register_mm_run(CLI::App& mm, int& exit_code) {
   r->add_option("database", args->database, "the database file")->required();
   r->add_option("--clips-from", args->clip_files, "the clip files the database was built from, in the same order")->required();
   r->add_option("--path", args->path, "straight, turns, stop or strafe (docs/motion-matching.md)");
+  r->add_option("--script", args->script, "a path of your own (JSON: duration_s and goals; docs/motion-matching.md) instead of --path");
   r->add_option("--speed", args->speed_m_s, "the path's speed in m/s (default 3.5; strafe moves at half of it)");
   r->add_option("--meters-per-unit", args->meters_per_unit, "the clips' unit in metres (default 0.01: centimetres, as the O3DE clips)");
   r->add_option("--fps", args->fps, "updates per second (default 60)");
