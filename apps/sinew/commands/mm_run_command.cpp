@@ -253,7 +253,7 @@ int run_path(const RunArgs& args) {
   nlohmann::ordered_json doc = {{"path", path.name},
                                 {"duration_s", duration},
                                 {"fps", args.fps},
-                                {"speed_m_s", args.speed_m_s},
+                                {"speed_m_s", args.script.empty() ? nlohmann::ordered_json(args.speed_m_s) : nlohmann::ordered_json(nullptr)},
                                 {"windows", position_cm.size()},
                                 {"position_error_cm", {{"mean", mean(position_cm)}, {"p95", percentile(position_cm, 0.95)}}},
                                 {"facing_error_deg", {{"mean", mean(facing_deg)}, {"p95", percentile(facing_deg, 0.95)}}},
@@ -268,12 +268,18 @@ int run_path(const RunArgs& args) {
     std::cout << dump_json(doc, 2) << "\n";
     return 0;
   }
-  std::printf("%s, %.1f s at %g fps, %.2f m/s: position error 1 s ahead mean %.1f cm, p95 %.1f cm; facing error mean %.1f deg, p95 %.1f deg; "
+  char speed[32] = "";
+  if (args.script.empty()) std::snprintf(speed, sizeof speed, ", %.2f m/s", args.speed_m_s);
+  std::printf("%s, %.1f s at %g fps%s: position error 1 s ahead mean %.1f cm, p95 %.1f cm; facing error mean %.1f deg, p95 %.1f deg; "
               "%llu searches, %.2f transitions/s; longest without a valid match %.3f s",
-              path.name.c_str(), duration, args.fps, args.speed_m_s, mean(position_cm), percentile(position_cm, 0.95), mean(facing_deg),
+              path.name.c_str(), duration, args.fps, speed, mean(position_cm), percentile(position_cm, 0.95), mean(facing_deg),
               percentile(facing_deg, 0.95), static_cast<unsigned long long>(m.search_count()), transitions_per_s, longest_invalid);
 #ifdef SINEW_HAVE_GRAPH
-  if (skate) std::printf("; foot skate %.2f cm/s", doc["foot_skate"]["mean_cm_s"].get<double>());
+  if (skate) {
+    std::printf("; foot skate %.2f cm/s over", doc["foot_skate"]["mean_cm_s"].get<double>());
+    for (const auto& foot : doc["foot_skate"]["feet"]) std::printf(" %d", foot["planted_pairs"].get<int>());
+    std::printf(" planted frame pairs");
+  }
 #endif
   std::printf("\n");
   return 0;
