@@ -88,7 +88,8 @@ pybind11_add_module(_sinew MODULE
   src/pose.cpp
   src/graph.cpp
   src/render.cpp
-  src/motion.cpp)
+  src/motion.cpp
+  src/motion_matcher.cpp)
 target_link_libraries(_sinew PRIVATE sinew::import sinew::graph sinew::render sinew::offline)
 target_compile_definitions(_sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 sinew_set_warnings(_sinew)

@@ -14,6 +14,7 @@ from ._sinew import (  # noqa: F401  (the public API)
     Graph,
     Mesh,
     MotionDatabase,
+    MotionMatcher,
     Renderer,
     SinewError,
     Skin,
@@ -21,7 +22,7 @@ from ._sinew import (  # noqa: F401  (the public API)
     load,
 )
 
-__all__ = ["Asset", "Clip", "Graph", "Mesh", "MotionDatabase", "Renderer", "SinewError", "Skin", "load", "render"]
+__all__ = ["Asset", "Clip", "Graph", "Mesh", "MotionDatabase", "MotionMatcher", "Renderer", "SinewError", "Skin", "load", "render"]
 
 
 def render(asset, clip=None, time=0.0, **options):

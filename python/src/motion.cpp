@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include "common.hpp"
+#include "motion.hpp"
 #include "sinew/import/motion_database_file.hpp"
 #include "sinew/runtime/motion_search.hpp"
 #include "sinew/import/motion_schema_file.hpp"
@@ -16,10 +17,6 @@
 
 namespace sinew::python {
 namespace {
-
-struct PyMotionDatabase {
-  std::shared_ptr<const MotionDatabase> db;
-};
 
 PyMotionDatabase wrap(MotionDatabase db) { return {std::make_shared<const MotionDatabase>(std::move(db))}; }
 
@@ -209,6 +206,7 @@ void bind_motion(py::module_& m) {
       .def("__repr__", [](const PyMotionDatabase& self) {
         return "<sinew.MotionDatabase " + std::to_string(self.db->frame_count()) + " frames x " + std::to_string(self.db->dims()) + " features>";
       });
+  bind_motion_matcher(m);
 }
 
 }  // namespace sinew::python

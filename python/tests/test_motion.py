@@ -93,3 +93,35 @@ def test_errors(sinew_module, database, run_clips, tmp_path):
         sinew_module.MotionDatabase.from_features(
             channels=still, raw_features=np.zeros((4, 3)), frames=[[0, 2], [0, 3], [0, 4], [0, 5]],
             clips=[{"name": "a", "duration_s": 1.0, "keys": 61}], skeleton_of=run_clips)
+
+
+def test_motion_matcher_follows_a_goal_and_picks_as_brute_force(sinew_module, database, run_clips):
+    matcher = sinew_module.MotionMatcher(database, run_clips)
+    matcher.set_goal((0.0, 300.0), 0.0)  # run along +Z at 3 m/s (centimetres)
+    searches = 0
+    for _ in range(120):
+        if matcher.update(1.0 / 60.0):
+            searches += 1
+            s = matcher.last_search
+            query = database.normalise(np.array(s["query"], dtype=np.float32))
+            continuing = -1 if s["continuing_frame"] is None else s["continuing_frame"]
+            frame, cost = database.search(query, continuing_frame=continuing, brute_force=True)
+            assert (frame, cost) == (s["frame"], s["cost"])
+            assert sum(s["channel_costs"].values()) == pytest.approx(s["cost"], rel=1e-4, abs=1e-4)
+    assert searches >= 20 and matcher.search_count == searches
+    x, z = matcher.placement["position"]
+    assert z > 150.0 and abs(x) < 0.5 * z  # 2 s later well ahead along +Z
+    pose = matcher.pose
+    assert pose.shape == (182, 10) and np.isfinite(pose).all()
+    ahead = matcher.trajectory_at(1.0)["position"]
+    assert ahead[1] > z  # the prediction leads along +Z
+
+
+def test_motion_matcher_errors(sinew_module, database, run_clips):
+    matcher = sinew_module.MotionMatcher(database, run_clips)
+    with pytest.raises(sinew_module.SinewError, match="motion matcher goal: velocity.x: not a finite number"):
+        matcher.set_goal((float("nan"), 0.0), 0.0)
+    with pytest.raises(sinew_module.SinewError, match="motion matcher update: dt"):
+        matcher.update(0.0)
+    with pytest.raises(sinew_module.SinewError, match="search_interval_s"):
+        sinew_module.MotionMatcher(database, run_clips, search_interval_s=-1.0)
