@@ -47,7 +47,7 @@ void bind_motion_matcher(py::module_& m) {
              auto made = take(MotionMatcher::create(*db.db, asset.asset->skeleton, asset.asset->clips, s, {}, start_frame));
              return PyMotionMatcher{db.db, asset.asset, std::make_unique<MotionMatcher>(std::move(made))};
            }),
-           py::arg("database"), py::arg("asset"), py::arg("search_interval_s") = 0.1f, py::arg("transition_cost") = 0.0f,
+           py::arg("database"), py::arg("asset"), py::arg("search_interval_s") = 0.1f, py::arg("transition_cost") = 0.5f,
            py::arg("blend_time_s") = 0.2f, py::arg("velocity_halflife_s") = 0.27f, py::arg("facing_halflife_s") = 0.27f,
            py::arg("input_change_speed") = 50.0f, py::arg("max_simulation_lead") = 50.0f, py::arg("start_frame") = 0,
            "A controller on the database and the asset whose clips (in order) it was built from; the settings as in "

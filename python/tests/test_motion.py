@@ -105,9 +105,10 @@ def test_motion_matcher_follows_a_goal_and_picks_as_brute_force(sinew_module, da
             s = matcher.last_search
             query = database.normalise(np.array(s["query"], dtype=np.float32))
             continuing = -1 if s["continuing_frame"] is None else s["continuing_frame"]
-            frame, cost = database.search(query, continuing_frame=continuing, brute_force=True)
+            frame, cost = database.search(query, continuing_frame=continuing, transition_cost=0.5, brute_force=True)
             assert (frame, cost) == (s["frame"], s["cost"])
-            assert sum(s["channel_costs"].values()) == pytest.approx(s["cost"], rel=1e-4, abs=1e-4)
+            bias = 0.0 if s["frame"] == s["continuing_frame"] else 0.5  # the default transition cost
+            assert sum(s["channel_costs"].values()) + bias == pytest.approx(s["cost"], rel=1e-4, abs=1e-4)
     assert searches >= 20 and matcher.search_count == searches
     x, z = matcher.placement["position"]
     assert z > 150.0 and abs(x) < 0.5 * z  # 2 s later well ahead along +Z

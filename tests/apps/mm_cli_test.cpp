@@ -137,7 +137,8 @@ TEST(MmCli, RunAScriptedPath) {
     }
     double parts = 0.0;
     for (const auto& [name, cost] : search["channel_costs"].items()) parts += cost.get<double>();
-    EXPECT_NEAR(parts, search["cost"].get<double>(), 1e-3 * (1.0 + search["cost"].get<double>()));
+    const double bias = search["frame"] == search["continuing_frame"] ? 0.0 : 0.5;  // the default transition cost
+    EXPECT_NEAR(parts + bias, search["cost"].get<double>(), 1e-3 * (1.0 + search["cost"].get<double>()));
     EXPECT_EQ(search["channel_costs"].size(), 7u);
     EXPECT_GE(search["search_us"].get<double>(), 0.0);
   }

@@ -76,11 +76,13 @@ void run(MotionMatcher& m, const TrajectoryGoal& goal, double seconds, int* sear
     ASSERT_FALSE(d.db.normalise(m.last_query(), q).has_value());
     MotionSearchOptions o;
     o.continuing_frame = r.continuing_frame;
+    o.transition_cost = MotionMatcherSettings{}.transition_cost;  // the default, 0.5
     const MotionMatch brute = search_brute_force(d.db, q, o);
     ASSERT_EQ(r.frame, brute.frame) << "search at " << r.time_s << " s";
     ASSERT_EQ(r.cost, brute.cost);
     const float parts = std::accumulate(r.channel_costs.begin(), r.channel_costs.end(), 0.0f);
-    EXPECT_NEAR(parts, r.cost, 1e-4f * (1.0f + r.cost));
+    // The parts are the distance: the cost less the transition cost unless the pick continues.
+    EXPECT_NEAR(parts + (r.frame == r.continuing_frame ? 0.0f : o.transition_cost), r.cost, 1e-4f * (1.0f + r.cost));
     ++*searches_checked;
   }
 }

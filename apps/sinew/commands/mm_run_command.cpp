@@ -37,7 +37,7 @@ struct RunArgs {
   double meters_per_unit = 0.01;
   double fps = 60.0;
   float search_interval_s = 0.1f;
-  float transition_cost = 0.0f;
+  float transition_cost = 0.5f;
   std::string foot_skate;
   bool json = false;
   bool trace = false;
@@ -232,6 +232,7 @@ int run_path(const RunArgs& args) {
       } else {
         line["frame"] = nullptr;
       }
+      line["continuing_frame"] = r.continuing_frame == kNoMotionFrame ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.continuing_frame);
       line["continuing_cost"] = r.continuing_cost < 0.0f ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.continuing_cost);
       line["switched"] = r.switched;
       line["search_us"] = r.search_us;
@@ -298,7 +299,7 @@ void register_mm_run(CLI::App& mm, int& exit_code) {
   r->add_option("--meters-per-unit", args->meters_per_unit, "the clips' unit in metres (default 0.01: centimetres, as the O3DE clips)");
   r->add_option("--fps", args->fps, "updates per second (default 60)");
   r->add_option("--search-interval", args->search_interval_s, "seconds between searches (default 0.1)");
-  r->add_option("--transition-cost", args->transition_cost, "the continuing-pose bias (default 0)");
+  r->add_option("--transition-cost", args->transition_cost, "the continuing-pose bias (default 0.5)");
   r->add_option("--foot-skate", args->foot_skate, "comma-separated foot joints: report their sliding while planted");
   r->add_flag("--json", args->json, "print the figures as JSON");
   r->add_flag("--trace", args->trace, "print every search as a JSON line: time, reason, clip and time, cost and its channel parts, search time");

@@ -35,7 +35,9 @@ struct MotionMatcherSettings {
   // its facing by more than input_change_facing_rad.
   float input_change_speed = 50.0f;
   float input_change_facing_rad = 0.5f;
-  float transition_cost = 0.0f;     // the continuing-pose bias (MotionSearchOptions), >= 0
+  // The continuing-pose bias (MotionSearchOptions), >= 0, in normalised squared distance: 0.5
+  // halves the transitions on the O3DE paths at the same trajectory error (bench/README.md).
+  float transition_cost = 0.5f;
   // A pick in the clip playing within this many seconds of the playing time is not a transition.
   float same_clip_window_s = 0.2f;
   float blend_time_s = 0.2f;        // inertialization duration (> 0)
