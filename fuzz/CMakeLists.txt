@@ -35,3 +35,17 @@ if(TARGET sinew::graph)
     target_link_libraries(fuzz_${target} PRIVATE sinew_fuzz_graph_rig)
   endforeach()
 endif()
+
+# Issue 25's surfaces: images in bufferViews, the .sinew reader's numbers, graph numbers at their
+# extremes, and the command line's number formats (cli_util.cpp compiled in: the parsers the
+# `sinew` program uses).
+sinew_add_fuzzer(fuzz_gltf_images fuzz_gltf_images.cpp)
+sinew_add_fuzzer(fuzz_native_numbers fuzz_native_numbers.cpp)
+find_package(CLI11 REQUIRED)
+sinew_add_fuzzer(fuzz_cli_options fuzz_cli_options.cpp ${PROJECT_SOURCE_DIR}/apps/sinew/cli_util.cpp)
+target_include_directories(fuzz_cli_options PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11 sinew_text)
+if(TARGET sinew::graph)
+  sinew_add_fuzzer(fuzz_graph_numbers fuzz_graph_numbers.cpp)
+  target_link_libraries(fuzz_graph_numbers PRIVATE sinew_fuzz_graph_rig)
+endif()

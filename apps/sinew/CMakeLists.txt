@@ -11,7 +11,7 @@ add_executable(sinew
   progress.cpp)
 # `sinew --version` and inspect --json's "version": the CMake project version.
 target_compile_definitions(sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::tools sinew::import sinew_text CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::tools sinew::import sinew_text sinew_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sinew::render)
   target_sources(sinew PRIVATE render_command.cpp view_command.cpp bench_draw.cpp)
   target_link_libraries(sinew PRIVATE sinew::render)

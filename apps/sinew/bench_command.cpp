@@ -47,12 +47,31 @@ struct BenchArgs {
   bool json = false;
 };
 
+// The options' limits (--help): the crowd's memory is checked against kMaxBenchCrowdBytes too.
+constexpr long kMaxBenchFrames = 10000000;
+constexpr long kMaxBenchDrawFrames = 100000;
+constexpr long kMaxBenchCharacters = 1000000;
+constexpr long kMaxBenchThreads = 1024;
+constexpr double kMaxBenchFps = 1000.0;
+constexpr std::uint64_t kMaxBenchCrowdBytes = std::uint64_t{1} << 30;
+
 // The timed crowd of characters sampling clips `a` and `b` (Clip or CompressedClip); `raw_a` is
 // clip A's keys, for --draw's layout.
 template <class ClipT>
 int time_crowd(const BenchArgs& args, const Asset& asset, const ClipT& a, const ClipT& b, const Clip& raw_a,
                const nlohmann::json& keys) {
   using Character = BasicBlendCharacter<ClipT>;
+  {
+    // The crowd's memory, from one character's, before the crowd is made.
+    const Character one(asset, a, b, static_cast<float>(args.weight), 0.0, 1);
+    const double bytes = static_cast<double>(one.state_bytes()) * static_cast<double>(args.characters);
+    if (bytes > static_cast<double>(kMaxBenchCrowdBytes)) {
+      return fail("bench", "--characters " + std::to_string(args.characters) + ": the crowd would take " +
+                               std::to_string(static_cast<std::uint64_t>(bytes)) + " bytes (" +
+                               std::to_string(one.state_bytes()) + " per character), over the limit of " +
+                               std::to_string(kMaxBenchCrowdBytes) + " (1 GiB)");
+    }
+  }
   parallel::Pool pool(static_cast<std::size_t>(args.threads));
   std::vector<Character> characters;
   characters.reserve(static_cast<std::size_t>(args.characters));
@@ -167,10 +186,15 @@ int time_crowd(const BenchArgs& args, const Asset& asset, const ClipT& a, const 
 
 
 int run_bench(const BenchArgs& args) {
-  if (args.frames < 0) return fail("bench", "--frames must be >= 0");
-  if (args.characters < 1) return fail("bench", "--characters must be >= 1");
-  if (args.threads < 0) return fail("bench", "--threads must be >= 0 (0: every hardware thread)");
-  if (!(args.fps > 0.0)) return fail("bench", "--fps must be > 0");
+  if (args.frames < 0 || args.frames > kMaxBenchFrames) return fail("bench", "--frames must be in [0, 10000000]");
+  if ((args.draw || args.draw_separate) && args.frames > kMaxBenchDrawFrames) {
+    return fail("bench", "--frames must be at most 100000 with --draw or --draw-separate");
+  }
+  if (args.characters < 1 || args.characters > kMaxBenchCharacters) return fail("bench", "--characters must be in [1, 1000000]");
+  if (args.threads < 0 || args.threads > kMaxBenchThreads) {
+    return fail("bench", "--threads must be in [0, 1024] (0: every hardware thread)");
+  }
+  if (!(args.fps > 0.0 && args.fps <= kMaxBenchFps)) return fail("bench", "--fps must be a number in (0, 1000]");
   if (!(args.weight >= 0.0 && args.weight <= 1.0)) return fail("bench", "--weight must be in [0, 1]");
   const std::size_t comma = args.clips.find(',');
   if (comma == std::string::npos) return fail("bench", "--clips wants two clip names: A,B");
@@ -241,11 +265,12 @@ void register_bench(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("bench", "Time the per-character frame: sample two clips, blend, local-to-model, skinning palette");
   cmd->add_option("FILE", args->file, "Model file")->required();
   cmd->add_option("--clips", args->clips, "Two clips to blend: A,B")->required();
-  cmd->add_option("--frames", args->frames, "Frames to run")->required();
-  cmd->add_option("--fps", args->fps, "Frames per second (dt = 1/fps)");
+  cmd->add_option("--frames", args->frames, "Frames to run, 0..10000000 (0..100000 with --draw)")->required();
+  cmd->add_option("--fps", args->fps, "Frames per second (dt = 1/fps), in (0, 1000]");
   cmd->add_option("--weight", args->weight, "Blend weight of the second clip, 0..1");
-  cmd->add_option("--characters", args->characters, "Characters updated per frame");
-  cmd->add_option("--threads", args->threads, "Threads updating the characters (default 0: every hardware thread)");
+  cmd->add_option("--characters", args->characters,
+                  "Characters updated per frame, 1..1000000, and their state at most 1 GiB in all (checked before it is made)");
+  cmd->add_option("--threads", args->threads, "Threads updating the characters, 0..1024 (default 0: every hardware thread)");
   cmd->add_option("--keys", args->keys,
                   "Keys of a model file's clips: reduced (the default: error-bounded reduction on load, 1 mm at 10 cm as "
                   "sinew convert and ozz's gltf2ozz do by default) or raw (every key); a .sinew file's clips are sampled as written");

@@ -15,23 +15,49 @@
 
 namespace sinew::cli {
 
-Result<std::vector<double>> parse_time_list(std::string_view text) {
+Result<std::vector<double>> parse_time_list(std::string_view option, std::string_view text, std::size_t max_count) {
   std::vector<double> times;
   std::size_t start = 0;
   while (true) {
+    if (times.size() == max_count) {
+      return Error{std::string(option) + ": more than " + std::to_string(max_count) + " times (the limit)"};
+    }
     const std::size_t comma = text.find(',', start);
     const std::string_view item = text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
     double value = 0.0;
     const char* end = item.data() + item.size();
     auto [ptr, ec] = std::from_chars(item.data(), end, value);
     if (item.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
-      return Error{"--time: '" + std::string(item) + "' is not a finite decimal number (in '" + std::string(text) + "')"};
+      const std::string shown = text.size() > 200 ? std::string(text.substr(0, 200)) + "..." : std::string(text);
+      return Error{std::string(option) + ": '" + std::string(item.substr(0, 64)) + "' is not a finite decimal number (in '" +
+                   shown + "')"};
     }
     times.push_back(value);
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
   return times;
+}
+
+std::optional<long long> parse_integer(std::string_view text, long long min, long long max) {
+  if (text.empty() || text.front() == '+') return std::nullopt;
+  if (min >= 0 && text.front() == '-') return std::nullopt;
+  long long value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || value < min || value > max) return std::nullopt;
+  return value;
+}
+
+Result<std::pair<int, int>> parse_size(std::string_view option, std::string_view text, int max_px) {
+  const std::size_t x = text.find('x');
+  const auto width = x == std::string_view::npos ? std::nullopt : parse_integer(text.substr(0, x), 1, max_px);
+  const auto height = x == std::string_view::npos ? std::nullopt : parse_integer(text.substr(x + 1), 1, max_px);
+  if (!width || !height) {
+    return Error{std::string(option) + " wants WxH, two whole numbers of pixels in 1.." + std::to_string(max_px) +
+                 ", got '" + std::string(text.substr(0, 64)) + "'"};
+  }
+  return std::pair{static_cast<int>(*width), static_cast<int>(*height)};
 }
 
 ReportedJoints reported_joints(const Asset& asset, bool all_nodes) {
@@ -98,9 +124,15 @@ nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::ma
 
 Result<Asset> import_with_clips(const std::string& file, const ImportOptions& options,
                                 const std::vector<std::string>& clip_files) {
+  if (clip_files.size() > kMaxClipFiles) {
+    return Error{"--clips-from: " + std::to_string(clip_files.size()) + " files, more than the limit of " +
+                 std::to_string(kMaxClipFiles)};
+  }
   auto asset = import_asset(file, options);
   if (!asset) return asset.error();
-  for (const std::string& clip_file : clip_files) {
+  const std::vector<std::filesystem::path> paths(clip_files.begin(), clip_files.end());
+  for (const std::size_t i : distinct_files(paths)) {
+    const std::string& clip_file = clip_files[i];
     auto clips = import_asset(clip_file, options);
     if (!clips) return Error{"--clips-from: " + clips.error().message};
     if (auto error = add_clips_from(*asset, *clips)) return Error{"--clips-from: " + error->message};

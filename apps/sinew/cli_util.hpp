@@ -1,6 +1,7 @@
 // Helpers shared by the subcommands: argument parsing and the `sinew pose` JSON shape.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -15,8 +16,40 @@
 
 namespace sinew::cli {
 
-// "0,0.5,1.25" -> {0, 0.5, 1.25}. Every element must be a finite decimal number.
-Result<std::vector<double>> parse_time_list(std::string_view text);
+// "0,0.5,1.25" -> {0, 0.5, 1.25}. Every element must be a finite decimal number, and there may be
+// at most `max_count` of them; errors start with `option` ("--pose-times: 'nan' is not ...").
+Result<std::vector<double>> parse_time_list(std::string_view option, std::string_view text,
+                                            std::size_t max_count = static_cast<std::size_t>(-1));
+
+// The one integer parser of the command line's own formats: all of `text` a decimal integer in
+// [min, max] (no sign for an unsigned range, no spaces, no '+'), checked without overflow
+// (std::from_chars into 64 bits, then the range). nullopt otherwise.
+std::optional<long long> parse_integer(std::string_view text, long long min, long long max);
+
+// "WxH" in pixels, each a whole number in [1, max_px] (parse_integer): "4294967297x1" is an error
+// naming `option`, not a 1x1 picture.
+Result<std::pair<int, int>> parse_size(std::string_view option, std::string_view text, int max_px);
+// The largest side of a picture or window (--size of render, view, graph run --render).
+inline constexpr int kMaxRenderSide_px = 8192;
+
+// The first number in `doc` (json or ordered_json) that is not finite (nlohmann would print it as
+// null), as the JSON pointer to it, or nullopt. The CLI refuses to print such a document (exit 1,
+// naming the item).
+template <class Json>
+std::optional<std::string> first_non_finite(const Json& doc, const std::string& at = "") {
+  if (doc.is_number_float()) {
+    if (!std::isfinite(doc.template get<double>())) return at.empty() ? std::string("/") : at;
+  } else if (doc.is_array()) {
+    for (std::size_t i = 0; i < doc.size(); ++i) {
+      if (auto found = first_non_finite(doc[i], at + "/" + std::to_string(i))) return found;
+    }
+  } else if (doc.is_object()) {
+    for (const auto& [key, value] : doc.items()) {
+      if (auto found = first_non_finite(value, at + "/" + key)) return found;
+    }
+  }
+  return std::nullopt;
+}
 
 // The joints `sinew pose` reports (pose_joints.hpp): the skins' joints, or every joint
 // with --all-nodes or when the file has no skin; parent = nearest reported ancestor or -1.

@@ -243,12 +243,9 @@ int run_graph(const GraphRunArgs& args) {
   }
   std::vector<double> pose_times;
   if (!args.pose_times.empty()) {
-    auto parsed = parse_time_list(args.pose_times);
+    auto parsed = parse_time_list("--pose-times", args.pose_times, graph::kMaxPoseTimes);
     if (!parsed) return fail(kCommand, parsed.error().message);
     pose_times = std::move(parsed).value();
-    if (pose_times.size() > graph::kMaxPoseTimes) {
-      return fail(kCommand, "--pose-times takes at most " + std::to_string(graph::kMaxPoseTimes) + " times");
-    }
     for (const double t : pose_times) {
       if (!(t >= 0.0)) return fail(kCommand, "--pose-times must be >= 0");
       if (!(t <= graph::kMaxRunDuration_s)) return fail(kCommand, "--pose-times must be <= " + max_duration);
@@ -348,7 +345,11 @@ int run_graph(const GraphRunArgs& args) {
     if (evaluate_every_frame) instance.evaluate(frame_local);
     poses.at_frame(t, instance);
     if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) {
-      std::cout << dump_json(graph::trace_json(t, instance, &actor)) << "\n";
+      const nlohmann::ordered_json line = graph::trace_json(t, instance, &actor);
+      if (auto at = first_non_finite(line)) {
+        return fail(kCommand, args.graph + ": the trace at t = " + std::to_string(t) + " s has a number that is not finite (at " + *at + ")");
+      }
+      std::cout << dump_json(line) << "\n";
     }
     if (skate && t <= args.duration_s + kFrameTimeTolerance_s) {
       instance.evaluate(skate_local);
@@ -378,7 +379,11 @@ int run_graph(const GraphRunArgs& args) {
 #endif
   if (skate) std::cout << dump_json(nlohmann::ordered_json{{"foot_skate", skate->report()}}) << "\n";
   if (!pose_times.empty()) {
-    std::cout << dump_json(poses.document(args.graph, args.duration_s)) << "\n";
+    const auto doc = poses.document(args.graph, args.duration_s);
+    if (auto at = first_non_finite(doc)) {
+      return fail(kCommand, args.graph + ": --pose-times: a pose has a number that is not finite (at " + *at + ")");
+    }
+    std::cout << dump_json(doc) << "\n";
   } else if (!args.trace && !skate) {
     nlohmann::ordered_json summary;
     summary["frames"] = last_frame + 1;

@@ -5,11 +5,13 @@
 #include <sstream>
 #include <utility>
 
+#include "common/file_kind.hpp"
 #include "sinew/graph/load.hpp"
 
 namespace sinew::cli {
 
 Result<std::string> read_text(const std::string& file) {
+  if (auto problem = files::not_regular_file(file)) return Error{file + ": " + *problem};
   std::ifstream in(file, std::ios::binary);
   if (!in) return Error{file + ": cannot open"};
   std::ostringstream text;
@@ -19,11 +21,9 @@ Result<std::string> read_text(const std::string& file) {
 
 Result<LoadedGraph> load_bound_graph(const std::string& graph_file) {
   // parse + compile rather than load_definition: the Definition does not keep "clips_from".
-  std::ifstream in(graph_file, std::ios::binary);
-  if (!in) return Error{graph_file + ": cannot open the graph file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto desc = graph::parse_graph_json(text.str(), graph_file);
+  auto text = read_text(graph_file);
+  if (!text) return text.error();
+  auto desc = graph::parse_graph_json(*text, graph_file);
   if (!desc) return desc.error();
   auto definition = graph::compile(*desc, graph_file);
   if (!definition) return definition.error();
@@ -31,10 +31,12 @@ Result<LoadedGraph> load_bound_graph(const std::string& graph_file) {
   if (shared->asset().empty()) return Error{graph_file + ": /asset: the graph names no asset"};
   const std::filesystem::path folder = std::filesystem::path(graph_file).parent_path();
   auto asset = import_asset(folder / shared->asset());
-  if (!asset) return asset.error();
+  if (!asset) return Error{graph_file + ": /asset: " + asset.error().message};
   // Each clip file's clips after the asset's, in the order listed (add_clips_from).
-  for (std::size_t i = 0; i < desc->clip_files.size(); ++i) {
-    auto clips = import_asset(folder / desc->clip_files[i]);
+  std::vector<std::filesystem::path> clip_paths;
+  for (const std::string& f : desc->clip_files) clip_paths.push_back(folder / f);
+  for (const std::size_t i : distinct_files(clip_paths)) {  // a file listed twice is added once
+    auto clips = import_asset(clip_paths[i]);
     if (!clips) return Error{graph_file + ": /clips_from/" + std::to_string(i) + ": " + clips.error().message};
     if (auto error = add_clips_from(*asset, *clips)) {
       return Error{graph_file + ": /clips_from/" + std::to_string(i) + ": " + error->message};

@@ -122,7 +122,9 @@ int run_inspect(const InspectArgs& args) {
   auto asset = import_with_clips(args.file, options, args.clip_files);
   if (!asset) return fail("inspect", asset.error().message);
   if (args.json) {
-    std::cout << dump_json(inspect_json(*asset, args.clip_files), 2) << "\n";
+    const auto doc = inspect_json(*asset, args.clip_files);
+    if (auto at = first_non_finite(doc)) return fail("inspect", args.file + ": a number that is not finite (at " + *at + ")");
+    std::cout << dump_json(doc, 2) << "\n";
   } else {
     print_text(*asset, args.clip_files);
   }

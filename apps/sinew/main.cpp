@@ -4,6 +4,9 @@
 
 #include "commands.hpp"
 
+// The exit code of a malformed command line (the footer of --help, README "Exit codes").
+constexpr int kUsageExitCode = 2;
+
 int main(int argc, char** argv) {
   CLI::App app{"sinew: skeletal animation toolkit (import, sample, blend, skin, render)"};
   app.set_version_flag("--version", "sinew " SINEW_VERSION);
@@ -26,11 +29,16 @@ int main(int argc, char** argv) {
       "  sinew inspect assets/Fox/Fox.glb\n"
       "  sinew render assets/Fox/Fox.glb --clip Run --frames 28 --fps 24 --out fox.gif\n"
       "  sinew view examples/robot-locomotion.json\n"
-      "Each command has its own --help with examples.");
+      "Each command has its own --help with examples.\n"
+      "Exit codes: 0 success; 1 an input or a run failed (the message names the file, the item or the\n"
+      "option); 2 the command line is malformed (an unknown option, a missing or extra argument, a value\n"
+      "that is not of the option's type).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (and --help / --version their text, exit 0); every usage error
+    // exits with one documented code, not CLI11's 101-115 per kind.
+    return app.exit(e) == 0 ? 0 : kUsageExitCode;
   } catch (const std::exception& e) {
     // Every input problem is reported by the command with the file and the item; reaching here
     // means a failure nobody named (tests/hostile asserts that no input gets here).

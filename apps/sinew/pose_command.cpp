@@ -1,5 +1,6 @@
 // sinew pose FILE --clip NAME --time T1,T2,... --json [--vertices [--morph-targets]] [--all-nodes]
 // The contract of shared/golden/CONTRACT.md (a copy lives in tests/data/golden/).
+#include <cstdint>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -23,9 +24,14 @@ struct PoseArgs {
   std::vector<std::string> clip_files;
 };
 
+// --time takes at most this many times, and a run prints at most kMaxPoseNumbers numbers (16 per
+// reported joint and 3 per vertex with --vertices, per time), checked before anything is printed.
+constexpr std::size_t kMaxPoseTimes = 10000;
+constexpr std::uint64_t kMaxPoseNumbers = 20000000;
+
 int run_pose(const PoseArgs& args) {
   if (!args.json) return fail("pose", "only --json output is supported; pass --json");
-  auto times = parse_time_list(args.times);
+  auto times = parse_time_list("--time", args.times, kMaxPoseTimes);
   if (!times) return fail("pose", times.error().message);
   ImportOptions options;
   options.all_nodes = args.all_nodes;
@@ -40,23 +46,48 @@ int run_pose(const PoseArgs& args) {
   const Skeleton& skeleton = asset->skeleton;
   const ReportedJoints reported = reported_joints(*asset, args.all_nodes);
 
-  nlohmann::json doc;
-  doc["joints"] = joints_json(*asset, reported);
-  doc["clip"] = {{"name", asset->clip_label(*clip_index)}, {"duration", static_cast<double>(clip.duration_s())}};
-  doc["samples"] = nlohmann::json::array();
+  std::uint64_t vertices = 0;
+  if (args.vertices) {
+    for (const Mesh& mesh : asset->meshes) {
+      if (mesh.skin >= 0 || args.morph_targets) vertices += mesh.positions.size();
+    }
+  }
+  const std::uint64_t numbers = times->size() * (16 * reported.joints.size() + 3 * vertices);
+  if (numbers > kMaxPoseNumbers) {
+    return fail("pose", args.file + ": " + std::to_string(times->size()) + " times of " +
+                            std::to_string(reported.joints.size()) + " joints" +
+                            (args.vertices ? " and " + std::to_string(vertices) + " vertices" : std::string()) + " are " +
+                            std::to_string(numbers) + " numbers, over the limit of " + std::to_string(kMaxPoseNumbers) +
+                            " per run (ask for fewer times)");
+  }
+
+  // Streamed: the head, then one sample at a time: the same bytes as one dump of the whole
+  // document (nlohmann orders its keys "clip", "joints", "samples"), with one sample in memory.
+  const std::string clip_name = asset->clip_label(*clip_index);
+  const nlohmann::json clip_json = {{"name", clip_name}, {"duration", static_cast<double>(clip.duration_s())}};
+  std::cout << "{\"clip\":" << dump_json(clip_json) << ",\"joints\":" << dump_json(joints_json(*asset, reported))
+            << ",\"samples\":[";
   std::vector<Transform> local(skeleton.joint_count());
   std::vector<glm::mat4> model(skeleton.joint_count());
   SamplingCache cache(clip);
-  for (double t : *times) {
+  for (std::size_t i = 0; i < times->size(); ++i) {
+    const double t = (*times)[i];
     sample_clip(clip, skeleton.rest_local(), static_cast<float>(t), cache, local);
     local_to_model(skeleton.parents(), local, model);
     nlohmann::json sample = {{"time", t}, {"model", model_json(model, reported)}};
     if (args.vertices) {
       sample["vertices"] = skinned_vertices_json(*asset, model, args.morph_targets ? &clip : nullptr, static_cast<float>(t));
     }
-    doc["samples"].push_back(std::move(sample));
+    // Never null for a number: a non-finite result ends the run with an error naming where it is,
+    // and the document is left unfinished (exit 1), so no reader takes it for a whole one.
+    if (auto at = first_non_finite(sample)) {
+      std::cout << std::endl;
+      return fail("pose", args.file + ": clip '" + clip_name + "' at time " + std::to_string(t) +
+                              " s: the pose has a number that is not finite (samples/" + std::to_string(i) + *at + ")");
+    }
+    std::cout << (i > 0 ? "," : "") << dump_json(sample);
   }
-  std::cout << dump_json(doc) << "\n";
+  std::cout << "]}\n";
   return 0;
 }
 
@@ -67,7 +98,8 @@ void register_pose(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("pose", "Print model-space joint matrices (and skinned vertices) of a clip at given times");
   cmd->add_option("FILE", args->file, "Model file (.glb, .gltf, .fbx, .dae, .bvh, ...)")->required();
   cmd->add_option("--clip", args->clip, "Clip name, or #N for clip index N")->required();
-  cmd->add_option("--time", args->times, "Comma-separated times in seconds (clamped to the clip)")->required();
+  cmd->add_option("--time", args->times, "Comma-separated times in seconds (clamped to the clip), at most 10000; the output is at most "
+                  "20000000 numbers (16 per joint and 3 per vertex, per time), printed one sample at a time")->required();
   cmd->add_flag("--json", args->json, "Print JSON (the only format)");
   cmd->add_flag("--vertices", args->vertices, "Add every skinned vertex to each sample");
   cmd->add_flag("--morph-targets", args->morph_targets,

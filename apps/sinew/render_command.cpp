@@ -50,7 +50,7 @@ struct CameraSpec {
 Result<CameraSpec> parse_camera(const std::string& text) {
   CameraSpec spec;
   if (text.empty()) return spec;
-  auto values = parse_time_list(text);  // any comma-separated finite decimals
+  auto values = parse_time_list("--camera", text, 3);  // any comma-separated finite decimals
   if (!values || values->size() < 2 || values->size() > 3) {
     return Error{"--camera wants yaw,pitch or yaw,pitch,distance (degrees, degrees, world units), got '" + text + "'"};
   }
@@ -63,23 +63,12 @@ Result<CameraSpec> parse_camera(const std::string& text) {
   return spec;
 }
 
-Result<std::pair<int, int>> parse_size(const std::string& text) {
-  int width = 0;
-  int height = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width <= 0 || height <= 0 ||
-      width > 8192 || height > 8192) {
-    return Error{"--size wants WxH in pixels (1..8192), got '" + text + "'"};
-  }
-  return std::pair{width, height};
-}
-
 render::ModelDesc model_desc(const Asset& asset) {
   return {&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images};
 }
 
 int run_render(const RenderArgs& args) {
-  auto size = parse_size(args.size);
+  auto size = parse_size("--size", args.size, kMaxRenderSide_px);
   if (!size) return fail(kCommand, size.error().message);
   auto camera = parse_camera(args.camera);
   if (!camera) return fail(kCommand, camera.error().message);
@@ -142,7 +131,7 @@ void register_render(CLI::App& app, int& exit_code) {
   auto* frames = command->add_option("--frames", args->frames, "number of frames")->check(CLI::Range(1, 100000));
   command->add_option("--fps", args->fps, "frames per second of an animation")->check(CLI::Range(0.1, 1000.0))->needs(frames);
   command->add_option("--out", args->out, "PATH.png, PATH.gif, PATH.mp4, or FOLDER/ (trailing '/') for numbered PNGs")->required();
-  command->add_option("--size", args->size, "WxH in pixels (default 960x540)");
+  command->add_option("--size", args->size, "WxH in pixels, each 1..8192 (default 960x540)");
   command->add_option("--skinning", args->skinning, "gpu (vertex shader) or cpu (runtime skin_vertices)");
   command->add_flag("--skeleton", args->skeleton, "draw bones and joints over the mesh");
   command->add_flag("!--no-grid", args->grid, "no ground grid");

@@ -77,13 +77,9 @@ int render_instead(const Asset& asset, std::optional<std::size_t> clip, const st
 }
 
 int run_view(const ViewArgs& args) {
-  int width_px = 0;
-  int height_px = 0;
-  char tail = 0;
-  if (std::sscanf(args.size.c_str(), "%dx%d%c", &width_px, &height_px, &tail) != 2 || width_px <= 0 ||
-      height_px <= 0) {
-    return fail(kCommand, "--size wants WxH in pixels, got '" + args.size + "'");
-  }
+  const auto size = parse_size("--size", args.size, kMaxRenderSide_px);
+  if (!size) return fail(kCommand, size.error().message);
+  const auto [width_px, height_px] = *size;
   if (!args.screenshot.empty() && args.frames <= 0) return fail(kCommand, "--screenshot needs --frames N");
   if (!args.fallback_out.empty()) {
     if (auto bad = check_frames_out("--fallback-out", args.fallback_out)) return fail(kCommand, bad->message);
@@ -158,7 +154,7 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--clip", args->clip, "clip name or #N to start with");
   command->add_option("--frames", args->frames, "run N frames at 1/60 s steps, then exit")->check(CLI::Range(1, 1000000));
   command->add_option("--screenshot", args->screenshot, "PNG of the last frame (with --frames)");
-  command->add_option("--size", args->size, "window WxH in pixels (default 1280x720)");
+  command->add_option("--size", args->size, "window WxH in pixels, each 1..8192 (default 1280x720)");
   command->add_option("--joint", args->joint, "joint to select in the tree at start");
   command->add_option("--fallback-out", args->fallback_out,
                       "without a display, render the clip (a graph: the driven run) headless to this "

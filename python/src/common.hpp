@@ -88,6 +88,14 @@ MatrixArray new_matrix_array(const std::vector<py::ssize_t>& outer_shape);
 // index. Errors name the file and list the clips.
 std::size_t resolve_clip(const Asset& asset, const py::object& clip);
 
+// Arguments checked at the binding (docs/python.md, "Errors"), so that no pybind11 cast_error (a
+// bare "RuntimeError: Unable to cast Python instance to C++ type") reaches the caller:
+// a Python int or float (not a bool) as a double, else TypeError "WHAT must be a number, got
+// TYPE"; a value that is not finite (or an int too large for a double) is a ValueError.
+double finite_number(const py::handle& value, const std::string& what);
+// The Python type name of `value` ("str", "NoneType").
+std::string type_name(const py::handle& value);
+
 // Times in seconds from a float, a sequence or a 1-D array; each must be finite.
 std::vector<double> to_times(const py::object& times);
 

@@ -12,6 +12,7 @@
 #include "common.hpp"
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance.hpp"
+#include "sinew/graph/limits.hpp"
 #include "sinew/graph/load.hpp"
 #include "sinew/graph/trace.hpp"
 #include "sinew/runtime/pose_ops.hpp"
@@ -60,10 +61,14 @@ struct PyGraph {
   void set(const std::string& name, const py::object& value) {
     const graph::ParamIndex p = param(name);
     if (definition().parameters()[p].type == graph::ParamType::kVec3) {
-      const auto xyz = value.cast<std::vector<double>>();
-      if (xyz.size() != 3 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) {
-        throw py::value_error(definition().source() + ": parameter '" + name + "' is a vec3: set it to three finite numbers");
+      const std::string what = definition().source() + ": parameter '" + name + "' is a vec3: set it to three finite numbers";
+      if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value)) {
+        throw py::type_error(what + ", got " + type_name(value));
       }
+      const auto items = value.cast<py::sequence>();
+      if (items.size() != 3) throw py::value_error(what + " (got " + std::to_string(items.size()) + " items)");
+      double xyz[3];
+      for (std::size_t k = 0; k < 3; ++k) xyz[k] = finite_number(items[k], what + ": item " + std::to_string(k));
       instance.set_vec3(p, glm::dvec3(xyz[0], xyz[1], xyz[2]));
       return;
     }
@@ -71,10 +76,7 @@ struct PyGraph {
       instance.set_bool(p, value.cast<bool>());
       return;
     }
-    const double v = value.cast<double>();
-    if (!std::isfinite(v)) {
-      throw py::value_error(definition().source() + ": parameter '" + name + "' must be set to a finite number");
-    }
+    const double v = finite_number(value, definition().source() + ": parameter '" + name + "'");
     instance.set_number(p, v);
   }
 
@@ -188,7 +190,12 @@ struct PyGraph {
 // given, and binds the two: the steps and messages of `sinew graph run`.
 std::unique_ptr<PyGraph> open_graph(const std::filesystem::path& graph_file, const py::object& asset_arg) {
   std::shared_ptr<const Asset> asset;
-  if (!asset_arg.is_none()) asset = asset_arg.cast<const PyAsset&>().asset;
+  if (!asset_arg.is_none()) {
+    if (!py::isinstance<PyAsset>(asset_arg)) {
+      throw py::type_error("Graph: asset must be a sinew.Asset or None, got " + type_name(asset_arg));
+    }
+    asset = asset_arg.cast<const PyAsset&>().asset;
+  }
   Result<std::shared_ptr<const graph::Binding>> bound = Error{};
   {
     py::gil_scoped_release release;
@@ -199,11 +206,13 @@ std::unique_ptr<PyGraph> open_graph(const std::filesystem::path& graph_file, con
       if (!asset) {
         if (shared->asset().empty()) return Error{graph_file.string() + ": /asset: the graph names no asset"};
         auto imported = import_asset(graph_file.parent_path() / shared->asset());
-        if (!imported) return imported.error();
+        if (!imported) return Error{graph_file.string() + ": /asset: " + imported.error().message};
         // Each "clips_from" file's clips after the asset's, as `sinew graph run` adds them.
-        for (std::size_t i = 0; i < shared->clip_files().size(); ++i) {
+        std::vector<std::filesystem::path> clip_paths;
+        for (const std::string& f : shared->clip_files()) clip_paths.push_back(graph_file.parent_path() / f);
+        for (const std::size_t i : distinct_files(clip_paths)) {  // a file listed twice is added once
           const std::string at = graph_file.string() + ": /clips_from/" + std::to_string(i) + ": ";
-          auto clips = import_asset(graph_file.parent_path() / shared->clip_files()[i]);
+          auto clips = import_asset(clip_paths[i]);
           if (!clips) return Error{at + clips.error().message};
           if (auto error = add_clips_from(*imported, *clips)) return Error{at + error->message};
         }
@@ -233,7 +242,9 @@ void bind_graph(py::module_& m) {
           "Fires a trigger: it stays set until a transition whose condition reads it fires.");
   cls.def("update",
       [](PyGraph& g, double dt_s) {
-        if (!(dt_s >= 0.0) || !std::isfinite(dt_s)) throw py::value_error("update: dt must be a finite number of seconds >= 0");
+        if (!(dt_s >= 0.0 && dt_s <= graph::kMaxUpdateStep_s)) {
+          throw py::value_error("update: dt must be a number of seconds in [0, 86400], got " + std::to_string(dt_s));
+        }
         g.instance.update(dt_s);
         g.actor.apply(g.instance.root_motion());
         g.time_s += dt_s;
@@ -258,7 +269,7 @@ void bind_graph(py::module_& m) {
   cls.def("pose", &PyGraph::pose, "float32 (joints, 4, 4): the graph's model-space pose now (as Asset.pose).");
   cls.def("local_pose", &PyGraph::local_pose,
           "(translations (joints, 3), rotations (joints, 4) x, y, z, w, scales (joints, 3)), float32, parent space.");
-  cls.def("trace", [](const PyGraph& g, const py::object& t) { return g.trace(t.is_none() ? g.time_s : t.cast<double>()); },
+  cls.def("trace", [](const PyGraph& g, const py::object& t) { return g.trace(t.is_none() ? g.time_s : finite_number(t, "trace: t")); },
           py::arg("t") = py::none(),
           "The `sinew graph run --trace` line as a dict: t (default: Graph.time), state, status, transition, params.");
 

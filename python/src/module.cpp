@@ -27,6 +27,25 @@ MatrixArray new_matrix_array(const std::vector<py::ssize_t>& outer_shape) {
   return out;
 }
 
+std::string type_name(const py::handle& value) { return py::str(py::type::handle_of(value).attr("__name__")); }
+
+double finite_number(const py::handle& value, const std::string& what) {
+  PyObject* p = value.ptr();
+  // int, float, and what converts with __float__ (NumPy scalars); not bool, str or bytes.
+  const bool number = !PyBool_Check(p) && !PyUnicode_Check(p) && !PyBytes_Check(p) &&
+                      (PyLong_Check(p) || PyFloat_Check(p) || PyObject_HasAttrString(p, "__float__"));
+  if (!number) throw py::type_error(what + " must be a number, got " + type_name(value));
+  const double v = PyFloat_AsDouble(p);
+  if (v == -1.0 && PyErr_Occurred()) {
+    const bool overflow = PyErr_ExceptionMatches(PyExc_OverflowError);
+    PyErr_Clear();
+    if (overflow) throw py::value_error(what + " must be a finite number, got an integer too large for a double");
+    throw py::type_error(what + " must be a number, got " + type_name(value));  // an array of several, say
+  }
+  if (!std::isfinite(v)) throw py::value_error(what + " must be a finite number, got " + std::string(py::repr(value)));
+  return v;
+}
+
 std::size_t resolve_clip(const Asset& asset, const py::object& clip) {
   if (py::isinstance<PyClip>(clip)) {
     const PyClip& c = clip.cast<const PyClip&>();
@@ -39,10 +58,10 @@ std::size_t resolve_clip(const Asset& asset, const py::object& clip) {
   std::string name;
   if (py::isinstance<py::str>(clip)) {
     name = clip.cast<std::string>();
-  } else if (py::isinstance<py::int_>(clip)) {
-    name = "#" + std::to_string(clip.cast<long long>());
+  } else if (py::isinstance<py::int_>(clip) && !py::isinstance<py::bool_>(clip)) {
+    name = "#" + std::string(py::str(clip));  // any int: 2**63 is "no clip named '#9223372036854775808'"
   } else {
-    throw py::type_error("clip must be a sinew.Clip, a clip name or a clip index");
+    throw py::type_error("clip must be a sinew.Clip, a clip name or a clip index, got " + type_name(clip));
   }
   if (const auto index = asset.find_clip(name)) return *index;
   std::string known;
@@ -69,6 +88,15 @@ PYBIND11_MODULE(_sinew, m) {
   m.doc() = "Sinew: skeletal animation (assets, poses, graphs, headless rendering). See docs/python.md.";
   m.attr("__version__") = SINEW_VERSION;
   pybind11::register_exception<sp::SinewError>(m, "SinewError", PyExc_RuntimeError);
+  // The net under the checks at each binding: a conversion nobody checked is a TypeError naming
+  // what it could not convert, never pybind11's RuntimeError (docs/python.md, "Errors").
+  pybind11::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const pybind11::cast_error& e) {
+      PyErr_SetString(PyExc_TypeError, (std::string("an argument has the wrong type: ") + e.what()).c_str());
+    }
+  });
   sp::bind_asset(m);
   sp::bind_pose(m);
   sp::bind_graph(m);

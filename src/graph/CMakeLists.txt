@@ -42,7 +42,7 @@ add_library(sinew_graph STATIC
   inspect.cpp)
 add_library(sinew::graph ALIAS sinew_graph)
 target_include_directories(sinew_graph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:sinew_json_guard>)
+target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:sinew_json_guard> $<BUILD_INTERFACE:sinew_files>)
 sinew_set_warnings(sinew_graph)
 sinew_install_module(sinew_graph graph)
 

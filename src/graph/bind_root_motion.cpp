@@ -6,7 +6,9 @@
 #include <unordered_map>
 
 #include "bind_steps.hpp"
+#include "number_text.hpp"
 #include "root_motion_eval.hpp"
+#include "sinew/graph/limits.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sample_track.hpp"
 #include "sinew/runtime/sampler.hpp"
@@ -119,7 +121,13 @@ std::optional<Error> BindSteps::resolve_markers(Binding& b, std::size_t c, const
   }
   if (!settings.markers_from_joints.empty()) {
     // Foot down: the start of the joint's longest still period in the clip, on a grid of 240 samples
-    // per second (docs/graph-format.md, "Markers").
+    // per second (docs/graph-format.md, "Markers"), for clips no longer than the limit (the grid's
+    // size and the work grow with the duration; a NaN duration is refused too).
+    if (!(duration <= kMaxMarkersFromJointsDuration_s)) {
+      return Error{source + ": " + path + "/markers_from_joints: clip " + quoted(clip.name()) + " lasts " +
+                   detail::number_text(duration) + " s, longer than the " + detail::number_text(kMaxMarkersFromJointsDuration_s) +
+                   " s markers_from_joints can search (240 samples a second)"};
+    }
     const std::size_t steps = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(duration * 240.0)));
     std::vector<Transform> local(skeleton.joint_count());
     std::vector<glm::mat4> model(skeleton.joint_count());

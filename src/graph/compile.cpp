@@ -11,6 +11,7 @@
 
 #include "compiler.hpp"
 #include "number_text.hpp"
+#include "sinew/graph/limits.hpp"
 #include "sinew/graph/definition.hpp"
 
 namespace sinew::graph {
@@ -48,6 +49,7 @@ Compiler::Compiler(const GraphDesc& desc)
 Definition Compiler::run(std::string source) {
   def_.source_ = std::move(source);
   def_.asset_ = desc_.asset;
+  if (desc_.clip_files.size() > kMaxClipFiles) fail("/clips_from", "more than " + std::to_string(kMaxClipFiles) + " files");
   def_.clip_files_ = desc_.clip_files;
   def_.clip_settings_ = desc_.clip_settings;
   def_.root_motion_joint_ = desc_.root_motion_joint;

@@ -108,6 +108,9 @@ LayerPlan check_layers(const GraphDesc& desc, const ParamNames& names) {
       }
     }
     plan.additive_weights.push_back(check_weight(desc, names, add.weight, path + "/weight", "additive weight"));
+    if (add.weight.parameter.empty() && !(std::fabs(add.weight.value) <= kMaxAdditiveWeight)) {
+      fail(path + "/weight", "additive weight must be a number in [-10, 10]");
+    }
     plan.additive_masks.push_back(resolve_mask(add.mask, path + "/mask", mask_names, plan));
   }
   return plan;

@@ -12,7 +12,7 @@
 namespace sinew::graph::detail {
 
 void check_clip_playback(const MotionDesc& m, const std::string& base) {
-  if (!std::isfinite(m.speed)) fail(base + "/speed", "speed must be finite");
+  if (!(std::fabs(m.speed) <= kMaxPlaybackSpeed)) fail(base + "/speed", kPlaybackSpeedRange);
   if (!std::isfinite(m.start_time_s) || m.start_time_s < 0.0) {
     fail(base + "/start_time", "start time must be a number >= 0 (seconds)");
   }
@@ -46,7 +46,7 @@ void check_blend_space(const GraphDesc& desc, const ParamNames& names, const Nam
   if (!std::isfinite(space.smoothing_s) || space.smoothing_s < 0.0) {
     fail(path + "/smoothing", "smoothing must be a number >= 0 (seconds)");
   }
-  if (!std::isfinite(space.speed)) fail(path + "/speed", "speed must be finite");
+  if (!(std::fabs(space.speed) <= kMaxPlaybackSpeed)) fail(path + "/speed", kPlaybackSpeedRange);
   const std::size_t minimum = space.parameters.size() == 2 ? 3 : 2;
   if (space.samples.size() < minimum) {
     fail(path + "/samples", "a " + std::to_string(space.parameters.size()) + "D blend space needs at least " +

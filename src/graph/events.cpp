@@ -94,6 +94,7 @@ void fire_clip_events(InstanceState& s, std::uint32_t clip_node, float weight, c
     s.fired[s.fired_count++] = FiredEvent{e.event, clip_node, weight, e.time_s, offset};
     ++emitted;
   };
+  bool capped = false;
   const auto visit = [&](double base) {
     for (std::size_t step = 0; step < images && !full; ++step) {
       const std::size_t j = forward ? step : images - 1 - step;
@@ -105,14 +106,20 @@ void fire_clip_events(InstanceState& s, std::uint32_t clip_node, float weight, c
   if (sw.period_s <= 0.0) {
     visit(0.0);
   } else {
-    // Periods k: images x + k * period. Each period the sweep passes whole fires at least one
-    // event, so this stops within capacity + 3 periods when it fills the buffer.
+    // Periods k: images x + k * period, visited from the sweep's start (which the player keeps in
+    // [0, period], so these bases are exact). Each period the sweep passes whole fires at least
+    // one event, so the buffer is full within capacity + 3 periods; the loop stops there by
+    // construction (a step of 1e47 periods costs what one of capacity + 3 does), and what lies
+    // beyond is counted below, not visited.
     const double p = sw.period_s;
     const double first = std::floor(std::min(sw.from_s, sw.to_s) / p) - 1.0;
     const double last = std::floor(std::max(sw.from_s, sw.to_s) / p);
-    for (double k = 0.0; k <= last - first && !full; k += 1.0) visit((forward ? first + k : last - k) * p);
+    const double max_periods = static_cast<double>(s.fired.size()) + 3.0;
+    const double periods = std::min(last - first, max_periods);
+    capped = last - first > max_periods;
+    for (double k = 0.0; k <= periods && !full; k += 1.0) visit((forward ? first + k : last - k) * p);
   }
-  if (!full) return;
+  if (!full && !capped) return;
   // The buffer is full: count what this sweep would have fired beyond it.
   double total = 0.0;
   for (std::size_t j = 0; j < images; ++j) {

@@ -124,7 +124,7 @@ void Instance::update(double dt_s) {
   state_.fired_count = 0;
   state_.dropped_events = 0;
   detail::UpdateContext ctx;
-  ctx.dt_s = std::max(0.0, dt_s);
+  ctx.dt_s = dt_s > 0.0 ? std::min(dt_s, kMaxUpdateStep_s) : 0.0;  // NaN: 0 (limits.hpp)
   ctx.weight = 1.0f;
   ctx.root_motion = &state_.root_motion;
   ++state_.update_count;

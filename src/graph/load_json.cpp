@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/file_kind.hpp"
 #include "common/json_guard.hpp"
 #include "load_json_support.hpp"
 #include "number_text.hpp"
@@ -300,6 +301,7 @@ GraphDesc read_graph(const json& j) {
   g.event_min_weight = o.number_or("event_min_weight", 0.5);
   g.asset = o.string_or("asset", "");
   const json& clip_files = o.array_or_empty("clips_from");
+  if (clip_files.size() > kMaxClipFiles) fail(o.at("clips_from"), "more than " + std::to_string(kMaxClipFiles) + " files");
   for (std::size_t i = 0; i < clip_files.size(); ++i) {
     const std::string at = o.at("clips_from") + "/" + std::to_string(i);
     if (!clip_files[i].is_string() || clip_files[i].get_ref<const std::string&>().empty()) fail(at, "expected a file path (a non-empty string)");
@@ -349,6 +351,7 @@ Result<Definition> load_definition_from_string(std::string_view text, const std:
 }
 
 Result<Definition> load_definition(const std::filesystem::path& file) {
+  if (auto problem = files::not_regular_file(file)) return Error{file.string() + ": " + *problem};
   std::ifstream in(file, std::ios::binary);
   if (!in) return Error{file.string() + ": cannot open the graph file"};
   std::ostringstream text;

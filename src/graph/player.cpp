@@ -13,6 +13,14 @@ std::uint32_t event_count(double count) {
   return static_cast<std::uint32_t>(std::min(std::fabs(count), kMax));
 }
 
+// t modulo period in [0, period): fmod is exact for every finite t, so the result stays in range
+// however far t is from 0 (t - floor(t / p) * p does not: at t = -2.5e47 it is about -2e31).
+double wrap(double t, double period) {
+  double r = std::fmod(t, period);
+  if (r < 0.0) r += period;
+  return r >= period ? 0.0 : r;  // r + period can round up to period
+}
+
 // A once-clip within this much of an end has reached it, so that summed frame steps (0.1 s five
 // times) end on the frame they add up to rather than one later through rounding.
 constexpr double kEndTolerance_s = 1e-9;
@@ -38,7 +46,10 @@ double Player::normalized_time() const {
 PlayerEvents Player::advance(double dt_s) {
   PlayerEvents events;
   if (finished_) return events;
+  // A step that is not finite (an infinite dt, or dt * speed past the largest double) moves
+  // nothing: the clock stays in [0, duration] whatever it is given.
   const double step_s = dt_s * speed_;
+  if (!std::isfinite(step_s)) return events;
   if (mode_ == PlayMode::kOnce) {
     time_s_ += step_s;
     if (time_s_ + kEndTolerance_s >= duration_s_ && speed_ > 0.0) {
@@ -56,8 +67,7 @@ PlayerEvents Player::advance(double dt_s) {
   if (mode_ == PlayMode::kLoop) {
     const double t = time_s_ + step_s;
     const double cycles = std::floor(t / duration_s_);
-    time_s_ = t - cycles * duration_s_;
-    if (time_s_ >= duration_s_) time_s_ = 0.0;  // rounding can land exactly on the end
+    time_s_ = wrap(t, duration_s_);
     events.looped = event_count(cycles);
     loop_count_ += events.looped;
     return events;
@@ -67,9 +77,7 @@ PlayerEvents Player::advance(double dt_s) {
   const double period_s = 2.0 * duration_s_;
   const double unfolded_now = reflected_ ? period_s - time_s_ : time_s_;
   const double t = unfolded_now + step_s;
-  const double cycles = std::floor(t / period_s);
-  double phase_s = t - cycles * period_s;
-  if (phase_s >= period_s) phase_s = 0.0;
+  double phase_s = wrap(t, period_s);
   const bool now_reflected = phase_s > duration_s_;
   time_s_ = now_reflected ? period_s - phase_s : phase_s;
   // Every multiple of duration_s crossed on the unfolded line is one bounce.

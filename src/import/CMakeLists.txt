@@ -30,6 +30,6 @@ add_library(sinew_import STATIC
   native_compressed.cpp)
 add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE $<BUILD_INTERFACE:sinew_json_guard> $<BUILD_INTERFACE:sinew_text> TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)
+target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE $<BUILD_INTERFACE:sinew_json_guard> $<BUILD_INTERFACE:sinew_text> $<BUILD_INTERFACE:sinew_files> TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)
 sinew_set_warnings(sinew_import)
 sinew_install_module(sinew_import import)

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <new>
 
+#include "common/file_kind.hpp"
 #include "common/utf8.hpp"
 #include "sinew/import/native.hpp"
 
@@ -52,11 +53,27 @@ void warn_invalid_names(Asset& asset) {
 
 }  // namespace
 
+std::vector<std::size_t> distinct_files(const std::vector<std::filesystem::path>& files) {
+  std::vector<std::size_t> out;
+  std::vector<std::filesystem::path> seen;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    std::filesystem::path key = std::filesystem::weakly_canonical(files[i], ec);
+    if (ec) key = files[i].lexically_normal();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    seen.push_back(std::move(key));
+    out.push_back(i);
+  }
+  return out;
+}
+
 Result<Asset> import_asset(const std::filesystem::path& file, const ImportOptions& options) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) {
     return Error{file.string() + ": is a folder, not a model file (name a file in it: .glb, .gltf, .fbx, .dae, .bvh, ...)"};
   }
+  // A FIFO or a device would block or never end in open() / read(): what the path is, first.
+  if (auto problem = files::not_regular_file(file)) return Error{file.string() + ": " + *problem};
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   // The importers check every size before they allocate for it; these catches are the last line,

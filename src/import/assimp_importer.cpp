@@ -41,6 +41,8 @@
 //   PabLocomotion is in centimetres).
 #include "assimp_importer.hpp"
 
+#include "common/file_kind.hpp"
+
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/material.h>
@@ -290,13 +292,14 @@ Result<Asset> import_with_assimp(const std::filesystem::path& file, const Import
                                  const Settings& settings) {
   const std::string path = file.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) return Error{path + ": no such file"};
+  if (auto problem = files::not_regular_file(file)) return Error{path + ": " + *problem};
   try {
     if (auto e = precheck_for_assimp(file, options.limits)) return *e;
     if (options.assimp_in_child_process) {
       // The same import, flags and properties in a child first: only if it succeeds does this
       // process run Assimp on the file. The child's own errors are returned as they are.
-      const SandboxLimits limits{options.assimp_time_limit_seconds, options.assimp_memory_limit_bytes};
+      const AssimpChildLimits scaled = assimp_child_limits(options, std::filesystem::file_size(file, ec));
+      const SandboxLimits limits{scaled.time_limit_seconds, scaled.memory_limit_bytes};
       auto failed = run_in_child(path, limits, [&]() -> std::optional<std::string> {
         auto asset = import_once(file, options, settings.preserve_fbx_pivots, true);
         if (asset.ok()) return std::nullopt;
@@ -313,6 +316,18 @@ Result<Asset> import_with_assimp(const std::filesystem::path& file, const Import
 }
 
 }  // namespace assimp_detail
+
+AssimpChildLimits assimp_child_limits(const ImportOptions& options, std::uint64_t file_bytes) {
+  AssimpChildLimits out;
+  std::uint64_t scaled = 0;
+  if (__builtin_mul_overflow(options.assimp_memory_per_file_byte, file_bytes, &scaled)) scaled = UINT64_MAX;
+  out.memory_limit_bytes = std::min(options.assimp_memory_limit_bytes, std::max(options.assimp_memory_floor_bytes, scaled));
+  if (options.assimp_memory_limit_bytes == 0) out.memory_limit_bytes = 0;  // 0: no limit, as SandboxLimits
+  const double mib = static_cast<double>(file_bytes) / static_cast<double>(1 << 20);
+  out.time_limit_seconds = std::min(options.assimp_time_limit_seconds,
+                                    std::max(options.assimp_time_floor_seconds, options.assimp_time_seconds_per_mib * mib));
+  return out;
+}
 
 Result<Asset> import_with_assimp(const std::filesystem::path& file, const ImportOptions& options) {
   return assimp_detail::import_with_assimp(file, options, assimp_detail::Settings{});

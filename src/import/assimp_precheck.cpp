@@ -10,6 +10,8 @@
 // file never defines are refused).
 #include "assimp_precheck.hpp"
 
+#include "common/file_kind.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -192,6 +194,7 @@ std::optional<Error> precheck_obj(std::string_view text, const std::string& path
 std::optional<Error> precheck_for_assimp(const std::filesystem::path& file, const ImportLimits& limits) {
   const std::string path = file.string();
   std::error_code ec;
+  if (auto problem = files::not_regular_file(file)) return Error{path + ": " + *problem};
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
   if (ec) return Error{path + ": cannot read it (" + ec.message() + ")"};
   if (size > limits.max_file_bytes) {

@@ -209,6 +209,19 @@ Result<std::vector<T>> read_accessor(const tinygltf::Model& model, int index, in
 
 }  // namespace
 
+Result<std::span<const unsigned char>> buffer_view_bytes(const tinygltf::Model& model, int buffer_view,
+                                                        const std::string& where) {
+  if (buffer_view < 0 || static_cast<std::size_t>(buffer_view) >= model.bufferViews.size()) {
+    return Error{where + ": bufferView " + std::to_string(buffer_view) + " does not exist (" +
+                 std::to_string(model.bufferViews.size()) + " buffer views)"};
+  }
+  // No elements: only the view against its buffer (an image's view has no stride to check).
+  const std::size_t length = model.bufferViews[static_cast<std::size_t>(buffer_view)].byteLength;
+  auto bytes = view_bytes(model, buffer_view, 0, 0, 1, where);
+  if (!bytes) return bytes.error();
+  return std::span<const unsigned char>(bytes->data, length);
+}
+
 int component_count(int type) {
   switch (type) {
     case TINYGLTF_TYPE_SCALAR: return 1;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,10 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index,
 Result<std::vector<std::uint32_t>> read_uints(const tinygltf::Model& model, int index,
                                               int expected_components, const std::string& what,
                                        ReadContext& context);
+
+// The bytes of bufferView `buffer_view` (an image's, say), checked like an accessor's: the view
+// exists, names a buffer that exists, and its offset + length lie inside that buffer's bytes.
+Result<std::span<const unsigned char>> buffer_view_bytes(const tinygltf::Model& model, int buffer_view,
+                                                        const std::string& where);
 
 }  // namespace sinew::gltf

@@ -10,7 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/file_kind.hpp"
 #include "common/json_guard.hpp"
+#include "gltf_accessor.hpp"
 
 namespace sinew::gltf {
 namespace {
@@ -20,7 +22,7 @@ namespace fs = std::filesystem;
 // The whole of a regular file no larger than `max_bytes`, or why not.
 Result<std::vector<unsigned char>> read_file(const fs::path& file, std::uint64_t max_bytes) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) return Error{"no such file (or not a regular file)"};
+  if (auto problem = files::not_regular_file(file)) return Error{*problem};
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec) return Error{"cannot read its size: " + ec.message()};
   if (size > max_bytes) {
@@ -73,6 +75,47 @@ Result<GlbLayout> check_glb(const std::vector<unsigned char>& bytes) {
   return GlbLayout{20, static_cast<std::size_t>(json_length), static_cast<std::size_t>(total)};
 }
 
+// A non-negative integer property of `item` (absent: `fallback`), or nullopt when it is not one.
+std::optional<std::uint64_t> unsigned_property(const nlohmann::json& item, const char* key, std::uint64_t fallback) {
+  const auto it = item.find(key);
+  if (it == item.end()) return fallback;
+  if (it->is_number_unsigned()) return it->get<std::uint64_t>();
+  if (it->is_number_integer() && it->get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(it->get<std::int64_t>());
+  return std::nullopt;
+}
+
+// Every bufferView inside the buffer it names (glTF 2.0 §3.6.2: byteOffset + byteLength <= the
+// buffer's byteLength, which tinygltf makes the size of the buffer's bytes): tinygltf takes
+// `&buffer.data[byteOffset]` for an image's view before anything checks it, so a view running past
+// its buffer is refused here, on the JSON, before tinygltf parses it.
+std::optional<std::string> check_buffer_views(const nlohmann::json& doc) {
+  const auto views = doc.find("bufferViews");
+  if (views == doc.end() || !views->is_array()) return std::nullopt;
+  const auto buffers = doc.find("buffers");
+  const std::size_t buffer_count = buffers != doc.end() && buffers->is_array() ? buffers->size() : 0;
+  for (std::size_t i = 0; i < views->size(); ++i) {
+    const nlohmann::json& view = (*views)[i];
+    if (!view.is_object()) continue;
+    const std::string name = "bufferViews[" + std::to_string(i) + "]";
+    const auto buffer = unsigned_property(view, "buffer", UINT64_MAX);
+    if (!buffer || *buffer >= buffer_count) {
+      return name + ".buffer names no buffer (" + std::to_string(buffer_count) + " buffers)";
+    }
+    const auto offset = unsigned_property(view, "byteOffset", 0);
+    const auto length = unsigned_property(view, "byteLength", 0);
+    if (!offset) return name + ".byteOffset must be an integer >= 0";
+    if (!length || *length < 1) return name + ".byteLength must be an integer >= 1";
+    const auto buffer_length = unsigned_property((*buffers)[*buffer], "byteLength", 0);
+    std::uint64_t end = 0;
+    if (!buffer_length || __builtin_add_overflow(*offset, *length, &end) || end > *buffer_length) {
+      return name + " (offset " + std::to_string(*offset) + ", length " + std::to_string(*length) +
+             ") runs past the end of buffers[" + std::to_string(*buffer) + "] (" +
+             (buffer_length ? std::to_string(*buffer_length) + " bytes" : std::string("byteLength not an integer")) + ")";
+    }
+  }
+  return std::nullopt;
+}
+
 // Properties tinygltf reads without checking, checked on the JSON first (the guard has already
 // bounded its depth, so walking it is safe). `buffers[i].byteLength` must be >= 1 (glTF 2.0
 // schema: buffer.byteLength minimum 1): tinygltf indexes the first byte of a GLB buffer.
@@ -89,6 +132,7 @@ std::optional<std::string> check_structure(const nlohmann::json& doc) {
       }
     }
   }
+  if (auto problem = check_buffer_views(doc)) return problem;
   // A URI that decodes to a name with a NUL byte would be cut short at it and name the
   // directory (which tinygltf would then try to read whole).
   for (const char* array : {"buffers", "images"}) {
@@ -145,11 +189,27 @@ bool write_nothing(std::string* err, const std::string&, const std::vector<unsig
   return false;
 }
 
-// tinygldf image callback: keep the encoded bytes; decoding happens later so that a broken image
-// is a warning, not a failed import.
-bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                        const unsigned char* bytes, int size, void*) {
-  image->image.assign(bytes, bytes + size);
+// tinygltf image callback: keep the encoded bytes; decoding happens later so that a broken image
+// is a warning, not a failed import. `user` is the model being loaded (its buffers and buffer
+// views are parsed before its images): an image in a bufferView is read through the checked
+// accessor path (buffer_view_bytes), not through tinygltf's unchecked pointer and int length.
+bool keep_encoded_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                        const unsigned char* bytes, int size, void* user) {
+  if (image->bufferView >= 0) {
+    const auto& model = *static_cast<const tinygltf::Model*>(user);
+    auto view = buffer_view_bytes(model, image->bufferView, "images[" + std::to_string(index) + "]");
+    if (!view) {
+      if (err) *err += view.error().message;
+      return false;
+    }
+    image->image.assign(view->begin(), view->end());
+  } else {
+    if (size < 0) {
+      if (err) *err += "images[" + std::to_string(index) + "]: negative size";
+      return false;
+    }
+    image->image.assign(bytes, bytes + size);
+  }
   image->width = image->height = -1;
   return true;
 }
@@ -184,9 +244,9 @@ Result<tinygltf::Model> load_document(const fs::path& file, const ImportLimits& 
   Confinement confinement{dir.string(), limits.max_file_bytes};
   if (confinement.base_dir.empty() || confinement.base_dir.back() != '/') confinement.base_dir += '/';
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&keep_encoded_image, nullptr);
-  loader.SetFsCallbacks({&file_exists, &expand_nothing, &read_whole_file, &write_nothing, &confinement});
   tinygltf::Model model;
+  loader.SetImageLoader(&keep_encoded_image, &model);
+  loader.SetFsCallbacks({&file_exists, &expand_nothing, &read_whole_file, &write_nothing, &confinement});
   std::string err, warn;
   const bool ok =
       binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes->data(), static_cast<unsigned>(glb_length),

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -98,11 +99,13 @@ class ByteReader {
     v = static_cast<std::int32_t>(x);
     return true;
   }
+  // Every float of a .sinew file is finite (docs/clip-formats.md): a NaN or an infinity is
+  // refused where it is read, naming the field and the value's index in it.
   bool f32(float& v, const char* field) {
     std::uint32_t x = 0;
     if (!u32(x, field)) return false;
     v = std::bit_cast<float>(x);
-    return true;
+    return finite(&v, 1, field);
   }
   // `count` elements of `element_bytes` each must fit in what is left (checked before any
   // allocation; the product cannot overflow: count < 2^32, element_bytes small).
@@ -120,13 +123,13 @@ class ByteReader {
     if (!fits(n, 4, field)) return false;
     out.resize(n);
     copy_floats(out.data(), n);
-    return true;
+    return finite(out.data(), n, field);
   }
   // `n` floats into raw storage of at least n floats (vec3 / vec4 / quat arrays).
   bool f32s_into(float* out, std::size_t n, const char* field) {
     if (!fits(n, 4, field)) return false;
     copy_floats(out, n);
-    return true;
+    return finite(out, n, field);
   }
   // The next `n` bytes (and the padding after them), viewed in place; empty on failure.
   std::span<const std::byte> view(std::size_t n, const char* field) {
@@ -153,6 +156,16 @@ class ByteReader {
   }
 
  private:
+  bool finite(const float* v, std::size_t n, const char* field) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(v[i])) {
+        fail(field, (n > 1 ? "value " + std::to_string(i) + " is " : std::string("is ")) +
+                        (std::isnan(v[i]) ? "NaN" : v[i] > 0 ? "+infinity" : "-infinity") + " (every number must be finite)");
+        return false;
+      }
+    }
+    return true;
+  }
   bool uint_le(std::uint64_t& v, int n, const char* field) {
     if (!fits(static_cast<std::uint64_t>(n), 1, field)) return false;
     v = 0;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/file_kind.hpp"
 #include "native_bytes.hpp"
 #include "sinew/import/native.hpp"
 
@@ -47,6 +48,7 @@ Result<NativeCompressedClips> decode_compressed_clips(std::span<const std::byte>
 
 Result<NativeCompressedClips> load_compressed_clips(const std::filesystem::path& file, const Asset& asset,
                                                     const ImportLimits& limits) {
+  if (auto problem = files::not_regular_file(file)) return Error{file.string() + ": " + *problem};
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
   if (ec) return Error{file.string() + ": cannot read it: " + ec.message()};

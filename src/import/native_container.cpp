@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 
+#include "common/file_kind.hpp"
 #include "native_bytes.hpp"
 #include "sinew/import/native.hpp"
 
@@ -93,12 +94,15 @@ Result<NativeContainer> parse_native_container(std::span<const std::byte> bytes,
 Result<Asset> import_native(const std::filesystem::path& file, const ImportOptions& options) {
   // One mapping of the whole file (read-only, pages populated up front), decoded in place; a
   // plain read when the file cannot be mapped.
-  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  // What the path is before open() (a FIFO blocks there), and O_NONBLOCK in case it was swapped
+  // for one since; fstat then checks the file actually opened.
+  if (auto problem = files::not_regular_file(file)) return Error{file.string() + ": " + *problem};
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return Error{file.string() + ": cannot open it: " + std::strerror(errno)};
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
-    return Error{file.string() + ": not a regular file"};
+    return Error{file.string() + ": is not a regular file"};
   }
   const auto size = static_cast<std::uint64_t>(st.st_size);
   if (size > options.limits.max_file_bytes) {

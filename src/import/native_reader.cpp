@@ -3,6 +3,8 @@
 // against what it indexes (docs/clip-formats.md, "The .sinew format").
 #include <limits>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "native_bytes.hpp"
 #include "sinew/import/native.hpp"
 
@@ -58,14 +60,17 @@ bool read_skeleton(ByteReader& r, Asset& asset, const ImportLimits& limits) {
     }
     parents[j] = static_cast<JointIndex>(parent);
     rest[j].translation = glm::vec3(v[0], v[1], v[2]);
-    rest[j].rotation = glm::quat(v[6], v[3], v[4], v[5]);
     rest[j].scale = glm::vec3(v[7], v[8], v[9]);
-    for (float x : v) {
-      if (!std::isfinite(x)) {
-        r.fail("rest", "is not finite");
-        return false;
-      }
+    // The rotation as glTF's node.rotation is read (gltf_importer.cpp): its length in double (a
+    // component of 3.4e38 squares past the float range), not zero, normalised; one the writer
+    // wrote (unit to within 1e-6) is kept bit for bit.
+    const glm::dquat q(v[6], v[3], v[4], v[5]);
+    const double length = glm::length(q);
+    if (length < 1e-12) {
+      r.fail("rest", "rotation is a zero quaternion");
+      return false;
     }
+    rest[j].rotation = std::abs(length - 1.0) <= 1e-6 ? glm::quat(v[6], v[3], v[4], v[5]) : glm::quat(q / length);
     asset.is_skin_joint[j] = (flags & 1u) != 0;
   }
   r.scope.clear();

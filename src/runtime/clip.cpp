@@ -142,13 +142,22 @@ void ClipBuilder::add_rotation(JointIndex joint, Interpolation interp,
     if (!finite(q)) {
       if (err.empty()) err = "value " + std::to_string(i) + " is not finite";
     } else if (stride == 1 || i % 3 == 1) {
-      const float len = glm::length(q);
+      // Components near the float range (3.4e38) square past it: then the length in double.
+      const glm::dquat qd(q);
+      const double len_d = std::sqrt(qd.x * qd.x + qd.y * qd.y + qd.z * qd.z + qd.w * qd.w);
+      const float len_f = glm::length(q);
+      const bool overflowed = !std::isfinite(len_f);
+      const float len = overflowed ? static_cast<float>(len_d) : len_f;
       if (len < 1e-8f) {
         if (err.empty()) err = "value " + std::to_string(i) + " is a zero quaternion";
       } else if (assume_unit_rotations_ && std::abs(len - 1.0f) > 1e-3f) {
         if (err.empty()) err = "value " + std::to_string(i) + " is not a unit quaternion (length " + std::to_string(len) + ")";
       } else {
-        if (!assume_unit_rotations_) q /= len;
+        if (!assume_unit_rotations_ && !overflowed) {
+          q /= len;
+        } else if (!assume_unit_rotations_) {
+          q = glm::quat(qd / len_d);
+        }
         // LINEAR keys take the hemisphere of their predecessor (q and -q are one rotation), so
         // that sampling takes the shortest path without a sign test.
         if (interp == Interpolation::kLinear && i > 0) {

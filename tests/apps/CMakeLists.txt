@@ -7,6 +7,8 @@ sinew_add_test(golden_pose_test SOURCES golden_pose_test.cpp LIBS sinew_test_cli
 sinew_add_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS sinew_test_cli)
 add_dependencies(golden_pose_test sinew)
 add_dependencies(cli_errors_test sinew)
+sinew_add_test(cli_hostile_test SOURCES cli_hostile_test.cpp LIBS sinew_test_cli)
+add_dependencies(cli_hostile_test sinew)
 
 # `sinew view GRAPH.json` under Xvfb and `sinew graph run --render` (tests/support/run_program).
 if(TARGET sinew::render)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -342,14 +343,34 @@ TEST(Events, PastTheCapacityEventsAreCountedNotStored) {
   instance.update(0.5);
   EXPECT_EQ(instance.events().size(), 1u);
   EXPECT_EQ(instance.dropped_events(), 0u);
-  // A huge step counts without looping over every wrap.
+  // A huge step counts without looping over every wrap; dt is clamped to 86400 s (limits.hpp).
   instance.update(1.0e12);
   EXPECT_EQ(instance.events().size(), 16u);
-  EXPECT_NEAR(static_cast<double>(instance.dropped_events()), 1.0e12 - 16.0, 2.0);
+  EXPECT_NEAR(static_cast<double>(instance.dropped_events()), 86400.0 - 16.0, 2.0);
   // No events bound: no buffer.
   GraphBuilder plain;
   plain.root(clip_motion("A"));
   EXPECT_EQ(Instance(bind_or_die(plain.desc(), rig)).event_capacity(), 0u);
+}
+
+TEST(Events, TheFastestStepIsBoundedByConstruction) {
+  // Issue 25: speed -2.5e47 hung the sweep. The bounds: |speed| <= 1000, dt <= 86400 s (larger
+  // is clamped, NaN is 0), and each sweep visits at most capacity + 3 periods. At the limits, a
+  // 1 s clip crosses 8.64e7 periods in one update: 16 kept, the rest counted, in milliseconds.
+  const Rig rig = make_rig();
+  for (PlayMode mode : {PlayMode::kLoop, PlayMode::kPingPong}) {
+    for (double speed : {1000.0, -1000.0}) {
+      Instance instance(clip_graph(rig, clip_motion("A", mode, speed), {event("e", 0.25)}));
+      instance.update(1.0e300);
+      ASSERT_EQ(instance.events().size(), 16u) << speed;
+      const double crossings = 8.64e7;  // loop: 0.25 once per 1 s; ping-pong: twice per 2 s (0.25, 1.75)
+      EXPECT_NEAR(static_cast<double>(instance.dropped_events()), crossings - 16.0, 4.0) << speed;
+      EXPECT_GE(instance.clip(0).player.time_s(), 0.0);
+      EXPECT_LE(instance.clip(0).player.time_s(), 1.0);
+      instance.update(std::numeric_limits<double>::quiet_NaN());  // 0: nothing crossed
+      EXPECT_EQ(instance.events().size(), 0u);
+    }
+  }
 }
 
 TEST(Events, CopyStateCarriesTheLastEvents) {

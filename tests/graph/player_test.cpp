@@ -98,6 +98,31 @@ TEST(Player, HugeStepSaturatesTheEventCount) {
   EXPECT_LT(p.time_s(), 1e-3);
 }
 
+TEST(Player, ExtremeStepsKeepTheClockInsideTheClip) {
+  // Issue 25: t - floor(t / d) * d at t = -2.5e47 left the clock near -2e31; fmod keeps it in
+  // [0, d) exactly for every finite step, both ways, in loop and ping-pong.
+  for (PlayMode mode : {PlayMode::kLoop, PlayMode::kPingPong}) {
+    for (double speed : {-2.5e47, 2.5e47, -1e300, 1e300}) {
+      Player p;
+      p.reset(0.7, mode, speed, 0.3);
+      for (int i = 0; i < 4; ++i) {
+        p.advance(1.0 / 60.0);
+        EXPECT_GE(p.time_s(), 0.0) << speed;
+        EXPECT_LE(p.time_s(), 0.7) << speed;
+      }
+    }
+  }
+  // A step that is not finite (1e300 * 1e300) moves nothing.
+  Player p;
+  p.reset(1.0, PlayMode::kLoop, 1e300, 0.25);
+  EXPECT_EQ(p.advance(1e300).looped, 0u);
+  EXPECT_DOUBLE_EQ(p.time_s(), 0.25);
+  // fmod is exact: 1e6 + 0.25 s on a 1 s loop lands on 0.5.
+  p.reset(1.0, PlayMode::kLoop, 1.0, 0.25);
+  p.advance(1e6 + 0.25);
+  EXPECT_DOUBLE_EQ(p.time_s(), 0.5);
+}
+
 TEST(Player, LongPlayDoesNotDrift) {
   // An hour of 1/60 s steps on a 1 s loop: double time keeps the phase to well under a microsecond.
   Player p;

@@ -1,5 +1,7 @@
 // Replays the hostile-input corpus through the `sinew` program: every file of
 // tests/data/hostile/<kind>/ (with NAME.<ext>.expected beside it) and the big generated entries.
+// cli/NAME.args holds a whole command line (one argument per line, {SOURCE} the source tree);
+// graph/run_*.json are run (graph run --trace) rather than checked.
 // Each must end by itself within the time limit, exit 0 or 1, and never reach main's catch-all
 // ("internal error"); a failure must name the file and contain the expected substring, and an
 // entry expected "OK" must succeed.
@@ -42,7 +44,8 @@ std::string trim(std::string text) {
 std::vector<Entry> committed_entries() {
   std::vector<Entry> entries;
   for (const auto& kind : fs::directory_iterator(fs::path(SINEW_TEST_DATA_DIR) / "hostile")) {
-    if (!kind.is_directory()) continue;
+    // _assets/: files the entries name (a long clip for a graph), not entries themselves.
+    if (!kind.is_directory() || kind.path().filename().string().front() == '_') continue;
     for (const auto& file : fs::directory_iterator(kind.path())) {
       const fs::path path = file.path();
       if (path.extension() == ".expected") continue;
@@ -78,11 +81,27 @@ std::vector<Entry> all_entries() {
   return entries;
 }
 
+// A cli/NAME.args entry: one argument per line, with {SOURCE} replaced by the source tree.
+std::vector<std::string> cli_arguments(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> args;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    for (std::size_t at = line.find("{SOURCE}"); at != std::string::npos; at = line.find("{SOURCE}")) {
+      line.replace(at, 8, SINEW_SOURCE_DIR);
+    }
+    args.push_back(line);
+  }
+  return args;
+}
+
 // The command that reads an entry of `kind`.
 std::vector<std::string> command_for(const Entry& entry) {
   const std::string file = entry.file.string();
+  if (entry.kind == "cli") return cli_arguments(entry.file);
   if (entry.kind == "graph") {
-    if (entry.file.filename().string().rfind("parameters_", 0) == 0) {  // the per-frame path too
+    const std::string name = entry.file.filename().string();
+    if (name.rfind("parameters_", 0) == 0 || name.rfind("run_", 0) == 0) {  // the per-frame path too
       return {"graph", "run", file, "--duration", "0.5", "--fps", "10", "--trace"};
     }
     return {"graph", "check", file};
@@ -123,7 +142,9 @@ TEST_P(HostileCorpus, EndsWithANamedResult) {
     EXPECT_EQ(r.exit_code, 0) << excerpt;
   } else {
     EXPECT_EQ(r.exit_code, 1) << "accepted a file expected to fail with '" << entry.expected << "'";
-    EXPECT_NE(r.err.find(entry.file.filename().string()), std::string::npos) << "the error names no file: " << excerpt;
+    if (entry.kind != "cli") {  // a command line's error names the option (in .expected) instead
+      EXPECT_NE(r.err.find(entry.file.filename().string()), std::string::npos) << "the error names no file: " << excerpt;
+    }
     EXPECT_NE(output.find(entry.expected), std::string::npos) << "expected '" << entry.expected << "' in: " << excerpt;
   }
 }

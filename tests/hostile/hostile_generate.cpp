@@ -1,5 +1,7 @@
 #include "hostile_generate.hpp"
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -127,6 +129,69 @@ std::vector<GeneratedEntry> generate_hostile_entries(const fs::path& dir) {
                                                 {131651, 062}, {146919, 040}, {148648, 061}};
   for (const auto& [offset, value] : bytes) double_free.at(offset) = value;
   add("fbx", "fuzz_double_free_62508fa5.fbx", double_free, "fuzz_double_free_62508fa5.fbx");
+
+  // Issue 25, class 3: paths that are not regular files, where open() would block (a FIFO) or
+  // read forever (a device), named for what they are before anything opens them.
+  auto special = [&](const std::string& kind, const std::string& name, const std::string& expected, auto make) {
+    std::error_code ec;
+    fs::remove(dir / name, ec);
+    make(dir / name);
+    entries.push_back({kind, dir / name, expected});
+  };
+  const auto fifo = [](const fs::path& p) {
+    if (::mkfifo(p.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + p.string());
+  };
+  const auto to_dev_zero = [](const fs::path& p) { fs::create_symlink("/dev/zero", p); };
+  for (const char* name : {"fifo.sinew", "fifo.glb", "fifo.gltf", "fifo.fbx", "fifo.bvh"}) {
+    special("special", name, "is a FIFO (named pipe), not a regular file", fifo);
+  }
+  for (const char* name : {"dev_zero.sinew", "dev_zero.glb", "dev_zero.dae"}) {
+    special("special", name, "is a symbolic link to '/dev/zero', a device (character special file), not a regular file",
+            to_dev_zero);
+  }
+  special("graph", "fifo_graph.json", "is a FIFO (named pipe), not a regular file", fifo);
+  special("graph", "dev_zero_graph.json", "a device (character special file), not a regular file", to_dev_zero);
+  special("script", "fifo_script.json", "is a FIFO (named pipe), not a regular file", fifo);
+  // A graph whose asset, or one of whose clips_from files, is a FIFO.
+  fifo(dir / "fifo_asset.sinew");
+  const std::string robot = std::string(SINEW_ASSETS_DIR) + "/RobotExpressive/RobotExpressive.glb";
+  add("graph", "asset_is_fifo.json", R"({"format":"sinew-graph","version":1,"asset":"fifo_asset.sinew","root":{"clip":"#0"}})",
+      "/asset: " + (dir / "fifo_asset.sinew").string() + ": is a FIFO");
+  add("graph", "clips_from_fifo.json",
+      R"({"format":"sinew-graph","version":2,"asset":")" + robot + R"(","clips_from":["fifo_asset.sinew"],"root":{"clip":"#0"}})",
+      "/clips_from/0: " + (dir / "fifo_asset.sinew").string() + ": is a FIFO");
+
+  // Class 8: clips_from is capped at 64 entries, and a file listed again is loaded once (the CMU
+  // BVH 64 times: one import, not 64; 100 copies took 18-20 s).
+  const std::string bvh = std::string(SINEW_ASSETS_DIR) + "/CMU_01_01/01_01.bvh";
+  std::string many = "[";
+  for (int i = 0; i < 65; ++i) many += std::string(i ? "," : "") + "\"" + bvh + "\"";
+  add("graph", "clips_from_65.json",
+      R"({"format":"sinew-graph","version":2,"asset":")" + bvh + R"(","clips_from":)" + many + R"(],"root":{"clip":"#0"}})",
+      "/clips_from: more than 64 files");
+  std::string same = "[";
+  for (int i = 0; i < 64; ++i) same += std::string(i ? "," : "") + "\"" + (i % 2 ? "./" : "") + "01_01_copy.bvh\"";
+  fs::copy_file(bvh, dir / "01_01_copy.bvh", fs::copy_options::overwrite_existing);
+  add("graph", "clips_from_64_same.json",
+      R"({"format":"sinew-graph","version":2,"asset":")" + bvh + R"(","clips_from":)" + same + R"(],"root":{"clip":"#0"}})",
+      "OK");
+
+  // Classes 6 and 8 through the command line (cli/NAME.args: one argument per line): --time is
+  // capped at 10000 times and the output at 20000000 numbers, checked before anything is
+  // printed; --clips-from at 64 files.
+  const std::string fox = std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb";
+  std::string times_10001 = "0";
+  for (int i = 1; i < 10001; ++i) times_10001 += ",0";
+  add("cli", "pose_time_10001.args", "pose\n" + fox + "\n--clip\nRun\n--json\n--time\n" + times_10001 + "\n",
+      "--time: more than 10000 times (the limit)");
+  std::string times_4000 = "0";
+  for (int i = 1; i < 4000; ++i) times_4000 += "," + std::to_string(i % 10) + ".5";
+  add("cli", "pose_vertices_4000_times.args",
+      "pose\n" + fox + "\n--clip\nRun\n--json\n--vertices\n--time\n" + times_4000 + "\n",
+      "numbers, over the limit of 20000000 per run (ask for fewer times)");
+  std::string clips_65;
+  for (int i = 0; i < 65; ++i) clips_65 += "--clips-from\n" + bvh + "\n";
+  add("cli", "clips_from_65.args", "inspect\n" + bvh + "\n" + clips_65, "--clips-from: 65 files, more than the limit of 64");
   return entries;
 }
 

@@ -3,11 +3,14 @@
 // locomotions.fbx) against the clips sampled on their own skeleton, then the errors and the
 // rules for names, ambiguity and morph weights on skeletons built here.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -341,6 +344,35 @@ TEST(ClipsFrom, MorphWeightsFollowAMeshOfTheSameName) {
   ASSERT_EQ(dropped->warnings.size(), 1u);
   EXPECT_EQ(dropped->warnings[0], cube.string() + ": 1 morph-weight track animates no mesh of " + cube.string() +
                                       " (a mesh of the same name with as many morph targets); it is dropped");
+}
+
+TEST(ClipsFrom, EachDistinctFileOnceInOrder) {
+  // The same file by another spelling ("./", "dir/../") and a symbolic link to it are one file.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sinew-distinct-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "sub");
+  for (const char* name : {"a.bvh", "b.bvh"}) std::ofstream(dir / name) << "HIERARCHY\n";
+  std::filesystem::create_symlink(dir / "a.bvh", dir / "link.bvh");
+  const std::vector<std::filesystem::path> files = {dir / "a.bvh", dir / "b.bvh", dir / "." / "a.bvh",
+                                                    dir / "sub" / ".." / "b.bvh", dir / "link.bvh", dir / "missing.bvh",
+                                                    dir / "missing.bvh"};
+  EXPECT_EQ(distinct_files(files), (std::vector<std::size_t>{0, 1, 5}));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AssimpChildLimits, GrowWithTheFileBetweenTheFloorAndTheCeiling) {
+  const ImportOptions options;  // 128 bytes per file byte from 512 MiB to 8 GiB; 2 s per MiB from 10 s to 120 s
+  const auto at = [&](std::uint64_t bytes) { return assimp_child_limits(options, bytes); };
+  EXPECT_EQ(at(0).memory_limit_bytes, std::uint64_t{512} << 20);
+  EXPECT_EQ(at(2'200'000).memory_limit_bytes, std::uint64_t{512} << 20);  // the campaign's 2.2 MB COLLADA
+  EXPECT_EQ(at(std::uint64_t{8} << 20).memory_limit_bytes, std::uint64_t{1} << 30);
+  EXPECT_EQ(at(std::uint64_t{1} << 30).memory_limit_bytes, std::uint64_t{8} << 30);
+  EXPECT_EQ(at(UINT64_MAX).memory_limit_bytes, std::uint64_t{8} << 30);  // no overflow
+  EXPECT_DOUBLE_EQ(at(2'200'000).time_limit_seconds, 10.0);
+  EXPECT_DOUBLE_EQ(at(std::uint64_t{20} << 20).time_limit_seconds, 40.0);
+  EXPECT_DOUBLE_EQ(at(std::uint64_t{1} << 30).time_limit_seconds, 120.0);
+  ImportOptions unlimited;
+  unlimited.assimp_memory_limit_bytes = 0;
+  EXPECT_EQ(assimp_child_limits(unlimited, 100).memory_limit_bytes, 0u);  // 0 stays "no limit"
 }
 
 }  // namespace

@@ -30,6 +30,10 @@ inline constexpr std::size_t kMaxMarkersPerClip = 64;
 inline constexpr std::size_t kMaxEventsPerClip = 256;
 inline constexpr std::size_t kMaxFiredEvents = 4096;
 inline constexpr std::size_t kMaxClipSettings = 65536;
+// Files in "clips_from" (the same as sinew::kMaxClipFiles of import/asset.hpp, which --clips-from uses).
+inline constexpr std::size_t kMaxClipFiles = 64;
+// markers_from_joints samples its clip 240 times a second: clips up to this long (144,000 samples).
+inline constexpr double kMaxMarkersFromJointsDuration_s = 600.0;
 inline constexpr std::size_t kMaxIkNodes = 4096;  // per IK array (two_bone_iks, aims, foot_placements)
 inline constexpr std::size_t kMaxExpandedTransitions = 262144;
 // Layers and additives (version 2): declared masks, layer nodes, additives; layers per layer
@@ -56,6 +60,14 @@ inline constexpr double kMaxIntegerExclusive = 2147483648.0;
 
 // Scripts: events after splitting each `set` into one event per parameter.
 inline constexpr std::size_t kMaxScriptEvents = 1048576;
+
+// Playback: a clip's or blend space's `speed` lies in [-1000, 1000]; Instance::update takes dt_s
+// in [0, 86400] (larger is clamped, NaN is 0), so one step moves a clock by at most 8.64e7 s.
+inline constexpr double kMaxPlaybackSpeed = 1000.0;
+inline constexpr char kPlaybackSpeedRange[] = "speed must be a number in [-1000, 1000]";
+inline constexpr double kMaxUpdateStep_s = 86400.0;
+// An additive node's weight: a constant in [-10, 10]; a parameter's value is clamped to it.
+inline constexpr double kMaxAdditiveWeight = 10.0;
 
 // `sinew graph run`.
 inline constexpr double kMaxRunFps = 1000.0;

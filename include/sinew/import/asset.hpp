@@ -40,9 +40,24 @@ struct ImportOptions {
   // limits below, so that a crash, an abort or runaway memory inside Assimp becomes an error
   // naming the file instead of ending this process. Off only for callers that sandbox themselves.
   bool assimp_in_child_process = true;
+  // The child's limits grow with the file (docs/import-limits.md, "The child process"):
+  //   memory = min(assimp_memory_limit_bytes, max(assimp_memory_floor_bytes, assimp_memory_per_file_byte * size))
+  //   time   = min(assimp_time_limit_seconds, max(assimp_time_floor_seconds, assimp_time_seconds_per_mib * size / 2^20))
+  // so a hostile 2 MB file costs at most 512 MiB and 10 s, and a real 2 MB one well under both.
   double assimp_time_limit_seconds = 120.0;
   std::uint64_t assimp_memory_limit_bytes = std::uint64_t{8} << 30;
+  std::uint64_t assimp_memory_floor_bytes = std::uint64_t{512} << 20;
+  std::uint64_t assimp_memory_per_file_byte = 128;
+  double assimp_time_floor_seconds = 10.0;
+  double assimp_time_seconds_per_mib = 2.0;
 };
+
+// The Assimp child's limits for a file of `file_bytes` bytes under `options` (the formulas above).
+struct AssimpChildLimits {
+  double time_limit_seconds = 0.0;
+  std::uint64_t memory_limit_bytes = 0;
+};
+AssimpChildLimits assimp_child_limits(const ImportOptions& options, std::uint64_t file_bytes);
 
 struct Asset {
   std::filesystem::path source;  // the file it came from
@@ -106,5 +121,12 @@ Result<RemappedClips> remap_clips(const Asset& model, const Asset& clip_file);
 // clip whose name is already taken is renamed "NAME (FILE)" with FILE the clip file's name
 // ("NAME (FILE) 2", " 3", ... if that is taken too), and one warning lists the renames.
 std::optional<Error> add_clips_from(Asset& model, const Asset& clip_file);
+
+// Clip files per model (--clips-from, a graph's "clips_from"): at most this many entries.
+inline constexpr std::size_t kMaxClipFiles = 64;
+// The entries of `files` to load, in order: the first entry of each distinct file (the same
+// std::filesystem::weakly_canonical path: "a.fbx", "./a.fbx" and a symbolic link to it are one
+// file), so a file listed again is loaded and added once.
+std::vector<std::size_t> distinct_files(const std::vector<std::filesystem::path>& files);
 
 }  // namespace sinew

@@ -3,14 +3,18 @@
 #include <algorithm>
 
 #include "node_ops.hpp"
+#include "sinew/graph/limits.hpp"
 #include "sinew/runtime/additive.hpp"
 #include "sinew/runtime/sampler.hpp"
 
 namespace sinew::graph::detail {
 namespace {
 
+// The weight in [-kMaxAdditiveWeight, kMaxAdditiveWeight]: a parameter's value is clamped there
+// (a constant outside it is refused when the graph compiles), so q^w and w * t_d stay finite.
 float weight_of(const InstanceState& s, const AdditiveNode& add) {
-  return static_cast<float>(add.weight.parameter == kNoParam ? add.weight.value : s.params[add.weight.parameter]);
+  const double w = add.weight.parameter == kNoParam ? add.weight.value : s.params[add.weight.parameter];
+  return static_cast<float>(std::clamp(w, -kMaxAdditiveWeight, kMaxAdditiveWeight));
 }
 
 // The clip's weight in the output, for tools (clip_weights) and the child update: clamp(w, 0, 1).
