@@ -29,7 +29,7 @@ TEST(CliHostile, UsageErrorsExitWithTwo) {
       {"pose", kFox, "--clip", "Run", "--json"},                               // --time missing
       {"pose", kFox, "--clip", "Run", "--time", "0", "--json", "--bogus"},     // unknown option
       {"bench", kFox, "--clips", "Run,Walk", "--frames", "abc"},               // not an integer
-      {"bench", kFox, "--clips", "Run,Walk", "--frames", "99999999999999999999"},  // past long
+      {"bench", kFox, "--clips", "Run,Walk", "--frames", "1.5"},               // not a whole number
       {"bench", kFox, "--clips", "Run,Walk", "--frames", "1", "--fps", "fast"},    // not a number
       {"inspect", kFox, "extra-positional"},
   };
