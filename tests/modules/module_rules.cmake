@@ -71,7 +71,7 @@ foreach(m ${modules})
   endforeach()
 endforeach()
 
-# Link libraries: sinew::<module>, sinew_<module>; sinew_json_guard and sinew_text are common.
+# Link libraries: sinew::<module>, sinew_<module>; sinew_json_guard, sinew_text and sinew_files are common.
 if(LINKS)
   file(STRINGS ${LINKS} link_rows)
   foreach(row ${link_rows})
@@ -80,7 +80,7 @@ if(LINKS)
     string(REGEX MATCHALL "sinew(::|_)[a-z_]+" libs "${CMAKE_MATCH_2}")
     foreach(lib ${libs})
       string(REGEX REPLACE "^sinew(::|_)" "" used "${lib}")
-      if(used MATCHES "^(json_guard|text)$")
+      if(used MATCHES "^(json_guard|text|files)$")
         set(used common)
       endif()
       if(NOT used STREQUAL m AND used IN_LIST never_${m})
