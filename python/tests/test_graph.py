@@ -172,7 +172,7 @@ def test_missing_graph_file_unknown_parameter_and_bad_values():
         graph.set("sped", 1.0)
     with pytest.raises(ValueError, match="finite"):
         graph["speed"] = float("inf")
-    with pytest.raises(ValueError, match=">= 0"):
+    with pytest.raises(ValueError, match=r"dt must be a number of seconds in \[0, 86400\]"):
         graph.update(-0.1)
 
 

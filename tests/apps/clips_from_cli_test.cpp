@@ -113,9 +113,21 @@ TEST_F(ClipsFromCli, PoseWarnsAboutTheDroppedJointOnStderr) {
   EXPECT_NE(r.err.find("'Bip01 Footsteps'"), std::string::npos) << r.err;
 }
 
+// A file listed twice is added once (docs/clip-formats.md, clips_from); two files with the same
+// clip names (here the same bytes under another path: a hard link, else a copy) rename the
+// second file's clips.
 TEST_F(ClipsFromCli, InspectListsTheAddedClipsAndRenamesTakenNames) {
-  const auto doc = parse_ok(run_sinew({"inspect", kModel, "--clips-from", kClips, "--clips-from", kClips, "--json"}));
-  EXPECT_EQ(doc.at("clips_from"), nlohmann::json({kClips, kClips}));
+  const auto twice = parse_ok(run_sinew({"inspect", kModel, "--clips-from", kClips, "--clips-from", kClips, "--json"}));
+  std::vector<std::string> once;
+  for (const auto& c : twice.at("clips")) once.push_back(c.at("name"));
+  EXPECT_EQ(once, (std::vector<std::string>{"Take 001", "jog", "run", "walk"}));
+
+  const std::string other = (dir_ / "locomotions.fbx").string();
+  std::error_code ec;
+  fs::create_hard_link(kClips, other, ec);
+  if (ec) fs::copy_file(kClips, other);
+  const auto doc = parse_ok(run_sinew({"inspect", kModel, "--clips-from", kClips, "--clips-from", other, "--json"}));
+  EXPECT_EQ(doc.at("clips_from"), nlohmann::json({kClips, other}));
   std::vector<std::string> names;
   for (const auto& c : doc.at("clips")) names.push_back(c.at("name"));
   EXPECT_EQ(names, (std::vector<std::string>{"Take 001", "jog", "run", "walk", "jog (locomotions.fbx)",
@@ -123,7 +135,7 @@ TEST_F(ClipsFromCli, InspectListsTheAddedClipsAndRenamesTakenNames) {
   const std::string warnings = doc.at("warnings").dump();
   EXPECT_NE(warnings.find("clip names already taken; added 'jog' as 'jog (locomotions.fbx)'"), std::string::npos) << warnings;
   // A renamed clip is found by its new name.
-  const auto renamed = parse_ok(run_sinew({"pose", kModel, "--clips-from", kClips, "--clips-from", kClips, "--clip",
+  const auto renamed = parse_ok(run_sinew({"pose", kModel, "--clips-from", kClips, "--clips-from", other, "--clip",
                                            "walk (locomotions.fbx)", "--time", "0.3", "--json"}));
   const auto own = parse_ok(run_sinew({"pose", kClips, "--clip", "walk", "--time", "0.3", "--json", "--all-nodes"}));
   EXPECT_GE(expect_same_poses(renamed, own), 50u);

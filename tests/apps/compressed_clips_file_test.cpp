@@ -157,7 +157,7 @@ TEST_F(CompressedClipsFile, CorruptSectionNamesFileSectionAndField) {
   EXPECT_NE(glb.error().message.find("not a .sinew file"), std::string::npos) << glb.error().message;
   const Result<NativeCompressedClips> missing = load_compressed_clips(dir_ / "missing.sinew", asset);
   ASSERT_FALSE(missing);
-  EXPECT_NE(missing.error().message.find("missing.sinew: cannot read it"), std::string::npos) << missing.error().message;
+  EXPECT_NE(missing.error().message.find("missing.sinew: no such file"), std::string::npos) << missing.error().message;
 }
 
 }  // namespace

@@ -224,7 +224,7 @@ TEST(CrowdBenchCommand, NegativeThreadsIsAnError) {
   const std::string fox = std::string(SINEW_ASSETS_DIR) + "/Fox/Fox.glb";
   const ProgramResult r = run_sinew({"bench", fox, "--clips", "Walk,Run", "--frames", "1", "--threads", "-1"});
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("--threads must be >= 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--threads must be in [0, 1024] (0: every hardware thread)"), std::string::npos) << r.err;
 }
 
 }  // namespace

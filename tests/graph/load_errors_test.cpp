@@ -170,7 +170,7 @@ TEST(GraphLoad, DuplicateNamesAndBadNumbers) {
 TEST(GraphLoad, MissingFile) {
   Result<Definition> def = load_definition("/nonexistent/graph.json");
   ASSERT_FALSE(def.ok());
-  EXPECT_EQ(def.error().message, "/nonexistent/graph.json: cannot open the graph file");
+  EXPECT_EQ(def.error().message, "/nonexistent/graph.json: no such file");
 }
 
 }  // namespace
