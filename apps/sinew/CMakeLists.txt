@@ -32,7 +32,7 @@ add_executable(sinew
 target_include_directories(sinew PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # `sinew --version` and inspect --json's "version": the CMake project version.
 target_compile_definitions(sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::offline sinew::import sinew_text CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::offline sinew::import sinew_text sinew_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sinew::render)
   target_sources(sinew PRIVATE commands/render_command.cpp commands/view_command.cpp bench_draw.cpp)
   target_link_libraries(sinew PRIVATE sinew::render)

@@ -32,6 +32,6 @@ add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Shared by the format folders (gltf/, assimp/, native/): image_decode.hpp.
 target_include_directories(sinew_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE $<BUILD_INTERFACE:sinew_json_guard> $<BUILD_INTERFACE:sinew_text> TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)
+target_link_libraries(sinew_import PUBLIC sinew::runtime PRIVATE $<BUILD_INTERFACE:sinew_json_guard> $<BUILD_INTERFACE:sinew_text> $<BUILD_INTERFACE:sinew_files> TinyGLTF::TinyGLTF assimp::assimp PkgConfig::STB)
 sinew_set_warnings(sinew_import)
 sinew_install_module(sinew_import import)
