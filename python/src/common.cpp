@@ -1,4 +1,4 @@
-// The helpers every binding file shares (common.hpp): matrix arrays, clip arguments, times.
+// The helpers every binding file shares (common.hpp): matrix arrays, numbers and type names, clip arguments, times.
 #include "common.hpp"
 
 #include <cmath>
@@ -25,6 +25,25 @@ MatrixArray new_matrix_array(const std::vector<py::ssize_t>& outer_shape) {
   return out;
 }
 
+std::string type_name(const py::handle& value) { return py::str(py::type::handle_of(value).attr("__name__")); }
+
+double finite_number(const py::handle& value, const std::string& what) {
+  PyObject* p = value.ptr();
+  // int, float, and what converts with __float__ (NumPy scalars); not bool, str or bytes.
+  const bool number = !PyBool_Check(p) && !PyUnicode_Check(p) && !PyBytes_Check(p) &&
+                      (PyLong_Check(p) || PyFloat_Check(p) || PyObject_HasAttrString(p, "__float__"));
+  if (!number) throw py::type_error(what + " must be a number, got " + type_name(value));
+  const double v = PyFloat_AsDouble(p);
+  if (v == -1.0 && PyErr_Occurred()) {
+    const bool overflow = PyErr_ExceptionMatches(PyExc_OverflowError);
+    PyErr_Clear();
+    if (overflow) throw py::value_error(what + " must be a finite number, got an integer too large for a double");
+    throw py::type_error(what + " must be a number, got " + type_name(value));  // an array of several, say
+  }
+  if (!std::isfinite(v)) throw py::value_error(what + " must be a finite number, got " + std::string(py::repr(value)));
+  return v;
+}
+
 std::size_t resolve_clip(const Asset& asset, const py::object& clip) {
   if (py::isinstance<PyClip>(clip)) {
     const PyClip& c = clip.cast<const PyClip&>();
@@ -37,10 +56,10 @@ std::size_t resolve_clip(const Asset& asset, const py::object& clip) {
   std::string name;
   if (py::isinstance<py::str>(clip)) {
     name = clip.cast<std::string>();
-  } else if (py::isinstance<py::int_>(clip)) {
-    name = "#" + std::to_string(clip.cast<long long>());
+  } else if (py::isinstance<py::int_>(clip) && !py::isinstance<py::bool_>(clip)) {
+    name = "#" + std::string(py::str(clip));  // any int: 2**63 is "no clip named '#9223372036854775808'"
   } else {
-    throw py::type_error("clip must be a sinew.Clip, a clip name or a clip index");
+    throw py::type_error("clip must be a sinew.Clip, a clip name or a clip index, got " + type_name(clip));
   }
   if (const auto index = asset.find_clip(name)) return *index;
   std::string known;
