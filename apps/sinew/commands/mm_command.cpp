@@ -116,8 +116,8 @@ int run_info(const std::string& file, bool json) {
 int run_features(const std::string& file, const std::string& frames_text, bool json) {
   Result<MotionDatabase> db = read_motion_database(file);
   if (!db) return fail("mm features", db.error().message);
-  Result<std::vector<double>> frames = parse_time_list(frames_text);
-  if (!frames) return fail("mm features", "--frames: " + frames.error().message);
+  Result<std::vector<double>> frames = parse_time_list("--frames", frames_text, db->frame_count());
+  if (!frames) return fail("mm features", frames.error().message);
   nlohmann::json out = nlohmann::json::array();
   for (const double f : *frames) {
     if (f < 0 || f != static_cast<double>(static_cast<std::uint32_t>(f)) || f >= db->frame_count()) {
