@@ -187,6 +187,12 @@ TEST(MotionDatabaseFile, ReadsBackBitForBit) {
   Result<MotionDatabase> turned_back = read_motion_database(path, &d.asset.skeleton);
   ASSERT_TRUE(turned_back.ok()) << turned_back.error().message;
   EXPECT_EQ(turned_back->desc().root_forward, glm::vec3(0.6f, 0.0f, 0.8f));
+  // Not a unit vector: refused by create (and so on load), naming the field.
+  MotionDatabaseDesc long_forward = d.db.desc();
+  long_forward.root_forward = {1.0f, 0.0f, 1.0f};
+  Result<MotionDatabase> refused = MotionDatabase::create(std::move(long_forward));
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("root_forward: not a unit vector"), std::string::npos) << refused.error().message;
 }
 
 TEST(MotionDatabaseFile, BadFilesAreNamed) {
@@ -263,7 +269,10 @@ TEST(MotionDatabaseFile, BadFilesAreNamed) {
     const float nan = std::nanf("");
     std::memcpy(b.data() + b.size() - 8, &nan, 4);
     const std::string e = error_of(b);
-    EXPECT_NE(e.find("motion database: frame " + std::to_string(d.db.frame_count() - 1) + ": feature 25 is not finite"), std::string::npos) << e;
+    // Read as a float of the file: named by its index among the features, (frames - 1) x dims + 25.
+    const std::string index = std::to_string(std::size_t{d.db.frame_count() - 1} * d.db.dims() + 25);
+    EXPECT_NE(e.find("db.mmdb: section 1 (motion database, payload at byte "), std::string::npos) << e;
+    EXPECT_NE(e.find("features: value " + index + " is NaN (every number must be finite)"), std::string::npos) << e;
   }
   // A NaN root_forward (payload: version, rate, joint count, fingerprint, "root" as 4 + 4 bytes).
   {
@@ -271,7 +280,7 @@ TEST(MotionDatabaseFile, BadFilesAreNamed) {
     const float nan = std::nanf("");
     std::memcpy(b.data() + payload_offset(good) + 28, &nan, 4);
     const std::string e = error_of(b);
-    EXPECT_NE(e.find("root_forward: not a unit vector"), std::string::npos) << e;
+    EXPECT_NE(e.find("root_forward: is NaN (every number must be finite)"), std::string::npos) << e;
     // The builder's own: +Z, read back.
     EXPECT_EQ(d.db.desc().root_forward, glm::vec3(0.0f, 0.0f, 1.0f));
   }
