@@ -1,4 +1,5 @@
-// sinew inspect FILE [--json]: skeleton tree, clips, meshes, materials, textures.
+// sinew inspect FILE [--json] [--humanoid]: skeleton tree, clips, meshes, materials, textures; or
+// the humanoid auto map of the skeleton (docs/retargeting.md).
 #include <iostream>
 #include <string>
 #include <utility>
@@ -6,6 +7,7 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "sinew/offline/retarget_profile.hpp"
 
 namespace sinew::cli {
 namespace {
@@ -14,6 +16,7 @@ struct InspectArgs {
   std::string file;
   bool json = false;
   bool all_nodes = false;
+  bool humanoid = false;
   std::vector<std::string> clip_files;
 };
 
@@ -116,11 +119,33 @@ void print_text(const Asset& a, const std::vector<std::string>& clip_files) {
   for (const std::string& w : a.warnings) std::cout << "warning: " << w << "\n";
 }
 
+// The humanoid auto map: the profile it builds (the JSON a profile file holds), the chains mapped
+// and the joints left out.
+int run_humanoid(const Asset& a, bool json) {
+  auto map = offline::map_humanoid(a.skeleton, a.source.string());
+  if (!map) return fail("inspect", map.error().message);
+  if (json) {
+    nlohmann::ordered_json out = {{"file", a.source.string()},
+                                  {"profile", offline::profile_to_json(map->profile)},
+                                  {"mapped", map->mapped},
+                                  {"left_out", map->left_out}};
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << a.source.string() << ": humanoid map\n  root (pelvis): " << map->profile.root << "\n";
+  for (const std::string& m : map->mapped) std::cout << "  " << m << "\n";
+  std::cout << "  left out (" << map->left_out.size() << "):";
+  for (const std::string& j : map->left_out) std::cout << " " << (j.empty() ? "(unnamed)" : j) << ",";
+  std::cout << "\n  profile: " << offline::profile_to_json(map->profile).dump() << "\n";
+  return 0;
+}
+
 int run_inspect(const InspectArgs& args) {
   ImportOptions options;
   options.all_nodes = args.all_nodes;
   auto asset = import_with_clips(args.file, options, args.clip_files);
   if (!asset) return fail("inspect", asset.error().message);
+  if (args.humanoid) return run_humanoid(*asset, args.json);
   if (args.json) {
     std::cout << dump_json(inspect_json(*asset, args.clip_files), 2) << "\n";
   } else {
@@ -137,11 +162,14 @@ void register_inspect(CLI::App& app, int& exit_code) {
   cmd->add_option("FILE", args->file, "Model file (.glb, .gltf, .fbx, .dae, .bvh, ...)")->required();
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->add_flag("--all-nodes", args->all_nodes, "glTF: make every node a joint");
+  cmd->add_flag("--humanoid", args->humanoid,
+                "Print the humanoid auto map (retarget chains from joint names) instead; an error if the skeleton is not a humanoid");
   add_clips_from_option(*cmd, args->clip_files);
   cmd->footer(
       "Examples:\n"
       "  sinew inspect assets/Fox/Fox.glb\n"
       "  sinew inspect assets/Fox/Fox.glb --json\n"
+      "  sinew inspect assets/CMU_01_01/01_01.bvh --humanoid [--json]\n"
       "  sinew inspect assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx");
   cmd->callback([args, &exit_code] { exit_code = run_inspect(*args); });
 }

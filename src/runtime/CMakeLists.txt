@@ -12,6 +12,7 @@ add_library(sinew_runtime STATIC
   additive.cpp
   additive_clip.cpp
   two_bone_ik.cpp
+  retarget.cpp
   aim.cpp
   foot_placement.cpp
   inertialization.cpp

@@ -1,2 +1,5 @@
 # Offline tools (key reduction), on hand-made tracks and on the clips of assets/.
 sinew_add_test(key_reduction_test SOURCES key_reduction_test.cpp LIBS sinew::tools sinew::import)
+# Retargeting: the humanoid auto map and profiles on the assets' rigs, and the per-pose retarget
+# against ground truth by construction (a scaled copy of the PAB biped).
+sinew_add_test(retarget_test SOURCES humanoid_map_test.cpp retarget_ground_truth_test.cpp LIBS sinew::tools sinew::import)
