@@ -7,6 +7,7 @@ add_executable(sinew
   pose_command.cpp
   bench_command.cpp
   convert_command.cpp
+  retarget_command.cpp
   cli_util.cpp
   progress.cpp)
 # `sinew --version` and inspect --json's "version": the CMake project version.

@@ -10,6 +10,7 @@ void register_inspect(CLI::App& app, int& exit_code);
 void register_pose(CLI::App& app, int& exit_code);
 void register_bench(CLI::App& app, int& exit_code);
 void register_convert(CLI::App& app, int& exit_code);
+void register_retarget(CLI::App& app, int& exit_code);
 #ifdef SINEW_HAVE_RENDER
 void register_render(CLI::App& app, int& exit_code);
 void register_view(CLI::App& app, int& exit_code);

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   sinew::cli::register_pose(app, exit_code);
   sinew::cli::register_bench(app, exit_code);
   sinew::cli::register_convert(app, exit_code);
+  sinew::cli::register_retarget(app, exit_code);
 #ifdef SINEW_HAVE_RENDER
   sinew::cli::register_render(app, exit_code);
   sinew::cli::register_view(app, exit_code);

@@ -99,7 +99,6 @@ Result<Retargeter> Retargeter::create(RetargetDesc desc) {
   r.source_model_.resize(ns);
   r.target_model_.resize(nt);
   r.source_delta_.resize(ns);
-  r.source_rotation_.resize(ns);
   r.target_model_rotation_.resize(nt);
   local_to_model(src.parents(), desc.source_reference_local, r.source_model_);
   local_to_model(tgt.parents(), desc.target_reference_local, r.target_model_);
@@ -156,6 +155,12 @@ Result<Retargeter> Retargeter::create(RetargetDesc desc) {
   r.target_reference_model_.resize(nt);
   for (std::size_t j = 0; j < nt; ++j) r.target_reference_model_[j] = rotation::from_matrix(r.target_model_[j]);
   r.joint_source_.assign(nt, JointSource{});
+  r.target_parent_scale_.assign(nt, 1.0f);
+  for (std::size_t j = 0; j < nt; ++j) {
+    const JointIndex p = tgt.parents()[j];
+    if (p != kNoJoint) r.target_parent_scale_[j] = glm::length(glm::vec3(r.target_model_[static_cast<std::size_t>(p)][0]));
+    if (!(r.target_parent_scale_[j] > 0.0f)) r.target_parent_scale_[j] = 1.0f;
+  }
   r.joint_source_[static_cast<std::size_t>(desc.target_root)] = {desc.source_root, desc.source_root, 0.0f};
   const float min_length = 1e-6f * std::max(sf->hip_height, tf->hip_height);
   for (std::size_t ci = 0; ci < desc.chains.size(); ++ci) {
@@ -205,6 +210,9 @@ Result<Retargeter> Retargeter::create(RetargetDesc desc) {
       ik.source_end = c.source_joints.back();
       ik.target_start = c.target_joints.front();
       ik.length_ratio = lt / ls;
+      ik.target_length = lt;
+      const bool leg = c.role == RetargetChainRole::kLegLeft || c.role == RetargetChainRole::kLegRight;
+      ik.bend_hint = leg ? tf->forward : -tf->forward;
       const glm::vec3 a = position(r.target_model_[static_cast<std::size_t>(ik.root)]),
                       b = position(r.target_model_[static_cast<std::size_t>(ik.mid)]),
                       e = position(r.target_model_[static_cast<std::size_t>(ik.end)]);
@@ -232,12 +240,18 @@ glm::vec3 Retargeter::ik_goal(const IkChain& ik, RetargetChainState& st, float d
   const glm::vec3 d = inverse(source_frame_.model_from_canonical) * (end_s - source_frame_.ground);
   glm::vec3 live;
   if (c.goal == RetargetGoal::kGround) {
-    const glm::vec3 scaled(d.x * horizontal_scale_, d.y * vertical_scale_, d.z * horizontal_scale_);
-    live = target_frame_.ground + target_frame_.model_from_canonical * scaled;
+    // Height: the source end's above its ground, scaled. Across: the source end's offset from its
+    // chain start, scaled, from the target chain's start (so that hips of another width keep
+    // their feet under them).
+    const glm::vec3 start_s = position(source_model_[static_cast<std::size_t>(ik.source_start)]);
+    const glm::vec3 start_t = position(target_model_[static_cast<std::size_t>(ik.target_start)]);
+    const glm::vec3 a = inverse(source_frame_.model_from_canonical) * (end_s - start_s);
+    const glm::vec3 p = inverse(target_frame_.model_from_canonical) * (start_t - target_frame_.ground);
+    const glm::vec3 goal_c(p.x + a.x * horizontal_scale_, d.y * vertical_scale_, p.z + a.z * horizontal_scale_);
+    live = target_frame_.ground + target_frame_.model_from_canonical * goal_c;
     // No further from the target chain's start than the source end is from its own, as a fraction of
     // the chain's length: a target leg is not asked to stretch more than the source's did.
-    const glm::vec3 start_t = position(target_model_[static_cast<std::size_t>(ik.target_start)]);
-    const float reach_s = glm::length(end_s - position(source_model_[static_cast<std::size_t>(ik.source_start)]));
+    const float reach_s = glm::length(end_s - start_s);
     const float limit = reach_s * ik.length_ratio;
     const float asked = glm::length(live - start_t);
     if (asked > limit && asked > 0.0f) live = start_t + (live - start_t) * (limit / asked);
@@ -289,10 +303,8 @@ void Retargeter::retarget(std::span<const Transform> source_local, float dt_s, s
   const Skeleton& src = *desc_.source;
   const Skeleton& tgt = *desc_.target;
   local_to_model(src.parents(), source_local, source_model_);
-  for (std::size_t j = 0; j < source_delta_.size(); ++j) {
-    source_rotation_[j] = rotation::from_matrix(source_model_[j]);
-    source_delta_[j] = source_rotation_[j] * source_reference_inverse_[j];
-  }
+  for (std::size_t j = 0; j < source_delta_.size(); ++j)
+    source_delta_[j] = rotation::from_matrix(source_model_[j]) * source_reference_inverse_[j];
 
   // FK: a mapped joint's model rotation is the source offset (in the target's frame) times its
   // reference model rotation; the others keep their reference local rotation.
@@ -319,8 +331,9 @@ void Retargeter::retarget(std::span<const Transform> source_local, float dt_s, s
       const glm::vec3 offset = source_local[a].translation - desc_.source_reference_local[a].translation;
       if (offset != glm::vec3(0.0f)) {
         const JointIndex sp = src.parents()[a];
-        const glm::quat source_parent = sp == kNoJoint ? rotation::kIdentity : source_rotation_[static_cast<std::size_t>(sp)];
-        target_local[j].translation += js.scale * (inverse(parent_rotation) * (to_target * (source_parent * offset)));
+        const glm::vec3 offset_model = sp == kNoJoint ? offset : glm::mat3(source_model_[static_cast<std::size_t>(sp)]) * offset;
+        target_local[j].translation +=
+            (js.scale / target_parent_scale_[j]) * (inverse(parent_rotation) * (to_target * offset_model));
       }
     }
   }
@@ -340,9 +353,19 @@ void Retargeter::retarget(std::span<const Transform> source_local, float dt_s, s
     RetargetChainState& st = states_[ik.chain];
     st.goal_model = ik_goal(ik, st, dt_s);
     TwoBoneIkSettings settings;
-    settings.bend = TwoBoneBend::kPlane;
     settings.weight = desc_.chains[ik.chain].ik_weight;
     if (!(settings.weight > 0.0f)) continue;
+    // Bend in the FK pose's plane; a straight FK chain bends toward a pole: from the FK middle joint, its offset from the line
+    // start -> end plus a tenth of the chain length along the hint (legs forward, arms back), so
+    // that a straight FK chain still bends the way a knee or an elbow does.
+    const glm::vec3 a = position(target_model_[static_cast<std::size_t>(ik.root)]);
+    const glm::vec3 b = position(target_model_[static_cast<std::size_t>(ik.mid)]);
+    const glm::vec3 c = position(target_model_[static_cast<std::size_t>(ik.end)]);
+    const glm::vec3 axis = glm::length(c - a) > 0.0f ? glm::normalize(c - a) : target_frame_.up;
+    const glm::vec3 perpendicular = (b - a) - axis * glm::dot(b - a, axis);
+    const glm::vec3 toward = perpendicular + 0.1f * ik.target_length * ik.bend_hint;
+    settings.bend = TwoBoneBend::kPlane;
+    settings.pole_model = b + (glm::length(toward) > 0.0f ? ik.target_length * glm::normalize(toward) : glm::vec3(0.0f));
     const auto e = static_cast<std::size_t>(ik.end);
     const glm::quat end_fk = rotation::from_matrix(target_model_[e]);
     const TwoBoneIkResult res = solve_two_bone_ik({ik.root, ik.mid, ik.end}, st.goal_model, settings, target_model_, target_local);

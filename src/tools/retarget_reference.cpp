@@ -100,3 +100,38 @@ Result<std::vector<Transform>> reference_pose(const Skeleton& s, const ResolvedP
 }
 
 }  // namespace sinew::offline
+
+namespace sinew::offline {
+
+Result<Retargeter> make_retargeter(const RetargetSide& source, const RetargetSide& target, ReferencePose reference,
+                                   const RetargetSettings& settings, std::vector<std::string>* notes) {
+  ResolvedProfile resolved[2];
+  std::vector<Transform> refs[2];
+  const RetargetSide* sides[2] = {&source, &target};
+  for (int i = 0; i < 2; ++i) {
+    const Skeleton& s = *sides[i]->skeleton;
+    RetargetProfile profile;
+    if (sides[i]->profile != nullptr) {
+      profile = *sides[i]->profile;
+    } else {
+      auto map = map_humanoid(s, sides[i]->file);
+      if (!map) return Error{map.error().message};
+      profile = std::move(map->profile);
+    }
+    auto r = resolve_profile(profile, s, s.rest_local(), sides[i]->file);
+    if (!r) return Error{r.error().message};
+    resolved[i] = std::move(*r);
+    auto ref = reference_pose(s, resolved[i], s.rest_local(), reference);
+    if (!ref) return Error{sides[i]->file + ": " + ref.error().message};
+    refs[i] = std::move(*ref);
+  }
+  PairedDesc paired = pair_profiles(*source.skeleton, resolved[0], std::move(refs[0]), *target.skeleton, resolved[1],
+                                    std::move(refs[1]), settings);
+  if (notes != nullptr)
+    for (const std::string& u : paired.unpaired) notes->push_back("chain " + u + " not retargeted");
+  auto r = Retargeter::create(std::move(paired.desc));
+  if (!r) return Error{source.file + " -> " + target.file + ": " + r.error().message};
+  return r;
+}
+
+}  // namespace sinew::offline

@@ -57,3 +57,7 @@ add_dependencies(compressed_clips_file_test sinew)
 sinew_add_test(crowd_bench_test SOURCES crowd_bench_test.cpp LIBS sinew::runtime sinew::import sinew::parallel sinew::tools sinew_test_run)
 target_include_directories(crowd_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 add_dependencies(crowd_bench_test sinew)
+
+# sinew retarget and inspect --humanoid (docs/retargeting.md): the written file read back.
+sinew_add_test(retarget_cli_test SOURCES retarget_cli_test.cpp LIBS sinew_test_run sinew::tools sinew::import)
+add_dependencies(retarget_cli_test sinew)

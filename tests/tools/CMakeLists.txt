@@ -2,4 +2,4 @@
 sinew_add_test(key_reduction_test SOURCES key_reduction_test.cpp LIBS sinew::tools sinew::import)
 # Retargeting: the humanoid auto map and profiles on the assets' rigs, and the per-pose retarget
 # against ground truth by construction (a scaled copy of the PAB biped).
-sinew_add_test(retarget_test SOURCES humanoid_map_test.cpp retarget_ground_truth_test.cpp LIBS sinew::tools sinew::import)
+sinew_add_test(retarget_test SOURCES humanoid_map_test.cpp retarget_ground_truth_test.cpp retarget_cross_rig_test.cpp LIBS sinew::tools sinew::import)

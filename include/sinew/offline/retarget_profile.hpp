@@ -103,3 +103,21 @@ Result<std::vector<Transform>> reference_pose(const Skeleton& skeleton, const Re
                                               std::span<const Transform> base_local, ReferencePose kind);
 
 }  // namespace sinew::offline
+
+namespace sinew::offline {
+
+// One side of a retarget: a skeleton, the file it came from (for errors), and its profile (nullptr:
+// the humanoid auto map).
+struct RetargetSide {
+  const Skeleton* skeleton = nullptr;
+  std::string file;
+  const RetargetProfile* profile = nullptr;
+};
+
+// Profiles (auto map or given) resolved on each side's rest, reference poses of `reference` kind,
+// paired and made into a Retargeter. `notes` receives the chains left unpaired. The skeletons must
+// outlive the Retargeter.
+Result<Retargeter> make_retargeter(const RetargetSide& source, const RetargetSide& target, ReferencePose reference,
+                                   const RetargetSettings& settings = {}, std::vector<std::string>* notes = nullptr);
+
+}  // namespace sinew::offline

@@ -136,6 +136,8 @@ class Retargeter {
     JointIndex source_start = kNoJoint, source_end = kNoJoint;
     JointIndex target_start = kNoJoint;
     float length_ratio = 1.0f;  // target chain length / source chain length at reference
+    float target_length = 0.0f;
+    glm::vec3 bend_hint{0, 0, 1};  // target model space: forward for legs, backward for arms
   };
   glm::vec3 ik_goal(const IkChain& ik, RetargetChainState& state, float dt_s) const;
 
@@ -146,6 +148,7 @@ class Retargeter {
   std::vector<glm::quat> source_reference_inverse_;  // per source joint: inverse model rotation at reference
   std::vector<glm::quat> target_reference_model_;    // per target joint: model rotation at reference
   std::vector<JointSource> joint_source_;            // per target joint
+  std::vector<float> target_parent_scale_;           // per target joint: model units per parent-local unit
   glm::mat4 target_root_parent_inverse_{1.0f};       // inverse model matrix of the target root's parent
   std::vector<IkChain> ik_chains_;
   std::vector<RetargetChainState> states_;
@@ -153,7 +156,6 @@ class Retargeter {
   std::vector<glm::mat4> source_model_;
   std::vector<glm::mat4> target_model_;
   std::vector<glm::quat> source_delta_;
-  std::vector<glm::quat> source_rotation_;
   std::vector<glm::quat> target_model_rotation_;
 };
 
