@@ -12,6 +12,7 @@ add_library(sinew_import STATIC
   gltf/gltf_document.cpp
   gltf/gltf_importer.cpp
   gltf/gltf_mesh_import.cpp
+  gltf/gltf_writer.cpp
   assimp/assimp_importer.cpp
   assimp/assimp_materials.cpp
   assimp/assimp_clips.cpp

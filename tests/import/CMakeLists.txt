@@ -16,3 +16,6 @@ sinew_add_test(clips_from_test SOURCES clips_from_test.cpp LIBS sinew::import)
 # The native .sinew format: every asset round trip, damaged files.
 sinew_add_test(native_roundtrip_test SOURCES native_roundtrip_test.cpp LIBS sinew::import sinew::runtime)
 sinew_add_test(native_corruption_test SOURCES native_corruption_test.cpp LIBS sinew::import)
+# The glTF writer: assets written as .glb read back the same; the file checked with tinygltf.
+find_package(TinyGLTF REQUIRED)
+sinew_add_test(gltf_writer_test SOURCES gltf_writer_test.cpp LIBS sinew::import TinyGLTF::TinyGLTF)
