@@ -2,7 +2,9 @@
 // times, the poses the in-memory retarget gives; the report's contacts hold; errors name the file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -40,7 +42,7 @@ TEST_F(RetargetCli, InspectHumanoid) {
 
 TEST_F(RetargetCli, WritesTheTargetWithTheClipsAndReadsBackTheSamePoses) {
   const std::string out = (dir_ / "robot.sinew").string();
-  const ProgramResult r = run_sinew({"retarget", kPab, kRobot, "--clips", "walk", "--out", out, "--report"});
+  const ProgramResult r = run_sinew({"retarget", kPab, kRobot, "--clips", "walk", "--out", out, "--report", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   ASSERT_EQ(doc["report"].size(), 1u);
@@ -74,15 +76,96 @@ TEST_F(RetargetCli, WritesTheTargetWithTheClipsAndReadsBackTheSamePoses) {
   EXPECT_LE(worst, 1e-4f);  // the robot's model space is 4 units tall: float precision
 }
 
+// The .glb output read back by `sinew pose` (through Sinew's glTF importer) gives the joint
+// matrices and skinned vertices that `sinew pose` gives on the .sinew output, which the test above
+// holds equal to the in-memory retarget: vertices to 1e-5 robot units (the robot is 4.8 units
+// tall), matrix entries to 1e-6 of their column's largest (its armature scales by 100); the difference is the float
+// rounding of quaternion keys renormalised on import.
+TEST_F(RetargetCli, GlbGivesTheSamePosesAsTheInMemoryResult) {
+  const std::string glb = (dir_ / "robot.glb").string(), native = (dir_ / "robot.sinew").string();
+  for (const std::string& out : {glb, native}) {
+    const ProgramResult r = run_sinew({"retarget", kPab, kRobot, "--clips", "walk,run", "--out", out});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string times = "0,0.1,0.25,0.5,0.75,1,1.2,1.3333";
+  for (const char* clip : {"walk", "run"}) {
+    const ProgramResult a = run_sinew({"pose", native, "--clip", clip, "--time", times, "--json", "--vertices"});
+    const ProgramResult b = run_sinew({"pose", glb, "--clip", clip, "--time", times, "--json", "--vertices"});
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    ASSERT_EQ(b.exit_code, 0) << b.err;
+    const auto da = nlohmann::json::parse(a.out), db = nlohmann::json::parse(b.out);
+    // Joints by (name, occurrence): the two files list the skins' joints in their own orders.
+    auto keys = [](const nlohmann::json& joints) {
+      std::map<std::string, int> seen;
+      std::vector<std::string> k;
+      for (const auto& j : joints) {
+        const std::string n = j["name"].get<std::string>();
+        k.push_back(n + "#" + std::to_string(seen[n]++));
+      }
+      return k;
+    };
+    const auto ka = keys(da["joints"]), kb = keys(db["joints"]);
+    ASSERT_EQ(ka.size(), kb.size());
+    std::map<std::string, std::size_t> index_b;
+    for (std::size_t i = 0; i < kb.size(); ++i) index_b[kb[i]] = i;
+    ASSERT_EQ(da["samples"].size(), db["samples"].size());
+    double worst_joint = 0, worst_vertex = 0;
+    for (std::size_t s = 0; s < da["samples"].size(); ++s) {
+      const auto& sa = da["samples"][s];
+      const auto& sb = db["samples"][s];
+      for (std::size_t i = 0; i < ka.size(); ++i) {
+        ASSERT_TRUE(index_b.count(ka[i])) << ka[i];
+        const auto& ma = sa["model"][i];
+        const auto& mb = sb["model"][index_b[ka[i]]];
+        ASSERT_EQ(ma.size(), mb.size());
+        ASSERT_EQ(ma.size(), 16u);
+        for (std::size_t col = 0; col < 4; ++col) {  // relative to the column: the robot's armature scales by 100
+          double size = 1.0;
+          for (std::size_t r = 0; r < 4; ++r) size = std::max(size, std::abs(ma[col * 4 + r].get<double>()));
+          for (std::size_t r = 0; r < 4; ++r)
+            worst_joint = std::max(worst_joint, std::abs(ma[col * 4 + r].get<double>() - mb[col * 4 + r].get<double>()) / size);
+        }
+      }
+      ASSERT_EQ(sa["vertices"].size(), sb["vertices"].size());
+      ASSERT_GT(sa["vertices"].size(), 1000u);
+      for (std::size_t v = 0; v < sa["vertices"].size(); ++v)
+        for (int c = 0; c < 3; ++c)
+          worst_vertex = std::max(worst_vertex, std::abs(sa["vertices"][v][c].get<double>() - sb["vertices"][v][c].get<double>()));
+    }
+    EXPECT_LE(worst_joint, 1e-6) << clip;
+    EXPECT_LE(worst_vertex, 1e-5) << clip;
+  }
+}
+
+// --report as text: one block per clip with the three figures.
+TEST_F(RetargetCli, ReportPrintsTheQualityFigures) {
+  const ProgramResult r = run_sinew({"retarget", kPab, kRobot, "--clips", "walk", "--report"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("clip 'walk' at 120 Hz"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("largest per-frame rotation change source"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("foot skate leg_left"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cm/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bone direction arm_right"), std::string::npos) << r.out;
+  // JSON: the cm/s figures are hip heights per second times 93.
+  const ProgramResult j = run_sinew({"retarget", kPab, kRobot, "--clips", "walk", "--report", "--json"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const auto doc = nlohmann::json::parse(j.out);
+  for (const auto& f : doc["report"][0]["feet"]) {
+    EXPECT_NEAR(f["source_cm_s"].get<double>(), 93.0 * f["source_speed_hips"].get<double>(), 1e-4);
+    EXPECT_GE(f["planted_frames"].get<int>(), 40) << f.dump();  // the biped's walk plants each foot for ~0.4 s
+    EXPECT_LE(f["target_cm_s"].get<double>(), 0.5) << f.dump();
+  }
+}
+
 TEST_F(RetargetCli, ErrorsNameTheFile) {
   const ProgramResult fox = run_sinew({"retarget", kPab, kFox, "--out", (dir_ / "x.sinew").string()});
   EXPECT_NE(fox.exit_code, 0);
   EXPECT_NE(fox.err.find("Fox.glb: not a humanoid"), std::string::npos) << fox.err;
   const ProgramResult clip = run_sinew({"retarget", kPab, kRobot, "--clips", "swim", "--out", (dir_ / "x.sinew").string()});
   EXPECT_NE(clip.err.find("has no clip 'swim'"), std::string::npos) << clip.err;
-  const ProgramResult glb = run_sinew({"retarget", kPab, kRobot, "--out", (dir_ / "x.glb").string()});
-  EXPECT_NE(glb.exit_code, 0);
-  EXPECT_NE(glb.err.find(".glb output is not implemented yet"), std::string::npos) << glb.err;
+  const ProgramResult fbx = run_sinew({"retarget", kPab, kRobot, "--out", (dir_ / "x.fbx").string()});
+  EXPECT_NE(fbx.exit_code, 0);
+  EXPECT_NE(fbx.err.find("x.fbx: the output must be a .sinew or a .glb file"), std::string::npos) << fbx.err;
   const ProgramResult profile = run_sinew({"retarget", kPab, kRobot, "--target-profile", (dir_ / "none.json").string()});
   EXPECT_NE(profile.err.find("none.json: cannot open the retarget profile"), std::string::npos) << profile.err;
 }

@@ -38,6 +38,9 @@ struct CrossCase {
   // RobotExpressive Walking -> PAB, where the left knee turns 54.3 degrees in one frame (a known
   // flaw of the IK pass on that pair, docs/retargeting.md, "Quality across rigs").
   float max_step_deg = 30.0f;
+  // Frame steps each source foot must be planted for (so that the skate bound is not met by
+  // detecting no contact): the biped's walk plants each foot for about 0.4-0.5 s.
+  int min_planted = 0;
 };
 
 class CrossRig : public ::testing::TestWithParam<CrossCase> {};
@@ -70,7 +73,10 @@ TEST_P(CrossRig, NoFlipsBoundedSkateAgreeingDirections) {
     EXPECT_LE(q.max_target_step_deg, q.max_source_step_deg + 25.0f) << q.max_target_step_joint;
   }
   // Contacts kept: during source plants the target's feet move less than 0.02 hip heights per second.
-  for (const auto& f : q.feet) EXPECT_LE(f.target_speed_hips, 0.02f) << f.chain;
+  for (const auto& f : q.feet) {
+    EXPECT_LE(f.target_speed_hips, 0.02f) << f.chain;
+    EXPECT_GE(f.planted_frames, cc.min_planted) << f.chain;
+  }
   // Bone directions agree: spine, neck and legs within 20 degrees on average, arms within 30.
   for (const auto& c : q.chains) {
     const bool arm = c.name.rfind("arm_", 0) == 0;
@@ -82,9 +88,9 @@ INSTANTIATE_TEST_SUITE_P(
     Assets, CrossRig,
     ::testing::Values(CrossCase{"CMU_01_01/01_01.bvh", "Motion", "PabLocomotion/skeleton.fbx"},
                       CrossCase{"CMU_01_01/01_01.bvh", "Motion", "RobotExpressive/RobotExpressive.glb"},
-                      CrossCase{"PabLocomotion/locomotions.fbx", "walk", "RobotExpressive/RobotExpressive.glb"},
+                      CrossCase{"PabLocomotion/locomotions.fbx", "walk", "RobotExpressive/RobotExpressive.glb", 1.0f, 30.0f, 40},
                       CrossCase{"PabLocomotion/locomotions.fbx", "run", "RobotExpressive/RobotExpressive.glb"},
-                      CrossCase{"PabLocomotion/locomotions.fbx", "walk", "CesiumMan/CesiumMan.glb"},
+                      CrossCase{"PabLocomotion/locomotions.fbx", "walk", "CesiumMan/CesiumMan.glb", 1.0f, 30.0f, 40},
                       CrossCase{"PabLocomotion/locomotions.fbx", "run", "CesiumMan/CesiumMan.glb"},
                       CrossCase{"RobotExpressive/RobotExpressive.glb", "Walking", "PabLocomotion/skeleton.fbx", 1.0f, 55.0f}));
 

@@ -1,5 +1,6 @@
-// sinew retarget SOURCE TARGET --out FILE.sinew [--clips A,B] [--report]: the target character
-// with the source's clips retargeted onto it (docs/retargeting.md).
+// sinew retarget SOURCE TARGET --out FILE.sinew|FILE.glb [--clips A,B] [--report]: the target
+// character with the source's clips retargeted onto it (docs/retargeting.md).
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -8,6 +9,7 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "sinew/import/gltf_writer.hpp"
 #include "sinew/import/native.hpp"
 #include "sinew/offline/retarget_clip.hpp"
 #include "sinew/offline/retarget_profile.hpp"
@@ -35,7 +37,8 @@ nlohmann::ordered_json quality_json(const offline::RetargetQuality& q) {
   for (const auto& f : q.feet)
     feet.push_back({{"chain", f.chain}, {"planted_frames", f.planted_frames}, {"source_speed", f.source_speed},
                     {"target_speed", f.target_speed}, {"source_speed_hips", f.source_speed_hips},
-                    {"target_speed_hips", f.target_speed_hips}});
+                    {"target_speed_hips", f.target_speed_hips},
+                    {"source_cm_s", f.source_speed_hips * offline::kReportHipHeightCm}, {"target_cm_s", f.target_speed_hips * offline::kReportHipHeightCm}});
   for (const auto& c : q.chains)
     chains.push_back({{"chain", c.name}, {"mean_direction_deg", c.mean_direction_deg}, {"max_direction_deg", c.max_direction_deg}});
   return {{"clip", q.clip},
@@ -48,12 +51,31 @@ nlohmann::ordered_json quality_json(const offline::RetargetQuality& q) {
           {"chains", chains}};
 }
 
+// The report as text: one block per clip (docs/retargeting.md, "Quality report").
+void print_quality(std::ostream& os, const nlohmann::ordered_json& q) {
+  char line[256];
+  std::snprintf(line, sizeof line, "clip '%s' at %.0f Hz: hip height ratio %.3f; largest per-frame rotation change source %.1f deg, target %.1f deg (%s)\n",
+                q["clip"].get<std::string>().c_str(), q["rate_hz"].get<double>(), q["hip_height_ratio"].get<double>(),
+                q["max_source_step_deg"].get<double>(), q["max_target_step_deg"].get<double>(), q["max_target_step_joint"].get<std::string>().c_str());
+  os << line;
+  for (const auto& f : q["feet"]) {
+    std::snprintf(line, sizeof line, "  foot skate %-10s %4d planted steps: source %6.2f cm/s, target %6.2f cm/s (%.4f / %.4f hip heights/s)\n",
+                  f["chain"].get<std::string>().c_str(), f["planted_frames"].get<int>(), f["source_cm_s"].get<double>(),
+                  f["target_cm_s"].get<double>(), f["source_speed_hips"].get<double>(), f["target_speed_hips"].get<double>());
+    os << line;
+  }
+  for (const auto& c : q["chains"]) {
+    std::snprintf(line, sizeof line, "  bone direction %-14s mean %5.1f deg, max %5.1f deg\n", c["chain"].get<std::string>().c_str(),
+                  c["mean_direction_deg"].get<double>(), c["max_direction_deg"].get<double>());
+    os << line;
+  }
+}
+
 int run_retarget(const RetargetArgs& args) {
   const bool glb = args.out.size() >= 4 && args.out.compare(args.out.size() - 4, 4, ".glb") == 0;
   const bool native = args.out.size() >= 6 && args.out.compare(args.out.size() - 6, 6, ".sinew") == 0;
-  if (!args.out.empty() && !native)
-    return fail("retarget", glb ? "--out " + args.out + ": .glb output is not implemented yet; write .sinew"
-                                : "--out " + args.out + ": the output must be a .sinew file");
+  if (!args.out.empty() && !native && !glb)
+    return fail("retarget", "--out " + args.out + ": the output must be a .sinew or a .glb file");
   if (args.reference != "tpose" && args.reference != "rest")
     return fail("retarget", "--reference " + args.reference + ": tpose or rest");
   if (!(args.fps > 0.0f && args.fps <= 1000.0f)) return fail("retarget", "--fps: in (0, 1000]");
@@ -102,20 +124,27 @@ int run_retarget(const RetargetArgs& args) {
   Asset out = std::move(*target);
   out.clips = std::move(baked_clips);
   std::size_t bytes = 0;
-  if (!args.out.empty()) {
+  if (glb) {
+    auto written = write_glb(args.out, out);
+    if (!written) return fail("retarget", written.error().message);
+    bytes = written->bytes;
+    for (const std::string& n : written->notes) notes.push_back(n);
+  } else if (native) {
     auto written = write_native(args.out, out);
     if (!written) return fail("retarget", written.error().message);
     bytes = *written;
   }
-  if (args.json || args.report) {
+  if (args.json) {
     nlohmann::ordered_json doc = {{"source", args.source}, {"target", args.target}, {"out", args.out},
                                   {"clips", out.clips.size()}, {"bytes", bytes}, {"notes", notes}};
     if (args.report) doc["report"] = reports;
     std::cout << doc.dump(2) << "\n";
-  } else {
-    for (const std::string& n : notes) std::cout << "note: " << n << "\n";
-    std::cout << "wrote " << args.out << " (" << bytes << " bytes, " << out.clips.size() << " retargeted clips)\n";
+    return 0;
   }
+  for (const std::string& n : notes) std::cout << "note: " << n << "\n";
+  if (args.report)
+    for (const auto& r : reports) print_quality(std::cout, r);
+  if (!args.out.empty()) std::cout << "wrote " << args.out << " (" << bytes << " bytes, " << out.clips.size() << " retargeted clips)\n";
   return 0;
 }
 
@@ -126,13 +155,13 @@ void register_retarget(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("retarget", "Put the clips of one humanoid on another (docs/retargeting.md)");
   cmd->add_option("SOURCE", args->source, "The file whose clips are retargeted")->required();
   cmd->add_option("TARGET", args->target, "The character they are put on")->required();
-  cmd->add_option("--out", args->out, "The .sinew file to write: the target with the retargeted clips");
+  cmd->add_option("--out", args->out, "The .sinew or .glb file to write: the target with the retargeted clips");
   cmd->add_option("--clips", args->clips, "Comma-separated clip names of SOURCE (default: every clip)");
   cmd->add_option("--fps", args->fps, "Key rate of the written clips (default 60)");
   cmd->add_option("--source-profile", args->source_profile, "Retarget profile JSON for SOURCE (default: the humanoid auto map)");
   cmd->add_option("--target-profile", args->target_profile, "Retarget profile JSON for TARGET (default: the humanoid auto map)");
   cmd->add_option("--reference", args->reference, "Reference pose of both: tpose (the default) or rest");
-  cmd->add_flag("--report", args->report, "Print the quality figures per clip as JSON (foot skate, flips, bone directions)");
+  cmd->add_flag("--report", args->report, "Print the quality figures per clip (foot skate, the largest per-frame rotation change at 120 Hz, bone directions per chain)");
   cmd->add_flag("--json", args->json, "Print the summary as JSON");
   cmd->footer(
       "Examples:\n"

@@ -20,6 +20,11 @@ namespace sinew::offline {
 // local translation does.
 Result<Clip> bake_retargeted_clip(Retargeter& retargeter, const Clip& source_clip, float rate_hz);
 
+// Foot speeds in the report are also given in cm/s of a character whose hip height is this many
+// centimetres (a 1.75 m adult): speed in hip heights per second x 93, so that rigs in metres,
+// centimetres or inches compare.
+inline constexpr float kReportHipHeightCm = 93.0f;
+
 struct ChainQuality {
   std::string name;
   float mean_direction_deg = 0.0f;  // mean angle between C (source bone) and target bone, model space
