@@ -281,6 +281,7 @@ TEST_P(GltfWriter, ReadsBackTheSameAssetAndPoses) {
     }
     EXPECT_LE(worst, tolerance) << a.clip_label(c);
   }
+  fs::remove(out);
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, GltfWriter,

@@ -28,13 +28,16 @@ class GlbBuilder {
 
   // A buffer view over a copy of `bytes`, 4-byte aligned (every component here is 4 bytes or a
   // u16vec4, so every accessor stays aligned).
-  int view(const void* data, std::size_t bytes, int target) {
+  // `stride`: the element size of vertex data, which glTF wants stated when several accessors
+  // (one per primitive) share the view; 0 for other data.
+  int view(const void* data, std::size_t bytes, int target, std::size_t stride = 0) {
     while (bin_.size() % 4 != 0) bin_.push_back(0);
     tinygltf::BufferView v;
     v.buffer = 0;
     v.byteOffset = bin_.size();
     v.byteLength = bytes;
     v.target = target;
+    v.byteStride = stride;
     const auto* p = static_cast<const unsigned char*>(data);
     bin_.insert(bin_.end(), p, p + bytes);
     model_.bufferViews.push_back(std::move(v));
@@ -156,18 +159,18 @@ std::optional<Error> write_mesh(const Asset& asset, std::size_t mi, GlbBuilder& 
   }
 
   // One buffer view per vertex array; accessors per primitive over its range.
-  const int pos_view = b.view(m.positions.data(), nv * sizeof(glm::vec3), kArrayBuffer);
-  const int nrm_view = m.normals.empty() ? -1 : b.view(m.normals.data(), nv * sizeof(glm::vec3), kArrayBuffer);
-  const int uv_view = m.uv0.empty() ? -1 : b.view(m.uv0.data(), nv * sizeof(glm::vec2), kArrayBuffer);
+  const int pos_view = b.view(m.positions.data(), nv * sizeof(glm::vec3), kArrayBuffer, sizeof(glm::vec3));
+  const int nrm_view = m.normals.empty() ? -1 : b.view(m.normals.data(), nv * sizeof(glm::vec3), kArrayBuffer, sizeof(glm::vec3));
+  const int uv_view = m.uv0.empty() ? -1 : b.view(m.uv0.data(), nv * sizeof(glm::vec2), kArrayBuffer, sizeof(glm::vec2));
   std::vector<std::pair<int, int>> influence_views;  // joints, weights
   if (m.skin >= 0)
     for (const InfluenceSet& set : m.influences)
-      influence_views.emplace_back(b.view(set.joints.data(), nv * sizeof(glm::u16vec4), kArrayBuffer),
-                                   b.view(set.weights.data(), nv * sizeof(glm::vec4), kArrayBuffer));
+      influence_views.emplace_back(b.view(set.joints.data(), nv * sizeof(glm::u16vec4), kArrayBuffer, sizeof(glm::u16vec4)),
+                                   b.view(set.weights.data(), nv * sizeof(glm::vec4), kArrayBuffer, sizeof(glm::vec4)));
   std::vector<std::pair<int, int>> morph_views;  // positions, normals
   for (const MorphTarget& t : m.morph_targets)
-    morph_views.emplace_back(t.position_deltas.empty() ? -1 : b.view(t.position_deltas.data(), nv * sizeof(glm::vec3), kArrayBuffer),
-                             t.normal_deltas.empty() ? -1 : b.view(t.normal_deltas.data(), nv * sizeof(glm::vec3), kArrayBuffer));
+    morph_views.emplace_back(t.position_deltas.empty() ? -1 : b.view(t.position_deltas.data(), nv * sizeof(glm::vec3), kArrayBuffer, sizeof(glm::vec3)),
+                             t.normal_deltas.empty() ? -1 : b.view(t.normal_deltas.data(), nv * sizeof(glm::vec3), kArrayBuffer, sizeof(glm::vec3)));
   auto vec3_bounds = [](const glm::vec3* p, std::size_t n, std::vector<double>& lo, std::vector<double>& hi) {
     lo.assign(3, std::numeric_limits<double>::infinity());
     hi.assign(3, -std::numeric_limits<double>::infinity());
@@ -187,7 +190,10 @@ std::optional<Error> write_mesh(const Asset& asset, std::size_t mi, GlbBuilder& 
     std::vector<double> lo, hi;
     vec3_bounds(m.positions.data() + first, count, lo, hi);
     p.attributes["POSITION"] = b.accessor(pos_view, first * sizeof(glm::vec3), TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC3, lo, hi);
-    if (nrm_view >= 0) p.attributes["NORMAL"] = b.accessor(nrm_view, first * sizeof(glm::vec3), TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC3);
+    // A primitive without normals reads back as zero normals: all-zero ones are left out again (a
+    // zero NORMAL is not valid glTF).
+    const bool zero_normals = nrm_view >= 0 && std::all_of(m.normals.begin() + first, m.normals.begin() + end, [](const glm::vec3& n) { return n == glm::vec3(0.0f); });
+    if (nrm_view >= 0 && !zero_normals) p.attributes["NORMAL"] = b.accessor(nrm_view, first * sizeof(glm::vec3), TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC3);
     if (uv_view >= 0) p.attributes["TEXCOORD_0"] = b.accessor(uv_view, first * sizeof(glm::vec2), TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC2);
     for (std::size_t s = 0; s < influence_views.size(); ++s) {
       p.attributes["JOINTS_" + std::to_string(s)] =
