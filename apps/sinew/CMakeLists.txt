@@ -28,6 +28,7 @@ add_executable(sinew
   commands/convert_command.cpp
   commands/retarget_command.cpp
   cli_util.cpp
+  retarget_clips.cpp
   progress.cpp)
 # The commands (commands/) include the app's shared headers (cli_util.hpp, commands.hpp, ...).
 target_include_directories(sinew PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,7 @@
 #include "cli_util.hpp"
 
+#include "retarget_clips.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -97,13 +99,17 @@ nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::ma
 }
 
 Result<Asset> import_with_clips(const std::string& file, const ImportOptions& options,
-                                const std::vector<std::string>& clip_files) {
+                                const std::vector<std::string>& clip_files, const std::string& retarget) {
   auto asset = import_asset(file, options);
   if (!asset) return asset.error();
   for (const std::string& clip_file : clip_files) {
     auto clips = import_asset(clip_file, options);
     if (!clips) return Error{"--clips-from: " + clips.error().message};
-    if (auto error = add_clips_from(*asset, *clips)) return Error{"--clips-from: " + error->message};
+    if (!retarget.empty()) {
+      if (auto error = add_retargeted_clips(*asset, file, *clips, clip_file, retarget)) return *error;
+    } else if (auto error = add_clips_from(*asset, *clips)) {
+      return Error{"--clips-from: " + error->message};
+    }
   }
   return asset;
 }
@@ -124,13 +130,19 @@ std::optional<Error> check_frames_out(std::string_view option, const std::string
                (ext.empty() ? std::string("no extension") : "unknown extension '" + ext + "'") + "; give " + accepted};
 }
 
-void add_clips_from_option(CLI::App& command, std::vector<std::string>& clip_files) {
-  command.add_option("--clips-from", clip_files,
-                     "add the clips of another file on the same skeleton (joints matched by name; "
-                     "repeatable; docs/clips-from-files.md)")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->allow_extra_args(false);
+void add_clips_from_option(CLI::App& command, std::vector<std::string>& clip_files, std::string* retarget) {
+  CLI::Option* from = command.add_option("--clips-from", clip_files,
+                                         "add the clips of another file on the same skeleton (joints matched by name; "
+                                         "repeatable; docs/clips-from-files.md)")
+                          ->expected(1)
+                          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+                          ->allow_extra_args(false);
+  if (retarget != nullptr) {
+    command.add_option("--retarget", *retarget,
+                       "with --clips-from: retarget those clips onto this skeleton, by the humanoid auto map (humanoid) "
+                       "or this skeleton's profile file (docs/retargeting.md)")
+        ->needs(from);
+  }
 }
 
 Result<std::size_t> find_clip_or_error(const Asset& asset, std::string_view name) {

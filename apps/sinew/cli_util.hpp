@@ -39,8 +39,10 @@ nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::ma
 
 // Imports `file`, then adds the clips of each of `clip_files` in order (add_clips_from: joints
 // matched by name, taken names renamed "NAME (FILE)"). Errors name the file at fault.
+// With `retarget` ("humanoid" or a profile file; docs/retargeting.md) the clips are retargeted
+// onto the model's skeleton instead (add_retargeted_clips).
 Result<Asset> import_with_clips(const std::string& file, const ImportOptions& options,
-                                const std::vector<std::string>& clip_files);
+                                const std::vector<std::string>& clip_files, const std::string& retarget = {});
 
 // An --out for frames (render --out, view --fallback-out): PATH.png (one frame), PATH.gif, PATH.mp4
 // (extensions in lower or upper case), or a folder for numbered PNGs asked for with a trailing
@@ -49,7 +51,8 @@ Result<Asset> import_with_clips(const std::string& file, const ImportOptions& op
 std::optional<Error> check_frames_out(std::string_view option, const std::string& out);
 
 // Adds `--clips-from FILE` (repeatable) to `command`, filling `clip_files`.
-void add_clips_from_option(CLI::App& command, std::vector<std::string>& clip_files);
+// With `retarget`, also `--retarget humanoid|PROFILE` (only with --clips-from).
+void add_clips_from_option(CLI::App& command, std::vector<std::string>& clip_files, std::string* retarget = nullptr);
 
 // The clip `name` names (Asset::find_clip: exact name, else "#N"), or an error naming the file,
 // the name asked for and the clips there are.

@@ -35,7 +35,7 @@ glm::vec3 pos(const glm::mat4& m) { return glm::vec3(m[3]); }
 
 }  // namespace
 
-Result<Clip> bake_retargeted_clip(Retargeter& r, const Clip& source_clip, float rate_hz) {
+Result<Clip> bake_retargeted_clip(Retargeter& r, const Clip& source_clip, float rate_hz, const std::string& name) {
   if (!(rate_hz > 0.0f)) return Error{"retarget: the sample rate must be positive"};
   const Skeleton& src = *r.desc().source;
   const Skeleton& tgt = *r.desc().target;
@@ -54,7 +54,7 @@ Result<Clip> bake_retargeted_clip(Retargeter& r, const Clip& source_clip, float 
       tra[k * nt + j] = t[j].translation;
     }
   }
-  ClipBuilder b(source_clip.name());
+  ClipBuilder b(name.empty() ? source_clip.name() : name);
   std::vector<glm::quat> qr(times.size());
   std::vector<glm::vec3> vt(times.size());
   for (std::size_t j = 0; j < nt; ++j) {

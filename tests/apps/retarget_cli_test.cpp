@@ -2,6 +2,7 @@
 // times, the poses the in-memory retarget gives; the report's contacts hold; errors name the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -155,6 +156,38 @@ TEST_F(RetargetCli, ReportPrintsTheQualityFigures) {
     EXPECT_GE(f["planted_frames"].get<int>(), 40) << f.dump();  // the biped's walk plants each foot for ~0.4 s
     EXPECT_LE(f["target_cm_s"].get<double>(), 0.5) << f.dump();
   }
+}
+
+// --clips-from FILE --retarget humanoid: the clips of another humanoid, retargeted, on inspect and
+// pose; the pose equals the .sinew that `sinew retarget` writes (the same bake at 60 Hz).
+TEST_F(RetargetCli, ClipsFromRetargetHumanoid) {
+  const ProgramResult in = run_sinew({"inspect", kRobot, "--clips-from", kPab, "--retarget", "humanoid", "--json"});
+  ASSERT_EQ(in.exit_code, 0) << in.err;
+  const auto doc = nlohmann::json::parse(in.out);
+  std::vector<std::string> names;
+  for (const auto& c : doc["clips"]) names.push_back(c["name"].get<std::string>());
+  EXPECT_NE(std::find(names.begin(), names.end(), "walk"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "Walking"), names.end());  // the robot's own clips stay
+  const std::string native = (dir_ / "robot.sinew").string();
+  ASSERT_EQ(run_sinew({"retarget", kPab, kRobot, "--out", native}).exit_code, 0);
+  const ProgramResult a = run_sinew({"pose", kRobot, "--clips-from", kPab, "--retarget", "humanoid", "--clip", "walk", "--time", "0,0.3,0.9", "--json"});
+  const ProgramResult b = run_sinew({"pose", native, "--clip", "walk", "--time", "0,0.3,0.9", "--json"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto da = nlohmann::json::parse(a.out), db = nlohmann::json::parse(b.out);
+  ASSERT_EQ(da["samples"].size(), 3u);
+  double worst = 0;
+  for (std::size_t s = 0; s < 3; ++s)
+    for (std::size_t j = 0; j < da["samples"][s]["model"].size(); ++j)
+      for (std::size_t c = 0; c < 16; ++c)
+        worst = std::max(worst, std::abs(da["samples"][s]["model"][j][c].get<double>() - db["samples"][s]["model"][j][c].get<double>()));
+  EXPECT_EQ(worst, 0.0);  // the same bake, the same floats
+  // Errors: --retarget without --clips-from, a missing profile, a clip file that is not a humanoid.
+  EXPECT_NE(run_sinew({"inspect", kRobot, "--retarget", "humanoid"}).exit_code, 0);
+  const ProgramResult missing = run_sinew({"inspect", kRobot, "--clips-from", kPab, "--retarget", (dir_ / "p.json").string()});
+  EXPECT_NE(missing.err.find("p.json: cannot open the retarget profile"), std::string::npos) << missing.err;
+  const ProgramResult fox = run_sinew({"inspect", kRobot, "--clips-from", kFox, "--retarget", "humanoid"});
+  EXPECT_NE(fox.err.find("Fox.glb: not a humanoid"), std::string::npos) << fox.err;
 }
 
 TEST_F(RetargetCli, ErrorsNameTheFile) {

@@ -18,6 +18,7 @@ struct InspectArgs {
   bool all_nodes = false;
   bool humanoid = false;
   std::vector<std::string> clip_files;
+  std::string retarget;  // --retarget with --clips-from (docs/retargeting.md)
 };
 
 std::size_t vertex_count(const Asset& a) {
@@ -143,7 +144,7 @@ int run_humanoid(const Asset& a, bool json) {
 int run_inspect(const InspectArgs& args) {
   ImportOptions options;
   options.all_nodes = args.all_nodes;
-  auto asset = import_with_clips(args.file, options, args.clip_files);
+  auto asset = import_with_clips(args.file, options, args.clip_files, args.retarget);
   if (!asset) return fail("inspect", asset.error().message);
   if (args.humanoid) return run_humanoid(*asset, args.json);
   if (args.json) {
@@ -164,7 +165,7 @@ void register_inspect(CLI::App& app, int& exit_code) {
   cmd->add_flag("--all-nodes", args->all_nodes, "glTF: make every node a joint");
   cmd->add_flag("--humanoid", args->humanoid,
                 "Print the humanoid auto map (retarget chains from joint names) instead; an error if the skeleton is not a humanoid");
-  add_clips_from_option(*cmd, args->clip_files);
+  add_clips_from_option(*cmd, args->clip_files, &args->retarget);
   cmd->footer(
       "Examples:\n"
       "  sinew inspect assets/Fox/Fox.glb\n"

@@ -21,6 +21,7 @@ struct PoseArgs {
   bool morph_targets = false;
   bool all_nodes = false;
   std::vector<std::string> clip_files;
+  std::string retarget;  // --retarget with --clips-from (docs/retargeting.md)
 };
 
 int run_pose(const PoseArgs& args) {
@@ -29,7 +30,7 @@ int run_pose(const PoseArgs& args) {
   if (!times) return fail("pose", times.error().message);
   ImportOptions options;
   options.all_nodes = args.all_nodes;
-  auto asset = import_with_clips(args.file, options, args.clip_files);
+  auto asset = import_with_clips(args.file, options, args.clip_files, args.retarget);
   if (!asset) return fail("pose", asset.error().message);
   if (!args.clip_files.empty()) {  // what --clips-from dropped or renamed (the JSON stays the contract's)
     for (const std::string& warning : asset->warnings) std::cerr << "sinew pose: warning: " << warning << "\n";
@@ -73,7 +74,7 @@ void register_pose(CLI::App& app, int& exit_code) {
   cmd->add_flag("--morph-targets", args->morph_targets,
                 "With --vertices: apply morph targets (weights from the clip, else the mesh's) before skinning");
   cmd->add_flag("--all-nodes", args->all_nodes, "Report every node instead of the skins' joints");
-  add_clips_from_option(*cmd, args->clip_files);
+  add_clips_from_option(*cmd, args->clip_files, &args->retarget);
   cmd->footer(
       "Examples:\n"
       "  sinew pose assets/Fox/Fox.glb --clip Run --time 0,0.4 --json\n"

@@ -39,6 +39,7 @@ struct RenderArgs {
   bool timing = false;
   bool gl_debug = false;
   std::vector<std::string> clip_files;
+  std::string retarget;  // --retarget with --clips-from (docs/retargeting.md)
 };
 
 struct CameraSpec {
@@ -88,7 +89,7 @@ int run_render(const RenderArgs& args) {
   if (render::frame_format_for(args.out) == render::FrameFormat::kPng && args.frames > 1) {
     return fail(kCommand, "--frames > 1 needs a .gif, .mp4 or FOLDER/ --out, not a .png");
   }
-  auto asset = import_with_clips(args.file, {}, args.clip_files);
+  auto asset = import_with_clips(args.file, {}, args.clip_files, args.retarget);
   if (!asset) return fail(kCommand, asset.error().message);
   for (const std::string& warning : asset->warnings) std::cerr << "sinew render: warning: " << warning << "\n";
 
@@ -152,7 +153,7 @@ void register_render(CLI::App& app, int& exit_code) {
   command->add_option("--samples", args->samples, "MSAA samples per pixel (default 4)")->check(CLI::Range(1, 16));
   command->add_flag("--timing", args->timing, "print milliseconds per frame");
   command->add_flag("--gl-debug", args->gl_debug, "KHR_debug context; GL errors fail the command");
-  add_clips_from_option(*command, args->clip_files);
+  add_clips_from_option(*command, args->clip_files, &args->retarget);
   command->footer(
       "A progress line shows on a terminal (stderr) while frames render.\n"
       "Examples:\n"

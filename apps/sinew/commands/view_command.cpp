@@ -43,6 +43,7 @@ struct ViewArgs {
   double run_speed_mps = 3.0;     // graphs only
   std::string debugger_json;      // graphs only
   std::vector<std::string> clip_files;  // asset files only
+  std::string retarget;  // --retarget with --clips-from (docs/retargeting.md)
 };
 
 // A graph file rather than an asset: by the extension (.json; glTF text files are .gltf).
@@ -109,7 +110,7 @@ int run_view(const ViewArgs& args) {
   }
   if (!args.keys.empty()) return fail(kCommand, "--keys is for graph files (.json)");
   if (!args.debugger_json.empty()) return fail(kCommand, "--debugger-json is for graph files (.json)");
-  auto asset = import_with_clips(args.file, {}, args.clip_files);
+  auto asset = import_with_clips(args.file, {}, args.clip_files, args.retarget);
   if (!asset) return fail(kCommand, asset.error().message);
   for (const std::string& warning : asset->warnings) std::cerr << "sinew view: warning: " << warning << "\n";
 
@@ -176,7 +177,7 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--debugger-json", args->debugger_json,
                       "graphs: when the window closes, write the graph debugger's state (diagram boxes in "
                       "window pixels, active states, rewind, event log) to this JSON file");
-  add_clips_from_option(*command, args->clip_files);
+  add_clips_from_option(*command, args->clip_files, &args->retarget);
   command->footer(
       "Examples:\n"
       "  sinew view assets/CesiumMan/CesiumMan.glb\n"

@@ -15,10 +15,10 @@ namespace sinew::offline {
 
 // Samples `source_clip` at k / rate_hz (k = 0 .. floor(duration * rate), and the duration itself
 // when it is not on the grid), retargets each pose in order (reset first; dt = the step), and
-// writes a LINEAR clip of the same name on the target skeleton: a rotation track for every joint
-// whose local rotation leaves its rest at some key, a translation track for every joint whose
-// local translation does.
-Result<Clip> bake_retargeted_clip(Retargeter& retargeter, const Clip& source_clip, float rate_hz);
+// writes a LINEAR clip named `name` (empty: the source clip's name) on the target skeleton: a
+// rotation track for every joint whose local rotation leaves its rest at some key, a translation
+// track for every joint whose local translation does.
+Result<Clip> bake_retargeted_clip(Retargeter& retargeter, const Clip& source_clip, float rate_hz, const std::string& name = {});
 
 // Foot speeds in the report are also given in cm/s of a character whose hip height is this many
 // centimetres (a 1.75 m adult): speed in hip heights per second x 93, so that rigs in metres,

@@ -1,0 +1,21 @@
+// `--clips-from FILE --retarget humanoid|PROFILE` (inspect, pose, render, view): the clips of a file
+// on another humanoid skeleton, retargeted onto the model (docs/retargeting.md, "--retarget").
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "sinew/import/asset.hpp"
+#include "sinew/runtime/result.hpp"
+
+namespace sinew::cli {
+
+// Retargets every clip of `clip_file` (read from `clip_path`) onto `model` (read from `model_path`)
+// and appends them to model.clips, renaming a clip whose name is taken to "NAME (FILE)" (then
+// " 2", " 3", ...). `retarget` is "humanoid" (the auto map on both skeletons) or the path of a
+// profile JSON for the model's skeleton (the clip file's skeleton auto-mapped). Clips are baked at
+// 60 Hz from T-pose-aligned references. Errors name the file at fault.
+std::optional<Error> add_retargeted_clips(Asset& model, const std::string& model_path, const Asset& clip_file,
+                                          const std::string& clip_path, const std::string& retarget);
+
+}  // namespace sinew::cli
