@@ -10,3 +10,8 @@ add_executable(compression_bench compression_bench.cpp)
 target_link_libraries(compression_bench PRIVATE sinew::runtime sinew::offline sinew::import benchmark::benchmark)
 target_compile_definitions(compression_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 sinew_set_warnings(compression_bench)
+# A retargeted pose against sampling the source (docs/retargeting.md, "Speed").
+add_executable(retarget_bench retarget_bench.cpp)
+target_link_libraries(retarget_bench PRIVATE sinew::runtime sinew::offline sinew::import benchmark::benchmark)
+target_compile_definitions(retarget_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+sinew_set_warnings(retarget_bench)
