@@ -27,7 +27,7 @@ std::optional<Error> add_retargeted_clips(Asset& model, const std::string& model
   }
   if (clip_file.clips.empty()) return Error{"--clips-from: " + clip_path + ": no clips to retarget"};
   auto retargeter = offline::make_retargeter({&clip_file.skeleton, clip_path, nullptr},
-                                             {&model.skeleton, given ? retarget : model_path, given ? &profile : nullptr},
+                                             {&model.skeleton, model_path, given ? &profile : nullptr, given ? retarget : std::string()},
                                              offline::ReferencePose::kTPose);
   if (!retargeter) return Error{"--retarget: " + retargeter.error().message};
   const std::string stem = std::filesystem::path(clip_path).filename().string();

@@ -3,6 +3,7 @@
 #include "sinew/offline/retarget_profile.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sinew/runtime/pose_ops.hpp"
 
@@ -145,6 +146,22 @@ Result<ResolvedProfile> resolve_profile(const RetargetProfile& p, const Skeleton
     const std::string& end = s.names()[static_cast<std::size_t>(c.joints.back())];
     if (c.joints.size() > 1 && !(length > 1e-6f * frame->hip_height))
       return Error{f + ": chain '" + c.name + "': the bones from '" + start + "' to '" + end + "' have zero length"};
+    if (c.ik && c.joints.size() >= 3) {
+      // Two-bone IK bends the chain at its middle joint (the inner joint whose normalised length
+      // is nearest 0.5, the earlier on a tie, as the runtime picks it): both parts need a length.
+      std::size_t mid = 1;
+      float along = 0.0f, best = 2.0f;
+      for (std::size_t i = 1; i + 1 < c.joints.size(); ++i) {
+        along += glm::length(at(c.joints[i]) - at(c.joints[i - 1]));
+        const float d = std::abs(along / length - 0.5f);
+        if (d < best) best = d, mid = i;
+      }
+      const std::string& m = s.names()[static_cast<std::size_t>(c.joints[mid])];
+      const float upper = glm::length(at(c.joints[mid]) - at(c.joints.front())), lower = glm::length(at(c.joints.back()) - at(c.joints[mid]));
+      if (!(upper > 1e-6f * frame->hip_height) || !(lower > 1e-6f * frame->hip_height))
+        return Error{f + ": chain '" + c.name + "': the bone " + (!(upper > 1e-6f * frame->hip_height) ? "from '" + start + "' to '" + m : "from '" + m + "' to '" + end) +
+                     "' has zero length (two-bone IK bends the chain at '" + m + "')"};
+    }
     const float rise = glm::dot(at(c.joints.back()) - at(c.joints.front()), frame->up);
     const bool leg = c.role == RetargetChainRole::kLegLeft || c.role == RetargetChainRole::kLegRight;
     if (leg && !(-rise >= 0.1f * length))

@@ -118,7 +118,8 @@ Result<Retargeter> make_retargeter(const RetargetSide& source, const RetargetSid
       if (!map) return Error{map.error().message};
       profile = std::move(map->profile);
     }
-    auto r = resolve_profile(profile, s, s.rest_local(), sides[i]->file);
+    const std::string label = sides[i]->profile_file.empty() ? sides[i]->file : sides[i]->profile_file + " (profile of " + sides[i]->file + ")";
+    auto r = resolve_profile(profile, s, s.rest_local(), label);
     if (!r) return Error{r.error().message};
     resolved[i] = std::move(*r);
     auto ref = reference_pose(s, resolved[i], s.rest_local(), reference);

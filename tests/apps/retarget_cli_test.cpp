@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -188,6 +189,89 @@ TEST_F(RetargetCli, ClipsFromRetargetHumanoid) {
   EXPECT_NE(missing.err.find("p.json: cannot open the retarget profile"), std::string::npos) << missing.err;
   const ProgramResult fox = run_sinew({"inspect", kRobot, "--clips-from", kFox, "--retarget", "humanoid"});
   EXPECT_NE(fox.err.find("Fox.glb: not a humanoid"), std::string::npos) << fox.err;
+}
+
+// A BVH humanoid (hips, spine, head, two legs of three joints; centimetres), with the left leg's
+// knee and foot offsets given, or without legs.
+std::string little_bvh(const std::string& knee, const std::string& foot, bool legs = true) {
+  auto joint = [](const std::string& name, const std::string& offset, const std::string& body) {
+    return "JOINT " + name + "\n{\nOFFSET " + offset + "\nCHANNELS 3 Zrotation Xrotation Yrotation\n" + body + "}\n";
+  };
+  const std::string end = "End Site\n{\nOFFSET 0 -5 10\n}\n";
+  std::string s = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  s += joint("Spine", "0 30 0", joint("Head", "0 40 0", "End Site\n{\nOFFSET 0 10 0\n}\n"));
+  int channels = 12;
+  if (legs) {
+    s += joint("LeftUpLeg", "10 0 0", joint("LeftLeg", knee, joint("LeftFoot", foot, end)));
+    s += joint("RightUpLeg", "-10 0 0", joint("RightLeg", "0 -45 0", joint("RightFoot", "0 -45 0", end)));
+    channels += 18;
+  }
+  s += "}\nMOTION\nFrames: 2\nFrame Time: 0.0333333\n";
+  for (int f = 0; f < 2; ++f) {
+    s += "0 90 0";
+    for (int c = 3; c < channels; ++c) s += " 0";
+    s += "\n";
+  }
+  return s;
+}
+
+// Bad input (issue 20, item 7): each a clear error naming the file and the joint, exit code 1 (no
+// crash, no output file).
+TEST_F(RetargetCli, BadInputNamesTheFileAndTheJoint) {
+  auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  };
+  const std::string man = write("man.bvh", little_bvh("0 -45 0", "0 -45 0"));
+  const std::string out = (dir_ / "out.sinew").string();
+  ASSERT_EQ(run_sinew({"retarget", kPab, man, "--clips", "walk", "--out", out}).exit_code, 0);  // the control
+  ASSERT_TRUE(fs::remove(out));
+  struct Bad {
+    std::string file;
+    bool as_source;
+    std::string error;
+  };
+  const Bad cases[] = {
+      {write("no_legs.bvh", little_bvh("", "", false)), false,
+       "no_legs.bvh: not a humanoid: no left upper leg (no joint named like LeftUpLeg"},
+      {write("zero_leg.bvh", little_bvh("0 0 0", "0 0 0")), false,
+       "zero_leg.bvh: chain 'leg_left': the bones from 'LeftUpLeg' to 'LeftFoot' have zero length"},
+      {write("zero_thigh.bvh", little_bvh("0 0 0", "0 -90 0")), true,
+       "zero_thigh.bvh: chain 'leg_left': the bone from 'LeftUpLeg' to 'LeftLeg' has zero length"},
+      {write("foot_up.bvh", little_bvh("0 30 0", "0 30 0")), false,
+       "foot_up.bvh: chain 'leg_left': end joint 'LeftFoot' is not below its start 'LeftUpLeg' at the reference pose"},
+      {(kAssets / "RiggedSimple/RiggedSimple.glb").string(), false, "RiggedSimple.glb: not a humanoid"},
+  };
+  for (const Bad& b : cases) {
+    const ProgramResult r = b.as_source ? run_sinew({"retarget", b.file, kRobot, "--out", out})
+                                        : run_sinew({"retarget", kPab, b.file, "--clips", "walk", "--out", out});
+    EXPECT_EQ(r.exit_code, 1) << b.file << ": " << r.err;
+    EXPECT_NE(r.err.find(b.error), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << b.file;
+  }
+  // Profiles: a chain whose joint does not exist, an end not below its start, a JSON error.
+  struct BadProfile {
+    std::string json;
+    std::string error;
+  };
+  const std::string base = R"({"root": "Hips", "chains": {"leg_right": {"start": "RightUpLeg", "end": "RightFoot"}, )";
+  const BadProfile profiles[] = {
+      {base + R"("leg_left": {"start": "LeftThigh", "end": "LeftFoot"}}})", "p.json (profile of " + man + "): chain 'leg_left': start joint 'LeftThigh': no such joint"},
+      {base + R"("leg_left": {"start": "LeftFoot", "end": "LeftUpLeg"}}})",
+       "p.json (profile of " + man + "): chain 'leg_left': end joint 'LeftUpLeg' is not below its start 'LeftFoot' in the hierarchy"},
+      {base + R"("leg_left": {"start": "LeftUpLeg", "end": "LeftFoot", "ik": 1}}})", "p.json: /chains/leg_left/ik: true or false"},
+      {R"({"root": "Hips", "chains": {"leg_left": {"start": "LeftUpLeg", "end": "LeftFoot"}}})", "p.json (profile of " + man + "): no leg_right chain"},
+  };
+  for (const BadProfile& p : profiles) {
+    const std::string profile = write("p.json", p.json);
+    const ProgramResult r = run_sinew({"retarget", kPab, man, "--clips", "walk", "--target-profile", profile, "--out", out});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(p.error), std::string::npos) << p.error << " in: " << r.err;
+  }
+  // The same profile, good, is taken.
+  const std::string good = write("good.json", base + R"("leg_left": {"start": "LeftUpLeg", "end": "LeftFoot"}}})");
+  EXPECT_EQ(run_sinew({"retarget", kPab, man, "--clips", "walk", "--target-profile", good, "--out", out}).exit_code, 0);
 }
 
 TEST_F(RetargetCli, ErrorsNameTheFile) {

@@ -107,7 +107,8 @@ int run_retarget(const RetargetArgs& args) {
     given[i] = &profiles[i];
   }
   std::vector<std::string> notes;
-  auto retargeter = offline::make_retargeter({&source->skeleton, args.source, given[0]}, {&target->skeleton, args.target, given[1]},
+  auto retargeter = offline::make_retargeter({&source->skeleton, args.source, given[0], args.source_profile},
+                                             {&target->skeleton, args.target, given[1], args.target_profile},
                                              args.reference == "rest" ? offline::ReferencePose::kRest : offline::ReferencePose::kTPose,
                                              {}, &notes);
   if (!retargeter) return fail("retarget", retargeter.error().message);

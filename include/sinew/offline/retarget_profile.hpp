@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -109,9 +110,14 @@ namespace sinew::offline {
 // One side of a retarget: a skeleton, the file it came from (for errors), and its profile (nullptr:
 // the humanoid auto map).
 struct RetargetSide {
+  RetargetSide(const Skeleton* skeleton_, std::string file_, const RetargetProfile* profile_ = nullptr, std::string profile_file_ = {})
+      : skeleton(skeleton_), file(std::move(file_)), profile(profile_), profile_file(std::move(profile_file_)) {}
   const Skeleton* skeleton = nullptr;
   std::string file;
   const RetargetProfile* profile = nullptr;
+  // The profile's file, when there is one: errors in resolving it on the skeleton name it as
+  // "PROFILE (profile of FILE)".
+  std::string profile_file;
 };
 
 // Profiles (auto map or given) resolved on each side's rest, reference poses of `reference` kind,
