@@ -37,6 +37,20 @@ ffmpeg -loglevel error -y -framerate 30 -i "$sheet/punch-0/frame_%04d.png" -fram
   -filter_complex "[0]$(label 'crossfade 0.3 s')[a];[1]$(label 'inertialize 0.3 s')[b];[a][b]hstack,split[x][y];[x]palettegen=max_colors=128[p];[y][p]paletteuse=dither=bayer" \
   "$out/robot-inertialize.gif"
 
+# The biped's walk on itself, RobotExpressive and CesiumMan (sinew render --clips-from --retarget humanoid).
+pab="$assets/PabLocomotion/locomotions.fbx"
+"$sinew" render "$assets/PabLocomotion/skeleton.fbx" --clips-from "$pab" --clip walk --frames 32 --fps 24 --size 320x360 \
+  --camera 40,8 --out "$sheet/walk-pab/" >/dev/null
+"$sinew" render "$assets/RobotExpressive/RobotExpressive.glb" --clips-from "$pab" --retarget humanoid --clip walk --frames 32 \
+  --fps 24 --size 320x360 --camera 40,8 --out "$sheet/walk-robot/" >/dev/null
+"$sinew" render "$assets/CesiumMan/CesiumMan.glb" --clips-from "$pab" --retarget humanoid --clip walk --frames 32 --fps 24 \
+  --size 320x360 --camera 40,8 --out "$sheet/walk-cesium/" >/dev/null
+walk_label() { echo "drawtext=fontfile=$font:text='$1':x=10:y=10:fontsize=15:fontcolor=white"; }
+ffmpeg -loglevel error -y -framerate 24 -i "$sheet/walk-pab/frame_%04d.png" -framerate 24 -i "$sheet/walk-robot/frame_%04d.png" \
+  -framerate 24 -i "$sheet/walk-cesium/frame_%04d.png" \
+  -filter_complex "[0]$(walk_label 'PAB biped walk (source)')[a];[1]$(walk_label 'on RobotExpressive')[b];[2]$(walk_label 'on CesiumMan')[c];[a][b][c]hstack=inputs=3,split[x][y];[x]palettegen=max_colors=128[p];[y][p]paletteuse=dither=bayer" \
+  "$out/retarget-walk.gif"
+
 # Contact sheet: every skinned glTF, FBX and DAE of assets/ (plus rigid BoxAnimated), one frame each.
 labels=()
 for file in Fox/Fox.glb CesiumMan/CesiumMan.glb RiggedSimple/RiggedSimple.glb RiggedFigure/RiggedFigure.glb \
