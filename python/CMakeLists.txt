@@ -77,7 +77,7 @@ function(sinew_make_pic target)
     endif()
   endif()
 endfunction()
-foreach(lib sinew::runtime sinew::import sinew::graph sinew::render)
+foreach(lib sinew::runtime sinew::offline sinew::import sinew::graph sinew::render)
   sinew_make_pic(${lib})
 endforeach()
 
@@ -87,8 +87,9 @@ pybind11_add_module(_sinew MODULE
   src/asset.cpp
   src/pose.cpp
   src/graph.cpp
-  src/render.cpp)
-target_link_libraries(_sinew PRIVATE sinew::import sinew::graph sinew::render)
+  src/render.cpp
+  src/retarget.cpp)
+target_link_libraries(_sinew PRIVATE sinew::offline sinew::import sinew::graph sinew::render)
 target_compile_definitions(_sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 sinew_set_warnings(_sinew)
 # pybind11's templates make the bindings the slowest translation units of the build; line tables

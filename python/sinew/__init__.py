@@ -18,9 +18,11 @@ from ._sinew import (  # noqa: F401  (the public API)
     Skin,
     __version__,
     load,
+    retarget,
+    write_glb,
 )
 
-__all__ = ["Asset", "Clip", "Graph", "Mesh", "Renderer", "SinewError", "Skin", "load", "render"]
+__all__ = ["Asset", "Clip", "Graph", "Mesh", "Renderer", "SinewError", "Skin", "load", "render", "retarget", "write_glb"]
 
 
 def render(asset, clip=None, time=0.0, **options):

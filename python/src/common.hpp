@@ -95,5 +95,6 @@ void bind_asset(py::module_& m);
 void bind_pose(py::module_& m);
 void bind_graph(py::module_& m);
 void bind_render(py::module_& m);
+void bind_retarget(py::module_& m);
 
 }  // namespace sinew::python

@@ -1,4 +1,4 @@
-// The `sinew._sinew` extension module: its error type and the four binding files (the helpers
+// The `sinew._sinew` extension module: its error type and the five binding files (the helpers
 // they share are in common.cpp).
 #include "common.hpp"
 
@@ -11,4 +11,5 @@ PYBIND11_MODULE(_sinew, m) {
   sp::bind_pose(m);
   sp::bind_graph(m);
   sp::bind_render(m);
+  sp::bind_retarget(m);
 }
