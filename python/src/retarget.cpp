@@ -44,6 +44,7 @@ py::dict quality_dict(const offline::RetargetQuality& q) {
   for (const auto& c : q.chains) {
     py::dict d;
     d["chain"] = c.name;
+    d["bones"] = c.bones;
     d["mean_direction_deg"] = c.mean_direction_deg;
     d["max_direction_deg"] = c.max_direction_deg;
     chains.append(d);

@@ -102,7 +102,7 @@ RetargetQuality measure_retarget(Retargeter& r, const Clip& source_clip, float r
   std::vector<BonePair> bones;
   for (std::size_t ci = 0; ci < r.desc().chains.size(); ++ci) {
     const RetargetChainPair& ch = r.desc().chains[ci];
-    q.chains.push_back({ch.name, 0.0f, 0.0f});
+    q.chains.push_back({ch.name, 0.0f, 0.0f, 0});
     if (ch.source_joints.size() < 2 || ch.target_joints.size() < 2) continue;
     const auto us = lengths(ch.source_joints, sref), ut = lengths(ch.target_joints, tref);
     for (std::size_t i = 0; i + 1 < ch.target_joints.size(); ++i) {
@@ -110,6 +110,7 @@ RetargetQuality measure_retarget(Retargeter& r, const Clip& source_clip, float r
       std::size_t k = 0;
       while (k + 2 < us.size() && us[k + 1] <= mid) ++k;
       bones.push_back({ci, ch.source_joints[k], ch.source_joints[k + 1], ch.target_joints[i], ch.target_joints[i + 1]});
+      ++q.chains[ci].bones;
     }
   }
   std::vector<double> dir_sum(q.chains.size(), 0.0);

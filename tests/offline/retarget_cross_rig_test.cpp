@@ -1,6 +1,6 @@
 // Retargeting across the real rigs of assets/ (docs/retargeting.md, "Quality across rigs"): CMU BVH
 // -> PAB biped and -> RobotExpressive, PAB walk/run -> RobotExpressive and CesiumMan, RobotExpressive
-// Walking -> PAB. Asserted: no flips (no target joint turns more than 30 degrees in one 120 Hz frame
+// Walking -> PAB, and the Mixamo Stormtrooper to and from the biped (and onto CesiumMan). Asserted: no flips (no target joint turns more than 30 degrees in one 120 Hz frame
 // unless the source does), feet that skate at most a bounded amount during source contacts, and
 // bone directions that agree with the source's per chain.
 #include <gtest/gtest.h>
@@ -63,7 +63,7 @@ TEST_P(CrossRig, NoFlipsBoundedSkateAgreeingDirections) {
   for (const auto& f : q.feet)
     std::printf("  %s: %d planted steps, skate src %.3f tgt %.3f hip heights/s\n", f.chain.c_str(), f.planted_frames, f.source_speed_hips,
                 f.target_speed_hips);
-  for (const auto& c : q.chains) std::printf("  %s: direction mean %.1f max %.1f deg\n", c.name.c_str(), c.mean_direction_deg, c.max_direction_deg);
+  for (const auto& c : q.chains) std::printf("  %s: direction mean %.1f max %.1f deg over %d bones\n", c.name.c_str(), c.mean_direction_deg, c.max_direction_deg, c.bones);
 
   // No flips: within the bound, or (where the source itself turns more than 30 degrees in a frame)
   // at most 25 degrees more than the source's largest.
@@ -92,7 +92,11 @@ INSTANTIATE_TEST_SUITE_P(
                       CrossCase{"PabLocomotion/locomotions.fbx", "run", "RobotExpressive/RobotExpressive.glb"},
                       CrossCase{"PabLocomotion/locomotions.fbx", "walk", "CesiumMan/CesiumMan.glb", 1.0f, 30.0f, 40},
                       CrossCase{"PabLocomotion/locomotions.fbx", "run", "CesiumMan/CesiumMan.glb"},
-                      CrossCase{"RobotExpressive/RobotExpressive.glb", "Walking", "PabLocomotion/skeleton.fbx", 1.0f, 55.0f}));
+                      CrossCase{"RobotExpressive/RobotExpressive.glb", "Walking", "PabLocomotion/skeleton.fbx", 1.0f, 55.0f},
+                      // A Mixamo rig (mixamorig:*), as the independent checks use.
+                      CrossCase{"PabLocomotion/locomotions.fbx", "walk", "Stormtrooper/stormtrooper.dae", 1.0f, 30.0f, 40},
+                      CrossCase{"Stormtrooper/stormtrooper.dae", "animation", "PabLocomotion/skeleton.fbx", 1.0f, 30.0f, 200},
+                      CrossCase{"Stormtrooper/stormtrooper.dae", "animation", "CesiumMan/CesiumMan.glb", 1.0f, 30.0f, 200}));
 
 }  // namespace
 }  // namespace sinew::offline

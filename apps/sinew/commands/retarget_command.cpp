@@ -40,7 +40,7 @@ nlohmann::ordered_json quality_json(const offline::RetargetQuality& q) {
                     {"target_speed_hips", f.target_speed_hips},
                     {"source_cm_s", f.source_speed_hips * offline::kReportHipHeightCm}, {"target_cm_s", f.target_speed_hips * offline::kReportHipHeightCm}});
   for (const auto& c : q.chains)
-    chains.push_back({{"chain", c.name}, {"mean_direction_deg", c.mean_direction_deg}, {"max_direction_deg", c.max_direction_deg}});
+    chains.push_back({{"chain", c.name}, {"bones", c.bones}, {"mean_direction_deg", c.mean_direction_deg}, {"max_direction_deg", c.max_direction_deg}});
   return {{"clip", q.clip},
           {"rate_hz", q.rate_hz},
           {"hip_height_ratio", q.hip_height_ratio},
@@ -65,8 +65,12 @@ void print_quality(std::ostream& os, const nlohmann::ordered_json& q) {
     os << line;
   }
   for (const auto& c : q["chains"]) {
-    std::snprintf(line, sizeof line, "  bone direction %-14s mean %5.1f deg, max %5.1f deg\n", c["chain"].get<std::string>().c_str(),
-                  c["mean_direction_deg"].get<double>(), c["max_direction_deg"].get<double>());
+    if (c["bones"].get<int>() == 0) {
+      std::snprintf(line, sizeof line, "  bone direction %-14s (one joint on a side: no bone to compare)\n", c["chain"].get<std::string>().c_str());
+    } else {
+      std::snprintf(line, sizeof line, "  bone direction %-14s mean %5.1f deg, max %5.1f deg over %d bones\n", c["chain"].get<std::string>().c_str(),
+                    c["mean_direction_deg"].get<double>(), c["max_direction_deg"].get<double>(), c["bones"].get<int>());
+    }
     os << line;
   }
 }

@@ -29,6 +29,7 @@ struct ChainQuality {
   std::string name;
   float mean_direction_deg = 0.0f;  // mean angle between C (source bone) and target bone, model space
   float max_direction_deg = 0.0f;
+  int bones = 0;  // target bones compared (0: a chain of one joint on a side, nothing to compare)
 };
 struct FootQuality {
   std::string chain;
