@@ -214,7 +214,6 @@ void GraphDiagram::draw_machine(const MachineLayout& layout, const graph::Instan
 
 void GraphDiagram::draw_child(const ChildBox& child, const graph::Instance& instance, float share) {
   ImDrawList* list = draw_list_;
-  const graph::Definition& def = instance.definition();
   if (child.shape == ChildKind::kBlendSpace1D || child.shape == ChildKind::kBlendSpace2D) {
     draw_blend_space(child.index, child.shape, child.box, instance, child.label.c_str());
     return;
@@ -224,36 +223,13 @@ void GraphDiagram::draw_child(const ChildBox& child, const graph::Instance& inst
   list->AddRectFilled(p0, p1, kChildFill, 2.0f);
   list->AddRect(p0, p1, share > 0.0f ? kWeightBar : kBorder, 2.0f);
   box_text(list, ImVec2(p0.x, p0.y + 1.0f), child.box.width, kText, child.label.c_str());
-  char text[96];
-  switch (child.shape) {
-    case ChildKind::kBlend: {
-      const float to = instance.blend_weight(child.index);
-      std::snprintf(text, sizeof(text), "to %.2f", static_cast<double>(to));
-      list->AddRectFilled(ImVec2(p0.x + 2.0f, p1.y - 5.0f), ImVec2(p0.x + 2.0f + (child.box.width - 4.0f) * to, p1.y - 2.0f),
-                          kWeightBar);
-      break;
-    }
-    case ChildKind::kMachine: {
-      const graph::MachineNode& machine = def.machines()[child.index];
-      std::snprintf(text, sizeof(text), "-> %s (below)", def.state(machine, instance.machine(child.index).current).name.c_str());
-      break;
-    }
-    default:
-      if (child.kind == graph::NodeKind::kLayer) {
-        // The layers' live weights over the base, in order.
-        const graph::LayerNode& layer = def.layers()[child.index];
-        int used = std::snprintf(text, sizeof(text), "layers");
-        for (std::uint32_t e = 0; e < layer.entry_count && used > 0 && used < static_cast<int>(sizeof(text)); ++e) {
-          used += std::snprintf(text + used, sizeof(text) - static_cast<std::size_t>(used), " %.2f",
-                                static_cast<double>(instance.layer_weight(layer.first_entry + e)));
-        }
-      } else if (child.kind == graph::NodeKind::kAdditive) {
-        std::snprintf(text, sizeof(text), "additive %.2f", static_cast<double>(instance.additive_weight(child.index)));
-      } else {
-        std::snprintf(text, sizeof(text), "share %.2f", static_cast<double>(share));
-      }
-      break;
+  // The node's live line and bar, from its kind (graph::live_node).
+  const graph::NodeLive live = graph::live_node(instance, child.node, share);
+  if (live.bar >= 0.0f) {
+    list->AddRectFilled(ImVec2(p0.x + 2.0f, p1.y - 5.0f), ImVec2(p0.x + 2.0f + (child.box.width - 4.0f) * live.bar, p1.y - 2.0f),
+                        kWeightBar);
   }
+  const char* text = live.text.c_str();
   box_text(list, ImVec2(p0.x, p0.y + 1.0f + ImGui::GetFontSize()), child.box.width, kTextDim, text);
 }
 

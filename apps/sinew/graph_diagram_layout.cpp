@@ -107,32 +107,20 @@ std::string transition_tooltip(const Definition& def, const graph::MachineNode& 
   return text;
 }
 
-// The child box's shape and label for a state's non-clip node; false for a clip (no child).
-bool describe_child(const Definition& def, const graph::Node& node, ChildKind& shape, std::string& label) {
-  switch (node.kind) {
-    case NodeKind::kClip: return false;
-    case NodeKind::kBlend: {
-      const graph::BlendNode& blend = def.blends()[node.index];
-      shape = ChildKind::kBlend;
-      label = "blend '" + blend.name + "' (" + def.parameters()[blend.parameter].name + ")";
-      return true;
-    }
-    case NodeKind::kBlendSpace: {
-      const graph::BlendSpaceNode& space = def.blend_spaces()[node.index];
-      shape = space.axis_count == 2 ? ChildKind::kBlendSpace2D : ChildKind::kBlendSpace1D;
-      label = "blend space '" + space.name + "'";
-      return true;
-    }
-    case NodeKind::kMachine:
-      shape = ChildKind::kMachine;
-      label = "machine '" + def.machines()[node.index].name + "'";
-      return true;
-    default:
-      // Kinds added after this viewer (layers, additive, IK, ...): a generic box.
-      shape = ChildKind::kOther;
-      label = std::string(node_kind_name(node.kind)) + " #" + std::to_string(node.index);
-      return true;
+// The child box's shape and label for a state's node, from the node's own sketch (its kind's row
+// in src/graph/nodes/kinds.cpp); false when it has no box of its own (a clip).
+bool describe_child(const Definition& def, graph::NodeIndex node, ChildKind& shape, std::string& label) {
+  const graph::NodeSketch sketch = graph::sketch_node(def, node);
+  switch (sketch.shape) {
+    case graph::NodeSketch::Shape::kNone: return false;
+    case graph::NodeSketch::Shape::kWeightBar: shape = ChildKind::kBlend; break;
+    case graph::NodeSketch::Shape::kPlot1D: shape = ChildKind::kBlendSpace1D; break;
+    case graph::NodeSketch::Shape::kPlot2D: shape = ChildKind::kBlendSpace2D; break;
+    case graph::NodeSketch::Shape::kStates: shape = ChildKind::kMachine; break;
+    case graph::NodeSketch::Shape::kBox: shape = ChildKind::kOther; break;
   }
+  label = sketch.label;
+  return true;
 }
 
 float child_height(ChildKind shape, const DiagramStyle& style) {
@@ -203,16 +191,17 @@ MachineLayout layout_machine(const Definition& def, std::uint32_t machine_index,
     box.state = s;
     box.column = depth[s];
     box.label = state.name;
-    box.sublabel = node.kind == NodeKind::kClip ? def.clips()[node.index].clip : node_kind_name(node.kind);
+    box.sublabel = graph::sketch_node(def, state.node).sublabel;
     float& y = column_y[box.column];
     box.box = {left + static_cast<float>(box.column) * (style.state_width + style.column_gap), y, style.state_width,
                style.state_height};
     y += style.state_height;
     ChildBox child;
-    if (describe_child(def, node, child.shape, child.label)) {
+    if (describe_child(def, state.node, child.shape, child.label)) {
       child.state = s;
       child.kind = node.kind;
       child.index = node.index;
+      child.node = state.node;
       y += style.child_gap;
       child.box = {box.box.x, y, style.state_width, child_height(child.shape, style)};
       y += child.box.height;
@@ -272,20 +261,7 @@ MachineLayout layout_machine(const Definition& def, std::uint32_t machine_index,
 
 }  // namespace
 
-const char* node_kind_name(NodeKind kind) {
-  switch (kind) {
-    case NodeKind::kClip: return "clip";
-    case NodeKind::kBlend: return "blend";
-    case NodeKind::kMachine: return "machine";
-    case NodeKind::kBlendSpace: return "blend space";
-    case NodeKind::kLayer: return "layer";
-    case NodeKind::kAdditive: return "additive";
-    case NodeKind::kTwoBoneIk: return "two-bone IK";
-    case NodeKind::kAim: return "aim";
-    case NodeKind::kFootPlacement: return "foot placement";
-  }
-  return "kind ?";
-}
+const char* node_kind_name(NodeKind kind) { return graph::node_kind_label(kind); }
 
 std::string condition_text(const graph::Expression& condition, const Definition& definition) {
   if (condition.code.empty()) return "true";
@@ -337,11 +313,12 @@ DiagramLayout layout_diagram(const Definition& definition, const DiagramStyle& s
     right = std::max(right, b.x + b.width);
   }
   const graph::Node& root = definition.nodes()[0];
-  if (root.kind == NodeKind::kBlendSpace) {
+  if (const graph::NodeSketch sketch = graph::sketch_node(definition, 0);
+      sketch.shape == graph::NodeSketch::Shape::kPlot1D || sketch.shape == graph::NodeSketch::Shape::kPlot2D) {
     RootSpaceLayout& space = layout.root_space;
     space.present = true;
     space.index = root.index;
-    describe_child(definition, root, space.shape, space.label);
+    describe_child(definition, 0, space.shape, space.label);
     const float size = space.shape == ChildKind::kBlendSpace2D ? 2.0f * style.plot_size : style.child_height;
     space.box = {style.margin, top + style.title_height, 2.0f * style.plot_size, size};
     top = space.box.y + space.box.height + style.section_gap;

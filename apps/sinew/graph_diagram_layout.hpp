@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sinew/graph/definition.hpp"
+#include "sinew/graph/inspect.hpp"
 
 namespace sinew::cli {
 
@@ -63,6 +64,7 @@ struct ChildBox {
   std::uint32_t state = 0;  // the state that plays it (within the machine)
   graph::NodeKind kind = graph::NodeKind::kClip;
   std::uint32_t index = 0;  // into that kind's array (Definition::blends(), blend_spaces(), ...)
+  graph::NodeIndex node = 0;  // the node itself
   ChildKind shape = ChildKind::kOther;
   DiagramBox box;
   std::string label;  // "blend 'locomotion' (speed)", "blend space 'mood'", "layer #0"

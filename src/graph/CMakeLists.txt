@@ -2,46 +2,56 @@
 # Depends on the runtime and nlohmann-json only.
 find_package(nlohmann_json REQUIRED)
 
+# The shared machinery here; each node kind in its folder under nodes/ (nodes/kinds.cpp: the table).
 add_library(sinew_graph STATIC
   player.cpp
   desc.cpp
+  ik_desc.cpp
   expression.cpp
   compile.cpp
-  compile_machines.cpp
-  compile_locomotion.cpp
-  compile_layers.cpp
+  compile_clips.cpp
   compile_events.cpp
-  bind_events.cpp
-  events.cpp
+  compile_inputs.cpp
+  compile_masks.cpp
   load_json.cpp
-  load_json_layers.cpp
+  load_inputs.cpp
+  load_masks.cpp
   binding.cpp
+  bind_events.cpp
+  bind_joints.cpp
   bind_root_motion.cpp
-  bind_blend_space.cpp
-  bind_layers.cpp
-  compile_ik.cpp
-  load_ik.cpp
-  ik_desc.cpp
-  bind_ik.cpp
-  blend_space_math.cpp
+  events.cpp
   sync_groups.cpp
   root_motion.cpp
   instance.cpp
-  nodes/registry.cpp
-  nodes/clip_node.cpp
-  nodes/blend_node.cpp
-  nodes/machine_node.cpp
-  nodes/blend_space_node.cpp
-  nodes/layer_node.cpp
-  nodes/additive_node.cpp
-  nodes/two_bone_ik_node.cpp
-  nodes/aim_node.cpp
-  nodes/foot_placement_node.cpp
   script.cpp
   trace.cpp
-  inspect.cpp)
+  inspect.cpp
+  nodes/kinds.cpp
+  nodes/clip/kind.cpp
+  nodes/clip/node.cpp
+  nodes/blend/kind.cpp
+  nodes/blend/node.cpp
+  nodes/machine/kind.cpp
+  nodes/machine/node.cpp
+  nodes/blend_space/kind.cpp
+  nodes/blend_space/node.cpp
+  nodes/blend_space/bind.cpp
+  nodes/blend_space/math.cpp
+  nodes/layer/kind.cpp
+  nodes/layer/node.cpp
+  nodes/layer/bind.cpp
+  nodes/additive/kind.cpp
+  nodes/additive/node.cpp
+  nodes/two_bone_ik/kind.cpp
+  nodes/two_bone_ik/node.cpp
+  nodes/aim/kind.cpp
+  nodes/aim/node.cpp
+  nodes/foot_placement/kind.cpp
+  nodes/foot_placement/node.cpp)
 add_library(sinew::graph ALIAS sinew_graph)
 target_include_directories(sinew_graph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(sinew_graph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinew_graph PUBLIC sinew::runtime nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:sinew_json_guard>)
 sinew_set_warnings(sinew_graph)
 sinew_install_module(sinew_graph graph)

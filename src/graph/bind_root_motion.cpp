@@ -12,9 +12,9 @@
 #include "sinew/runtime/sampler.hpp"
 
 namespace sinew::graph {
+using detail::quoted;
 namespace {
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 // The rule when no joint is named: the first joint, parents first, whose translation the clip animates.
 JointIndex default_root_joint(const Clip& clip, const Skeleton& skeleton) {

@@ -1,11 +1,13 @@
-// Internal: the parts of Binding::bind beyond clip names (bind_root_motion.cpp,
-// bind_blend_space.cpp). Each returns the first error, naming the graph file and JSON pointer.
+// Internal: the parts of Binding::bind beyond clip names (bind_root_motion.cpp, bind_events.cpp,
+// and the kinds' bind code under nodes/). Each returns the first error, naming the graph file and JSON pointer.
 #pragma once
 
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
+#include "quoted.hpp"
 #include "sinew/graph/binding.hpp"
 
 namespace sinew::graph {
@@ -19,7 +21,32 @@ struct BindSteps {
   static std::optional<Error> sync_markers(Binding& b, std::size_t space);
   // bind_layers.cpp: mask weights, the layer root joint, additive references and baked clips.
   static std::optional<Error> layers(Binding& b);
-  static std::optional<Error> ik(Binding& b);  // bind_ik.cpp
+  // The kinds' bound entries, for their bind code (nodes/<kind>/kind.cpp): the generic store,
+  // and the fields of the kinds that have their own.
+  static std::any& kind_bound(Binding& b, NodeKind kind) { return b.kind_bound_[static_cast<std::size_t>(kind)]; }
+  static std::vector<BoundTwoBoneIk>& two_bone_iks(Binding& b) { return b.two_bone_iks_; }
+  static std::vector<BoundAim>& aims(Binding& b) { return b.aims_; }
+  static std::vector<BoundFootPlacement>& foot_placements(Binding& b) { return b.foot_placements_; }
 };
 
+namespace detail {
+
+// Thrown by a kind's bind code; its bind function turns it into an Error naming the graph file.
+struct BindError {
+  std::string path;
+  std::string message;
+};
+
+// bind_joints.cpp: joint `name` (at `path`), else a BindError "unknown joint 'x'".
+JointIndex joint(const Skeleton& skeleton, const std::string& name, const std::string& path);
+bool is_below(const Skeleton& skeleton, JointIndex descendant, JointIndex ancestor);
+// A BindError "<what>: joint 'a' is not below 'b'" unless `lower` is below `upper`.
+void require_below(const Skeleton& skeleton, JointIndex lower, JointIndex upper, const std::string& path,
+                   const char* what);
+// root -> mid -> end, each below the one before (keys: the joints' keys under `path`).
+TwoBoneChain two_bone_chain(const Skeleton& skeleton, const std::string& root, const std::string& mid,
+                            const std::string& end, const std::string& path, const char* root_key,
+                            const char* mid_key, const char* end_key, const char* what);
+
+}  // namespace detail
 }  // namespace sinew::graph

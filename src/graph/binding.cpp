@@ -1,6 +1,7 @@
 #include "sinew/graph/binding.hpp"
 
 #include "bind_steps.hpp"
+#include "nodes/kind_table.hpp"
 
 #include <charconv>
 #include <string>
@@ -53,10 +54,11 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   b.skeleton_ = &skeleton;
   b.asset_clips_ = &clips;
   if (auto error = BindSteps::root_motion(b)) return *error;
-  if (auto error = BindSteps::blend_spaces(b)) return *error;
-  if (auto error = BindSteps::layers(b)) return *error;
   if (auto error = BindSteps::events(b)) return *error;
-  if (auto error = BindSteps::ik(b)) return *error;
+  for (const detail::KindRow* row : detail::kind_rows()) {
+    if (row->bind == nullptr) continue;
+    if (auto error = row->bind(b)) return *error;
+  }
   b.asset_clips_ = nullptr;
   return b;
 }

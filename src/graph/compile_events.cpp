@@ -13,8 +13,8 @@
 namespace sinew::graph {
 
 std::optional<std::uint32_t> Definition::find_event(std::string_view name) const {
-  for (std::size_t e = 0; e < event_names_.size(); ++e) {
-    if (event_names_[e] == name) return static_cast<std::uint32_t>(e);
+  for (std::size_t e = 0; e < p_.event_names_.size(); ++e) {
+    if (p_.event_names_[e] == name) return static_cast<std::uint32_t>(e);
   }
   return std::nullopt;
 }

@@ -1,5 +1,10 @@
 #include "sinew/graph/inspect.hpp"
 
+#include <cstdio>
+#include <string>
+
+#include "nodes/kind_table.hpp"
+
 namespace sinew::graph {
 
 MachineView machine_view(const Instance& instance, std::size_t machine_index) {
@@ -33,6 +38,37 @@ std::vector<ParamView> param_views(const Instance& instance) {
     views.push_back({params[i].name, params[i].type, instance.params()[i]});
   }
   return views;
+}
+
+}  // namespace sinew::graph
+
+namespace sinew::graph {
+
+NodeSketch sketch_node(const Definition& definition, NodeIndex node) {
+  const Node& n = definition.nodes()[node];
+  const detail::KindRow& row = detail::kind_row(n.kind);
+  NodeSketch out;
+  out.sublabel = row.label;
+  if (row.sketch != nullptr) {
+    row.sketch(definition, n.index, out);
+  } else {
+    out.label = std::string(row.label) + " #" + std::to_string(n.index);
+  }
+  return out;
+}
+
+NodeLive live_node(const Instance& instance, NodeIndex node, float share) {
+  const Node& n = instance.definition().nodes()[node];
+  const detail::KindRow& row = detail::kind_row(n.kind);
+  NodeLive out;
+  if (row.live != nullptr) {
+    row.live(instance, n.index, share, out);
+  } else {
+    char text[32];
+    std::snprintf(text, sizeof(text), "share %.2f", static_cast<double>(share));
+    out.text = text;
+  }
+  return out;
 }
 
 }  // namespace sinew::graph

@@ -4,11 +4,13 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "common/json_guard.hpp"
 #include "load_json_support.hpp"
+#include "nodes/kind_table.hpp"
 #include "number_text.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sinew/graph/load.hpp"
@@ -45,34 +47,42 @@ ParamDesc read_parameter(const json& j, const std::string& path) {
   return p;
 }
 
-// Reads the motion keys of `o` (clip / blend / machine, and the clip's playback keys).
+// The keys of a motion reference: every kind's key, then the clip's playback keys.
+std::vector<const char*> motion_keys(std::initializer_list<const char*> extra) {
+  std::vector<const char*> keys(extra);
+  for (std::size_t k = 0; k < kNodeKindCount; ++k) keys.push_back(detail::kind_row(static_cast<NodeKind>(k)).key);
+  for (const char* key : {"mode", "speed", "start_time", "sync_group"}) keys.push_back(key);
+  return keys;
+}
+
+// Reads the motion keys of `o` (exactly one kind's key, and the clip's playback keys).
 MotionDesc read_motion(const Object& o) {
   MotionDesc m;
   int kinds = 0;
-  for (const auto& [key, kind] : {std::pair{"clip", MotionDesc::Kind::kClip},
-                                  std::pair{"blend", MotionDesc::Kind::kBlend},
-                                  std::pair{"machine", MotionDesc::Kind::kMachine},
-                                  std::pair{"blend_space", MotionDesc::Kind::kBlendSpace},
-                                  std::pair{"layer", MotionDesc::Kind::kLayer},
-                                  std::pair{"additive", MotionDesc::Kind::kAdditive},
-                                  std::pair{"two_bone_ik", MotionDesc::Kind::kTwoBoneIk},
-                                  std::pair{"aim", MotionDesc::Kind::kAim},
-                                  std::pair{"foot_placement", MotionDesc::Kind::kFootPlacement}}) {
-    if (!o.has(key)) continue;
+  for (std::size_t k = 0; k < kNodeKindCount; ++k) {
+    const detail::KindRow& row = detail::kind_row(static_cast<NodeKind>(k));
+    if (!o.has(row.key)) continue;
     ++kinds;
-    m.kind = kind;
-    m.name = o.string(key);
+    m.kind = row.kind;
+    m.name = o.string(row.key);
   }
   if (kinds != 1) {
-    fail(o.path(), t_version >= 2 ? "needs exactly one of 'clip', 'blend', 'machine', 'blend_space', 'layer', 'additive', "
-                                    "'two_bone_ik', 'aim' or 'foot_placement'"
-                                  : "needs exactly one of 'clip', 'blend' or 'machine'");
+    // "needs exactly one of 'clip', 'blend' or 'machine'": the keys this version reads.
+    std::vector<const char*> keys;
+    for (std::size_t k = 0; k < kNodeKindCount; ++k) {
+      const detail::KindRow& row = detail::kind_row(static_cast<NodeKind>(k));
+      if (row.version <= t_version) keys.push_back(row.key);
+    }
+    std::string message = "needs exactly one of ";
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (i > 0) message += i + 1 == keys.size() ? " or " : ", ";
+      message += std::string("'") + keys[i] + "'";
+    }
+    fail(o.path(), message);
   }
-  if (m.kind == MotionDesc::Kind::kBlendSpace && t_version < 2) fail(o.at("blend_space"), "blend spaces need \"version\": 2");
-  if (m.kind == MotionDesc::Kind::kLayer && t_version < 2) fail(o.at("layer"), "layers need \"version\": 2");
-  if (m.kind == MotionDesc::Kind::kAdditive && t_version < 2) fail(o.at("additive"), "additives need \"version\": 2");
-  check_ik_motion_version(o, m.kind);
-  const bool clip = m.kind == MotionDesc::Kind::kClip;
+  const detail::KindRow& row = detail::kind_row(m.kind);
+  if (row.version > t_version) fail(o.at(row.key), row.version_message);
+  const bool clip = row.playback;
   for (const char* key : {"mode", "speed", "start_time", "sync_group"}) {
     if (!clip && o.has(key)) fail(o.at(key), std::string("'") + key + "' applies to clips only");
   }
@@ -88,143 +98,8 @@ MotionDesc read_motion(const Object& o) {
 }
 
 MotionDesc read_motion_object(const json& j, const std::string& path) {
-  return read_motion(
-      Object(j, path, {"clip", "blend", "machine", "blend_space", "layer", "additive", "two_bone_ik", "aim", "foot_placement", "mode", "speed", "start_time",
-                       "sync_group"}));
-}
-
-BlendDesc read_blend(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "parameter", "range", "from", "to"});
-  BlendDesc b;
-  b.name = o.string("name");
-  b.parameter = o.string("parameter");
-  const json& range = o.get("range");
-  if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
-    fail(o.at("range"), "expected [min, max], two numbers");
-  }
-  b.min = range[0].get<double>();
-  b.max = range[1].get<double>();
-  b.from = read_motion_object(o.get("from"), o.at("from"));
-  b.to = read_motion_object(o.get("to"), o.at("to"));
-  return b;
-}
-
-StateDesc read_state(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "clip", "blend", "machine", "blend_space", "layer", "additive", "two_bone_ik", "aim",
-                           "foot_placement", "mode", "speed",
-                           "start_time", "sync_group"});
-  return {o.string("name"), read_motion(o)};
-}
-
-TransitionDesc read_transition(const json& j, const std::string& path) {
-  const Object o(j, path,
-                 {"from", "to", "when", "duration", "curve", "exit_time", "priority", "allow_self",
-                  "interruptible", "fade_source", "sync", "blend"});
-  TransitionDesc t;
-  const json& from = o.get("from");
-  if (from.is_string()) {
-    t.from.push_back(from.get<std::string>());
-  } else if (from.is_array()) {
-    for (std::size_t i = 0; i < from.size(); ++i) {
-      if (!from[i].is_string()) fail(o.at("from") + "/" + std::to_string(i), "expected a state name");
-      t.from.push_back(from[i].get<std::string>());
-    }
-  } else {
-    fail(o.at("from"), std::string("expected a state name, \"*\" or an array of names, got ") + json_type(from));
-  }
-  t.to = o.string("to");
-  t.condition = o.string_or("when", "");
-  t.duration_s = o.number_or("duration", 0.0);
-  t.curve = o.choice<Curve>("curve", {{"linear", Curve::kLinear}, {"smoothstep", Curve::kSmoothstep}},
-                            Curve::kLinear);
-  if (o.has("exit_time")) t.exit_time = o.number("exit_time");
-  t.priority = o.integer_or("priority", 0);
-  t.allow_self = o.boolean_or("allow_self", false);
-  t.interruptible = o.boolean_or("interruptible", true);
-  t.source = o.choice<FadeSource>("fade_source", {{"freeze", FadeSource::kFreeze}, {"play", FadeSource::kPlay}},
-                                  FadeSource::kFreeze);
-  if (o.has("sync") && t_version < 2) fail(o.at("sync"), "'sync' needs \"version\": 2");
-  t.sync = o.boolean_or("sync", false);
-  if (o.has("blend") && t_version < 2) fail(o.at("blend"), "'blend' needs \"version\": 2");
-  t.blend = o.choice<TransitionBlend>(
-      "blend", {{"crossfade", TransitionBlend::kCrossfade}, {"inertialize", TransitionBlend::kInertialize}},
-      TransitionBlend::kCrossfade);
-  if (t.blend == TransitionBlend::kInertialize) {
-    // Neither applies: the target has the whole weight at once and the source is not evaluated.
-    if (o.has("curve")) fail(o.at("curve"), "'curve' shapes a crossfade; an inertialized transition has none");
-    if (o.has("fade_source")) fail(o.at("fade_source"), "'fade_source' is a crossfade's; an inertialized transition does not play its source");
-  }
-  return t;
-}
-
-MachineDesc read_machine(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "initial", "states", "transitions"});
-  MachineDesc m;
-  m.name = o.string("name");
-  m.initial = o.string_or("initial", "");
-  const json& states = o.array_or_empty("states");
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    m.states.push_back(read_state(states[i], o.at("states") + "/" + std::to_string(i)));
-  }
-  const json& transitions = o.array_or_empty("transitions");
-  for (std::size_t i = 0; i < transitions.size(); ++i) {
-    m.transitions.push_back(read_transition(transitions[i], o.at("transitions") + "/" + std::to_string(i)));
-  }
-  return m;
-}
-
-AxisValueDesc read_axis_value(const json& v, const std::string& path) {
-  if (v.is_number()) return {AxisValueDesc::Source::kValue, v.get<double>()};
-  if (v.is_string()) {
-    const std::string name = v.get<std::string>();
-    for (const auto& [spelling, source] :
-         {std::pair{"speed", AxisValueDesc::Source::kSpeed}, std::pair{"velocity_x", AxisValueDesc::Source::kVelocityX},
-          std::pair{"velocity_z", AxisValueDesc::Source::kVelocityZ},
-          std::pair{"turn_rate", AxisValueDesc::Source::kTurnRate}}) {
-      if (name == spelling) return {source, 0.0};
-    }
-    fail(path, "unknown value '" + name + "' (expected a number, 'speed', 'velocity_x', 'velocity_z' or 'turn_rate')");
-  }
-  fail(path, std::string("expected a number or 'speed', 'velocity_x', 'velocity_z', 'turn_rate', got ") + json_type(v));
-}
-
-BlendSampleDesc read_sample(const json& j, const std::string& path) {
-  const Object o(j, path, {"clip", "mode", "speed", "start_time", "position"});
-  BlendSampleDesc sample;
-  if (!o.has("clip")) fail(path, "missing key 'clip' (a blend space sample plays a clip)");
-  sample.motion = read_motion(o);
-  const json& position = o.get("position");
-  if (position.is_array()) {
-    if (position.size() > 2) fail(o.at("position"), "expected one value per parameter (at most two)");
-    for (std::size_t a = 0; a < position.size(); ++a) {
-      sample.position.push_back(read_axis_value(position[a], o.at("position") + "/" + std::to_string(a)));
-    }
-  } else {
-    sample.position.push_back(read_axis_value(position, o.at("position")));
-  }
-  return sample;
-}
-
-BlendSpaceDesc read_blend_space(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "parameters", "samples", "sync", "smoothing", "speed"});
-  BlendSpaceDesc b;
-  b.name = o.string("name");
-  const json& params = o.get("parameters");
-  if (!params.is_array()) fail(o.at("parameters"), std::string("expected an array of parameter names, got ") + json_type(params));
-  if (params.size() > 2) fail(o.at("parameters"), "a blend space has one parameter (1D) or two (2D)");
-  for (std::size_t i = 0; i < params.size(); ++i) {
-    if (!params[i].is_string()) fail(o.at("parameters") + "/" + std::to_string(i), "expected a parameter name");
-    b.parameters.push_back(params[i].get<std::string>());
-  }
-  const json& samples = o.array_or_empty("samples");
-  if (samples.size() > kMaxBlendSpaceSamples) {
-    fail(o.at("samples"), "more than " + std::to_string(kMaxBlendSpaceSamples) + " samples");
-  }
-  for (std::size_t i = 0; i < samples.size(); ++i) b.samples.push_back(read_sample(samples[i], o.at("samples") + "/" + std::to_string(i)));
-  b.sync = o.boolean_or("sync", true);
-  b.smoothing_s = o.number_or("smoothing", 0.0);
-  b.speed = o.number_or("speed", 1.0);
-  return b;
+  static const std::vector<const char*> keys = motion_keys({});
+  return read_motion(Object(j, path, keys));
 }
 
 ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
@@ -266,35 +141,28 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
 }
 
 GraphDesc read_graph(const json& j) {
-  const Object o(j, "",
-                 {"$schema", "format", "version", "asset", "clips_from", "parameters", "blends", "machines", "root",
-                  "blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "masks", "layers", "additives", "event_min_weight", "two_bone_iks", "aims", "foot_placements"});
+  std::vector<const char*> keys{"$schema", "format", "version", "asset", "clips_from", "parameters", "root", "clips",
+                                "root_motion_joint", "meters_per_unit", "masks", "event_min_weight"};
+  for (const detail::KindRow* row : detail::kind_rows()) {
+    if (row->items_key != nullptr) keys.push_back(row->items_key);
+  }
+  const Object o(j, "", keys);
   if (o.string("format") != "sinew-graph") fail(o.at("format"), "expected \"sinew-graph\"");
   const double version = o.number("version");
   if (version != 1.0 && version != 2.0) fail(o.at("version"), "unsupported version (this build reads versions 1 and 2)");
   t_version = static_cast<int>(version);
   if (t_version < 2) {
-    for (const char* key : {"blend_spaces", "clips", "root_motion_joint", "meters_per_unit", "masks", "layers", "additives", "event_min_weight", "two_bone_iks", "aims", "foot_placements"}) {
+    std::vector<const char*> v2{"clips", "root_motion_joint", "meters_per_unit", "masks", "event_min_weight"};
+    for (const detail::KindRow* row : detail::kind_rows()) {
+      if (row->items_key != nullptr && row->version >= 2) v2.push_back(row->items_key);
+    }
+    for (const char* key : v2) {
       if (o.has(key)) fail(o.at(key), std::string("'") + key + "' needs \"version\": 2");
     }
   }
   GraphDesc g;
-  const json& spaces = o.array_or_empty("blend_spaces");
-  if (spaces.size() > kMaxBlendSpaces) fail(o.at("blend_spaces"), "more than " + std::to_string(kMaxBlendSpaces) + " blend spaces");
-  for (std::size_t i = 0; i < spaces.size(); ++i) {
-    g.blend_spaces.push_back(read_blend_space(spaces[i], "/blend_spaces/" + std::to_string(i)));
-  }
-  const json& clips = o.array_or_empty("clips");
-  if (clips.size() > kMaxClipSettings) fail(o.at("clips"), "more than " + std::to_string(kMaxClipSettings) + " clip settings");
-  for (std::size_t i = 0; i < clips.size(); ++i) g.clip_settings.push_back(read_clip_settings(clips[i], "/clips/" + std::to_string(i)));
-  const auto read_all = [&](const char* key, std::size_t limit, const char* what, auto& out, auto reader) {
-    const json& items = o.array_or_empty(key);
-    if (items.size() > limit) fail(o.at(key), "more than " + std::to_string(limit) + " " + what);
-    for (std::size_t i = 0; i < items.size(); ++i) out.push_back(reader(items[i], o.at(key) + "/" + std::to_string(i)));
-  };
-  read_all("masks", kMaxMasks, "masks", g.masks, read_mask);
-  read_all("layers", kMaxLayerNodes, "layer nodes", g.layers, read_layer);
-  read_all("additives", kMaxAdditives, "additives", g.additives, read_additive);
+  read_items(o, "clips", kMaxClipSettings, "clip settings", g.clip_settings, read_clip_settings);
+  read_items(o, "masks", kMaxMasks, "masks", g.masks, read_mask);
   g.root_motion_joint = o.string_or("root_motion_joint", "");
   g.meters_per_unit = o.number_or("meters_per_unit", 1.0);
   g.event_min_weight = o.number_or("event_min_weight", 0.5);
@@ -309,15 +177,9 @@ GraphDesc read_graph(const json& j) {
   for (std::size_t i = 0; i < params.size(); ++i) {
     g.parameters.push_back(read_parameter(params[i], "/parameters/" + std::to_string(i)));
   }
-  const json& blends = o.array_or_empty("blends");
-  for (std::size_t i = 0; i < blends.size(); ++i) {
-    g.blends.push_back(read_blend(blends[i], "/blends/" + std::to_string(i)));
+  for (const detail::KindRow* row : detail::kind_rows()) {
+    if (row->read_items != nullptr) row->read_items(o, g);
   }
-  const json& machines = o.array_or_empty("machines");
-  for (std::size_t i = 0; i < machines.size(); ++i) {
-    g.machines.push_back(read_machine(machines[i], "/machines/" + std::to_string(i)));
-  }
-  read_ik_nodes(o, g);
   g.root = read_motion_object(o.get("root"), "/root");
   return g;
 }

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -49,11 +50,15 @@ inline const char* json_type(const json& j) {
 class Object {
  public:
   Object(const json& j, std::string path, std::initializer_list<const char*> allowed)
+      : Object(j, std::move(path), allowed.begin(), allowed.end()) {}
+  Object(const json& j, std::string path, const std::vector<const char*>& allowed)
+      : Object(j, std::move(path), allowed.data(), allowed.data() + allowed.size()) {}
+  Object(const json& j, std::string path, const char* const* allowed_begin, const char* const* allowed_end)
       : j_(j), path_(std::move(path)) {
     if (!j.is_object()) fail(path_, std::string("expected an object, got ") + json_type(j));
     for (const auto& [key, value] : j.items()) {
       bool known = false;
-      for (const char* a : allowed) known = known || key == a;
+      for (const char* const* a = allowed_begin; a != allowed_end; ++a) known = known || key == *a;
       if (!known) fail(at(key), "unknown key '" + key + "'");
     }
   }
@@ -125,15 +130,33 @@ class Object {
 // load_json.cpp: a motion reference ({"clip": ...}, {"blend": ...}, {"layer": ...}, ...).
 MotionDesc read_motion(const Object& o);
 MotionDesc read_motion_object(const json& j, const std::string& path);
-// load_json_layers.cpp: "masks", "layers", "additives" (version 2).
-MaskDesc read_mask(const json& j, const std::string& path);
-LayerDesc read_layer(const json& j, const std::string& path);
-AdditiveDesc read_additive(const json& j, const std::string& path);
+// The keys a motion reference may have (every kind's key and the clip's playback keys), with
+// `extra` first (a state's "name").
+std::vector<const char*> motion_keys(std::initializer_list<const char*> extra);
 
-// load_ik.cpp: [x, y, z], three finite numbers; the IK arrays of a version 2 file; the version
-// check of a motion that names an IK node.
+inline std::string item(const std::string& path, std::size_t i) { return path + "/" + std::to_string(i); }
+
+// Reads array `key` of the graph object (absent: none) into `out`, at most `limit` entries.
+template <typename T, typename Read>
+void read_items(const Object& graph, const char* key, std::size_t limit, const char* what, std::vector<T>& out, Read read) {
+  const json& items = graph.array_or_empty(key);
+  if (items.size() > limit) fail(graph.at(key), "more than " + std::to_string(limit) + " " + what);
+  for (std::size_t i = 0; i < items.size(); ++i) out.push_back(read(items[i], item(graph.at(key), i)));
+}
+
+// load_masks.cpp: a named mask ("masks"), a mask reference ("mask": a name or an inline mask),
+// a weight ("weight": a number or a parameter's name; 1 when absent), a rotation space.
+MaskDesc read_mask(const json& j, const std::string& path);
+MaskRefDesc read_mask_ref(const Object& o);
+WeightDesc read_weight(const Object& o);
+LayerSpace read_space(const Object& o, const char* key);
+
+// load_inputs.cpp: [x, y, z], three finite numbers; vec3 and number inputs; a node's one input.
 std::array<double, 3> read_vec3(const json& j, const std::string& path);
-void read_ik_nodes(const Object& graph, GraphDesc& out);
-void check_ik_motion_version(const Object& motion, MotionDesc::Kind kind);
+Vec3InputDesc read_vec3_input(const Object& o, const char* key);
+Vec3InputDesc read_vec3_input_or(const Object& o, const char* key, std::array<double, 3> fallback);
+NumberInputDesc read_number_input(const Object& o, const char* key, double fallback);
+std::array<double, 3> vec3_or(const Object& o, const char* key, std::array<double, 3> fallback);
+std::vector<MotionDesc> read_input(const Object& o);
 
 }  // namespace sinew::graph::load_detail

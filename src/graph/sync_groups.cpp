@@ -15,7 +15,7 @@ void record_sync_member(InstanceState& s, std::uint32_t clip, const UpdateContex
   // Each clip node is updated at most once per update (one parent each); the capacity is the
   // number of clip nodes that name a group.
   if (s.sync_member_count >= s.sync_members.size()) return;
-  s.sync_members[s.sync_member_count++] = {clip, ctx.weight, ctx.root_motion};
+  s.sync_members[s.sync_member_count++] = {clip, ctx.weight, ctx.root_motion, ctx.root_motion_flips};
 }
 
 namespace {
@@ -51,7 +51,7 @@ void place_member(InstanceState& s, const SyncMember& m, double phase0, double p
   if (rm.mode != RootMotionMode::kExtract || m.weight <= 0.0f || m.root_motion == nullptr) return;
   const RootMotion delta =
       clip_delta(s.binding->clip(m.clip), rm, s.binding->skeleton().rest_local(), before_s, rt.player.time_s(), cycles);
-  add_weighted(m.root_motion, m.weight, delta);
+  add_weighted(m.root_motion, m.weight, delta, m.root_motion_flips);
 }
 
 }  // namespace

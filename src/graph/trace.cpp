@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstdlib>
 
+#include "nodes/kind_table.hpp"
+
 namespace sinew::graph {
 
 double shortest_double(float value) {
@@ -16,14 +18,9 @@ double shortest_double(float value) {
 NodeIndex through_pose_operations(const Definition& def, NodeIndex node) {
   for (;;) {
     const Node& n = def.nodes()[node];
-    switch (n.kind) {
-      case NodeKind::kLayer: node = def.layers()[n.index].base; break;
-      case NodeKind::kAdditive: node = def.additives()[n.index].base; break;
-      case NodeKind::kTwoBoneIk: node = def.two_bone_iks()[n.index].input; break;
-      case NodeKind::kAim: node = def.aims()[n.index].input; break;
-      case NodeKind::kFootPlacement: node = def.foot_placements()[n.index].input; break;
-      default: return node;
-    }
+    const auto input = detail::kind_row(n.kind).pose_input;
+    if (input == nullptr) return node;
+    node = input(def, n.index);
   }
 }
 
@@ -135,41 +132,9 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
     }
   }
   line["params"] = std::move(params);
-  if (!def.blend_spaces().empty()) {
-    nlohmann::ordered_json spaces = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < def.blend_spaces().size(); ++i) {
-      const BlendSpaceNode& space = def.blend_spaces()[i];
-      nlohmann::ordered_json entry;
-      entry["name"] = space.name;
-      nlohmann::ordered_json input = nlohmann::ordered_json::array();
-      for (std::uint32_t a = 0; a < space.axis_count; ++a) input.push_back(instance.blend_space(i).input[a]);
-      entry["input"] = std::move(input);
-      nlohmann::ordered_json weights = nlohmann::ordered_json::array();
-      for (const float w : instance.blend_space_weights(i)) weights.push_back(shortest_double(w));
-      entry["weights"] = std::move(weights);
-      if (space.sync) entry["phase"] = instance.blend_space(i).phase;
-      spaces.push_back(std::move(entry));
-    }
-    line["blend_spaces"] = std::move(spaces);
-  }
-  if (!def.layers().empty()) {
-    // Each layer node's layer weights (clamped), in file order of its layers.
-    nlohmann::ordered_json layers = nlohmann::ordered_json::array();
-    for (const LayerNode& layer : def.layers()) {
-      nlohmann::ordered_json weights = nlohmann::ordered_json::array();
-      for (std::uint32_t e = 0; e < layer.entry_count; ++e) {
-        weights.push_back(shortest_double(instance.layer_weight(layer.first_entry + e)));
-      }
-      layers.push_back({{"name", layer.name}, {"weights", std::move(weights)}});
-    }
-    line["layers"] = std::move(layers);
-  }
-  if (!def.additives().empty()) {
-    nlohmann::ordered_json additives = nlohmann::ordered_json::array();
-    for (std::size_t a = 0; a < def.additives().size(); ++a) {
-      additives.push_back({{"name", def.additives()[a].name}, {"weight", shortest_double(instance.additive_weight(a))}});
-    }
-    line["additives"] = std::move(additives);
+  // Each kind's fields ("blend_spaces", "layers", "additives"), in table order.
+  for (const detail::KindRow* row : detail::kind_rows()) {
+    if (row->trace != nullptr) row->trace(instance, line);
   }
   if (!def.sync_groups().empty()) {
     // A group with no member in the last update prints a null leader (its phase is where it stopped).

@@ -2,6 +2,7 @@
 // Immutable and shareable by every character that uses this graph with this asset.
 #pragma once
 
+#include <any>
 #include <array>
 #include <memory>
 #include <span>
@@ -111,6 +112,12 @@ class Binding {
   const BoundFootPlacement& foot_placement(std::size_t i) const { return foot_placements_[i]; }
   // True when some clip node extracts root motion (tools then report it).
   bool extracts_root_motion() const { return extracts_root_motion_; }
+  // What a kind that keeps its bound data in the generic store bound, as the kind's type T
+  // (each kind's header under sinew/graph/nodes/ names it); nullptr when it bound nothing.
+  template <typename T>
+  const T* kind_bound(NodeKind kind) const {
+    return std::any_cast<T>(&kind_bound_[static_cast<std::size_t>(kind)]);
+  }
 
  private:
   friend struct BindSteps;
@@ -133,6 +140,7 @@ class Binding {
   std::vector<BoundTwoBoneIk> two_bone_iks_;
   std::vector<BoundAim> aims_;
   std::vector<BoundFootPlacement> foot_placements_;
+  std::array<std::any, kNodeKindCount> kind_bound_;
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
 };
 

@@ -3,6 +3,8 @@
 // of nodes, so every node has exactly one parent and owns its runtime state in an Instance.
 #pragma once
 
+#include <any>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -14,6 +16,7 @@
 #include "sinew/graph/expression.hpp"
 #include "sinew/graph/ik_definition.hpp"
 #include "sinew/graph/limits.hpp"
+#include "sinew/graph/node_kinds.hpp"
 #include "sinew/graph/param_names.hpp"
 #include "sinew/runtime/result.hpp"
 
@@ -23,9 +26,6 @@ using NodeIndex = std::uint32_t;
 using ParamIndex = std::uint16_t;
 inline constexpr std::uint32_t kAnyStateIndex = 0xFFFFFFFFu;
 
-// One per file under src/graph/nodes/ (nodes/node_ops.hpp: what each kind implements).
-enum class NodeKind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace, kLayer, kAdditive, kTwoBoneIk, kAim, kFootPlacement };
-inline constexpr std::size_t kNodeKindCount = 9;
 
 // A node of the expanded tree: its kind and its index into that kind's array.
 struct Node {
@@ -147,73 +147,10 @@ struct AdditiveNode {
   std::uint32_t mask = kNoMask;
 };
 
-class Definition {
- public:
-  // The file it was loaded from (or a name given to compile), for messages.
-  const std::string& source() const { return source_; }
-  // The asset path as written in the graph (relative to the graph file).
-  const std::string& asset() const { return asset_; }
-  // Files whose clips are added to the asset's ("clips_from"), as written (relative to the graph).
-  std::span<const std::string> clip_files() const { return clip_files_; }
-
-  std::span<const ParamDesc> parameters() const { return parameters_; }
-  // O(1): a hash of the names, built by compile.
-  std::optional<ParamIndex> find_parameter(std::string_view name) const { return parameter_names_.find(name); }
-
-  // Node 0 is the root.
-  std::span<const Node> nodes() const { return nodes_; }
-  std::span<const ClipNode> clips() const { return clips_; }
-  // Names of the sync groups clip nodes play in, in order of first use.
-  std::span<const std::string> sync_groups() const { return sync_groups_; }
-  std::span<const BlendNode> blends() const { return blends_; }
-  std::span<const MachineNode> machines() const { return machines_; }
-  // How many machines have an inertial_slot.
-  std::uint32_t inertial_machine_count() const { return inertial_machine_count_; }
-  std::span<const StateNode> states() const { return states_; }
-  std::span<const TransitionNode> transitions() const { return transitions_; }
-  std::span<const std::uint32_t> candidates() const { return candidates_; }
-  std::span<const BlendSpaceNode> blend_spaces() const { return blend_spaces_; }
-  std::span<const BlendSampleNode> blend_space_samples() const { return blend_space_samples_; }
-  std::span<const BlendSampleNode> samples(const BlendSpaceNode& space) const {
-    return std::span<const BlendSampleNode>(blend_space_samples_).subspan(space.first_sample, space.sample_count);
-  }
-  // Version 2: per-clip settings ("clips"), the default root-motion joint, the length unit.
-  std::span<const ClipSettingsDesc> clip_settings() const { return clip_settings_; }
-  const std::string& root_motion_joint() const { return root_motion_joint_; }
-  double meters_per_unit() const { return meters_per_unit_; }
-  // Events (docs/graph-format.md, "Events"): every event name of the "clips" settings, once, in
-  // order of first appearance; FiredEvent::event indexes this table.
-  std::span<const std::string> event_names() const { return event_names_; }
-  std::optional<std::uint32_t> find_event(std::string_view name) const;
-  // The weight a clip node needs for its events to fire, unless an event gives its own.
-  double event_min_weight() const { return event_min_weight_; }
-
-  // Version 2: bone masks (named ones first, in file order, then inline ones), layer nodes and
-  // their entries, additive nodes.
-  std::span<const MaskNode> masks() const { return masks_; }
-  std::span<const LayerNode> layers() const { return layers_; }
-  std::span<const LayerEntryNode> layer_entries() const { return layer_entries_; }
-  std::span<const LayerEntryNode> entries(const LayerNode& layer) const {
-    return std::span<const LayerEntryNode>(layer_entries_).subspan(layer.first_entry, layer.entry_count);
-  }
-  std::span<const AdditiveNode> additives() const { return additives_; }
-
-  // IK node kinds (ik_definition.hpp), one entry per use in the expanded tree.
-  std::span<const TwoBoneIkNode> two_bone_iks() const { return two_bone_iks_; }
-  std::span<const AimNode> aims() const { return aims_; }
-  std::span<const FootPlacementNode> foot_placements() const { return foot_placements_; }
-  bool has_ik() const { return !two_bone_iks_.empty() || !aims_.empty() || !foot_placements_.empty(); }
-  // vec3 parameters: their values live apart from the numbers, slot vec3_slot(p) of vec3_count().
-  std::uint16_t vec3_slot(ParamIndex param) const { return vec3_slots_[param]; }
-  std::size_t vec3_count() const { return vec3_count_; }
-
-  const StateNode& state(const MachineNode& machine, std::uint32_t state_index) const {
-    return states_[machine.first_state + state_index];
-  }
-
- private:
-  friend class Compiler;
-  friend struct IkCompiler;
+namespace detail {
+// What a Definition holds, written by the compiler (src/graph/compile*.cpp and each kind's
+// compile code under src/graph/nodes/) and read through Definition's accessors.
+struct DefinitionParts {
   std::string source_;
   std::string asset_;
   std::vector<std::string> clip_files_;
@@ -244,6 +181,86 @@ class Definition {
   std::vector<FootPlacementNode> foot_placements_;
   std::vector<std::uint16_t> vec3_slots_;  // per parameter; kNoParameter for non-vec3
   std::size_t vec3_count_ = 0;
+  // The compiled entries of kinds that keep them here (their own type, e.g. a
+  // std::vector<MirrorNode>; Definition::kind_entries).
+  std::array<std::any, kNodeKindCount> kind_entries_;
+};
+}  // namespace detail
+
+class Definition {
+ public:
+  // The file it was loaded from (or a name given to compile), for messages.
+  const std::string& source() const { return p_.source_; }
+  // The asset path as written in the graph (relative to the graph file).
+  const std::string& asset() const { return p_.asset_; }
+  // Files whose clips are added to the asset's ("clips_from"), as written (relative to the graph).
+  std::span<const std::string> clip_files() const { return p_.clip_files_; }
+
+  std::span<const ParamDesc> parameters() const { return p_.parameters_; }
+  // O(1): a hash of the names, built by compile.
+  std::optional<ParamIndex> find_parameter(std::string_view name) const { return p_.parameter_names_.find(name); }
+
+  // Node 0 is the root.
+  std::span<const Node> nodes() const { return p_.nodes_; }
+  std::span<const ClipNode> clips() const { return p_.clips_; }
+  // Names of the sync groups clip nodes play in, in order of first use.
+  std::span<const std::string> sync_groups() const { return p_.sync_groups_; }
+  std::span<const BlendNode> blends() const { return p_.blends_; }
+  std::span<const MachineNode> machines() const { return p_.machines_; }
+  // How many machines have an inertial_slot.
+  std::uint32_t inertial_machine_count() const { return p_.inertial_machine_count_; }
+  std::span<const StateNode> states() const { return p_.states_; }
+  std::span<const TransitionNode> transitions() const { return p_.transitions_; }
+  std::span<const std::uint32_t> candidates() const { return p_.candidates_; }
+  std::span<const BlendSpaceNode> blend_spaces() const { return p_.blend_spaces_; }
+  std::span<const BlendSampleNode> blend_space_samples() const { return p_.blend_space_samples_; }
+  std::span<const BlendSampleNode> samples(const BlendSpaceNode& space) const {
+    return std::span<const BlendSampleNode>(p_.blend_space_samples_).subspan(space.first_sample, space.sample_count);
+  }
+  // Version 2: per-clip settings ("clips"), the default root-motion joint, the length unit.
+  std::span<const ClipSettingsDesc> clip_settings() const { return p_.clip_settings_; }
+  const std::string& root_motion_joint() const { return p_.root_motion_joint_; }
+  double meters_per_unit() const { return p_.meters_per_unit_; }
+  // Events (docs/graph-format.md, "Events"): every event name of the "clips" settings, once, in
+  // order of first appearance; FiredEvent::event indexes this table.
+  std::span<const std::string> event_names() const { return p_.event_names_; }
+  std::optional<std::uint32_t> find_event(std::string_view name) const;
+  // The weight a clip node needs for its events to fire, unless an event gives its own.
+  double event_min_weight() const { return p_.event_min_weight_; }
+
+  // Version 2: bone masks (named ones first, in file order, then inline ones), layer nodes and
+  // their entries, additive nodes.
+  std::span<const MaskNode> masks() const { return p_.masks_; }
+  std::span<const LayerNode> layers() const { return p_.layers_; }
+  std::span<const LayerEntryNode> layer_entries() const { return p_.layer_entries_; }
+  std::span<const LayerEntryNode> entries(const LayerNode& layer) const {
+    return std::span<const LayerEntryNode>(p_.layer_entries_).subspan(layer.first_entry, layer.entry_count);
+  }
+  std::span<const AdditiveNode> additives() const { return p_.additives_; }
+
+  // IK node kinds (ik_definition.hpp), one entry per use in the expanded tree.
+  std::span<const TwoBoneIkNode> two_bone_iks() const { return p_.two_bone_iks_; }
+  std::span<const AimNode> aims() const { return p_.aims_; }
+  std::span<const FootPlacementNode> foot_placements() const { return p_.foot_placements_; }
+  bool has_ik() const { return !p_.two_bone_iks_.empty() || !p_.aims_.empty() || !p_.foot_placements_.empty(); }
+  // vec3 parameters: their values live apart from the numbers, slot vec3_slot(p) of vec3_count().
+  std::uint16_t vec3_slot(ParamIndex param) const { return p_.vec3_slots_[param]; }
+  std::size_t vec3_count() const { return p_.vec3_count_; }
+
+  // The compiled entries of a kind that keeps them in the generic store, as the kind's type T
+  // (each kind's header under sinew/graph/nodes/ names it); nullptr when the graph has none.
+  template <typename T>
+  const T* kind_entries(NodeKind kind) const {
+    return std::any_cast<T>(&p_.kind_entries_[static_cast<std::size_t>(kind)]);
+  }
+
+  const StateNode& state(const MachineNode& machine, std::uint32_t state_index) const {
+    return p_.states_[machine.first_state + state_index];
+  }
+
+ private:
+  friend class Compiler;
+  detail::DefinitionParts p_;
 };
 
 // Validates `desc` and expands it. Errors read "<source>: <json pointer>: <what>", e.g.

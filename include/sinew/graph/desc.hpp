@@ -4,12 +4,15 @@
 // code-built graphs read like JSON pointers into the equivalent file.
 #pragma once
 
+#include <any>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sinew/graph/ik_desc.hpp"
+#include "sinew/graph/node_kinds.hpp"
 #include "sinew/graph/player.hpp"
 
 namespace sinew::graph {
@@ -29,7 +32,7 @@ struct ParamDesc {
 
 // What a state or a blend input plays: a clip, a named blend or a named state machine.
 struct MotionDesc {
-  enum class Kind : std::uint8_t { kClip, kBlend, kMachine, kBlendSpace, kLayer, kAdditive, kTwoBoneIk, kAim, kFootPlacement };
+  using Kind = NodeKind;  // one enum for authored references and compiled nodes
   Kind kind = Kind::kClip;
   std::string name;  // clip name in the asset, or the blend's / machine's / blend space's / layer's / additive's name
   // Clip only:
@@ -245,6 +248,9 @@ struct GraphDesc {
   std::vector<AimDesc> aims;                        // version 2: "aims"
   std::vector<FootPlacementDesc> foot_placements;   // version 2: "foot_placements"
   MotionDesc root;  // what the graph outputs; usually a machine
+  // The entries of kinds that keep them here rather than in a field above (each kind's public
+  // header under sinew/graph/nodes/ reads and adds them: e.g. a std::vector<MirrorDesc>).
+  std::array<std::any, kNodeKindCount> kind_items;
 };
 
 // Motion references, for code that builds graphs.

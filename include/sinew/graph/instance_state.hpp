@@ -85,6 +85,7 @@ struct SyncMember {
   std::uint32_t clip = 0;
   float weight = 0.0f;
   RootMotion* root_motion = nullptr;
+  std::uint8_t root_motion_flips = 0;  // UpdateContext::root_motion_flips
 };
 
 // Every span points into the Instance's one block.

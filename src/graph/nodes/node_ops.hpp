@@ -1,6 +1,5 @@
-// What a node kind implements. Each kind lives in one file of this folder and exports one NodeOps
-// table; registry.cpp lists them by NodeKind. Adding a kind: its definition struct (definition.hpp),
-// its runtime struct (instance_state.hpp), a file here, a line in registry.cpp, its loader.
+// What a node kind implements to run: each kind's folder (nodes/<kind>/node.cpp) defines one
+// NodeOps, which its row in the kind table (kind_table.hpp, kinds.cpp) points to.
 //
 // A frame is two passes over the expanded node tree:
 // - update(ctx): advance clocks and take transitions, top-down. ctx.weight is the node's weight in
@@ -12,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 
@@ -25,6 +25,9 @@ struct UpdateContext {
   double dt_s = 0.0;
   float weight = 1.0f;
   RootMotion* root_motion = nullptr;
+  // Reflections above the node (a pose operation that mirrors): bit 0, 1, 2 negate the x, y, z of
+  // the root motion the node adds; its yaw is negated when exactly one of x and z is.
+  std::uint8_t root_motion_flips = 0;
 };
 
 // Where a motion is in its cycle, for transitions with "sync": true.
@@ -44,16 +47,6 @@ struct NodeOps {
   void (*set_phase)(InstanceState&, std::uint32_t index, const SyncPhase& phase);
   std::size_t (*scratch_need)(const Definition&, std::uint32_t index);
 };
-
-extern const NodeOps kClipOps;
-extern const NodeOps kBlendOps;
-extern const NodeOps kMachineOps;
-extern const NodeOps kBlendSpaceOps;
-extern const NodeOps kLayerOps;
-extern const NodeOps kAdditiveOps;
-extern const NodeOps kTwoBoneIkOps;
-extern const NodeOps kAimOps;
-extern const NodeOps kFootPlacementOps;
 
 const NodeOps& ops_of(NodeKind kind);
 
@@ -115,10 +108,17 @@ class ScratchPose {
   std::span<Transform> pose_;
 };
 
-inline void add_weighted(RootMotion* total, float weight, const RootMotion& delta) {
+inline void add_weighted(RootMotion* total, float weight, const RootMotion& delta, std::uint8_t flips) {
   if (total == nullptr || weight <= 0.0f) return;
-  total->translation += delta.translation * weight;
-  total->yaw_rad += delta.yaw_rad * weight;
+  RootMotion d = delta;
+  if (flips != 0) {
+    if ((flips & 1u) != 0) d.translation.x = -d.translation.x;
+    if ((flips & 2u) != 0) d.translation.y = -d.translation.y;
+    if ((flips & 4u) != 0) d.translation.z = -d.translation.z;
+    if (((flips & 1u) != 0) != ((flips & 4u) != 0)) d.yaw_rad = -d.yaw_rad;
+  }
+  total->translation += d.translation * weight;
+  total->yaw_rad += d.yaw_rad * weight;
 }
 
 }  // namespace sinew::graph::detail

@@ -1,6 +1,6 @@
 // Aim node (version 2): the input's pose with a joint's axis turned toward a target within a cone,
 // spread over a chain (runtime aim.hpp; docs/graph-format.md, "Aim").
-#include "ik_node_support.hpp"
+#include "ik_support.hpp"
 #include "sinew/runtime/aim.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
@@ -29,6 +29,6 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
 
 }  // namespace
 
-const NodeOps kAimOps = {Pass::enter, Pass::update, evaluate, Pass::facts, Pass::add_weights, Pass::get, Pass::set, Pass::need};
+extern const NodeOps kAimOps = {Pass::enter, Pass::update, evaluate, Pass::facts, Pass::add_weights, Pass::get, Pass::set, Pass::need};
 
 }  // namespace sinew::graph::detail

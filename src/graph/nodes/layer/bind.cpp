@@ -11,9 +11,9 @@
 #include "sinew/runtime/sampler.hpp"
 
 namespace sinew::graph {
+using detail::quoted;
 namespace {
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 }  // namespace
 

@@ -3,7 +3,7 @@
 // rules in short, docs/graph-format.md in full).
 #include <algorithm>
 
-#include "node_ops.hpp"
+#include "nodes/node_ops.hpp"
 #include "sinew/runtime/inertialization.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
@@ -240,6 +240,6 @@ std::size_t need(const Definition& def, std::uint32_t m) {
 
 }  // namespace
 
-const NodeOps kMachineOps = {enter, update, evaluate, facts, add_weights, get, set, need};
+extern const NodeOps kMachineOps = {enter, update, evaluate, facts, add_weights, get, set, need};
 
 }  // namespace sinew::graph::detail

@@ -2,10 +2,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../events_eval.hpp"
-#include "../root_motion_eval.hpp"
-#include "../sync_groups.hpp"
-#include "node_ops.hpp"
+#include "events_eval.hpp"
+#include "root_motion_eval.hpp"
+#include "sync_groups.hpp"
+#include "nodes/node_ops.hpp"
 
 namespace sinew::graph::detail {
 namespace {
@@ -41,7 +41,7 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   }
   const RootMotion delta = clip_delta(s.binding->clip(i), rm, s.binding->skeleton().rest_local(), before_s,
                                       rt.player.time_s(), wraps);
-  add_weighted(ctx.root_motion, ctx.weight, delta);
+  add_weighted(ctx.root_motion, ctx.weight, delta, ctx.root_motion_flips);
 }
 
 void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
@@ -102,6 +102,6 @@ std::size_t need(const Definition&, std::uint32_t) { return 0; }
 
 }  // namespace
 
-const NodeOps kClipOps = {enter, update, evaluate, facts, add_weights, get, set, need};
+extern const NodeOps kClipOps = {enter, update, evaluate, facts, add_weights, get, set, need};
 
 }  // namespace sinew::graph::detail

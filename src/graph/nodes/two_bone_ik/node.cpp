@@ -1,6 +1,6 @@
 // Two-bone IK node (version 2): the input's pose with a root -> mid -> end chain solved toward a
 // target (runtime two_bone_ik.hpp; docs/graph-format.md, "Two-bone IK").
-#include "ik_node_support.hpp"
+#include "ik_support.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/two_bone_ik.hpp"
 
@@ -36,7 +36,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
 
 }  // namespace
 
-const NodeOps kTwoBoneIkOps = {Pass::enter, Pass::update, evaluate, Pass::facts, Pass::add_weights,
+extern const NodeOps kTwoBoneIkOps = {Pass::enter, Pass::update, evaluate, Pass::facts, Pass::add_weights,
                                Pass::get, Pass::set, Pass::need};
 
 }  // namespace sinew::graph::detail

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "node_ops.hpp"
+#include "nodes/node_ops.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sinew/runtime/layered_blend.hpp"
 
@@ -102,7 +102,7 @@ std::size_t need(const Definition& def, std::uint32_t i) {
 
 }  // namespace
 
-const NodeOps kLayerOps = {enter, update, evaluate, facts, add_weights, get, set, need};
+extern const NodeOps kLayerOps = {enter, update, evaluate, facts, add_weights, get, set, need};
 
 float layer_entry_weight(const InstanceState& s, std::uint32_t entry_index) {
   return weight_of(s, s.def->layer_entries()[entry_index]);

@@ -7,12 +7,12 @@
 #include <string>
 
 #include "bind_steps.hpp"
-#include "blend_space_math.hpp"
+#include "nodes/blend_space/math.hpp"
 
 namespace sinew::graph {
+using detail::quoted;
 namespace {
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 const char* source_name(AxisValueDesc::Source source) {
   switch (source) {

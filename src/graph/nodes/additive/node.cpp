@@ -2,7 +2,7 @@
 // applied over a base motion with a weight. The clip's clock is a clip node's (mode, speed).
 #include <algorithm>
 
-#include "node_ops.hpp"
+#include "nodes/node_ops.hpp"
 #include "sinew/runtime/additive.hpp"
 #include "sinew/runtime/sampler.hpp"
 
@@ -71,7 +71,7 @@ std::size_t need(const Definition& def, std::uint32_t i) {
 
 }  // namespace
 
-const NodeOps kAdditiveOps = {enter, update, evaluate, facts, add_weights, get, set, need};
+extern const NodeOps kAdditiveOps = {enter, update, evaluate, facts, add_weights, get, set, need};
 
 float additive_node_weight(const InstanceState& s, std::uint32_t additive_index) {
   return weight_of(s, s.def->additives()[additive_index]);

@@ -1,4 +1,4 @@
-#include "blend_space_math.hpp"
+#include "nodes/blend_space/math.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "ik_node_support.hpp"
+#include "ik_support.hpp"
 #include "sinew/runtime/foot_placement.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
@@ -59,7 +59,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
 
 }  // namespace
 
-const NodeOps kFootPlacementOps = {Pass::enter, Pass::update, evaluate, Pass::facts, Pass::add_weights,
+extern const NodeOps kFootPlacementOps = {Pass::enter, Pass::update, evaluate, Pass::facts, Pass::add_weights,
                                    Pass::get, Pass::set, Pass::need};
 
 }  // namespace sinew::graph::detail

@@ -7,7 +7,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "node_ops.hpp"
+#include "nodes/node_ops.hpp"
 
 namespace sinew::graph::detail {
 

@@ -5,10 +5,10 @@
 #include <array>
 #include <cmath>
 
-#include "../blend_space_math.hpp"
-#include "../events_eval.hpp"
-#include "../root_motion_eval.hpp"
-#include "node_ops.hpp"
+#include "nodes/blend_space/math.hpp"
+#include "events_eval.hpp"
+#include "root_motion_eval.hpp"
+#include "nodes/node_ops.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
 namespace sinew::graph::detail {
@@ -120,7 +120,8 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
     const BoundRootMotion& rm = s.binding->root_motion(c);
     if (w > 0.0f && rm.mode == RootMotionMode::kExtract && ctx.root_motion != nullptr) {
       add_weighted(ctx.root_motion, w,
-                   clip_delta(s.binding->clip(c), rm, s.binding->skeleton().rest_local(), from_clip, to_clip, wraps));
+                   clip_delta(s.binding->clip(c), rm, s.binding->skeleton().rest_local(), from_clip, to_clip, wraps),
+                   ctx.root_motion_flips);
     }
   }
 }
@@ -217,7 +218,7 @@ std::size_t need(const Definition& def, std::uint32_t i) {
 
 }  // namespace
 
-const NodeOps kBlendSpaceOps = {enter, update, evaluate, facts, add_weights, get, set, need};
+extern const NodeOps kBlendSpaceOps = {enter, update, evaluate, facts, add_weights, get, set, need};
 
 void update_blend_space_weights(InstanceState& s, std::uint32_t space_index) { compute_weights(s, space_index); }
 

@@ -2,7 +2,7 @@
 // clamp((param - min) / (max - min), 0, 1).
 #include <algorithm>
 
-#include "node_ops.hpp"
+#include "nodes/node_ops.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
 namespace sinew::graph::detail {
@@ -69,7 +69,7 @@ std::size_t need(const Definition& def, std::uint32_t i) {
 
 }  // namespace
 
-const NodeOps kBlendOps = {enter, update, evaluate, facts, add_weights, get, set, need};
+extern const NodeOps kBlendOps = {enter, update, evaluate, facts, add_weights, get, set, need};
 
 float blend_node_weight(const InstanceState& s, std::uint32_t blend_index) { return weight_of(s, blend_index); }
 
