@@ -2,7 +2,9 @@
 # Depends on the runtime and nlohmann-json only.
 find_package(nlohmann_json REQUIRED)
 
-# The shared machinery here; each node kind in its folder under nodes/ (nodes/kinds.cpp: the table).
+# The shared machinery here; each node kind in its folder under nodes/ (nodes/kinds.cpp: the
+# table), whose sources are taken whole: adding a kind's folder needs no line here.
+file(GLOB node_kind_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*/*.cpp)
 add_library(sinew_graph STATIC
   player.cpp
   desc.cpp
@@ -28,27 +30,7 @@ add_library(sinew_graph STATIC
   trace.cpp
   inspect.cpp
   nodes/kinds.cpp
-  nodes/clip/kind.cpp
-  nodes/clip/node.cpp
-  nodes/blend/kind.cpp
-  nodes/blend/node.cpp
-  nodes/machine/kind.cpp
-  nodes/machine/node.cpp
-  nodes/blend_space/kind.cpp
-  nodes/blend_space/node.cpp
-  nodes/blend_space/bind.cpp
-  nodes/blend_space/math.cpp
-  nodes/layer/kind.cpp
-  nodes/layer/node.cpp
-  nodes/layer/bind.cpp
-  nodes/additive/kind.cpp
-  nodes/additive/node.cpp
-  nodes/two_bone_ik/kind.cpp
-  nodes/two_bone_ik/node.cpp
-  nodes/aim/kind.cpp
-  nodes/aim/node.cpp
-  nodes/foot_placement/kind.cpp
-  nodes/foot_placement/node.cpp)
+  ${node_kind_sources})
 add_library(sinew::graph ALIAS sinew_graph)
 target_include_directories(sinew_graph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(sinew_graph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -56,7 +56,7 @@ class NameIndex {
   std::unordered_map<std::string_view, std::uint32_t> index_;
 };
 
-// `name` is a float or int parameter; `what` names its user in the message ("blend").
+// `name` is a float or int parameter; `what` names its user in the message (the kind's noun).
 void check_number_parameter(const GraphDesc& desc, const ParamNames& names, const std::string& name,
                             const std::string& path, const char* what);
 // A clip motion's playback keys: speed finite, start time >= 0 (paths under `base`).

@@ -1,8 +1,10 @@
 // JSON -> GraphDesc with JSON-pointer error paths. Shape errors only; meaning is compile()'s.
+#include <algorithm>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -67,12 +69,18 @@ MotionDesc read_motion(const Object& o) {
     m.name = o.string(row.key);
   }
   if (kinds != 1) {
-    // "needs exactly one of 'clip', 'blend' or 'machine'": the keys this version reads.
-    std::vector<const char*> keys;
-    for (std::size_t k = 0; k < kNodeKindCount; ++k) {
-      const detail::KindRow& row = detail::kind_row(static_cast<NodeKind>(k));
-      if (row.version <= t_version) keys.push_back(row.key);
+    // "needs exactly one of 'clip', 'blend' or 'machine'": the keys this version reads, those of
+    // kinds without entries of their own (a clip) first, then the others by key.
+    std::vector<const detail::KindRow*> rows;
+    for (const detail::KindRow* row : detail::kind_rows()) {
+      if (row->version <= t_version) rows.push_back(row);
     }
+    std::sort(rows.begin(), rows.end(), [](const detail::KindRow* a, const detail::KindRow* b) {
+      const bool a_leaf = a->item_count == nullptr, b_leaf = b->item_count == nullptr;
+      return a_leaf != b_leaf ? a_leaf : std::string_view(a->key) < std::string_view(b->key);
+    });
+    std::vector<const char*> keys;
+    for (const detail::KindRow* row : rows) keys.push_back(row->key);
     std::string message = "needs exactly one of ";
     for (std::size_t i = 0; i < keys.size(); ++i) {
       if (i > 0) message += i + 1 == keys.size() ? " or " : ", ";

@@ -127,7 +127,7 @@ class Object {
   std::string path_;
 };
 
-// load_json.cpp: a motion reference ({"clip": ...}, {"blend": ...}, {"layer": ...}, ...).
+// load_json.cpp: a motion reference (one kind's key and a name, e.g. {"clip": ...}).
 MotionDesc read_motion(const Object& o);
 MotionDesc read_motion_object(const json& j, const std::string& path);
 // The keys a motion reference may have (every kind's key and the clip's playback keys), with

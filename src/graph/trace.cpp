@@ -132,7 +132,7 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
     }
   }
   line["params"] = std::move(params);
-  // Each kind's fields ("blend_spaces", "layers", "additives"), in table order.
+  // Each kind's fields (its row's trace), in table order.
   for (const detail::KindRow* row : detail::kind_rows()) {
     if (row->trace != nullptr) row->trace(instance, line);
   }

@@ -14,7 +14,6 @@
 #include <glm/mat4x4.hpp>
 
 #include "sinew/graph/definition.hpp"
-#include "sinew/graph/ik_binding.hpp"
 #include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/clip.hpp"
 #include "sinew/runtime/result.hpp"

@@ -181,8 +181,8 @@ struct DefinitionParts {
   std::vector<FootPlacementNode> foot_placements_;
   std::vector<std::uint16_t> vec3_slots_;  // per parameter; kNoParameter for non-vec3
   std::size_t vec3_count_ = 0;
-  // The compiled entries of kinds that keep them here (their own type, e.g. a
-  // std::vector<MirrorNode>; Definition::kind_entries).
+  // The compiled entries of kinds that keep them here, as the kind's own type
+  // (Definition::kind_entries).
   std::array<std::any, kNodeKindCount> kind_entries_;
 };
 }  // namespace detail

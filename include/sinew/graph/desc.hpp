@@ -13,6 +13,9 @@
 
 #include "sinew/graph/ik_desc.hpp"
 #include "sinew/graph/node_kinds.hpp"
+#include "sinew/graph/nodes/aim.hpp"
+#include "sinew/graph/nodes/foot_placement.hpp"
+#include "sinew/graph/nodes/two_bone_ik.hpp"
 #include "sinew/graph/player.hpp"
 
 namespace sinew::graph {
@@ -248,8 +251,8 @@ struct GraphDesc {
   std::vector<AimDesc> aims;                        // version 2: "aims"
   std::vector<FootPlacementDesc> foot_placements;   // version 2: "foot_placements"
   MotionDesc root;  // what the graph outputs; usually a machine
-  // The entries of kinds that keep them here rather than in a field above (each kind's public
-  // header under sinew/graph/nodes/ reads and adds them: e.g. a std::vector<MirrorDesc>).
+  // The entries of kinds that keep them here rather than in a field above, as the kind's own
+  // type (its public header under sinew/graph/nodes/ reads and adds them).
   std::array<std::any, kNodeKindCount> kind_items;
 };
 

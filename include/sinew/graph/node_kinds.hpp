@@ -1,28 +1,36 @@
 // The graph's node kinds: one enum, used by the authored MotionDesc and the compiled Node alike.
-// Each kind lives in its own folder, src/graph/nodes/<kind>/; src/graph/nodes/kinds.cpp holds the
-// one table (a row per kind: its JSON key, its label, and the functions that load, compile, bind,
-// run, trace and draw it). Adding a kind: its folder, its enumerator here, its row there.
+// Each kind lives in its own folder, src/graph/nodes/<kind>/, which defines the kind's row
+// (`const KindRow k<Name>Kind`: its JSON key, its label, and the functions that load, compile,
+// bind, run, trace and draw it; src/graph/nodes/kind_table.hpp). The list below is the one place
+// that names every kind: each line makes the enumerator NodeKind::k<Name> and puts the row
+// k<Name>Kind in the table (nodes/kinds.cpp). Adding a kind: its folder, and its line here.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <string_view>
+
+// X(Name), one per kind, in table order: the order in which the kinds' entries are read,
+// checked, bound and traced.
+#define SINEW_GRAPH_NODE_KINDS(X) \
+  X(Clip)                         \
+  X(Machine)                      \
+  X(Blend)                        \
+  X(BlendSpace)                   \
+  X(Layer)                        \
+  X(Additive)                     \
+  X(TwoBoneIk)                    \
+  X(Aim)                          \
+  X(FootPlacement)
 
 namespace sinew::graph {
 
-enum class NodeKind : std::uint8_t {
-  kClip,
-  kBlend,
-  kMachine,
-  kBlendSpace,
-  kLayer,
-  kAdditive,
-  kTwoBoneIk,
-  kAim,
-  kFootPlacement,
-};
-inline constexpr NodeKind kLastNodeKind = NodeKind::kFootPlacement;
-inline constexpr std::size_t kNodeKindCount = static_cast<std::size_t>(kLastNodeKind) + 1;
+#define SINEW_GRAPH_NODE_KIND_ENUMERATOR(name) k##name,
+enum class NodeKind : std::uint8_t { SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_NODE_KIND_ENUMERATOR) };
+#undef SINEW_GRAPH_NODE_KIND_ENUMERATOR
+
+#define SINEW_GRAPH_NODE_KIND_ONE(name) +1
+inline constexpr std::size_t kNodeKindCount = 0 SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_NODE_KIND_ONE);
+#undef SINEW_GRAPH_NODE_KIND_ONE
 
 // The key that names the kind in a graph file's motion reference: "clip", "blend_space".
 const char* node_kind_key(NodeKind kind);

@@ -1,51 +1,30 @@
-// The table of node kinds: one row per kind, defined in its folder (nodes/<kind>/kind.cpp). The
-// order here is the order the kinds' entries are read, checked, bound and traced.
+// The table of node kinds: one row per kind, defined in its folder (nodes/<kind>/kind.cpp), in the
+// order of the list in sinew/graph/node_kinds.hpp (the order the kinds' entries are read, checked,
+// bound and traced).
 #include "nodes/kind_table.hpp"
-
-#include <array>
 
 #include "nodes/node_ops.hpp"
 
 namespace sinew::graph::detail {
 
-extern const KindRow kClipKind;
-extern const KindRow kMachineKind;
-extern const KindRow kBlendKind;
-extern const KindRow kBlendSpaceKind;
-extern const KindRow kLayerKind;
-extern const KindRow kAdditiveKind;
-extern const KindRow kTwoBoneIkKind;
-extern const KindRow kAimKind;
-extern const KindRow kFootPlacementKind;
+#define SINEW_GRAPH_DECLARE_ROW(name) extern const KindRow k##name##Kind;
+SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_DECLARE_ROW)
+#undef SINEW_GRAPH_DECLARE_ROW
 
 namespace {
 
-const KindRow* const kRows[] = {
-    &kClipKind, &kMachineKind, &kBlendKind, &kBlendSpaceKind, &kLayerKind, &kAdditiveKind,
-    &kTwoBoneIkKind, &kAimKind, &kFootPlacementKind,
-};
+#define SINEW_GRAPH_ROW(name) &k##name##Kind,
+const KindRow* const kRows[] = {SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_ROW)};
+#undef SINEW_GRAPH_ROW
 static_assert(std::size(kRows) == kNodeKindCount, "one row per NodeKind");
-
-// Rows by NodeKind, and the ops alone (the per-frame dispatch reads only those).
-struct ByKind {
-  std::array<const KindRow*, kNodeKindCount> rows{};
-  std::array<const NodeOps*, kNodeKindCount> ops{};
-  ByKind() {
-    for (const KindRow* row : kRows) {
-      rows[static_cast<std::size_t>(row->kind)] = row;
-      ops[static_cast<std::size_t>(row->kind)] = row->ops;
-    }
-  }
-};
-// Filled during static initialization, before main (nothing looks a kind up before then), so
-// the per-frame lookup has no guard.
-const ByKind kByKind;
+// The rows are constant-initialized (addresses only), so a lookup needs no guard at any time. A
+// row's `kind` is its place in the list (the enum is made from the same list).
 
 }  // namespace
 
 std::span<const KindRow* const> kind_rows() { return kRows; }
-const KindRow& kind_row(NodeKind kind) { return *kByKind.rows[static_cast<std::size_t>(kind)]; }
-const NodeOps& ops_of(NodeKind kind) { return *kByKind.ops[static_cast<std::size_t>(kind)]; }
+const KindRow& kind_row(NodeKind kind) { return *kRows[static_cast<std::size_t>(kind)]; }
+const NodeOps& ops_of(NodeKind kind) { return *kRows[static_cast<std::size_t>(kind)]->ops; }
 
 }  // namespace sinew::graph::detail
 

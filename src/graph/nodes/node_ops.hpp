@@ -1,5 +1,11 @@
 // What a node kind implements to run: each kind's folder (nodes/<kind>/node.cpp) defines one
-// NodeOps, which its row in the kind table (kind_table.hpp, kinds.cpp) points to.
+// NodeOps, which its row in the kind table (kind_table.hpp) points to.
+//
+// Adding a node kind: a folder nodes/<kind>/ with kind.cpp (its `const KindRow k<Name>Kind`:
+// load, check, expand, bind, trace, diagram) and node.cpp (its NodeOps), its public header
+// sinew/graph/nodes/<kind>.hpp, and one line X(<Name>) in SINEW_GRAPH_NODE_KINDS
+// (sinew/graph/node_kinds.hpp). Nothing else names it: the build takes the folder's sources, and
+// docs/graph-format.md ("Node kinds, for implementers") says what each function does.
 //
 // A frame is two passes over the expanded node tree:
 // - update(ctx): advance clocks and take transitions, top-down. ctx.weight is the node's weight in

@@ -2,6 +2,7 @@
 // motion with a weight and a mask (docs/graph-format.md, "Additive"): reading, checks, expansion
 // (its reference pose is bound with the layers' masks, nodes/layer/bind.cpp), the trace's
 // "additives" and the diagram's live weight.
+#include <utility>
 #include <any>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,24 @@
 #include "sinew/graph/trace.hpp"
 
 namespace sinew::graph {
+
+// The C++ builder's functions for the kind (sinew/graph/desc.hpp).
+MotionDesc additive_motion(std::string additive) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kAdditive;
+  m.name = std::move(additive);
+  return m;
+}
+
+AdditiveDesc& GraphBuilder::additive(std::string name, MotionDesc base, MotionDesc clip, WeightDesc weight) {
+  AdditiveDesc& a = desc_.additives.emplace_back();
+  a.name = std::move(name);
+  a.base = std::move(base);
+  a.clip = std::move(clip);
+  a.weight = std::move(weight);
+  return a;
+}
+
 namespace load_detail {
 namespace {
 

@@ -3,6 +3,7 @@
 // reading, checks, expansion and binding; its evaluation is node.cpp.
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "bind_steps.hpp"
 #include "compiler.hpp"
@@ -11,6 +12,14 @@
 #include "sinew/graph/limits.hpp"
 
 namespace sinew::graph {
+
+AimDesc& GraphBuilder::aim(std::string name, MotionDesc input) {
+  AimDesc& aim = desc_.aims.emplace_back();
+  aim.name = std::move(name);
+  aim.input.push_back(std::move(input));
+  return aim;
+}
+
 namespace load_detail {
 namespace {
 

@@ -1,5 +1,6 @@
 // The blend kind: "blends" entries, two motions mixed by a float/int parameter
 // (docs/graph-format.md, "Blends"); reading, checks, expansion, the diagram's box.
+#include <utility>
 #include <cmath>
 #include <cstdio>
 
@@ -11,6 +12,22 @@
 #include "sinew/graph/limits.hpp"
 
 namespace sinew::graph {
+
+// The C++ builder's functions for the kind (sinew/graph/desc.hpp).
+MotionDesc blend_motion(std::string blend) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kBlend;
+  m.name = std::move(blend);
+  return m;
+}
+
+BlendDesc& GraphBuilder::blend(std::string name, std::string parameter, double min, double max,
+                               MotionDesc from, MotionDesc to) {
+  desc_.blends.push_back(
+      {std::move(name), std::move(parameter), min, max, std::move(from), std::move(to)});
+  return desc_.blends.back();
+}
+
 namespace load_detail {
 namespace {
 

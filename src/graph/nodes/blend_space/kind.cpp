@@ -1,6 +1,7 @@
 // The blend space kind: "blend_spaces" entries, N clip samples over one or two parameters
 // (docs/graph-format.md, "Blend spaces"): reading, checks, expansion, binding (bind.cpp), the
 // trace's "blend_spaces" and the diagram's plot.
+#include <utility>
 #include <cmath>
 #include <string>
 
@@ -13,6 +14,29 @@
 #include "sinew/graph/trace.hpp"
 
 namespace sinew::graph {
+
+// The C++ builder's functions for the kind (sinew/graph/desc.hpp).
+MotionDesc blend_space_motion(std::string blend_space) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kBlendSpace;
+  m.name = std::move(blend_space);
+  return m;
+}
+
+BlendSpaceDesc& GraphBuilder::blend_space(std::string name, std::vector<std::string> parameters) {
+  BlendSpaceDesc& b = desc_.blend_spaces.emplace_back();
+  b.name = std::move(name);
+  b.parameters = std::move(parameters);
+  return b;
+}
+
+BlendSampleDesc& add_sample(BlendSpaceDesc& space, MotionDesc clip, std::vector<double> position) {
+  BlendSampleDesc& s = space.samples.emplace_back();
+  s.motion = std::move(clip);
+  for (const double v : position) s.position.push_back({AxisValueDesc::Source::kValue, v});
+  return s;
+}
+
 namespace load_detail {
 namespace {
 

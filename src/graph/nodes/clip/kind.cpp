@@ -1,9 +1,26 @@
 // The clip kind's row: a reference plays an asset clip ({"clip": "walk", "mode", "speed",
 // "start_time", "sync_group"}); clips have no entries of their own (their settings, "clips", are
 // shared: compile_clips.cpp, bind_root_motion.cpp, bind_events.cpp).
+#include <utility>
+
 #include "compiler.hpp"
 #include "nodes/kind_table.hpp"
 #include "sinew/graph/instance.hpp"
+
+namespace sinew::graph {
+
+// The C++ builder's functions for the kind (sinew/graph/desc.hpp).
+MotionDesc clip_motion(std::string clip, PlayMode mode, double speed, double start_time_s) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kClip;
+  m.name = std::move(clip);
+  m.mode = mode;
+  m.speed = speed;
+  m.start_time_s = start_time_s;
+  return m;
+}
+
+}  // namespace sinew::graph
 
 namespace sinew::graph::detail {
 

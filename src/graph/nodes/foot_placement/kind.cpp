@@ -3,6 +3,7 @@
 // reading, checks, expansion and binding; its evaluation is node.cpp.
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "bind_steps.hpp"
 #include "compiler.hpp"
@@ -11,6 +12,14 @@
 #include "sinew/graph/limits.hpp"
 
 namespace sinew::graph {
+
+FootPlacementDesc& GraphBuilder::foot_placement(std::string name, MotionDesc input) {
+  FootPlacementDesc& feet = desc_.foot_placements.emplace_back();
+  feet.name = std::move(name);
+  feet.input.push_back(std::move(input));
+  return feet;
+}
+
 namespace load_detail {
 namespace {
 

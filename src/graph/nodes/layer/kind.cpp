@@ -2,6 +2,7 @@
 // bone mask and a rotation space (docs/graph-format.md, "Layers"): reading, checks, expansion,
 // binding (bind.cpp: the masks' weights and the additives' references), the trace's "layers" and
 // the diagram's live weights.
+#include <utility>
 #include <any>
 #include <cstdio>
 #include <string>
@@ -16,6 +17,30 @@
 #include "sinew/graph/trace.hpp"
 
 namespace sinew::graph {
+
+// The C++ builder's functions for the kind (sinew/graph/desc.hpp).
+MotionDesc layer_motion(std::string layer) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kLayer;
+  m.name = std::move(layer);
+  return m;
+}
+
+LayerDesc& GraphBuilder::layer(std::string name, MotionDesc base) {
+  LayerDesc& l = desc_.layers.emplace_back();
+  l.name = std::move(name);
+  l.base = std::move(base);
+  return l;
+}
+
+LayerEntryDesc& add_layer(LayerDesc& layer, MotionDesc motion, WeightDesc weight, LayerSpace rotation_space) {
+  LayerEntryDesc& e = layer.layers.emplace_back();
+  e.motion = std::move(motion);
+  e.weight = std::move(weight);
+  e.rotation_space = rotation_space;
+  return e;
+}
+
 namespace load_detail {
 namespace {
 

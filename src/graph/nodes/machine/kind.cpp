@@ -20,6 +20,36 @@
 #include "sinew/graph/limits.hpp"
 
 namespace sinew::graph {
+
+// The C++ builder's functions for the kind (sinew/graph/desc.hpp).
+MotionDesc machine_motion(std::string machine) {
+  MotionDesc m;
+  m.kind = MotionDesc::Kind::kMachine;
+  m.name = std::move(machine);
+  return m;
+}
+
+MachineDesc& GraphBuilder::machine(std::string name) {
+  MachineDesc& m = desc_.machines.emplace_back();
+  m.name = std::move(name);
+  return m;
+}
+
+StateDesc& add_state(MachineDesc& machine, std::string name, MotionDesc motion) {
+  machine.states.push_back({std::move(name), std::move(motion)});
+  return machine.states.back();
+}
+
+TransitionDesc& add_transition(MachineDesc& machine, std::string from, std::string to,
+                               std::string condition, double duration_s) {
+  TransitionDesc& t = machine.transitions.emplace_back();
+  t.from.push_back(std::move(from));
+  t.to = std::move(to);
+  t.condition = std::move(condition);
+  t.duration_s = duration_s;
+  return t;
+}
+
 namespace load_detail {
 namespace {
 

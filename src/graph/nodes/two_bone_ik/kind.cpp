@@ -3,6 +3,7 @@
 // reading, checks, expansion and binding; its evaluation is node.cpp.
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "bind_steps.hpp"
 #include "compiler.hpp"
@@ -11,6 +12,14 @@
 #include "sinew/graph/limits.hpp"
 
 namespace sinew::graph {
+
+TwoBoneIkDesc& GraphBuilder::two_bone_ik(std::string name, MotionDesc input) {
+  TwoBoneIkDesc& ik = desc_.two_bone_iks.emplace_back();
+  ik.name = std::move(name);
+  ik.input.push_back(std::move(input));
+  return ik;
+}
+
 namespace load_detail {
 namespace {
 
