@@ -15,6 +15,7 @@ add_library(sinew_runtime STATIC
   aim.cpp
   foot_placement.cpp
   inertialization.cpp
+  mirror.cpp
   skin.cpp
   matrix_kernels.cpp
   mesh.cpp

@@ -3,7 +3,7 @@
 sinew_add_test(runtime_test
   SOURCES skeleton_test.cpp clip_test.cpp clip_error_test.cpp sampler_test.cpp pose_ops_test.cpp skinning_test.cpp kernel_isa_test.cpp
           bone_mask_test.cpp layered_blend_test.cpp additive_test.cpp two_bone_ik_test.cpp aim_test.cpp
-          foot_placement_test.cpp inertialization_test.cpp additive_clip_test.cpp
+          foot_placement_test.cpp inertialization_test.cpp additive_clip_test.cpp mirror_test.cpp
   LIBS sinew::runtime)
 # Replaces global operator new to count allocations: its own binary.
 sinew_add_test(runtime_alloc_test SOURCES pose_ops_alloc_test.cpp LIBS sinew::runtime)

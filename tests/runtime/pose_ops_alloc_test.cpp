@@ -10,6 +10,7 @@
 #include "sinew/runtime/foot_placement.hpp"
 #include "sinew/runtime/inertialization.hpp"
 #include "sinew/runtime/layered_blend.hpp"
+#include "sinew/runtime/mirror.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/two_bone_ik.hpp"
 
@@ -40,6 +41,11 @@ TEST(PoseOpsAllocation, NoAllocationInAnyFrameOperation) {
   legs[0].chain = {1, 2, 3};
   legs[1].chain = {4, 5, 6};
   const FootGround ground[] = {{0.1f, {0, 1, 0}}, {-0.1f, glm::normalize(glm::vec3(0, 1, 0.2f))}};
+  // The legs mirror each other (set-up allocates; mirror_pose does not).
+  MirrorRig mirror;
+  mirror.counterpart = {0, 4, 5, 6, 1, 2, 3, 7, 8};
+  mirror.rest_correction.assign(n, glm::quat(1, 0, 0, 0));
+  std::vector<Transform> model_in(n), model_out(n);
 
   const long before = test::g_allocations.load();
   fill_branch_mask(parents, 7, 1, mask);
@@ -56,6 +62,7 @@ TEST(PoseOpsAllocation, NoAllocationInAnyFrameOperation) {
   place_feet(parents, 0, legs, ground, {}, out, model);
   start_inertialization(prev, base, out, out, 1.0f / 60.0f, 0.2f, state);
   apply_inertialization(state, 0.05f, out, out);
+  mirror_pose(mirror, parents, out, model_in, model_out, out);
   EXPECT_EQ(test::g_allocations.load(), before);
 }
 
