@@ -36,6 +36,12 @@ if(Python3_Interpreter_FOUND)
   endif()
 endif()
 
+# The mirror node against an independent reflection on the robot and the PAB biped (needs the
+# importer).
+if(TARGET sinew::import)
+  sinew_add_test(graph_mirror_tests SOURCES mirror_test.cpp LIBS sinew::graph sinew::import)
+endif()
+
 # One hour of graph time on the robot (needs the importer); counts allocations: its own binary.
 if(TARGET sinew::import)
   sinew_add_test(graph_soak_tests SOURCES soak_test.cpp LIBS sinew::graph sinew::import)

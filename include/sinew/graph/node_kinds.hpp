@@ -20,7 +20,8 @@
   X(Additive)                     \
   X(TwoBoneIk)                    \
   X(Aim)                          \
-  X(FootPlacement)
+  X(FootPlacement)                \
+  X(Mirror)
 
 namespace sinew::graph {
 
