@@ -128,17 +128,17 @@ std::vector<std::size_t> counterparts_by_name(const Skeleton& skeleton) {
   return out;
 }
 
-struct Run {
+struct GraphRun {
   std::shared_ptr<const Binding> binding;
   std::unique_ptr<Instance> instance;
 };
 
-Run make_run(const std::string& json, const Asset& asset) {
+GraphRun make_run(const std::string& json, const Asset& asset) {
   Result<Definition> def = load_definition_from_string(json, "mirror.json");
   EXPECT_TRUE(def.ok()) << def.error().message;
   Result<Binding> bound = Binding::bind(std::make_shared<const Definition>(std::move(*def)), asset.skeleton, asset.clips);
   EXPECT_TRUE(bound.ok()) << bound.error().message;
-  Run run;
+  GraphRun run;
   run.binding = std::make_shared<const Binding>(std::move(*bound));
   run.instance = std::make_unique<Instance>(run.binding);
   return run;
@@ -156,8 +156,8 @@ std::string graph_json(const std::string& clip, const std::string& axis, bool mi
 // mirrored pose against the reflection of the plain one, and every update's root motion.
 void check_mirror(const Asset& asset, const std::string& plain_json, const std::string& mirrored_json, int axis,
                   const std::vector<double>& times) {
-  Run plain = make_run(plain_json, asset);
-  Run mirrored = make_run(mirrored_json, asset);
+  GraphRun plain = make_run(plain_json, asset);
+  GraphRun mirrored = make_run(mirrored_json, asset);
   ASSERT_TRUE(plain.instance && mirrored.instance);
   const Skeleton& skeleton = asset.skeleton;
   const std::size_t n = skeleton.joint_count();
@@ -308,6 +308,60 @@ TEST(MirrorNode, PabBlendSpaceAndSyncGroupAgainstTheReflection) {
       "root": )") + (mirrored ? R"({"mirror": "m"}})" : R"({"blend": "b"}})");
   };
   check_mirror(*asset, synced(false), synced(true), 0, {0.3, 0.9});
+}
+
+// examples/robot-mirror.json: with "mirrored" (the default) the robot waves with its left arm. The
+// Wave clip raises the right hand (Middle2.R) well above the left; the example's left hand is
+// where the clip's right hand is, reflected, and its right hand where the clip's left is.
+TEST(MirrorExamples, TheRobotWavesWithTheOtherArm) {
+  const Result<Asset> asset = import_asset(kAssets + "/RobotExpressive/RobotExpressive.glb");
+  ASSERT_TRUE(asset.ok()) << asset.error().message;
+  Result<Definition> def = load_definition(kAssets + "/../examples/robot-mirror.json");
+  ASSERT_TRUE(def.ok()) << def.error().message;
+  Result<Binding> bound = Binding::bind(std::make_shared<const Definition>(std::move(*def)), asset->skeleton, asset->clips);
+  ASSERT_TRUE(bound.ok()) << bound.error().message;
+  Instance example(std::make_shared<const Binding>(std::move(*bound)));
+  GraphRun clip = make_run(R"({"format": "sinew-graph", "version": 2, "root": {"clip": "Wave"}})", *asset);
+  const Skeleton& skeleton = asset->skeleton;
+  const std::size_t left = static_cast<std::size_t>(skeleton.find("Middle2.L"));
+  const std::size_t right = static_cast<std::size_t>(skeleton.find("Middle2.R"));
+  std::vector<Transform> a(skeleton.joint_count()), b(skeleton.joint_count());
+  for (int frame = 0; frame < 18; ++frame) {  // 0.6 s at 30 fps
+    example.update(1.0 / 30.0);
+    clip.instance->update(1.0 / 30.0);
+  }
+  example.evaluate(a);
+  clip.instance->evaluate(b);
+  const DModel mirrored = model_of(skeleton, a), plain = model_of(skeleton, b);
+  EXPECT_GT(plain.position[right].y - plain.position[left].y, 0.5) << "the clip waves with the right hand";
+  EXPECT_LT(glm::length(mirrored.position[left] - reflect(plain.position[right], 0)), 1e-4);
+  EXPECT_LT(glm::length(mirrored.position[right] - reflect(plain.position[left], 0)), 1e-4);
+}
+
+// examples/pab-mirror.json binds, and after 2 s its root motion is the walk's reflected.
+TEST(MirrorExamples, ThePabWalksTheMirrorImageOfItsPath) {
+  Result<Asset> asset = import_asset(kAssets + "/PabLocomotion/skeleton.fbx");
+  ASSERT_TRUE(asset.ok()) << asset.error().message;
+  const Result<Asset> clips = import_asset(kAssets + "/PabLocomotion/locomotions.fbx");
+  ASSERT_TRUE(clips.ok()) << clips.error().message;
+  ASSERT_FALSE(add_clips_from(*asset, *clips).has_value());
+  Result<Definition> def = load_definition(kAssets + "/../examples/pab-mirror.json");
+  ASSERT_TRUE(def.ok()) << def.error().message;
+  Result<Binding> bound = Binding::bind(std::make_shared<const Definition>(std::move(*def)), asset->skeleton, asset->clips);
+  ASSERT_TRUE(bound.ok()) << bound.error().message;
+  Instance example(std::make_shared<const Binding>(std::move(*bound)));
+  GraphRun walk = make_run(R"({"format": "sinew-graph", "version": 2, "root_motion_joint": "Hips",
+                         "clips": [{"clip": "walk", "root_motion": "extract"}], "root": {"clip": "walk"}})",
+                      *asset);
+  glm::dvec3 mirrored(0.0), plain(0.0);
+  for (int frame = 0; frame < 60; ++frame) {
+    example.update(1.0 / 30.0);
+    walk.instance->update(1.0 / 30.0);
+    mirrored += glm::dvec3(example.root_motion().translation);
+    plain += glm::dvec3(walk.instance->root_motion().translation);
+  }
+  EXPECT_GT(glm::length(plain), 50.0) << "the walk moves (cm)";
+  EXPECT_LT(glm::length(mirrored - reflect(plain, 0)), 1e-3 * glm::length(plain));
 }
 
 std::string bind_error(const std::string& json, const Asset& asset) {
