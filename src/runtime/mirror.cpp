@@ -2,6 +2,7 @@
 #include "sinew/runtime/mirror.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 namespace sinew {
@@ -91,6 +92,42 @@ glm::vec3 plane_normal(MirrorAxis axis) {
 }
 
 }  // namespace
+
+glm::quat nearest_axis_rotation(const glm::quat& q) {
+  // The 24 rotations, as one quaternion each (w, x, y, z): the 4 of one component 1, the 8 of
+  // (1, +-1, +-1, +-1) / 2, the 12 of two components +-1/sqrt(2), the first with the sign +.
+  constexpr float kHalf = 0.5f;
+  constexpr float kRoot = 0.70710678118654752f;
+  const std::array<float, 4> c{q.w, q.x, q.y, q.z};
+  std::array<float, 4> best{1.0f, 0.0f, 0.0f, 0.0f};
+  float best_dot = -1.0f;
+  const auto consider = [&](const std::array<float, 4>& r) {
+    const float d = std::abs(c[0] * r[0] + c[1] * r[1] + c[2] * r[2] + c[3] * r[3]);
+    if (d > best_dot) {
+      best_dot = d;
+      best = r;
+    }
+  };
+  for (std::size_t a = 0; a < 4; ++a) {
+    std::array<float, 4> r{};
+    r[a] = 1.0f;
+    consider(r);
+  }
+  for (int signs = 0; signs < 8; ++signs) {
+    consider({kHalf, (signs & 4) != 0 ? -kHalf : kHalf, (signs & 2) != 0 ? -kHalf : kHalf, (signs & 1) != 0 ? -kHalf : kHalf});
+  }
+  for (std::size_t a = 0; a < 4; ++a) {
+    for (std::size_t b = a + 1; b < 4; ++b) {
+      for (const float sign : {1.0f, -1.0f}) {
+        std::array<float, 4> r{};
+        r[a] = kRoot;
+        r[b] = sign * kRoot;
+        consider(r);
+      }
+    }
+  }
+  return glm::quat(best[0], best[1], best[2], best[3]);
+}
 
 std::string mirrored_joint_name(std::string_view name) {
   if (std::string words = swap_words(name); words != name) return words;
@@ -196,7 +233,7 @@ MirrorRig make_mirror_rig(const Skeleton& skeleton, std::span<const JointIndex> 
   rig.rest_correction.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     const glm::quat mirrored = mirror_rotation(model_rest[static_cast<std::size_t>(counterpart[j])], axis);
-    rig.rest_correction[j] = glm::normalize(glm::conjugate(mirrored) * model_rest[j]);
+    rig.rest_correction[j] = nearest_axis_rotation(glm::normalize(glm::conjugate(mirrored) * model_rest[j]));
   }
   return rig;
 }

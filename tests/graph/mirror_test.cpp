@@ -1,8 +1,8 @@
 // The mirror node (docs/graph-format.md, "Mirror"; docs/pose-operations.md, "Mirror") against an
 // independent reflection computed here in double precision: the mirrored pose's model-space
 // position of joint j is the input's position of j's counterpart reflected, its rotation
-// S R_c S (S Rrest_c S)^-1 Rrest_j, and its root motion the input's reflected (translation along
-// the axis negated, yaw negated). On the robot (RobotExpressive, ".L"/".R" names), the PAB biped
+// S R_c S snap((S Rrest_c S)^-1 Rrest_j), and its root motion the input's reflected (translation
+// along the axis negated, yaw negated). On the robot (RobotExpressive, ".L"/".R" names), the PAB biped
 // ("Left..."/"Right...", "Lefthand", "Bip01 L ..." names, frames that are not mirror images) and
 // a hand-built rig whose left and right frames differ; errors for bad mirror fields. The name
 // patterns, pairs and the rest correction on their own: tests/runtime/mirror_test.cpp.
@@ -68,6 +68,42 @@ glm::dvec3 reflect(glm::dvec3 v, int axis) {
 glm::dquat reflect(const glm::dquat& q, int axis) {
   const glm::dvec3 v = -reflect(glm::dvec3(q.x, q.y, q.z), axis);
   return glm::dquat(q.w, v.x, v.y, v.z);
+}
+
+// The documented snap (pose-operations.md, "Mirror"): of the 24 rotations that map the axes onto
+// the axes, the nearest to q (largest |dot|), in double precision.
+glm::dquat snap(const glm::dquat& q) {
+  std::vector<glm::dquat> all;
+  all.push_back({1, 0, 0, 0});
+  all.push_back({0, 1, 0, 0});
+  all.push_back({0, 0, 1, 0});
+  all.push_back({0, 0, 0, 1});
+  for (const double sx : {1.0, -1.0}) {
+    for (const double sy : {1.0, -1.0}) {
+      for (const double sz : {1.0, -1.0}) all.push_back({0.5, 0.5 * sx, 0.5 * sy, 0.5 * sz});
+    }
+  }
+  const double h = std::sqrt(0.5);
+  for (int a = 0; a < 4; ++a) {
+    for (int b = a + 1; b < 4; ++b) {
+      for (const double sign : {1.0, -1.0}) {
+        double c[4] = {0, 0, 0, 0};
+        c[a] = h;
+        c[b] = sign * h;
+        all.push_back({c[0], c[1], c[2], c[3]});
+      }
+    }
+  }
+  glm::dquat best = all.front();
+  double best_dot = -1.0;
+  for (const glm::dquat& r : all) {
+    const double d = std::abs(glm::dot(q, r));
+    if (d > best_dot) {
+      best_dot = d;
+      best = r;
+    }
+  }
+  return best;
 }
 
 std::string lower(std::string s) {
@@ -193,7 +229,8 @@ void check_mirror(const Asset& asset, const std::string& plain_json, const std::
       EXPECT_LT(glm::length(out.position[j] - expect), 2e-6 * scale)
           << skeleton.names()[j] << " at " << sample << " s: got " << out.position[j].x << ", " << out.position[j].y << ", "
           << out.position[j].z << " want " << expect.x << ", " << expect.y << ", " << expect.z;
-      const glm::dquat want = reflect(in.rotation[c[j]], axis) * glm::inverse(reflect(rest.rotation[c[j]], axis)) * rest.rotation[j];
+      const glm::dquat want =
+          reflect(in.rotation[c[j]], axis) * snap(glm::inverse(reflect(rest.rotation[c[j]], axis)) * rest.rotation[j]);
       EXPECT_GT(std::abs(glm::dot(glm::normalize(want), glm::normalize(out.rotation[j]))), 1.0 - 2e-6)
           << skeleton.names()[j] << " at " << sample << " s";
     }
@@ -207,7 +244,7 @@ void check_mirror(const Asset& asset, const std::string& clip, int axis, const s
 }
 
 // A hand-built rig: a root, a spine, two arms whose rest frames are not mirror images (the left
-// arm's rotated 90 degrees about x, the right's -30 about z), each with a forearm and a hand.
+// arm's rotated 90 degrees about x, the right's -90 about z), each with a forearm and a hand.
 Asset asymmetric_rig() {
   enum : JointIndex { kRoot, kSpine, kArmL, kForeL, kHandL, kArmR, kForeR, kHandR, kTail, kCount };
   const auto t = [](float x, float y, float z, glm::quat r = glm::quat(1, 0, 0, 0)) {
@@ -217,7 +254,7 @@ Asset asymmetric_rig() {
     return tr;
   };
   const glm::quat left_frame = glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
-  const glm::quat right_frame = glm::angleAxis(glm::radians(-30.0f), glm::vec3(0, 0, 1));
+  const glm::quat right_frame = glm::angleAxis(glm::radians(-90.0f), glm::vec3(0, 0, 1));
   // The arms' children are placed so that the rest is symmetric in model space.
   const glm::vec3 fore_model(0.3f, -0.05f, 0.02f), hand_model(0.25f, 0.0f, 0.04f);
   const auto in_frame = [](const glm::quat& frame, glm::vec3 model) { return glm::inverse(frame) * model; };

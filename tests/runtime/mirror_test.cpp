@@ -43,7 +43,7 @@ TEST(MirrorNames, PatternsSwapLeftAndRight) {
 enum : JointIndex { kRoot, kSpine, kArmL, kForeL, kHandL, kArmR, kForeR, kHandR, kTail, kCount };
 
 // A root, a spine, two arms whose rest frames are not mirror images (the left arm's turned 90
-// degrees about x, the right's -30 about z), each with a forearm and a hand placed so that the
+// degrees about x, the right's -90 about z), each with a forearm and a hand placed so that the
 // rest is symmetric in model space, and a tail on the plane.
 Skeleton asymmetric_rig() {
   const auto t = [](glm::vec3 p, glm::quat r = glm::quat(1, 0, 0, 0)) {
@@ -53,7 +53,7 @@ Skeleton asymmetric_rig() {
     return tr;
   };
   const glm::quat left = glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
-  const glm::quat right = glm::angleAxis(glm::radians(-30.0f), glm::vec3(0, 0, 1));
+  const glm::quat right = glm::angleAxis(glm::radians(-90.0f), glm::vec3(0, 0, 1));
   const glm::vec3 fore(0.3f, -0.05f, 0.02f), hand(0.25f, 0.0f, 0.04f), flip(-1, 1, 1);
   std::vector<Transform> rest = {
       t({0, 1, 0}),
@@ -95,6 +95,42 @@ DModel model_of(const Skeleton& s, std::span<const Transform> local) {
 glm::dvec3 reflect(glm::dvec3 v) { return {-v.x, v.y, v.z}; }
 // m(q) = (w, -S (x, y, z)) for the reflection S across the YZ plane.
 glm::dquat reflect(const glm::dquat& q) { return {q.w, q.x, -q.y, -q.z}; }
+
+// The documented snap (pose-operations.md, "Mirror"): of the 24 rotations that map the axes onto
+// the axes, the nearest to q (largest |dot|), in double precision.
+glm::dquat snap(const glm::dquat& q) {
+  std::vector<glm::dquat> all;
+  all.push_back({1, 0, 0, 0});
+  all.push_back({0, 1, 0, 0});
+  all.push_back({0, 0, 1, 0});
+  all.push_back({0, 0, 0, 1});
+  for (const double sx : {1.0, -1.0}) {
+    for (const double sy : {1.0, -1.0}) {
+      for (const double sz : {1.0, -1.0}) all.push_back({0.5, 0.5 * sx, 0.5 * sy, 0.5 * sz});
+    }
+  }
+  const double h = std::sqrt(0.5);
+  for (int a = 0; a < 4; ++a) {
+    for (int b = a + 1; b < 4; ++b) {
+      for (const double sign : {1.0, -1.0}) {
+        double c[4] = {0, 0, 0, 0};
+        c[a] = h;
+        c[b] = sign * h;
+        all.push_back({c[0], c[1], c[2], c[3]});
+      }
+    }
+  }
+  glm::dquat best = all.front();
+  double best_dot = -1.0;
+  for (const glm::dquat& r : all) {
+    const double d = std::abs(glm::dot(q, r));
+    if (d > best_dot) {
+      best_dot = d;
+      best = r;
+    }
+  }
+  return best;
+}
 
 TEST(MirrorCounterparts, FromNamesAndPairs) {
   const Skeleton s = asymmetric_rig();
@@ -145,7 +181,7 @@ TEST(MirrorPose, MatchesTheRuleAndMirrorsTheRestOntoItself) {
   const DModel mi = model_of(s, in), mo = model_of(s, out), rest = model_of(s, s.rest_local());
   for (std::size_t j = 0; j < n; ++j) {
     EXPECT_LT(glm::length(mo.p[j] - reflect(mi.p[c[j]])), 2e-6) << j;
-    const glm::dquat want = glm::normalize(reflect(mi.r[c[j]]) * glm::inverse(reflect(rest.r[c[j]])) * rest.r[j]);
+    const glm::dquat want = glm::normalize(reflect(mi.r[c[j]]) * snap(glm::inverse(reflect(rest.r[c[j]])) * rest.r[j]));
     EXPECT_GT(std::abs(glm::dot(want, glm::normalize(mo.r[j]))), 1.0 - 2e-6) << j;
   }
   // Twice is the identity.
@@ -155,6 +191,35 @@ TEST(MirrorPose, MatchesTheRuleAndMirrorsTheRestOntoItself) {
     EXPECT_LT(glm::length(back[j].translation - in[j].translation), 2e-6f) << j;
     EXPECT_GT(std::abs(glm::dot(back[j].rotation, in[j].rotation)), 1.0f - 2e-6f) << j;
   }
+}
+
+// A rest that is not symmetric (the tail, on the plane, turned 0.3 rad about y) is reflected, not
+// kept: the snap leaves no part of the rest's asymmetry in the correction.
+TEST(MirrorPose, AnAsymmetricRestIsReflected) {
+  Skeleton s = asymmetric_rig();
+  std::vector<Transform> rest(s.rest_local().begin(), s.rest_local().end());
+  rest[kTail].rotation = glm::angleAxis(0.3f, glm::vec3(0, 1, 0));
+  s = std::move(Skeleton::create(std::vector<JointIndex>(s.parents().begin(), s.parents().end()),
+                                 std::vector<std::string>(s.names().begin(), s.names().end()), rest))
+          .value();
+  const MirrorRig rig = make_mirror_rig(s, mirror_counterparts(s).value(), MirrorAxis::kX);
+  std::vector<Transform> out(s.joint_count()), a(out), b(out);
+  mirror_pose(rig, s.parents(), rest, a, b, out);
+  const glm::quat want = glm::angleAxis(-0.3f, glm::vec3(0, 1, 0));
+  EXPECT_GT(std::abs(glm::dot(out[kTail].rotation, want)), 1.0f - 1e-6f);
+}
+
+TEST(MirrorPose, NearestAxisRotation) {
+  // 10 degrees off the identity, off a quarter turn about y, off a third of a turn about (1, 1, 1).
+  const glm::quat small = glm::angleAxis(glm::radians(10.0f), glm::normalize(glm::vec3(1, 2, 3)));
+  EXPECT_GT(std::abs(glm::dot(nearest_axis_rotation(small), glm::quat(1, 0, 0, 0))), 1.0f - 1e-7f);
+  const glm::quat quarter = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));
+  EXPECT_GT(std::abs(glm::dot(nearest_axis_rotation(quarter * small), quarter)), 1.0f - 1e-7f);
+  const glm::quat third = glm::angleAxis(glm::radians(120.0f), glm::normalize(glm::vec3(1, 1, 1)));
+  EXPECT_GT(std::abs(glm::dot(nearest_axis_rotation(small * third), third)), 1.0f - 1e-6f);
+  // 44 degrees about z is nearer the identity, 46 nearer the quarter turn.
+  EXPECT_GT(std::abs(nearest_axis_rotation(glm::angleAxis(glm::radians(44.0f), glm::vec3(0, 0, 1))).w), 1.0f - 1e-7f);
+  EXPECT_NEAR(std::abs(nearest_axis_rotation(glm::angleAxis(glm::radians(46.0f), glm::vec3(0, 0, 1))).w), 0.70710678f, 1e-6f);
 }
 
 TEST(MirrorPose, OtherAxesReflectTheirComponent) {

@@ -1,7 +1,7 @@
 // Mirroring a pose across a plane of the model (docs/pose-operations.md, "Mirror"): each joint
-// takes its left/right counterpart's model-space transform reflected across the plane, with its
-// frame corrected by the rest pose so that mirroring the rest pose gives the rest pose, even on
-// rigs whose left and right bone frames are not mirror images of each other.
+// takes its left/right counterpart's model-space transform reflected across the plane, its frame
+// turned by the axis permutation that the rest pose shows between its bone frame and the
+// reflection of its counterpart's (rigs whose left and right frames are not mirror images).
 //
 // Set-up (allocates, once per skeleton): mirror_counterparts pairs joints by name, MirrorRig holds
 // the pairs and the rest corrections. Per frame, mirror_pose is allocation-free: its scratch is
@@ -48,10 +48,16 @@ glm::quat mirror_rotation(const glm::quat& q, MirrorAxis axis);
 // S v.
 glm::vec3 mirror_vector(const glm::vec3& v, MirrorAxis axis);
 
+// Of the 24 rotations that map the coordinate axes onto the axes (+-), the one nearest to `q`
+// (largest |dot|; ties to the first in the order of docs/pose-operations.md, "Mirror").
+glm::quat nearest_axis_rotation(const glm::quat& q);
+
 struct MirrorRig {
   MirrorAxis axis = MirrorAxis::kX;
-  std::vector<JointIndex> counterpart;       // per joint
-  std::vector<glm::quat> rest_correction;    // per joint: mirror(Rrest_c)^-1 * Rrest_j (model space)
+  std::vector<JointIndex> counterpart;     // per joint
+  // Per joint: nearest_axis_rotation(mirror(Qrest_c)^-1 * Qrest_j), Qrest the rest's model
+  // rotations: how j's bone frame differs from the reflection of c's, an axis permutation.
+  std::vector<glm::quat> rest_correction;
 };
 // The rig of `skeleton` for `counterpart` (one per joint, an involution).
 MirrorRig make_mirror_rig(const Skeleton& skeleton, std::span<const JointIndex> counterpart, MirrorAxis axis);
