@@ -1,0 +1,40 @@
+// The table of node kinds: one row per kind, defined in its folder (nodes/<kind>/kind.cpp), in the
+// order of the list in sinew/graph/node_kinds.hpp (the order the kinds' entries are read, checked,
+// bound and traced).
+#include "nodes/kind_table.hpp"
+
+#include "nodes/node_ops.hpp"
+
+namespace sinew::graph::detail {
+
+#define SINEW_GRAPH_DECLARE_ROW(name) extern const KindRow k##name##Kind;
+SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_DECLARE_ROW)
+#undef SINEW_GRAPH_DECLARE_ROW
+
+namespace {
+
+#define SINEW_GRAPH_ROW(name) &k##name##Kind,
+const KindRow* const kRows[] = {SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_ROW)};
+#undef SINEW_GRAPH_ROW
+static_assert(std::size(kRows) == kNodeKindCount, "one row per NodeKind");
+// The rows are constant-initialized (addresses only), so a lookup needs no guard at any time. A
+// row's `kind` is its place in the list (the enum is made from the same list).
+
+}  // namespace
+
+std::span<const KindRow* const> kind_rows() { return kRows; }
+const KindRow& kind_row(NodeKind kind) { return *kRows[static_cast<std::size_t>(kind)]; }
+const NodeOps& ops_of(NodeKind kind) { return *kRows[static_cast<std::size_t>(kind)]->ops; }
+
+}  // namespace sinew::graph::detail
+
+namespace sinew::graph {
+
+const char* node_kind_key(NodeKind kind) {
+  return static_cast<std::size_t>(kind) < kNodeKindCount ? detail::kind_row(kind).key : "kind ?";
+}
+const char* node_kind_label(NodeKind kind) {
+  return static_cast<std::size_t>(kind) < kNodeKindCount ? detail::kind_row(kind).label : "kind ?";
+}
+
+}  // namespace sinew::graph
