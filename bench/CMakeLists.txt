@@ -23,3 +23,8 @@ if(TARGET sinew::graph)
   target_compile_definitions(motion_crowd_bench PRIVATE SINEW_HAVE_GRAPH)
 endif()
 sinew_set_warnings(motion_crowd_bench)
+# A retargeted pose against sampling the source (docs/retargeting.md, "Speed").
+add_executable(retarget_bench retarget_bench.cpp)
+target_link_libraries(retarget_bench PRIVATE sinew::runtime sinew::offline sinew::import benchmark::benchmark)
+target_compile_definitions(retarget_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+sinew_set_warnings(retarget_bench)

@@ -12,11 +12,17 @@ add_library(sinew_offline STATIC
   compressed_clip_bit_rates.cpp
   compressed_clip_descent.cpp
   compressed_clip_writer.cpp
-  motion_database_build.cpp)
+  motion_database_build.cpp
+
+  humanoid_map.cpp
+  retarget_profile.cpp
+  retarget_reference.cpp
+  retarget_clip.cpp)
 add_library(sinew::offline ALIAS sinew_offline)
 target_include_directories(sinew_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(sinew_offline PRIVATE ${PROJECT_SOURCE_DIR}/src/runtime/compressed ${PROJECT_SOURCE_DIR}/src/runtime)
-target_link_libraries(sinew_offline PUBLIC sinew::runtime)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(sinew_offline PUBLIC sinew::runtime nlohmann_json::nlohmann_json)
 sinew_set_warnings(sinew_offline)
 sinew_install_module(sinew_offline offline)
 

@@ -12,9 +12,11 @@ add_library(sinew_runtime STATIC
   additive.cpp
   additive_clip.cpp
   two_bone_ik.cpp
+  retarget.cpp
   aim.cpp
   foot_placement.cpp
   inertialization.cpp
+  mirror.cpp
   skin.cpp
   matrix_kernels.cpp
   mesh.cpp

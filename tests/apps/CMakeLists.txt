@@ -53,3 +53,7 @@ add_dependencies(crowd_bench_test sinew)
 # sinew mm build / info / features (docs/motion-matching.md).
 sinew_add_test(mm_cli_test SOURCES mm_cli_test.cpp LIBS sinew_test_run)
 add_dependencies(mm_cli_test sinew)
+
+# sinew retarget and inspect --humanoid (docs/retargeting.md): the written file read back.
+sinew_add_test(retarget_cli_test SOURCES retarget_cli_test.cpp LIBS sinew_test_run sinew::offline sinew::import)
+add_dependencies(retarget_cli_test sinew)

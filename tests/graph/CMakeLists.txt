@@ -32,8 +32,15 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/examples/pab-locomotion.json ${PROJECT_SOURCE_DIR}/examples/robot-blendspace-2d.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-inertialize.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-layers.json
-                     ${PROJECT_SOURCE_DIR}/examples/robot-ik.json ${PROJECT_SOURCE_DIR}/examples/pab-feet.json)
+                     ${PROJECT_SOURCE_DIR}/examples/robot-ik.json ${PROJECT_SOURCE_DIR}/examples/pab-feet.json
+                     ${PROJECT_SOURCE_DIR}/examples/robot-mirror.json ${PROJECT_SOURCE_DIR}/examples/pab-mirror.json)
   endif()
+endif()
+
+# The mirror node against an independent reflection on the robot and the PAB biped (needs the
+# importer).
+if(TARGET sinew::import)
+  sinew_add_test(graph_mirror_tests SOURCES mirror_test.cpp LIBS sinew::graph sinew::import)
 endif()
 
 # One hour of graph time on the robot (needs the importer); counts allocations: its own binary.
