@@ -10,6 +10,19 @@ add_executable(compression_bench compression_bench.cpp)
 target_link_libraries(compression_bench PRIVATE sinew::runtime sinew::offline sinew::import benchmark::benchmark)
 target_compile_definitions(compression_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 sinew_set_warnings(compression_bench)
+# Motion-matching search, boxes beside brute force (bench/README.md, "Motion matching").
+add_executable(motion_search_bench motion_search_bench.cpp)
+target_link_libraries(motion_search_bench PRIVATE sinew::runtime sinew::import)
+sinew_set_warnings(motion_search_bench)
+# A crowd of motion-matching controllers against the same crowd on blend spaces, per frame on 1 and
+# 2 threads (sinew::parallel; the blend spaces need the graph module).
+add_executable(motion_crowd_bench motion_crowd_bench.cpp)
+target_link_libraries(motion_crowd_bench PRIVATE sinew::runtime sinew::import sinew::parallel)
+if(TARGET sinew::graph)
+  target_link_libraries(motion_crowd_bench PRIVATE sinew::graph)
+  target_compile_definitions(motion_crowd_bench PRIVATE SINEW_HAVE_GRAPH)
+endif()
+sinew_set_warnings(motion_crowd_bench)
 # A retargeted pose against sampling the source (docs/retargeting.md, "Speed").
 add_executable(retarget_bench retarget_bench.cpp)
 target_link_libraries(retarget_bench PRIVATE sinew::runtime sinew::offline sinew::import benchmark::benchmark)

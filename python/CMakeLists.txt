@@ -88,6 +88,8 @@ pybind11_add_module(_sinew MODULE
   src/pose.cpp
   src/graph.cpp
   src/render.cpp
+  src/motion.cpp
+  src/motion_matcher.cpp
   src/retarget.cpp)
 target_link_libraries(_sinew PRIVATE sinew::offline sinew::import sinew::graph sinew::render)
 target_compile_definitions(_sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")

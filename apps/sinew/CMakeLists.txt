@@ -26,6 +26,8 @@ add_executable(sinew
   commands/pose_command.cpp
   commands/bench_command.cpp
   commands/convert_command.cpp
+  commands/mm_command.cpp
+  commands/mm_run_command.cpp
   commands/retarget_command.cpp
   cli_util.cpp
   retarget_clips.cpp

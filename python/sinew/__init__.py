@@ -13,6 +13,8 @@ from ._sinew import (  # noqa: F401  (the public API)
     Clip,
     Graph,
     Mesh,
+    MotionDatabase,
+    MotionMatcher,
     Renderer,
     SinewError,
     Skin,
@@ -22,7 +24,7 @@ from ._sinew import (  # noqa: F401  (the public API)
     write_glb,
 )
 
-__all__ = ["Asset", "Clip", "Graph", "Mesh", "Renderer", "SinewError", "Skin", "load", "render", "retarget", "write_glb"]
+__all__ = ["Asset", "Clip", "Graph", "Mesh", "MotionDatabase", "MotionMatcher", "Renderer", "SinewError", "Skin", "load", "render", "retarget", "write_glb"]
 
 
 def render(asset, clip=None, time=0.0, **options):

@@ -20,5 +20,6 @@ PYBIND11_MODULE(_sinew, m) {
   sp::bind_pose(m);
   sp::bind_graph(m);
   sp::bind_render(m);
+  sp::bind_motion(m);
   sp::bind_retarget(m);
 }

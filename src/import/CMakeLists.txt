@@ -28,7 +28,9 @@ add_library(sinew_import STATIC
   native/native_container.cpp
   native/native_reader.cpp
   native/native_writer.cpp
-  native/native_compressed.cpp)
+  native/native_compressed.cpp
+  native/motion_database_file.cpp
+  motion_schema_file.cpp)
 add_library(sinew::import ALIAS sinew_import)
 target_include_directories(sinew_import PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Shared by the format folders (gltf/, assimp/, native/): image_decode.hpp.

@@ -1,6 +1,6 @@
 # sinew::offline: what a build tool or an exporter runs on runtime data, never a game at run time:
-# key reduction and the clip compressor's encoder (resampling, ranges, bit rates, the error
-# descent, the blob writer). It allocates freely and needs nothing but the runtime (and GLM); the
+# key reduction, the clip compressor's encoder (resampling, ranges, bit rates, the error
+# descent, the blob writer) and motion-matching database builds. It allocates freely and needs nothing but the runtime (and GLM); the
 # runtime links nothing of it. The encoder shares the compressed format's one definition of the
 # byte layout with the runtime's reader (src/runtime/compressed/compressed_clip_layout.hpp), so
 # that what it measures is what the sampler produces: those two private folders are on its
@@ -12,6 +12,8 @@ add_library(sinew_offline STATIC
   compressed_clip_bit_rates.cpp
   compressed_clip_descent.cpp
   compressed_clip_writer.cpp
+  motion_database_build.cpp
+
   humanoid_map.cpp
   retarget_profile.cpp
   retarget_reference.cpp
@@ -38,3 +40,6 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     target_compile_options(sinew_offline PRIVATE -march=x86-64-${SINEW_X86_64_LEVEL})
   endif()
 endif()
+# Motion-matching features are documented product by product (docs/motion-matching.md): no fused
+# multiply-add, so that an independent implementation computes the same floats.
+set_source_files_properties(motion_database_build.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

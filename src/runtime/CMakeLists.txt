@@ -23,7 +23,11 @@ add_library(sinew_runtime STATIC
   mesh_pose.cpp
   clip_error.cpp
   compressed/compressed_clip_reading.cpp
-  compressed/compressed_clip_sampler.cpp)
+  compressed/compressed_clip_sampler.cpp
+  motion_database.cpp
+  motion_search.cpp
+  trajectory_prediction.cpp
+  motion_matcher.cpp)
 add_library(sinew::runtime ALIAS sinew_runtime)
 target_include_directories(sinew_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(sinew_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -43,6 +47,11 @@ endif()
 # SINEW_X86_64_LEVEL says otherwise ("v1" for any x86-64, "v2", "v4", or "" for the compiler's
 # default).
 target_compile_options(sinew_runtime PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+# The motion search's scalar and vector costs must round alike (docs/motion-matching.md, "Search"):
+# no fused multiply-add in either.
+set_source_files_properties(motion_search.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The controller's query and the trajectory's closed form likewise, as documented term by term.
+set_source_files_properties(motion_matcher.cpp trajectory_prediction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(SINEW_X86_64_LEVEL "v3" CACHE STRING "x86-64 micro-architecture level of the runtime (v1..v4, empty = compiler default)")
   if(SINEW_X86_64_LEVEL STREQUAL "v1")

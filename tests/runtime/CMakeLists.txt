@@ -3,7 +3,7 @@
 sinew_add_test(runtime_test
   SOURCES skeleton_test.cpp clip_test.cpp clip_error_test.cpp sampler_test.cpp pose_ops_test.cpp skinning_test.cpp kernel_isa_test.cpp
           bone_mask_test.cpp layered_blend_test.cpp additive_test.cpp two_bone_ik_test.cpp aim_test.cpp
-          foot_placement_test.cpp inertialization_test.cpp additive_clip_test.cpp mirror_test.cpp
+          foot_placement_test.cpp inertialization_test.cpp additive_clip_test.cpp trajectory_prediction_test.cpp mirror_test.cpp
   LIBS sinew::runtime)
 # Replaces global operator new to count allocations: its own binary.
 sinew_add_test(runtime_alloc_test SOURCES pose_ops_alloc_test.cpp LIBS sinew::runtime)
@@ -24,3 +24,6 @@ endif()
 # sampler, the offline encoder), and every asset clip compressed and measured (needs the importers).
 sinew_add_test(compressed_clip_test SOURCES compressed_clip_test.cpp compressed_clip_from_bytes_test.cpp LIBS sinew::runtime sinew::offline)
 sinew_add_test(compressed_clip_assets_test SOURCES compressed_clip_assets_test.cpp LIBS sinew::runtime sinew::offline sinew::import)
+# Motion matching: the database's checks and layout, the box search against brute force, no
+# allocation per query (its own binary: it counts operator new).
+sinew_add_test(motion_search_test SOURCES motion_search_test.cpp LIBS sinew::runtime)
