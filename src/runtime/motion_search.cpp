@@ -9,6 +9,13 @@
 #include <cstring>
 #include <limits>
 
+// The 8-lane vectors are 32 bytes: below x86-64 v3 (no AVX) GCC lowers them to SSE halves and warns
+// (-Wpsabi, an error under -Werror) that passing one by value has another ABI there. These helpers
+// are internal to this file and inlined, so no call crosses an ABI boundary.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace sinew {
 namespace {
 
