@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "fuzz_support.hpp"
 #include "fuzz_support_numbers.hpp"
 #include "graph_rig.hpp"
 #include "sinew/graph/load.hpp"
