@@ -26,6 +26,10 @@ targets=(
   "graph      16384    graph       300000"
   "script     4096     graph       400000"
   "expression 512      expression  800000"
+  "cli_options    4096   -   1000000"
+  "gltf_images    65536  -   100000"
+  "graph_numbers  4096   -   200000"
+  "native_numbers 4096   -   150000"
 )
 
 # CI mode starts from the seed corpus alone (a fresh directory), so that a developer's run and a
@@ -70,7 +74,7 @@ for line in "${targets[@]}"; do
   exe="$build/fuzz/fuzz_$name"
   [[ -x "$exe" ]] || { echo "fuzz: $exe is not built" >&2; exit 1; }
   crashes="$build/crashes/$name"
-  mkdir -p "$crashes"
+  mkdir -p "$crashes" "$corpus/$name"  # a target without seeds in fuzz_corpus.py starts empty
   args=(-max_len="$max_len" -rss_limit_mb=2048 -timeout=10 -max_total_time="$seconds"
         -artifact_prefix="$crashes/" -print_final_stats=1)
   [[ "$dict" != - ]] && args+=(-dict="$root/fuzz/$dict.dict")
