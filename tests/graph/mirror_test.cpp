@@ -17,6 +17,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "axis_snap_reference.hpp"
+
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance.hpp"
 #include "sinew/graph/load.hpp"
@@ -70,41 +72,8 @@ glm::dquat reflect(const glm::dquat& q, int axis) {
   return glm::dquat(q.w, v.x, v.y, v.z);
 }
 
-// The documented snap (pose-operations.md, "Mirror"): of the 24 rotations that map the axes onto
-// the axes, the nearest to q (largest |dot|), in double precision.
-glm::dquat snap(const glm::dquat& q) {
-  std::vector<glm::dquat> all;
-  all.push_back({1, 0, 0, 0});
-  all.push_back({0, 1, 0, 0});
-  all.push_back({0, 0, 1, 0});
-  all.push_back({0, 0, 0, 1});
-  for (const double sx : {1.0, -1.0}) {
-    for (const double sy : {1.0, -1.0}) {
-      for (const double sz : {1.0, -1.0}) all.push_back({0.5, 0.5 * sx, 0.5 * sy, 0.5 * sz});
-    }
-  }
-  const double h = std::sqrt(0.5);
-  for (int a = 0; a < 4; ++a) {
-    for (int b = a + 1; b < 4; ++b) {
-      for (const double sign : {1.0, -1.0}) {
-        double c[4] = {0, 0, 0, 0};
-        c[a] = h;
-        c[b] = sign * h;
-        all.push_back({c[0], c[1], c[2], c[3]});
-      }
-    }
-  }
-  glm::dquat best = all.front();
-  double best_dot = -1.0;
-  for (const glm::dquat& r : all) {
-    const double d = std::abs(glm::dot(q, r));
-    if (d > best_dot) {
-      best_dot = d;
-      best = r;
-    }
-  }
-  return best;
-}
+// The documented snap (tests/support/axis_snap_reference.hpp).
+glm::dquat snap(const glm::dquat& q) { return sinew::test::snap_to_axis_rotation(q); }
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "o3de_database.hpp"
 #include "sinew/import/asset.hpp"
 #include "sinew/import/motion_database_file.hpp"
 #include "sinew/import/native.hpp"
@@ -24,32 +25,10 @@
 namespace sinew {
 namespace {
 
-const std::string kDir = std::string(SINEW_ASSETS_DIR) + "/O3DEMotionMatching/";
-const std::string kSchemaFile = std::string(SINEW_SOURCE_DIR) + "/examples/motion-matching-schema.json";
-
-struct O3de {
-  Asset asset;
-  MotionDatabase db;
-};
-
-const O3de& o3de() {
-  static const O3de data = [] {
-    O3de d;
-    Result<Asset> a = import_asset(kDir + "RunPivotTurn1.fbx");
-    EXPECT_TRUE(a.ok()) << a.error().message;
-    Result<Asset> b = import_asset(kDir + "WalkPivotTurn1.fbx");
-    EXPECT_TRUE(b.ok()) << b.error().message;
-    d.asset = std::move(a).value();
-    EXPECT_FALSE(add_clips_from(d.asset, *b).has_value());
-    Result<MotionSchema> schema = load_motion_schema(kSchemaFile);
-    EXPECT_TRUE(schema.ok()) << schema.error().message;
-    Result<MotionDatabase> db = build_motion_database(*schema, d.asset.skeleton, d.asset.clips);
-    EXPECT_TRUE(db.ok()) << db.error().message;
-    d.db = std::move(db).value();
-    return d;
-  }();
-  return data;
-}
+using test::kDir;
+using test::kSchemaFile;
+using test::O3de;
+using test::o3de;
 
 TEST(MotionDatabaseO3de, SearchableFramesOfEachClip) {
   const O3de& d = o3de();

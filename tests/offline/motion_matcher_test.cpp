@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "o3de_database.hpp"
 #include "sinew/import/asset.hpp"
 #include "sinew/import/motion_schema_file.hpp"
 #include "sinew/offline/motion_database_build.hpp"
@@ -22,32 +23,10 @@ namespace sinew {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-const std::string kDir = std::string(SINEW_ASSETS_DIR) + "/O3DEMotionMatching/";
-const std::string kSchemaFile = std::string(SINEW_SOURCE_DIR) + "/examples/motion-matching-schema.json";
-
-struct O3de {
-  Asset asset;
-  MotionDatabase db;
-};
-
-const O3de& o3de() {
-  static const O3de data = [] {
-    O3de d;
-    Result<Asset> a = import_asset(kDir + "RunPivotTurn1.fbx");
-    EXPECT_TRUE(a.ok()) << a.error().message;
-    Result<Asset> b = import_asset(kDir + "WalkPivotTurn1.fbx");
-    EXPECT_TRUE(b.ok()) << b.error().message;
-    d.asset = std::move(a).value();
-    EXPECT_FALSE(add_clips_from(d.asset, *b).has_value());
-    Result<MotionSchema> schema = load_motion_schema(kSchemaFile);
-    EXPECT_TRUE(schema.ok()) << schema.error().message;
-    Result<MotionDatabase> db = build_motion_database(*schema, d.asset.skeleton, d.asset.clips);
-    EXPECT_TRUE(db.ok()) << db.error().message;
-    d.db = std::move(db).value();
-    return d;
-  }();
-  return data;
-}
+using test::kDir;
+using test::kSchemaFile;
+using test::O3de;
+using test::o3de;
 
 MotionMatcher make_matcher(const MotionMatcherSettings& settings = {}) {
   const O3de& d = o3de();
