@@ -70,6 +70,10 @@ inline V sample_step_or_cubic(const JointTrack& track, const Segment& seg, const
 }
 
 constexpr float kMaxFloat = std::numeric_limits<float>::max();
+// The bounds of a lane that holds every time: infinite, so that it holds t = kMaxFloat too (a
+// clip may end at the float maximum; with kMaxFloat as the bound such a lane went stale there
+// and refilled from a track past the group's last one).
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 // Slerp of unit quaternions with dot(a, b) >= 0.
 inline glm::quat slerp_aligned(const glm::quat& a, const glm::quat& b, float t) {
@@ -111,8 +115,8 @@ inline LaneFill refill(const JointTrack& track, const float* times, const glm::q
   if (k + 2 < n && kt[k + 1] <= t && t < kt[k + 2]) [[likely]] return interval_fill(track, kt, quats, k + 1);
   // Outside the keys, (t - base) / 1 is hugely negative or positive: alpha clamps to 0 (the first
   // key) or 1 (the last).
-  if (t < kt[0]) return {-kMaxFloat, kt[0], kMaxFloat, 1.0f, 0.0f, track.values_offset};
-  if (t >= kt[n - 1]) return {kt[n - 1], kMaxFloat, -kMaxFloat, 1.0f, 0.0f, track.values_offset + n - 2};
+  if (t < kt[0]) return {-kInfinity, kt[0], kMaxFloat, 1.0f, 0.0f, track.values_offset};
+  if (t >= kt[n - 1]) return {kt[n - 1], kInfinity, -kMaxFloat, 1.0f, 0.0f, track.values_offset + n - 2};
   return interval_fill(track, kt, quats, find_interval(kt, n, t, k));
 }
 
@@ -245,8 +249,8 @@ SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<CursorGroup> s
   // group never refill and sample at alpha 0.
   for (CursorGroup& g : used) {
     for (int lane = 0; lane < 4; ++lane) {
-      g.lo_s[lane] = kMaxFloat;
-      g.hi_s[lane] = -kMaxFloat;
+      g.lo_s[lane] = kInfinity;
+      g.hi_s[lane] = -kInfinity;
       g.base_s[lane] = g.cos_minus_1[lane] = 0.0f;
       g.dt_s[lane] = 1.0f;
       g.value_index[lane] = g.out_offset[lane] = 0;
@@ -255,8 +259,8 @@ SamplingCursors SamplingCursors::bind(const Clip& clip, std::span<CursorGroup> s
   const auto pad = [&](std::size_t first_group, std::size_t tracks) {
     for (std::size_t lane = tracks; lane < groups_for(tracks) * 4; ++lane) {
       CursorGroup& g = used[first_group + lane / 4];
-      g.lo_s[lane % 4] = -kMaxFloat;
-      g.hi_s[lane % 4] = kMaxFloat;
+      g.lo_s[lane % 4] = -kInfinity;
+      g.hi_s[lane % 4] = kInfinity;
     }
   };
   const std::size_t rotations = clip.linear_rotation_track_count();

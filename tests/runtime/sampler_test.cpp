@@ -1,6 +1,7 @@
 // Sampling per glTF 2.0 §3.11 / Appendix C, with values computed by hand.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "sinew/runtime/sampler.hpp"
@@ -333,6 +334,29 @@ TEST(Sampler, TimesOutsideTheKeysGiveTheEndKeysExactly) {
   // NaN time reads as 0, not as a NaN pose.
   sample_clip(clip, kRest, std::nanf(""), cache, out);
   EXPECT_EQ(out[0].rotation, keys[0]);
+}
+
+// A clip may end at the float maximum (the .sinew fuzzer writes 3.4e38 into key times). At
+// t = 3.4e38 every lane must still hold its interval: the group's lanes past its last track were
+// bounded by 3.4e38 once, went stale there and refilled from tracks past the span (an ASan
+// read overflow, found by fuzz_native_numbers).
+TEST(Sampler, AClipEndingAtTheFloatMaximumSamplesItsLastKeys) {
+  constexpr float kMax = std::numeric_limits<float>::max();
+  const std::vector<float> times = {0.0f, kMax};
+  const std::vector<glm::quat> keys = {axis_angle(0.1f, 1, 0, 0), axis_angle(0.7f, 0, 1, 0)};
+  const std::vector<glm::vec3> points = {glm::vec3(1, 2, 3), glm::vec3(4, 5, 6)};
+  const Clip clip = make_clip([&](ClipBuilder& b) {
+    b.add_rotation(0, Interpolation::kLinear, times, keys);     // one lane of four: three pad lanes
+    b.add_translation(1, Interpolation::kLinear, times, points);
+  });
+  EXPECT_EQ(clip.duration_s(), kMax);
+  SamplingCache cache(clip);
+  std::vector<Transform> out(2);
+  for (const float t : {kMax, 0.0f, kMax, kMax}) {
+    sample_clip(clip, kRest, t, cache, out);
+    EXPECT_EQ(out[0].rotation, t == 0.0f ? keys[0] : keys[1]) << t;
+    EXPECT_EQ(out[1].translation, t == 0.0f ? points[0] : points[1]) << t;
+  }
 }
 
 TEST(Sampler, MorphWeights) {
