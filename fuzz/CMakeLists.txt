@@ -42,11 +42,10 @@ endif()
 sinew_add_fuzzer(fuzz_gltf_images fuzz_gltf_images.cpp)
 sinew_add_fuzzer(fuzz_native_numbers fuzz_native_numbers.cpp)
 find_package(CLI11 REQUIRED)
-# cli_util.cpp's --clips-from ... --retarget path calls retarget_clips.cpp, which uses sinew::offline.
-sinew_add_fuzzer(fuzz_cli_options fuzz_cli_options.cpp ${PROJECT_SOURCE_DIR}/apps/sinew/cli_util.cpp
-                 ${PROJECT_SOURCE_DIR}/apps/sinew/retarget_clips.cpp)
+# cli_util.cpp's --clips-from ... --retarget path calls retarget_clips.cpp (sinew_clip_loading).
+sinew_add_fuzzer(fuzz_cli_options fuzz_cli_options.cpp ${PROJECT_SOURCE_DIR}/apps/sinew/cli_util.cpp)
 target_include_directories(fuzz_cli_options PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11 sinew_text sinew::offline)
+target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11 sinew_text sinew_clip_loading)
 if(TARGET sinew::graph)
   sinew_add_fuzzer(fuzz_graph_numbers fuzz_graph_numbers.cpp)
   target_link_libraries(fuzz_graph_numbers PRIVATE sinew_fuzz_graph_rig)

@@ -77,7 +77,7 @@ function(sinew_make_pic target)
     endif()
   endif()
 endfunction()
-foreach(lib sinew::runtime sinew::offline sinew::import sinew::graph sinew::render)
+foreach(lib sinew::runtime sinew::offline sinew::import sinew::graph sinew::render sinew_clip_loading)
   sinew_make_pic(${lib})
 endforeach()
 
@@ -91,7 +91,7 @@ pybind11_add_module(_sinew MODULE
   src/motion.cpp
   src/motion_matcher.cpp
   src/retarget.cpp)
-target_link_libraries(_sinew PRIVATE sinew::offline sinew::import sinew::graph sinew::render)
+target_link_libraries(_sinew PRIVATE sinew::offline sinew::import sinew::graph sinew::render sinew_clip_loading)
 target_compile_definitions(_sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
 sinew_set_warnings(_sinew)
 # pybind11's templates make the bindings the slowest translation units of the build; line tables

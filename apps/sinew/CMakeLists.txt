@@ -20,6 +20,17 @@ if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene)
   sinew_set_warnings(sinew_graph_view)
 endif()
 
+# The asset a graph file plays, with its clips_from entries (by joint name or retargeted), and the
+# retargeting of --clips-from files: one copy for the CLI and the Python module.
+add_library(sinew_clip_loading STATIC retarget_clips.cpp)
+target_include_directories(sinew_clip_loading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sinew_clip_loading PUBLIC sinew::import PRIVATE sinew::offline)
+if(TARGET sinew::graph)
+  target_sources(sinew_clip_loading PRIVATE graph_asset.cpp)
+  target_link_libraries(sinew_clip_loading PUBLIC sinew::graph)
+endif()
+sinew_set_warnings(sinew_clip_loading)
+
 add_executable(sinew
   main.cpp
   commands/inspect_command.cpp
@@ -30,13 +41,12 @@ add_executable(sinew
   commands/mm_run_command.cpp
   commands/retarget_command.cpp
   cli_util.cpp
-  retarget_clips.cpp
   progress.cpp)
 # The commands (commands/) include the app's shared headers (cli_util.hpp, commands.hpp, ...).
 target_include_directories(sinew PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # `sinew --version` and inspect --json's "version": the CMake project version.
 target_compile_definitions(sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::offline sinew::import sinew_text sinew_files CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sinew PRIVATE sinew_clip_loading sinew::runtime sinew::parallel sinew::offline sinew::import sinew_text sinew_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sinew::render)
   target_sources(sinew PRIVATE commands/render_command.cpp commands/view_command.cpp bench_draw.cpp)
   target_link_libraries(sinew PRIVATE sinew::render)

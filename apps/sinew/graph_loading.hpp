@@ -22,8 +22,8 @@ struct LoadedGraph {
 };
 
 // Loads `graph_file`, imports the asset it names (a path relative to the graph file), adds the
-// clips of the files in its "clips_from" list (relative to the graph file too; add_clips_from)
-// and binds them. Errors name the file (and the JSON path for graph errors).
+// clips of the files in its "clips_from" list (relative to the graph file too; by joint name or
+// retargeted: import_graph_asset) and binds them. Errors name the file (and the JSON path for graph errors).
 Result<LoadedGraph> load_bound_graph(const std::string& graph_file);
 
 // The whole file as text, or "<file>: cannot open".

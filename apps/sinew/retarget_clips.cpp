@@ -12,24 +12,25 @@
 namespace sinew::cli {
 
 std::optional<Error> add_retargeted_clips(Asset& model, const std::string& model_path, const Asset& clip_file,
-                                          const std::string& clip_path, const std::string& retarget) {
-  if (retarget.empty()) return Error{"--retarget: empty; give humanoid or a profile file"};
+                                          const std::string& clip_path, const std::string& retarget,
+                                          const RetargetLabels& at) {
+  if (retarget.empty()) return Error{at.retarget + ": empty; give humanoid or a profile file"};
   offline::RetargetProfile profile;
   const bool given = retarget != "humanoid";
   if (given) {
     std::ifstream in(retarget, std::ios::binary);
-    if (!in) return Error{"--retarget: " + retarget + ": cannot open the retarget profile (or give humanoid)"};
+    if (!in) return Error{at.retarget + ": " + retarget + ": cannot open the retarget profile (or give humanoid)"};
     std::stringstream text;
     text << in.rdbuf();
     auto parsed = offline::parse_profile(text.str(), retarget);
-    if (!parsed) return Error{"--retarget: " + parsed.error().message};
+    if (!parsed) return Error{at.retarget + ": " + parsed.error().message};
     profile = std::move(*parsed);
   }
-  if (clip_file.clips.empty()) return Error{"--clips-from: " + clip_path + ": no clips to retarget"};
+  if (clip_file.clips.empty()) return Error{at.clips + ": " + clip_path + ": no clips to retarget"};
   auto retargeter = offline::make_retargeter({&clip_file.skeleton, clip_path, nullptr},
                                              {&model.skeleton, model_path, given ? &profile : nullptr, given ? retarget : std::string()},
                                              offline::ReferencePose::kTPose);
-  if (!retargeter) return Error{"--retarget: " + retargeter.error().message};
+  if (!retargeter) return Error{at.retarget + ": " + retargeter.error().message};
   const std::string stem = std::filesystem::path(clip_path).filename().string();
   std::vector<std::string> names;  // the model's clips' and those given so far
   for (const Clip& c : model.clips) names.push_back(c.name());
@@ -45,7 +46,7 @@ std::optional<Error> add_retargeted_clips(Asset& model, const std::string& model
     }
     names.push_back(name);
     auto clip = offline::bake_retargeted_clip(*retargeter, clip_file.clips[c], 60.0f, name);
-    if (!clip) return Error{"--retarget: " + clip_path + ": clip '" + clip_file.clip_label(c) + "': " + clip.error().message};
+    if (!clip) return Error{at.retarget + ": " + clip_path + ": clip '" + clip_file.clip_label(c) + "': " + clip.error().message};
     baked.push_back(std::move(*clip));
   }
   for (Clip& clip : baked) model.clips.push_back(std::move(clip));

@@ -1,5 +1,6 @@
-// `--clips-from FILE --retarget humanoid|PROFILE` (inspect, pose, render, view): the clips of a file
-// on another humanoid skeleton, retargeted onto the model (docs/retargeting.md, "--retarget").
+// `--clips-from FILE --retarget humanoid|PROFILE` (inspect, pose, render, view) and a graph file's
+// {"file", "retarget"} clips_from entries: the clips of a file on another humanoid skeleton,
+// retargeted onto the model (docs/retargeting.md, "--retarget").
 #pragma once
 
 #include <optional>
@@ -14,8 +15,14 @@ namespace sinew::cli {
 // and appends them to model.clips, renaming a clip whose name is taken to "NAME (FILE)" (then
 // " 2", " 3", ...). `retarget` is "humanoid" (the auto map on both skeletons) or the path of a
 // profile JSON for the model's skeleton (the clip file's skeleton auto-mapped). Clips are baked at
-// 60 Hz from T-pose-aligned references. Errors name the file at fault.
+// 60 Hz from T-pose-aligned references. Errors name the file at fault, after the label of the
+// setting they concern (`at`: the command line's options, or a graph file's JSON pointers).
+struct RetargetLabels {
+  std::string clips = "--clips-from";  // errors of the clip file
+  std::string retarget = "--retarget";  // errors of the retarget setting or the retargeting
+};
 std::optional<Error> add_retargeted_clips(Asset& model, const std::string& model_path, const Asset& clip_file,
-                                          const std::string& clip_path, const std::string& retarget);
+                                          const std::string& clip_path, const std::string& retarget,
+                                          const RetargetLabels& at = {});
 
 }  // namespace sinew::cli

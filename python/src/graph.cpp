@@ -10,6 +10,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "common.hpp"
+#include "graph_asset.hpp"
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance.hpp"
 #include "sinew/graph/limits.hpp"
@@ -203,19 +204,9 @@ std::unique_ptr<PyGraph> open_graph(const std::filesystem::path& graph_file, con
       auto definition = graph::load_definition(graph_file);
       if (!definition) return definition.error();
       auto shared = std::make_shared<const graph::Definition>(std::move(definition).value());
-      if (!asset) {
-        if (shared->asset().empty()) return Error{graph_file.string() + ": /asset: the graph names no asset"};
-        auto imported = import_asset(graph_file.parent_path() / shared->asset());
-        if (!imported) return Error{graph_file.string() + ": /asset: " + imported.error().message};
-        // Each "clips_from" file's clips after the asset's, as `sinew graph run` adds them.
-        std::vector<std::filesystem::path> clip_paths;
-        for (const std::string& f : shared->clip_files()) clip_paths.push_back(graph_file.parent_path() / f);
-        for (const std::size_t i : distinct_files(clip_paths)) {  // a file listed twice is added once
-          const std::string at = graph_file.string() + ": /clips_from/" + std::to_string(i) + ": ";
-          auto clips = import_asset(clip_paths[i]);
-          if (!clips) return Error{at + clips.error().message};
-          if (auto error = add_clips_from(*imported, *clips)) return Error{at + error->message};
-        }
+      if (!asset) {  // the asset and "clips_from", as `sinew graph run` imports them
+        auto imported = cli::import_graph_asset(graph_file, *shared);
+        if (!imported) return imported.error();
         asset = std::make_shared<const Asset>(std::move(imported).value());
       }
       auto binding = graph::Binding::bind(shared, asset->skeleton, asset->clips);

@@ -230,3 +230,32 @@ def test_vec3_parameters_drive_the_ik_example():
     np.testing.assert_allclose(graph.pose()[palm][:3, 3], [-1.0, 2.2, 1.0], atol=1e-4)
     with pytest.raises(ValueError, match="is a vec3"):
         graph.set("hand_target", (1.0, 2.0))
+
+
+def test_retargeted_clips_from_play_the_pose_sinew_graph_run_gives():
+    # examples/robot-pab-clips.json: the PAB biped's clips retargeted onto the robot on load.
+    graph_file = SOURCE_DIR / "examples" / "robot-pab-clips.json"
+    script = SOURCE_DIR / "examples" / "scripts" / "robot-pab-clips.json"
+    times = [2.5, 3.1, 4.5, 6.5]  # walk, the walk -> jog fade, jog, run
+    expected = cli_json("graph", "run", graph_file, "--script", script, "--fps", FPS, "--duration", max(times),
+                        "--pose-times", ",".join(map(repr, times)))
+    graph = sinew.Graph(str(graph_file))
+    names = [c.name for c in graph.asset.clips]
+    assert names[:14] == [c.name for c in sinew.Asset(str(SOURCE_DIR / "assets" / "RobotExpressive" / "RobotExpressive.glb")).clips]
+    assert names[14:] == ["jog", "run", "walk"]  # the PAB's, after the robot's own
+    joints = graph.asset.pose_joints
+    samples = {}
+
+    def on_frame(t, g):
+        for want in times:
+            if abs(t - want) < 1e-9:
+                samples[want] = (g.pose(), g.trace(t))
+
+    run(graph, script_events(script), max(times), on_frame)
+    states = []
+    for sample in expected["samples"]:
+        pose, trace = samples[sample["time"]]
+        want = np.array([np.array(m).reshape(4, 4).T for m in sample["model"]])
+        np.testing.assert_allclose(pose[joints], want, rtol=0, atol=1e-6)
+        states.append(trace["state"])
+    assert states == ["walk", "jog", "jog", "run"]

@@ -43,6 +43,9 @@ Definition Compiler::run(std::string source) {
   d.source_ = std::move(source);
   d.asset_ = desc_.asset;
   if (desc_.clip_files.size() > kMaxClipFiles) fail("/clips_from", "more than " + std::to_string(kMaxClipFiles) + " files");
+  for (std::size_t i = 0; i < desc_.clip_files.size(); ++i) {  // a GraphDesc built in C++
+    if (desc_.clip_files[i].path.empty()) fail("/clips_from/" + std::to_string(i), "expected a file path (a non-empty string)");
+  }
   d.clip_files_ = desc_.clip_files;
   d.clip_settings_ = desc_.clip_settings;
   d.root_motion_joint_ = desc_.root_motion_joint;

@@ -27,8 +27,8 @@ GraphBuilder& GraphBuilder::asset(std::string path) {
   return *this;
 }
 
-GraphBuilder& GraphBuilder::clips_from(std::string path) {
-  desc_.clip_files.push_back(std::move(path));
+GraphBuilder& GraphBuilder::clips_from(std::string path, std::string retarget) {
+  desc_.clip_files.push_back({std::move(path), std::move(retarget)});
   return *this;
 }
 

@@ -111,6 +111,25 @@ MotionDesc read_motion_object(const json& j, const std::string& path) {
   return read_motion(Object(j, path, keys));
 }
 
+// A "clips_from" entry: "FILE", or {"file": FILE, "retarget": "humanoid" | PROFILE}.
+ClipFileDesc read_clip_file(const json& j, const std::string& path) {
+  const auto non_empty = [](const json& v) { return v.is_string() && !v.get_ref<const std::string&>().empty(); };
+  if (j.is_string()) {
+    if (!non_empty(j)) fail(path, "expected a file path (a non-empty string)");
+    return {j.get<std::string>(), {}};
+  }
+  if (!j.is_object()) fail(path, std::string("expected a file path or {\"file\", \"retarget\"}, got ") + json_type(j));
+  const Object o(j, path, {"file", "retarget"});
+  ClipFileDesc c;
+  if (!non_empty(o.get("file"))) fail(o.at("file"), "expected a file path (a non-empty string)");
+  c.path = o.string("file");
+  if (o.has("retarget")) {
+    if (!non_empty(o.get("retarget"))) fail(o.at("retarget"), "expected \"humanoid\" or a retarget profile file (a non-empty string)");
+    c.retarget = o.string("retarget");
+  }
+  return c;
+}
+
 ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
   const Object o(j, path,
                  {"clip", "root_motion", "root_joint", "extract_yaw", "extract_vertical", "markers", "markers_from_joints",
@@ -179,9 +198,7 @@ GraphDesc read_graph(const json& j) {
   const json& clip_files = o.array_or_empty("clips_from");
   if (clip_files.size() > kMaxClipFiles) fail(o.at("clips_from"), "more than " + std::to_string(kMaxClipFiles) + " files");
   for (std::size_t i = 0; i < clip_files.size(); ++i) {
-    const std::string at = o.at("clips_from") + "/" + std::to_string(i);
-    if (!clip_files[i].is_string() || clip_files[i].get_ref<const std::string&>().empty()) fail(at, "expected a file path (a non-empty string)");
-    g.clip_files.push_back(clip_files[i].get<std::string>());
+    g.clip_files.push_back(read_clip_file(clip_files[i], o.at("clips_from") + "/" + std::to_string(i)));
   }
   const json& params = o.array_or_empty("parameters");
   for (std::size_t i = 0; i < params.size(); ++i) {

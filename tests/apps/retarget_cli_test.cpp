@@ -287,5 +287,53 @@ TEST_F(RetargetCli, ErrorsNameTheFile) {
   EXPECT_NE(profile.err.find("none.json: cannot open the retarget profile"), std::string::npos) << profile.err;
 }
 
+// A graph file's {"file", "retarget"} entry in clips_from: the clip file's clips retargeted onto
+// the asset as `--clips-from F --retarget humanoid` does (the same bake), a profile path relative
+// to the graph file, and errors at the entry's JSON pointers.
+TEST_F(RetargetCli, GraphClipsFromRetargetsLikeTheCommandLine) {
+  int written = 0;
+  const auto write_graph = [&](const std::string& clips_from) {
+    const fs::path g = dir_ / ("robot-pab-" + std::to_string(written++) + ".json");
+    std::ofstream(g) << R"({"format": "sinew-graph", "version": 1, "asset": ")" << kRobot
+                     << R"(", "clips_from": )" << clips_from << R"(, "root": {"clip": "walk"}})";
+    return g.string();
+  };
+  const std::string graph = write_graph(R"([{"file": ")" + kPab + R"(", "retarget": "humanoid"}])");
+  const ProgramResult run = run_sinew({"graph", "run", graph, "--duration", "1", "--pose-times", "0.5"});
+  const ProgramResult pose = run_sinew({"pose", kRobot, "--clips-from", kPab, "--retarget", "humanoid", "--clip", "walk", "--time", "0.5", "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_EQ(pose.exit_code, 0) << pose.err;
+  const auto a = nlohmann::json::parse(run.out), b = nlohmann::json::parse(pose.out);
+  ASSERT_EQ(a["joints"].size(), b["joints"].size());
+  double worst = 0;
+  for (std::size_t j = 0; j < b["samples"][0]["model"].size(); ++j)
+    for (std::size_t c = 0; c < 16; ++c)
+      worst = std::max(worst, std::abs(a["samples"][0]["model"][j][c].get<double>() - b["samples"][0]["model"][j][c].get<double>()));
+  EXPECT_LT(worst, 1e-5);  // the same clip; the graph's time is 30 steps of 1/60 s
+  // graph check prints the entry as written.
+  const ProgramResult check = run_sinew({"graph", "check", graph});
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find(R"("clips_from":[{"file":")" + kPab + R"(","retarget":"humanoid"}])"), std::string::npos) << check.out;
+  // Errors name the entry; a profile is relative to the graph file.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"([{"file": ")" + kPab + R"(", "retarget": "p.json"}])",
+       ": /clips_from/0/retarget: " + (dir_ / "p.json").string() + ": cannot open the retarget profile"},
+      {R"([{"file": ")" + kFox + R"(", "retarget": "humanoid"}])", ": /clips_from/0/retarget: "},
+      {R"([{"file": ")" + kPab + R"(", "retarget": ""}])", ": /clips_from/0/retarget: expected \"humanoid\" or a retarget profile file"},
+      {R"([{"file": ")" + kPab + R"(", "retarget": 3}])", ": /clips_from/0/retarget: expected \"humanoid\" or a retarget profile file"},
+      {R"([{"retarget": "humanoid"}])", ": /clips_from/0: missing key 'file'"},
+      {R"([{"file": ""}])", ": /clips_from/0/file: expected a file path"},
+      {R"([{"file": "x.fbx", "scale": 2}])", ": /clips_from/0/scale: unknown key 'scale'"},
+      {R"([true])", ": /clips_from/0: expected a file path or {\"file\", \"retarget\"}, got a boolean"},
+  };
+  for (const auto& [entries, expected] : bad) {
+    const ProgramResult r = run_sinew({"graph", "check", write_graph(entries)});
+    EXPECT_EQ(r.exit_code, 1) << entries;
+    EXPECT_NE(r.err.find(".json" + expected), std::string::npos) << entries << "\n" << r.err;
+  }
+  const ProgramResult fox = run_sinew({"graph", "check", write_graph(R"([{"file": ")" + kFox + R"(", "retarget": "humanoid"}])")});
+  EXPECT_NE(fox.err.find("Fox.glb: not a humanoid"), std::string::npos) << fox.err;
+}
+
 }  // namespace
 }  // namespace sinew::test

@@ -76,6 +76,14 @@ def main() -> int:
             bad_cases["mode on an aim motion"] = lambda g: g["aims"][0]["input"].update({"aim": "x", "mode": "once"})
         if "foot_placements" in graph:
             bad_cases["five legs"] = lambda g: g["foot_placements"][0].update({"legs": g["foot_placements"][0]["legs"] * 5})
+        if "clips_from" in graph:
+            bad_cases.update({
+                "empty clips_from path": lambda g: g["clips_from"].append(""),
+                "clips_from entry without a file": lambda g: g["clips_from"].append({"retarget": "humanoid"}),
+                "unknown clips_from key": lambda g: g["clips_from"].append({"file": "a.fbx", "scale": 2}),
+                "empty retarget": lambda g: g["clips_from"].append({"file": "a.fbx", "retarget": ""}),
+                "clips_from entry of a number": lambda g: g["clips_from"].append(3),
+            })
         if "clips" in graph:
             bad_cases["unknown root motion mode"] = lambda g: g["clips"][0].update({"root_motion": "fly"})
             bad_cases["unknown event key"] = lambda g: g["clips"][0].update({"events": [{"name": "e", "time": 0.1, "weight": 1}]})

@@ -61,7 +61,17 @@ int check_graph(const std::string& graph_file) {
   nlohmann::ordered_json doc;
   doc["graph"] = graph_file;
   doc["asset"] = def.asset();
-  if (!def.clip_files().empty()) doc["clips_from"] = def.clip_files();
+  if (!def.clip_files().empty()) {  // as written: a path, or {"file", "retarget"}
+    nlohmann::ordered_json files = nlohmann::ordered_json::array();
+    for (const graph::ClipFileDesc& f : def.clip_files()) {
+      if (f.retarget.empty()) {
+        files.push_back(f.path);
+      } else {
+        files.push_back({{"file", f.path}, {"retarget", f.retarget}});
+      }
+    }
+    doc["clips_from"] = std::move(files);
+  }
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   for (const graph::ParamDesc& p : def.parameters()) {
     nlohmann::ordered_json entry = {{"name", p.name}, {"type", graph::param_type_name(p.type)}};

@@ -153,7 +153,7 @@ namespace detail {
 struct DefinitionParts {
   std::string source_;
   std::string asset_;
-  std::vector<std::string> clip_files_;
+  std::vector<ClipFileDesc> clip_files_;
   std::vector<ParamDesc> parameters_;
   ParamNames parameter_names_;
   std::vector<Node> nodes_;
@@ -193,8 +193,9 @@ class Definition {
   const std::string& source() const { return p_.source_; }
   // The asset path as written in the graph (relative to the graph file).
   const std::string& asset() const { return p_.asset_; }
-  // Files whose clips are added to the asset's ("clips_from"), as written (relative to the graph).
-  std::span<const std::string> clip_files() const { return p_.clip_files_; }
+  // Files whose clips are added to the asset's ("clips_from"), as written (relative to the graph),
+  // each with its retarget setting.
+  std::span<const ClipFileDesc> clip_files() const { return p_.clip_files_; }
 
   std::span<const ParamDesc> parameters() const { return p_.parameters_; }
   // O(1): a hash of the names, built by compile.

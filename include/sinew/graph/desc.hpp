@@ -230,10 +230,18 @@ struct MachineDesc {
   std::vector<TransitionDesc> transitions;
 };
 
+// One "clips_from" entry: a file whose clips are added to the asset's, matched to the asset's
+// skeleton by joint name, or retargeted onto it (docs/graph-format.md, "Clips from other files").
+struct ClipFileDesc {
+  std::string path;      // relative to the graph file
+  std::string retarget;  // empty: by joint name; "humanoid": the auto map; else a profile file
+                         // of the asset's skeleton, relative to the graph file
+};
+
 struct GraphDesc {
   std::string asset;  // path of the asset file, relative to the graph file (may be empty)
   // Files whose clips are added to the asset's, in order ("clips_from"; relative to the graph file).
-  std::vector<std::string> clip_files;
+  std::vector<ClipFileDesc> clip_files;
   std::vector<ParamDesc> parameters;
   std::vector<BlendDesc> blends;
   std::vector<MachineDesc> machines;
@@ -272,7 +280,8 @@ class GraphBuilder {
  public:
   GraphBuilder& parameter(std::string name, ParamType type, double default_value = 0.0);
   GraphBuilder& asset(std::string path);
-  GraphBuilder& clips_from(std::string path);  // appends to clip_files
+  // Appends to clip_files; `retarget` as in ClipFileDesc.
+  GraphBuilder& clips_from(std::string path, std::string retarget = {});
   GraphBuilder& root(MotionDesc motion);
   BlendDesc& blend(std::string name, std::string parameter, double min, double max, MotionDesc from,
                    MotionDesc to);
