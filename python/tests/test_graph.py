@@ -241,7 +241,7 @@ def test_retargeted_clips_from_play_the_pose_sinew_graph_run_gives():
                         "--pose-times", ",".join(map(repr, times)))
     graph = sinew.Graph(str(graph_file))
     names = [c.name for c in graph.asset.clips]
-    assert names[:14] == [c.name for c in sinew.Asset(str(SOURCE_DIR / "assets" / "RobotExpressive" / "RobotExpressive.glb")).clips]
+    assert names[:14] == [c.name for c in sinew.load(str(SOURCE_DIR / "assets" / "RobotExpressive" / "RobotExpressive.glb")).clips]
     assert names[14:] == ["jog", "run", "walk"]  # the PAB's, after the robot's own
     joints = graph.asset.pose_joints
     samples = {}
