@@ -213,6 +213,7 @@ Result<Retargeter> Retargeter::create(RetargetDesc desc) {
       ik.target_length = lt;
       const bool leg = c.role == RetargetChainRole::kLegLeft || c.role == RetargetChainRole::kLegRight;
       ik.bend_hint = leg ? tf->forward : -tf->forward;
+      if (leg) ik.knee_forward_in_root = inverse(rotation::from_matrix(r.target_model_[static_cast<std::size_t>(ik.root)])) * tf->forward;
       const glm::vec3 a = position(r.target_model_[static_cast<std::size_t>(ik.root)]),
                       b = position(r.target_model_[static_cast<std::size_t>(ik.mid)]),
                       e = position(r.target_model_[static_cast<std::size_t>(ik.end)]);
@@ -366,6 +367,9 @@ void Retargeter::retarget(std::span<const Transform> source_local, float dt_s, s
     const glm::vec3 toward = perpendicular + 0.1f * ik.target_length * ik.bend_hint;
     settings.bend = TwoBoneBend::kPlane;
     settings.pole_model = b + (glm::length(toward) > 0.0f ? ik.target_length * glm::normalize(toward) : glm::vec3(0.0f));
+    // A knee bends to its forward (the thigh's, from the reference pose) even where the FK leg is
+    // hyperextended (in the FK plane): otherwise the bend flips as the FK leg crosses straight.
+    settings.bend_side_model = rotation::from_matrix(target_model_[static_cast<std::size_t>(ik.root)]) * ik.knee_forward_in_root;
     const auto e = static_cast<std::size_t>(ik.end);
     const glm::quat end_fk = rotation::from_matrix(target_model_[e]);
     const TwoBoneIkResult res = solve_two_bone_ik({ik.root, ik.mid, ik.end}, st.goal_model, settings, target_model_, target_local);

@@ -107,6 +107,12 @@ TwoBoneIkResult solve_two_bone_ik(const TwoBoneChain& chain, const glm::vec3& ta
     const float cr_len = glm::length(cr);
     if (cr_len > 1e-5f) {
       n = cr / cr_len;
+      // The mid joint's side of the line root -> end, against the one asked for (kPlane).
+      if (settings.bend == TwoBoneBend::kPlane && glm::dot(settings.bend_side_model, settings.bend_side_model) > 0.0f) {
+        const glm::vec3 line = glm::normalize(current_dir_raw);
+        const glm::vec3 mid_offset = upper - line * glm::dot(upper, line);
+        if (glm::dot(mid_offset, settings.bend_side_model) < 0.0f) n = -n;
+      }
     } else {
       glm::vec3 pole_dir;
       n = perpendicular_part(settings.pole_model - a, u, pole_dir) ? glm::cross(pole_dir, u) : any_perpendicular(u);

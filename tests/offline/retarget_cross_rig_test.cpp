@@ -34,9 +34,9 @@ struct CrossCase {
   const char* clip;
   const char* target;
   float ik_weight = 1.0f;
-  // The largest per-frame turn allowed when the source has none above 30 degrees. 30, except
-  // RobotExpressive Walking -> PAB, where the left knee turns 54.3 degrees in one frame (a known
-  // flaw of the IK pass on that pair, docs/retargeting.md, "Quality across rigs").
+  // The largest per-frame turn allowed when the source has none above 30 degrees. (RobotExpressive
+  // Walking -> PAB turned the left knee 54.3 degrees in one frame before legs kept their bend side
+  // through straight: docs/retargeting.md, step 6; now 21.2.)
   float max_step_deg = 30.0f;
   // Frame steps each source foot must be planted for (so that the skate bound is not met by
   // detecting no contact): the biped's walk plants each foot for about 0.4-0.5 s.
@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(
                       CrossCase{"PabLocomotion/locomotions.fbx", "run", "RobotExpressive/RobotExpressive.glb"},
                       CrossCase{"PabLocomotion/locomotions.fbx", "walk", "CesiumMan/CesiumMan.glb", 1.0f, 30.0f, 40},
                       CrossCase{"PabLocomotion/locomotions.fbx", "run", "CesiumMan/CesiumMan.glb"},
-                      CrossCase{"RobotExpressive/RobotExpressive.glb", "Walking", "PabLocomotion/skeleton.fbx", 1.0f, 55.0f},
+                      CrossCase{"RobotExpressive/RobotExpressive.glb", "Walking", "PabLocomotion/skeleton.fbx"},
                       // A Mixamo rig (mixamorig:*), as the independent checks use.
                       CrossCase{"PabLocomotion/locomotions.fbx", "walk", "Stormtrooper/stormtrooper.dae", 1.0f, 30.0f, 40},
                       CrossCase{"Stormtrooper/stormtrooper.dae", "animation", "PabLocomotion/skeleton.fbx", 1.0f, 30.0f, 200},

@@ -186,6 +186,35 @@ TEST(TwoBoneIk, PlaneModeTurnsTheMidJointAboutTheInputPlaneNormal) {
   EXPECT_LT(std::abs(pos(leg.model[1]).x), 0.05f);
 }
 
+// kPlane with bend_side_model: the mid joint ends on that side of the line root -> target, in the
+// input's plane, whichever side the input bent to; so a knee crossing straight does not flip.
+TEST(TwoBoneIk, PlaneModeWithABendSideBendsAHyperextendedChainToThatSide) {
+  const glm::vec3 target(0.0f, 0.25f, 0.0f);  // 0.75 below the hip: the leg must bend
+  const auto knee_after = [&](float knee_rad, glm::vec3 side) {
+    Leg leg;
+    leg.local[1].rotation = axis_angle(knee_rad, 1, 0, 0);  // > 0: the knee ahead (+z) of hip -> ankle
+    leg.update();
+    TwoBoneIkSettings s;
+    s.bend = TwoBoneBend::kPlane;
+    s.bend_side_model = side;
+    solve_two_bone_ik(leg.chain, target, s, leg.model, leg.local);
+    leg.update();
+    EXPECT_NEAR(glm::length(pos(leg.model[2]) - target), 0.0f, kReachTol) << knee_rad;
+    return pos(leg.model[1]);
+  };
+  // The interior angle for 0.75 from bones of 0.5: the knee 0.5 sin(acos(0.75)) = 0.3307 off the line.
+  const float offset = 0.5f * std::sin(std::acos(0.75f));
+  for (const float knee_rad : {0.3f, 0.01f, -0.01f, -0.3f}) {
+    const glm::vec3 forward = knee_after(knee_rad, {0, 0, 1});
+    EXPECT_NEAR(forward.z, offset, 1e-5f) << knee_rad;
+    EXPECT_NEAR(forward.x, 0.0f, 1e-6f) << knee_rad;  // in the input's plane (y-z)
+    // Without a side, the input's side: a hyperextended knee bends backward.
+    EXPECT_NEAR(knee_after(knee_rad, {0, 0, 0}).z, knee_rad > 0.0f ? offset : -offset, 1e-5f) << knee_rad;
+  }
+  // A side pointing backward bends backward.
+  EXPECT_NEAR(knee_after(0.3f, {0, 0, -2}).z, -offset, 1e-5f);
+}
+
 TEST(TwoBoneIk, NonFiniteTargetLeavesThePose) {
   Leg leg;
   leg.local[1].rotation = axis_angle(0.4f, 1, 0, 0);

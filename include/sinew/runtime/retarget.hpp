@@ -138,6 +138,9 @@ class Retargeter {
     float length_ratio = 1.0f;  // target chain length / source chain length at reference
     float target_length = 0.0f;
     glm::vec3 bend_hint{0, 0, 1};  // target model space: forward for legs, backward for arms
+    // Legs: the knee's forward at the reference pose in the frame of the chain's root joint (the
+    // thigh), so that it turns with the thigh; zero for arms.
+    glm::vec3 knee_forward_in_root{0, 0, 0};
   };
   glm::vec3 ik_goal(const IkChain& ik, RetargetChainState& state, float dt_s) const;
 

@@ -36,6 +36,11 @@ struct TwoBoneIkSettings {
   TwoBoneBend bend = TwoBoneBend::kPole;
   glm::vec3 pole_model{0.0f, 0.0f, 1.0f};       // model space, metres (kPole)
   glm::vec3 hinge_axis_mid{1.0f, 0.0f, 0.0f};   // mid joint's frame, unit (kHinge)
+  // kPlane only, when non-zero (model space, any length): the side of the line root -> end the mid
+  // joint bends to. An input chain whose mid joint lies on the other side (a hyperextended knee,
+  // with this set to the knee's forward) bends through straight to this side, in its own plane, so
+  // the bend does not flip as the input crosses straight. Zero: the input's own side.
+  glm::vec3 bend_side_model{0.0f, 0.0f, 0.0f};
   // Fraction of the full reach (upper + lower length) where the soft limit starts, in (0, 1].
   // 1 = hard clamp at full reach. Below it the target is reached exactly; above it the distance
   // d becomes d_s + (L - d_s)(1 - exp(-(d - d_s) / (L - d_s))), d_s = soft_start * L.
