@@ -108,7 +108,7 @@ nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints
 }
 
 nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model, const Clip* morph_clip,
-                                     float time_s) {
+                                     float time_s, SkinningMethod method) {
   nlohmann::json out = nlohmann::json::array();
   MeshPoseScratch scratch;
   std::vector<glm::vec3> skinned;
@@ -118,7 +118,7 @@ nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::ma
     if (mesh.skin < 0 && morph_clip == nullptr) continue;
     skinned.resize(mesh.positions.size());
     const Skin* skin = mesh.skin >= 0 ? &asset.skins[static_cast<std::size_t>(mesh.skin)] : nullptr;
-    mesh_vertices_at(mesh, skin, model, morph_clip, time_s, scratch, skinned);
+    mesh_vertices_at(mesh, skin, model, morph_clip, time_s, scratch, skinned, method);
     for (const glm::vec3& v : skinned) out.push_back({v.x, v.y, v.z});
   }
   return out;

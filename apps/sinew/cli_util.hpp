@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sinew/import/asset.hpp"
+#include "sinew/runtime/skin_dqs.hpp"
 
 namespace sinew::cli {
 
@@ -63,12 +64,14 @@ ReportedJoints reported_joints(const Asset& asset, bool all_nodes);
 nlohmann::json joints_json(const Asset& asset, const ReportedJoints& reported);
 // [[16 column-major numbers] ...] of the reported joints' model matrices.
 nlohmann::json model_json(std::span<const glm::mat4> model, const ReportedJoints& reported);
-// [[x,y,z] ...] every vertex of every skinned mesh, skinned on the CPU over all influence sets.
+// [[x,y,z] ...] every vertex of every skinned mesh, skinned on the CPU over all influence sets by
+// `method` (linear blend or dual quaternion).
 // With `morph_clip`, each mesh's morph targets are applied first, with the weights that clip gives
 // at `time_s` (Mesh's defaults where it animates none), and rigid meshes are included too, placed
 // by their joint; without, morph targets are ignored (the contract).
 nlohmann::json skinned_vertices_json(const Asset& asset, std::span<const glm::mat4> model,
-                                     const Clip* morph_clip = nullptr, float time_s = 0.0f);
+                                     const Clip* morph_clip = nullptr, float time_s = 0.0f,
+                                     SkinningMethod method = SkinningMethod::kLinear);
 
 // Imports `file`, then adds the clips of each of `clip_files` in order (add_clips_from: joints
 // matched by name, taken names renamed "NAME (FILE)"). Errors name the file at fault.

@@ -2,6 +2,7 @@
 // written straight into the NumPy arrays returned (no intermediate copy), the GIL released.
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "common.hpp"
@@ -39,7 +40,7 @@ bool reported(const Mesh& mesh, bool morph_targets) { return mesh.skin >= 0 || m
 // Every vertex of the reported meshes at every time, skinned on the CPU over all influence sets
 // (morph targets first when asked): (times, vertices, 3) float32.
 py::array_t<float> skinned_vertices(const Asset& asset, std::size_t clip_index, const std::vector<double>& times,
-                                    bool morph_targets) {
+                                    bool morph_targets, SkinningMethod method) {
   std::size_t vertices = 0;
   for (const Mesh& mesh : asset.meshes) vertices += reported(mesh, morph_targets) ? mesh.positions.size() : 0;
   py::array_t<float> out({ssize(times.size()), ssize(vertices), py::ssize_t{3}});
@@ -61,12 +62,19 @@ py::array_t<float> skinned_vertices(const Asset& asset, std::size_t clip_index, 
         if (!reported(mesh, morph_targets)) continue;
         const Skin* skin = mesh.skin >= 0 ? &asset.skins[static_cast<std::size_t>(mesh.skin)] : nullptr;
         mesh_vertices_at(mesh, skin, model, morph_targets ? &clip : nullptr, time_s, scratch,
-                         std::span<glm::vec3>(cursor, mesh.positions.size()));
+                         std::span<glm::vec3>(cursor, mesh.positions.size()), method);
         cursor += mesh.positions.size();
       }
     }
   }
   return out;
+}
+
+// "lbs" or "dqs" (docs/python.md); anything else is a ValueError naming the argument.
+SkinningMethod skinning_method(const std::string& name) {
+  if (name == "lbs") return SkinningMethod::kLinear;
+  if (name == "dqs") return SkinningMethod::kDualQuaternion;
+  throw py::value_error("skinning must be 'lbs' (linear blend) or 'dqs' (dual quaternion), got '" + name + "'");
 }
 
 }  // namespace
@@ -83,24 +91,27 @@ void bind_pose(py::module_& m) {
       "since clip start, clamped to the clip), as `sinew pose` computes them; a[t, j, :3, 3] is joint j's "
       "position. clip: a sinew.Clip, a name, \"#N\" or an index.");
   asset.def("skinned_vertices",
-      [](const PyAsset& a, const py::object& clip, const py::object& times, bool morph_targets) {
+      [](const PyAsset& a, const py::object& clip, const py::object& times, bool morph_targets,
+         const std::string& skinning) {
+        const SkinningMethod method = skinning_method(skinning);
         const std::size_t index = resolve_clip(*a.asset, clip);
-        return skinned_vertices(*a.asset, index, to_times(times), morph_targets);
+        return skinned_vertices(*a.asset, index, to_times(times), morph_targets, method);
       },
-      py::arg("clip"), py::arg("times"), py::arg("morph_targets") = false,
+      py::arg("clip"), py::arg("times"), py::arg("morph_targets") = false, py::arg("skinning") = "lbs",
       "float32 (times, vertices, 3): every vertex of the skinned meshes (in mesh order) skinned on the "
       "CPU over all influence sets, as `sinew pose --vertices`. morph_targets=True applies morph targets "
       "first (the clip's weights, else the mesh's) and includes rigid meshes placed by their joint, as "
-      "`--morph-targets`.");
+      "`--morph-targets`. skinning=\"dqs\" skins by dual quaternions (`--skinning dqs`), \"lbs\" (the "
+      "default) by linear blend.");
   auto clip = py::reinterpret_borrow<py::class_<PyClip>>(m.attr("Clip"));
   clip.def("pose",
       [](const PyClip& c, const py::object& times) { return pose(*c.asset, c.index, to_times(times)); },
       py::arg("times"), "Asset.pose(this clip, times).");
   clip.def("skinned_vertices",
-      [](const PyClip& c, const py::object& times, bool morph_targets) {
-        return skinned_vertices(*c.asset, c.index, to_times(times), morph_targets);
+      [](const PyClip& c, const py::object& times, bool morph_targets, const std::string& skinning) {
+        return skinned_vertices(*c.asset, c.index, to_times(times), morph_targets, skinning_method(skinning));
       },
-      py::arg("times"), py::arg("morph_targets") = false, "Asset.skinned_vertices(this clip, times).");
+      py::arg("times"), py::arg("morph_targets") = false, py::arg("skinning") = "lbs", "Asset.skinned_vertices(this clip, times).");
 }
 
 }  // namespace sinew::python

@@ -18,6 +18,7 @@ add_library(sinew_runtime STATIC
   inertialization.cpp
   mirror.cpp
   skin.cpp
+  skin_dqs.cpp
   matrix_kernels.cpp
   mesh.cpp
   mesh_pose.cpp

@@ -5,7 +5,8 @@
 namespace sinew {
 
 void mesh_vertices_at(const Mesh& mesh, const Skin* skin, std::span<const glm::mat4> model_from_joint,
-                      const Clip* morph_clip, float time_s, MeshPoseScratch& scratch, std::span<glm::vec3> out) {
+                      const Clip* morph_clip, float time_s, MeshPoseScratch& scratch, std::span<glm::vec3> out,
+                      SkinningMethod method) {
   std::span<const glm::vec3> positions = mesh.positions;
   if (morph_clip != nullptr && !mesh.morph_targets.empty()) {
     scratch.morph_weights.resize(mesh.morph_targets.size());
@@ -17,7 +18,13 @@ void mesh_vertices_at(const Mesh& mesh, const Skin* skin, std::span<const glm::m
   if (skin != nullptr) {
     scratch.palette.resize(skin->joints.size());
     compute_skinning_palette(*skin, model_from_joint, scratch.palette);
-    skin_vertices(positions, {}, mesh.influences, scratch.palette, out, {});
+    if (method == SkinningMethod::kDualQuaternion) {
+      scratch.dual_quat_palette.resize(skin->joints.size());
+      compute_dual_quat_palette(scratch.palette, scratch.dual_quat_palette);
+      skin_vertices_dqs(positions, {}, mesh.influences, scratch.dual_quat_palette, out, {});
+    } else {
+      skin_vertices(positions, {}, mesh.influences, scratch.palette, out, {});
+    }
     return;
   }
   const glm::mat4 place =

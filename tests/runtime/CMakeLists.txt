@@ -1,7 +1,7 @@
 # The runtime tests link sinew::runtime alone: they prove the core builds and runs with no GL,
 # Assimp, tinygltf or file I/O (see also runtime_isolation.cmake).
 sinew_add_test(runtime_test
-  SOURCES skeleton_test.cpp clip_test.cpp clip_error_test.cpp sampler_test.cpp pose_ops_test.cpp skinning_test.cpp kernel_isa_test.cpp
+  SOURCES skeleton_test.cpp clip_test.cpp clip_error_test.cpp sampler_test.cpp pose_ops_test.cpp skinning_test.cpp skinning_dqs_test.cpp kernel_isa_test.cpp
           bone_mask_test.cpp layered_blend_test.cpp additive_test.cpp two_bone_ik_test.cpp aim_test.cpp
           foot_placement_test.cpp inertialization_test.cpp additive_clip_test.cpp trajectory_prediction_test.cpp mirror_test.cpp
   LIBS sinew::runtime)

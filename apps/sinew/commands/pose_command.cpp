@@ -1,4 +1,4 @@
-// sinew pose FILE --clip NAME --time T1,T2,... --json [--vertices [--morph-targets]] [--all-nodes]
+// sinew pose FILE --clip NAME --time T1,T2,... --json [--vertices [--morph-targets] [--skinning lbs|dqs]] [--all-nodes]
 // The contract of shared/golden/CONTRACT.md (a copy lives in tests/data/golden/).
 #include <cstdint>
 #include <iostream>
@@ -20,6 +20,7 @@ struct PoseArgs {
   bool json = false;
   bool vertices = false;
   bool morph_targets = false;
+  std::string skinning = "lbs";  // with --vertices: lbs or dqs
   bool all_nodes = false;
   std::vector<std::string> clip_files;
   std::string retarget;  // --retarget with --clips-from (docs/retargeting.md)
@@ -32,6 +33,10 @@ constexpr std::uint64_t kMaxPoseNumbers = 20000000;
 
 int run_pose(const PoseArgs& args) {
   if (!args.json) return fail("pose", "only --json output is supported; pass --json");
+  if (args.skinning != "lbs" && args.skinning != "dqs") {
+    return fail("pose", "--skinning is lbs (linear blend) or dqs (dual quaternion), got '" + args.skinning + "'");
+  }
+  const SkinningMethod method = args.skinning == "dqs" ? SkinningMethod::kDualQuaternion : SkinningMethod::kLinear;
   auto times = parse_time_list("--time", args.times, kMaxPoseTimes);
   if (!times) return fail("pose", times.error().message);
   ImportOptions options;
@@ -77,7 +82,8 @@ int run_pose(const PoseArgs& args) {
     local_to_model(skeleton.parents(), local, model);
     nlohmann::json sample = {{"time", t}, {"model", model_json(model, reported)}};
     if (args.vertices) {
-      sample["vertices"] = skinned_vertices_json(*asset, model, args.morph_targets ? &clip : nullptr, static_cast<float>(t));
+      sample["vertices"] = skinned_vertices_json(*asset, model, args.morph_targets ? &clip : nullptr, static_cast<float>(t),
+                                                 method);
     }
     // Never null for a number: a non-finite result ends the run with an error naming where it is,
     // and the document is left unfinished (exit 1), so no reader takes it for a whole one.
@@ -105,12 +111,15 @@ void register_pose(CLI::App& app, int& exit_code) {
   cmd->add_flag("--vertices", args->vertices, "Add every skinned vertex to each sample");
   cmd->add_flag("--morph-targets", args->morph_targets,
                 "With --vertices: apply morph targets (weights from the clip, else the mesh's) before skinning");
+  cmd->add_option("--skinning", args->skinning,
+                  "With --vertices: lbs (linear blend, the default) or dqs (dual quaternion, docs/render.md)");
   cmd->add_flag("--all-nodes", args->all_nodes, "Report every node instead of the skins' joints");
   add_clips_from_option(*cmd, args->clip_files, &args->retarget);
   cmd->footer(
       "Examples:\n"
       "  sinew pose assets/Fox/Fox.glb --clip Run --time 0,0.4 --json\n"
       "  sinew pose assets/CesiumMan/CesiumMan.glb --clip '#0' --time 1 --json --vertices\n"
+      "  sinew pose assets/TwistCylinder/TwistCylinder.gltf --clip twist --time 1 --json --vertices --skinning dqs\n"
       "  sinew pose assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx \\\n"
       "      --clip walk --time 0.5 --json");
   cmd->callback([args, &exit_code] { exit_code = run_pose(*args); });
