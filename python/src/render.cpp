@@ -36,6 +36,7 @@ struct RenderOptions {
   bool grid = true;
   bool skeleton = false;
   render::SkinningMode skinning = render::SkinningMode::kGpu;
+  SkinningMethod method = SkinningMethod::kLinear;
 };
 
 class PyRenderer {
@@ -91,7 +92,7 @@ class PyRenderer {
     debug_.clear();
     if (options_.grid) render::add_ground_grid(debug_, bounds_);
     renderer_->draw_debug(debug_, false, 1.5f);
-    renderer_->draw_model(*model_, model_from_joint_, glm::mat4(1.0f), {options_.skinning, false});
+    renderer_->draw_model(*model_, model_from_joint_, glm::mat4(1.0f), {options_.skinning, false, options_.method});
     if (options_.skeleton || !render::has_vertices(desc())) {
       debug_.clear();
       render::add_skeleton(debug_, skeleton, model_from_joint_, glm::mat4(1.0f));
@@ -144,9 +145,18 @@ std::unique_ptr<PyRenderer> make_renderer(const PyAsset& asset, int width, int h
     throw py::value_error("Renderer: width and height must be 1 to " + std::to_string(kMaxImageSide_px) + " pixels");
   }
   if (samples < 1) throw py::value_error("Renderer: samples must be >= 1");
-  if (skinning != "gpu" && skinning != "cpu") throw py::value_error("Renderer: skinning must be 'gpu' or 'cpu'");
+  // "gpu" or "cpu" (where), "lbs" or "dqs" (how), or "where,how" ("cpu,dqs").
+  const std::size_t comma = skinning.find(',');
+  const std::string where = comma == std::string::npos ? skinning : skinning.substr(0, comma);
+  const std::string how = comma == std::string::npos ? std::string() : skinning.substr(comma + 1);
+  const bool where_ok = where == "gpu" || where == "cpu" || (how.empty() && (where == "lbs" || where == "dqs"));
+  const bool how_ok = how.empty() || how == "lbs" || how == "dqs";
+  if (!where_ok || !how_ok) {
+    throw py::value_error("Renderer: skinning must be 'gpu', 'cpu', 'lbs', 'dqs' or 'gpu|cpu,lbs|dqs', got '" + skinning + "'");
+  }
   RenderOptions options{width, height, samples, yaw, pitch, distance, grid, skeleton,
-                        skinning == "gpu" ? render::SkinningMode::kGpu : render::SkinningMode::kCpu};
+                        where == "cpu" ? render::SkinningMode::kCpu : render::SkinningMode::kGpu,
+                        (where == "dqs" || how == "dqs") ? SkinningMethod::kDualQuaternion : SkinningMethod::kLinear};
   std::optional<std::size_t> framing;
   if (!clip.is_none()) framing = resolve_clip(*asset.asset, clip);
   py::gil_scoped_release release;

@@ -75,7 +75,7 @@ Result<OfflineRenderReport> render_offline(const ModelDesc& model, const Offline
   auto writer = FrameWriter::open(out, format, spec.width_px, spec.height_px, spec.fps);
   if (!writer) return writer.error();
   PoseEvaluator pose(*model.skeleton);
-  const DrawOptions draw_options{spec.skinning, false};
+  const DrawOptions draw_options{spec.skinning, false, spec.method};
   const float line_width_px = std::max(2.0f, static_cast<float>(spec.height_px) / 300.0f);
   const float point_size_px = std::max(6.0f, static_cast<float>(spec.height_px) / 100.0f);
   const bool draw_skeleton = spec.skeleton || !has_vertices(model);

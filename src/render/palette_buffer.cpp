@@ -8,6 +8,18 @@
 
 namespace sinew::render::detail {
 
+bool pack_dual_quat_palette(std::span<const DualQuatJoint> joints, std::span<glm::mat4> out) {
+  bool stretch = false;
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const DualQuatJoint& j = joints[k];
+    const glm::mat3& s = j.stretch;
+    out[k] = glm::mat4(glm::vec4(j.real.x, j.real.y, j.real.z, j.real.w), glm::vec4(j.dual.x, j.dual.y, j.dual.z, j.dual.w),
+                       glm::vec4(s[0][0], s[0][1], s[0][2], s[1][1]), glm::vec4(s[1][2], s[2][2], 0.0f, 0.0f));
+    stretch = stretch || !j.rigid;
+  }
+  return stretch;
+}
+
 void PaletteBuffer::create(std::size_t uniform_joints) {
   uniform_joints_ = uniform_joints;
   uniform_buffer_ = GlObject::generate(GlKind::kBuffer);

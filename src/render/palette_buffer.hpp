@@ -8,8 +8,14 @@
 #include <glm/mat4x4.hpp>
 
 #include "sinew/render/gl_object.hpp"
+#include "sinew/runtime/skin_dqs.hpp"
 
 namespace sinew::render::detail {
+
+// A dual-quaternion palette in the mesh shader's layout, one mat4 per joint: column 0 the real
+// part (x, y, z, w), column 1 the dual part (x, y, z, w), columns 2 and 3 the symmetric stretch
+// (s00, s01, s02, s11) and (s12, s22, 0, 0). Returns whether some joint is not rigid.
+bool pack_dual_quat_palette(std::span<const DualQuatJoint> joints, std::span<glm::mat4> out);
 
 class PaletteBuffer {
  public:

@@ -25,6 +25,8 @@ struct MeshProgram {
   int world_from_model = -1;
   int clip_from_world = -1;
   int skinned = -1;
+  int dual_quaternion = -1;
+  int stretch = -1;
   int base_color_factor = -1;
   int morph_count = -1;
   int morph_vertex_count = -1;
@@ -44,6 +46,7 @@ Result<MeshProgram> build_mesh_program(bool palette_in_uniform_block, std::size_
       palette_in_uniform_block ? "mesh shader (uniform block palette)"
                                : "mesh shader (texture buffer palette)",
       detail::kMeshVertexShader, {}, detail::kMeshFragmentShader, {}};
+  sources.feedback_varying = "v_position_model";
   sources.defines = "#define MORPH_TARGETS " + std::to_string(detail::kMaxGpuMorphTargets) + "\n";
   if (palette_in_uniform_block) {
     sources.defines += "#define PALETTE_IN_UNIFORM_BLOCK\n#define PALETTE_JOINTS " +
@@ -56,6 +59,8 @@ Result<MeshProgram> build_mesh_program(bool palette_in_uniform_block, std::size_
   mesh.world_from_model = detail::uniform_location(p, "u_world_from_model");
   mesh.clip_from_world = detail::uniform_location(p, "u_clip_from_world");
   mesh.skinned = detail::uniform_location(p, "u_skinned");
+  mesh.dual_quaternion = detail::uniform_location(p, "u_dual_quaternion");
+  mesh.stretch = detail::uniform_location(p, "u_stretch");
   mesh.base_color_factor = detail::uniform_location(p, "u_base_color_factor");
   mesh.morph_count = detail::uniform_location(p, "u_morph_count");
   mesh.morph_vertex_count = detail::uniform_location(p, "u_morph_vertex_count");
@@ -109,15 +114,17 @@ struct Renderer::State {
   glm::mat4 clip_from_world{1.0f};
   glm::vec2 viewport_px{1.0f};
   FrameStats stats;
+  // capture_skinned_positions: draw only this mesh, as points, into the transform feedback buffer.
+  const MeshBuffers* capture_mesh = nullptr;
 
   void draw_meshes(RenderModel& model, std::span<const glm::mat4> model_from_joint,
                    std::span<const std::span<const glm::mat4>> palettes, const glm::mat4& world_from_model,
                    const DrawOptions& options);
   // `palette` is the mesh's skin's (empty when the pose cannot skin it); `upload_palette` is false
   // when the previous mesh of this draw already put the same palette on the GPU.
-  void draw_mesh(const RenderModel& model, MeshBuffers& mesh, std::span<const glm::mat4> model_from_joint,
+  void draw_mesh(RenderModel& model, MeshBuffers& mesh, std::span<const glm::mat4> model_from_joint,
                  std::span<const glm::mat4> palette, bool upload_palette, const glm::mat4& world_from_model,
-                 SkinningMode skinning);
+                 const DrawOptions& options);
   void draw_submeshes(const RenderModel& model, const MeshBuffers& mesh);
 };
 
@@ -174,8 +181,13 @@ RenderModel Renderer::upload(const ModelDesc& desc) const {
   model.skins_.assign(desc.skins.begin(), desc.skins.end());
   model.palettes_.resize(model.skins_.size());
   model.palette_views_.resize(model.skins_.size());
+  model.dual_quat_palettes_.resize(model.skins_.size());
+  model.packed_dual_quat_palettes_.resize(model.skins_.size());
+  model.palette_has_stretch_.assign(model.skins_.size(), false);
   for (std::size_t s = 0; s < model.skins_.size(); ++s) {
     model.palettes_[s].resize(model.skins_[s].joints.size());
+    model.dual_quat_palettes_[s].resize(model.skins_[s].joints.size());
+    model.packed_dual_quat_palettes_[s].resize(model.skins_[s].joints.size());
   }
 
   model.textures_.resize(desc.images.size());
@@ -271,11 +283,19 @@ void Renderer::State::draw_meshes(RenderModel& model, std::span<const glm::mat4>
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  if (options.method == SkinningMethod::kDualQuaternion) {
+    for (std::size_t s = 0; s < palettes.size(); ++s) {
+      if (palettes[s].empty()) continue;
+      compute_dual_quat_palette(palettes[s], model.dual_quat_palettes_[s]);
+      model.palette_has_stretch_[s] = detail::pack_dual_quat_palette(model.dual_quat_palettes_[s], model.packed_dual_quat_palettes_[s]);
+    }
+  }
   int uploaded_skin = -1;
   for (MeshBuffers& mesh : model.meshes_) {
+    if (capture_mesh != nullptr && capture_mesh != &mesh) continue;
     const std::span<const glm::mat4> palette =
         mesh.skin >= 0 ? palettes[static_cast<std::size_t>(mesh.skin)] : std::span<const glm::mat4>{};
-    draw_mesh(model, mesh, model_from_joint, palette, mesh.skin != uploaded_skin, world_from_model, options.skinning);
+    draw_mesh(model, mesh, model_from_joint, palette, mesh.skin != uploaded_skin, world_from_model, options);
     if (mesh.skin >= 0 && !palette.empty()) uploaded_skin = mesh.skin;
   }
   if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
@@ -295,9 +315,12 @@ void write_vertex_blocks(const MeshBuffers& mesh, std::span<const glm::vec3> pos
 
 }  // namespace
 
-void Renderer::State::draw_mesh(const RenderModel& model, MeshBuffers& mesh,
+void Renderer::State::draw_mesh(RenderModel& model, MeshBuffers& mesh,
                                 std::span<const glm::mat4> model_from_joint, std::span<const glm::mat4> palette,
-                                bool upload_palette, const glm::mat4& world_from_model, SkinningMode skinning) {
+                                bool upload_palette, const glm::mat4& world_from_model, const DrawOptions& options) {
+  const SkinningMode skinning = options.skinning;
+  const bool dual_quat = options.method == SkinningMethod::kDualQuaternion && mesh.skin >= 0;
+  const auto skin_index = static_cast<std::size_t>(std::max(mesh.skin, 0));
   const MeshProgram* program = &uniform_palette_program;
   bool skinned_on_gpu = false;
   glm::mat4 world_from_mesh = world_from_model;
@@ -331,7 +354,12 @@ void Renderer::State::draw_mesh(const RenderModel& model, MeshBuffers& mesh,
   if (skin_on_cpu) {
     mesh.skinned_positions.resize(mesh.vertex_count);
     mesh.skinned_normals.resize(mesh.vertex_count);
-    skin_vertices(positions, normals, mesh.influences, palette, mesh.skinned_positions, mesh.skinned_normals);
+    if (dual_quat) {
+      skin_vertices_dqs(positions, normals, mesh.influences, model.dual_quat_palettes_[skin_index], mesh.skinned_positions,
+                        mesh.skinned_normals);
+    } else {
+      skin_vertices(positions, normals, mesh.influences, palette, mesh.skinned_positions, mesh.skinned_normals);
+    }
     write_vertex_blocks(mesh, mesh.skinned_positions, mesh.skinned_normals);
     mesh.buffer_holds_bind_pose = false;
   } else if (morph_on_cpu) {
@@ -343,14 +371,17 @@ void Renderer::State::draw_mesh(const RenderModel& model, MeshBuffers& mesh,
   }
 
   if (mesh.skin >= 0 && !skin_on_cpu) {
+    // Dual quaternions go through the same stores, one packed mat4 per joint.
+    const std::span<const glm::mat4> gpu_palette =
+        dual_quat ? std::span<const glm::mat4>(model.packed_dual_quat_palettes_[skin_index]) : palette;
     if (palette.size() <= limits.uniform_palette_joints) {
       if (upload_palette) {
-        palette_buffer.upload_uniform(palette);
+        palette_buffer.upload_uniform(gpu_palette);
         ++stats.uniform_palette_uploads;
       }
     } else {
       if (upload_palette) {
-        palette_buffer.upload_texture(palette);
+        palette_buffer.upload_texture(gpu_palette);
         ++stats.texture_palette_uploads;
       }
       program = &texture_palette_program;
@@ -373,7 +404,16 @@ void Renderer::State::draw_mesh(const RenderModel& model, MeshBuffers& mesh,
   glUniformMatrix4fv(program->clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
   glUniformMatrix4fv(program->world_from_model, 1, GL_FALSE, glm::value_ptr(world_from_mesh));
   glUniform1i(program->skinned, skinned_on_gpu ? 1 : 0);
+  glUniform1i(program->dual_quaternion, skinned_on_gpu && dual_quat ? 1 : 0);
+  glUniform1i(program->stretch, skinned_on_gpu && dual_quat && model.palette_has_stretch_[skin_index] ? 1 : 0);
   glBindVertexArray(mesh.vertex_array.get());
+  if (capture_mesh != nullptr) {
+    glBeginTransformFeedback(GL_POINTS);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertex_count));
+    glEndTransformFeedback();
+    ++stats.draw_calls;
+    return;
+  }
   for (const Submesh& submesh : mesh.submeshes) {
     if (submesh.index_count == 0) continue;
     detail::use_submesh_material(model.materials(), submesh, program->base_color_factor);
@@ -382,6 +422,34 @@ void Renderer::State::draw_mesh(const RenderModel& model, MeshBuffers& mesh,
                                                  sizeof(std::uint32_t)));
     ++stats.draw_calls;
   }
+}
+
+Result<std::vector<glm::vec3>> Renderer::capture_skinned_positions(RenderModel& model, std::size_t mesh,
+                                                                  std::span<const glm::mat4> model_from_joint,
+                                                                  const DrawOptions& options) {
+  if (mesh >= model.meshes_.size()) return Error{"capture_skinned_positions: no mesh " + std::to_string(mesh)};
+  const MeshBuffers& target = model.meshes_[mesh];
+  GlObject feedback = GlObject::generate(GlKind::kBuffer);
+  const auto bytes = static_cast<GLsizeiptr>(target.vertex_count * sizeof(glm::vec3));
+  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback.get());
+  glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, bytes, nullptr, GL_STATIC_READ);
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback.get());
+  glEnable(GL_RASTERIZER_DISCARD);
+  state_->capture_mesh = &target;
+  const std::size_t draws_before = state_->stats.draw_calls;
+  // Every mesh program records v_position_model; the draw takes the usual path up to the draw
+  // call, which draw_mesh makes as points inside the feedback.
+  draw_model(model, model_from_joint, glm::mat4(1.0f), options);
+  state_->capture_mesh = nullptr;
+  glDisable(GL_RASTERIZER_DISCARD);
+  std::vector<glm::vec3> out(target.vertex_count);
+  glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, out.data());
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
+  if (state_->stats.draw_calls == draws_before) {
+    return Error{"capture_skinned_positions: mesh " + std::to_string(mesh) + " was not drawn (pose too short for its skin?)"};
+  }
+  return out;
 }
 
 void Renderer::draw_debug(const DebugDraw& draw, bool on_top, float line_width_px,

@@ -68,6 +68,9 @@ Result<GlObject> build_program(const ShaderSources& sources) {
     geometry = std::move(*compiled);
     glAttachShader(program.get(), geometry.get());
   }
+  if (sources.feedback_varying != nullptr) {
+    glTransformFeedbackVaryings(program.get(), 1, &sources.feedback_varying, GL_INTERLEAVED_ATTRIBS);
+  }
   glLinkProgram(program.get());
   GLint linked = GL_FALSE;
   glGetProgramiv(program.get(), GL_LINK_STATUS, &linked);

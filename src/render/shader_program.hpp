@@ -16,6 +16,8 @@ struct ShaderSources {
   std::string_view geometry;    // empty = none
   std::string_view fragment;
   std::string defines;          // inserted after the #version line
+  // A vertex shader output recorded by transform feedback when one is active (null = none).
+  const char* feedback_varying = nullptr;
 };
 
 // Each source starts with its own "#version" line; `defines` go right after it.

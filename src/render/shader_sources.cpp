@@ -36,8 +36,51 @@ uniform int u_morph_vertex_count;
 uniform int u_morph_target[MORPH_TARGETS];
 uniform float u_morph_weight[MORPH_TARGETS];
 
+// Dual-quaternion skinning (docs/render.md, "Dual-quaternion skinning"), the runtime's
+// skin_vertices_dqs over the four strongest influences: each palette entry packs the real part
+// (column 0, xyzw), the dual part (column 1) and the symmetric stretch (columns 2, 3:
+// s00 s01 s02 s11, s12 s22); u_stretch when some joint of the palette is not rigid.
+uniform bool u_dual_quaternion;
+uniform bool u_stretch;
+
+void dual_quat_skin(inout vec3 p, inout vec3 n) {
+  vec4 real = vec4(0.0), dual = vec4(0.0), pivot = vec4(0.0);
+  mat3 stretch = mat3(0.0);
+  float weight_sum = 0.0;
+  bool have_pivot = false;
+  for (int i = 0; i < 4; ++i) {
+    float w = a_weights[i];
+    if (w == 0.0) continue;
+    mat4 joint = palette_matrix(a_joints[i]);
+    if (!have_pivot) { pivot = joint[0]; have_pivot = true; }
+    float signed_w = dot(pivot, joint[0]) < 0.0 ? -w : w;
+    real += signed_w * joint[0];
+    dual += signed_w * joint[1];
+    if (u_stretch) {
+      vec4 a = joint[2], b = joint[3];
+      stretch += w * mat3(a.x, a.y, a.z, a.y, a.w, b.x, a.z, b.x, b.y);
+      weight_sum += w;
+    }
+  }
+  float real_length = length(real);
+  if (!(real_length > 0.0)) return;  // no weight: the bind pose
+  if (u_stretch && weight_sum != 0.0) {
+    mat3 blended = stretch * (1.0 / weight_sum);
+    p = blended * p;
+    n = blended * n;
+  }
+  vec3 rv = real.xyz / real_length;
+  float rw = real.w / real_length;
+  vec3 dv = dual.xyz / real_length;
+  float dw = dual.w / real_length;
+  vec3 translation = 2.0 * (rw * dv - dw * rv + cross(rv, dv));
+  p = p + 2.0 * cross(rv, cross(rv, p) + rw * p) + translation;
+  n = n + 2.0 * cross(rv, cross(rv, n) + rw * n);
+}
+
 out vec3 v_normal_world;
 out vec2 v_uv;
+out vec3 v_position_model;  // the skinned position, model space (read back by transform feedback in tests)
 
 void main() {
   vec3 position_bind = a_position_model;
@@ -46,6 +89,16 @@ void main() {
     int texel = 2 * (u_morph_target[i] * u_morph_vertex_count + gl_VertexID);
     position_bind += u_morph_weight[i] * texelFetch(u_morph_texels, texel).xyz;
     normal_bind += u_morph_weight[i] * texelFetch(u_morph_texels, texel + 1).xyz;
+  }
+  v_uv = a_uv;
+  if (u_skinned && u_dual_quaternion) {
+    vec3 position_model = position_bind;
+    vec3 normal_model = normal_bind;
+    dual_quat_skin(position_model, normal_model);
+    v_normal_world = mat3(u_world_from_model) * normal_model;
+    v_position_model = position_model;
+    gl_Position = u_clip_from_world * (u_world_from_model * vec4(position_model, 1.0));
+    return;
   }
   mat4 skin_from_bind = mat4(1.0);
   if (u_skinned) {
@@ -56,7 +109,7 @@ void main() {
   }
   mat4 world_from_bind = u_world_from_model * skin_from_bind;
   v_normal_world = mat3(world_from_bind) * normal_bind;
-  v_uv = a_uv;
+  v_position_model = (skin_from_bind * vec4(position_bind, 1.0)).xyz;
   gl_Position = u_clip_from_world * (world_from_bind * vec4(position_bind, 1.0));
 }
 )";

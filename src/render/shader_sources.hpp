@@ -20,7 +20,8 @@ inline constexpr int kPaletteTextureUnit = 1;
 inline constexpr int kMorphTextureUnit = 2;
 inline constexpr unsigned int kPaletteBlockBinding = 0;
 
-// Mesh: lit, base colour factor x sRGB texture, linear blend skinning with the palette in a
+// Mesh: lit, base colour factor x sRGB texture, linear blend or dual-quaternion skinning
+// (u_dual_quaternion; the palette then holds packed dual quaternions) with the palette in a
 // uniform block (PALETTE_IN_UNIFORM_BLOCK, PALETTE_JOINTS) or a texture buffer, output encoded
 // to sRGB in the shader.
 extern const std::string_view kMeshVertexShader;

@@ -6,6 +6,7 @@ sinew_set_warnings(sinew_render_test_support)
 sinew_add_test(render_units_test SOURCES render_units_test.cpp LIBS sinew_render_test_support)
 sinew_add_test(renderer_test GL SOURCES renderer_test.cpp LIBS sinew_render_test_support)
 sinew_add_test(morph_render_test GL SOURCES morph_render_test.cpp LIBS sinew_render_test_support)
+sinew_add_test(dqs_render_test GL SOURCES dqs_render_test.cpp LIBS sinew_render_test_support)
 
 # Tests of the `sinew` program: headless renders of the shared assets, and the viewer under Xvfb.
 sinew_add_test(render_command_test GL SOURCES render_command_test.cpp

@@ -1,6 +1,7 @@
 // sinew render FILE [--clip NAME] [--time T | --frames N --fps F] --out PATH [--size WxH]
-//   [--skinning gpu|cpu] [--skeleton] [--camera yaw,pitch[,distance]] [--crowd N] [--timing]
+//   [--skinning gpu|cpu|lbs|dqs[,...]] [--skeleton] [--camera yaw,pitch[,distance]] [--crowd N] [--timing]
 // Draws the character headless (EGL, no display) to a PNG, a PNG sequence, a GIF or an MP4.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -64,6 +65,27 @@ Result<CameraSpec> parse_camera(const std::string& text) {
   return spec;
 }
 
+// --skinning: a comma-separated list of where (gpu, the default, or cpu) and how (lbs, the
+// default, or dqs), at most one of each: "dqs", "cpu", "cpu,dqs".
+Result<std::pair<render::SkinningMode, SkinningMethod>> parse_skinning(const std::string& text) {
+  std::pair<render::SkinningMode, SkinningMethod> out{render::SkinningMode::kGpu, SkinningMethod::kLinear};
+  bool where = false, how = false;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string word = text.substr(start, comma - start);
+    bool* seen = (word == "gpu" || word == "cpu") ? &where : (word == "lbs" || word == "dqs") ? &how : nullptr;
+    if (seen == nullptr || *seen) {
+      return Error{"--skinning takes gpu or cpu and lbs or dqs, at most one of each, comma-separated (got '" + text + "')"};
+    }
+    *seen = true;
+    if (word == "cpu") out.first = render::SkinningMode::kCpu;
+    if (word == "dqs") out.second = SkinningMethod::kDualQuaternion;
+    start = comma + 1;
+  }
+  return out;
+}
+
 render::ModelDesc model_desc(const Asset& asset) {
   return {&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images};
 }
@@ -73,7 +95,8 @@ int run_render(const RenderArgs& args) {
   if (!size) return fail(kCommand, size.error().message);
   auto camera = parse_camera(args.camera);
   if (!camera) return fail(kCommand, camera.error().message);
-  if (args.skinning != "gpu" && args.skinning != "cpu") return fail(kCommand, "--skinning is gpu or cpu");
+  auto skinning = parse_skinning(args.skinning);
+  if (!skinning) return fail(kCommand, skinning.error().message);
   if (auto bad = check_frames_out("--out", args.out)) return fail(kCommand, bad->message);
   if (render::frame_format_for(args.out) == render::FrameFormat::kPng && args.frames > 1) {
     return fail(kCommand, "--frames > 1 needs a .gif, .mp4 or FOLDER/ --out, not a .png");
@@ -96,7 +119,8 @@ int run_render(const RenderArgs& args) {
   spec.width_px = size->first;
   spec.height_px = size->second;
   spec.samples = args.samples;
-  spec.skinning = args.skinning == "cpu" ? render::SkinningMode::kCpu : render::SkinningMode::kGpu;
+  spec.skinning = skinning->first;
+  spec.method = skinning->second;
   spec.skeleton = args.skeleton;
   spec.grid = args.grid;
   spec.bounds = args.bounds;
@@ -133,7 +157,9 @@ void register_render(CLI::App& app, int& exit_code) {
   command->add_option("--fps", args->fps, "frames per second of an animation")->check(CLI::Range(0.1, 1000.0))->needs(frames);
   command->add_option("--out", args->out, "PATH.png, PATH.gif, PATH.mp4, or FOLDER/ (trailing '/') for numbered PNGs")->required();
   command->add_option("--size", args->size, "WxH in pixels, each 1..8192 (default 960x540)");
-  command->add_option("--skinning", args->skinning, "gpu (vertex shader) or cpu (runtime skin_vertices)");
+  command->add_option("--skinning", args->skinning,
+                      "where and how, comma-separated: gpu (vertex shader, default) or cpu (runtime), lbs (linear "
+                      "blend, default) or dqs (dual quaternion); e.g. dqs, cpu, cpu,dqs");
   command->add_flag("--skeleton", args->skeleton, "draw bones and joints over the mesh");
   command->add_flag("!--no-grid", args->grid, "no ground grid");
   command->add_flag("--bounds", args->bounds, "draw the bounds the camera frames");
@@ -148,6 +174,7 @@ void register_render(CLI::App& app, int& exit_code) {
       "Examples:\n"
       "  sinew render assets/Fox/Fox.glb --clip Run --frames 28 --fps 24 --out fox.gif\n"
       "  sinew render assets/CesiumMan/CesiumMan.glb --time 0.5 --out man.png --skeleton\n"
+      "  sinew render assets/TwistCylinder/TwistCylinder.gltf --clip twist --time 1 --out twist.png --skinning dqs\n"
       "  sinew render assets/Fox/Fox.glb --clip Walk --frames 48 --out frames/   # frames/frame_0000.png ...\n"
       "  sinew render assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx \\\n"
       "      --clip run --frames 16 --out run.mp4");

@@ -36,6 +36,7 @@ struct ViewArgs {
   std::string screenshot;
   std::string size = "1280x720";
   std::string joint;
+  std::string skinning = "lbs";  // lbs or dqs at start (Q toggles)
   std::string fallback_out;
   std::string keys;               // graphs only
   double travel_per_speed = 1.0;  // graphs only
@@ -82,6 +83,9 @@ int run_view(const ViewArgs& args) {
   if (!size) return fail(kCommand, size.error().message);
   const auto [width_px, height_px] = *size;
   if (!args.screenshot.empty() && args.frames <= 0) return fail(kCommand, "--screenshot needs --frames N");
+  if (args.skinning != "lbs" && args.skinning != "dqs") {
+    return fail(kCommand, "--skinning is lbs (linear blend) or dqs (dual quaternion), got '" + args.skinning + "'");
+  }
   if (!args.fallback_out.empty()) {
     if (auto bad = check_frames_out("--fallback-out", args.fallback_out)) return fail(kCommand, bad->message);
   }
@@ -95,6 +99,7 @@ int run_view(const ViewArgs& args) {
     options.frames = args.frames;
     options.screenshot = args.screenshot;
     options.selected_joint = args.joint;
+    options.dual_quaternion = args.skinning == "dqs";
     options.width_px = width_px;
     options.height_px = height_px;
     return run_graph_view({args.file, args.keys, args.travel_per_speed, args.fallback_out, args.walk_speed_mps,
@@ -124,6 +129,7 @@ int run_view(const ViewArgs& args) {
   options.frames = args.frames;
   options.screenshot = args.screenshot;
   options.selected_joint = args.joint;
+  options.dual_quaternion = args.skinning == "dqs";
   options.width_px = width_px;
   options.height_px = height_px;
   if (!args.fallback_out.empty() && !display_available()) {
@@ -157,6 +163,8 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--screenshot", args->screenshot, "PNG of the last frame (with --frames)");
   command->add_option("--size", args->size, "window WxH in pixels, each 1..8192 (default 1280x720)");
   command->add_option("--joint", args->joint, "joint to select in the tree at start");
+  command->add_option("--skinning", args->skinning,
+                      "lbs (linear blend, default) or dqs (dual quaternion) at start; Q or the panel switches");
   command->add_option("--fallback-out", args->fallback_out,
                       "without a display, render the clip (a graph: the driven run) headless to this "
                       "PNG/GIF/MP4/folder instead");

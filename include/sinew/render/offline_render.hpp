@@ -25,6 +25,7 @@ struct OfflineRenderSpec {
   int height_px = 540;
   int samples = 4;             // MSAA samples per pixel
   SkinningMode skinning = SkinningMode::kGpu;
+  SkinningMethod method = SkinningMethod::kLinear;  // linear blend or dual quaternion
   bool skeleton = false;  // the overlay; always on for a model without vertices
   bool grid = true;
   bool bounds = false;

@@ -13,6 +13,7 @@
 #include "sinew/runtime/clip.hpp"
 #include "sinew/runtime/mesh.hpp"
 #include "sinew/runtime/skin.hpp"
+#include "sinew/runtime/skin_dqs.hpp"
 
 namespace sinew::render {
 
@@ -75,6 +76,11 @@ class RenderModel {
   std::vector<Skin> skins_;
   std::vector<std::vector<glm::mat4>> palettes_;             // per skin, scratch for draw_model
   std::vector<std::span<const glm::mat4>> palette_views_;  // per skin, the palette a draw uses
+  // Per skin, for dual-quaternion draws: the palette's dual quaternions, and the same packed for
+  // the vertex shader (shader_sources.cpp, one mat4 per joint); sized at upload.
+  std::vector<std::vector<DualQuatJoint>> dual_quat_palettes_;
+  std::vector<std::vector<glm::mat4>> packed_dual_quat_palettes_;
+  std::vector<bool> palette_has_stretch_;  // per skin: some joint of the last DQS palette is not rigid
   std::vector<std::string> warnings_;
 };
 

@@ -1,4 +1,4 @@
-// Renderer: draws RenderModels (GPU or CPU linear blend skinning), debug lines and points into the
+// Renderer: draws RenderModels (GPU or CPU, linear blend or dual-quaternion skinning), debug lines and points into the
 // framebuffer bound on the current GL 3.3 context. One renderer serves the headless and window
 // contexts alike.
 #pragma once
@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -15,6 +16,7 @@
 #include "sinew/render/model_desc.hpp"
 #include "sinew/render/render_model.hpp"
 #include "sinew/runtime/result.hpp"
+#include "sinew/runtime/skin_dqs.hpp"
 
 namespace sinew::render {
 
@@ -39,6 +41,9 @@ enum class SkinningMode : std::uint8_t {
 struct DrawOptions {
   SkinningMode skinning = SkinningMode::kGpu;
   bool wireframe = false;
+  // Linear blend or dual-quaternion skinning (docs/render.md, "Dual-quaternion skinning"), on
+  // whichever side `skinning` says.
+  SkinningMethod method = SkinningMethod::kLinear;
 };
 
 // Counts since begin_frame, for tests and timing reports.
@@ -80,6 +85,15 @@ class Renderer {
   void draw_model(RenderModel& model, std::span<const glm::mat4> model_from_joint,
                   std::span<const std::span<const glm::mat4>> palettes, const glm::mat4& world_from_model,
                   const DrawOptions& options = {});
+
+  // The model-space positions the vertex shader gives mesh `mesh` of `model` at this pose (morph
+  // targets and skinning as draw_model does them; with SkinningMode::kCpu the CPU's, drawn
+  // unskinned; a rigid mesh's are its bind positions), read back by transform feedback, nothing
+  // rasterised; a complete framebuffer must be bound (an OffscreenTarget). For tests and tools:
+  // allocates. Errors: no such mesh, or the mesh was skipped.
+  Result<std::vector<glm::vec3>> capture_skinned_positions(RenderModel& model, std::size_t mesh,
+                                                           std::span<const glm::mat4> model_from_joint,
+                                                           const DrawOptions& options = {});
 
   // Lines (as quads `line_width_px` wide) and points; `on_top` ignores depth (overlays).
   void draw_debug(const DebugDraw& draw, bool on_top, float line_width_px = 2.0f,

@@ -59,6 +59,7 @@ struct ViewerOptions {
   std::string selected_joint;        // joint name to select in the tree at start (may be empty)
   int width_px = 1280;
   int height_px = 720;
+  bool dual_quaternion = false;  // start with dual-quaternion skinning (Q or the panel toggles it)
 };
 
 // Runs until the window closes (or `frames` frames have run). Errors: no display, no GL 3.3,

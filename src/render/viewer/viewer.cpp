@@ -55,6 +55,10 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mod
     case GLFW_KEY_W: state.wireframe = !state.wireframe; break;
     case GLFW_KEY_L: state.playback.loop = !state.playback.loop; break;
     case GLFW_KEY_F: state.camera = state.framed_camera; break;
+    case GLFW_KEY_Q:
+      state.skinning_method = state.skinning_method == SkinningMethod::kLinear ? SkinningMethod::kDualQuaternion
+                                                                               : SkinningMethod::kLinear;
+      break;
     default: break;
   }
 }
@@ -121,6 +125,7 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     state.selected_joint = scene.model.skeleton->find(options.selected_joint);
     if (state.selected_joint == kNoJoint) return Error{"no joint named '" + options.selected_joint + "'"};
   }
+  if (options.dual_quaternion) state.skinning_method = SkinningMethod::kDualQuaternion;
   if (!scene.clips.empty()) state.clip = std::min(options.clip.value_or(0), scene.clips.size() - 1);
   int width_px = 0;
   int height_px = 0;
@@ -196,7 +201,7 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     if (state.show_grid) add_ground_grid(debug, state.clip_bounds.transformed(world_from_model));
     if (state.show_bounds) add_bounds(debug, bounds);
     renderer->draw_debug(debug, false, 1.5f);
-    renderer->draw_model(model, pose.model_from_joint(), world_from_model, {state.skinning, state.wireframe});
+    renderer->draw_model(model, pose.model_from_joint(), world_from_model, {state.skinning, state.wireframe, state.skinning_method});
     if (state.show_skeleton) {
       debug.clear();
       SkeletonStyle style;

@@ -70,6 +70,11 @@ void draw_toggles(ViewerState& state) {
   ImGui::SameLine();
   ImGui::RadioButton("CPU", &skinning, 1);
   state.skinning = skinning == 0 ? SkinningMode::kGpu : SkinningMode::kCpu;
+  int method = state.skinning_method == SkinningMethod::kLinear ? 0 : 1;
+  ImGui::RadioButton("Linear blend", &method, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Dual quaternion (Q)", &method, 1);
+  state.skinning_method = method == 0 ? SkinningMethod::kLinear : SkinningMethod::kDualQuaternion;
   if (ImGui::Button("Reset camera")) state.camera = state.framed_camera;
 }
 

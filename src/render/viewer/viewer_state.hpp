@@ -22,6 +22,7 @@ struct ViewerState {
   bool show_bounds = false;
   bool wireframe = false;
   SkinningMode skinning = SkinningMode::kGpu;
+  SkinningMethod skinning_method = SkinningMethod::kLinear;  // Q toggles dual quaternions
   JointIndex selected_joint = kNoJoint;
   bool reframe_requested = false;  // the clip changed: frame its bounds again
   float panel_width_px = 0.0f;     // the panel's width last frame; the 3D view centres right of it
