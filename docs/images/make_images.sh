@@ -51,6 +51,20 @@ ffmpeg -loglevel error -y -framerate 24 -i "$sheet/walk-pab/frame_%04d.png" -fra
   -filter_complex "[0]$(walk_label 'PAB biped walk (source)')[a];[1]$(walk_label 'on RobotExpressive')[b];[2]$(walk_label 'on CesiumMan')[c];[a][b][c]hstack=inputs=3,split[x][y];[x]palettegen=max_colors=128[p];[y][p]paletteuse=dither=bayer" \
   "$out/retarget-walk.gif"
 
+# Dual-quaternion skinning: the two-bone cylinder twisted half a turn and bent a quarter turn,
+# linear blend skinning (left) beside dual quaternions (right); docs/render.md.
+cylinder="$root/examples/models/twist-cylinder.gltf"
+labels=()
+for clip in twist bend; do
+  for method in lbs dqs; do
+    "$sinew" render "$cylinder" --clip "$clip" --time 1 --skinning "$method" --size 420x300 --camera 25,20 --no-grid \
+      --out "$sheet/cylinder-$clip-$method.png" >/dev/null
+    labels+=(-label "$clip 1 s, $method" "$sheet/cylinder-$clip-$method.png")
+  done
+done
+montage "${labels[@]}" -tile 2x -geometry +3+3 -background '#1b1d22' -fill '#e0e0e0' -font "$font" -pointsize 15 \
+  "$out/dqs-twist.png"
+
 # Contact sheet: every skinned glTF, FBX and DAE of assets/ (plus rigid BoxAnimated), one frame each.
 labels=()
 for file in Fox/Fox.glb CesiumMan/CesiumMan.glb RiggedSimple/RiggedSimple.glb RiggedFigure/RiggedFigure.glb \

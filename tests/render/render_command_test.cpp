@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -82,6 +83,34 @@ TEST(RenderCommand, FoxRunGpuAndCpuSkinningAgree) {
   EXPECT_TRUE(difference.same_size);
   EXPECT_LE(difference.differing_fraction(), kSkinningPathsMaxDifferingFraction)
       << difference.differing_pixels << " pixels differ, max delta " << difference.max_channel_delta;
+}
+
+// Dual-quaternion skinning (docs/render.md): the vertex shader's and the runtime's give the same
+// picture, on the twisted cylinder and on the Fox, and differ from linear blend skinning where the
+// cylinder's twist pinches it.
+std::string twist_cylinder() { return std::string(SINEW_ASSETS_DIR) + "/../examples/models/twist-cylinder.gltf"; }
+
+TEST(RenderCommand, DualQuaternionSkinningOnTheGpuAndTheCpuAgree) {
+  for (const auto& [file, clip, time] : {std::tuple<std::string, std::string, std::string>{twist_cylinder(), "twist", "1"},
+                                         {asset("Fox/Fox.glb"), "Run", "0.4"}}) {
+    const std::string stem = fs::path(file).stem().string();
+    const Image gpu = render_to_image({file, "--clip", clip, "--time", time, "--skinning", "dqs", "--no-grid"}, stem + "_dqs_gpu.png");
+    const Image cpu =
+        render_to_image({file, "--clip", clip, "--time", time, "--skinning", "cpu,dqs", "--no-grid"}, stem + "_dqs_cpu.png");
+    EXPECT_GT(coverage(gpu), 0.03) << stem;
+    const ImageDifference difference = compare_images(gpu, cpu, kSkinningPathsChannelTolerance);
+    EXPECT_TRUE(difference.same_size);
+    EXPECT_LE(difference.differing_fraction(), kSkinningPathsMaxDifferingFraction)
+        << stem << ": " << difference.differing_pixels << " pixels differ, max delta " << difference.max_channel_delta;
+  }
+  // Half a turn: linear blend skinning pinches the middle to a line, dual quaternions keep it round.
+  const std::vector<std::string> twist = {twist_cylinder(), "--clip", "twist", "--time", "1", "--no-grid", "--camera", "25,20"};
+  std::vector<std::string> lbs = twist, dqs = twist;
+  lbs.insert(lbs.end(), {"--skinning", "lbs"});
+  dqs.insert(dqs.end(), {"--skinning", "dqs"});
+  const double lbs_coverage = coverage(render_to_image(lbs, "twist_lbs.png"));
+  const double dqs_coverage = coverage(render_to_image(dqs, "twist_dqs.png"));
+  EXPECT_GT(dqs_coverage, 1.2 * lbs_coverage) << lbs_coverage << " vs " << dqs_coverage;
 }
 
 // Morph targets drawn (the cube's "Square" clip animates its two targets; MorphStressTest has
@@ -272,6 +301,9 @@ TEST(RenderCommand, BadArgumentsFailWithAMessage) {
        {std::vector<std::string>{"render", fox, "--clip", "Gallop", "--out", out},
         {"render", fox, "--size", "100", "--out", out},
         {"render", fox, "--skinning", "magic", "--out", out},
+        {"render", fox, "--skinning", "dqs,lbs", "--out", out},
+        {"render", fox, "--skinning", "gpu,cpu", "--out", out},
+        {"render", fox, "--skinning", "gpu,", "--out", out},
         {"render", fox, "--camera", "1", "--out", out},
         {"render", fox, "--frames", "4", "--out", out}}) {
     const ProgramResult result = run_sinew(args);

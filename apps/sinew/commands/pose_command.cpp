@@ -119,7 +119,7 @@ void register_pose(CLI::App& app, int& exit_code) {
       "Examples:\n"
       "  sinew pose assets/Fox/Fox.glb --clip Run --time 0,0.4 --json\n"
       "  sinew pose assets/CesiumMan/CesiumMan.glb --clip '#0' --time 1 --json --vertices\n"
-      "  sinew pose assets/TwistCylinder/TwistCylinder.gltf --clip twist --time 1 --json --vertices --skinning dqs\n"
+      "  sinew pose examples/models/twist-cylinder.gltf --clip twist --time 1 --json --vertices --skinning dqs\n"
       "  sinew pose assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx \\\n"
       "      --clip walk --time 0.5 --json");
   cmd->callback([args, &exit_code] { exit_code = run_pose(*args); });

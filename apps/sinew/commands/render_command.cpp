@@ -174,7 +174,7 @@ void register_render(CLI::App& app, int& exit_code) {
       "Examples:\n"
       "  sinew render assets/Fox/Fox.glb --clip Run --frames 28 --fps 24 --out fox.gif\n"
       "  sinew render assets/CesiumMan/CesiumMan.glb --time 0.5 --out man.png --skeleton\n"
-      "  sinew render assets/TwistCylinder/TwistCylinder.gltf --clip twist --time 1 --out twist.png --skinning dqs\n"
+      "  sinew render examples/models/twist-cylinder.gltf --clip twist --time 1 --out twist.png --skinning dqs\n"
       "  sinew render assets/Fox/Fox.glb --clip Walk --frames 48 --out frames/   # frames/frame_0000.png ...\n"
       "  sinew render assets/PabLocomotion/skeleton.fbx --clips-from assets/PabLocomotion/locomotions.fbx \\\n"
       "      --clip run --frames 16 --out run.mp4");
