@@ -5,6 +5,10 @@ target_link_libraries(runtime_bench PRIVATE sinew::runtime sinew::import benchma
 target_include_directories(runtime_bench PRIVATE ${PROJECT_SOURCE_DIR}/apps/sinew)
 target_compile_definitions(runtime_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 sinew_set_warnings(runtime_bench)
+# CPU linear blend against dual-quaternion skinning (bench/README.md, "Dual-quaternion skinning").
+add_executable(skinning_bench skinning_bench.cpp)
+target_link_libraries(skinning_bench PRIVATE sinew::runtime benchmark::benchmark)
+sinew_set_warnings(skinning_bench)
 # Raw against compressed clips (docs/clip-formats.md, "Compressed clips").
 add_executable(compression_bench compression_bench.cpp)
 target_link_libraries(compression_bench PRIVATE sinew::runtime sinew::offline sinew::import benchmark::benchmark)

@@ -51,6 +51,8 @@ target_compile_options(sinew_runtime PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # The motion search's scalar and vector costs must round alike (docs/motion-matching.md, "Search"):
 # no fused multiply-add in either.
 set_source_files_properties(motion_search.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The dual-quaternion skinning takes square roots of sums of squares only: no errno path.
+set_source_files_properties(skin_dqs.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # The controller's query and the trajectory's closed form likewise, as documented term by term.
 set_source_files_properties(motion_matcher.cpp trajectory_prediction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

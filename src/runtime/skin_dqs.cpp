@@ -1,9 +1,11 @@
 #include "sinew/runtime/skin_dqs.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -57,28 +59,28 @@ DualQuatJoint dual_quat_joint(const glm::mat4& m) {
   return out;
 }
 
-// Moves p by the blended dual quaternion (r, d) whose real part has length `len` > 0 (Kavan et
-// al. 2008, algorithm 1: the blend divided by |r|, then p + 2 r.xyz x (r.xyz x p + r.w p)
-// + 2 (r.w d.xyz - d.w r.xyz + r.xyz x d.xyz)).
+// The blend (b, c) moves p as its normalisation (b, c) / |b| does (Kavan et al. 2008,
+// algorithm 1), written with k = 2 / |b|^2 so that no square root is needed:
+// p + k (b.xyz x (b.xyz x p + b.w p) + b.w c.xyz - c.w b.xyz + b.xyz x c.xyz).
 struct BlendedMotion {
-  glm::vec3 rv;
-  float rw;
+  glm::vec3 bv;
+  float bw;
+  float k;  // 2 / |b|^2
   glm::vec3 translation;
 };
 
-BlendedMotion normalised_motion(const glm::vec4& r, const glm::vec4& d) {
-  const float inv_len = 1.0f / std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w);
+[[gnu::always_inline]] inline BlendedMotion blended_motion(const glm::vec4& b, const glm::vec4& c, float b_length2) {
   BlendedMotion m;
-  m.rv = glm::vec3(r) * inv_len;
-  m.rw = r.w * inv_len;
-  const glm::vec3 dv = glm::vec3(d) * inv_len;
-  const float dw = d.w * inv_len;
-  m.translation = 2.0f * (m.rw * dv - dw * m.rv + glm::cross(m.rv, dv));
+  m.bv = glm::vec3(b);
+  m.bw = b.w;
+  m.k = 2.0f / b_length2;
+  const glm::vec3 cv(c);
+  m.translation = m.k * (m.bw * cv - c.w * m.bv + glm::cross(m.bv, cv));
   return m;
 }
 
-glm::vec3 rotate(const BlendedMotion& m, const glm::vec3& p) {
-  return p + 2.0f * glm::cross(m.rv, glm::cross(m.rv, p) + m.rw * p);
+[[gnu::always_inline]] inline glm::vec3 rotate(const BlendedMotion& m, const glm::vec3& p) {
+  return p + m.k * glm::cross(m.bv, glm::cross(m.bv, p) + m.bw * p);
 }
 
 glm::vec4 as_vec4(const glm::quat& q) { return {q.x, q.y, q.z, q.w}; }
@@ -90,59 +92,120 @@ void compute_dual_quat_palette(std::span<const glm::mat4> palette, std::span<Dua
   for (std::size_t k = 0; k < palette.size(); ++k) out[k] = dual_quat_joint(palette[k]);
 }
 
+namespace {
+
+// The blend of one vertex over every influence set, any weights and joints (the general rule).
+struct VertexBlend {
+  glm::vec4 real{0.0f}, dual{0.0f};
+  glm::mat3 stretch{0.0f};
+  float weight_sum = 0.0f;
+};
+
+VertexBlend blend_any(std::span<const InfluenceSet> sets, std::size_t v, std::span<const DualQuatJoint> palette,
+                      bool any_stretch) {
+  VertexBlend b;
+  glm::vec4 pivot(0.0f);
+  bool have_pivot = false;
+  for (const InfluenceSet& s : sets) {
+    const glm::u16vec4 joints = s.joints[v];
+    const glm::vec4 weights = s.weights[v];
+    for (int c = 0; c < 4; ++c) {
+      const float w = weights[c];
+      if (w == 0.0f) continue;
+      assert(joints[c] < palette.size());
+      const DualQuatJoint& joint = palette[joints[c]];
+      const glm::vec4 r = as_vec4(joint.real);
+      if (!have_pivot) {
+        pivot = r;
+        have_pivot = true;
+      }
+      const float signed_w = glm::dot(pivot, r) < 0.0f ? -w : w;
+      b.real += signed_w * r;
+      b.dual += signed_w * as_vec4(joint.dual);
+      if (any_stretch) {
+        b.stretch += w * joint.stretch;
+        b.weight_sum += w;
+      }
+    }
+  }
+  return b;
+}
+
+// -w when d < 0, else w (d = -0 keeps w, as the rule's "dot < 0" says), without a branch: the
+// signs of real rigs' quaternion pairs are not predictable.
+inline float signed_weight(float w, float d) {
+  const std::uint32_t negative = static_cast<std::uint32_t>(d < 0.0f) << 31;
+  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(w) ^ negative);
+}
+
+}  // namespace
+
+// Moves one vertex by the blend (real, dual) after `stretch` (when given); the rule's steps 5-7.
+[[gnu::always_inline]] inline void move_vertex(const glm::vec4& real, const glm::vec4& dual, const glm::mat3* stretch, const glm::vec3& p_bind,
+                        const glm::vec3* n_bind, glm::vec3& p_out, glm::vec3* n_out) {
+  const float real_length2 = glm::dot(real, real);
+  if (!(real_length2 > 0.0f)) {  // no weight, or weights that cancel: the bind pose
+    p_out = p_bind;
+    if (n_out != nullptr) *n_out = *n_bind;
+    return;
+  }
+  glm::vec3 p = stretch != nullptr ? *stretch * p_bind : p_bind;
+  const BlendedMotion motion = blended_motion(real, dual, real_length2);
+  p_out = rotate(motion, p) + motion.translation;
+  if (n_out != nullptr) {
+    const glm::vec3 n = stretch != nullptr ? *stretch * *n_bind : *n_bind;
+    const glm::vec3 rotated = rotate(motion, n);
+    const float len = glm::length(rotated);
+    *n_out = len > 0.0f ? rotated / len : *n_bind;
+  }
+}
+
 void skin_vertices_dqs(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
                        std::span<const InfluenceSet> sets, std::span<const DualQuatJoint> palette,
                        std::span<glm::vec3> out_positions, std::span<glm::vec3> out_normals) {
   assert(out_positions.size() == positions.size());
   const bool with_normals = !out_normals.empty() && normals.size() == positions.size();
   const bool any_stretch = std::any_of(palette.begin(), palette.end(), [](const DualQuatJoint& j) { return !j.rigid; });
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    glm::vec4 real(0.0f), dual(0.0f), pivot(0.0f);
-    glm::mat3 stretch(0.0f);
-    float weight_sum = 0.0f;
-    bool have_pivot = false;
-    for (const InfluenceSet& s : sets) {
-      const glm::u16vec4 joints = s.joints[v];
-      const glm::vec4 weights = s.weights[v];
-      for (int c = 0; c < 4; ++c) {
-        const float w = weights[c];
-        if (w == 0.0f) continue;
-        assert(joints[c] < palette.size());
-        const DualQuatJoint& joint = palette[joints[c]];
-        const glm::vec4 r = as_vec4(joint.real);
-        if (!have_pivot) {
-          pivot = r;
-          have_pivot = true;
-        }
-        const float signed_w = glm::dot(pivot, r) < 0.0f ? -w : w;
-        real += signed_w * r;
-        dual += signed_w * as_vec4(joint.dual);
-        if (any_stretch) {
-          stretch += w * joint.stretch;
-          weight_sum += w;
-        }
+  const std::size_t joint_count = palette.size();
+  const DualQuatJoint* joints_data = palette.data();
+  const std::size_t vertex_count = positions.size();
+  if (sets.size() == 1 && !any_stretch) {
+    // The common case, one set of four and rigid joints: the first weight non-zero and every joint
+    // in the palette take a path without branches on the data (the sign selects are bit masks).
+    const glm::u16vec4* set_joints = sets[0].joints.data();
+    const glm::vec4* set_weights = sets[0].weights.data();
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+      const glm::u16vec4 j = set_joints[v];
+      const glm::vec4 w = set_weights[v];
+      glm::vec4 real, dual;
+      if (w.x != 0.0f && j.x < joint_count && j.y < joint_count && j.z < joint_count && j.w < joint_count) {
+        const DualQuatJoint& j0 = joints_data[j.x];
+        const DualQuatJoint& j1 = joints_data[j.y];
+        const DualQuatJoint& j2 = joints_data[j.z];
+        const DualQuatJoint& j3 = joints_data[j.w];
+        const glm::vec4 q0 = as_vec4(j0.real), q1 = as_vec4(j1.real), q2 = as_vec4(j2.real), q3 = as_vec4(j3.real);
+        const float w1 = signed_weight(w.y, glm::dot(q0, q1));
+        const float w2 = signed_weight(w.z, glm::dot(q0, q2));
+        const float w3 = signed_weight(w.w, glm::dot(q0, q3));
+        real = w.x * q0 + w1 * q1 + w2 * q2 + w3 * q3;
+        dual = w.x * as_vec4(j0.dual) + w1 * as_vec4(j1.dual) + w2 * as_vec4(j2.dual) + w3 * as_vec4(j3.dual);
+      } else {
+        const VertexBlend b = blend_any(sets, v, palette, false);
+        real = b.real;
+        dual = b.dual;
       }
+      move_vertex(real, dual, nullptr, positions[v], with_normals ? &normals[v] : nullptr, out_positions[v],
+                  with_normals ? &out_normals[v] : nullptr);
     }
-    const float real_length2 = glm::dot(real, real);
-    if (!(real_length2 > 0.0f)) {  // no weight, or weights that cancel: the bind pose
-      out_positions[v] = positions[v];
-      if (with_normals) out_normals[v] = normals[v];
-      continue;
-    }
-    glm::vec3 p = positions[v];
-    glm::vec3 n = with_normals ? normals[v] : glm::vec3(0.0f);
-    if (any_stretch && weight_sum != 0.0f) {
-      const glm::mat3 blended = stretch * (1.0f / weight_sum);
-      p = blended * p;
-      n = blended * n;
-    }
-    const BlendedMotion motion = normalised_motion(real, dual);
-    out_positions[v] = rotate(motion, p) + motion.translation;
-    if (with_normals) {
-      const glm::vec3 rotated = rotate(motion, n);
-      const float len = glm::length(rotated);
-      out_normals[v] = len > 0.0f ? rotated / len : normals[v];
-    }
+    return;
+  }
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    const VertexBlend b = blend_any(sets, v, palette, any_stretch);
+    glm::mat3 blended;
+    const bool stretched = any_stretch && b.weight_sum != 0.0f;
+    if (stretched) blended = b.stretch * (1.0f / b.weight_sum);
+    move_vertex(b.real, b.dual, stretched ? &blended : nullptr, positions[v], with_normals ? &normals[v] : nullptr,
+                out_positions[v], with_normals ? &out_normals[v] : nullptr);
   }
 }
 
