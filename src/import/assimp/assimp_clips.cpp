@@ -163,6 +163,61 @@ void add_folded_chain(const ClipContext& ctx, const NodeTable& table, const std:
   builder.add_scale(joint, Interpolation::kLinear, times, scales);
 }
 
+// The table node a morph channel names: COLLADA gives the node's name, FBX the model's name then
+// "*" and the geometry's index within the model (every mesh of the node takes the channel).
+int morph_channel_node(const NodeTable& table, const std::string& name) {
+  const int exact = table.find(name);
+  if (exact >= 0) return exact;
+  const std::size_t star = name.rfind('*');
+  if (star == std::string::npos || star + 1 == name.size()) return -1;
+  for (std::size_t i = star + 1; i < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9') return -1;
+  }
+  return table.find(name.substr(0, star));
+}
+
+// One aiMeshMorphAnim as a LINEAR weights track of its node's meshes (docs/clip-formats.md,
+// "Morph targets from FBX and COLLADA"): a key per aiMeshMorphKey at mTime ticks, every target
+// the key does not name at 0. Returns false (with a warning) when it targets no morphed mesh.
+std::optional<Error> add_morph_channel(const ClipContext& ctx, const aiScene& scene, const NodeTable& table,
+                                       const aiMeshMorphAnim& ch, ClipBuilder& builder, Asset& asset) {
+  const std::string where = ctx.where + " morph channel " + quoted(ch.mName);
+  const int node = morph_channel_node(table, ch.mName.C_Str());
+  std::uint32_t targets = 0;
+  if (node >= 0) {
+    const aiNode& n = *table.nodes[static_cast<std::size_t>(node)].node;
+    for (unsigned k = 0; k < n.mNumMeshes; ++k) {
+      if (n.mMeshes[k] < scene.mNumMeshes && scene.mMeshes[n.mMeshes[k]] != nullptr) {
+        targets = std::max(targets, scene.mMeshes[n.mMeshes[k]]->mNumAnimMeshes);
+      }
+    }
+  }
+  if (targets == 0) {
+    asset.warnings.push_back(where + ": names no node with morph targets; skipped");
+    return std::nullopt;
+  }
+  if (ch.mNumKeys == 0 || ch.mKeys == nullptr) return std::nullopt;
+  std::vector<float> times, values(static_cast<std::size_t>(ch.mNumKeys) * targets, 0.0f);
+  for (unsigned k = 0; k < ch.mNumKeys; ++k) {
+    const aiMeshMorphKey& key = ch.mKeys[k];
+    const std::string at = where + ": key " + std::to_string(k);
+    if (!std::isfinite(key.mTime) || !std::isfinite(seconds(ctx, key.mTime))) return Error{at + " has a time that is not finite"};
+    if (k > 0 && key.mTime < ch.mKeys[k - 1].mTime) return Error{at + ": key times decrease"};
+    times.push_back(seconds(ctx, key.mTime));
+    for (unsigned i = 0; i < key.mNumValuesAndWeights; ++i) {
+      if (key.mValues == nullptr || key.mWeights == nullptr) break;
+      if (key.mValues[i] >= targets) {
+        return Error{at + " names morph target " + std::to_string(key.mValues[i]) + " of " + std::to_string(targets)};
+      }
+      const auto weight = static_cast<float>(key.mWeights[i]);
+      if (!std::isfinite(weight)) return Error{at + ": a weight is not finite"};
+      values[static_cast<std::size_t>(k) * targets + key.mValues[i]] = weight;
+    }
+  }
+  builder.add_weights(static_cast<std::uint32_t>(node), targets, Interpolation::kLinear, times, values);
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Error> import_clips(const aiScene& scene, const NodeTable& table, const JointMap& map,
@@ -227,9 +282,11 @@ std::optional<Error> import_clips(const aiScene& scene, const NodeTable& table, 
     }
     if (std::isfinite(anim.mDuration) && anim.mDuration > 0.0) builder.extend_duration(seconds(ctx, anim.mDuration));
     if (is_bvh && anim.mNumChannels > 0) builder.extend_duration(last_key_s + static_cast<float>(1.0 / tps));
-    if (anim.mNumMeshChannels > 0 || anim.mNumMorphMeshChannels > 0) {
-      asset.warnings.push_back(ctx.where + ": mesh / morph channels are not imported");
+    for (unsigned c = 0; c < anim.mNumMorphMeshChannels; ++c) {
+      if (anim.mMorphMeshChannels[c] == nullptr) continue;
+      if (auto e = add_morph_channel(ctx, scene, table, *anim.mMorphMeshChannels[c], builder, asset)) return e;
     }
+    if (anim.mNumMeshChannels > 0) asset.warnings.push_back(ctx.where + ": mesh (vertex animation) channels are not imported");
     auto clip = std::move(builder).build(asset.skeleton.joint_count());
     if (!clip) return Error{ctx.where + ": " + clip.error().message};
     asset.clips.push_back(std::move(clip.value()));

@@ -1,5 +1,6 @@
 // Assimp meshes into submeshes with skins: at most four influences per vertex, renormalised, and
-// unweighted vertices rigid with the mesh node (the reasons: assimp_importer.cpp's header).
+// unweighted vertices rigid with the mesh node (the reasons: assimp_importer.cpp's header); morph
+// targets from aiAnimMesh (docs/clip-formats.md, "Morph targets from FBX and COLLADA").
 #include <assimp/mesh.h>
 
 #include <algorithm>
@@ -19,6 +20,53 @@ struct Influence {
   std::uint16_t joint;  // index into the skin's joints
   float weight;
 };
+
+// aiAnimMesh holds each target's whole shape (Assimp adds FBX's shape offsets to the base); the
+// Mesh wants displacements from the base, as glTF stores them. Targets keep Assimp's order (the
+// index aiMeshMorphKey::mValues names); a target that does not match the mesh moves nothing.
+std::optional<Error> import_morph_targets(const aiMesh& am, int node, const std::string& where, Mesh& mesh,
+                                          Asset& asset) {
+  const std::size_t count = mesh.positions.size();
+  for (unsigned t = 0; t < am.mNumAnimMeshes; ++t) {
+    const aiAnimMesh* anim = am.mAnimMeshes[t];
+    MorphTarget target;
+    if (anim == nullptr) {
+      mesh.morph_targets.push_back(std::move(target));
+      continue;
+    }
+    target.name = anim->mName.C_Str();
+    const std::string label = where + ": morph target " + std::to_string(t) + " " + quoted(anim->mName);
+    if (anim->mNumVertices != count || anim->mVertices == nullptr) {
+      asset.warnings.push_back(label + ": has " + std::to_string(anim->mNumVertices) + " positions for " +
+                               std::to_string(count) + " vertices; it moves nothing");
+      mesh.morph_targets.push_back(std::move(target));
+      continue;
+    }
+    target.position_deltas.resize(count);
+    for (std::size_t v = 0; v < count; ++v) {
+      const glm::vec3 p = to_glm(anim->mVertices[v]);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        return Error{label + ": position " + std::to_string(v) + " is not finite"};
+      }
+      target.position_deltas[v] = p - mesh.positions[v];
+    }
+    if (anim->mNormals != nullptr && mesh.normals.size() == count) {
+      target.normal_deltas.resize(count);
+      for (std::size_t v = 0; v < count; ++v) {
+        const glm::vec3 n = to_glm(anim->mNormals[v]);
+        target.normal_deltas[v] = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) ? n - mesh.normals[v] : glm::vec3(0.0f);
+      }
+    }
+    mesh.morph_targets.push_back(std::move(target));
+  }
+  if (!mesh.morph_targets.empty()) {
+    // Assimp's aiAnimMesh::mWeight is not the file's current weight (FBX: 1 for a channel's only
+    // shape), so the defaults are 0; clips' morph channels animate them.
+    mesh.morph_weights.assign(mesh.morph_targets.size(), 0.0f);
+    mesh.morph_track = static_cast<std::uint32_t>(node);
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -60,6 +108,7 @@ std::optional<Error> import_mesh(const aiScene& scene, const aiMesh& am, int nod
     asset.warnings.push_back(where + ": has no triangles; skipped");
     return std::nullopt;
   }
+  if (auto e = import_morph_targets(am, node, where, mesh, asset)) return e;
   const int material = am.mMaterialIndex < scene.mNumMaterials ? static_cast<int>(am.mMaterialIndex) : -1;
   mesh.submeshes.push_back({0, static_cast<std::uint32_t>(mesh.indices.size()), material});
 
