@@ -1,7 +1,7 @@
 sinew_add_test(gltf_import_test SOURCES gltf_import_test.cpp LIBS sinew::import)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/assimp_import_errors_test.cpp)
   sinew_add_test(assimp_import_test
-    SOURCES assimp_import_errors_test.cpp assimp_import_fbx_test.cpp assimp_import_crosscheck_test.cpp
+    SOURCES assimp_import_errors_test.cpp assimp_import_fbx_test.cpp assimp_import_crosscheck_test.cpp assimp_morph_test.cpp
     LIBS sinew::import)
 endif()
 sinew_add_test(gltf_hostile_test SOURCES gltf_hostile_test.cpp LIBS sinew::import)

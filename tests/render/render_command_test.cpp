@@ -143,7 +143,9 @@ TEST_P(RenderMorphAsset, GpuAndCpuMorphingAgreeAndTheWeightsShow) {
 INSTANTIATE_TEST_SUITE_P(
     Morph, RenderMorphAsset,
     ::testing::Values(std::vector<std::string>{"AnimatedMorphCube/AnimatedMorphCube.glb", "--clip", "Square", "1.0"},
-                      std::vector<std::string>{"MorphStressTest/MorphStressTest.glb", "--clip", "TheWave", "0.5"}),
+                      std::vector<std::string>{"MorphStressTest/MorphStressTest.glb", "--clip", "TheWave", "0.5"},
+                      // FBX blend shapes through Assimp (docs/clip-formats.md): Smile and Blink at 0.5
+                      std::vector<std::string>{"MorphFace/morph_face.fbx", "--camera", "20,20", "1.5"}),
     [](const ::testing::TestParamInfo<std::vector<std::string>>& param_info) {
       return fs::path(param_info.param[0]).stem().string();
     });
