@@ -11,6 +11,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "simd4.hpp"
+
 namespace sinew {
 namespace {
 
@@ -179,16 +181,47 @@ void skin_vertices_dqs(std::span<const glm::vec3> positions, std::span<const glm
       const glm::vec4 w = set_weights[v];
       glm::vec4 real, dual;
       if (w.x != 0.0f && j.x < joint_count && j.y < joint_count && j.z < joint_count && j.w < joint_count) {
-        const DualQuatJoint& j0 = joints_data[j.x];
-        const DualQuatJoint& j1 = joints_data[j.y];
-        const DualQuatJoint& j2 = joints_data[j.z];
-        const DualQuatJoint& j3 = joints_data[j.w];
-        const glm::vec4 q0 = as_vec4(j0.real), q1 = as_vec4(j1.real), q2 = as_vec4(j2.real), q3 = as_vec4(j3.real);
-        const float w1 = signed_weight(w.y, glm::dot(q0, q1));
-        const float w2 = signed_weight(w.z, glm::dot(q0, q2));
-        const float w3 = signed_weight(w.w, glm::dot(q0, q3));
-        real = w.x * q0 + w1 * q1 + w2 * q2 + w3 * q3;
-        dual = w.x * as_vec4(j0.dual) + w1 * as_vec4(j1.dual) + w2 * as_vec4(j2.dual) + w3 * as_vec4(j3.dual);
+        // Four lanes at a time: (x, y, z, w) of each real and dual part (GLM stores quaternions
+        // x, y, z, w), the dot products summed across lanes.
+        const simd::f4 q0 = simd::load(&joints_data[j.x].real.x);
+        const simd::f4 q1 = simd::load(&joints_data[j.y].real.x);
+        const simd::f4 q2 = simd::load(&joints_data[j.z].real.x);
+        const simd::f4 q3 = simd::load(&joints_data[j.w].real.x);
+        const simd::f4 d1 = q0 * q1, d2 = q0 * q2, d3 = q0 * q3;
+        const float w1 = signed_weight(w.y, (d1[0] + d1[1]) + (d1[2] + d1[3]));
+        const float w2 = signed_weight(w.z, (d2[0] + d2[1]) + (d2[2] + d2[3]));
+        const float w3 = signed_weight(w.w, (d3[0] + d3[1]) + (d3[2] + d3[3]));
+        const simd::f4 r = simd::splat(w.x) * q0 + simd::splat(w1) * q1 + simd::splat(w2) * q2 + simd::splat(w3) * q3;
+        const simd::f4 d = simd::splat(w.x) * simd::load(&joints_data[j.x].dual.x) +
+                           simd::splat(w1) * simd::load(&joints_data[j.y].dual.x) +
+                           simd::splat(w2) * simd::load(&joints_data[j.z].dual.x) +
+                           simd::splat(w3) * simd::load(&joints_data[j.w].dual.x);
+        const float length2 = (r[0] * r[0] + r[1] * r[1]) + (r[2] * r[2] + r[3] * r[3]);
+        if (length2 > 0.0f) {
+          // The move of docs/render.md step 7 (k = 2 / |b|^2), lanes x, y, z (w unused).
+          const simd::f4 k = simd::splat(2.0f / length2);
+          const simd::f4 bw = simd::splat(r[3]);
+          const auto cross = [](simd::f4 a, simd::f4 b) {
+            return simd::shuffle<1, 2, 0, 3>(a) * simd::shuffle<2, 0, 1, 3>(b) -
+                   simd::shuffle<2, 0, 1, 3>(a) * simd::shuffle<1, 2, 0, 3>(b);
+          };
+          const simd::f4 t = k * (bw * d - simd::splat(d[3]) * r + cross(r, d));
+          const glm::vec3& pb = positions[v];
+          const simd::f4 p{pb.x, pb.y, pb.z, 0.0f};
+          const simd::f4 moved = p + k * cross(r, cross(r, p) + bw * p) + t;
+          out_positions[v] = glm::vec3(moved[0], moved[1], moved[2]);
+          if (with_normals) {
+            const glm::vec3& nb = normals[v];
+            const simd::f4 n{nb.x, nb.y, nb.z, 0.0f};
+            const simd::f4 turned = n + k * cross(r, cross(r, n) + bw * n);
+            const glm::vec3 rotated(turned[0], turned[1], turned[2]);
+            const float len = glm::length(rotated);
+            out_normals[v] = len > 0.0f ? rotated / len : nb;
+          }
+          continue;
+        }
+        real = glm::vec4(r[0], r[1], r[2], r[3]);
+        dual = glm::vec4(d[0], d[1], d[2], d[3]);
       } else {
         const VertexBlend b = blend_any(sets, v, palette, false);
         real = b.real;
