@@ -5,6 +5,7 @@
 // figure is reported too ("low_mean_cm_s"). `sinew graph run --foot-skate LeftToe,RightToe`.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,10 +24,19 @@ class FootSkateMeter {
   // `joint_list`: comma-separated joint names. `meters_per_unit` converts the asset's units.
   static Result<FootSkateMeter> create(const Skeleton& skeleton, const std::string& joint_list, double meters_per_unit);
 
-  // One frame: the model-space pose and the actor's placement after the frame's update.
-  void frame(double t_s, std::span<const glm::mat4> model, const graph::ActorMotion& actor);
+  // --contacts: each joint reads the contact curve of the foot whose joint is it or its nearest
+  // ancestor (`foot_joints`: the graph's contact feet' joints, in curve order); an error names a
+  // joint with none.
+  std::optional<Error> use_contacts(const Skeleton& skeleton, std::span<const std::string> foot_joints);
+  // One frame: the model-space pose and the actor's placement after the frame's update, and the
+  // output's curves (Instance::curves() after evaluate; read with --contacts only).
+  void frame(double t_s, std::span<const glm::mat4> model, const graph::ActorMotion& actor,
+             std::span<const float> curves = {});
   // {"height_threshold_cm":2.5,"speed_threshold_cm_s":50,"feet":[{"joint","frames","planted_pairs",
   //  "mean_cm_s","max_cm_s","low_pairs","low_mean_cm_s"}],"mean_cm_s": over all feet' planted pairs}
+  // With --contacts, "contacts": {"feet": [{"joint", "contact_frames", "contact_pairs", "mean_cm_s",
+  //  "max_cm_s", "plants", "drift_mean_mm", "drift_max_mm", "pop_cm"}], "mean_cm_s", "max_cm_s",
+  //  "drift_max_mm", "pop_cm"} (docs/graph-format.md, "Foot skate").
   nlohmann::ordered_json report() const;
 
   static constexpr double kPlantedHeight_m = 0.025;  // within 2.5 cm of the foot's lowest height
@@ -37,7 +47,11 @@ class FootSkateMeter {
     std::string name;
     JointIndex joint = kNoJoint;
     std::vector<glm::dvec3> world;  // per frame
+    std::size_t curve = 0;          // --contacts: its contact curve
+    std::vector<char> on;           // per frame: the curve >= 0.5
   };
+  nlohmann::ordered_json contacts_report() const;
+  bool contacts_ = false;
   std::vector<Foot> feet_;
   std::vector<double> times_s_;
   double meters_per_unit_ = 1.0;

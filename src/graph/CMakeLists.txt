@@ -20,6 +20,8 @@ add_library(sinew_graph STATIC
   load_masks.cpp
   binding.cpp
   bind_events.cpp
+  contacts.cpp
+  contact_setup.cpp
   bind_joints.cpp
   bind_root_motion.cpp
   events.cpp

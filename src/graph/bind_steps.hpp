@@ -18,6 +18,8 @@ struct BindSteps {
                                               const std::string& path);
   static std::optional<Error> blend_spaces(Binding& b);
   static std::optional<Error> events(Binding& b);
+  // contact_setup.cpp: every clip node's contact ranges, derived or authored.
+  static std::optional<Error> contacts(Binding& b);
   static std::optional<Error> sync_markers(Binding& b, std::size_t space);
   // bind_layers.cpp: mask weights, the layer root joint, additive references and baked clips.
   static std::optional<Error> layers(Binding& b);

@@ -55,6 +55,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   b.asset_clips_ = &clips;
   if (auto error = BindSteps::root_motion(b)) return *error;
   if (auto error = BindSteps::events(b)) return *error;
+  if (auto error = BindSteps::contacts(b)) return *error;
   for (const detail::KindRow* row : detail::kind_rows()) {
     if (row->bind == nullptr) continue;
     if (auto error = row->bind(b)) return *error;

@@ -52,6 +52,8 @@ Definition Compiler::run(std::string source) {
   d.parameter_names_ = ParamNames(d.parameters_);
   check_parameters();
   check_clip_settings(desc_);
+  d.curve_names_ = detail::check_contacts(desc_);
+  d.contacts_ = desc_.contacts;
   d.event_names_ = check_events(desc_);
   d.event_min_weight_ = desc_.event_min_weight;
   detail::check_named_masks(*this);

@@ -64,6 +64,8 @@ void check_clip_playback(const MotionDesc& clip, const std::string& base);
 // Version 2 (compile_locomotion.cpp): blend space `b`, and the "clips" settings with the unit.
 void check_blend_space(const GraphDesc& desc, const ParamNames& names, const NameIndex& space_names, std::size_t b);
 void check_clip_settings(const GraphDesc& desc);
+// contact_setup.cpp: the "contacts" object and the clips' authored contacts; returns the curve names.
+std::vector<std::string> check_contacts(const GraphDesc& desc);
 // Events of the "clips" settings (compile_events.cpp): names, times, weights; returns the graph's
 // event names, each once, in order of first appearance.
 std::vector<std::string> check_events(const GraphDesc& desc);

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <memory>
 #include <type_traits>
+#include <vector>
 
+#include "nodes/kind_table.hpp"
 #include "nodes/node_ops.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sync_groups.hpp"
@@ -62,6 +64,16 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   std::span<CursorGroup> cursor_storage;
   const auto grouped_clips = static_cast<std::size_t>(std::count_if(
       def.clips().begin(), def.clips().end(), [](const ClipNode& clip) { return clip.sync_group != kNoIndex; }));
+  // Per-node kind state (KindRow::state_bytes): each node's bytes at a max_align_t boundary.
+  constexpr std::size_t kStateAlign = alignof(std::max_align_t);
+  std::size_t node_state_bytes = 0;
+  for (std::size_t n = 0; n < def.nodes().size(); ++n) {
+    const auto bytes = detail::kind_row(def.nodes()[n].kind).state_bytes;
+    if (bytes == nullptr) continue;
+    node_state_bytes = (node_state_bytes + kStateAlign - 1) / kStateAlign * kStateAlign + bytes(def, def.nodes()[n].index);
+  }
+  const bool has_node_states = node_state_bytes != 0;
+  std::span<std::max_align_t> node_state_storage;
   const auto carve = [&](BlockCarver& c) {
     st.params = c.take<double>(def.parameters().size());
     st.vec3s = c.take<glm::dvec3>(def.vec3_count());
@@ -81,6 +93,10 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
     st.fired = c.take<FiredEvent>(event_capacity(*binding_));
     st.sync_groups = c.take<SyncGroupRuntime>(def.sync_groups().size());
     st.sync_members = c.take<detail::SyncMember>(grouped_clips);
+    st.node_state_offsets = c.take<std::uint32_t>(has_node_states ? def.nodes().size() : 0);
+    node_state_storage = c.take<std::max_align_t>((node_state_bytes + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t));
+    st.curves = c.take<float>(def.curve_names().size());
+    st.curve_clip_weights = c.take<float>(def.curve_names().empty() ? 0 : def.clips().size());
   };
   BlockCarver measure(nullptr);
   carve(measure);
@@ -89,6 +105,18 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   BlockCarver place(block_.get());
   carve(place);
 
+  st.node_states = std::as_writable_bytes(node_state_storage);
+  if (has_node_states) {
+    std::size_t offset = 0;
+    for (std::size_t n = 0; n < def.nodes().size(); ++n) {
+      const auto bytes = detail::kind_row(def.nodes()[n].kind).state_bytes;
+      st.node_state_offsets[n] = kNoIndex;
+      if (bytes == nullptr) continue;
+      offset = (offset + kStateAlign - 1) / kStateAlign * kStateAlign;
+      st.node_state_offsets[n] = static_cast<std::uint32_t>(offset);
+      offset += bytes(def, def.nodes()[n].index);
+    }
+  }
   for (std::size_t i = 0; i < st.cursors.size(); ++i) {
     st.cursors[i] = SamplingCursors::bind(binding_->clip(i), cursor_storage);
     cursor_storage = cursor_storage.subspan(st.cursors[i].groups.size());
@@ -116,6 +144,8 @@ void Instance::reset() {
   state_.dropped_events = 0;
   state_.update_count = 0;
   std::fill(state_.sync_groups.begin(), state_.sync_groups.end(), SyncGroupRuntime{});
+  std::fill(state_.node_states.begin(), state_.node_states.end(), std::byte{0});
+  std::fill(state_.curves.begin(), state_.curves.end(), 0.0f);
   detail::enter_node(state_, 0);
 }
 
@@ -133,7 +163,22 @@ void Instance::update(double dt_s) {
   detail::advance_sync_groups(state_, ctx.dt_s);
 }
 
-void Instance::evaluate(std::span<Transform> out_local) { detail::evaluate_node(state_, 0, out_local); }
+void Instance::evaluate(std::span<Transform> out_local) {
+  detail::evaluate_node(state_, 0, out_local);
+  if (!state_.curves.empty()) detail::node_curves(state_, 0, state_.curve_clip_weights, state_.curves);
+}
+
+void Instance::curves_now(std::span<float> out) const {
+  std::vector<float> weights(definition().clips().size());
+  detail::node_curves(state_, 0, weights, out);
+}
+
+std::span<const std::byte> Instance::node_state(NodeIndex node) const {
+  if (state_.node_state_offsets.empty() || state_.node_state_offsets[node] == kNoIndex) return {};
+  const Node& n = definition().nodes()[node];
+  return std::span<const std::byte>(state_.node_states).subspan(state_.node_state_offsets[node],
+                                                                  detail::kind_row(n.kind).state_bytes(definition(), n.index));
+}
 
 void Instance::copy_state_from(const Instance& other) {
   assert(other.binding_ == binding_);
@@ -148,6 +193,8 @@ void Instance::copy_state_from(const Instance& other) {
   std::copy(o.last_outputs.begin(), o.last_outputs.end(), state_.last_outputs.begin());
   std::copy(o.inertial.begin(), o.inertial.end(), state_.inertial.begin());
   std::copy(o.sync_groups.begin(), o.sync_groups.end(), state_.sync_groups.begin());
+  std::copy(o.node_states.begin(), o.node_states.end(), state_.node_states.begin());
+  std::copy(o.curves.begin(), o.curves.end(), state_.curves.begin());
   state_.update_count = o.update_count;
   state_.root_motion = o.root_motion;
   std::copy_n(o.fired.begin(), o.fired_count, state_.fired.begin());

@@ -114,7 +114,7 @@ MotionDesc read_motion_object(const json& j, const std::string& path) {
 ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
   const Object o(j, path,
                  {"clip", "root_motion", "root_joint", "extract_yaw", "extract_vertical", "markers", "markers_from_joints",
-                  "events"});
+                  "events", "contacts"});
   ClipSettingsDesc c;
   c.clip = o.string("clip");
   c.root_motion = o.choice<RootMotionMode>(
@@ -146,12 +146,13 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
     if (e.has("min_weight")) event.min_weight = e.number("min_weight");
     c.events.push_back(std::move(event));
   }
+  read_clip_contacts(o, c);
   return c;
 }
 
 GraphDesc read_graph(const json& j) {
   std::vector<const char*> keys{"$schema", "format", "version", "asset", "clips_from", "parameters", "root", "clips",
-                                "root_motion_joint", "meters_per_unit", "masks", "event_min_weight"};
+                                "root_motion_joint", "meters_per_unit", "masks", "event_min_weight", "contacts"};
   for (const detail::KindRow* row : detail::kind_rows()) {
     if (row->items_key != nullptr) keys.push_back(row->items_key);
   }
@@ -161,7 +162,7 @@ GraphDesc read_graph(const json& j) {
   if (version != 1.0 && version != 2.0) fail(o.at("version"), "unsupported version (this build reads versions 1 and 2)");
   t_version = static_cast<int>(version);
   if (t_version < 2) {
-    std::vector<const char*> v2{"clips", "root_motion_joint", "meters_per_unit", "masks", "event_min_weight"};
+    std::vector<const char*> v2{"clips", "root_motion_joint", "meters_per_unit", "masks", "event_min_weight", "contacts"};
     for (const detail::KindRow* row : detail::kind_rows()) {
       if (row->items_key != nullptr && row->version >= 2) v2.push_back(row->items_key);
     }
@@ -175,6 +176,7 @@ GraphDesc read_graph(const json& j) {
   g.root_motion_joint = o.string_or("root_motion_joint", "");
   g.meters_per_unit = o.number_or("meters_per_unit", 1.0);
   g.event_min_weight = o.number_or("event_min_weight", 0.5);
+  read_contacts(o, g);
   g.asset = o.string_or("asset", "");
   const json& clip_files = o.array_or_empty("clips_from");
   if (clip_files.size() > kMaxClipFiles) fail(o.at("clips_from"), "more than " + std::to_string(kMaxClipFiles) + " files");

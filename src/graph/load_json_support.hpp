@@ -158,5 +158,8 @@ Vec3InputDesc read_vec3_input_or(const Object& o, const char* key, std::array<do
 NumberInputDesc read_number_input(const Object& o, const char* key, double fallback);
 std::array<double, 3> vec3_or(const Object& o, const char* key, std::array<double, 3> fallback);
 std::vector<MotionDesc> read_input(const Object& o);
+// contact_setup.cpp: the top-level "contacts" object, and a clip settings entry's "contacts".
+void read_contacts(const Object& graph, GraphDesc& out);
+void read_clip_contacts(const Object& clip, ClipSettingsDesc& out);
 
 }  // namespace sinew::graph::load_detail

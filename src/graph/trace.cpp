@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdlib>
+#include <vector>
 
 #include "nodes/kind_table.hpp"
 
@@ -132,6 +133,14 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
     }
   }
   line["params"] = std::move(params);
+  if (!def.curve_names().empty()) {
+    // The output's contact curves now (docs/graph-format.md, "Contacts").
+    std::vector<float> values(def.curve_names().size());
+    instance.curves_now(values);
+    nlohmann::ordered_json contacts = nlohmann::ordered_json::object();
+    for (std::size_t f = 0; f < values.size(); ++f) contacts[def.curve_names()[f]] = shortest_double(values[f]);
+    line["contacts"] = std::move(contacts);
+  }
   // Each kind's fields (its row's trace), in table order.
   for (const detail::KindRow* row : detail::kind_rows()) {
     if (row->trace != nullptr) row->trace(instance, line);

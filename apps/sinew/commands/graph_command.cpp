@@ -49,6 +49,7 @@ struct GraphRunArgs {
   std::string pose_times;
   std::string render;
   std::string foot_skate;
+  bool contacts = false;  // --foot-skate counts the frames of the output's contacts
   std::string drive;  // a float parameter in m/s: the actor also moves forward at it (in-place clips)
 };
 
@@ -304,6 +305,13 @@ int run_graph(const GraphRunArgs& args) {
     auto meter = FootSkateMeter::create(asset.skeleton, args.foot_skate, definition.meters_per_unit());
     if (!meter) return fail(kCommand, meter.error().message);
     skate = std::move(meter).value();
+    if (args.contacts) {
+      std::vector<std::string> foot_joints;
+      for (const graph::ContactFootDesc& foot : definition.contacts().feet) foot_joints.push_back(foot.joint);
+      if (auto error = skate->use_contacts(asset.skeleton, foot_joints)) return fail(kCommand, args.graph + ": " + error->message);
+    }
+  } else if (args.contacts) {
+    return fail(kCommand, "--contacts needs --foot-skate JOINTS");
   }
   std::vector<Transform> skate_local(asset.skeleton.joint_count());
   std::vector<glm::mat4> skate_model(asset.skeleton.joint_count());
@@ -319,7 +327,8 @@ int run_graph(const GraphRunArgs& args) {
   graph::Instance instance(shared_binding);
   // Inertialized transitions take the source's velocity from the last evaluated output: like a
   // game, the run then evaluates every frame (docs/graph-format.md, "Inertialized transitions").
-  const bool evaluate_every_frame = definition.inertial_machine_count() > 0;
+  // So do foot locks, which step once per evaluated update (docs/graph-format.md, "Foot locks").
+  const bool evaluate_every_frame = definition.inertial_machine_count() > 0 || !definition.curve_names().empty();
   std::vector<Transform> frame_local(evaluate_every_frame ? asset.skeleton.joint_count() : 0);
   graph::ActorMotion actor;  // the character's placement, moved by root motion
   PoseSampler poses(asset, shared_binding, pose_times);
@@ -354,7 +363,7 @@ int run_graph(const GraphRunArgs& args) {
     if (skate && t <= args.duration_s + kFrameTimeTolerance_s) {
       instance.evaluate(skate_local);
       local_to_model(asset.skeleton.parents(), skate_local, skate_model);
-      skate->frame(t, skate_model, actor);
+      skate->frame(t, skate_model, actor, instance.curves());
     }
 #ifdef SINEW_HAVE_RENDER
     if (renderer && t <= args.duration_s + kFrameTimeTolerance_s) {
@@ -415,6 +424,9 @@ void register_graph(CLI::App& app, int& exit_code) {
   run->add_option("--render", args->render, "Write the run (frames up to --duration, 640x360) to a GIF, MP4 or PNG folder (needs the renderer)");
   run->add_option("--foot-skate", args->foot_skate,
                   "Comma-separated foot joints: print their sliding while planted (cm/s, docs/graph-format.md)");
+  run->add_flag("--contacts", args->contacts,
+                "With --foot-skate: also measure over the frames where the output's contact curve is on (mean and "
+                "max speed, drift per plant, pop; docs/graph-format.md)");
   run->add_option("--drive", args->drive,
                   "A float parameter in m/s: the actor also moves forward at it each frame (the speed-driven "
                   "movement of in-place clips, to compare with root motion)");

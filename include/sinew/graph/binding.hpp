@@ -109,6 +109,11 @@ class Binding {
   const BoundTwoBoneIk& two_bone_ik(std::size_t i) const { return two_bone_iks_[i]; }
   const BoundAim& aim(std::size_t i) const { return aims_[i]; }
   const BoundFootPlacement& foot_placement(std::size_t i) const { return foot_placements_[i]; }
+  // Contact ranges of clip node `clip_node` for contact foot `foot` (Definition::contacts()),
+  // clip seconds, sorted and disjoint (docs/graph-format.md, "Contacts").
+  std::span<const std::array<float, 2>> contact_ranges(std::size_t clip_node, std::size_t foot) const {
+    return contact_ranges_[clip_node * definition_->contacts().feet.size() + foot];
+  }
   // True when some clip node extracts root motion (tools then report it).
   bool extracts_root_motion() const { return extracts_root_motion_; }
   // What a kind that keeps its bound data in the generic store bound, as the kind's type T
@@ -139,6 +144,7 @@ class Binding {
   std::vector<BoundTwoBoneIk> two_bone_iks_;
   std::vector<BoundAim> aims_;
   std::vector<BoundFootPlacement> foot_placements_;
+  std::vector<std::vector<std::array<float, 2>>> contact_ranges_;  // clip nodes x contact feet
   std::array<std::any, kNodeKindCount> kind_bound_;
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
 };

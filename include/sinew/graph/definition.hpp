@@ -179,6 +179,8 @@ struct DefinitionParts {
   std::vector<TwoBoneIkNode> two_bone_iks_;
   std::vector<AimNode> aims_;
   std::vector<FootPlacementNode> foot_placements_;
+  ContactsDesc contacts_;
+  std::vector<std::string> curve_names_;
   std::vector<std::uint16_t> vec3_slots_;  // per parameter; kNoParameter for non-vec3
   std::size_t vec3_count_ = 0;
   // The compiled entries of kinds that keep them here, as the kind's own type
@@ -242,7 +244,14 @@ class Definition {
   std::span<const TwoBoneIkNode> two_bone_iks() const { return p_.two_bone_iks_; }
   std::span<const AimNode> aims() const { return p_.aims_; }
   std::span<const FootPlacementNode> foot_placements() const { return p_.foot_placements_; }
-  bool has_ik() const { return !p_.two_bone_iks_.empty() || !p_.aims_.empty() || !p_.foot_placements_.empty(); }
+  bool has_ik() const {
+    return !p_.two_bone_iks_.empty() || !p_.aims_.empty() || !p_.foot_placements_.empty() ||
+           p_.kind_entries_[static_cast<std::size_t>(NodeKind::kFootLocks)].has_value();
+  }
+  // Contacts (docs/graph-format.md, "Contacts"): the feet and the derivation rule; the graph's
+  // curves, one per contact foot (its name), in that order (Instance::curves()).
+  const ContactsDesc& contacts() const { return p_.contacts_; }
+  std::span<const std::string> curve_names() const { return p_.curve_names_; }
   // vec3 parameters: their values live apart from the numbers, slot vec3_slot(p) of vec3_count().
   std::uint16_t vec3_slot(ParamIndex param) const { return p_.vec3_slots_[param]; }
   std::size_t vec3_count() const { return p_.vec3_count_; }

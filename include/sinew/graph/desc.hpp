@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sinew/graph/contacts.hpp"
 #include "sinew/graph/ik_desc.hpp"
 #include "sinew/graph/node_kinds.hpp"
 #include "sinew/graph/nodes/aim.hpp"
@@ -118,6 +119,7 @@ struct ClipSettingsDesc {
   std::vector<MarkerDesc> markers;
   std::vector<MarkerFromJointDesc> markers_from_joints;
   std::vector<EventDesc> events;
+  std::vector<ClipContactDesc> contacts;  // authored contact ranges, per foot ("Contacts")
 };
 
 // Layers, bone masks and additives (docs/graph-format.md, "Layers", "Bone masks", "Additive").
@@ -250,6 +252,7 @@ struct GraphDesc {
   std::vector<TwoBoneIkDesc> two_bone_iks;          // version 2: "two_bone_iks"
   std::vector<AimDesc> aims;                        // version 2: "aims"
   std::vector<FootPlacementDesc> foot_placements;   // version 2: "foot_placements"
+  ContactsDesc contacts;  // version 2: "contacts", the feet whose contact curves the clips get
   MotionDesc root;  // what the graph outputs; usually a machine
   // The entries of kinds that keep them here rather than in a field above, as the kind's own
   // type (its public header under sinew/graph/nodes/ reads and adds them).

@@ -84,6 +84,14 @@ class Instance {
   static std::size_t event_capacity(const Binding& binding);
   // Writes the graph's local pose (joint_count transforms, parent space) into `out_local`.
   void evaluate(std::span<Transform> out_local);
+  // The graph's curves (Definition::curve_names(): the contact feet, docs/graph-format.md,
+  // "Contacts") as of the last evaluate(); 0 before it.
+  std::span<const float> curves() const { return state_.curves; }
+  // The same for the current state without evaluating (a tool view: allocates its scratch).
+  void curves_now(std::span<float> out) const;
+  // For tools (a kind's trace): the per-character state of node `node` (Definition::nodes()) of a
+  // kind that keeps one (KindRow::state_bytes), empty otherwise.
+  std::span<const std::byte> node_state(NodeIndex node) const;
   // Back to the initial state of every machine, clips at their start times, default parameters.
   void reset();
   // Copies the whole playback state of `other`, an instance of the same Binding (for tools that

@@ -116,10 +116,27 @@ struct InstanceState {
   std::span<FiredEvent> fired;       // the event buffer: capacity events, the first fired_count of the last update
   std::size_t fired_count = 0;
   std::uint64_t dropped_events = 0;  // crossings of the last update past the buffer's capacity
+  // Per-node state of the kinds that declare one (KindRow::state_bytes): node_state_offsets has
+  // one entry per Definition::nodes() (kNoIndex: none), each an offset into node_states.
+  std::span<std::byte> node_states;
+  std::span<std::uint32_t> node_state_offsets;
+  // Curves (docs/graph-format.md, "Contacts"): the graph output's values as of the last evaluate,
+  // one per Definition::curve_names(); curve_clip_weights is their scratch (one per clip node).
+  std::span<float> curves;
+  std::span<float> curve_clip_weights;
 
   std::span<Transform> snapshot(std::size_t machine) { return snapshots.subspan(machine * joint_count, joint_count); }
   std::span<Transform> last_output(std::uint32_t slot) { return last_outputs.subspan(slot * joint_count, joint_count); }
   std::span<InertialJoint> inertial_state(std::uint32_t slot) { return inertial.subspan(slot * joint_count, joint_count); }
+  // The state of node `node` (an index into Definition::nodes()) of a kind that declares one.
+  template <typename T>
+  T& node_state(NodeIndex node) {
+    return *reinterpret_cast<T*>(node_states.data() + node_state_offsets[node]);
+  }
+  template <typename T>
+  const T& node_state(NodeIndex node) const {
+    return *reinterpret_cast<const T*>(node_states.data() + node_state_offsets[node]);
+  }
 };
 
 }  // namespace detail

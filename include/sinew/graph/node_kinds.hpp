@@ -21,7 +21,8 @@
   X(TwoBoneIk)                    \
   X(Aim)                          \
   X(FootPlacement)                \
-  X(Mirror)
+  X(Mirror)                       \
+  X(FootLocks)
 
 namespace sinew::graph {
 

@@ -73,6 +73,14 @@ struct KindRow {
   void (*trace)(const Instance& instance, nlohmann::ordered_json& line);
   void (*sketch)(const Definition& def, std::uint32_t index, NodeSketch& out);
   void (*live)(const Instance& instance, std::uint32_t index, float share, NodeLive& out);
+
+  // Per-character state (docs/graph-format.md, "Node kinds, for implementers"): the bytes node
+  // `index` of the kind keeps per Instance, nullptr: none. The Instance carves every node's state
+  // from its one block when it is created (aligned to alignof(std::max_align_t), zero-filled),
+  // copies it in copy_state_from, and never allocates for it again. The kind's enter() resets it:
+  // enter runs on Instance::reset and whenever a state machine enters the state holding the node.
+  // The state must be trivially copyable; the kind reads it with node_state<T>() (node_ops.hpp).
+  std::size_t (*state_bytes)(const Definition& def, std::uint32_t index);
 };
 
 // Every kind, in table order (the order their entries are read, checked and traced).

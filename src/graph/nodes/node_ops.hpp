@@ -56,6 +56,11 @@ struct NodeOps {
 
 const NodeOps& ops_of(NodeKind kind);
 
+// The curves of node `node` (docs/graph-format.md, "Contacts"): per contact foot, the sum over the
+// clip nodes of weight * contact(clip time), divided by the sum of the weights (0 when that is 0),
+// the weights being add_clip_weights(node, 1). `clip_weights` has one entry per clip node.
+void node_curves(const InstanceState& s, NodeIndex node, std::span<float> clip_weights, std::span<float> out);
+
 // Tool views shared with Instance.
 float blend_node_weight(const InstanceState& s, std::uint32_t blend_index);
 void update_blend_space_weights(InstanceState& s, std::uint32_t space_index);

@@ -188,7 +188,7 @@ extern const KindRow kAdditiveKind = {
     &kAdditiveOps,
     load_detail::read_additives,
     check_counts, item_count, item_name, check_items, nullptr, inputs, expand,
-    bind, pose_input, trace, sketch, live};
+    bind, pose_input, trace, sketch, live, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

@@ -161,7 +161,7 @@ extern const KindRow kAimKind = {
     &kAimOps,
     load_detail::read_aims,
     check_counts, item_count, item_name, check_items, nullptr, inputs, expand,
-    bind, pose_input, nullptr, nullptr, nullptr};
+    bind, pose_input, nullptr, nullptr, nullptr, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

@@ -128,7 +128,7 @@ extern const KindRow kBlendKind = {
     NodeKind::kBlend, "blend", "blend", "blend", "blends", 1, "", false, &kBlendOps,
     load_detail::read_blends,
     check_counts, item_count, item_name, check_items, nullptr, inputs, expand,
-    bind, nullptr, nullptr, sketch, live};
+    bind, nullptr, nullptr, sketch, live, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

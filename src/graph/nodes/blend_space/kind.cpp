@@ -238,7 +238,7 @@ extern const KindRow kBlendSpaceKind = {
     "blend spaces need \"version\": 2", false, &kBlendSpaceOps,
     load_detail::read_blend_spaces,
     check_counts, item_count, item_name, check_items, nullptr, nullptr, expand,
-    bind, nullptr, trace, sketch, nullptr};
+    bind, nullptr, trace, sketch, nullptr, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

@@ -50,6 +50,6 @@ extern const KindRow kClipKind = {
     NodeKind::kClip, "clip", "clip", "clip", nullptr, 1, "", true, &kClipOps,
     nullptr,                                                      // read_items
     nullptr, nullptr, nullptr, nullptr, check_reference, nullptr, expand,  // compile
-    bind, nullptr, nullptr, sketch, nullptr};
+    bind, nullptr, nullptr, sketch, nullptr, nullptr};
 
 }  // namespace sinew::graph::detail

@@ -196,7 +196,7 @@ extern const KindRow kFootPlacementKind = {
     &kFootPlacementOps,
     load_detail::read_foot_placements,
     check_counts, item_count, item_name, check_items, nullptr, inputs, expand,
-    bind, pose_input, nullptr, nullptr, nullptr};
+    bind, pose_input, nullptr, nullptr, nullptr, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

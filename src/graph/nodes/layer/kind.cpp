@@ -209,7 +209,7 @@ extern const KindRow kLayerKind = {
     NodeKind::kLayer, "layer", "layer", "layer", "layers", 2, "layers need \"version\": 2", false, &kLayerOps,
     load_detail::read_layers,
     check_counts, item_count, item_name, check_items, nullptr, inputs, expand,
-    bind, pose_input, trace, sketch, live};
+    bind, pose_input, trace, sketch, live, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

@@ -397,7 +397,7 @@ extern const KindRow kMachineKind = {
     NodeKind::kMachine, "machine", "machine", "machine", "machines", 1, "", false, &kMachineOps,
     load_detail::read_machines,
     check_counts, item_count, item_name, check_items, nullptr, inputs, expand,
-    bind, nullptr, nullptr, sketch, live};
+    bind, nullptr, nullptr, sketch, live, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

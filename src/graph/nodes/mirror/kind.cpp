@@ -162,7 +162,7 @@ extern const KindRow kMirrorKind = {
     NodeKind::kMirror, "mirror", "mirror", "mirror", "mirrors", 2, "'mirror' needs \"version\": 2", false, &kMirrorOps,
     load_detail::read_mirrors,
     check_counts, item_count, item_name, check_items, nullptr, inputs, expand,
-    bind, pose_input, nullptr, sketch, nullptr};
+    bind, pose_input, nullptr, sketch, nullptr, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

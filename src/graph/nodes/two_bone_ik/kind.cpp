@@ -150,7 +150,7 @@ extern const KindRow kTwoBoneIkKind = {
     &kTwoBoneIkOps,
     load_detail::read_two_bone_iks,
     check_counts, item_count, item_name, check_items, nullptr, inputs, expand,
-    bind, pose_input, nullptr, nullptr, nullptr};
+    bind, pose_input, nullptr, nullptr, nullptr, nullptr};
 
 }  // namespace detail
 }  // namespace sinew::graph

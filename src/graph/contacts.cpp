@@ -1,0 +1,99 @@
+// Contacts: the derivation rule from a raw clip, and reading a curve (docs/graph-format.md,
+// "Contacts").
+#include "sinew/graph/contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <glm/geometric.hpp>
+
+#include "sinew/runtime/pose_ops.hpp"
+#include "sinew/runtime/sampler.hpp"
+
+namespace sinew::graph {
+
+std::vector<std::array<double, 2>> derive_contact_ranges(const Clip& clip, std::span<const Transform> rest_local,
+                                                         std::span<const JointIndex> parents, JointIndex joint,
+                                                         const ContactRuleDesc& rule, double meters_per_unit) {
+  std::vector<std::array<double, 2>> ranges;
+  const double d = static_cast<double>(clip.duration_s());
+  if (!(d > 0.0) || !std::isfinite(d)) return ranges;
+  // The grid: N intervals of h = d / N <= 1/60 s, samples t_k = k h, k = 0..N.
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(d * kContactSampleRate_hz - 1e-9)));
+  const double h = d / static_cast<double>(n);
+  std::vector<Transform> local(rest_local.size());
+  std::vector<glm::mat4> model(rest_local.size());
+  std::vector<glm::dvec3> p(n + 1);
+  SamplingCache cache(clip);
+  for (std::size_t k = 0; k <= n; ++k) {
+    sample_clip(clip, rest_local, static_cast<float>(static_cast<double>(k) * h), cache, local);
+    local_to_model(parents, local, model);
+    p[k] = glm::dvec3(glm::vec3(model[joint][3]));
+  }
+  double lowest = p[0].y;
+  for (const glm::dvec3& q : p) lowest = std::min(lowest, q.y);
+  std::vector<char> planted(n + 1, 0);
+  for (std::size_t k = 0; k <= n; ++k) {
+    const std::size_t a = k < n ? k : n - 1;
+    const double speed_m_s = glm::length(p[a + 1] - p[a]) / h * meters_per_unit;
+    const double above_m = (p[k].y - lowest) * meters_per_unit;
+    planted[k] = speed_m_s < rule.speed_threshold_m_s && above_m <= rule.height_band_m ? 1 : 0;
+  }
+  if (std::getenv("SINEW_DEBUG_CONTACTS") != nullptr) {
+    double smin = 1e9; std::size_t planted_n = 0;
+    for (std::size_t k = 0; k < n; ++k) smin = std::min(smin, glm::length(p[k + 1] - p[k]) / h * meters_per_unit);
+    for (char c : planted) planted_n += c;
+    std::fprintf(stderr, "clip %s joint %u d=%g min speed %g m/s, planted samples %zu/%zu, z0 %g z1 %g\n", clip.name().c_str(), joint, d, smin, planted_n, n + 1, p[0].z, p[n].z);
+  }
+  for (std::size_t a = 0; a <= n;) {
+    if (planted[a] == 0) {
+      ++a;
+      continue;
+    }
+    std::size_t b = a;
+    while (b + 1 <= n && planted[b + 1] != 0) ++b;
+    const double length_s = static_cast<double>(b - a + 1) * h;
+    if (length_s >= rule.min_run_s || a == 0 || b == n) {
+      ranges.push_back({std::max(0.0, static_cast<double>(a) * h - 0.5 * h), std::min(d, static_cast<double>(b) * h + 0.5 * h)});
+    }
+    a = b + 1;
+  }
+  return ranges;
+}
+
+float contact_at(std::span<const std::array<float, 2>> ranges, double time_s) {
+  // The first range ending at or after t: planted if it has started by t.
+  const auto it = std::lower_bound(ranges.begin(), ranges.end(), time_s,
+                                   [](const std::array<float, 2>& r, double t) { return static_cast<double>(r[1]) < t; });
+  return it != ranges.end() && static_cast<double>((*it)[0]) <= time_s ? 1.0f : 0.0f;
+}
+
+}  // namespace sinew::graph
+
+#include "nodes/node_ops.hpp"
+
+namespace sinew::graph::detail {
+
+void node_curves(const InstanceState& s, NodeIndex node, std::span<float> clip_weights, std::span<float> out) {
+  std::fill(out.begin(), out.end(), 0.0f);
+  if (out.empty()) return;
+  std::fill(clip_weights.begin(), clip_weights.end(), 0.0f);
+  float frozen = 0.0f;
+  add_clip_weights(s, node, 1.0f, clip_weights, frozen);
+  double total = 0.0;
+  for (const float w : clip_weights) total += w > 0.0f ? static_cast<double>(w) : 0.0;
+  if (!(total > 0.0)) return;
+  for (std::size_t f = 0; f < out.size(); ++f) {
+    double sum = 0.0;
+    for (std::size_t c = 0; c < clip_weights.size(); ++c) {
+      if (clip_weights[c] <= 0.0f) continue;
+      sum += static_cast<double>(clip_weights[c]) *
+             static_cast<double>(contact_at(s.binding->contact_ranges(c, f), s.clips[c].player.time_s()));
+    }
+    out[f] = static_cast<float>(sum / total);
+  }
+}
+
+}  // namespace sinew::graph::detail

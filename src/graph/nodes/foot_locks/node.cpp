@@ -1,0 +1,188 @@
+// Foot lock node (version 2): the input's pose with each locked ankle held where it planted in the
+// world, the pelvis lowered when a locked leg would over-extend (docs/graph-format.md, "Foot
+// locks", which gives every step below in order).
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "ik_support.hpp"
+#include "sinew/graph/contacts.hpp"
+#include "sinew/graph/nodes/foot_locks.hpp"
+#include "sinew/runtime/pose_ops.hpp"
+#include "sinew/runtime/two_bone_ik.hpp"
+
+namespace sinew::graph::detail {
+namespace {
+
+NodeIndex input(const Definition& def, std::uint32_t i) { return foot_locks_nodes(def)[i].input; }
+using Pass = PassThrough<input>;
+
+constexpr glm::vec3 kUp(0.0f, 1.0f, 0.0f);  // model +Y (the root-motion ground's up)
+
+FootLocksState& state_of(InstanceState& s, const FootLocksNode& n) { return s.node_state<FootLocksState>(n.node); }
+
+void enter(InstanceState& s, std::uint32_t i) {
+  const FootLocksNode& n = foot_locks_nodes(*s.def)[i];
+  state_of(s, n) = FootLocksState{};
+  enter_node(s, n.input);
+}
+
+void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
+  const FootLocksNode& n = foot_locks_nodes(*s.def)[i];
+  state_of(s, n).pending_dt_s += ctx.dt_s;
+  update_node(s, n.input, ctx);
+}
+
+// World from the actor's model space: p -> position + R_y(yaw) p (graph/root_motion.hpp).
+glm::dvec3 to_world(const FootLocksState& st, const glm::vec3& p) {
+  const double c = std::cos(st.actor_yaw_rad), sn = std::sin(st.actor_yaw_rad);
+  const double x = p.x, y = p.y, z = p.z;
+  return st.actor_position + glm::dvec3(c * x + sn * z, y, -sn * x + c * z);
+}
+glm::vec3 to_model(const FootLocksState& st, const glm::dvec3& w) {
+  const glm::dvec3 d = w - st.actor_position;
+  const double c = std::cos(st.actor_yaw_rad), sn = std::sin(st.actor_yaw_rad);
+  return glm::vec3(glm::dvec3(c * d.x - sn * d.z, d.y, sn * d.x + c * d.z));
+}
+
+glm::quat rotation_of(const glm::mat4& m) {
+  const glm::mat3 r(glm::normalize(glm::vec3(m[0])), glm::normalize(glm::vec3(m[1])), glm::normalize(glm::vec3(m[2])));
+  return glm::normalize(glm::quat_cast(r));
+}
+
+void release(FootLockLegState& leg, std::uint8_t cause, double release_time_s) {
+  leg.phase = FootLockPhase::kReleasing;
+  leg.release_cause = cause;
+  leg.release_from = leg.alpha;
+  leg.release_elapsed_s = 0.0f;
+  if (!(release_time_s > 0.0)) {
+    leg.phase = FootLockPhase::kFree;
+    leg.alpha = 0.0f;
+  }
+}
+
+void plant(FootLocksState& st, FootLockLegState& leg, const glm::vec3& foot) {
+  leg.phase = FootLockPhase::kLocked;
+  leg.release_cause = 0;
+  leg.planted_world = to_world(st, foot);
+  leg.alpha = 1.0f;
+}
+
+// Step 1-3 of the rule, once per update: the actor moves, the contacts are read, each leg's phase
+// and lock weight advance.
+void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound, FootLocksState& st) {
+  if (st.stepped_update != 0 && s.update_count != st.stepped_update + 1) {
+    for (FootLockLegState& leg : st.legs) leg = FootLockLegState{};  // updates went by unevaluated: let go
+  }
+  st.stepped_update = s.update_count;
+  ActorMotion actor{st.actor_position, st.actor_yaw_rad};
+  actor.apply(s.root_motion);
+  st.actor_position = actor.position;
+  st.actor_yaw_rad = actor.yaw_rad;
+  const double dt = st.pending_dt_s;
+  st.pending_dt_s = 0.0;
+  std::array<float, kMaxContactFeet> contacts{};
+  node_curves(s, n.input, s.curve_clip_weights, std::span<float>(contacts.data(), s.def->curve_names().size()));
+  for (std::size_t l = 0; l < bound.leg_count; ++l) {
+    FootLockLegState& leg = st.legs[l];
+    const glm::vec3 foot(s.model[bound.feet[l]][3]);
+    leg.contact = contacts[n.legs[l].contact];
+    const bool on = leg.contact >= 0.5f;
+    if (leg.phase == FootLockPhase::kLocked) {
+      if (!on) {
+        release(leg, 1, n.release_time_s);
+      } else if (static_cast<double>(glm::length(to_model(st, leg.planted_world) - foot)) > n.release_radius) {
+        release(leg, 3, n.release_time_s);
+      }
+    } else if (leg.phase == FootLockPhase::kReleasing) {
+      leg.release_elapsed_s += static_cast<float>(dt);
+      if (static_cast<double>(leg.release_elapsed_s) >= n.release_time_s) {
+        leg.phase = FootLockPhase::kFree;
+        leg.alpha = 0.0f;
+      } else {
+        const float x = leg.release_elapsed_s / static_cast<float>(n.release_time_s);
+        leg.alpha = leg.release_from * (1.0f - x * x * (3.0f - 2.0f * x));
+      }
+    }
+    if (leg.phase == FootLockPhase::kFree && on) plant(st, leg, foot);
+  }
+}
+
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+  const FootLocksNode& n = foot_locks_nodes(*s.def)[i];
+  evaluate_node(s, n.input, out);
+  const BoundFootLocks& bound = foot_locks_bound(*s.binding)[i];
+  FootLocksState& st = state_of(s, n);
+  const auto parents = s.binding->skeleton().parents();
+  local_to_model(parents, out, s.model);
+  const bool stepping = st.stepped_update != s.update_count;
+  if (stepping) step(s, n, bound, st);
+  const float weight = weight_of(s, n.weight);
+
+  // Step 4: each leg's ankle target: the animated ankle moved by alpha * weight of the way from the
+  // animated contact joint to its planted point (the foot keeps its animated model rotation).
+  std::array<glm::vec3, kMaxFootLockLegs> target{};
+  std::array<glm::quat, kMaxFootLockLegs> animated_rotation{};
+  std::array<float, kMaxFootLockLegs> reach{};  // max_extension * leg length
+  std::array<float, kMaxFootLockLegs> length{};
+  float drop = 0.0f;
+  for (std::size_t l = 0; l < bound.leg_count; ++l) {
+    const TwoBoneChain& chain = bound.legs[l];
+    const FootLockLegState& leg = st.legs[l];
+    const glm::vec3 hip(s.model[chain.root][3]), knee(s.model[chain.mid][3]), ankle(s.model[chain.end][3]);
+    length[l] = glm::length(knee - hip) + glm::length(ankle - knee);
+    reach[l] = static_cast<float>(n.max_extension) * length[l];
+    animated_rotation[l] = rotation_of(s.model[chain.end]);
+    const float a = leg.alpha * weight;
+    target[l] = ankle;
+    if (a > 0.0f) {
+      const glm::vec3 foot(s.model[bound.feet[l]][3]);
+      target[l] = ankle + a * (to_model(st, leg.planted_world) - foot);
+      // Step 5: the pelvis drop this leg needs to reach its target within `reach`.
+      const glm::vec3 v = target[l] - hip;
+      const float horizontal2 = v.x * v.x + v.z * v.z;
+      const float r2 = reach[l] * reach[l];
+      const float need = horizontal2 < r2 ? -v.y - std::sqrt(r2 - horizontal2) : -v.y;
+      drop = std::max(drop, need);
+    }
+  }
+  drop = std::min(drop, static_cast<float>(n.max_pelvis_drop));
+  if (stepping) st.pelvis_drop = drop;
+  if (drop > 0.0f) {
+    const JointIndex parent = parents[bound.pelvis];
+    const glm::vec3 down = -drop * kUp;
+    out[bound.pelvis].translation += parent == kNoJoint ? down : glm::inverse(glm::mat3(s.model[parent])) * down;
+    local_to_model(parents, out, s.model);
+  }
+  // Step 6: targets clamped to reach (a locked leg that needs the clamp releases), then the IK.
+  for (std::size_t l = 0; l < bound.leg_count; ++l) {
+    const TwoBoneChain& chain = bound.legs[l];
+    FootLockLegState& leg = st.legs[l];
+    const glm::vec3 hip(s.model[chain.root][3]);
+    glm::vec3 v = target[l] - hip;
+    const float distance = glm::length(v);
+    const bool clamp = distance > reach[l];
+    if (clamp) {
+      v *= reach[l] / distance;
+      target[l] = hip + v;
+      if (stepping && leg.phase == FootLockPhase::kLocked) release(leg, 2, n.release_time_s);
+    }
+    if (stepping) leg.extension = length[l] > 0.0f ? glm::length(v) / length[l] : 0.0f;
+    if (!clamp && leg.alpha * weight <= 0.0f && drop <= 0.0f) continue;  // the input's leg, untouched
+    TwoBoneIkSettings settings;
+    settings.bend = TwoBoneBend::kPlane;
+    const TwoBoneIkResult solved = solve_two_bone_ik(chain, target[l], settings, s.model, out);
+    // The ankle's model rotation back to the animated one.
+    Transform& ankle = out[chain.end];
+    ankle.rotation = glm::normalize(ankle.rotation * glm::conjugate(solved.end_rotation_model) * animated_rotation[l]);
+  }
+}
+
+}  // namespace
+
+extern const NodeOps kFootLocksOps = {enter, update, evaluate, Pass::facts, Pass::add_weights, Pass::get, Pass::set, Pass::need};
+
+}  // namespace sinew::graph::detail
