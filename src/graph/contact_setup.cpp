@@ -20,7 +20,7 @@ namespace load_detail {
 
 void read_contacts(const Object& graph, GraphDesc& out) {
   if (!graph.has("contacts")) return;
-  const Object o(graph.get("contacts"), graph.at("contacts"), {"feet", "speed_threshold", "height_band", "min_run"});
+  const Object o(graph.get("contacts"), graph.at("contacts"), {"feet", "speed_threshold", "speed_per_travel_speed", "height_band", "min_run"});
   const json& feet = o.get("feet");
   if (!feet.is_array()) fail(o.at("feet"), std::string("expected an array of feet, got ") + json_type(feet));
   if (feet.empty() || feet.size() > kMaxContactFeet) {
@@ -31,6 +31,7 @@ void read_contacts(const Object& graph, GraphDesc& out) {
     out.contacts.feet.push_back({f.string("name"), f.string("joint")});
   }
   out.contacts.rule.speed_threshold_m_s = o.number_or("speed_threshold", out.contacts.rule.speed_threshold_m_s);
+  out.contacts.rule.speed_per_travel_speed = o.number_or("speed_per_travel_speed", out.contacts.rule.speed_per_travel_speed);
   out.contacts.rule.height_band_m = o.number_or("height_band", out.contacts.rule.height_band_m);
   out.contacts.rule.min_run_s = o.number_or("min_run", out.contacts.rule.min_run_s);
 }
@@ -77,6 +78,9 @@ std::vector<std::string> check_contacts(const GraphDesc& desc) {
   const ContactRuleDesc& rule = contacts.rule;
   if (!std::isfinite(rule.speed_threshold_m_s) || rule.speed_threshold_m_s <= 0.0) {
     fail("/contacts/speed_threshold", "speed_threshold must be a number > 0 (m/s)");
+  }
+  if (!std::isfinite(rule.speed_per_travel_speed) || rule.speed_per_travel_speed < 0.0 || rule.speed_per_travel_speed > 10.0) {
+    fail("/contacts/speed_per_travel_speed", "speed_per_travel_speed must be in [0, 10]");
   }
   if (!std::isfinite(rule.height_band_m) || rule.height_band_m < 0.0) fail("/contacts/height_band", "height_band must be a number >= 0 (m)");
   if (!std::isfinite(rule.min_run_s) || rule.min_run_s < 0.0) fail("/contacts/min_run", "min_run must be a number >= 0 (s)");

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <glm/geometric.hpp>
 
@@ -34,18 +32,14 @@ std::vector<std::array<double, 2>> derive_contact_ranges(const Clip& clip, std::
   }
   double lowest = p[0].y;
   for (const glm::dvec3& q : p) lowest = std::min(lowest, q.y);
+  const double travel_m_s = std::hypot(p[n].x - p[0].x, p[n].z - p[0].z) / d * meters_per_unit;
+  const double threshold_m_s = rule.speed_threshold_m_s + rule.speed_per_travel_speed * travel_m_s;
   std::vector<char> planted(n + 1, 0);
   for (std::size_t k = 0; k <= n; ++k) {
     const std::size_t a = k < n ? k : n - 1;
     const double speed_m_s = glm::length(p[a + 1] - p[a]) / h * meters_per_unit;
     const double above_m = (p[k].y - lowest) * meters_per_unit;
-    planted[k] = speed_m_s < rule.speed_threshold_m_s && above_m <= rule.height_band_m ? 1 : 0;
-  }
-  if (std::getenv("SINEW_DEBUG_CONTACTS") != nullptr) {
-    double smin = 1e9; std::size_t planted_n = 0;
-    for (std::size_t k = 0; k < n; ++k) smin = std::min(smin, glm::length(p[k + 1] - p[k]) / h * meters_per_unit);
-    for (char c : planted) planted_n += c;
-    std::fprintf(stderr, "clip %s joint %u d=%g min speed %g m/s, planted samples %zu/%zu, z0 %g z1 %g\n", clip.name().c_str(), joint, d, smin, planted_n, n + 1, p[0].z, p[n].z);
+    planted[k] = speed_m_s < threshold_m_s && above_m <= rule.height_band_m ? 1 : 0;
   }
   for (std::size_t a = 0; a <= n;) {
     if (planted[a] == 0) {

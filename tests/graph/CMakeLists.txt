@@ -1,7 +1,7 @@
 sinew_add_test(graph_tests
   SOURCES player_test.cpp expression_test.cpp machine_test.cpp load_errors_test.cpp builder_bind_test.cpp trace_script_test.cpp
           hostile_input_test.cpp root_motion_test.cpp blend_space_test.cpp inertialization_test.cpp events_test.cpp sync_group_test.cpp
-          layer_test.cpp additive_test.cpp layer_errors_test.cpp
+          layer_test.cpp additive_test.cpp layer_errors_test.cpp contacts_test.cpp
           ik_test.cpp
   LIBS sinew::graph)
 

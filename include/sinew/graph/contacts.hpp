@@ -29,7 +29,11 @@ struct ContactFootDesc {
 
 // The derivation rule's settings (metres through the graph's meters_per_unit, seconds).
 struct ContactRuleDesc {
-  double speed_threshold_m_s = 0.15;  // planted: slower than this (3D speed, model space of the raw clip)
+  // Planted: slower than speed_threshold + speed_per_travel_speed * the joint's travel speed over
+  // the clip (3D speed in model space of the raw clip; the travel speed is its horizontal
+  // displacement from the first to the last sample over the duration).
+  double speed_threshold_m_s = 0.15;
+  double speed_per_travel_speed = 0.0;
   double height_band_m = 0.05;        // and at most this far above the joint's lowest height in the clip
   double min_run_s = 0.1;             // runs shorter than this are dropped (except at the clip's ends)
 };
