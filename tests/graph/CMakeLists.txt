@@ -47,3 +47,8 @@ endif()
 if(TARGET sinew::import)
   sinew_add_test(graph_soak_tests SOURCES soak_test.cpp LIBS sinew::graph sinew::import)
 endif()
+
+# The foot lock node on the PAB biped (needs the importer).
+if(TARGET sinew::import)
+  sinew_add_test(graph_foot_locks_tests SOURCES foot_locks_test.cpp LIBS sinew::graph sinew::import)
+endif()
