@@ -50,6 +50,7 @@ struct GraphRunArgs {
   std::string render;
   std::string foot_skate;
   bool contacts = false;  // --foot-skate counts the frames of the output's contacts
+  double skate_from_s = 0.0;  // --foot-skate-from: frames before this time are not measured
   std::string drive;  // a float parameter in m/s: the actor also moves forward at it (in-place clips)
 };
 
@@ -360,7 +361,7 @@ int run_graph(const GraphRunArgs& args) {
       }
       std::cout << dump_json(line) << "\n";
     }
-    if (skate && t <= args.duration_s + kFrameTimeTolerance_s) {
+    if (skate && t <= args.duration_s + kFrameTimeTolerance_s && t >= args.skate_from_s - kFrameTimeTolerance_s) {
       instance.evaluate(skate_local);
       local_to_model(asset.skeleton.parents(), skate_local, skate_model);
       skate->frame(t, skate_model, actor, instance.curves());
@@ -424,6 +425,9 @@ void register_graph(CLI::App& app, int& exit_code) {
   run->add_option("--render", args->render, "Write the run (frames up to --duration, 640x360) to a GIF, MP4 or PNG folder (needs the renderer)");
   run->add_option("--foot-skate", args->foot_skate,
                   "Comma-separated foot joints: print their sliding while planted (cm/s, docs/graph-format.md)");
+  run->add_option("--foot-skate-from", args->skate_from_s,
+                  "With --foot-skate: measure from this time on (s; e.g. past a start transition)")
+      ->check(CLI::Range(0.0, 1e9));
   run->add_flag("--contacts", args->contacts,
                 "With --foot-skate: also measure over the frames where the output's contact curve is on (mean and "
                 "max speed, drift per plant, pop; docs/graph-format.md)");
