@@ -21,6 +21,7 @@ NodeIndex input(const Definition& def, std::uint32_t i) { return foot_locks_node
 using Pass = PassThrough<input>;
 
 constexpr glm::vec3 kUp(0.0f, 1.0f, 0.0f);  // model +Y (the root-motion ground's up)
+constexpr float kReachTolerance = 1e-4f;    // of the reach: a pull this small does not release
 
 FootLocksState& state_of(InstanceState& s, const FootLocksNode& n) { return s.node_state<FootLocksState>(n.node); }
 
@@ -91,7 +92,14 @@ void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound,
     const glm::vec3 foot(s.model[bound.feet[l]][3]);
     leg.contact = contacts[n.legs[l].contact];
     const bool on = leg.contact >= 0.5f;
+    if (leg.phase == FootLockPhase::kReleasing && on && leg.release_cause == 1) {
+      leg.phase = FootLockPhase::kLocked;  // the contact came back: grip the same point again
+      leg.release_cause = 0;
+    }
     if (leg.phase == FootLockPhase::kLocked) {
+      if (leg.alpha < 1.0f) {
+        leg.alpha = n.release_time_s > 0.0 ? std::min(1.0f, leg.alpha + static_cast<float>(dt / n.release_time_s)) : 1.0f;
+      }
       if (!on) {
         release(leg, 1, n.release_time_s);
       } else if (static_cast<double>(glm::length(to_model(st, leg.planted_world) - foot)) > n.release_radius) {
@@ -168,7 +176,10 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
     if (clamp) {
       v *= reach[l] / distance;
       target[l] = hip + v;
-      if (stepping && leg.phase == FootLockPhase::kLocked) release(leg, 2, n.release_time_s);
+      // A pull within float rounding of the reach (the drop solved for it exactly) keeps the lock.
+      if (stepping && leg.phase == FootLockPhase::kLocked && distance > reach[l] * (1.0f + kReachTolerance)) {
+        release(leg, 2, n.release_time_s);
+      }
     }
     if (stepping) leg.extension = length[l] > 0.0f ? glm::length(v) / length[l] : 0.0f;
     if (!clamp && leg.alpha * weight <= 0.0f && drop <= 0.0f) continue;  // the input's leg, untouched
