@@ -33,7 +33,8 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/examples/robot-inertialize.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-layers.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-ik.json ${PROJECT_SOURCE_DIR}/examples/pab-feet.json
-                     ${PROJECT_SOURCE_DIR}/examples/robot-mirror.json ${PROJECT_SOURCE_DIR}/examples/pab-mirror.json)
+                     ${PROJECT_SOURCE_DIR}/examples/robot-mirror.json ${PROJECT_SOURCE_DIR}/examples/pab-mirror.json
+                     ${PROJECT_SOURCE_DIR}/examples/pab-foot-locks.json)
   endif()
 endif()
 
