@@ -7,6 +7,8 @@
 
 #include "sinew/graph/limits.hpp"
 #include "sinew/graph/load.hpp"
+#include "sinew/graph/contacts.hpp"
+#include "sinew/graph/nodes/foot_locks.hpp"
 #include "sinew/graph/script.hpp"
 
 namespace sinew::graph::test {
@@ -188,6 +190,31 @@ TEST(GraphHostileCounts, DeclaredCountsAreBounded) {
   EXPECT_EQ(compile_error(transitions),
             kFile + ": /machines/0/transitions/32768: the graph declares more than 65536 transitions "
                     "(all machines together, one per 'from' state)");
+}
+
+// Contacts and foot locks (docs/graph-format.md, "Limits"): feet, authored ranges and entries are
+// bounded when read; a huge or non-finite rule value is one error naming it.
+TEST(GraphHostileCounts, ContactsAndFootLocksAreBounded) {
+  const auto with = [](const std::string& contacts, const std::string& extra = "") {
+    return R"({"format": "sinew-graph", "version": 2, "contacts": )" + contacts + extra + R"(, "root": {"clip": "A"}})";
+  };
+  std::string feet;
+  for (int i = 0; i < 9; ++i) feet += std::string(i == 0 ? "" : ", ") + R"({"name": "f)" + std::to_string(i) + R"(", "joint": "j"})";
+  EXPECT_EQ(load_error(with(R"({"feet": [)" + feet + "]}")), kFile + ": /contacts/feet: contacts have 1 to 8 feet");
+  EXPECT_EQ(load_error(with(R"({"feet": []})")), kFile + ": /contacts/feet: contacts have 1 to 8 feet");
+  EXPECT_EQ(load_error(with(R"({"feet": [{"name": "l", "joint": "j"}], "speed_threshold": 1e400})")),
+            kFile + ": invalid JSON at byte 116: number overflow parsing '1e400'");
+  EXPECT_EQ(load_error(with(R"({"feet": [{"name": "l", "joint": "j"}], "height_band": "tall"})")),
+            kFile + ": /contacts/height_band: expected a number, got a string");
+  const std::string ranges = "[" + repeat("[0, 0], ", kMaxContactRanges) + "[0, 0]]";
+  EXPECT_EQ(load_error(with(R"({"feet": [{"name": "l", "joint": "j"}]})", R"(, "clips": [{"clip": "A", "contacts": {"l": )" + ranges + "}}]")),
+            kFile + ": /clips/0/contacts/l: more than 4096 ranges");
+  const std::string lock = R"({"name": "x", "input": {"clip": "A"}, "pelvis": "p", "legs": [{"contact": "l", "hip": "h", "knee": "k", "ankle": "a"}]})";
+  const std::string locks = "[" + repeat(lock + ", ", kMaxFootLocks) + lock + "]";
+  EXPECT_EQ(load_error(with(R"({"feet": [{"name": "l", "joint": "j"}]})", R"(, "foot_locks": )" + locks)),
+            kFile + ": /foot_locks: more than 1024 foot locks");
+  EXPECT_EQ(load_error(R"({"format": "sinew-graph", "version": 1, "contacts": {"feet": []}, "root": {"clip": "A"}})"),
+            kFile + ": /contacts: 'contacts' needs \"version\": 2");
 }
 
 TEST(GraphHostileCounts, AnyStateCandidatesAreBounded) {
