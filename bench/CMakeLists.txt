@@ -28,3 +28,12 @@ add_executable(retarget_bench retarget_bench.cpp)
 target_link_libraries(retarget_bench PRIVATE sinew::runtime sinew::offline sinew::import benchmark::benchmark)
 target_compile_definitions(retarget_bench PRIVATE SINEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 sinew_set_warnings(retarget_bench)
+# Foot locks (two legs, contacts) against the locomotion machine alone (docs/graph-format.md,
+# "Foot locks"); counts allocations per frame.
+if(TARGET sinew::graph)
+  add_executable(foot_locks_bench foot_locks_bench.cpp)
+  target_link_libraries(foot_locks_bench PRIVATE sinew::graph sinew::import benchmark::benchmark)
+  target_compile_definitions(foot_locks_bench PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(foot_locks_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  sinew_set_warnings(foot_locks_bench)
+endif()
