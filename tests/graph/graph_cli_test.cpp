@@ -380,6 +380,54 @@ TEST(GraphRun, PabLocomotionRootMotionAndFootSkate) {
   EXPECT_EQ(bad.err, "sinew graph run: --foot-skate: the skeleton has no joint 'LeftFot'\n");
 }
 
+// examples/pab-foot-locks.json through the speed changes: the --contacts meter over the output's
+// contacts (docs/graph-format.md, "Foot skate", "Foot locks"), the trace's contacts and foot
+// locks, and the meter's errors.
+TEST(GraphRun, PabFootLocksHoldTheToesDuringContacts) {
+  const std::string graph = kSource + "/examples/pab-foot-locks.json";
+  const std::string script = kSource + "/examples/scripts/pab-speeds.json";
+  const CliRun skate = run_sinew_line("graph run " + graph + " --script " + script +
+                                      " --fps 60 --duration 15 --foot-skate LeftFootThumb1,RightFootThumb1 --contacts");
+  ASSERT_EQ(skate.exit_code, 0) << skate.err;
+  const json contacts = json::parse(skate.out)["foot_skate"]["contacts"];
+  ASSERT_EQ(contacts["feet"].size(), 2u);
+  EXPECT_GT(contacts["feet"][0]["plants"].get<int>(), 5);
+  EXPECT_GT(contacts["feet"][1]["plants"].get<int>(), 5);
+  // Measured 0.042 cm/s, pop 0.33 cm, drift 4.2 mm (one plant released and gripped again).
+  EXPECT_LT(contacts["mean_cm_s"].get<double>(), 0.1);
+  EXPECT_LT(contacts["pop_cm"].get<double>(), 0.5);
+  EXPECT_LT(contacts["drift_max_mm"].get<double>(), 5.0);
+
+  const CliRun trace = run_sinew_line("graph run " + graph + " --script " + script + " --fps 60 --duration 2 --trace");
+  ASSERT_EQ(trace.exit_code, 0) << trace.err;
+  std::istringstream lines(trace.out);
+  int locked = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const json j = json::parse(line);
+    ASSERT_TRUE(j["contacts"].contains("left")) << line;
+    const json& legs = j["foot_locks"]["planted"]["legs"];
+    ASSERT_EQ(legs.size(), 2u);
+    for (const json& leg : legs) {
+      EXPECT_LE(leg["extension"].get<double>(), 0.99 + 1e-4) << line;
+      if (leg["phase"] == "locked") {
+        ++locked;
+        EXPECT_GE(j["contacts"][leg["contact"].get<std::string>()].get<double>(), 0.5) << line;
+      }
+    }
+  }
+  EXPECT_GT(locked, 60);
+
+  const CliRun alone = run_sinew_line("graph run " + graph + " --duration 1 --contacts");
+  EXPECT_EQ(alone.exit_code, 1);
+  EXPECT_EQ(alone.err, "sinew graph run: --contacts needs --foot-skate JOINTS\n");
+  const CliRun none = run_sinew_line("graph run " + kSource + "/examples/pab-locomotion.json --duration 1 --foot-skate LeftFoot --contacts");
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_EQ(none.err, "sinew graph run: " + kSource + "/examples/pab-locomotion.json: --contacts: the graph declares no contacts (a top-level \"contacts\" object)\n");
+  const CliRun above = run_sinew_line("graph run " + graph + " --duration 1 --foot-skate LeftLeg --contacts");
+  EXPECT_EQ(above.exit_code, 1);
+  EXPECT_EQ(above.err, "sinew graph run: " + graph + ": --contacts: joint 'LeftLeg' is no contact foot's joint and is below none\n");
+}
+
 }  // namespace
 
 namespace {
