@@ -19,6 +19,7 @@
 #include "sinew/graph/load.hpp"
 #include "sinew/graph/nodes/foot_locks.hpp"
 #include "sinew/graph/root_motion.hpp"
+#include "sinew/graph/trace.hpp"
 #include "sinew/import/asset.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
@@ -170,6 +171,48 @@ TEST_F(FootLocks, ResetZeroesTheStateAndCopiesCarryIt) {
   a.reset();
   const auto after = a.node_state(node.node);
   EXPECT_TRUE(std::all_of(after.begin(), after.end(), [](std::byte x) { return x == std::byte{0}; }));
+}
+
+// A machine entering the state that holds the node resets the node's state (its enter): the lock
+// inside "move", left for "idle" and entered again, starts from zero before its first step.
+TEST_F(FootLocks, EnteringTheStateThatHoldsTheNodeResetsItsState) {
+  std::string text = example();
+  const auto swap = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  swap(R"({"name": "move", "blend_space": "locomotion"})", R"({"name": "move", "foot_locks": "planted"})");
+  swap(R"("input": {"machine": "ground"})", R"("input": {"blend_space": "locomotion"})");
+  swap(R"("root": {"foot_locks": "planted"})", R"("root": {"machine": "ground"})");
+  auto bound = bind(text);
+  ASSERT_TRUE(bound.ok()) << bound.error().message;
+  const Definition& def = (*bound)->definition();
+  const FootLocksNode& node = foot_locks_nodes(def)[0];
+  const ParamIndex speed = *def.find_parameter("speed");
+  Instance instance(*bound);
+  std::vector<Transform> pose((*bound)->skeleton().joint_count());
+  const auto zero = [&] {
+    const auto bytes = instance.node_state(node.node);
+    return !bytes.empty() && std::all_of(bytes.begin(), bytes.end(), [](std::byte x) { return x == std::byte{0}; });
+  };
+  const auto frame = [&] {
+    instance.update(1.0 / 60.0);
+    instance.evaluate(pose);
+  };
+  instance.set_number(speed, 2.0);
+  for (int i = 0; i < 60; ++i) frame();
+  EXPECT_FALSE(zero());
+  instance.set_number(speed, 0.0);
+  for (int i = 0; i < 60; ++i) frame();  // to idle (0.4 s fade), the lock's state kept while it fades out
+  ASSERT_EQ(state_path(instance), "idle");
+  EXPECT_FALSE(zero());
+  instance.set_number(speed, 2.0);
+  instance.update(1.0 / 60.0);  // enters "move": the lock is entered
+  ASSERT_EQ(state_path(instance), "move");
+  EXPECT_TRUE(zero());
+  instance.evaluate(pose);  // its first step
+  EXPECT_FALSE(zero());
 }
 
 TEST_F(FootLocks, BadSettingsNameTheirPointer) {
