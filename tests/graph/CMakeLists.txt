@@ -1,7 +1,7 @@
 sinew_add_test(graph_tests
   SOURCES player_test.cpp expression_test.cpp machine_test.cpp load_errors_test.cpp builder_bind_test.cpp trace_script_test.cpp
           hostile_input_test.cpp root_motion_test.cpp blend_space_test.cpp inertialization_test.cpp events_test.cpp sync_group_test.cpp
-          layer_test.cpp additive_test.cpp layer_errors_test.cpp
+          layer_test.cpp additive_test.cpp layer_errors_test.cpp contacts_test.cpp
           ik_test.cpp
   LIBS sinew::graph)
 
@@ -34,7 +34,8 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/examples/robot-layers.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-ik.json ${PROJECT_SOURCE_DIR}/examples/pab-feet.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-mirror.json ${PROJECT_SOURCE_DIR}/examples/pab-mirror.json
-                     ${PROJECT_SOURCE_DIR}/examples/robot-pab-clips.json)
+                     ${PROJECT_SOURCE_DIR}/examples/robot-pab-clips.json
+                     ${PROJECT_SOURCE_DIR}/examples/pab-foot-locks.json)
   endif()
 endif()
 
@@ -47,4 +48,9 @@ endif()
 # One hour of graph time on the robot (needs the importer); counts allocations: its own binary.
 if(TARGET sinew::import)
   sinew_add_test(graph_soak_tests SOURCES soak_test.cpp LIBS sinew::graph sinew::import)
+endif()
+
+# The foot lock node on the PAB biped (needs the importer).
+if(TARGET sinew::import)
+  sinew_add_test(graph_foot_locks_tests SOURCES foot_locks_test.cpp LIBS sinew::graph sinew::import)
 endif()
