@@ -46,7 +46,7 @@ sinew_set_warnings(sinew_test_run)
 sinew_test_code_flags(sinew_test_run)
 
 # Each test folder is added when its module is part of this build.
-foreach(dir runtime offline import graph render scene apps hostile modules)
+foreach(dir runtime offline import graph editor render scene apps hostile modules)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND
      (dir MATCHES "^(runtime|offline|import|apps|hostile|modules)$" OR TARGET sinew::${dir}))
     add_subdirectory(${dir})

@@ -2,7 +2,7 @@
 # sources, link libraries from the targets as configured here.
 set(links_file ${CMAKE_CURRENT_BINARY_DIR}/module_links.txt)
 set(links "")
-foreach(m common runtime parallel offline import graph render scene)
+foreach(m common runtime parallel offline import graph editor render scene)
   set(targets sinew_${m})
   if(m STREQUAL "common")
     set(targets sinew_json_guard sinew_text)

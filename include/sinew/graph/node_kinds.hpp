@@ -37,5 +37,9 @@ inline constexpr std::size_t kNodeKindCount = 0 SINEW_GRAPH_NODE_KINDS(SINEW_GRA
 const char* node_kind_key(NodeKind kind);
 // How tools name it: "clip", "blend space", "two-bone IK".
 const char* node_kind_label(NodeKind kind);
+// The top-level array of the kind's named entries ("blends"), or nullptr (clips have none).
+const char* node_kind_items_key(NodeKind kind);
+// The format version that introduced the kind (1 or 2).
+int node_kind_version(NodeKind kind);
 
 }  // namespace sinew::graph

@@ -36,5 +36,11 @@ const char* node_kind_key(NodeKind kind) {
 const char* node_kind_label(NodeKind kind) {
   return static_cast<std::size_t>(kind) < kNodeKindCount ? detail::kind_row(kind).label : "kind ?";
 }
+const char* node_kind_items_key(NodeKind kind) {
+  return static_cast<std::size_t>(kind) < kNodeKindCount ? detail::kind_row(kind).items_key : nullptr;
+}
+int node_kind_version(NodeKind kind) {
+  return static_cast<std::size_t>(kind) < kNodeKindCount ? detail::kind_row(kind).version : 0;
+}
 
 }  // namespace sinew::graph

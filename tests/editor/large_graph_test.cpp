@@ -1,0 +1,76 @@
+// A generated 500-node graph (100 machines, 400 blends) loads, takes 20 edits, validates and
+// saves within 50 ms (issue 23); the time is printed.
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sinew/editor/document.hpp"
+#include "sinew/editor/validation.hpp"
+
+namespace sinew::editor {
+namespace {
+
+using graph::NodeKind;
+
+std::string generated_graph() {
+  json blends = json::array(), machines = json::array();
+  auto blend_name = [](int i) { return "blend_" + std::to_string(i); };
+  for (int i = 0; i < 400; ++i) {
+    blends.push_back({{"name", blend_name(i)}, {"parameter", "speed"}, {"range", {1.0, 3.0}},
+                      {"from", {{"clip", "Walking"}}}, {"to", {{"clip", "Running"}}}});
+  }
+  json top_states = json::array(), top_transitions = json::array();
+  int next_blend = 0;
+  for (int m = 1; m < 100; ++m) {
+    json states = json::array(), transitions = json::array();
+    for (int s = 0; s < 4; ++s) {
+      states.push_back({{"name", "s" + std::to_string(s)}, {"blend", blend_name(next_blend++)}});
+      transitions.push_back({{"from", "s" + std::to_string(s)}, {"to", "s" + std::to_string((s + 1) % 4)},
+                             {"when", "speed > " + std::to_string(s)}, {"duration", 0.2}});
+    }
+    machines.push_back({{"name", "m" + std::to_string(m)}, {"states", states}, {"transitions", transitions}});
+    top_states.push_back({{"name", "t" + std::to_string(m)}, {"machine", "m" + std::to_string(m)}});
+    top_transitions.push_back({{"from", "*"}, {"to", "t" + std::to_string(m)}, {"when", "choice == " + std::to_string(m)}});
+  }
+  for (int s = 0; s < 4; ++s) {
+    top_states.push_back({{"name", "b" + std::to_string(s)}, {"blend", blend_name(next_blend++)}});
+    top_transitions.push_back({{"from", "*"}, {"to", "b" + std::to_string(s)}, {"when", "choice == " + std::to_string(200 + s)}});
+  }
+  const json top = {{"name", "top"}, {"states", top_states}, {"transitions", top_transitions}};
+  machines.insert(machines.begin(), top);
+  const json doc = {{"format", "sinew-graph"}, {"version", 1},
+                    {"parameters", {{{"name", "speed"}, {"type", "float"}}, {{"name", "choice"}, {"type", "int"}}}},
+                    {"blends", blends}, {"machines", machines}, {"root", {{"machine", "top"}}}};
+  return doc.dump();
+}
+
+TEST(EditorLargeGraph, FiveHundredNodesLoadEditValidateAndSaveWithin50ms) {
+  const std::string text = generated_graph();
+  const auto start = std::chrono::steady_clock::now();
+  auto loaded = Document::from_text(text, "generated.json");
+  ASSERT_TRUE(loaded.ok());
+  Document& d = *loaded;
+  ASSERT_EQ(d.nodes().size(), 500u);
+  const NodeId top = d.find(NodeKind::kMachine, "top");
+  for (int i = 0; i < 5; ++i) {
+    const NodeId b = d.find(NodeKind::kBlend, "blend_" + std::to_string(i * 50));
+    ASSERT_FALSE(d.rename_node(b, "renamed_" + std::to_string(i)));
+    ASSERT_FALSE(d.set_property(b, "/range", json::array({0.5, 2.5})));
+    ASSERT_FALSE(d.add_state(top, "extra" + std::to_string(i), Motion{NodeKind::kBlend, "renamed_" + std::to_string(i)}));
+    ASSERT_FALSE(d.add_transition(top, {{"from", "*"}, {"to", "extra" + std::to_string(i)}, {"when", "choice == -" + std::to_string(i + 1)}}));
+  }
+  const double edit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const auto issue = validate(d);
+  const double validate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() - edit_ms;
+  const std::string saved = d.text();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_FALSE(issue.has_value()) << issue->pointer << ": " << issue->message;
+  std::printf("500-node graph: load and 20 edits %.1f ms, validate %.1f ms, save %.1f ms: %.1f ms (%zu bytes)\n", edit_ms,
+              validate_ms, ms - edit_ms - validate_ms, ms, saved.size());
+  EXPECT_LE(ms, 50.0);
+}
+
+}  // namespace
+}  // namespace sinew::editor
