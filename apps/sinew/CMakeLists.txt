@@ -20,6 +20,20 @@ if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene)
   sinew_set_warnings(sinew_graph_view)
 endif()
 
+# `sinew edit`'s UI (graph_edit/): the editor model's session, canvas and panels in the viewer.
+if(TARGET sinew::render AND TARGET sinew::editor)
+  add_library(sinew_graph_edit STATIC
+    graph_edit/edit_session.cpp
+    graph_edit/edit_canvas.cpp
+    graph_edit/edit_panels.cpp
+    graph_edit/edit_properties.cpp
+    graph_edit/edit_app.cpp)
+  target_include_directories(sinew_graph_edit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/graph_edit)
+  target_include_directories(sinew_graph_edit SYSTEM PUBLIC ${SINEW_IMGUI_INCLUDE_DIR})
+  target_link_libraries(sinew_graph_edit PUBLIC sinew::editor sinew::graph sinew::import sinew::render)
+  sinew_set_warnings(sinew_graph_edit)
+endif()
+
 add_executable(sinew
   main.cpp
   commands/inspect_command.cpp
@@ -43,7 +57,12 @@ if(TARGET sinew::render)
   target_compile_definitions(sinew PRIVATE SINEW_HAVE_RENDER)
 endif()
 if(TARGET sinew::graph)
-  target_sources(sinew PRIVATE commands/graph_command.cpp graph_loading.cpp foot_skate.cpp)
+  target_sources(sinew PRIVATE commands/graph_command.cpp commands/edit_command.cpp graph_loading.cpp foot_skate.cpp)
+  target_link_libraries(sinew PRIVATE sinew::editor)
+  if(TARGET sinew_graph_edit)
+    target_link_libraries(sinew PRIVATE sinew_graph_edit)
+    target_compile_definitions(sinew PRIVATE SINEW_HAVE_GRAPH_EDIT)
+  endif()
   if(TARGET sinew::render)
     target_sources(sinew PRIVATE graph_render.cpp)
   endif()

@@ -18,6 +18,7 @@ void register_view(CLI::App& app, int& exit_code);
 #endif
 #ifdef SINEW_HAVE_GRAPH
 void register_graph(CLI::App& app, int& exit_code);
+void register_edit(CLI::App& app, int& exit_code);
 #endif
 
 }  // namespace sinew::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
 #endif
 #ifdef SINEW_HAVE_GRAPH
   sinew::cli::register_graph(app, exit_code);
+  sinew::cli::register_edit(app, exit_code);
 #endif
   // After the subcommands: CLI11 copies the parent's footer into subcommands made after it.
   app.footer(

@@ -1,0 +1,256 @@
+// The property panel of the selected node (edit_panels.hpp).
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include <imgui.h>
+
+#include "edit_panels.hpp"
+#include "sinew/editor/kind_schema.hpp"
+
+namespace sinew::cli {
+
+using editor::json;
+using editor::kGraph;
+using editor::NodeId;
+using editor::Slot;
+using graph::NodeKind;
+
+namespace {
+
+void report(PanelContext& c, const editor::Status& s) {
+  if (s) c.message = s->message;
+}
+
+std::string str(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+// A slot: what it plays, a clip picker, a node picker and a disconnect button.
+void slot_row(PanelContext& c, const Slot& slot, const std::string& label) {
+  ImGui::PushID(slot.pointer.c_str());
+  const auto m = c.doc.motion(slot);
+  const std::string now = m ? std::string(graph::node_kind_key(m->kind)) + " " + m->name : "(empty)";
+  ImGui::Text("%s: %s", label.c_str(), now.c_str());
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90.0f);
+  if (ImGui::BeginCombo("##clip", "clip...")) {
+    for (const std::string& clip : c.clip_names) {
+      if (ImGui::Selectable(clip.c_str())) report(c, c.doc.connect(slot, {NodeKind::kClip, clip}));
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90.0f);
+  if (ImGui::BeginCombo("##node", "node...")) {
+    for (NodeId id : c.doc.nodes()) {
+      const std::string item = std::string(graph::node_kind_key(c.doc.kind(id))) + " " + c.doc.name(id);
+      if (ImGui::Selectable(item.c_str())) report(c, c.doc.connect(slot, {c.doc.kind(id), c.doc.name(id)}));
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("x")) report(c, c.doc.disconnect(slot));
+  ImGui::PopID();
+}
+
+void machine_section(PanelContext& c, NodeId id) {
+  const json& e = c.doc.entry(id);
+  const json states = e.contains("states") && e["states"].is_array() ? e["states"] : json::array();
+  ImGui::TextUnformatted("States");
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    const std::string name = states[i].contains("name") ? str(states[i]["name"]) : "";
+    std::string typed;
+    if (text_field("##state", name, typed, 90.0f)) report(c, c.doc.rename_state(id, name, typed));
+    ImGui::SameLine();
+    slot_row(c, {id, "/states/" + std::to_string(i)}, "plays");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) report(c, c.doc.remove_state(id, name));
+    ImGui::PopID();
+  }
+  std::string added;
+  if (text_field("new state (Enter)", "", added, 120.0f) && !added.empty()) report(c, c.doc.add_state(id, added, std::nullopt));
+  const std::string initial = e.contains("initial") ? str(e["initial"]) : "(first)";
+  ImGui::SetNextItemWidth(120.0f);
+  if (ImGui::BeginCombo("initial", initial.c_str())) {
+    for (const json& s : states) {
+      if (s.contains("name") && ImGui::Selectable(str(s["name"]).c_str())) report(c, c.doc.set_property(id, "/initial", s["name"]));
+    }
+    ImGui::EndCombo();
+  }
+
+  ImGui::TextUnformatted("Transitions (from, to, when, duration s, priority)");
+  const json transitions = e.contains("transitions") && e["transitions"].is_array() ? e["transitions"] : json::array();
+  for (std::size_t i = 0; i < transitions.size(); ++i) {
+    ImGui::PushID(1000 + static_cast<int>(i));
+    const json& t = transitions[i];
+    const std::string at = "/transitions/" + std::to_string(i);
+    std::string typed;
+    if (text_field("##from", t.contains("from") ? str(t["from"]) : "", typed, 70.0f)) report(c, c.doc.set_property(id, at + "/from", typed_json(typed)));
+    ImGui::SameLine();
+    if (text_field("##to", t.contains("to") ? str(t["to"]) : "", typed, 70.0f)) report(c, c.doc.set_property(id, at + "/to", typed));
+    ImGui::SameLine();
+    if (text_field("##when", t.contains("when") ? str(t["when"]) : "", typed, 140.0f)) report(c, c.doc.set_property(id, at + "/when", typed));
+    ImGui::SameLine();
+    if (text_field("##duration", t.contains("duration") ? str(t["duration"]) : "0", typed, 40.0f)) report(c, c.doc.set_property(id, at + "/duration", typed_json(typed)));
+    ImGui::SameLine();
+    if (text_field("##priority", t.contains("priority") ? str(t["priority"]) : "0", typed, 30.0f)) report(c, c.doc.set_property(id, at + "/priority", typed_json(typed)));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) report(c, c.doc.remove_transition(id, i));
+    ImGui::PopID();
+  }
+  static std::array<char, 64> from{}, to{}, when{};
+  ImGui::SetNextItemWidth(70.0f);
+  ImGui::InputText("##new from", from.data(), from.size());
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(70.0f);
+  ImGui::InputText("##new to", to.data(), to.size());
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(140.0f);
+  ImGui::InputText("##new when", when.data(), when.size());
+  ImGui::SameLine();
+  if (ImGui::Button("add transition")) {
+    report(c, c.doc.add_transition(id, {{"from", from.data()}, {"to", to.data()}, {"when", when.data()}, {"duration", 0.2}}));
+    from[0] = to[0] = when[0] = '\0';
+  }
+}
+
+// The samples as points: drag one to move it; the cross is the current input.
+void sample_plot(PanelContext& c, NodeId id, const json& samples, bool two_d) {
+  const ImVec2 size{220.0f, two_d ? 220.0f : 40.0f};
+  const ImVec2 lo = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("plot", size);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(lo, {lo.x + size.x, lo.y + size.y}, IM_COL32(30, 32, 38, 255));
+  float min_x = 0, max_x = 1, min_y = 0, max_y = 1;
+  std::vector<std::pair<float, float>> points;
+  for (const json& s : samples) {
+    const json& p = s.contains("position") ? s["position"] : json();
+    const float x = p.is_array() && !p.empty() && p[0].is_number() ? p[0].get<float>() : p.is_number() ? p.get<float>() : 0.0f;
+    const float y = p.is_array() && p.size() > 1 && p[1].is_number() ? p[1].get<float>() : 0.0f;
+    points.emplace_back(x, y);
+  }
+  for (auto [x, y] : points) {
+    min_x = std::min(min_x, x), max_x = std::max(max_x, x), min_y = std::min(min_y, y), max_y = std::max(max_y, y);
+  }
+  const float px = (max_x - min_x) * 0.1f + 1e-3f, py = (max_y - min_y) * 0.1f + 1e-3f;
+  min_x -= px, max_x += px, min_y -= py, max_y += py;
+  auto to_screen = [&](float x, float y) {
+    return ImVec2{lo.x + (x - min_x) / (max_x - min_x) * size.x, two_d ? lo.y + size.y - (y - min_y) / (max_y - min_y) * size.y : lo.y + size.y * 0.5f};
+  };
+  static int dragging = -1;
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const ImVec2 at = to_screen(points[i].first, points[i].second);
+    dl->AddCircleFilled(at, 5.0f, IM_COL32(230, 210, 90, 255));
+    const std::string clip = samples[i].contains("clip") ? str(samples[i]["clip"]) : "";
+    dl->AddText({at.x + 6.0f, at.y - 6.0f}, IM_COL32(220, 220, 220, 255), clip.c_str());
+    if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(0) && std::fabs(mouse.x - at.x) < 7 && std::fabs(mouse.y - at.y) < 7) dragging = static_cast<int>(i);
+  }
+  if (dragging >= 0 && ImGui::IsMouseReleased(0)) {
+    const float x = min_x + (mouse.x - lo.x) / size.x * (max_x - min_x);
+    const float y = min_y + (lo.y + size.y - mouse.y) / size.y * (max_y - min_y);
+    const json position = two_d ? json::array({std::round(x * 100.0f) / 100.0f, std::round(y * 100.0f) / 100.0f}) : json(std::round(x * 100.0f) / 100.0f);
+    report(c, c.doc.set_property(id, "/samples/" + std::to_string(dragging) + "/position", position));
+    dragging = -1;
+  }
+  // The input point: the live parameters of the space.
+  const json& e = c.doc.entry(id);
+  if (c.instance != nullptr && e.contains("parameters") && e["parameters"].is_array()) {
+    float in[2] = {0.0f, 0.0f};
+    for (std::size_t a = 0; a < e["parameters"].size() && a < 2; ++a) {
+      if (!e["parameters"][a].is_string()) continue;
+      if (auto p = c.instance->definition().find_parameter(e["parameters"][a].get<std::string>())) in[a] = static_cast<float>(c.instance->param(*p));
+    }
+    const ImVec2 at = to_screen(in[0], in[1]);
+    dl->AddLine({at.x - 6, at.y}, {at.x + 6, at.y}, IM_COL32(120, 220, 255, 255), 2.0f);
+    dl->AddLine({at.x, at.y - 6}, {at.x, at.y + 6}, IM_COL32(120, 220, 255, 255), 2.0f);
+  }
+}
+
+void blend_space_section(PanelContext& c, NodeId id) {
+  const json& e = c.doc.entry(id);
+  const json samples = e.contains("samples") && e["samples"].is_array() ? e["samples"] : json::array();
+  const bool two_d = e.contains("parameters") && e["parameters"].is_array() && e["parameters"].size() == 2;
+  ImGui::TextUnformatted("Samples (drag a point; the cross is the input)");
+  sample_plot(c, id, samples, two_d);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    ImGui::PushID(2000 + static_cast<int>(i));
+    slot_row(c, {id, "/samples/" + std::to_string(i)}, "sample " + std::to_string(i));
+    std::string typed;
+    if (text_field("position", samples[i].contains("position") ? samples[i]["position"].dump() : "0", typed, 100.0f)) {
+      report(c, c.doc.set_property(id, "/samples/" + std::to_string(i) + "/position", typed_json(typed)));
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) report(c, c.doc.remove_sample(id, i));
+    ImGui::PopID();
+  }
+  if (ImGui::Button("add sample") && !c.clip_names.empty()) {
+    report(c, c.doc.add_sample(id, c.clip_names.front(), two_d ? json::array({0.0, 0.0}) : json(0.0)));
+  }
+}
+
+void layer_section(PanelContext& c, NodeId id) {
+  const json& e = c.doc.entry(id);
+  const json layers = e.contains("layers") && e["layers"].is_array() ? e["layers"] : json::array();
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    ImGui::PushID(3000 + static_cast<int>(i));
+    const std::string at = "/layers/" + std::to_string(i);
+    slot_row(c, {id, at + "/motion"}, "layer " + std::to_string(i));
+    std::string typed;
+    if (text_field("weight", layers[i].contains("weight") ? str(layers[i]["weight"]) : "1", typed, 80.0f)) report(c, c.doc.set_property(id, at + "/weight", typed_json(typed)));
+    ImGui::SameLine();
+    if (text_field("mask", layers[i].contains("mask") ? str(layers[i]["mask"]) : "", typed, 80.0f)) report(c, c.doc.set_property(id, at + "/mask", typed_json(typed)));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) report(c, c.doc.remove_layer(id, i));
+    ImGui::PopID();
+  }
+  if (ImGui::Button("add layer") && !c.clip_names.empty()) report(c, c.doc.add_layer(id, {NodeKind::kClip, c.clip_names.front()}, json::object()));
+}
+
+}  // namespace
+
+void draw_properties(PanelContext& c, NodeId id) {
+  if (!c.doc.exists(id)) {
+    slot_row(c, Slot{}, "root");
+    ImGui::TextDisabled("Select a node to edit it.");
+    return;
+  }
+  const NodeKind kind = c.doc.kind(id);
+  ImGui::Text("%s (id %u)", graph::node_kind_label(kind), id);
+  std::string typed;
+  if (text_field("name", c.doc.name(id), typed, 160.0f)) report(c, c.doc.rename_node(id, typed));
+  const editor::KindSchema& schema = editor::kind_schema(kind);
+  for (const std::string& p : schema.fixed_slots) slot_row(c, {id, p}, p.empty() ? "clip" : p.substr(1));
+  if (kind == NodeKind::kMachine) machine_section(c, id);
+  if (kind == NodeKind::kBlendSpace) blend_space_section(c, id);
+  if (kind == NodeKind::kLayer) layer_section(c, id);
+  // Every other key, as JSON.
+  ImGui::Separator();
+  const json entry = c.doc.entry(id);
+  for (const auto& [key, value] : entry.items()) {
+    if (key == "name" || key == schema.list_key || key == "transitions") continue;
+    if (std::find(schema.fixed_slots.begin(), schema.fixed_slots.end(), "/" + key) != schema.fixed_slots.end()) continue;
+    if (kind == NodeKind::kAdditive && (key == "clip" || key == "mode" || key == "speed" || key == "start_time")) continue;
+    ImGui::PushID(key.c_str());
+    if (text_field(key.c_str(), value.is_string() ? value.get<std::string>() : value.dump(), typed, 200.0f)) {
+      report(c, c.doc.set_property(id, "/" + key, typed_json(typed)));
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) report(c, c.doc.remove_property(id, "/" + key));
+    ImGui::PopID();
+  }
+  static std::array<char, 64> key{};
+  static std::array<char, 256> value{};
+  ImGui::SetNextItemWidth(90.0f);
+  ImGui::InputText("##key", key.data(), key.size());
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120.0f);
+  ImGui::InputText("##value", value.data(), value.size());
+  ImGui::SameLine();
+  if (ImGui::Button("set key") && key[0] != '\0') {
+    report(c, c.doc.set_property(id, std::string("/") + key.data(), typed_json(value.data())));
+    key[0] = value[0] = '\0';
+  }
+}
+
+}  // namespace sinew::cli
