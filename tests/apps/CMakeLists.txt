@@ -57,3 +57,12 @@ add_dependencies(mm_cli_test sinew)
 # sinew retarget and inspect --humanoid (docs/retargeting.md): the written file read back.
 sinew_add_test(retarget_cli_test SOURCES retarget_cli_test.cpp LIBS sinew_test_run sinew::offline sinew::import)
 add_dependencies(retarget_cli_test sinew)
+
+# `sinew edit` driven by real mouse and keyboard events (xdotool under Xvfb): a two-state machine
+# built, saved, run and seen in the screenshot (editor_real_input.sh; 77 = skipped without xdotool).
+if(TARGET sinew_graph_edit)
+  add_test(NAME editor_real_input
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editor_real_input.sh $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR}/assets
+            ${CMAKE_CURRENT_BINARY_DIR}/editor_real_input)
+  set_tests_properties(editor_real_input PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 180)
+endif()

@@ -89,6 +89,8 @@ void EditorApp::windows() {
   if (const auto& issue = session_->issue()) {
     const std::string where = issue->node == kGraph ? issue->pointer : doc.name(issue->node) + " " + issue->field;
     ImGui::TextColored({1.0f, 0.4f, 0.4f, 1.0f}, "%s: %s (the last valid graph keeps playing)", where.c_str(), issue->message.c_str());
+  } else {
+    ImGui::TextColored({0.5f, 0.9f, 0.5f, 1.0f}, "the graph is valid and playing");
   }
   if (disk_changed_) {
     ImGui::TextColored({1.0f, 0.8f, 0.3f, 1.0f}, "The file changed on disk.");
@@ -108,10 +110,10 @@ void EditorApp::windows() {
   }
   ImGui::BeginChild("side", {380.0f, 0.0f}, true);
   if (ImGui::CollapsingHeader("Palette", ImGuiTreeNodeFlags_DefaultOpen)) draw_palette(context);
+  if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) draw_parameters(context);
   if (ImGui::CollapsingHeader("Properties", ImGuiTreeNodeFlags_DefaultOpen)) {
     draw_properties(context, canvas_.selection().size() == 1 ? *canvas_.selection().begin() : kGraph);
   }
-  if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) draw_parameters(context);
   if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) draw_legend(doc);
   ImGui::EndChild();
   ImGui::SameLine();

@@ -31,16 +31,19 @@ void slot_row(PanelContext& c, const Slot& slot, const std::string& label) {
   const std::string now = m ? std::string(graph::node_kind_key(m->kind)) + " " + m->name : "(empty)";
   ImGui::Text("%s: %s", label.c_str(), now.c_str());
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(90.0f);
-  if (ImGui::BeginCombo("##clip", "clip...")) {
+  std::string typed;  // a clip by name (Enter)
+  if (text_field("##clip name", "", typed, 70.0f) && !typed.empty()) report(c, c.doc.connect(slot, {NodeKind::kClip, typed}));
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(60.0f);
+  if (ImGui::BeginCombo("##clip", "clip")) {
     for (const std::string& clip : c.clip_names) {
       if (ImGui::Selectable(clip.c_str())) report(c, c.doc.connect(slot, {NodeKind::kClip, clip}));
     }
     ImGui::EndCombo();
   }
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(90.0f);
-  if (ImGui::BeginCombo("##node", "node...")) {
+  ImGui::SetNextItemWidth(60.0f);
+  if (ImGui::BeginCombo("##node", "node")) {
     for (NodeId id : c.doc.nodes()) {
       const std::string item = std::string(graph::node_kind_key(c.doc.kind(id))) + " " + c.doc.name(id);
       if (ImGui::Selectable(item.c_str())) report(c, c.doc.connect(slot, {c.doc.kind(id), c.doc.name(id)}));

@@ -1,0 +1,58 @@
+#!/bin/bash
+# The editor's real-input test (issue 23): under Xvfb, xdotool moves the mouse and presses keys to
+# build a two-state machine in `sinew edit` from a new file (a speed parameter; states idle and
+# walk playing Idle and Walking; a transition idle -> walk on "speed > 0.1"; the root wired by
+# dragging from the output's pin onto the machine's box), saves it with Ctrl+S, and then:
+#   - the saved file runs in `sinew graph run` and is in walk after speed is set to 1 at t = 1 s;
+#   - the screenshot's pixels show the new machine box (its fill) with the idle row lit green.
+# The widget positions are those of the editor's fixed layout at 1600x900 (docs/editor.md).
+#   editor_real_input.sh SINEW_BINARY ASSETS_DIR WORK_DIR   (exit 77: no Xvfb or xdotool)
+set -u
+sinew=$1 assets=$2 work=$3
+command -v Xvfb >/dev/null && command -v xdotool >/dev/null && command -v import >/dev/null || { echo "skipped: needs Xvfb, xdotool, ImageMagick"; exit 77; }
+rm -rf "$work" && mkdir -p "$work"
+exec 3> "$work/display"
+Xvfb -displayfd 3 -screen 0 1600x900x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb=$!
+for _ in $(seq 50); do [ -s "$work/display" ] && break; sleep 0.1; done
+export DISPLAY=:$(cat "$work/display")
+"$sinew" edit "$work/two.json" --asset "$assets/RobotExpressive/RobotExpressive.glb" >"$work/edit.log" 2>&1 &
+editor=$!
+cleanup() { kill "$editor" 2>/dev/null; kill "$xvfb" 2>/dev/null; }
+trap cleanup EXIT
+sleep 5
+# One frame can take a quarter of a second under llvmpipe on a loaded machine: keys are held
+# across frames, and every step waits.
+click() { xdotool mousemove "$1" "$2" click 1; sleep 0.8; }
+typein() { click "$1" "$2"; xdotool type --delay 100 "$3"; sleep 0.5; }
+enter() { xdotool keydown Return; sleep 0.6; xdotool keyup Return; sleep 1.0; }
+typein 580 216 speed; click 783 216                       # parameter "speed" (float)
+click 582 125; sleep 0.5                                  # palette: machine
+xdotool mousemove 1135 126; sleep 0.3; xdotool mousedown 1; sleep 0.4
+xdotool mousemove 1200 120; sleep 0.4; xdotool mousemove 1280 110; sleep 0.5; xdotool mouseup 1; sleep 1
+typein 587 336 idle; enter                                # state idle
+typein 765 336 Idle; enter                                # ... plays clip Idle
+typein 587 359 walk; enter                                # state walk
+typein 765 359 Walking; enter                             # ... plays clip Walking
+typein 562 451 idle; typein 640 451 walk; typein 753 451 "speed > 0.1"; click 865 451  # the transition
+xdotool keydown ctrl; xdotool keydown s; sleep 0.6; xdotool keyup s; xdotool keyup ctrl; sleep 1.5
+import -window root "$work/editor.png"
+fail=0
+[ -f "$work/two.json" ] || { echo "FAIL: Ctrl+S wrote no file"; exit 1; }
+cat "$work/two.json"
+echo '{"events":[{"t":1.0,"set":{"speed":1.0}}]}' > "$work/script.json"
+"$sinew" graph run "$work/two.json" --duration 2 --fps 10 --script "$work/script.json" --trace > "$work/trace.txt" || { echo "FAIL: graph run"; exit 1; }
+states=$(python3 -c 'import json,sys; s={round(l["t"],1): l["state"] for l in map(json.loads, open(sys.argv[1]))}; print(s[0.5], s[1.5])' "$work/trace.txt")
+echo "graph run: state at 0.5 s and at 1.5 s: $states"
+[ "$states" = "idle walk" ] || { echo "FAIL: expected idle at 0.5 s and walk at 1.5 s"; fail=1; }
+# The canvas: the new machine box (the editor's fill for a selected node, RGB 70,110,190: the
+# palette selects what it makes) right of the output box, with its current state's row green
+# (36,150,64).
+count() { convert "$work/editor.png" -crop "$1" +repage -fill black +opaque "$2" -fill white -opaque "$2" -format "%[fx:round(mean*w*h)]" info:; }
+node=$(count 220x80+1170+90 "rgb(70,110,190)")
+live=$(count 220x80+1170+90 "rgb(36,150,64)")
+echo "machine box pixels: $node node fill, $live current-state green"
+[ "$node" -gt 1500 ] || { echo "FAIL: no machine box in the screenshot"; fail=1; }
+[ "$live" -gt 1500 ] || { echo "FAIL: no lit state row in the screenshot"; fail=1; }
+[ $fail = 0 ] && echo "editor real input: OK"
+exit $fail
