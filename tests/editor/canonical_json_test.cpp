@@ -1,4 +1,4 @@
-// The canonical form (docs/editor.md): key order, one-line values within 100 columns, layout.
+// The canonical form (docs/editor.md): key order, one-line values within 120 columns, layout.
 #include "sinew/editor/canonical_json.hpp"
 
 #include <string>
@@ -38,12 +38,12 @@ TEST(CanonicalJson, WritesShortValuesOnOneLineAndLongOnesExpanded) {
 }
 
 TEST(CanonicalJson, TheLineWidthCountsIndentKeyAndComma) {
-  // A string value that makes the line exactly 100 columns stays on one line; one more breaks it.
-  // Line: 2 spaces + "\"a\": " (5) + ["x..."] + "," = 100 -> the array text is 92 = 2 brackets + 90.
-  const std::string s88(88, 'x');  // "s88" quoted = 90
+  // A string value that makes the line exactly 120 columns stays on one line; one more breaks it.
+  // Line: 2 spaces + "\"a\": " (5) + ["x..."] + "," = 120 -> the array text is 112 = 2 brackets + 110.
+  const std::string s88(108, 'x');  // quoted: 110
   json doc = {{"a", json::array({s88})}, {"b", 1}};
   EXPECT_EQ(canonical_json(doc), "{\n  \"a\": [\"" + s88 + "\"],\n  \"b\": 1\n}\n");
-  const std::string s89(89, 'x');
+  const std::string s89(109, 'x');
   doc = {{"a", json::array({s89})}, {"b", 1}};
   EXPECT_EQ(canonical_json(doc), "{\n  \"a\": [\n    \"" + s89 + "\"\n  ],\n  \"b\": 1\n}\n");
 }

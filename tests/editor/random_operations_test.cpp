@@ -172,3 +172,20 @@ TEST(EditorRandomOperations, UndoAllGivesTheLoadedBytesAndRedoAllTheEditedGraph)
 
 }  // namespace
 }  // namespace sinew::editor
+
+namespace sinew::editor {
+namespace {
+
+// The examples are stored in the canonical form (docs/editor.md): loading and saving any of them
+// gives its bytes. `sinew edit FILE --format` rewrites a file that is not.
+TEST(EditorExamples, AreStoredInTheCanonicalForm) {
+  for (const fs::path& file : example_graphs()) {
+    const std::string text = read(file);
+    auto d = Document::from_text(text, file.string());
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    EXPECT_EQ(d->text(), text) << file.filename().string() << " is not canonical: run sinew edit " << file.string() << " --format";
+  }
+}
+
+}  // namespace
+}  // namespace sinew::editor
