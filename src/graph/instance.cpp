@@ -205,4 +205,12 @@ float Instance::clip_weights(std::span<float> out) const {
   return frozen;
 }
 
+void Instance::enter_state(std::size_t machine_index, std::uint32_t state) {
+  const MachineNode& machine = state_.def->machines()[machine_index];
+  assert(state < machine.state_count);
+  state_.machines[machine_index] = MachineRuntime{};
+  state_.machines[machine_index].current = state;
+  detail::enter_node(state_, state_.def->state(machine, state).node);
+}
+
 }  // namespace sinew::graph

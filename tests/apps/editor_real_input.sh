@@ -6,9 +6,11 @@
 #   - the saved file runs in `sinew graph run` and is in walk after speed is set to 1 at t = 1 s;
 #   - the screenshot's pixels show the new machine box (its fill) with the idle row lit green.
 # The widget positions are those of the editor's fixed layout at 1600x900 (docs/editor.md).
-#   editor_real_input.sh SINEW_BINARY ASSETS_DIR WORK_DIR   (exit 77: no Xvfb or xdotool)
+#   editor_real_input.sh SINEW_BINARY ASSETS_DIR WORK_DIR [SHOTS_DIR]   (exit 77: no Xvfb or xdotool)
+# With SHOTS_DIR, the editor window after each step is kept there as editor-step-N.png (the
+# walkthrough's pictures in docs/editor.md: tools/pictures.sh).
 set -u
-sinew=$1 assets=$2 work=$3
+sinew=$1 assets=$2 work=$3 shots=${4:-}
 command -v Xvfb >/dev/null && command -v xdotool >/dev/null && command -v import >/dev/null || { echo "skipped: needs Xvfb, xdotool, ImageMagick"; exit 77; }
 rm -rf "$work" && mkdir -p "$work"
 exec 3> "$work/display"
@@ -26,15 +28,18 @@ sleep 5
 click() { xdotool mousemove "$1" "$2" click 1; sleep 0.8; }
 typein() { click "$1" "$2"; xdotool type --delay 100 "$3"; sleep 0.5; }
 enter() { xdotool keydown Return; sleep 0.6; xdotool keyup Return; sleep 1.0; }
+step=0
+shot() { step=$((step + 1)); [ -n "$shots" ] && import -window root -crop 1080x520+515+0 "$shots/editor-step-$step.png"; }
 typein 580 216 speed; click 783 216                       # parameter "speed" (float)
-click 582 125; sleep 0.5                                  # palette: machine
+click 582 125; sleep 0.5; shot                            # palette: machine
 xdotool mousemove 1135 126; sleep 0.3; xdotool mousedown 1; sleep 0.4
-xdotool mousemove 1200 120; sleep 0.4; xdotool mousemove 1280 110; sleep 0.5; xdotool mouseup 1; sleep 1
+xdotool mousemove 1200 120; sleep 0.4; xdotool mousemove 1280 110; sleep 0.5; xdotool mouseup 1; sleep 1; shot
 typein 587 336 idle; enter                                # state idle
-typein 765 336 Idle; enter                                # ... plays clip Idle
+typein 765 336 Idle; enter; shot                          # ... plays clip Idle
 typein 587 359 walk; enter                                # state walk
 typein 765 359 Walking; enter                             # ... plays clip Walking
 typein 562 451 idle; typein 640 451 walk; typein 753 451 "speed > 0.1"; click 865 451  # the transition
+shot
 xdotool keydown ctrl; xdotool keydown s; sleep 0.6; xdotool keyup s; xdotool keyup ctrl; sleep 1.5
 import -window root "$work/editor.png"
 fail=0

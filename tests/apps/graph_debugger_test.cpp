@@ -423,3 +423,28 @@ TEST(GraphDebugger, LogsTransitionsAndRewindResumesFromTheShownFrame) {
 
 }  // namespace
 }  // namespace sinew::test
+
+// The view's key legend lists only the keys the graph uses (issue 23: the PAB graph's legend
+// offered wave and punch, which it does not have).
+#include "sinew/graph/load.hpp"
+#include "view_graph_driver.hpp"
+
+namespace sinew::cli {
+namespace {
+
+TEST(KeyLegend, ListsOnlyTheKeysOfTheGraphsParameters) {
+  auto pab = graph::load_definition(std::string(SINEW_SOURCE_DIR) + "/examples/pab-locomotion.json");
+  ASSERT_TRUE(pab.ok()) << pab.error().message;
+  const std::string legend = key_legend(*pab, scene::InputMap{});
+  EXPECT_NE(legend.find("W / Up: walk forward"), std::string::npos);
+  EXPECT_NE(legend.find("Space: jump"), std::string::npos);
+  EXPECT_EQ(legend.find("wave"), std::string::npos) << legend;
+  EXPECT_EQ(legend.find("punch"), std::string::npos) << legend;
+  auto robot = graph::load_definition(std::string(SINEW_SOURCE_DIR) + "/examples/robot-locomotion.json");
+  ASSERT_TRUE(robot.ok());
+  const std::string all = key_legend(*robot, scene::InputMap{});
+  EXPECT_NE(all.find("Space: jump    1: wave    2: punch"), std::string::npos) << all;
+}
+
+}  // namespace
+}  // namespace sinew::cli

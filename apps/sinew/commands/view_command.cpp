@@ -23,6 +23,9 @@
 #ifdef SINEW_HAVE_GRAPH_VIEW
 #include "view_graph.hpp"
 #endif
+#ifdef SINEW_HAVE_GRAPH_EDIT
+#include "edit_app.hpp"
+#endif
 
 namespace sinew::cli {
 namespace {
@@ -42,6 +45,7 @@ struct ViewArgs {
   double walk_speed_mps = 1.5;    // graphs only
   double run_speed_mps = 3.0;     // graphs only
   std::string debugger_json;      // graphs only
+  bool edit = false;              // graphs only: the editor (sinew edit) instead
   std::vector<std::string> clip_files;  // asset files only
   std::string retarget;  // --retarget with --clips-from (docs/retargeting.md)
 };
@@ -97,6 +101,9 @@ int run_view(const ViewArgs& args) {
     options.selected_joint = args.joint;
     options.width_px = width_px;
     options.height_px = height_px;
+#ifdef SINEW_HAVE_GRAPH_EDIT
+    if (args.edit) return run_graph_edit(args.file, "", options);
+#endif
     return run_graph_view({args.file, args.keys, args.travel_per_speed, args.fallback_out, args.walk_speed_mps,
                            args.run_speed_mps, args.debugger_json},
                           options);
@@ -170,6 +177,7 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--walk-speed", args->walk_speed_mps, "graphs: the speed parameter W asks for, m/s (default 1.5)");
   command->add_option("--run-speed", args->run_speed_mps,
                       "graphs: the speed W with Shift asks for, m/s (default 3; 5 runs the PAB biped)");
+  command->add_flag("--edit", args->edit, "graphs: open the graph in the editor (sinew edit, docs/editor.md)");
   command->add_option("--debugger-json", args->debugger_json,
                       "graphs: when the window closes, write the graph debugger's state (diagram boxes in "
                       "window pixels, active states, rewind, event log) to this JSON file");

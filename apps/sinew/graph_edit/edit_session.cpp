@@ -136,6 +136,21 @@ void EditSession::refresh() {
       }
     }
   }
+  // Machines keep the state they were in, where the machine and the state still exist (by name).
+  if (instance_) {
+    const auto old_machines = instance_->definition().machines();
+    const auto new_machines = shared->machines();
+    for (std::size_t m = 0; m < new_machines.size(); ++m) {
+      for (std::size_t o = 0; o < old_machines.size(); ++o) {
+        if (old_machines[o].name != new_machines[m].name) continue;
+        const std::string& state = instance_->definition().states()[old_machines[o].first_state + instance_->machine(o).current].name;
+        for (std::uint32_t s = 0; s < new_machines[m].state_count; ++s) {
+          if (shared->states()[new_machines[m].first_state + s].name == state) next->enter_state(m, s);
+        }
+        break;
+      }
+    }
+  }
   instance_ = std::move(next);
   binding_ = std::move(bound);
   issue_.reset();

@@ -39,13 +39,28 @@
 
 namespace sinew::cli {
 
-inline constexpr const char* kKeyHelp =
-    "W / Up: walk forward (Shift: run)\n"
-    "S / Down: brake to a stop\n"
-    "A D / Left Right: turn\n"
-    "Space: jump    1: wave    2: punch\n"
-    "P: pause / resume live (rewind)   [ ]: step back / forward\n"
-    "mouse drag: orbit, wheel: zoom, Esc: quit";
+// The key legend of the panel: only the keys that do something in this graph (W/S need its float
+// `speed`, Space its `jump` trigger, 1 and 2 the gesture triggers, "wave" and "punch" unless the
+// map names others), then the keys every graph has.
+inline std::string key_legend(const graph::Definition& def, const scene::InputMap& map) {
+  auto has = [&](const std::string& name, graph::ParamType type) {
+    const auto index = name.empty() ? std::nullopt : def.find_parameter(name);
+    return index && def.parameters()[*index].type == type;
+  };
+  std::string text;
+  if (has(map.speed_parameter, graph::ParamType::kFloat)) text += "W / Up: walk forward (Shift: run)\nS / Down: brake to a stop\n";
+  text += "A D / Left Right: turn\n";
+  std::string triggers;
+  if (has(map.jump_trigger, graph::ParamType::kTrigger)) triggers += "Space: " + map.jump_trigger;
+  const std::array<std::string, 2> gestures{"wave", "punch"};
+  for (std::size_t a = 0; a < gestures.size() && a < map.action_triggers.size(); ++a) {
+    const std::string& name = map.action_triggers[a].empty() ? gestures[a] : map.action_triggers[a];
+    if (has(name, graph::ParamType::kTrigger)) triggers += (triggers.empty() ? "" : "    ") + std::to_string(a + 1) + ": " + name;
+  }
+  if (!triggers.empty()) text += triggers + "\n";
+  text += "P: pause / resume live (rewind)   [ ]: step back / forward\nmouse drag: orbit, wheel: zoom, Esc: quit";
+  return text;
+}
 
 // The keys --keys may name, and the GLFW key each stands for.
 struct NamedKey {
@@ -104,6 +119,7 @@ class GraphViewDriver {
     }
     if (!options.input.speed_parameter.empty()) speed_param_ = anim.definition().find_parameter(options.input.speed_parameter);
     debugger_ = std::make_unique<GraphDebugger>(anim.instance().shared_binding());
+    key_help_ = key_legend(anim.definition(), options.input);
     return std::nullopt;
   }
 
@@ -163,7 +179,7 @@ class GraphViewDriver {
 
   void panel() {
     ImGui::Separator();
-    ImGui::TextUnformatted(kKeyHelp);
+    ImGui::TextUnformatted(key_help_.c_str());
     bool keys_drive = robot_.input->enabled();
     if (ImGui::Checkbox("keys drive the parameters", &keys_drive)) robot_.input->set_enabled(keys_drive);
     if (keys_drive) {
@@ -355,6 +371,7 @@ class GraphViewDriver {
   std::uint32_t root_machine_ = graph::kNoIndex;
   std::vector<StateChange> log_;  // root machine states entered, capacity reserved up front
   std::unique_ptr<GraphDebugger> debugger_;
+  std::string key_help_;  // key_legend(), made at spawn
   double clock_s_ = 0.0;  // viewer seconds (the sum of the frames' dt_s)
   bool pause_key_was_down_ = false;
 };

@@ -89,6 +89,10 @@ class Instance {
   // Copies the whole playback state of `other`, an instance of the same Binding (for tools that
   // look ahead, e.g. the pose between two frames). No allocation.
   void copy_state_from(const Instance& other);
+  // For tools (the editor's rebuild keeps the state a machine was in): machine `machine_index`
+  // goes to state `state` (an index within the machine) at once, no fade, its motion entered from
+  // its start (as a cut to it would). No allocation.
+  void enter_state(std::size_t machine_index, std::uint32_t state);
 
   // For tools: runtime state per machine / clip node (indices into Definition::machines()/clips()).
   const MachineRuntime& machine(std::size_t machine_index) const { return state_.machines[machine_index]; }

@@ -1,0 +1,118 @@
+// sinew edit's session without a window (apps/sinew/graph_edit/edit_session.hpp): each valid
+// edit is swapped into the live instance keeping parameters and the machine's state, an invalid
+// one keeps the last valid graph playing with its error placed, saving, autosave and changes on
+// disk. On a copy of examples/robot-locomotion.json beside the RobotExpressive asset.
+#include "edit_session.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sinew/graph/trace.hpp"
+
+namespace sinew::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using editor::NodeId;
+using graph::NodeKind;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class EditSessionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() / ("sinew-edit-session-" + std::to_string(::getpid()));
+    fs::create_directories(folder_);
+    std::string text = read(fs::path(SINEW_SOURCE_DIR) / "examples/robot-locomotion.json");
+    const std::string from = "\"../assets/", to = "\"" + std::string(SINEW_ASSETS_DIR) + "/";
+    text.replace(text.find(from), from.size(), to);
+    file_ = folder_ / "loco.json";
+    std::ofstream(file_, std::ios::binary) << text;
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+  fs::path folder_, file_;
+};
+
+TEST_F(EditSessionTest, AValidEditSwapsTheGraphKeepingParametersAndState) {
+  auto opened = EditSession::open(file_, "");
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  EditSession& s = **opened;
+  ASSERT_FALSE(s.load_asset());
+  s.refresh();
+  ASSERT_NE(s.instance(), nullptr) << s.issue()->message;
+  const auto speed = s.instance()->definition().find_parameter("speed");
+  s.instance()->set_number(*speed, 1.0);
+  for (int i = 0; i < 30; ++i) s.instance()->update(1.0 / 30.0);
+  ASSERT_EQ(graph::state_path(*s.instance()), "walk");
+  const graph::Instance* before = s.instance();
+
+  // Lengthen a transition: a new graph, in walk still, speed still 1.
+  const NodeId machine = s.document().find(NodeKind::kMachine, "locomotion");
+  ASSERT_FALSE(s.document().set_property(machine, "/transitions/1/duration", 0.5));
+  s.refresh();
+  EXPECT_FALSE(s.issue().has_value());
+  EXPECT_NE(s.instance(), before);
+  EXPECT_EQ(graph::state_path(*s.instance()), "walk");
+  EXPECT_DOUBLE_EQ(s.instance()->param(*s.instance()->definition().find_parameter("speed")), 1.0);
+  EXPECT_EQ(s.rebuilds(), 2u);
+  EXPECT_LE(s.last_rebuild_ms(), 50.0);
+  std::printf("rebuild of robot-locomotion after an edit: %.2f ms\n", s.last_rebuild_ms());
+
+  // An unknown clip: the error at the state, the last valid graph still playing.
+  const graph::Instance* valid = s.instance();
+  ASSERT_FALSE(s.document().connect({machine, "/states/2"}, {NodeKind::kClip, "Runing"}));
+  s.refresh();
+  ASSERT_TRUE(s.issue().has_value());
+  EXPECT_EQ(s.issue()->node, machine);
+  EXPECT_EQ(s.issue()->field, "/states/2/clip");
+  EXPECT_EQ(s.instance(), valid);
+  // Undone, it plays again.
+  ASSERT_TRUE(s.document().undo());
+  s.refresh();
+  EXPECT_FALSE(s.issue().has_value());
+}
+
+TEST_F(EditSessionTest, SaveSaysWhenItWritesAnInvalidFileAndAutosaveGoesBeside) {
+  auto opened = EditSession::open(file_, "");
+  ASSERT_TRUE(opened.ok());
+  EditSession& s = **opened;
+  ASSERT_FALSE(s.load_asset());
+  EXPECT_FALSE(s.dirty());
+  ASSERT_FALSE(s.document().remove_property(s.document().find(NodeKind::kMachine, "locomotion"), "/states"));
+  EXPECT_TRUE(s.dirty());
+  s.autosave(std::chrono::steady_clock::now(), std::chrono::seconds(0));
+  EXPECT_TRUE(fs::exists(s.autosave_path()));
+  EXPECT_EQ(read(s.autosave_path()), s.document().text());
+  auto saved = s.save();
+  ASSERT_TRUE(saved.ok());
+  EXPECT_NE(saved->find("with an error: /machines/0/states: a machine needs at least one state"), std::string::npos) << *saved;
+  EXPECT_FALSE(fs::exists(s.autosave_path()));
+  EXPECT_EQ(read(file_), s.document().text());
+  EXPECT_FALSE(s.changed_on_disk());
+  std::ofstream(file_, std::ios::binary | std::ios::app) << "\n";
+  EXPECT_TRUE(s.changed_on_disk());
+  ASSERT_FALSE(s.reload());
+  EXPECT_FALSE(s.changed_on_disk());
+}
+
+TEST_F(EditSessionTest, AFileThatIsNotJsonOpensEmptyWithItsError) {
+  std::ofstream(file_, std::ios::binary | std::ios::trunc) << "{\"format\": ";
+  auto opened = EditSession::open(file_, "");
+  ASSERT_TRUE(opened.ok());
+  EXPECT_NE((*opened)->load_error().find("loco.json: "), std::string::npos);
+  EXPECT_EQ(read(file_), "{\"format\": ");  // not overwritten by opening
+  EXPECT_FALSE(EditSession::open(folder_ / "missing.json", "").ok());
+  EXPECT_TRUE(EditSession::open(folder_ / "missing.json", "x.glb").ok());
+}
+
+}  // namespace
+}  // namespace sinew::cli
