@@ -63,4 +63,11 @@ for file in Fox/Fox.glb CesiumMan/CesiumMan.glb RiggedSimple/RiggedSimple.glb Ri
 done
 montage "${labels[@]}" -tile 4x -geometry +3+3 -background '#1b1d22' -fill '#e0e0e0' -pointsize 14 \
   "$out/contact-sheet.png"
+# The editor walkthrough (docs/editor.md) and the README's editor picture: the real-input test's
+# steps under Xvfb (needs xdotool; skipped without it).
+if tests/apps/editor_real_input.sh "$sinew" "$assets" "$(mktemp -d)/editor" "$out" >/dev/null; then
+  cp "$out/editor-step-4.png" "$out/editor.png"
+else
+  echo "editor pictures skipped (editor_real_input.sh failed or had no xdotool)"
+fi
 echo "pictures written to $out"
