@@ -51,20 +51,20 @@ const std::vector<NodeId>* Document::ids_of(const std::string& items_key) const 
 
 bool Document::locate(NodeId id, NodeKind& kind, std::size_t& index) const {
   if (id == kGraph) return false;
-  for (std::size_t k = 0; k < graph::kNodeKindCount; ++k) {
-    const char* key = graph::node_kind_items_key(static_cast<NodeKind>(k));
-    if (key == nullptr) continue;
-    const auto* ids = ids_of(key);
-    if (ids == nullptr) continue;
-    for (std::size_t i = 0; i < ids->size(); ++i) {
-      if ((*ids)[i] == id) {
-        kind = static_cast<NodeKind>(k);
-        index = i;
-        return true;
-      }
+  if (!places_valid_) {
+    places_.clear();
+    for (std::size_t k = 0; k < graph::kNodeKindCount; ++k) {
+      const char* key = graph::node_kind_items_key(static_cast<NodeKind>(k));
+      const auto* ids = key == nullptr ? nullptr : ids_of(key);
+      for (std::size_t i = 0; ids != nullptr && i < ids->size(); ++i) places_[(*ids)[i]] = {static_cast<NodeKind>(k), i};
     }
+    places_valid_ = true;
   }
-  return false;
+  const auto it = places_.find(id);
+  if (it == places_.end()) return false;
+  kind = it->second.first;
+  index = it->second.second;
+  return true;
 }
 
 std::vector<NodeId> Document::nodes() const {

@@ -46,6 +46,7 @@ void Edit::erase(const std::string& key) {
 
 std::vector<NodeId>& Edit::ids(const std::string& key) {
   touch(key);
+  d_.invalidate_places();  // the caller changes them next
   return d_.ids_[key];
 }
 
@@ -71,6 +72,7 @@ void Edit::commit() {
     command.changes.push_back(std::move(c));
   }
   done_ = true;
+  d_.invalidate_places();
   if (command.changes.empty()) return;
   d_.log_.resize(d_.done_);
   d_.log_.push_back(std::move(command));
@@ -80,6 +82,7 @@ void Edit::commit() {
 
 Edit::~Edit() {
   if (done_) return;
+  d_.invalidate_places();
   for (auto& [place, before] : entry_before_) d_.doc_[place.first][place.second] = std::move(before);
   for (auto& [key, before] : before_) {
     if (before.value) {
@@ -96,6 +99,7 @@ Edit::~Edit() {
 }
 
 void Document::apply(const Command& command, bool forward) {
+  invalidate_places();
   // Entry changes first, then whole values, when redoing; the reverse when undoing.
   const std::size_t n = command.changes.size();
   for (std::size_t k = 0; k < n; ++k) {

@@ -46,6 +46,13 @@ ImVec2 EditCanvas::box_size(const Document& doc, NodeId id) const {
   return {kWidth, kTitle + kRow * static_cast<float>(rows) + 4.0f};
 }
 
+NodeId EditCanvas::target(const Document& doc, const Slot& slot) const {
+  const auto m = doc.motion(slot);
+  if (!m || m->kind == graph::NodeKind::kClip) return kGraph;
+  const auto it = by_name_.find({m->kind, m->name});
+  return it == by_name_.end() ? kGraph : it->second;
+}
+
 void EditCanvas::place_new(NodeId id) { pending_place_ = ImVec2(static_cast<float>(id), 0.0f); }
 
 void EditCanvas::auto_place(const Document& doc) {
@@ -59,7 +66,7 @@ void EditCanvas::auto_place(const Document& doc) {
     const NodeId n = queue.front();
     queue.pop_front();
     for (const Slot& s : doc.slots(n)) {
-      const NodeId t = doc.target(s);
+      const NodeId t = target(doc, s);
       if (t != kGraph && depth.count(t) == 0) {
         depth[t] = depth[n] + 1;
         queue.push_back(t);
@@ -91,6 +98,8 @@ std::optional<ImVec2> EditCanvas::node_screen_position(NodeId id) const {
 }
 
 void EditCanvas::draw(Document& doc, const std::optional<editor::Issue>& issue, const std::map<NodeId, std::string>& live_state) {
+  by_name_.clear();
+  for (NodeId id : doc.nodes()) by_name_.emplace(std::make_pair(doc.kind(id), doc.name(id)), id);
   auto_place(doc);
   for (auto it = selection_.begin(); it != selection_.end();) it = doc.exists(*it) ? std::next(it) : selection_.erase(it);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -134,14 +143,16 @@ void EditCanvas::draw(Document& doc, const std::optional<editor::Issue>& issue, 
   }
   // Wires: from a filled pin to the left edge of the box it plays.
   for (const PinHit& pin : pins) {
-    const NodeId t = doc.target(pin.slot);
+    const NodeId t = target(doc, pin.slot);
     if (t == kGraph) continue;
     const ImVec2 to{rects[t].first.x, rects[t].first.y + kTitle * 0.5f * zoom_};
     const float dx = std::max(40.0f, std::fabs(to.x - pin.at.x) * 0.5f);
     dl->AddBezierCubic(pin.at, {pin.at.x + dx, pin.at.y}, {to.x - dx, to.y}, to, IM_COL32(200, 200, 120, 255), 2.0f);
   }
+  const ImVec2 view_hi = add(origin, size);
   for (NodeId id : boxes) {
     const auto [lo, hi] = rects[id];
+    if (hi.x < origin.x || hi.y < origin.y || lo.x > view_hi.x || lo.y > view_hi.y) continue;  // off the canvas
     const bool selected = selection_.count(id) != 0;
     dl->AddRectFilled(lo, hi, id == kGraph ? kEditOutputFill : selected ? kEditSelectedFill : kEditNodeFill, 4.0f);
     const bool bad = issue && issue->node == id && (id != kGraph || !issue->pointer.empty());

@@ -43,8 +43,11 @@ class EditCanvas {
     ImVec2 at;
   };
   ImVec2 box_size(const editor::Document& doc, editor::NodeId id) const;
+  // The node each slot plays, looked up by name once a frame.
+  editor::NodeId target(const editor::Document& doc, const editor::Slot& slot) const;
   void auto_place(const editor::Document& doc);
 
+  std::map<std::pair<graph::NodeKind, std::string>, editor::NodeId> by_name_;
   std::map<editor::NodeId, ImVec2> position_;  // canvas units; kGraph: the output box
   std::map<editor::NodeId, ImVec2> screen_;
   std::set<editor::NodeId> selection_;

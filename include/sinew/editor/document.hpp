@@ -141,8 +141,13 @@ class Document {
   bool locate(NodeId id, graph::NodeKind& kind, std::size_t& index) const;
   void apply(const Command& command, bool forward);
 
+  // id -> (kind, index), rebuilt on the first lookup after the ids changed.
+  void invalidate_places() { places_valid_ = false; }
+
   json doc_ = json::object();
   std::map<std::string, std::vector<NodeId>> ids_;
+  mutable std::map<NodeId, std::pair<graph::NodeKind, std::size_t>> places_;
+  mutable bool places_valid_ = false;
   NodeId next_id_ = 1;
   std::vector<Command> log_;
   std::size_t done_ = 0;
