@@ -20,6 +20,17 @@ if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene)
   sinew_set_warnings(sinew_graph_view)
 endif()
 
+# The asset a graph file plays, with its clips_from entries (by joint name or retargeted), and the
+# retargeting of --clips-from files: one copy for the CLI and the Python module.
+add_library(sinew_clip_loading STATIC retarget_clips.cpp)
+target_include_directories(sinew_clip_loading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sinew_clip_loading PUBLIC sinew::import PRIVATE sinew::offline)
+if(TARGET sinew::graph)
+  target_sources(sinew_clip_loading PRIVATE graph_asset.cpp)
+  target_link_libraries(sinew_clip_loading PUBLIC sinew::graph)
+endif()
+sinew_set_warnings(sinew_clip_loading)
+
 # `sinew edit`'s UI (graph_edit/): the editor model's session, canvas and panels in the viewer.
 if(TARGET sinew::render AND TARGET sinew::editor)
   add_library(sinew_graph_edit STATIC
@@ -30,7 +41,7 @@ if(TARGET sinew::render AND TARGET sinew::editor)
     graph_edit/edit_app.cpp)
   target_include_directories(sinew_graph_edit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/graph_edit)
   target_include_directories(sinew_graph_edit SYSTEM PUBLIC ${SINEW_IMGUI_INCLUDE_DIR})
-  target_link_libraries(sinew_graph_edit PUBLIC sinew::editor sinew::graph sinew::import sinew::render)
+  target_link_libraries(sinew_graph_edit PUBLIC sinew::editor sinew::graph sinew::import sinew::render sinew_clip_loading)
   sinew_set_warnings(sinew_graph_edit)
 endif()
 
@@ -44,13 +55,12 @@ add_executable(sinew
   commands/mm_run_command.cpp
   commands/retarget_command.cpp
   cli_util.cpp
-  retarget_clips.cpp
   progress.cpp)
 # The commands (commands/) include the app's shared headers (cli_util.hpp, commands.hpp, ...).
 target_include_directories(sinew PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # `sinew --version` and inspect --json's "version": the CMake project version.
 target_compile_definitions(sinew PRIVATE SINEW_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sinew PRIVATE sinew::runtime sinew::parallel sinew::offline sinew::import sinew_text sinew_files CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sinew PRIVATE sinew_clip_loading sinew::runtime sinew::parallel sinew::offline sinew::import sinew_text sinew_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET sinew::render)
   target_sources(sinew PRIVATE commands/render_command.cpp commands/view_command.cpp bench_draw.cpp)
   target_link_libraries(sinew PRIVATE sinew::render)

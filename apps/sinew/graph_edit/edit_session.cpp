@@ -5,6 +5,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "graph_asset.hpp"
 #include "sinew/graph/load.hpp"
 
 namespace sinew::cli {
@@ -57,21 +58,12 @@ Result<std::unique_ptr<EditSession>> EditSession::open(const std::filesystem::pa
   return s;
 }
 
-std::optional<Error> EditSession::ensure_asset(const std::string& asset, const std::vector<std::string>& clips_from) {
-  std::string key = asset;
-  for (const auto& c : clips_from) key += "\n" + c;
+std::optional<Error> EditSession::ensure_asset(const graph::Definition& definition) {
+  std::string key = definition.asset();
+  for (const auto& c : definition.clip_files()) key += "\n" + c.path + "\t" + c.retarget;
   if (asset_ && key == asset_key_) return std::nullopt;
-  if (asset.empty()) return Error{file_.string() + ": /asset: the graph names no asset"};
-  const std::filesystem::path folder = file_.parent_path();
-  auto loaded = import_asset(folder / asset);
-  if (!loaded) return Error{file_.string() + ": /asset: " + loaded.error().message};
-  std::vector<std::filesystem::path> paths;
-  for (const auto& c : clips_from) paths.push_back(folder / c);
-  for (const std::size_t i : distinct_files(paths)) {
-    auto clips = import_asset(paths[i]);
-    if (!clips) return Error{file_.string() + ": /clips_from/" + std::to_string(i) + ": " + clips.error().message};
-    if (auto error = add_clips_from(*loaded, *clips)) return Error{file_.string() + ": /clips_from/" + std::to_string(i) + ": " + error->message};
-  }
+  auto loaded = import_graph_asset(file_, definition);
+  if (!loaded) return loaded.error();
   // The live graph points into the old asset: it goes first.
   instance_.reset();
   binding_.reset();
@@ -81,15 +73,21 @@ std::optional<Error> EditSession::ensure_asset(const std::string& asset, const s
 }
 
 std::optional<Error> EditSession::load_asset() {
+  // The graph as it is, when it loads; else only its "asset" (its clips_from entries need a valid
+  // graph), so that a file in error still opens on its model.
+  const std::string source = file_.string();
+  const std::string text = document_.data().dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (auto desc = graph::parse_graph_json(text, source)) {
+    if (auto definition = graph::compile(*desc, source)) return ensure_asset(*definition);
+  }
   const nlohmann::json& d = document_.data();
   const std::string asset = d.contains("asset") && d["asset"].is_string() ? d["asset"].get<std::string>() : "";
-  std::vector<std::string> clips_from;
-  if (d.contains("clips_from") && d["clips_from"].is_array()) {
-    for (const auto& c : d["clips_from"]) {
-      if (c.is_string()) clips_from.push_back(c.get<std::string>());
-    }
-  }
-  return ensure_asset(asset, clips_from);
+  if (asset.empty()) return Error{source + ": /asset: the graph names no asset"};
+  auto loaded = import_asset(file_.parent_path() / asset);
+  if (!loaded) return Error{source + ": /asset: " + loaded.error().message};
+  asset_ = std::make_unique<Asset>(std::move(loaded).value());
+  asset_key_ = "(asset only)";
+  return std::nullopt;
 }
 
 void EditSession::refresh() {
@@ -107,7 +105,7 @@ void EditSession::refresh() {
     issue_ = editor::place_error(document_, definition.error().message, source);
     return;
   }
-  if (auto error = ensure_asset(desc->asset, desc->clip_files)) {
+  if (auto error = ensure_asset(*definition)) {
     issue_ = editor::place_error(document_, error->message, source);
     return;
   }

@@ -61,7 +61,8 @@ class EditSession {
   std::optional<Error> reload();
 
  private:
-  std::optional<Error> ensure_asset(const std::string& asset, const std::vector<std::string>& clips_from);
+  // Imports the asset of `definition` (graph_asset.hpp) when its asset or clips_from changed.
+  std::optional<Error> ensure_asset(const graph::Definition& definition);
 
   std::filesystem::path file_;
   editor::Document document_ = editor::Document::empty("");
