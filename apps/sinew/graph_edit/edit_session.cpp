@@ -62,6 +62,8 @@ std::optional<Error> EditSession::ensure_asset(const graph::Definition& definiti
   std::string key = definition.asset();
   for (const auto& c : definition.clip_files()) key += "\n" + c.path + "\t" + c.retarget;
   if (asset_ && key == asset_key_) return std::nullopt;
+  // The viewer draws the asset loaded at opening: another one needs the editor reopened.
+  if (asset_) return Error{file_.string() + ": /asset: the asset or clips_from changed: save and reopen the editor to load it"};
   auto loaded = import_graph_asset(file_, definition);
   if (!loaded) return loaded.error();
   // The live graph points into the old asset: it goes first.
@@ -86,7 +88,7 @@ std::optional<Error> EditSession::load_asset() {
   auto loaded = import_asset(file_.parent_path() / asset);
   if (!loaded) return Error{source + ": /asset: " + loaded.error().message};
   asset_ = std::make_unique<Asset>(std::move(loaded).value());
-  asset_key_ = "(asset only)";
+  asset_key_ = asset;  // what ensure_asset's key is for this asset without clips_from
   return std::nullopt;
 }
 
