@@ -24,7 +24,7 @@ const KindSchema& kind_schema(NodeKind kind) {
     case NodeKind::kBlendSpace: return kBlendSpace;
     case NodeKind::kLayer: return kLayer;
     case NodeKind::kAdditive: return kAdditive;
-    default: return kInput;  // the IK kinds and the mirror: one "input"
+    default: return kInput;  // the IK kinds, the mirror and the foot locks: one "input"
   }
 }
 
@@ -70,6 +70,10 @@ json new_entry(NodeKind kind, const std::string& name) {
       e["legs"] = json::array();
       break;
     case NodeKind::kMirror: e["axis"] = "x"; break;
+    case NodeKind::kFootLocks:
+      e["pelvis"] = "";
+      e["legs"] = json::array();
+      break;
     default: break;
   }
   return e;

@@ -41,6 +41,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   const NodeId aim = make(d, NodeKind::kAim, "look");
   const NodeId feet = make(d, NodeKind::kFootPlacement, "feet");
   const NodeId mirror = make(d, NodeKind::kMirror, "mirrored");
+  const NodeId locks = make(d, NodeKind::kFootLocks, "planted");
 
   // Before wiring the graph does not load, and validation says where.
   auto issue = validate(d);
@@ -85,7 +86,12 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
                                       {"ground_point", "ground"}}));
   ok(d.connect({mirror, "/input"}, {NodeKind::kFootPlacement, "feet"}));
   ok(d.set_property(mirror, "/pairs", json::array({json::array({"HandL", "HandR"})})));
-  ok(d.connect(Slot{}, {NodeKind::kMirror, "mirrored"}));
+  // foot locks after the mirror, on the graph's contacts (a top-level property)
+  ok(d.set_property(kGraph, "/contacts", {{"feet", json::array({{{"name", "left"}, {"joint", "ToesL"}}})}}));
+  ok(d.connect({locks, "/input"}, {NodeKind::kMirror, "mirrored"}));
+  ok(d.set_property(locks, "/pelvis", "Hips"));
+  ok(d.set_property(locks, "/legs/-", {{"contact", "left"}, {"hip", "UpperLegL"}, {"knee", "LowerLegL"}, {"ankle", "FootL"}}));
+  ok(d.connect(Slot{}, {NodeKind::kFootLocks, "planted"}));
 
   issue = validate(d);
   EXPECT_FALSE(issue.has_value()) << issue->pointer << ": " << issue->message;
@@ -103,7 +109,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   auto again = Document::from_text(text, "every-kind.json");
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->text(), text);
-  EXPECT_EQ(again->nodes().size(), 9u);
+  EXPECT_EQ(again->nodes().size(), 10u);
 }
 
 TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {
