@@ -29,16 +29,21 @@ click() { xdotool mousemove "$1" "$2" click 1; sleep 0.8; }
 typein() { click "$1" "$2"; xdotool type --delay 100 "$3"; sleep 0.5; }
 enter() { xdotool keydown Return; sleep 0.6; xdotool keyup Return; sleep 1.0; }
 step=0
+# The palette lists every kind but clip, three to a row (rows 23 px apart): the panels below it
+# (parameters, properties) move down a row for every row past the third. The kinds are counted
+# from the table (include/sinew/graph/node_kinds.hpp, one X(Name) line each).
+kinds=$(grep -c '^ *X([A-Za-z]*)' "$assets/../include/sinew/graph/node_kinds.hpp")
+dy=$(( ((kinds - 1 + 2) / 3 - 3) * 23 ))
 shot() { step=$((step + 1)); [ -n "$shots" ] && import -window root -crop 1080x520+515+0 "$shots/editor-step-$step.png"; }
-typein 580 216 speed; click 783 216                       # parameter "speed" (float)
+typein 580 $((216 + dy)) speed; click 783 $((216 + dy))                       # parameter "speed" (float)
 click 582 125; sleep 0.5; shot                            # palette: machine
 xdotool mousemove 1135 126; sleep 0.3; xdotool mousedown 1; sleep 0.4
 xdotool mousemove 1200 120; sleep 0.4; xdotool mousemove 1280 110; sleep 0.5; xdotool mouseup 1; sleep 1; shot
-typein 587 336 idle; enter                                # state idle
-typein 765 336 Idle; enter; shot                          # ... plays clip Idle
-typein 587 359 walk; enter                                # state walk
-typein 765 359 Walking; enter                             # ... plays clip Walking
-typein 562 451 idle; typein 640 451 walk; typein 753 451 "speed > 0.1"; click 865 451  # the transition
+typein 587 $((336 + dy)) idle; enter                                # state idle
+typein 765 $((336 + dy)) Idle; enter; shot                          # ... plays clip Idle
+typein 587 $((359 + dy)) walk; enter                                # state walk
+typein 765 $((359 + dy)) Walking; enter                             # ... plays clip Walking
+typein 562 $((451 + dy)) idle; typein 640 $((451 + dy)) walk; typein 753 $((451 + dy)) "speed > 0.1"; click 865 $((451 + dy))  # the transition
 shot
 xdotool keydown ctrl; xdotool keydown s; sleep 0.6; xdotool keyup s; xdotool keyup ctrl; sleep 1.5
 import -window root "$work/editor.png"

@@ -235,9 +235,11 @@ TEST_F(FootLocks, BadSettingsNameTheirPointer) {
   expect_error(R"("max_pelvis_drop": 6)", R"("max_pelvis_drop": -6)", "locks.json: /foot_locks/0/max_pelvis_drop: max_pelvis_drop must be a number >= 0");
   expect_error(R"("hip": "LeftUpLeg")", R"("hip": "LeftFoot")", "locks.json: /foot_locks/0/legs/0/knee: foot lock leg: joint 'LeftLeg' is not below 'LeftFoot'");
   expect_error(R"("pelvis": "Pelvis")", R"("pelvis": "Nowhere")", "locks.json: /foot_locks/0/pelvis: unknown joint 'Nowhere'");
-  expect_error(R"("legs": [
-       {"contact": "left")", R"("legs": [{"contact": "left", "hip": "LeftUpLeg", "knee": "LeftLeg", "ankle": "LeftFoot"},
-       {"contact": "left")", "locks.json: /foot_locks/0/legs/1: legs 0 and 1 share a joint");
+  // The example is in the editor's canonical form (keys in its order, an entry per line).
+  expect_error(R"({"hip": "LeftUpLeg", "knee": "LeftLeg", "ankle": "LeftFoot", "contact": "left"},)",
+               R"({"hip": "LeftUpLeg", "knee": "LeftLeg", "ankle": "LeftFoot", "contact": "left"},
+        {"contact": "left", "hip": "LeftUpLeg", "knee": "LeftLeg", "ankle": "LeftFoot"},)",
+               "locks.json: /foot_locks/0/legs/1: legs 0 and 1 share a joint");
   expect_error(R"("input": {"machine": "ground"})", R"("input": {"machine": "air"})", "locks.json: /foot_locks/0/input/machine: unknown machine 'air'");
 }
 
