@@ -3,6 +3,8 @@
 // locks", which gives every step below in order).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -27,7 +29,10 @@ FootLocksState& state_of(InstanceState& s, const FootLocksNode& n) { return s.no
 
 void enter(InstanceState& s, std::uint32_t i) {
   const FootLocksNode& n = foot_locks_nodes(*s.def)[i];
-  state_of(s, n) = FootLocksState{};
+  // Zero bytes, padding included, as Instance::reset leaves a slot (assigning FootLocksState{}
+  // may leave the padding's old bytes: clang's copy does). Every field's zero is its start value.
+  static_assert(std::is_trivially_copyable_v<FootLocksState> && FootLockPhase{} == FootLockPhase::kFree);
+  std::memset(static_cast<void*>(&state_of(s, n)), 0, sizeof(FootLocksState));
   enter_node(s, n.input);
 }
 
