@@ -82,7 +82,9 @@ TEST(EditorLargeGraph, FiveHundredNodesLoadEditValidateAndSaveWithin50ms) {
 #else
   constexpr bool kSanitized = false;
 #endif
-  if (!kSanitized) EXPECT_LE(ms, 50.0);
+  if (!kSanitized) {
+    EXPECT_LE(ms, 50.0);
+  }
 }
 
 }  // namespace
