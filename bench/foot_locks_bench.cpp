@@ -1,7 +1,9 @@
 // Foot locks' cost per character-frame on the PAB biped (examples/pab-foot-locks.json: contacts on
 // both toes, two locked legs over the locomotion machine and its walk / jog / run blend space),
 // against the same graph rooted at the machine (no lock, no contacts), at 2 m/s (a walk/jog blend)
-// and 4 m/s (jog/run). One iteration = update(1/60 s) + evaluate. The global operator new is
+// and 4 m/s (jog/run); and the whole chain of examples/pab-locomotion-warped.json (contacts, two
+// foot locks, a stride warp asked for 1.25x the blend's speed, an orientation warp at 45 degrees)
+// against the same machine. One iteration = update(1/60 s) + evaluate. The global operator new is
 // counted: "allocs" is the allocations per frame after the first (it must read 0).
 // Run: foot_locks_bench --benchmark_repetitions=7 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -37,7 +39,7 @@ using namespace sinew::graph;
 
 struct Pab {
   Asset asset;
-  std::shared_ptr<const Binding> locked, unlocked;
+  std::shared_ptr<const Binding> locked, unlocked, warped;
 };
 
 const Pab& pab() {
@@ -72,6 +74,10 @@ const Pab& pab() {
     const auto c = plain.find(contacts_key);
     plain.erase(c, plain.find(R"("clips": [)") - c);
     p->unlocked = bind(plain);
+    std::ifstream warped_file(root + "/examples/pab-locomotion-warped.json");
+    std::stringstream warped;
+    warped << warped_file.rdbuf();
+    p->warped = bind(warped.str());
     return p;
   }();
   return *loaded;
@@ -79,7 +85,10 @@ const Pab& pab() {
 
 void run(benchmark::State& state, const std::shared_ptr<const Binding>& binding) {
   Instance instance(binding);
-  instance.set_number(*binding->definition().find_parameter("speed"), static_cast<double>(state.range(0)));
+  const Definition& def = binding->definition();
+  instance.set_number(*def.find_parameter("speed"), static_cast<double>(state.range(0)));
+  if (auto requested = def.find_parameter("requested_speed")) instance.set_number(*requested, 1.25 * static_cast<double>(state.range(0)));
+  if (auto angle = def.find_parameter("travel_angle")) instance.set_number(*angle, 45.0);
   std::vector<Transform> pose(binding->skeleton().joint_count());
   for (int i = 0; i < 120; ++i) {  // past the start transition
     instance.update(1.0 / 60.0);
@@ -100,7 +109,10 @@ void BM_BlendSpaceMachine(benchmark::State& state) { run(state, pab().unlocked);
 void BM_FootLocks(benchmark::State& state) { run(state, pab().locked); }
 
 BENCHMARK(BM_BlendSpaceMachine)->Arg(2)->Arg(4);
+void BM_WarpedChain(benchmark::State& state) { run(state, pab().warped); }
+
 BENCHMARK(BM_FootLocks)->Arg(2)->Arg(4);
+BENCHMARK(BM_WarpedChain)->Arg(2)->Arg(4);
 
 }  // namespace
 

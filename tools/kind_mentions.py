@@ -26,6 +26,9 @@ KINDS = {
     "aim": ("Aim", "aim", "aims"),
     "foot_placement": ("FootPlacement", "foot_placement", "foot_placements"),
     "mirror": ("Mirror", "mirror", "mirrors"),
+    "foot_locks": ("FootLocks", "foot_locks", None),
+    "stride_warps": ("StrideWarps", "stride_warps", None),
+    "orientation_warps": ("OrientationWarps", "orientation_warps", None),
 }
 READ = ("src", "include", "apps", "python/src")
 EXTS = (".cpp", ".hpp", ".h", ".cc")
@@ -33,7 +36,7 @@ EXTS = (".cpp", ".hpp", ".h", ".cc")
 
 def pattern(name, key, items):
     parts = [
-        rf"\bKind::k{name}\b", rf"\bk{name}(Kind|Ops)\b", rf"^\s*X\({name}\)",
+        rf"\b(Node)?Kind::k{name}\b", rf"\bk{name}(Kind|Ops)\b", rf"^\s*X\({name}\)",
         rf"\b{name}(Desc|Node|Runtime|SampleNode|EntryNode|EntryDesc)\b", rf"\bBound{name}\b",
         rf"\b{key}_motion\b", rf"\badd_{key}\b", rf"\b{key}_nodes\b",
     ]

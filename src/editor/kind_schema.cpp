@@ -24,7 +24,7 @@ const KindSchema& kind_schema(NodeKind kind) {
     case NodeKind::kBlendSpace: return kBlendSpace;
     case NodeKind::kLayer: return kLayer;
     case NodeKind::kAdditive: return kAdditive;
-    default: return kInput;  // the IK kinds, the mirror and the foot locks: one "input"
+    default: return kInput;  // the IK kinds, the mirror, the foot locks and the warps: one "input"
   }
 }
 
@@ -73,6 +73,16 @@ json new_entry(NodeKind kind, const std::string& name) {
     case NodeKind::kFootLocks:
       e["pelvis"] = "";
       e["legs"] = json::array();
+      break;
+    case NodeKind::kStrideWarps:
+      e["speed"] = 0.0;
+      e["pelvis"] = "";
+      e["legs"] = json::array();
+      break;
+    case NodeKind::kOrientationWarps:
+      e["angle"] = 0.0;
+      e["pelvis"] = "";
+      e["spine"] = json::array();
       break;
     default: break;
   }

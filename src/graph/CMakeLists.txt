@@ -31,6 +31,7 @@ add_library(sinew_graph STATIC
   script.cpp
   trace.cpp
   inspect.cpp
+  leg_reach.cpp
   nodes/kinds.cpp
   ${node_kind_sources})
 add_library(sinew::graph ALIAS sinew_graph)

@@ -11,10 +11,11 @@
 namespace sinew::scene {
 namespace {
 
-bool has_trigger(const graph::Definition& def, const char* name) {
+bool has_param(const graph::Definition& def, const char* name, graph::ParamType type) {
   const auto index = def.find_parameter(name);
-  return index && def.parameters()[*index].type == graph::ParamType::kTrigger;
+  return index && def.parameters()[*index].type == type;
 }
+bool has_trigger(const graph::Definition& def, const char* name) { return has_param(def, name, graph::ParamType::kTrigger); }
 
 }  // namespace
 
@@ -29,6 +30,10 @@ Result<Character> spawn_character(World& world, std::string name, const Characte
     if (map.action_triggers[a].empty() && has_trigger(*definition, gestures[a])) {
       map.action_triggers[a] = gestures[a];
     }
+  }
+  // A graph with a float "travel_angle" (an orientation warp's angle) strafes by keys.
+  if (map.travel_angle_parameter.empty() && has_param(*definition, "travel_angle", graph::ParamType::kFloat)) {
+    map.travel_angle_parameter = "travel_angle";
   }
   Result<InputBinding> input_binding = bind_input(*definition, map);
   if (!input_binding) return input_binding.error();

@@ -54,6 +54,9 @@ Result<InputBinding> bind_input(const graph::Definition& definition, const Input
   auto jump = resolve(definition, map.jump_trigger, graph::ParamType::kTrigger);
   if (!jump) return jump.error();
   binding.jump = *jump;
+  auto travel_angle = resolve(definition, map.travel_angle_parameter, graph::ParamType::kFloat);
+  if (!travel_angle) return travel_angle.error();
+  binding.travel_angle = *travel_angle;
   for (std::size_t a = 0; a < kActionButtons; ++a) {
     auto action = resolve(definition, map.action_triggers[a], graph::ParamType::kTrigger);
     if (!action) return action.error();
@@ -85,7 +88,11 @@ void InputComponent::tick(TickPhase phase, double dt_s) {
   if (binding_.speed != kNoParam) speed_mps_ = instance.param(binding_.speed);
 
   const bool braking = state_.back;
-  if (braking || !state_.forward) {
+  const bool strafes = binding_.travel_angle != kNoParam;
+  const double side = strafes ? (state_.strafe_left ? 1.0 : 0.0) - (state_.strafe_right ? 1.0 : 0.0) : 0.0;
+  const bool moving = state_.forward || side != 0.0;
+  if (strafes) instance.set_number(binding_.travel_angle, braking ? 0.0 : side * (state_.forward ? 45.0 : 90.0));
+  if (braking || !moving) {
     target_mps_ = 0.0;
   } else {
     target_mps_ = state_.run ? map_.run_speed_mps : map_.walk_speed_mps;

@@ -42,6 +42,8 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   const NodeId feet = make(d, NodeKind::kFootPlacement, "feet");
   const NodeId mirror = make(d, NodeKind::kMirror, "mirrored");
   const NodeId locks = make(d, NodeKind::kFootLocks, "planted");
+  const NodeId stride = make(d, NodeKind::kStrideWarps, "strides");
+  const NodeId turn = make(d, NodeKind::kOrientationWarps, "strafe");
 
   // Before wiring the graph does not load, and validation says where.
   auto issue = validate(d);
@@ -91,7 +93,16 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   ok(d.connect({locks, "/input"}, {NodeKind::kMirror, "mirrored"}));
   ok(d.set_property(locks, "/pelvis", "Hips"));
   ok(d.set_property(locks, "/legs/-", {{"contact", "left"}, {"hip", "UpperLegL"}, {"knee", "LowerLegL"}, {"ankle", "FootL"}}));
-  ok(d.connect(Slot{}, {NodeKind::kFootLocks, "planted"}));
+  // stride warp after the foot locks, orientation warp after it, at the root
+  ok(d.connect({stride, "/input"}, {NodeKind::kFootLocks, "planted"}));
+  ok(d.set_property(stride, "/speed", "speed"));
+  ok(d.set_property(stride, "/pelvis", "Hips"));
+  ok(d.set_property(stride, "/legs/-", {{"hip", "UpperLegL"}, {"knee", "LowerLegL"}, {"ankle", "FootL"}}));
+  ok(d.connect({turn, "/input"}, {NodeKind::kStrideWarps, "strides"}));
+  ok(d.set_property(turn, "/angle", "turn"));
+  ok(d.set_property(turn, "/pelvis", "Hips"));
+  ok(d.set_property(turn, "/spine/-", "Abdomen"));
+  ok(d.connect(Slot{}, {NodeKind::kOrientationWarps, "strafe"}));
 
   issue = validate(d);
   EXPECT_FALSE(issue.has_value()) << issue->pointer << ": " << issue->message;
@@ -109,7 +120,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   auto again = Document::from_text(text, "every-kind.json");
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->text(), text);
-  EXPECT_EQ(again->nodes().size(), 10u);
+  EXPECT_EQ(again->nodes().size(), 12u);
 }
 
 TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {

@@ -35,7 +35,8 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/examples/robot-ik.json ${PROJECT_SOURCE_DIR}/examples/pab-feet.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-mirror.json ${PROJECT_SOURCE_DIR}/examples/pab-mirror.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-pab-clips.json
-                     ${PROJECT_SOURCE_DIR}/examples/pab-foot-locks.json)
+                     ${PROJECT_SOURCE_DIR}/examples/pab-foot-locks.json
+                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion-warped.json)
   endif()
 endif()
 
@@ -53,4 +54,9 @@ endif()
 # The foot lock node on the PAB biped (needs the importer).
 if(TARGET sinew::import)
   sinew_add_test(graph_foot_locks_tests SOURCES foot_locks_test.cpp LIBS sinew::graph sinew::import)
+endif()
+
+# Stride and orientation warps on the PAB biped (needs the importer).
+if(TARGET sinew::import)
+  sinew_add_test(graph_warps_tests SOURCES warps_test.cpp LIBS sinew::graph sinew::import)
 endif()

@@ -24,10 +24,10 @@ struct Driven {
   World world;
   Character c;
 
-  explicit Driven(const InputMap& map = {}) {
+  explicit Driven(const InputMap& map = {}, bool strafes = false) {
     CharacterOptions options;
     options.input = map;
-    Result<Character> spawned = spawn_character(world, "driven", rig.assets(), toggle_graph(), options);
+    Result<Character> spawned = spawn_character(world, "driven", rig.assets(), toggle_graph(strafes), options);
     if (!spawned) throw std::runtime_error(spawned.error().message);
     c = *spawned;
   }
@@ -125,6 +125,41 @@ TEST(InputMapping, LeftAndRightTurnAtTheTurnRate) {
   both.right = true;
   d.hold(both, 0.5, 60);
   EXPECT_DOUBLE_EQ(d.c.input->yaw_rate_rad_per_s(), 0.0);
+}
+
+// A graph with a float "travel_angle" strafes: A / D (strafe_left / strafe_right) move at the walk
+// speed and set the angle to +90 / -90, with forward +45 / -45; both cancel; back brakes and sets 0.
+TEST(InputMapping, StrafeKeysMoveAndSetTheTravelAngleInAGraphThatHasOne) {
+  Driven d(InputMap{}, true);
+  EXPECT_EQ(d.c.input->map().travel_angle_parameter, "travel_angle");
+  const graph::Instance& instance = d.c.animation->instance();
+  const auto angle = [&] { return instance.param(*instance.definition().find_parameter("travel_angle")); };
+  InputState keys;
+  keys.strafe_left = true;
+  d.hold(keys, 1.0, 60);
+  EXPECT_DOUBLE_EQ(angle(), 90.0);
+  EXPECT_DOUBLE_EQ(d.speed_param(), 1.5);
+  keys.forward = true;
+  d.hold(keys, 0.1, 60);
+  EXPECT_DOUBLE_EQ(angle(), 45.0);
+  keys = InputState{};
+  keys.forward = true;
+  keys.strafe_right = true;
+  d.hold(keys, 0.1, 60);
+  EXPECT_DOUBLE_EQ(angle(), -45.0);
+  keys.forward = false;
+  d.hold(keys, 0.1, 60);
+  EXPECT_DOUBLE_EQ(angle(), -90.0);
+  keys.strafe_left = true;  // both: no strafe, and nothing pressed forward: slowing down
+  d.hold(keys, 0.1, 60);
+  EXPECT_DOUBLE_EQ(angle(), 0.0);
+  EXPECT_DOUBLE_EQ(d.c.input->target_speed_mps(), 0.0);
+  // Without the parameter the strafe keys do nothing (A and D turn: the viewer maps them to left/right).
+  Driven plain;
+  InputState only;
+  only.strafe_left = true;
+  plain.hold(only, 0.5, 60);
+  EXPECT_DOUBLE_EQ(plain.speed_param(), 0.0);
 }
 
 TEST(InputMapping, JumpFiresItsTriggerOncePerPress) {

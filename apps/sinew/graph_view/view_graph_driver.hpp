@@ -49,7 +49,11 @@ inline std::string key_legend(const graph::Definition& def, const scene::InputMa
   };
   std::string text;
   if (has(map.speed_parameter, graph::ParamType::kFloat)) text += "W / Up: walk forward (Shift: run)\nS / Down: brake to a stop\n";
-  text += "A D / Left Right: turn\n";
+  if (has(map.travel_angle_parameter, graph::ParamType::kFloat)) {
+    text += "A D: strafe left / right (with W: 45 degrees)\nLeft Right: turn\n";
+  } else {
+    text += "A D / Left Right: turn\n";
+  }
   std::string triggers;
   if (has(map.jump_trigger, graph::ParamType::kTrigger)) triggers += "Space: " + map.jump_trigger;
   const std::array<std::string, 2> gestures{"wave", "punch"};
@@ -119,7 +123,8 @@ class GraphViewDriver {
     }
     if (!options.input.speed_parameter.empty()) speed_param_ = anim.definition().find_parameter(options.input.speed_parameter);
     debugger_ = std::make_unique<GraphDebugger>(anim.instance().shared_binding());
-    key_help_ = key_legend(anim.definition(), options.input);
+    key_help_ = key_legend(anim.definition(), robot_.input->map());
+    strafes_ = robot_.input->binding().travel_angle != scene::kNoParam;
     return std::nullopt;
   }
 
@@ -140,8 +145,15 @@ class GraphViewDriver {
     scene::InputState keys;
     keys.forward = held(GLFW_KEY_W) || held(GLFW_KEY_UP);
     keys.back = held(GLFW_KEY_S) || held(GLFW_KEY_DOWN);
-    keys.left = held(GLFW_KEY_A) || held(GLFW_KEY_LEFT);
-    keys.right = held(GLFW_KEY_D) || held(GLFW_KEY_RIGHT);
+    if (strafes_) {  // A and D strafe, the arrows turn
+      keys.strafe_left = held(GLFW_KEY_A);
+      keys.strafe_right = held(GLFW_KEY_D);
+      keys.left = held(GLFW_KEY_LEFT);
+      keys.right = held(GLFW_KEY_RIGHT);
+    } else {
+      keys.left = held(GLFW_KEY_A) || held(GLFW_KEY_LEFT);
+      keys.right = held(GLFW_KEY_D) || held(GLFW_KEY_RIGHT);
+    }
     keys.run = held(GLFW_KEY_LEFT_SHIFT) || held(GLFW_KEY_RIGHT_SHIFT);
     keys.jump = held(GLFW_KEY_SPACE);
     keys.action[0] = held(GLFW_KEY_1);
@@ -367,6 +379,7 @@ class GraphViewDriver {
   std::size_t next_key_ = 0;
   std::array<bool, kNamedKeys.size()> scripted_{};  // keys held by --keys now
   double travel_per_speed_ = 1.0;
+  bool strafes_ = false;  // the graph has a travel angle: A and D strafe
   std::optional<graph::ParamIndex> speed_param_;
   std::uint32_t root_machine_ = graph::kNoIndex;
   std::vector<StateChange> log_;  // root machine states entered, capacity reserved up front

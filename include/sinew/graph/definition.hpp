@@ -183,6 +183,7 @@ struct DefinitionParts {
   std::vector<std::string> curve_names_;
   std::vector<std::uint16_t> vec3_slots_;  // per parameter; kNoParameter for non-vec3
   std::size_t vec3_count_ = 0;
+  bool needs_model_ = false;  // a kind's node works on model-space matrices (Instance's model span)
   // The compiled entries of kinds that keep them here, as the kind's own type
   // (Definition::kind_entries).
   std::array<std::any, kNodeKindCount> kind_entries_;
@@ -246,8 +247,7 @@ class Definition {
   std::span<const AimNode> aims() const { return p_.aims_; }
   std::span<const FootPlacementNode> foot_placements() const { return p_.foot_placements_; }
   bool has_ik() const {
-    return !p_.two_bone_iks_.empty() || !p_.aims_.empty() || !p_.foot_placements_.empty() ||
-           p_.kind_entries_[static_cast<std::size_t>(NodeKind::kFootLocks)].has_value();
+    return !p_.two_bone_iks_.empty() || !p_.aims_.empty() || !p_.foot_placements_.empty() || p_.needs_model_;
   }
   // Contacts (docs/graph-format.md, "Contacts"): the feet and the derivation rule; the graph's
   // curves, one per contact foot (its name), in that order (Instance::curves()).

@@ -22,7 +22,9 @@
   X(Aim)                          \
   X(FootPlacement)                \
   X(Mirror)                       \
-  X(FootLocks)
+  X(FootLocks)                    \
+  X(StrideWarps)                  \
+  X(OrientationWarps)
 
 namespace sinew::graph {
 

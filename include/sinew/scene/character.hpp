@@ -40,7 +40,8 @@ struct CharacterOptions {
   Transform world_from_actor;  // where it starts
   SceneAxes axes;
   InputMap input;  // action_triggers left empty are filled with "wave" and "punch" when the graph
-                   // has such triggers (the robot graph does)
+                   // has such triggers (the robot graph does), an empty travel_angle_parameter
+                   // with "travel_angle" when the graph has that float parameter
 };
 
 // The actor and its four components (added in the order scene, animation, input, mesh).

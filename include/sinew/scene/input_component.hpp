@@ -10,6 +10,10 @@
 //   The speed is written to the graph's speed parameter, and speed * travel_per_speed with the yaw
 //   rate from left/right to the SceneComponent's motion. jump and the action buttons fire their triggers once on the
 //   tick they go from released to held; holding does not repeat.
+//   With a travel angle parameter (a graph with an orientation warp, docs/graph-format.md), the
+//   strafe keys also move: the target speed is the walk (or run) speed when forward or a strafe
+//   key is held, and the parameter is written each tick: +90 (strafe left alone), -90 (strafe
+//   right alone), +45 / -45 (with forward), 0 otherwise (both strafe keys cancel).
 // The speed starts each tick from the graph parameter's value, so a tool that edits the parameter
 // (or Instance::reset) is followed rather than overwritten.
 #pragma once
@@ -36,6 +40,8 @@ struct InputState {
   bool back = false;     // S or Down: brake to a stop
   bool left = false;     // A or Left: turn left (counter-clockwise seen from above)
   bool right = false;    // D or Right: turn right
+  bool strafe_left = false;   // A in a graph that strafes (then Left turns)
+  bool strafe_right = false;  // D in a graph that strafes (then Right turns)
   bool run = false;      // Shift: run instead of walk
   bool jump = false;     // Space
   std::array<bool, kActionButtons> action{};  // e.g. 1 and 2: gestures
@@ -55,6 +61,7 @@ struct InputMap {
   double travel_per_speed = 1.0;
   std::string speed_parameter = "speed";  // float parameter, m/s; empty = none
   std::string jump_trigger = "jump";      // trigger parameter; empty = none
+  std::string travel_angle_parameter;     // float parameter, degrees from the facing; empty = none
   std::array<std::string, kActionButtons> action_triggers{};  // trigger names; empty = none
 };
 
@@ -63,6 +70,7 @@ inline constexpr graph::ParamIndex kNoParam = 0xFFFF;
 struct InputBinding {
   graph::ParamIndex speed = kNoParam;
   graph::ParamIndex jump = kNoParam;
+  graph::ParamIndex travel_angle = kNoParam;
   std::array<graph::ParamIndex, kActionButtons> action{kNoParam, kNoParam};
 };
 

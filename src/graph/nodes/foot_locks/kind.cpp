@@ -172,6 +172,7 @@ NodeIndex expand(Compiler& c, const MotionDesc& m, const std::string& path) {
   auto& nodes = std::any_cast<FootLocksNodes&>(slot);
   const auto index = static_cast<std::uint32_t>(nodes.size());
   nodes.push_back(std::move(n));
+  c.out().needs_model_ = true;
   const NodeIndex node = c.add_node(NodeKind::kFootLocks, index, path);
   const NodeIndex input = c.expand(d.input.front(), "/foot_locks/" + std::to_string(i) + "/input");
   auto& after = std::any_cast<FootLocksNodes&>(c.out().kind_entries_[static_cast<std::size_t>(NodeKind::kFootLocks)]);

@@ -11,6 +11,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "ik_support.hpp"
+#include "leg_reach.hpp"
 #include "sinew/graph/contacts.hpp"
 #include "sinew/graph/nodes/foot_locks.hpp"
 #include "sinew/runtime/pose_ops.hpp"
@@ -22,7 +23,6 @@ namespace {
 NodeIndex input(const Definition& def, std::uint32_t i) { return foot_locks_nodes(def)[i].input; }
 using Pass = PassThrough<input>;
 
-constexpr glm::vec3 kUp(0.0f, 1.0f, 0.0f);  // model +Y (the root-motion ground's up)
 constexpr float kReachTolerance = 1e-4f;    // of the reach: a pull this small does not release
 
 FootLocksState& state_of(InstanceState& s, const FootLocksNode& n) { return s.node_state<FootLocksState>(n.node); }
@@ -52,11 +52,6 @@ glm::vec3 to_model(const FootLocksState& st, const glm::dvec3& w) {
   const glm::dvec3 d = w - st.actor_position;
   const double c = std::cos(st.actor_yaw_rad), sn = std::sin(st.actor_yaw_rad);
   return glm::vec3(glm::dvec3(c * d.x - sn * d.z, d.y, sn * d.x + c * d.z));
-}
-
-glm::quat rotation_of(const glm::mat4& m) {
-  const glm::mat3 r(glm::normalize(glm::vec3(m[0])), glm::normalize(glm::vec3(m[1])), glm::normalize(glm::vec3(m[2])));
-  return glm::normalize(glm::quat_cast(r));
 }
 
 void release(FootLockLegState& leg, std::uint8_t cause, double release_time_s) {
@@ -137,63 +132,36 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
 
   // Step 4: each leg's ankle target: the animated ankle moved by alpha * weight of the way from the
   // animated contact joint to its planted point (the foot keeps its animated model rotation).
-  std::array<glm::vec3, kMaxFootLockLegs> target{};
-  std::array<glm::quat, kMaxFootLockLegs> animated_rotation{};
-  std::array<float, kMaxFootLockLegs> reach{};  // max_extension * leg length
-  std::array<float, kMaxFootLockLegs> length{};
+  std::array<LegGoal, kMaxFootLockLegs> goal{};
   float drop = 0.0f;
   for (std::size_t l = 0; l < bound.leg_count; ++l) {
     const TwoBoneChain& chain = bound.legs[l];
-    const FootLockLegState& leg = st.legs[l];
-    const glm::vec3 hip(s.model[chain.root][3]), knee(s.model[chain.mid][3]), ankle(s.model[chain.end][3]);
-    length[l] = glm::length(knee - hip) + glm::length(ankle - knee);
-    reach[l] = static_cast<float>(n.max_extension) * length[l];
-    animated_rotation[l] = rotation_of(s.model[chain.end]);
-    const float a = leg.alpha * weight;
-    target[l] = ankle;
+    goal[l] = read_leg(chain, static_cast<float>(n.max_extension), s.model);
+    const float a = st.legs[l].alpha * weight;
     if (a > 0.0f) {
       const glm::vec3 foot(s.model[bound.feet[l]][3]);
-      target[l] = ankle + a * (to_model(st, leg.planted_world) - foot);
-      // Step 5: the pelvis drop this leg needs to reach its target within `reach`.
-      const glm::vec3 v = target[l] - hip;
-      const float horizontal2 = v.x * v.x + v.z * v.z;
-      const float r2 = reach[l] * reach[l];
-      const float need = horizontal2 < r2 ? -v.y - std::sqrt(r2 - horizontal2) : -v.y;
-      drop = std::max(drop, need);
+      goal[l].target += a * (to_model(st, st.legs[l].planted_world) - foot);
+      // Step 5: the pelvis drop this leg needs to reach its target within its reach.
+      drop = std::max(drop, pelvis_drop_needed(glm::vec3(s.model[chain.root][3]), goal[l]));
     }
   }
   drop = std::min(drop, static_cast<float>(n.max_pelvis_drop));
   if (stepping) st.pelvis_drop = drop;
-  if (drop > 0.0f) {
-    const JointIndex parent = parents[bound.pelvis];
-    const glm::vec3 down = -drop * kUp;
-    out[bound.pelvis].translation += parent == kNoJoint ? down : glm::inverse(glm::mat3(s.model[parent])) * down;
-    local_to_model(parents, out, s.model);
-  }
+  if (drop > 0.0f) lower_pelvis(parents, bound.pelvis, drop, out, s.model);
   // Step 6: targets clamped to reach (a locked leg that needs the clamp releases), then the IK.
   for (std::size_t l = 0; l < bound.leg_count; ++l) {
     const TwoBoneChain& chain = bound.legs[l];
     FootLockLegState& leg = st.legs[l];
     const glm::vec3 hip(s.model[chain.root][3]);
-    glm::vec3 v = target[l] - hip;
-    const float distance = glm::length(v);
-    const bool clamp = distance > reach[l];
-    if (clamp) {
-      v *= reach[l] / distance;
-      target[l] = hip + v;
-      // A pull within float rounding of the reach (the drop solved for it exactly) keeps the lock.
-      if (stepping && leg.phase == FootLockPhase::kLocked && distance > reach[l] * (1.0f + kReachTolerance)) {
-        release(leg, 2, n.release_time_s);
-      }
+    const float distance = clamp_to_reach(hip, goal[l]);
+    const bool clamp = distance > goal[l].reach;
+    // A pull within float rounding of the reach (the drop solved for it exactly) keeps the lock.
+    if (clamp && stepping && leg.phase == FootLockPhase::kLocked && distance > goal[l].reach * (1.0f + kReachTolerance)) {
+      release(leg, 2, n.release_time_s);
     }
-    if (stepping) leg.extension = length[l] > 0.0f ? glm::length(v) / length[l] : 0.0f;
+    if (stepping) leg.extension = goal[l].length > 0.0f ? glm::length(goal[l].target - hip) / goal[l].length : 0.0f;
     if (!clamp && leg.alpha * weight <= 0.0f && drop <= 0.0f) continue;  // the input's leg, untouched
-    TwoBoneIkSettings settings;
-    settings.bend = TwoBoneBend::kPlane;
-    const TwoBoneIkResult solved = solve_two_bone_ik(chain, target[l], settings, s.model, out);
-    // The ankle's model rotation back to the animated one.
-    Transform& ankle = out[chain.end];
-    ankle.rotation = glm::normalize(ankle.rotation * glm::conjugate(solved.end_rotation_model) * animated_rotation[l]);
+    reach_ankle(chain, goal[l], s.model, out);
   }
 }
 
