@@ -5,6 +5,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -19,6 +20,9 @@ using editor::kGraph;
 using editor::NodeId;
 
 void EditorApp::update(const render::ViewerFrame& frame, std::span<Transform> local, glm::mat4& world_from_model) {
+  const auto now = std::chrono::steady_clock::now();
+  if (record_times_ && last_update_ != std::chrono::steady_clock::time_point{}) frame_ms_.push_back(std::chrono::duration<double, std::milli>(now - last_update_).count());
+  last_update_ = now;
   session_->refresh();
   world_from_model = glm::mat4(1.0f);
   graph::Instance* instance = session_->instance();
@@ -62,6 +66,11 @@ void EditorApp::shortcuts() {
 
 void EditorApp::windows() {
   const auto now = std::chrono::steady_clock::now();
+  draw_windows(now);
+  if (record_times_) window_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count());
+}
+
+void EditorApp::draw_windows(std::chrono::steady_clock::time_point now) {
   session_->autosave(now, std::chrono::seconds(5));
   if (now - last_disk_check_ > std::chrono::seconds(1)) {
     last_disk_check_ = now;
@@ -98,6 +107,7 @@ void EditorApp::windows() {
     if (ImGui::Button("Reload")) {
       if (auto e = session_->reload()) status_ = e->message;
       canvas_.selection().clear();
+      canvas_.invalidate();
       disk_changed_ = false;
     }
     ImGui::SameLine();
@@ -158,6 +168,7 @@ int run_graph_edit(const std::string& file, const std::string& new_asset, const 
   scene.model = {&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images};
   scene.driver.label = "editing " + std::filesystem::path(file).filename().string();
   EditorApp* a = app.get();
+  a->record_times(options.frames > 0);
   scene.driver.update = [a](const render::ViewerFrame& frame, std::span<Transform> local, glm::mat4& world_from_model) {
     a->update(frame, local, world_from_model);
   };
@@ -173,6 +184,18 @@ int run_graph_edit(const std::string& file, const std::string& new_asset, const 
               s.last_rebuild_ms(), s.dirty() ? ", unsaved changes (autosave: " : "");
   if (s.dirty()) std::printf("%s)\n", s.autosave_path().string().c_str());
   if (const auto& issue = s.issue()) std::printf("error: %s: %s\n", issue->pointer.c_str(), issue->message.c_str());
+  if (options.frames > 0) {
+    // Medians over the frames after the first (which builds the fonts and the first layout).
+    auto median = [](std::vector<double> v) {
+      if (v.size() > 1) v.erase(v.begin());
+      if (v.empty()) return 0.0;
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
+    std::printf("frames: %d, editor window %.2f ms (median), whole frame %.1f ms (median); canvas drew %zu of %zu boxes, %zu wires\n",
+                options.frames, median(app->window_ms()), median(app->frame_ms()), app->canvas().stats().boxes_drawn,
+                app->canvas().stats().boxes, app->canvas().stats().wires_drawn);
+  }
   if (!options.screenshot.empty()) std::printf("%s\n", options.screenshot.string().c_str());
   return *result;
 }

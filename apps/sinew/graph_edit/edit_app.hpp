@@ -7,6 +7,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 
@@ -28,9 +29,15 @@ class EditorApp {
   EditCanvas& canvas() { return canvas_; }
   // The last thing the editor said (saved, an operation's error, ...).
   const std::string& status() const { return status_; }
+  // Per frame, in milliseconds: the time windows() took (building the editor's widgets and draw
+  // lists on the CPU) and the time between two update() calls (the whole frame, rendering in).
+  void record_times(bool on) { record_times_ = on; }
+  const std::vector<double>& window_ms() const { return window_ms_; }
+  const std::vector<double>& frame_ms() const { return frame_ms_; }
 
  private:
   void shortcuts();
+  void draw_windows(std::chrono::steady_clock::time_point now);
 
   std::unique_ptr<EditSession> session_;
   EditCanvas canvas_;
@@ -39,6 +46,9 @@ class EditorApp {
   float width_px_ = 900.0f;
   bool disk_changed_ = false;
   std::chrono::steady_clock::time_point last_disk_check_{};
+  std::chrono::steady_clock::time_point last_update_{};
+  bool record_times_ = false;
+  std::vector<double> window_ms_, frame_ms_;
 };
 
 }  // namespace sinew::cli
