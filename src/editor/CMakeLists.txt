@@ -9,6 +9,7 @@ add_library(sinew_editor STATIC
   references.cpp
   node_operations.cpp
   list_operations.cpp
+  positions.cpp
   validation.cpp)
 add_library(sinew::editor ALIAS sinew_editor)
 target_include_directories(sinew_editor PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "edit.hpp"
+#include "positions.hpp"
 #include "references.hpp"
 #include "sinew/editor/document.hpp"
 #include "sinew/editor/kind_schema.hpp"
@@ -82,6 +83,7 @@ Status Document::delete_nodes(const std::vector<NodeId>& ids) {
       json* o = object_at(base_of(e, p), p.pointer);
       if (o != nullptr) write_motion(*o, nullptr);
     }
+    drop_position(e, position_key(k, n));
     const std::string key = graph::node_kind_items_key(k);
     const std::size_t i = index(id);
     json& items = e.top(key);
@@ -237,6 +239,7 @@ Status Document::rename_node(NodeId id, const std::string& new_name) {
   const auto refs = references(*this, k, old);
   Edit e(*this, "rename " + describe(k, old) + " to '" + new_name + "'");
   entry_ref(e, *this, id)["name"] = new_name;
+  rename_position(e, position_key(k, old), position_key(k, new_name));
   for (const MotionPlace& p : refs) (*object_at(base_of(e, p), p.pointer))[graph::node_kind_key(k)] = new_name;
   e.commit();
   return std::nullopt;

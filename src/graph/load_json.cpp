@@ -171,7 +171,7 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
 
 GraphDesc read_graph(const json& j) {
   std::vector<const char*> keys{"$schema", "format", "version", "asset", "clips_from", "parameters", "root", "clips",
-                                "root_motion_joint", "meters_per_unit", "masks", "event_min_weight", "contacts"};
+                                "root_motion_joint", "meters_per_unit", "masks", "event_min_weight", "contacts", "editor"};
   for (const detail::KindRow* row : detail::kind_rows()) {
     if (row->items_key != nullptr) keys.push_back(row->items_key);
   }
@@ -189,6 +189,8 @@ GraphDesc read_graph(const json& j) {
       if (o.has(key)) fail(o.at(key), std::string("'") + key + "' needs \"version\": 2");
     }
   }
+  // "editor": the graph editor's own data (box positions, docs/editor.md), not read here.
+  if (o.has("editor") && !o.get("editor").is_object()) fail(o.at("editor"), "expected an object (the editor's data)");
   GraphDesc g;
   read_items(o, "clips", kMaxClipSettings, "clip settings", g.clip_settings, read_clip_settings);
   read_items(o, "masks", kMaxMasks, "masks", g.masks, read_mask);

@@ -16,6 +16,7 @@ namespace sinew::cli {
 namespace {
 
 using editor::Document;
+using editor::kGraph;
 using graph::NodeKind;
 
 class Headless : public ::testing::Test {
@@ -100,6 +101,45 @@ TEST_F(Headless, TheLayoutIsBuiltOncePerDocumentRevision) {
   ASSERT_TRUE(doc.undo());
   frame(canvas, doc);
   EXPECT_EQ(canvas.stats().layouts, 3u);
+}
+
+TEST_F(Headless, DraggingABoxSavesEveryPositionAsOneStep) {
+  auto loaded = Document::from_text(editor::test::generated_graph(), "generated.json");
+  ASSERT_TRUE(loaded.ok());
+  Document& doc = *loaded;
+  EditCanvas canvas;
+  frame(canvas, doc);
+  const editor::NodeId m1 = doc.find(NodeKind::kMachine, "m1");
+  const ImVec2 start = *canvas.node_screen_position(m1);
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = {start.x + 20.0f, start.y + 8.0f};  // on the title
+  frame(canvas, doc);
+  io.MouseDown[0] = true;
+  frame(canvas, doc);
+  for (int i = 0; i < 4; ++i) {
+    io.MousePos.x += 10.0f;
+    io.MousePos.y += 5.0f;
+    frame(canvas, doc);
+  }
+  io.MouseDown[0] = false;
+  frame(canvas, doc);
+  frame(canvas, doc);
+  // The move is one step holding every box (501), m1 where it was dropped (the drag moves it by
+  // the mouse's motion once past Dear ImGui's 6 px drag threshold: 30 of 40 and 15 of 20 px).
+  ASSERT_TRUE(doc.can_undo());
+  EXPECT_EQ(doc.undo_label(), "move 501 box(es)");
+  ASSERT_TRUE(doc.position(m1).has_value());
+  ASSERT_TRUE(doc.position(kGraph).has_value());
+  EXPECT_EQ(doc.position(kGraph)->x, 0.0);
+  const ImVec2 moved = *canvas.node_screen_position(m1);
+  EXPECT_GT(moved.x - start.x, 20.0f);
+  EXPECT_EQ(static_cast<double>(moved.x - start.x), doc.position(m1)->x - 480.0);  // column 2, 240 units each
+  // Undone, the boxes are laid out by depth again: m1 back where it started.
+  ASSERT_TRUE(doc.undo());
+  frame(canvas, doc);
+  EXPECT_FALSE(doc.position(m1).has_value());
+  EXPECT_EQ(canvas.node_screen_position(m1)->x, start.x);
+  EXPECT_EQ(canvas.node_screen_position(m1)->y, start.y);
 }
 
 TEST_F(Headless, AFrameOfTheFiveHundredNodeCanvasTakesWellUnder16ms) {

@@ -43,7 +43,7 @@ class RandomEditor {
 
   void step() {
     const auto ids = d_.nodes();
-    switch (pick(24)) {
+    switch (pick(25)) {
       case 0: (void)d_.create_node(any_kind(), name()); break;
       case 1: if (!ids.empty()) (void)d_.delete_nodes({one(ids)}); break;
       case 2: if (!ids.empty()) (void)d_.duplicate_node(one(ids)); break;
@@ -72,6 +72,12 @@ class RandomEditor {
       case 20: if (auto l = of(ids, NodeKind::kLayer)) (void)d_.add_layer(l, any_motion(ids), {{"weight", 0.5}}); break;
       case 21: if (auto l = of(ids, NodeKind::kLayer)) (void)d_.remove_layer(l, pick(3)); break;
       case 22: d_.undo(); break;
+      case 23: {  // a move: some boxes' positions (renames and deletes then carry them)
+        std::vector<std::pair<NodeId, Position>> at{{kGraph, {0.0, 0.0}}};
+        for (std::size_t i = 0; i < pick(4) && !ids.empty(); ++i) at.push_back({one(ids), {10.0 * pick(50), 10.0 * pick(50)}});
+        (void)d_.set_positions(at);
+        break;
+      }
       default: d_.redo(); break;
     }
   }

@@ -72,6 +72,19 @@ void EditCanvas::layout(const Document& doc) {
   };
   add_box(kGraph);
   for (NodeId id : nodes) add_box(id);
+  // The saved positions (the document's "editor" object): when they changed (a move, its undo, a
+  // rename, a reload) they replace the canvas's, and the boxes without one are laid out anew.
+  const editor::json& data = doc.data();
+  const editor::json saved = data.contains("editor") && data["editor"].is_object() && data["editor"].contains("positions")
+                                 ? data["editor"]["positions"]
+                                 : editor::json();
+  if (saved != saved_positions_) {
+    saved_positions_ = saved;
+    position_.clear();
+    for (const Box& box : boxes_) {
+      if (const auto at = doc.position(box.id)) position_[box.id] = {static_cast<float>(at->x), static_cast<float>(at->y)};
+    }
+  }
   auto_place(doc);
   ++stats_.layouts;
 }
@@ -223,6 +236,7 @@ void EditCanvas::draw(Document& doc, const std::optional<editor::Issue>& issue, 
       if (!io.KeyCtrl && selection_.count(*id) == 0) selection_.clear();
       if (*id != kGraph) selection_.insert(*id);
       dragging_nodes_ = true;
+      moved_nodes_ = false;
     } else {
       if (!io.KeyCtrl) selection_.clear();
       box_start_ = mouse;
@@ -235,6 +249,7 @@ void EditCanvas::draw(Document& doc, const std::optional<editor::Issue>& issue, 
   }
   if (dragging_nodes_ && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
     for (NodeId id : selection_) position_[id] = add(position_[id], scale(io.MouseDelta, 1.0f / zoom_));
+    moved_nodes_ = moved_nodes_ || io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f;
   }
   if (dragging_wire_) dl->AddLine(dragging_wire_->at, mouse, IM_COL32(255, 230, 120, 255), 2.0f);
   if (box_start_) {
@@ -255,8 +270,15 @@ void EditCanvas::draw(Document& doc, const std::optional<editor::Issue>& issue, 
         if (box.id != kGraph && inside(box.lo, lo, hi) && inside(box.hi, lo, hi)) selection_.insert(box.id);
       }
     }
+    if (dragging_nodes_ && moved_nodes_) {
+      // A move is one step: every box's position is saved with the file (undo puts them back).
+      std::vector<std::pair<NodeId, editor::Position>> all;
+      for (const Box& box : boxes_) all.push_back({box.id, {position_[box.id].x, position_[box.id].y}});
+      if (auto error = doc.set_positions(all)) message_ = error->message;
+    }
     dragging_wire_.reset();
     dragging_nodes_ = false;
+    moved_nodes_ = false;
     box_start_.reset();
   }
   dl->PopClipRect();

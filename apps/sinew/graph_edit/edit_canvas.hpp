@@ -2,8 +2,9 @@
 // the document and one for the graph's output, a row per input slot with a pin, wires from each
 // filled pin to the node it plays. Drag a box to move it (the selection with it), drag from a pin
 // and drop on a box to connect, right-click a pin to disconnect, drag on the background to select
-// with a box, middle-drag (or Alt+drag) to pan, Ctrl+wheel to zoom. Positions are the editor's
-// own (not saved in the graph file).
+// with a box, middle-drag (or Alt+drag) to pan, Ctrl+wheel to zoom. Moving boxes is one undo step
+// that saves every box's position in the document (Document::set_positions); boxes without a
+// saved position are laid out by depth from the output.
 //
 // Drawing costs what is visible: the boxes' titles, rows, labels and wires' ends are laid out once
 // per document revision (not per frame), and a frame draws only the boxes and wires that cross
@@ -91,6 +92,8 @@ class EditCanvas {
   float zoom_ = 1.0f;
   std::optional<PinHit> dragging_wire_;
   bool dragging_nodes_ = false;
+  bool moved_nodes_ = false;
+  editor::json saved_positions_;  // the document's positions as of the last layout
   std::optional<ImVec2> box_start_;
   std::optional<ImVec2> pending_place_;
   std::string message_;

@@ -40,6 +40,11 @@ struct Motion {
   std::string name;
 };
 
+// Where a node's box is drawn: its top-left corner in canvas units (pixels at zoom 1, y down).
+struct Position {
+  double x = 0.0, y = 0.0;
+};
+
 // Copied nodes: [{"kind": "blend", "entry": {...}}, ...].
 struct Clipboard {
   json nodes = json::array();
@@ -122,6 +127,13 @@ class Document {
   Status remove_sample(NodeId space, std::size_t index);
   Status add_layer(NodeId layer, const Motion& motion, const json& settings);
   Status remove_layer(NodeId layer, std::size_t index);
+
+  // Box positions, kept in the file's "editor" object (docs/editor.md, "Box positions"); kGraph
+  // is the output box. position(): the saved one, or nothing. set_positions() replaces every
+  // saved position with these (rounded to whole units) as one step ("move"); an empty list
+  // removes them. Renaming a node moves its position's key; deleting it drops it.
+  std::optional<Position> position(NodeId id) const;
+  Status set_positions(const std::vector<std::pair<NodeId, Position>>& positions);
 
   // The command log.
   bool can_undo() const { return done_ > 0; }
