@@ -4,6 +4,9 @@
 // disk. On a copy of examples/robot-locomotion.json beside the RobotExpressive asset.
 #include "edit_session.hpp"
 
+#include <algorithm>
+#include <array>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "blend_space_plot.hpp"
 #include "sinew/graph/trace.hpp"
 
 namespace sinew::cli {
@@ -112,6 +116,60 @@ TEST_F(EditSessionTest, AFileThatIsNotJsonOpensEmptyWithItsError) {
   EXPECT_EQ(read(file_), "{\"format\": ");  // not overwritten by opening
   EXPECT_FALSE(EditSession::open(folder_ / "missing.json", "").ok());
   EXPECT_TRUE(EditSession::open(folder_ / "missing.json", "x.glb").ok());
+}
+
+// The triangles as sorted index triples, in sorted order (to compare sets by hand).
+std::vector<std::array<std::uint32_t, 3>> sorted(std::vector<std::array<std::uint32_t, 3>> t) {
+  for (auto& tri : t) std::sort(tri.begin(), tri.end());
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+TEST(EditBlendSpacePlot, ShowsTheBindingsTriangulationAndFollowsADraggedSample) {
+  const fs::path folder = fs::temp_directory_path() / ("sinew-edit-plot-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  std::string text = read(fs::path(SINEW_SOURCE_DIR) / "examples/robot-blendspace-2d.json");
+  const std::string from = "\"../assets/", to = "\"" + std::string(SINEW_ASSETS_DIR) + "/";
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(folder / "mood.json", std::ios::binary) << text;
+  auto opened = EditSession::open(folder / "mood.json", "");
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  EditSession& s = **opened;
+  ASSERT_FALSE(s.load_asset());
+  s.refresh();
+  ASSERT_NE(s.binding(), nullptr);
+  const NodeId mood = s.document().find(NodeKind::kBlendSpace, "mood");
+  // Samples Idle (0,0), Walking (1.5,0), Running (3,0), Dance (0,1), WalkJump (2,1): Delaunay by
+  // hand gives Idle-Walking-Dance, Walking-Running-WalkJump and Walking-WalkJump-Dance (each
+  // circumcircle empty: e.g. Idle-Walking-Dance's, centre (0.75, 0.5), r^2 0.8125, leaves
+  // WalkJump at 1.8125 outside).
+  BlendSpacePlot plot = blend_space_plot(s.document(), mood, s.binding());
+  EXPECT_TRUE(plot.bound);
+  EXPECT_TRUE(plot.two_d);
+  ASSERT_EQ(plot.points.size(), 5u);
+  EXPECT_EQ(plot.points[4][0], 2.0);
+  EXPECT_EQ(plot.triangles, s.binding()->blend_space_layout(0).triangles);  // the runtime's own
+  using T = std::vector<std::array<std::uint32_t, 3>>;
+  EXPECT_EQ(sorted(plot.triangles), (T{{0, 1, 3}, {1, 2, 4}, {1, 3, 4}}));
+  // WalkJump dragged to (0.5, 1): inside Idle-Walking-Dance's circle (0.3125 < 0.8125), so the
+  // triangulation becomes Idle-Walking-WalkJump, Idle-WalkJump-Dance, Walking-Running-WalkJump.
+  ASSERT_FALSE(s.document().set_property(mood, "/samples/4/position", editor::json::array({0.5, 1.0})));
+  s.refresh();
+  ASSERT_FALSE(s.issue().has_value());
+  plot = blend_space_plot(s.document(), mood, s.binding());
+  EXPECT_EQ(plot.points[4][0], 0.5);
+  EXPECT_EQ(sorted(plot.triangles), (T{{0, 1, 4}, {0, 3, 4}, {1, 2, 4}}));
+  // Three samples in a line: an error; the plot shows the file's points and no triangles (the
+  // binding playing is an older graph's).
+  ASSERT_FALSE(s.document().set_property(mood, "/samples/3/position", editor::json::array({4.5, 0.0})));
+  ASSERT_FALSE(s.document().set_property(mood, "/samples/4/position", editor::json::array({6.0, 0.0})));
+  s.refresh();
+  ASSERT_TRUE(s.issue().has_value());
+  plot = blend_space_plot(s.document(), mood, nullptr);
+  EXPECT_FALSE(plot.bound);
+  EXPECT_TRUE(plot.triangles.empty());
+  EXPECT_EQ(plot.points[4][0], 6.0);
+  fs::remove_all(folder);
 }
 
 }  // namespace

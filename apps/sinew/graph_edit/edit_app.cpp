@@ -114,7 +114,7 @@ void EditorApp::draw_windows(std::chrono::steady_clock::time_point now) {
     if (ImGui::Button("Keep mine")) disk_changed_ = false;
   }
 
-  PanelContext context{doc, canvas_, session_->instance(), {}, {}};
+  PanelContext context{doc, canvas_, session_->instance(), session_->issue() ? nullptr : session_->binding(), {}, {}};
   if (const Asset* asset = session_->asset()) {
     for (const Clip& clip : asset->clips) context.clip_names.push_back(clip.name());
   }

@@ -18,6 +18,7 @@ struct PanelContext {
   editor::Document& doc;
   EditCanvas& canvas;
   graph::Instance* instance;            // the live graph, or null
+  const graph::Binding* current_binding;  // the live graph's binding when it is the document's, or null
   std::vector<std::string> clip_names;  // the asset's clips, for the pickers
   std::string message;                  // set by an operation that failed
 };

@@ -1,10 +1,13 @@
 // The property panel of the selected node (edit_panels.hpp).
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <optional>
 #include <string>
 
 #include <imgui.h>
 
+#include "blend_space_plot.hpp"
 #include "edit_panels.hpp"
 #include "sinew/editor/kind_schema.hpp"
 
@@ -117,56 +120,90 @@ void machine_section(PanelContext& c, NodeId id) {
   }
 }
 
-// The samples as points: drag one to move it; the cross is the current input.
-void sample_plot(PanelContext& c, NodeId id, const json& samples, bool two_d) {
+// Whether sample `s`'s position is written as numbers (a derived one, "speed", is not dragged).
+bool numeric_position(const json& s) {
+  if (!s.is_object() || !s.contains("position")) return false;
+  const json& p = s["position"];
+  return p.is_number() || (p.is_array() && std::all_of(p.begin(), p.end(), [](const json& v) { return v.is_number(); }));
+}
+
+// The samples as points over the runtime's triangulation (blend_space_plot.hpp): drag a point to
+// move its sample (written on release; the graph is rebuilt and the triangles follow); the cross
+// is the live input.
+void sample_plot(PanelContext& c, NodeId id, const json& samples) {
+  const BlendSpacePlot plot = blend_space_plot(c.doc, id, c.current_binding);
+  const bool two_d = plot.two_d;
   const ImVec2 size{220.0f, two_d ? 220.0f : 40.0f};
   const ImVec2 lo = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("plot", size);
+  const bool hovered = ImGui::IsItemHovered();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(lo, {lo.x + size.x, lo.y + size.y}, IM_COL32(30, 32, 38, 255));
-  float min_x = 0, max_x = 1, min_y = 0, max_y = 1;
-  std::vector<std::pair<float, float>> points;
-  for (const json& s : samples) {
-    const json& p = s.contains("position") ? s["position"] : json();
-    const float x = p.is_array() && !p.empty() && p[0].is_number() ? p[0].get<float>() : p.is_number() ? p.get<float>() : 0.0f;
-    const float y = p.is_array() && p.size() > 1 && p[1].is_number() ? p[1].get<float>() : 0.0f;
-    points.emplace_back(x, y);
+  // The live input (the space's parameters), also inside the plotted range.
+  const json& e = c.doc.entry(id);
+  std::optional<std::array<double, 2>> input;
+  if (c.instance != nullptr && e.contains("parameters") && e["parameters"].is_array()) {
+    std::array<double, 2> in{0.0, 0.0};
+    for (std::size_t a = 0; a < e["parameters"].size() && a < 2; ++a) {
+      if (!e["parameters"][a].is_string()) continue;
+      if (auto p = c.instance->definition().find_parameter(e["parameters"][a].get<std::string>())) in[a] = c.instance->param(*p);
+    }
+    input = in;
   }
-  for (auto [x, y] : points) {
-    min_x = std::min(min_x, x), max_x = std::max(max_x, x), min_y = std::min(min_y, y), max_y = std::max(max_y, y);
-  }
-  const float px = (max_x - min_x) * 0.1f + 1e-3f, py = (max_y - min_y) * 0.1f + 1e-3f;
+  double min_x = 0, max_x = 1, min_y = 0, max_y = 1;
+  for (const auto& p : plot.points) min_x = std::min(min_x, p[0]), max_x = std::max(max_x, p[0]), min_y = std::min(min_y, p[1]), max_y = std::max(max_y, p[1]);
+  const double px = (max_x - min_x) * 0.1 + 1e-3, py = (max_y - min_y) * 0.1 + 1e-3;
   min_x -= px, max_x += px, min_y -= py, max_y += py;
-  auto to_screen = [&](float x, float y) {
-    return ImVec2{lo.x + (x - min_x) / (max_x - min_x) * size.x, two_d ? lo.y + size.y - (y - min_y) / (max_y - min_y) * size.y : lo.y + size.y * 0.5f};
+  auto to_screen = [&](double x, double y) {
+    return ImVec2{lo.x + static_cast<float>((x - min_x) / (max_x - min_x)) * size.x,
+                  two_d ? lo.y + size.y - static_cast<float>((y - min_y) / (max_y - min_y)) * size.y : lo.y + size.y * 0.5f};
   };
+  auto point = [&](std::uint32_t i) { return to_screen(plot.points[i][0], plot.points[i][1]); };
+  const ImU32 edge = IM_COL32(110, 140, 190, 255);
+  for (const auto& t : plot.triangles) {
+    if (t[0] < plot.points.size() && t[1] < plot.points.size() && t[2] < plot.points.size()) dl->AddTriangle(point(t[0]), point(t[1]), point(t[2]), edge, 1.0f);
+  }
+  for (std::size_t k = 1; k < plot.order.size(); ++k) {
+    if (plot.order[k - 1] < plot.points.size() && plot.order[k] < plot.points.size()) dl->AddLine(point(plot.order[k - 1]), point(plot.order[k]), edge, 2.0f);
+  }
   static int dragging = -1;
   const ImVec2 mouse = ImGui::GetIO().MousePos;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const ImVec2 at = to_screen(points[i].first, points[i].second);
+  for (std::size_t i = 0; i < plot.points.size(); ++i) {
+    const ImVec2 at = point(static_cast<std::uint32_t>(i));
     dl->AddCircleFilled(at, 5.0f, IM_COL32(230, 210, 90, 255));
-    const std::string clip = samples[i].contains("clip") ? str(samples[i]["clip"]) : "";
+    const std::string clip = i < samples.size() && samples[i].contains("clip") ? str(samples[i]["clip"]) : "";
     dl->AddText({at.x + 6.0f, at.y - 6.0f}, IM_COL32(220, 220, 220, 255), clip.c_str());
-    if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(0) && std::fabs(mouse.x - at.x) < 7 && std::fabs(mouse.y - at.y) < 7) dragging = static_cast<int>(i);
+    if (hovered && ImGui::IsMouseClicked(0) && std::fabs(mouse.x - at.x) < 7 && std::fabs(mouse.y - at.y) < 7 && i < samples.size() &&
+        numeric_position(samples[i])) {
+      dragging = static_cast<int>(i);
+    }
+  }
+  auto at_mouse = [&] {
+    const double x = min_x + static_cast<double>((mouse.x - lo.x) / size.x) * (max_x - min_x);
+    const double y = min_y + static_cast<double>((lo.y + size.y - mouse.y) / size.y) * (max_y - min_y);
+    return std::array<double, 2>{std::round(x * 100.0) / 100.0, two_d ? std::round(y * 100.0) / 100.0 : 0.0};
+  };
+  if (dragging >= 0 && static_cast<std::size_t>(dragging) < plot.points.size()) {
+    const ImVec2 from = point(static_cast<std::uint32_t>(dragging));
+    const ImVec2 to = two_d ? mouse : ImVec2{mouse.x, from.y};
+    dl->AddLine(from, to, IM_COL32(255, 230, 120, 160), 1.0f);
+    dl->AddCircle(to, 6.0f, IM_COL32(255, 230, 120, 255), 0, 2.0f);
   }
   if (dragging >= 0 && ImGui::IsMouseReleased(0)) {
-    const float x = min_x + (mouse.x - lo.x) / size.x * (max_x - min_x);
-    const float y = min_y + (lo.y + size.y - mouse.y) / size.y * (max_y - min_y);
-    const json position = two_d ? json::array({std::round(x * 100.0f) / 100.0f, std::round(y * 100.0f) / 100.0f}) : json(std::round(x * 100.0f) / 100.0f);
+    const auto p = at_mouse();
+    const json position = two_d ? json::array({p[0], p[1]}) : json(p[0]);
     report(c, c.doc.set_property(id, "/samples/" + std::to_string(dragging) + "/position", position));
     dragging = -1;
   }
-  // The input point: the live parameters of the space.
-  const json& e = c.doc.entry(id);
-  if (c.instance != nullptr && e.contains("parameters") && e["parameters"].is_array()) {
-    float in[2] = {0.0f, 0.0f};
-    for (std::size_t a = 0; a < e["parameters"].size() && a < 2; ++a) {
-      if (!e["parameters"][a].is_string()) continue;
-      if (auto p = c.instance->definition().find_parameter(e["parameters"][a].get<std::string>())) in[a] = static_cast<float>(c.instance->param(*p));
-    }
-    const ImVec2 at = to_screen(in[0], in[1]);
+  if (input) {
+    const ImVec2 at = to_screen((*input)[0], (*input)[1]);
     dl->AddLine({at.x - 6, at.y}, {at.x + 6, at.y}, IM_COL32(120, 220, 255, 255), 2.0f);
     dl->AddLine({at.x, at.y - 6}, {at.x, at.y + 6}, IM_COL32(120, 220, 255, 255), 2.0f);
+  }
+  if (!plot.bound) {
+    ImGui::TextDisabled("(the triangulation shows once the graph is valid)");
+  } else if (two_d) {
+    ImGui::TextDisabled("%zu triangles (the runtime's, built at bind)", plot.triangles.size());
   }
 }
 
@@ -175,7 +212,7 @@ void blend_space_section(PanelContext& c, NodeId id) {
   const json samples = e.contains("samples") && e["samples"].is_array() ? e["samples"] : json::array();
   const bool two_d = e.contains("parameters") && e["parameters"].is_array() && e["parameters"].size() == 2;
   ImGui::TextUnformatted("Samples (drag a point; the cross is the input)");
-  sample_plot(c, id, samples, two_d);
+  sample_plot(c, id, samples);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     ImGui::PushID(2000 + static_cast<int>(i));
     slot_row(c, {id, "/samples/" + std::to_string(i)}, "sample " + std::to_string(i));
