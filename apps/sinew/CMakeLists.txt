@@ -39,6 +39,7 @@ if(TARGET sinew::render AND TARGET sinew::editor)
     graph_edit/edit_panels.cpp
     graph_edit/edit_properties.cpp
     graph_edit/blend_space_plot.cpp
+    graph_edit/mask_editor.cpp
     graph_edit/edit_app.cpp)
   target_include_directories(sinew_graph_edit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/graph_edit)
   target_include_directories(sinew_graph_edit SYSTEM PUBLIC ${SINEW_IMGUI_INCLUDE_DIR})

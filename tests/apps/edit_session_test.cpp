@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "blend_space_plot.hpp"
+#include "mask_editor.hpp"
 #include "sinew/graph/trace.hpp"
 
 namespace sinew::cli {
@@ -169,6 +170,54 @@ TEST(EditBlendSpacePlot, ShowsTheBindingsTriangulationAndFollowsADraggedSample) 
   EXPECT_FALSE(plot.bound);
   EXPECT_TRUE(plot.triangles.empty());
   EXPECT_EQ(plot.points[4][0], 6.0);
+  fs::remove_all(folder);
+}
+
+TEST(EditMaskEditor, ListsJointsAsOneStepAndShowsTheBindingsWeights) {
+  const fs::path folder = fs::temp_directory_path() / ("sinew-edit-mask-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  std::string text = read(fs::path(SINEW_SOURCE_DIR) / "examples/robot-layers.json");
+  const std::string from = "\"../assets/", to = "\"" + std::string(SINEW_ASSETS_DIR) + "/";
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(folder / "layers.json", std::ios::binary) << text;
+  auto opened = EditSession::open(folder / "layers.json", "");
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  EditSession& s = **opened;
+  ASSERT_FALSE(s.load_asset());
+  s.refresh();
+  ASSERT_FALSE(s.issue().has_value());
+  const Skeleton& skeleton = s.asset()->skeleton;
+  const auto abdomen = static_cast<std::size_t>(skeleton.find("Abdomen"));
+  const auto neck = static_cast<std::size_t>(skeleton.find("Neck"));
+  // upper_body: branch Abdomen, blend depth 1: 1/2 at Abdomen, 1 below, 0 outside (Hips).
+  auto w = live_mask_weights(s.binding(), "/masks/0");
+  ASSERT_TRUE(w.has_value());
+  EXPECT_FLOAT_EQ((*w)[abdomen], 0.5f);
+  EXPECT_FLOAT_EQ((*w)[neck], 1.0f);
+  EXPECT_FLOAT_EQ((*w)[static_cast<std::size_t>(skeleton.find("Hips"))], 0.0f);
+  EXPECT_FALSE(live_mask_weights(s.binding(), "/masks/7").has_value());
+  EXPECT_FALSE(live_mask_weights(nullptr, "/masks/0").has_value());
+  // Neck listed at 0.25: one step writing "joints"; the rebound weights show it.
+  editor::Document& d = s.document();
+  const std::string before = d.text();
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Neck", 0.25));
+  EXPECT_EQ(d.data()["masks"][0]["joints"], editor::json::parse(R"([{"joint": "Neck", "weight": 0.25}])"));
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Head", 0.0));
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Neck", 0.75));  // replaces, keeps the order
+  EXPECT_EQ(d.data()["masks"][0]["joints"], editor::json::parse(R"([{"joint": "Neck", "weight": 0.75}, {"joint": "Head", "weight": 0.0}])"));
+  s.refresh();
+  ASSERT_FALSE(s.issue().has_value());
+  w = live_mask_weights(s.binding(), "/masks/0");
+  EXPECT_FLOAT_EQ((*w)[neck], 0.75f);
+  EXPECT_FLOAT_EQ((*w)[static_cast<std::size_t>(skeleton.find("Head"))], 0.0f);
+  EXPECT_FLOAT_EQ((*w)[abdomen], 0.5f);  // the branch elsewhere
+  // Unlisting both removes "joints"; undoing the five steps gives the file back.
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Neck", std::nullopt));
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Head", std::nullopt));
+  EXPECT_FALSE(d.data()["masks"][0].contains("joints"));
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(d.undo());
+  EXPECT_EQ(d.text(), before);
+  EXPECT_TRUE(set_mask_joint(d, editor::kGraph, "/masks/9", "Neck", 1.0).has_value());
   fs::remove_all(folder);
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "edit_panels.hpp"
+#include "mask_editor.hpp"
 #include "sinew/graph/instance.hpp"
 
 namespace sinew::cli {
@@ -114,7 +115,8 @@ void EditorApp::draw_windows(std::chrono::steady_clock::time_point now) {
     if (ImGui::Button("Keep mine")) disk_changed_ = false;
   }
 
-  PanelContext context{doc, canvas_, session_->instance(), session_->issue() ? nullptr : session_->binding(), {}, {}};
+  PanelContext context{doc, canvas_, session_->instance(), session_->issue() ? nullptr : session_->binding(),
+                       session_->asset() != nullptr ? &session_->asset()->skeleton : nullptr, {}, {}};
   if (const Asset* asset = session_->asset()) {
     for (const Clip& clip : asset->clips) context.clip_names.push_back(clip.name());
   }
@@ -125,6 +127,7 @@ void EditorApp::draw_windows(std::chrono::steady_clock::time_point now) {
     draw_properties(context, canvas_.selection().size() == 1 ? *canvas_.selection().begin() : kGraph);
   }
   if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) draw_legend(doc);
+  if (ImGui::CollapsingHeader("Masks")) draw_masks(context);
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginChild("canvas", {0.0f, 0.0f}, true, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);

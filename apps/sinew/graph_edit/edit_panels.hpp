@@ -19,6 +19,7 @@ struct PanelContext {
   EditCanvas& canvas;
   graph::Instance* instance;            // the live graph, or null
   const graph::Binding* current_binding;  // the live graph's binding when it is the document's, or null
+  const Skeleton* skeleton;               // the asset's, for the mask editor's joint tree (or null)
   std::vector<std::string> clip_names;  // the asset's clips, for the pickers
   std::string message;                  // set by an operation that failed
 };

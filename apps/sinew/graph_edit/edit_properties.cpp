@@ -9,6 +9,7 @@
 
 #include "blend_space_plot.hpp"
 #include "edit_panels.hpp"
+#include "mask_editor.hpp"
 #include "sinew/editor/kind_schema.hpp"
 
 namespace sinew::cli {
@@ -58,6 +59,26 @@ void slot_row(PanelContext& c, const Slot& slot, const std::string& label) {
   ImGui::PopID();
 }
 
+// The crossfade's curve, drawn (weight over the fade, docs/graph-format.md "Transitions":
+// linear w = x, smoothstep w = 3x^2 - 2x^3); a click switches between them (linear is the
+// default, written by removing the key).
+bool curve_button(bool smoothstep) {
+  const ImVec2 size{26.0f, ImGui::GetFrameHeight()};
+  const ImVec2 lo = ImGui::GetCursorScreenPos();
+  const bool clicked = ImGui::InvisibleButton("##curve", size);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s crossfade (click: %s)", smoothstep ? "smoothstep" : "linear", smoothstep ? "linear" : "smoothstep");
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(lo, {lo.x + size.x, lo.y + size.y}, IM_COL32(30, 32, 38, 255), 2.0f);
+  ImVec2 points[9];
+  for (int k = 0; k <= 8; ++k) {
+    const float x = static_cast<float>(k) / 8.0f;
+    const float w = smoothstep ? x * x * (3.0f - 2.0f * x) : x;
+    points[k] = {lo.x + 3.0f + x * (size.x - 6.0f), lo.y + size.y - 3.0f - w * (size.y - 6.0f)};
+  }
+  dl->AddPolyline(points, 9, IM_COL32(230, 210, 90, 255), 0, 1.5f);
+  return clicked;
+}
+
 void machine_section(PanelContext& c, NodeId id) {
   const json& e = c.doc.entry(id);
   const json states = e.contains("states") && e["states"].is_array() ? e["states"] : json::array();
@@ -84,7 +105,7 @@ void machine_section(PanelContext& c, NodeId id) {
     ImGui::EndCombo();
   }
 
-  ImGui::TextUnformatted("Transitions (from, to, when, duration s, priority)");
+  ImGui::TextUnformatted("Transitions (from, to, when, duration s, priority, curve)");
   const json transitions = e.contains("transitions") && e["transitions"].is_array() ? e["transitions"] : json::array();
   for (std::size_t i = 0; i < transitions.size(); ++i) {
     ImGui::PushID(1000 + static_cast<int>(i));
@@ -100,6 +121,11 @@ void machine_section(PanelContext& c, NodeId id) {
     if (text_field("##duration", t.contains("duration") ? str(t["duration"]) : "0", typed, 40.0f)) report(c, c.doc.set_property(id, at + "/duration", typed_json(typed)));
     ImGui::SameLine();
     if (text_field("##priority", t.contains("priority") ? str(t["priority"]) : "0", typed, 30.0f)) report(c, c.doc.set_property(id, at + "/priority", typed_json(typed)));
+    ImGui::SameLine();
+    if (curve_button(t.contains("curve") && t["curve"] == "smoothstep")) {
+      report(c, t.contains("curve") && t["curve"] == "smoothstep" ? c.doc.remove_property(id, at + "/curve")
+                                                                   : c.doc.set_property(id, at + "/curve", "smoothstep"));
+    }
     ImGui::SameLine();
     if (ImGui::SmallButton("x")) report(c, c.doc.remove_transition(id, i));
     ImGui::PopID();
@@ -241,7 +267,28 @@ void layer_section(PanelContext& c, NodeId id) {
     ImGui::SameLine();
     if (text_field("mask", layers[i].contains("mask") ? str(layers[i]["mask"]) : "", typed, 80.0f)) report(c, c.doc.set_property(id, at + "/mask", typed_json(typed)));
     ImGui::SameLine();
+    ImGui::SetNextItemWidth(60.0f);
+    if (ImGui::BeginCombo("##masks", "masks")) {  // a named mask, or an inline one to edit here
+      const json& data = c.doc.data();
+      if (data.contains("masks") && data["masks"].is_array()) {
+        for (const json& m : data["masks"]) {
+          if (m.is_object() && m.contains("name") && m["name"].is_string() && ImGui::Selectable(str(m["name"]).c_str())) {
+            report(c, c.doc.set_property(id, at + "/mask", m["name"]));
+          }
+        }
+      }
+      if (ImGui::Selectable("(inline)") && c.skeleton != nullptr && !c.skeleton->roots().empty()) {
+        report(c, c.doc.set_property(id, at + "/mask", json{{"branch", c.skeleton->names()[c.skeleton->roots()[0]]}}));
+      }
+      if (ImGui::Selectable("(none)")) report(c, c.doc.remove_property(id, at + "/mask"));
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
     if (ImGui::SmallButton("remove")) report(c, c.doc.remove_layer(id, i));
+    if (layers[i].contains("mask") && layers[i]["mask"].is_object() && ImGui::TreeNode("inline mask")) {
+      mask_editor(c, id, at + "/mask", "/layers/" + std::to_string(c.doc.index(id)) + at + "/mask");
+      ImGui::TreePop();
+    }
     ImGui::PopID();
   }
   if (ImGui::Button("add layer") && !c.clip_names.empty()) report(c, c.doc.add_layer(id, {NodeKind::kClip, c.clip_names.front()}, json::object()));
