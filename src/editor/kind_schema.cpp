@@ -1,31 +1,37 @@
-// Each kind's slots and new entry (docs/graph-format.md gives the keys; docs/editor.md the
-// templates).
+// Each kind's slots and new entry, read from the kind's own editing description
+// (sinew/graph/node_editing.hpp, defined in src/graph/nodes/<kind>/editing.cpp): the editor keeps
+// no list of kinds of its own.
 #include "sinew/editor/kind_schema.hpp"
 
+#include <array>
 #include <string>
+
+#include "sinew/graph/node_editing.hpp"
 
 namespace sinew::editor {
 
 using graph::NodeKind;
 using nlohmann::json;
 
+namespace {
+
+KindSchema schema_of(NodeKind kind) {
+  const graph::NodeEditing& e = graph::node_editing(kind);
+  KindSchema s{kind, {}, e.list_key, e.list_motion, {}, e.list_clip_only};
+  for (const char* p : e.fixed_slots) s.fixed_slots.emplace_back(p);
+  for (const char* p : e.clip_only_slots) s.clip_only_slots.emplace_back(p);
+  return s;
+}
+
+}  // namespace
+
 const KindSchema& kind_schema(NodeKind kind) {
-  static const KindSchema kClip{NodeKind::kClip, {}, "", "", {}, false};
-  static const KindSchema kMachine{NodeKind::kMachine, {}, "states", "", {}, false};
-  static const KindSchema kBlend{NodeKind::kBlend, {"/from", "/to"}, "", "", {}, false};
-  static const KindSchema kBlendSpace{NodeKind::kBlendSpace, {}, "samples", "", {}, true};
-  static const KindSchema kLayer{NodeKind::kLayer, {"/base"}, "layers", "/motion", {}, false};
-  static const KindSchema kAdditive{NodeKind::kAdditive, {"/base", ""}, "", "", {""}, false};
-  static const KindSchema kInput{NodeKind::kTwoBoneIk, {"/input"}, "", "", {}, false};
-  switch (kind) {
-    case NodeKind::kClip: return kClip;
-    case NodeKind::kMachine: return kMachine;
-    case NodeKind::kBlend: return kBlend;
-    case NodeKind::kBlendSpace: return kBlendSpace;
-    case NodeKind::kLayer: return kLayer;
-    case NodeKind::kAdditive: return kAdditive;
-    default: return kInput;  // the IK kinds, the mirror and the foot locks: one "input"
-  }
+  static const auto kSchemas = [] {
+    std::array<KindSchema, graph::kNodeKindCount> out{};
+    for (std::size_t k = 0; k < graph::kNodeKindCount; ++k) out[k] = schema_of(static_cast<NodeKind>(k));
+    return out;
+  }();
+  return kSchemas[static_cast<std::size_t>(kind) < graph::kNodeKindCount ? static_cast<std::size_t>(kind) : 0];
 }
 
 std::vector<std::string> slot_pointers(NodeKind kind, const json& entry) {
@@ -40,42 +46,12 @@ std::vector<std::string> slot_pointers(NodeKind kind, const json& entry) {
 }
 
 json new_entry(NodeKind kind, const std::string& name) {
-  json e = {{"name", name}};
-  switch (kind) {
-    case NodeKind::kClip: return json();
-    case NodeKind::kMachine: e["states"] = json::array(); break;
-    case NodeKind::kBlend:
-      e["parameter"] = "";
-      e["range"] = {0.0, 1.0};
-      break;
-    case NodeKind::kBlendSpace:
-      e["parameters"] = json::array();
-      e["samples"] = json::array();
-      break;
-    case NodeKind::kLayer: e["layers"] = json::array(); break;
-    case NodeKind::kAdditive: e["reference"] = "first_frame"; break;
-    case NodeKind::kTwoBoneIk:
-      e["root"] = "";
-      e["mid"] = "";
-      e["end"] = "";
-      e["target"] = {0.0, 0.0, 0.0};
-      e["pole"] = {0.0, 0.0, 1.0};
-      break;
-    case NodeKind::kAim:
-      e["chain"] = json::array();
-      e["target"] = {0.0, 0.0, 1.0};
-      break;
-    case NodeKind::kFootPlacement:
-      e["pelvis"] = "";
-      e["legs"] = json::array();
-      break;
-    case NodeKind::kMirror: e["axis"] = "x"; break;
-    case NodeKind::kFootLocks:
-      e["pelvis"] = "";
-      e["legs"] = json::array();
-      break;
-    default: break;
-  }
+  const char* keys = graph::node_editing(kind).new_entry_keys;
+  if (keys == nullptr) return json();
+  // The kind's own text (EditorEveryKind checks every kind's parses to an object).
+  json e = json::parse(keys, nullptr, false);
+  if (!e.is_object()) e = json::object();
+  e["name"] = name;
   return e;
 }
 

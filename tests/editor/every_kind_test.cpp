@@ -9,6 +9,7 @@
 #include "sinew/editor/kind_schema.hpp"
 #include "sinew/editor/validation.hpp"
 #include "sinew/graph/load.hpp"
+#include "sinew/graph/node_editing.hpp"
 
 namespace sinew::editor {
 namespace {
@@ -123,6 +124,35 @@ TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {
     EXPECT_EQ(e["name"], "n") << graph::node_kind_key(kind);
     const KindSchema& s = kind_schema(kind);
     EXPECT_TRUE(!s.fixed_slots.empty() || !s.list_key.empty()) << graph::node_kind_key(kind);
+  }
+}
+
+// The editor reads each kind's description from the kind (src/graph/nodes/<kind>/editing.cpp):
+// its new-entry text is a JSON object without the name or a slot, its slots are JSON pointers,
+// and a kind with entries has a way to be played into (a fixed slot or a list).
+TEST(EditorEveryKind, EachKindsEditingDescriptionIsWellFormed) {
+  for (std::size_t k = 0; k < graph::kNodeKindCount; ++k) {
+    const auto kind = static_cast<NodeKind>(k);
+    const graph::NodeEditing& e = graph::node_editing(kind);
+    const std::string key = graph::node_kind_key(kind);
+    EXPECT_EQ(e.new_entry_keys == nullptr, graph::node_kind_items_key(kind) == nullptr) << key;
+    if (e.new_entry_keys == nullptr) continue;
+    const json keys = json::parse(e.new_entry_keys, nullptr, false);
+    ASSERT_TRUE(keys.is_object()) << key << ": " << e.new_entry_keys;
+    EXPECT_FALSE(keys.contains("name")) << key;
+    for (const char* slot : e.fixed_slots) {
+      const std::string p = slot;
+      EXPECT_TRUE(p.empty() || (p[0] == '/' && p.find('/', 1) == std::string::npos)) << key << ": " << p;
+      if (!p.empty()) {
+        EXPECT_FALSE(keys.contains(p.substr(1))) << key << ": a new entry leaves its slot " << p << " empty";
+      }
+    }
+    const std::string list = e.list_key;
+    if (!list.empty()) {
+      EXPECT_TRUE(keys.contains(list) && keys[list].is_array()) << key << ": starts with an empty " << list;
+    }
+    EXPECT_TRUE(!e.fixed_slots.empty() || !list.empty()) << key;
+    EXPECT_EQ(new_entry(kind, "n").size(), keys.size() + 1) << key;
   }
 }
 

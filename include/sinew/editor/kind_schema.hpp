@@ -1,5 +1,6 @@
 // What the editor knows of each node kind beyond the graph's kind table: where in a kind's entry
-// its input motions go (its slots), and the entry a new node of the kind starts as.
+// its input motions go (its slots), and the entry a new node of the kind starts as. Both are read
+// from the kind's own editing description (sinew/graph/node_editing.hpp, in the kind's folder).
 #pragma once
 
 #include <string>

@@ -4,12 +4,17 @@
 #include "nodes/kind_table.hpp"
 
 #include "nodes/node_ops.hpp"
+#include "sinew/graph/node_editing.hpp"
 
 namespace sinew::graph::detail {
 
 #define SINEW_GRAPH_DECLARE_ROW(name) extern const KindRow k##name##Kind;
 SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_DECLARE_ROW)
 #undef SINEW_GRAPH_DECLARE_ROW
+// Each kind's editing description (nodes/<kind>/editing.cpp, sinew/graph/node_editing.hpp).
+#define SINEW_GRAPH_DECLARE_EDITING(name) extern const NodeEditing k##name##Editing;
+SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_DECLARE_EDITING)
+#undef SINEW_GRAPH_DECLARE_EDITING
 
 namespace {
 
@@ -17,6 +22,9 @@ namespace {
 const KindRow* const kRows[] = {SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_ROW)};
 #undef SINEW_GRAPH_ROW
 static_assert(std::size(kRows) == kNodeKindCount, "one row per NodeKind");
+#define SINEW_GRAPH_EDITING(name) &k##name##Editing,
+const NodeEditing* const kEditing[] = {SINEW_GRAPH_NODE_KINDS(SINEW_GRAPH_EDITING)};
+#undef SINEW_GRAPH_EDITING
 // The rows are constant-initialized (addresses only), so a lookup needs no guard at any time. A
 // row's `kind` is its place in the list (the enum is made from the same list).
 
@@ -38,6 +46,10 @@ const char* node_kind_label(NodeKind kind) {
 }
 const char* node_kind_items_key(NodeKind kind) {
   return static_cast<std::size_t>(kind) < kNodeKindCount ? detail::kind_row(kind).items_key : nullptr;
+}
+const NodeEditing& node_editing(NodeKind kind) {
+  static const NodeEditing kNone{};
+  return static_cast<std::size_t>(kind) < kNodeKindCount ? *detail::kEditing[static_cast<std::size_t>(kind)] : kNone;
 }
 int node_kind_version(NodeKind kind) {
   return static_cast<std::size_t>(kind) < kNodeKindCount ? detail::kind_row(kind).version : 0;
