@@ -104,6 +104,16 @@ void mask_editor(PanelContext& c, NodeId owner, const std::string& pointer, cons
     const bool open = ImGui::TreeNodeEx("##joint", flags, "%s%s: %s", name == branch ? "* " : "", name.c_str(), weight_text);
     ImGui::PopStyleColor();
     ImGui::SameLine(std::max(controls_x, ImGui::GetCursorPosX()));
+    if (const JointIndex first = skeleton.find(name); first != j) {
+      // A mask names joints: the name means the first joint so named (parents first), not this one.
+      ImGui::TextDisabled("(the name is joint #%d's)", static_cast<int>(first));
+      if (open) {
+        for (JointIndex child : children) row(child, level + 1);
+        ImGui::TreePop();
+      }
+      ImGui::PopID();
+      return;
+    }
     if (ImGui::SmallButton("branch")) report(c.doc.set_property(owner, pointer + "/branch", name));
     ImGui::SameLine();
     bool on = listed.has_value();
