@@ -273,7 +273,10 @@ void EditCanvas::draw(Document& doc, const std::optional<editor::Issue>& issue, 
     if (dragging_nodes_ && moved_nodes_) {
       // A move is one step: every box's position is saved with the file (undo puts them back).
       std::vector<std::pair<NodeId, editor::Position>> all;
-      for (const Box& box : boxes_) all.push_back({box.id, {position_[box.id].x, position_[box.id].y}});
+      for (const Box& box : boxes_) {
+        const ImVec2 at = position_[box.id];
+        all.push_back({box.id, {static_cast<double>(at.x), static_cast<double>(at.y)}});
+      }
       if (auto error = doc.set_positions(all)) message_ = error->message;
     }
     dragging_wire_.reset();
