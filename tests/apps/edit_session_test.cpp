@@ -4,6 +4,9 @@
 // disk. On a copy of examples/robot-locomotion.json beside the RobotExpressive asset.
 #include "edit_session.hpp"
 
+#include <algorithm>
+#include <array>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "blend_space_plot.hpp"
+#include "mask_editor.hpp"
 #include "sinew/graph/trace.hpp"
 
 namespace sinew::cli {
@@ -112,6 +117,108 @@ TEST_F(EditSessionTest, AFileThatIsNotJsonOpensEmptyWithItsError) {
   EXPECT_EQ(read(file_), "{\"format\": ");  // not overwritten by opening
   EXPECT_FALSE(EditSession::open(folder_ / "missing.json", "").ok());
   EXPECT_TRUE(EditSession::open(folder_ / "missing.json", "x.glb").ok());
+}
+
+// The triangles as sorted index triples, in sorted order (to compare sets by hand).
+std::vector<std::array<std::uint32_t, 3>> sorted(std::vector<std::array<std::uint32_t, 3>> t) {
+  for (auto& tri : t) std::sort(tri.begin(), tri.end());
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+TEST(EditBlendSpacePlot, ShowsTheBindingsTriangulationAndFollowsADraggedSample) {
+  const fs::path folder = fs::temp_directory_path() / ("sinew-edit-plot-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  std::string text = read(fs::path(SINEW_SOURCE_DIR) / "examples/robot-blendspace-2d.json");
+  const std::string from = "\"../assets/", to = "\"" + std::string(SINEW_ASSETS_DIR) + "/";
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(folder / "mood.json", std::ios::binary) << text;
+  auto opened = EditSession::open(folder / "mood.json", "");
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  EditSession& s = **opened;
+  ASSERT_FALSE(s.load_asset());
+  s.refresh();
+  ASSERT_NE(s.binding(), nullptr);
+  const NodeId mood = s.document().find(NodeKind::kBlendSpace, "mood");
+  // Samples Idle (0,0), Walking (1.5,0), Running (3,0), Dance (0,1), WalkJump (2,1): Delaunay by
+  // hand gives Idle-Walking-Dance, Walking-Running-WalkJump and Walking-WalkJump-Dance (each
+  // circumcircle empty: e.g. Idle-Walking-Dance's, centre (0.75, 0.5), r^2 0.8125, leaves
+  // WalkJump at 1.8125 outside).
+  BlendSpacePlot plot = blend_space_plot(s.document(), mood, s.binding());
+  EXPECT_TRUE(plot.bound);
+  EXPECT_TRUE(plot.two_d);
+  ASSERT_EQ(plot.points.size(), 5u);
+  EXPECT_EQ(plot.points[4][0], 2.0);
+  EXPECT_EQ(plot.triangles, s.binding()->blend_space_layout(0).triangles);  // the runtime's own
+  using T = std::vector<std::array<std::uint32_t, 3>>;
+  EXPECT_EQ(sorted(plot.triangles), (T{{0, 1, 3}, {1, 2, 4}, {1, 3, 4}}));
+  // WalkJump dragged to (0.5, 1): inside Idle-Walking-Dance's circle (0.3125 < 0.8125), so the
+  // triangulation becomes Idle-Walking-WalkJump, Idle-WalkJump-Dance, Walking-Running-WalkJump.
+  ASSERT_FALSE(s.document().set_property(mood, "/samples/4/position", editor::json::array({0.5, 1.0})));
+  s.refresh();
+  ASSERT_FALSE(s.issue().has_value());
+  plot = blend_space_plot(s.document(), mood, s.binding());
+  EXPECT_EQ(plot.points[4][0], 0.5);
+  EXPECT_EQ(sorted(plot.triangles), (T{{0, 1, 4}, {0, 3, 4}, {1, 2, 4}}));
+  // Three samples in a line: an error; the plot shows the file's points and no triangles (the
+  // binding playing is an older graph's).
+  ASSERT_FALSE(s.document().set_property(mood, "/samples/3/position", editor::json::array({4.5, 0.0})));
+  ASSERT_FALSE(s.document().set_property(mood, "/samples/4/position", editor::json::array({6.0, 0.0})));
+  s.refresh();
+  ASSERT_TRUE(s.issue().has_value());
+  plot = blend_space_plot(s.document(), mood, nullptr);
+  EXPECT_FALSE(plot.bound);
+  EXPECT_TRUE(plot.triangles.empty());
+  EXPECT_EQ(plot.points[4][0], 6.0);
+  fs::remove_all(folder);
+}
+
+TEST(EditMaskEditor, ListsJointsAsOneStepAndShowsTheBindingsWeights) {
+  const fs::path folder = fs::temp_directory_path() / ("sinew-edit-mask-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  std::string text = read(fs::path(SINEW_SOURCE_DIR) / "examples/robot-layers.json");
+  const std::string from = "\"../assets/", to = "\"" + std::string(SINEW_ASSETS_DIR) + "/";
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(folder / "layers.json", std::ios::binary) << text;
+  auto opened = EditSession::open(folder / "layers.json", "");
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  EditSession& s = **opened;
+  ASSERT_FALSE(s.load_asset());
+  s.refresh();
+  ASSERT_FALSE(s.issue().has_value());
+  const Skeleton& skeleton = s.asset()->skeleton;
+  const auto abdomen = static_cast<std::size_t>(skeleton.find("Abdomen"));
+  const auto neck = static_cast<std::size_t>(skeleton.find("Neck"));
+  // upper_body: branch Abdomen, blend depth 1: 1/2 at Abdomen, 1 below, 0 outside (Hips).
+  auto w = live_mask_weights(s.binding(), "/masks/0");
+  ASSERT_TRUE(w.has_value());
+  EXPECT_FLOAT_EQ((*w)[abdomen], 0.5f);
+  EXPECT_FLOAT_EQ((*w)[neck], 1.0f);
+  EXPECT_FLOAT_EQ((*w)[static_cast<std::size_t>(skeleton.find("Hips"))], 0.0f);
+  EXPECT_FALSE(live_mask_weights(s.binding(), "/masks/7").has_value());
+  EXPECT_FALSE(live_mask_weights(nullptr, "/masks/0").has_value());
+  // Neck listed at 0.25: one step writing "joints"; the rebound weights show it.
+  editor::Document& d = s.document();
+  const std::string before = d.text();
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Neck", 0.25));
+  EXPECT_EQ(d.data()["masks"][0]["joints"], editor::json::parse(R"([{"joint": "Neck", "weight": 0.25}])"));
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Head", 0.0));
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Neck", 0.75));  // replaces, keeps the order
+  EXPECT_EQ(d.data()["masks"][0]["joints"], editor::json::parse(R"([{"joint": "Neck", "weight": 0.75}, {"joint": "Head", "weight": 0.0}])"));
+  s.refresh();
+  ASSERT_FALSE(s.issue().has_value());
+  w = live_mask_weights(s.binding(), "/masks/0");
+  EXPECT_FLOAT_EQ((*w)[neck], 0.75f);
+  EXPECT_FLOAT_EQ((*w)[static_cast<std::size_t>(skeleton.find("Head"))], 0.0f);
+  EXPECT_FLOAT_EQ((*w)[abdomen], 0.5f);  // the branch elsewhere
+  // Unlisting both removes "joints"; undoing the five steps gives the file back.
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Neck", std::nullopt));
+  ASSERT_FALSE(set_mask_joint(d, editor::kGraph, "/masks/0", "Head", std::nullopt));
+  EXPECT_FALSE(d.data()["masks"][0].contains("joints"));
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(d.undo());
+  EXPECT_EQ(d.text(), before);
+  EXPECT_TRUE(set_mask_joint(d, editor::kGraph, "/masks/9", "Neck", 1.0).has_value());
+  fs::remove_all(folder);
 }
 
 }  // namespace
