@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -154,7 +155,13 @@ Skate skate(const std::shared_ptr<const Binding>& binding, double blend_speed, d
   return out;
 }
 
-void root_at_stride(json& j) { j["root"] = {{"stride_warps", "strides"}}; }
+// The stride warp at the root, with a narrower play-rate range than the example's (so that the
+// strides take more of the difference, which is what these tests look at).
+void root_at_stride(json& j) {
+  j["root"] = {{"stride_warps", "strides"}};
+  j["stride_warps"][0]["play_rate"] = {0.85, 1.15};
+  j["stride_warps"][0]["stride_scale"] = {0.6, 1.6};
+}
 
 TEST_F(Warps, TheActorMovesAtTheRequestedSpeed) {
   for (double requested : {0.8, 1.5}) {
@@ -177,6 +184,8 @@ TEST_F(Warps, StridesSkateFarLessThanPlayRateScalingAlone) {
     const Skate w = skate(warped, 1.07, 1.07 * factor);
     const Skate r = skate(rate_only, 1.07, 1.07 * factor);
     EXPECT_LT(w.mean_cm_s, 0.2 * r.mean_cm_s) << factor << ": " << w.mean_cm_s << " against " << r.mean_cm_s;
+    std::printf("requested %.2fx the walk: %.2f cm/s with the stride warp, %.2f with play-rate scaling alone\n", factor,
+                w.mean_cm_s, r.mean_cm_s);
     EXPECT_GT(r.mean_cm_s, 10.0) << factor;  // the baseline does skate, so the comparison means something
     EXPECT_LE(w.worst_extension, 0.99 + 1e-4);
   }
