@@ -22,6 +22,9 @@ add_library(sinew_graph STATIC
   bind_events.cpp
   contacts.cpp
   contact_setup.cpp
+  curves.cpp
+  curve_setup.cpp
+  bind_curves.cpp
   bind_joints.cpp
   bind_root_motion.cpp
   events.cpp

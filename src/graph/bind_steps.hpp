@@ -20,6 +20,9 @@ struct BindSteps {
   static std::optional<Error> events(Binding& b);
   // contact_setup.cpp: every clip node's contact ranges, derived or authored.
   static std::optional<Error> contacts(Binding& b);
+  // bind_curves.cpp: the curve names, defaults, every clip node's sources, additive references,
+  // mask curve weights, mirrored curves and morph targets' curves. After layers().
+  static std::optional<Error> curves(Binding& b);
   static std::optional<Error> sync_markers(Binding& b, std::size_t space);
   // bind_layers.cpp: mask weights, the layer root joint, additive references and baked clips.
   static std::optional<Error> layers(Binding& b);

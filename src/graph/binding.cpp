@@ -31,7 +31,7 @@ long find_clip_index(std::span<const Clip> clips, std::string_view name) {
 }
 
 Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
-                              std::span<const Clip> clips) {
+                              std::span<const Clip> clips, std::span<const Mesh> meshes) {
   // Asset clip names hashed once (first of a name wins, as in find_clip_index): binding is
   // linear in clip nodes + asset clips.
   std::unordered_map<std::string_view, long> by_name;
@@ -53,6 +53,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   b.definition_ = std::move(definition);
   b.skeleton_ = &skeleton;
   b.asset_clips_ = &clips;
+  b.meshes_ = meshes;
   if (auto error = BindSteps::root_motion(b)) return *error;
   if (auto error = BindSteps::events(b)) return *error;
   if (auto error = BindSteps::contacts(b)) return *error;
@@ -60,7 +61,9 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
     if (row->bind == nullptr) continue;
     if (auto error = row->bind(b)) return *error;
   }
+  if (auto error = BindSteps::curves(b)) return *error;
   b.asset_clips_ = nullptr;
+  b.meshes_ = {};
   return b;
 }
 

@@ -55,7 +55,8 @@ Definition Compiler::run(std::string source) {
   d.parameter_names_ = ParamNames(d.parameters_);
   check_parameters();
   check_clip_settings(desc_);
-  d.curve_names_ = detail::check_contacts(desc_);
+  for (const std::string& foot : detail::check_contacts(desc_)) curve(foot, "/contacts/feet", true);
+  check_clip_curves();
   d.contacts_ = desc_.contacts;
   d.event_names_ = check_events(desc_);
   d.event_min_weight_ = desc_.event_min_weight;

@@ -7,14 +7,23 @@
 #include <unordered_map>
 
 #include "compiler.hpp"
+#include "number_text.hpp"
+#include "sinew/graph/curves.hpp"
 #include "sinew/graph/limits.hpp"
 
 namespace sinew::graph::detail {
 namespace {
 
-void check_mask(const MaskDesc& mask, const std::string& path) {
-  if (mask.branch.empty() && mask.joints.empty()) {
-    fail(path, "a mask needs a 'branch', 'joints' or both");
+void check_mask(Compiler& c, const MaskDesc& mask, const std::string& path) {
+  if (mask.branch.empty() && mask.joints.empty() && mask.curves.empty()) {
+    fail(path, "a mask needs a 'branch', 'joints', 'curves' or more of them");
+  }
+  if (mask.curves.size() > kMaxMaskCurves) fail(path + "/curves", "more than " + std::to_string(kMaxMaskCurves) + " curves");
+  for (const MaskCurveDesc& curve : mask.curves) {
+    const std::string cpath = path + "/curves/" + pointer_token(curve.name);
+    if (curve.name.empty()) fail(cpath, "empty curve name");
+    if (!std::isfinite(curve.weight) || curve.weight < 0.0 || curve.weight > 1.0) fail(cpath, "mask weight must be a number in [0, 1]");
+    c.curve(curve.name, cpath, false);
   }
   if (mask.blend_depth < 0) fail(path + "/blend_depth", "blend depth must be a whole number >= 0");
   if (mask.branch.empty() && mask.blend_depth != 0) fail(path + "/blend_depth", "blend depth applies to a branch");
@@ -41,7 +50,7 @@ void check_named_masks(Compiler& c) {
     const std::string path = "/masks/" + std::to_string(m);
     if (mask.name.empty()) fail(path + "/name", "empty mask name");
     if (mask_names.find(mask.name) != m) fail(path + "/name", "duplicate mask " + quoted(mask.name));
-    check_mask(mask, path);
+    check_mask(c, mask, path);
     c.out().masks_.push_back({path, mask});
   }
 }
@@ -56,7 +65,7 @@ std::uint32_t resolve_mask(Compiler& c, const MaskRefDesc& ref, const std::strin
       return *found;
     }
     case MaskRefDesc::Kind::kInline:
-      check_mask(ref.mask, path);
+      check_mask(c, ref.mask, path);
       c.out().masks_.push_back({path, ref.mask});
       return static_cast<std::uint32_t>(c.out().masks_.size() - 1);
   }

@@ -45,12 +45,18 @@ class Compiler {
   std::optional<std::uint32_t> find_mask(std::string_view name) const { return mask_names_.find(name); }
   // The index of sync group `name` in Definition::sync_groups(), added on first use.
   std::uint32_t sync_group(const std::string& name);
+  // The index of curve `name` in Definition::curve_names(), added on first use (named at `path`;
+  // `produced`: the file gives it values there). compile_curves.cpp.
+  std::uint32_t curve(const std::string& name, const std::string& path, bool produced);
+  // An expression's curve("x") reads mapped from Expression::curves to Definition::curve_names().
+  void map_expression_curves(Expression& e, const std::string& path);
   // What a kind keeps between its checks and its expansions (e.g. prepared transitions).
   std::any& kind_state(NodeKind kind) { return kind_state_[static_cast<std::size_t>(kind)]; }
 
  private:
   void check_counts();
   void check_parameters();
+  void check_clip_curves();  // compile_curves.cpp: the "clips" entries' "curves"
   std::size_t check_acyclic(const MotionDesc& m, const std::string& base);
 
   const GraphDesc& desc_;

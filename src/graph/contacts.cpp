@@ -65,29 +65,3 @@ float contact_at(std::span<const std::array<float, 2>> ranges, double time_s) {
 }
 
 }  // namespace sinew::graph
-
-#include "nodes/node_ops.hpp"
-
-namespace sinew::graph::detail {
-
-void node_curves(const InstanceState& s, NodeIndex node, std::span<float> clip_weights, std::span<float> out) {
-  std::fill(out.begin(), out.end(), 0.0f);
-  if (out.empty()) return;
-  std::fill(clip_weights.begin(), clip_weights.end(), 0.0f);
-  float frozen = 0.0f;
-  add_clip_weights(s, node, 1.0f, clip_weights, frozen);
-  double total = 0.0;
-  for (const float w : clip_weights) total += w > 0.0f ? static_cast<double>(w) : 0.0;
-  if (!(total > 0.0)) return;
-  for (std::size_t f = 0; f < out.size(); ++f) {
-    double sum = 0.0;
-    for (std::size_t c = 0; c < clip_weights.size(); ++c) {
-      if (clip_weights[c] <= 0.0f) continue;
-      sum += static_cast<double>(clip_weights[c]) *
-             static_cast<double>(contact_at(s.binding->contact_ranges(c, f), s.clips[c].player.time_s()));
-    }
-    out[f] = static_cast<float>(sum / total);
-  }
-}
-
-}  // namespace sinew::graph::detail

@@ -235,6 +235,7 @@ class Parser {
     if (name == "state_time") return push_fact(Fact::kStateTime, Type::kNumber);
     if (name == "normalized_time") return push_fact(Fact::kNormalizedTime, Type::kNumber);
     if (name == "finished") return push_fact(Fact::kFinished, Type::kBool);
+    if (name == "curve") return parse_curve(at);
     const std::optional<std::uint16_t> found = names_.find(name);
     if (!found || *found >= params_.size()) return fail_type(at, "unknown parameter '" + std::string(name) + "'");
     const std::uint16_t index = *found;
@@ -250,6 +251,31 @@ class Parser {
       out_->triggers.push_back(index);
     }
     return type == ParamType::kFloat || type == ParamType::kInt ? Type::kNumber : Type::kBool;
+  }
+
+  // curve("name"): the graph output's value of curve `name` as of the last evaluate (a number).
+  // The name is kept in Expression::curves; the instruction's index points there until the
+  // compiler maps it to Definition::curve_names().
+  std::optional<Type> parse_curve(std::size_t at) {
+    if (!accept("(")) return fail_type(pos_, "expected '(' after curve: curve(\"name\")");
+    skip_space();
+    if (pos_ >= text_.size() || text_[pos_] != '"') return fail_type(pos_, "expected a quoted curve name: curve(\"name\")");
+    const std::size_t first = ++pos_;
+    while (pos_ < text_.size() && text_[pos_] != '"') ++pos_;
+    if (pos_ >= text_.size()) return fail_type(first - 1, "unterminated curve name");
+    const std::string name(text_.substr(first, pos_ - first));
+    ++pos_;
+    if (name.empty()) return fail_type(first - 1, "empty curve name");
+    if (!accept(")")) return fail_type(pos_, "expected ')' to close the curve( at column " + std::to_string(at + 1));
+    auto& curves = out_->curves;
+    auto found = std::find(curves.begin(), curves.end(), name);
+    if (found == curves.end()) {
+      if (curves.size() >= 0xFFFF) return fail_type(at, "too many curves");
+      curves.push_back(name);
+      found = curves.end() - 1;
+    }
+    emit(OpCode::kCurve, 1, static_cast<std::uint16_t>(found - curves.begin()));
+    return Type::kNumber;
   }
 
   std::optional<Type> push_fact(Fact fact, Type type) {
@@ -271,7 +297,7 @@ class Parser {
 }  // namespace
 
 bool is_fact_name(std::string_view name) {
-  return name == "state_time" || name == "normalized_time" || name == "finished" ||
+  return name == "state_time" || name == "normalized_time" || name == "finished" || name == "curve" ||
          name == "true" || name == "false";
 }
 
@@ -314,7 +340,8 @@ Result<Expression> parse_expression(std::string_view text, std::span<const Param
   return expression;
 }
 
-bool evaluate(const Expression& expression, std::span<const double> params, const StateFacts& facts) {
+bool evaluate(const Expression& expression, std::span<const double> params, const StateFacts& facts,
+              std::span<const float> curves) {
   if (expression.code.empty()) return true;
   double stack[kMaxExpressionStack];
   std::uint32_t top = 0;  // number of values on the stack
@@ -329,6 +356,7 @@ bool evaluate(const Expression& expression, std::span<const double> params, cons
           case Fact::kFinished: stack[top++] = facts.finished ? 1.0 : 0.0; break;
         }
         break;
+      case OpCode::kCurve: stack[top++] = in.index < curves.size() ? static_cast<double>(curves[in.index]) : 0.0; break;
       case OpCode::kNot: stack[top - 1] = stack[top - 1] != 0.0 ? 0.0 : 1.0; break;
       case OpCode::kNegate: stack[top - 1] = -stack[top - 1]; break;
       default: {

@@ -58,6 +58,7 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   st.binding = binding_.get();
   st.def = &def;
   st.joint_count = binding_->skeleton().joint_count();
+  st.curve_count = binding_->curve_names().size();
   const std::size_t scratch_depth = def.nodes().empty() ? 0 : detail::scratch_need(def, 0);
   std::size_t cursor_groups = 0;
   for (std::size_t i = 0; i < def.clips().size(); ++i) cursor_groups += SamplingCursors::group_count(binding_->clip(i));
@@ -95,8 +96,12 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
     st.sync_members = c.take<detail::SyncMember>(grouped_clips);
     st.node_state_offsets = c.take<std::uint32_t>(has_node_states ? def.nodes().size() : 0);
     node_state_storage = c.take<std::max_align_t>((node_state_bytes + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t));
-    st.curves = c.take<float>(def.curve_names().size());
-    st.curve_clip_weights = c.take<float>(def.curve_names().empty() ? 0 : def.clips().size());
+    const std::size_t nc = st.curve_count;
+    st.curves = c.take<float>(nc);
+    st.scratch_curves = c.take<float>(scratch_depth * nc);
+    st.snapshot_curves_all = c.take<float>(def.machines().size() * nc);
+    st.last_output_curves = c.take<float>(def.inertial_machine_count() * nc);
+    st.inertial_curves = c.take<InertialChannel>(def.inertial_machine_count() * nc);
   };
   BlockCarver measure(nullptr);
   carve(measure);
@@ -145,7 +150,7 @@ void Instance::reset() {
   state_.update_count = 0;
   std::fill(state_.sync_groups.begin(), state_.sync_groups.end(), SyncGroupRuntime{});
   std::fill(state_.node_states.begin(), state_.node_states.end(), std::byte{0});
-  std::fill(state_.curves.begin(), state_.curves.end(), 0.0f);
+  std::copy(binding_->curve_defaults().begin(), binding_->curve_defaults().end(), state_.curves.begin());
   detail::enter_node(state_, 0);
 }
 
@@ -163,14 +168,15 @@ void Instance::update(double dt_s) {
   detail::advance_sync_groups(state_, ctx.dt_s);
 }
 
-void Instance::evaluate(std::span<Transform> out_local) {
-  detail::evaluate_node(state_, 0, out_local);
-  if (!state_.curves.empty()) detail::node_curves(state_, 0, state_.curve_clip_weights, state_.curves);
-}
+void Instance::evaluate(std::span<Transform> out_local) { detail::evaluate_node(state_, 0, out_local, state_.curves); }
 
 void Instance::curves_now(std::span<float> out) const {
-  std::vector<float> weights(definition().clips().size());
-  detail::node_curves(state_, 0, weights, out);
+  // Evaluating changes what some nodes keep (inertial slots, foot locks): a copy evaluates.
+  Instance copy(binding_);
+  copy.copy_state_from(*this);
+  std::vector<Transform> pose(state_.joint_count);
+  copy.evaluate(pose);
+  std::copy_n(copy.curves().begin(), std::min(out.size(), copy.curves().size()), out.begin());
 }
 
 std::span<const std::byte> Instance::node_state(NodeIndex node) const {
@@ -195,6 +201,9 @@ void Instance::copy_state_from(const Instance& other) {
   std::copy(o.sync_groups.begin(), o.sync_groups.end(), state_.sync_groups.begin());
   std::copy(o.node_states.begin(), o.node_states.end(), state_.node_states.begin());
   std::copy(o.curves.begin(), o.curves.end(), state_.curves.begin());
+  std::copy(o.snapshot_curves_all.begin(), o.snapshot_curves_all.end(), state_.snapshot_curves_all.begin());
+  std::copy(o.last_output_curves.begin(), o.last_output_curves.end(), state_.last_output_curves.begin());
+  std::copy(o.inertial_curves.begin(), o.inertial_curves.end(), state_.inertial_curves.begin());
   state_.update_count = o.update_count;
   state_.root_motion = o.root_motion;
   std::copy_n(o.fired.begin(), o.fired_count, state_.fired.begin());

@@ -133,7 +133,7 @@ ClipFileDesc read_clip_file(const json& j, const std::string& path) {
 ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
   const Object o(j, path,
                  {"clip", "root_motion", "root_joint", "extract_yaw", "extract_vertical", "markers", "markers_from_joints",
-                  "events", "contacts"});
+                  "events", "contacts", "curves"});
   ClipSettingsDesc c;
   c.clip = o.string("clip");
   c.root_motion = o.choice<RootMotionMode>(
@@ -166,6 +166,7 @@ ClipSettingsDesc read_clip_settings(const json& j, const std::string& path) {
     c.events.push_back(std::move(event));
   }
   read_clip_contacts(o, c);
+  read_clip_curves(o, c);
   return c;
 }
 

@@ -161,5 +161,7 @@ std::vector<MotionDesc> read_input(const Object& o);
 // contact_setup.cpp: the top-level "contacts" object, and a clip settings entry's "contacts".
 void read_contacts(const Object& graph, GraphDesc& out);
 void read_clip_contacts(const Object& clip, ClipSettingsDesc& out);
+// curve_setup.cpp: a clip settings entry's authored "curves".
+void read_clip_curves(const Object& clip, ClipSettingsDesc& out);
 
 }  // namespace sinew::graph::load_detail

@@ -16,6 +16,14 @@ void read_mask_keys(const Object& o, MaskDesc& mask) {
     const Object entry(joints[i], o.at("joints") + "/" + std::to_string(i), {"joint", "weight"});
     mask.joints.push_back({entry.string("joint"), entry.number_or("weight", 1.0)});
   }
+  if (!o.has("curves")) return;
+  const json& curves = o.get("curves");
+  if (!curves.is_object()) fail(o.at("curves"), std::string("expected an object of curve weights, {\"Angry\": 1}, got ") + json_type(curves));
+  if (curves.size() > kMaxMaskCurves) fail(o.at("curves"), "more than " + std::to_string(kMaxMaskCurves) + " curves");
+  for (const auto& [name, weight] : curves.items()) {
+    if (!weight.is_number()) fail(o.at("curves") + "/" + detail::pointer_token(name), std::string("expected a weight in [0, 1], got ") + json_type(weight));
+    mask.curves.push_back({name, weight.get<double>()});
+  }
 }
 
 }  // namespace
@@ -32,7 +40,7 @@ MaskRefDesc read_mask_ref(const Object& o) {
   }
   if (!v.is_object()) fail(o.at("mask"), std::string("expected a mask name or a mask object, got ") + json_type(v));
   ref.kind = MaskRefDesc::Kind::kInline;
-  read_mask_keys(Object(v, o.at("mask"), {"branch", "blend_depth", "joints"}), ref.mask);
+  read_mask_keys(Object(v, o.at("mask"), {"branch", "blend_depth", "joints", "curves"}), ref.mask);
   return ref;
 }
 
@@ -57,7 +65,7 @@ LayerSpace read_space(const Object& o, const char* key) {
 }
 
 MaskDesc read_mask(const json& j, const std::string& path) {
-  const Object o(j, path, {"name", "branch", "blend_depth", "joints"});
+  const Object o(j, path, {"name", "branch", "blend_depth", "joints", "curves"});
   MaskDesc mask;
   mask.name = o.string("name");
   read_mask_keys(o, mask);

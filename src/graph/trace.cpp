@@ -133,13 +133,23 @@ nlohmann::ordered_json trace_json(double t_s, const Instance& instance, const Ac
     }
   }
   line["params"] = std::move(params);
-  if (!def.curve_names().empty()) {
-    // The output's contact curves now (docs/graph-format.md, "Contacts").
-    std::vector<float> values(def.curve_names().size());
+  const auto curve_names = instance.binding().curve_names();
+  if (!curve_names.empty()) {
+    // The output's curves now (docs/graph-format.md, "Curves"): the contact feet under
+    // "contacts", every other curve under "curves".
+    std::vector<float> values(curve_names.size());
     instance.curves_now(values);
-    nlohmann::ordered_json contacts = nlohmann::ordered_json::object();
-    for (std::size_t f = 0; f < values.size(); ++f) contacts[def.curve_names()[f]] = shortest_double(values[f]);
-    line["contacts"] = std::move(contacts);
+    const std::size_t feet = def.contacts().feet.size();
+    if (feet > 0) {
+      nlohmann::ordered_json contacts = nlohmann::ordered_json::object();
+      for (std::size_t f = 0; f < feet; ++f) contacts[curve_names[f]] = shortest_double(values[f]);
+      line["contacts"] = std::move(contacts);
+    }
+    if (values.size() > feet) {
+      nlohmann::ordered_json curves = nlohmann::ordered_json::object();
+      for (std::size_t k = feet; k < values.size(); ++k) curves[curve_names[k]] = shortest_double(values[k]);
+      line["curves"] = std::move(curves);
+    }
   }
   // Each kind's fields (its row's trace), in table order.
   for (const detail::KindRow* row : detail::kind_rows()) {

@@ -69,7 +69,7 @@ TEST(LayerErrors, EachNamesThePointerAndTheProblem) {
        "g.json: /masks/0/joints/0/weight: mask weight must be a number in [0, 1]"},
       {graph(R"([{"name": "upper", "joints": [{"joint": "head"}, {"joint": "head"}]}])", kLayers, kAdditives),
        "g.json: /masks/0/joints/1/joint: joint 'head' listed twice"},
-      {graph(R"([{"name": "upper"}])", kLayers, kAdditives), "g.json: /masks/0: a mask needs a 'branch', 'joints' or both"},
+      {graph(R"([{"name": "upper"}])", kLayers, kAdditives), "g.json: /masks/0: a mask needs a 'branch', 'joints', 'curves' or more of them"},
       {graph(R"([{"name": "upper", "branch": "chest"}, {"name": "upper", "branch": "head"}])", kLayers, kAdditives),
        "g.json: /masks/1/name: duplicate mask 'upper'"},
       {graph(kMasks, kLayers, R"([{"name": "nod", "base": {"layer": "ww"}, "clip": "Nop"}])"),

@@ -339,7 +339,7 @@ int run_graph(const GraphRunArgs& args) {
   // Inertialized transitions take the source's velocity from the last evaluated output: like a
   // game, the run then evaluates every frame (docs/graph-format.md, "Inertialized transitions").
   // So do foot locks, which step once per evaluated update (docs/graph-format.md, "Foot locks").
-  const bool evaluate_every_frame = definition.inertial_machine_count() > 0 || !definition.curve_names().empty();
+  const bool evaluate_every_frame = definition.inertial_machine_count() > 0 || !shared_binding->curve_names().empty();
   std::vector<Transform> frame_local(evaluate_every_frame ? asset.skeleton.joint_count() : 0);
   graph::ActorMotion actor;  // the character's placement, moved by root motion
   PoseSampler poses(asset, shared_binding, pose_times);

@@ -13,9 +13,11 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "sinew/graph/curves.hpp"
 #include "sinew/graph/definition.hpp"
 #include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/clip.hpp"
+#include "sinew/runtime/mesh.hpp"
 #include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
 
@@ -68,14 +70,24 @@ struct BlendSpaceLayout {
   }
 };
 
+// Where one clip gets one curve's value (docs/graph-format.md, "Curves"): a contact foot's ranges,
+// or a key series (a morph weights track of the clip, or keys authored in the graph file).
+struct BoundCurveSource {
+  std::uint32_t curve = 0;  // into Binding::curve_names()
+  std::uint32_t foot = kNoCurve;  // a contact foot (Definition::contacts()), else kNoCurve: `keys`
+  ScalarKeys keys;
+};
+
 class Binding {
  public:
   // Resolves every clip node's name against `clips`: the first clip with that name, else "#N"
   // for clip index N. Errors read "<graph source>: <json pointer>: unknown clip 'Wlk'".
   // `skeleton` and `clips` are referenced, not copied: they must outlive the Binding and every
   // Instance made from it.
+  // `meshes` (optional) give the morph targets whose weights become curves; they must outlive
+  // the Binding too.
   static Result<Binding> bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
-                              std::span<const Clip> clips);
+                              std::span<const Clip> clips, std::span<const Mesh> meshes = {});
 
   const Definition& definition() const { return *definition_; }
   const Skeleton& skeleton() const { return *skeleton_; }
@@ -114,6 +126,32 @@ class Binding {
   std::span<const std::array<float, 2>> contact_ranges(std::size_t clip_node, std::size_t foot) const {
     return contact_ranges_[clip_node * definition_->contacts().feet.size() + foot];
   }
+  // Curves (docs/graph-format.md, "Curves"): Definition::curve_names(), then the meshes' morph
+  // targets the file does not name, in mesh and target order. Instance::curves() has one value per name.
+  std::span<const std::string> curve_names() const { return curve_names_; }
+  std::uint32_t find_curve(std::string_view name) const;  // kNoCurve when none
+  // The value of each curve in a clip that does not give it (a morph target's default weight, else 0).
+  std::span<const float> curve_defaults() const { return curve_defaults_; }
+  // What clip node `clip_node` gives (one source per curve it has; the others take their defaults).
+  std::span<const BoundCurveSource> curve_sources(std::size_t clip_node) const { return curve_sources_[clip_node]; }
+  // Additive `additive`'s reference curve values (one per curve).
+  std::span<const float> additive_reference_curves(std::size_t additive) const {
+    return std::span<const float>(additive_reference_curves_).subspan(additive * curve_names_.size(), curve_names_.size());
+  }
+  // Mask `mask`'s weight per curve (0 for the curves it does not name).
+  std::span<const float> mask_curve_weights(std::size_t mask) const {
+    return std::span<const float>(mask_curve_weights_).subspan(mask * curve_names_.size(), curve_names_.size());
+  }
+  // Per curve, the curve a mirror node moves its value to (itself when its name has no mirror).
+  std::span<const std::uint32_t> mirrored_curves() const { return mirrored_curves_; }
+  // Per target of mesh `mesh` (the `meshes` given to bind), the curve that drives its weight;
+  // empty for a mesh without morph targets.
+  std::span<const std::uint32_t> morph_curves(std::size_t mesh) const {
+    return mesh < morph_curves_.size() ? std::span<const std::uint32_t>(morph_curves_[mesh]) : std::span<const std::uint32_t>{};
+  }
+  // The morph weights of mesh `mesh` from a pose's curves (`curves`: one per curve_names()), one
+  // per target into `out`. No allocation.
+  void morph_weights(std::size_t mesh, std::span<const float> curves, std::span<float> out) const;
   // True when some clip node extracts root motion (tools then report it).
   bool extracts_root_motion() const { return extracts_root_motion_; }
   // What a kind that keeps its bound data in the generic store bound, as the kind's type T
@@ -146,7 +184,15 @@ class Binding {
   std::vector<BoundFootPlacement> foot_placements_;
   std::vector<std::vector<std::array<float, 2>>> contact_ranges_;  // clip nodes x contact feet
   std::array<std::any, kNodeKindCount> kind_bound_;
+  std::vector<std::string> curve_names_;
+  std::vector<float> curve_defaults_;
+  std::vector<std::vector<BoundCurveSource>> curve_sources_;  // per clip node
+  std::vector<float> additive_reference_curves_;              // additives x curves
+  std::vector<float> mask_curve_weights_;                     // masks x curves
+  std::vector<std::uint32_t> mirrored_curves_;
+  std::vector<std::vector<std::uint32_t>> morph_curves_;      // per mesh, per target
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
+  std::span<const Mesh> meshes_;                        // during bind only
 };
 
 // The clip `name` names in `clips`: an exact name match (first one), else "#N". -1 when none.

@@ -181,6 +181,8 @@ struct DefinitionParts {
   std::vector<FootPlacementNode> foot_placements_;
   ContactsDesc contacts_;
   std::vector<std::string> curve_names_;
+  std::vector<std::string> curve_paths_;      // per curve name: the JSON pointer that first named it
+  std::vector<std::uint8_t> curve_produced_;  // per curve name: 1 when the file gives it values
   std::vector<std::uint16_t> vec3_slots_;  // per parameter; kNoParameter for non-vec3
   std::size_t vec3_count_ = 0;
   // The compiled entries of kinds that keep them here, as the kind's own type
@@ -249,10 +251,17 @@ class Definition {
     return !p_.two_bone_iks_.empty() || !p_.aims_.empty() || !p_.foot_placements_.empty() ||
            p_.kind_entries_[static_cast<std::size_t>(NodeKind::kFootLocks)].has_value();
   }
-  // Contacts (docs/graph-format.md, "Contacts"): the feet and the derivation rule; the graph's
-  // curves, one per contact foot (its name), in that order (Instance::curves()).
+  // Contacts (docs/graph-format.md, "Contacts"): the feet and the derivation rule.
   const ContactsDesc& contacts() const { return p_.contacts_; }
+  // Curves the file names (docs/graph-format.md, "Curves"): the contact feet first (in order),
+  // then the authored curves, then the names masks, conditions and modify_curves nodes give, in
+  // order of first use. They are the first entries of Binding::curve_names(), which adds the
+  // asset's morph targets.
   std::span<const std::string> curve_names() const { return p_.curve_names_; }
+  // Where curve `k` was first named, and whether the file gives it values (a contact foot, an
+  // authored curve, a modify_curves target) rather than only reading or masking it.
+  const std::string& curve_path(std::size_t k) const { return p_.curve_paths_[k]; }
+  bool curve_produced(std::size_t k) const { return p_.curve_produced_[k] != 0; }
   // vec3 parameters: their values live apart from the numbers, slot vec3_slot(p) of vec3_count().
   std::uint16_t vec3_slot(ParamIndex param) const { return p_.vec3_slots_[param]; }
   std::size_t vec3_count() const { return p_.vec3_count_; }

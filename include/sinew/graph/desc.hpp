@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sinew/graph/contacts.hpp"
+#include "sinew/graph/curves.hpp"
 #include "sinew/graph/ik_desc.hpp"
 #include "sinew/graph/node_kinds.hpp"
 #include "sinew/graph/nodes/aim.hpp"
@@ -120,6 +121,7 @@ struct ClipSettingsDesc {
   std::vector<MarkerFromJointDesc> markers_from_joints;
   std::vector<EventDesc> events;
   std::vector<ClipContactDesc> contacts;  // authored contact ranges, per foot ("Contacts")
+  std::vector<CurveKeysDesc> curves;      // authored curves ("Curves")
 };
 
 // Layers, bone masks and additives (docs/graph-format.md, "Layers", "Bone masks", "Additive").
@@ -137,6 +139,9 @@ struct MaskDesc {
   std::string branch;  // root joint of the branch; empty = no branch (every joint 0)
   int blend_depth = 0;  // joints below the branch root over which the weight ramps to 1
   std::vector<MaskJointDesc> joints;
+  // Curves the mask lets through, with their weights; every other curve has weight 0
+  // (docs/graph-format.md, "Curves").
+  std::vector<MaskCurveDesc> curves;
 };
 
 // A weight: a float/int parameter by name, or a constant when `parameter` is empty.

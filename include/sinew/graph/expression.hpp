@@ -3,16 +3,19 @@
 //
 //   expr := or;  or := and ('||' and)*;  and := eq ('&&' eq)*;
 //   eq := rel (('==' | '!=') rel)*;  rel := unary (('<' | '<=' | '>' | '>=') unary)*;
-//   unary := ('!' | '-') unary | primary;  primary := number | true | false | name | '(' expr ')'
+//   unary := ('!' | '-') unary | primary;
+//   primary := number | true | false | name | 'curve' '(' '"' curve name '"' ')' | '(' expr ')'
 //
 // Names are parameters or the facts of the machine's current state: `state_time` (seconds since
 // the state was entered), `normalized_time` (its motion's clip time / duration, 0..1 per cycle),
 // `finished` (its once-clip has reached the end). float/int parameters are numbers, bool/trigger
-// parameters are true/false; operands are type-checked when parsing.
+// parameters are true/false; operands are type-checked when parsing. curve("x") is the graph
+// output's value of curve x as of the last evaluate (docs/graph-format.md, "Curves"), a number.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -29,6 +32,7 @@ enum class OpCode : std::uint8_t {
   kNumber,  // push `number`
   kParam,   // push parameter `index` (bools as 0/1)
   kFact,    // push fact `index`
+  kCurve,   // push curve `index` (Expression::curves while parsing; Definition::curve_names() once compiled)
   kNot, kNegate,
   kAnd, kOr,
   kLess, kLessEqual, kGreater, kGreaterEqual, kEqual, kNotEqual,
@@ -44,6 +48,7 @@ struct Expression {
   std::vector<Instruction> code;        // postfix; empty = always true
   std::vector<std::uint16_t> triggers;  // trigger parameters it reads (consumed when it fires)
   std::uint32_t max_stack = 0;          // evaluation stack depth it needs
+  std::vector<std::string> curves;      // curve names it reads, in order of first use
 };
 
 // The most nested operand depth an expression may need.
@@ -69,6 +74,8 @@ struct StateFacts {
 };
 
 // Evaluates a parsed expression. `params` holds every parameter's value (bools as 0/1).
-bool evaluate(const Expression& expression, std::span<const double> params, const StateFacts& facts);
+// `curves` the values kCurve indexes (0 past its end).
+bool evaluate(const Expression& expression, std::span<const double> params, const StateFacts& facts,
+              std::span<const float> curves = {});
 
 }  // namespace sinew::graph

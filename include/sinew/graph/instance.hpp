@@ -84,10 +84,11 @@ class Instance {
   static std::size_t event_capacity(const Binding& binding);
   // Writes the graph's local pose (joint_count transforms, parent space) into `out_local`.
   void evaluate(std::span<Transform> out_local);
-  // The graph's curves (Definition::curve_names(): the contact feet, docs/graph-format.md,
-  // "Contacts") as of the last evaluate(); 0 before it.
+  // The graph's curves (Binding::curve_names(), docs/graph-format.md, "Curves") as of the last
+  // evaluate(); their defaults before it.
   std::span<const float> curves() const { return state_.curves; }
-  // The same for the current state without evaluating (a tool view: allocates its scratch).
+  // The curves evaluate() would give now, without changing this instance (a tool view: it
+  // evaluates a copy, and allocates).
   void curves_now(std::span<float> out) const;
   // For tools (a kind's trace): the per-character state of node `node` (Definition::nodes()) of a
   // kind that keeps one (KindRow::state_bytes), empty otherwise.

@@ -120,14 +120,24 @@ struct InstanceState {
   // one entry per Definition::nodes() (kNoIndex: none), each an offset into node_states.
   std::span<std::byte> node_states;
   std::span<std::uint32_t> node_state_offsets;
-  // Curves (docs/graph-format.md, "Contacts"): the graph output's values as of the last evaluate,
-  // one per Definition::curve_names(); curve_clip_weights is their scratch (one per clip node).
+  // Curves (docs/graph-format.md, "Curves"): curve_count values per pose, one per
+  // Binding::curve_names(). `curves` is the graph output's as of the last evaluate; the pool,
+  // the snapshots and the inertial slots keep theirs beside their poses.
+  std::size_t curve_count = 0;
   std::span<float> curves;
-  std::span<float> curve_clip_weights;
+  std::span<float> scratch_curves;       // scratch_depth x curve_count
+  std::span<float> snapshot_curves_all;  // machines x curve_count
+  std::span<float> last_output_curves;   // inertial slots x curve_count
+  std::span<InertialChannel> inertial_curves;  // inertial slots x curve_count (direction.x: the offset's sign)
 
   std::span<Transform> snapshot(std::size_t machine) { return snapshots.subspan(machine * joint_count, joint_count); }
   std::span<Transform> last_output(std::uint32_t slot) { return last_outputs.subspan(slot * joint_count, joint_count); }
   std::span<InertialJoint> inertial_state(std::uint32_t slot) { return inertial.subspan(slot * joint_count, joint_count); }
+  std::span<float> snapshot_curves(std::size_t machine) { return snapshot_curves_all.subspan(machine * curve_count, curve_count); }
+  std::span<float> last_output_curve(std::uint32_t slot) { return last_output_curves.subspan(slot * curve_count, curve_count); }
+  std::span<InertialChannel> inertial_curve_state(std::uint32_t slot) {
+    return inertial_curves.subspan(slot * curve_count, curve_count);
+  }
   // The state of node `node` (an index into Definition::nodes()) of a kind that declares one.
   template <typename T>
   T& node_state(NodeIndex node) {

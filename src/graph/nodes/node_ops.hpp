@@ -11,7 +11,8 @@
 // - update(ctx): advance clocks and take transitions, top-down. ctx.weight is the node's weight in
 //   the output pose after this update (the product of the weights above it), so leaves add their
 //   root motion as weight * delta into ctx.root_motion.
-// - evaluate(out): write the node's local pose, bottom-up. Scratch poses come from the pool
+// - evaluate(out, curves): write the node's local pose and its curves (one per
+//   Binding::curve_names(); empty when the binding has none), bottom-up. Scratch poses come from the pool
 //   (ScratchPose); scratch_need() says how many a node's evaluate (with its children) holds at once,
 //   so that the Instance sizes the pool when it is created.
 #pragma once
@@ -46,7 +47,7 @@ struct SyncPhase {
 struct NodeOps {
   void (*enter)(InstanceState&, std::uint32_t index);
   void (*update)(InstanceState&, std::uint32_t index, const UpdateContext& ctx);
-  void (*evaluate)(InstanceState&, std::uint32_t index, std::span<Transform> out);
+  void (*evaluate)(InstanceState&, std::uint32_t index, std::span<Transform> out, std::span<float> curves);
   StateFacts (*facts)(const InstanceState&, std::uint32_t index);
   void (*add_clip_weights)(const InstanceState&, std::uint32_t index, float weight, std::span<float> out, float& frozen);
   bool (*get_phase)(const InstanceState&, std::uint32_t index, SyncPhase& out);
@@ -55,11 +56,6 @@ struct NodeOps {
 };
 
 const NodeOps& ops_of(NodeKind kind);
-
-// The curves of node `node` (docs/graph-format.md, "Contacts"): per contact foot, the sum over the
-// clip nodes of weight * contact(clip time), divided by the sum of the weights (0 when that is 0),
-// the weights being add_clip_weights(node, 1). `clip_weights` has one entry per clip node.
-void node_curves(const InstanceState& s, NodeIndex node, std::span<float> clip_weights, std::span<float> out);
 
 // Tool views shared with Instance.
 float blend_node_weight(const InstanceState& s, std::uint32_t blend_index);
@@ -77,9 +73,9 @@ inline void update_node(InstanceState& s, NodeIndex node, const UpdateContext& c
   const Node& n = s.def->nodes()[node];
   ops_of(n.kind).update(s, n.index, ctx);
 }
-inline void evaluate_node(InstanceState& s, NodeIndex node, std::span<Transform> out) {
+inline void evaluate_node(InstanceState& s, NodeIndex node, std::span<Transform> out, std::span<float> curves) {
   const Node& n = s.def->nodes()[node];
-  ops_of(n.kind).evaluate(s, n.index, out);
+  ops_of(n.kind).evaluate(s, n.index, out, curves);
 }
 inline StateFacts facts_of(const InstanceState& s, NodeIndex node) {
   const Node& n = s.def->nodes()[node];
@@ -107,16 +103,19 @@ class ScratchPose {
  public:
   explicit ScratchPose(InstanceState& s) : s_(s) {
     pose_ = s.scratch.subspan(s.scratch_used * s.joint_count, s.joint_count);
+    curves_ = s.scratch_curves.subspan(s.scratch_used * s.curve_count, s.curve_count);
     ++s.scratch_used;
   }
   ~ScratchPose() { --s_.scratch_used; }
   ScratchPose(const ScratchPose&) = delete;
   ScratchPose& operator=(const ScratchPose&) = delete;
   std::span<Transform> pose() const { return pose_; }
+  std::span<float> curves() const { return curves_; }
 
  private:
   InstanceState& s_;
   std::span<Transform> pose_;
+  std::span<float> curves_;
 };
 
 inline void add_weighted(RootMotion* total, float weight, const RootMotion& delta, std::uint8_t flips) {

@@ -2,6 +2,7 @@
 // applied over a base motion with a weight. The clip's clock is a clip node's (mode, speed).
 #include <algorithm>
 
+#include "curves_eval.hpp"
 #include "nodes/node_ops.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sinew/runtime/additive.hpp"
@@ -35,16 +36,23 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   update_node(s, add.clip_node, clip);
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const AdditiveNode& add = s.def->additives()[i];
-  evaluate_node(s, add.base, out);
+  evaluate_node(s, add.base, out, curves);
   const float w = weight_of(s, add);
   if (w == 0.0f) return;
   const std::uint32_t c = s.def->nodes()[add.clip_node].index;
-  const auto time_s = static_cast<float>(s.clips[c].player.time_s());
+  const double clip_time_s = s.clips[c].player.time_s();
+  const auto time_s = static_cast<float>(clip_time_s);
   const auto parents = s.binding->skeleton().parents();
   const std::span<const float> mask = add.mask == kNoMask ? std::span<const float>{} : s.binding->mask_weights(add.mask);
   const ScratchPose delta(s);
+  if (!curves.empty()) {
+    // Curves: base + w m (clip - reference), the clip's curves in the delta's slot.
+    write_clip_curves(s, c, clip_time_s, delta.curves());
+    add_curves(curves, delta.curves(), s.binding->additive_reference_curves(i), w,
+               add.mask == kNoMask ? std::span<const float>{} : s.binding->mask_curve_weights(add.mask));
+  }
   if (add.rotation_space == LayerSpace::kLocal) {
     // The baked clip of deltas (bind_layers.cpp), sampled with identity deltas as its rest.
     sample_clip(s.binding->clip(c), s.binding->identity_pose(), time_s, s.cursors[c], delta.pose());

@@ -10,9 +10,9 @@ namespace {
 NodeIndex input(const Definition& def, std::uint32_t i) { return def.aims()[i].input; }
 using Pass = PassThrough<input>;
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const AimNode& node = s.def->aims()[i];
-  evaluate_node(s, node.input, out);
+  evaluate_node(s, node.input, out, curves);
   const float weight = weight_of(s, node.weight);
   if (weight <= 0.0f) return;
   const BoundAim& bound = s.binding->aim(i);

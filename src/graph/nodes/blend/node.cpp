@@ -2,6 +2,7 @@
 // clamp((param - min) / (max - min), 0, 1).
 #include <algorithm>
 
+#include "curves_eval.hpp"
 #include "nodes/node_ops.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
@@ -29,14 +30,15 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   update_node(s, blend.to, to);
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const BlendNode& blend = s.def->blends()[i];
   const float w = weight_of(s, i);
-  if (w <= 0.0f) return evaluate_node(s, blend.from, out);
-  if (w >= 1.0f) return evaluate_node(s, blend.to, out);
+  if (w <= 0.0f) return evaluate_node(s, blend.from, out, curves);
+  if (w >= 1.0f) return evaluate_node(s, blend.to, out, curves);
   const ScratchPose to_pose(s);
-  evaluate_node(s, blend.from, out);
-  evaluate_node(s, blend.to, to_pose.pose());
+  evaluate_node(s, blend.from, out, curves);
+  evaluate_node(s, blend.to, to_pose.pose(), to_pose.curves());
+  blend_curves(curves, to_pose.curves(), w, curves);
   blend_two(out, to_pose.pose(), w, out);
 }
 

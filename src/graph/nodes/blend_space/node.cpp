@@ -8,6 +8,7 @@
 #include "nodes/blend_space/math.hpp"
 #include "events_eval.hpp"
 #include "root_motion_eval.hpp"
+#include "curves_eval.hpp"
 #include "nodes/node_ops.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
@@ -126,7 +127,7 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   }
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const BlendSpaceNode& space = s.def->blend_spaces()[i];
   const auto weights = weights_of(std::as_const(s), space);
   const auto samples = s.def->samples(space);
@@ -135,11 +136,11 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
   for (std::size_t k = 0; k < samples.size() && count < kMaxActive; ++k) {
     if (weights[k] > 0.0f) active[count++] = k;
   }
-  if (count == 0) return evaluate_node(s, samples[0].clip_node, out);
-  evaluate_node(s, samples[active[0]].clip_node, out);
+  if (count == 0) return evaluate_node(s, samples[0].clip_node, out, curves);
+  evaluate_node(s, samples[active[0]].clip_node, out, curves);
   if (count == 1) return;
   const ScratchPose second(s);
-  evaluate_node(s, samples[active[1]].clip_node, second.pose());
+  evaluate_node(s, samples[active[1]].clip_node, second.pose(), second.curves());
   std::array<WeightedPose, kMaxActive> poses{};
   poses[0] = {out, weights[active[0]]};
   poses[1] = {second.pose(), weights[active[1]]};
@@ -147,11 +148,18 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
     // The same formula as blend_weighted (normalised weights, nlerp in the first's hemisphere),
     // through the vector kernel.
     const float second_weight = weights[active[1]] / (weights[active[0]] + weights[active[1]]);
+    blend_curves(curves, second.curves(), second_weight, curves);
     return blend_two(out, second.pose(), second_weight, out);
   }
   const ScratchPose third(s);
-  evaluate_node(s, samples[active[2]].clip_node, third.pose());
+  evaluate_node(s, samples[active[2]].clip_node, third.pose(), third.curves());
   poses[2] = {third.pose(), weights[active[2]]};
+  // Curves: the weighted sum over the three, by the normalised weights.
+  const float total = weights[active[0]] + weights[active[1]] + weights[active[2]];
+  const float w0 = weights[active[0]] / total, w1 = weights[active[1]] / total, w2 = weights[active[2]] / total;
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    curves[k] = w0 * curves[k] + w1 * second.curves()[k] + w2 * third.curves()[k];
+  }
   blend_weighted(poses, out);
 }
 

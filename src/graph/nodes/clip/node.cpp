@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "curves_eval.hpp"
 #include "events_eval.hpp"
 #include "root_motion_eval.hpp"
 #include "sync_groups.hpp"
@@ -44,10 +45,12 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   add_weighted(ctx.root_motion, ctx.weight, delta, ctx.root_motion_flips);
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
-  const auto time_s = static_cast<float>(s.clips[i].player.time_s());
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
+  const double clip_time_s = s.clips[i].player.time_s();
+  const auto time_s = static_cast<float>(clip_time_s);
   sample_clip(s.binding->clip(i), s.binding->skeleton().rest_local(), time_s, s.cursors[i], out);
   remove_root_motion(s.binding->root_motion(i), out);
+  write_clip_curves(s, i, clip_time_s, curves);
 }
 
 StateFacts facts(const InstanceState& s, std::uint32_t i) {

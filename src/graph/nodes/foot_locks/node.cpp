@@ -79,7 +79,8 @@ void plant(FootLocksState& st, FootLockLegState& leg, const glm::vec3& foot) {
 
 // Step 1-3 of the rule, once per update: the actor moves, the contacts are read, each leg's phase
 // and lock weight advance.
-void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound, FootLocksState& st) {
+void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound, FootLocksState& st,
+          std::span<const float> contacts) {
   if (st.stepped_update != 0 && s.update_count != st.stepped_update + 1) {
     for (FootLockLegState& leg : st.legs) leg = FootLockLegState{};  // updates went by unevaluated: let go
   }
@@ -90,8 +91,6 @@ void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound,
   st.actor_yaw_rad = actor.yaw_rad;
   const double dt = st.pending_dt_s;
   st.pending_dt_s = 0.0;
-  std::array<float, kMaxContactFeet> contacts{};
-  node_curves(s, n.input, s.curve_clip_weights, std::span<float>(contacts.data(), s.def->curve_names().size()));
   for (std::size_t l = 0; l < bound.leg_count; ++l) {
     FootLockLegState& leg = st.legs[l];
     const glm::vec3 foot(s.model[bound.feet[l]][3]);
@@ -124,15 +123,15 @@ void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound,
   }
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const FootLocksNode& n = foot_locks_nodes(*s.def)[i];
-  evaluate_node(s, n.input, out);
+  evaluate_node(s, n.input, out, curves);
   const BoundFootLocks& bound = foot_locks_bound(*s.binding)[i];
   FootLocksState& st = state_of(s, n);
   const auto parents = s.binding->skeleton().parents();
   local_to_model(parents, out, s.model);
   const bool stepping = st.stepped_update != s.update_count;
-  if (stepping) step(s, n, bound, st);
+  if (stepping) step(s, n, bound, st, curves);  // the input's curves: the contact feet first
   const float weight = weight_of(s, n.weight);
 
   // Step 4: each leg's ankle target: the animated ankle moved by alpha * weight of the way from the

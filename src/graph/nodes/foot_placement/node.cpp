@@ -32,9 +32,9 @@ FootGround ground_under(const glm::vec3& ankle, const glm::vec3& point, glm::vec
   return ground;
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const FootPlacementNode& node = s.def->foot_placements()[i];
-  evaluate_node(s, node.input, out);
+  evaluate_node(s, node.input, out, curves);
   const float weight = weight_of(s, node.weight);
   if (weight <= 0.0f) return;
   const BoundFootPlacement& bound = s.binding->foot_placement(i);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "curves_eval.hpp"
 #include "nodes/node_ops.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sinew/runtime/layered_blend.hpp"
@@ -62,14 +63,15 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   }
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const LayerNode& layer = s.def->layers()[i];
-  evaluate_node(s, layer.base, out);
+  evaluate_node(s, layer.base, out, curves);
   for (const LayerEntryNode& entry : s.def->entries(layer)) {
     const float w = weight_of(s, entry);
     if (w <= 0.0f) continue;
     const ScratchPose pose(s);
-    evaluate_node(s, entry.motion, pose.pose());
+    evaluate_node(s, entry.motion, pose.pose(), pose.curves());
+    layer_curves(curves, pose.curves(), w, entry.mask == kNoMask ? std::span<const float>{} : s.binding->mask_curve_weights(entry.mask));
     // One layer at a time over the result so far: the same as layered_blend over the whole list.
     const PoseLayer one{pose.pose(), w, mask_of(s, entry),
                         entry.rotation_space == LayerSpace::kModel ? LayerRotationSpace::kModel

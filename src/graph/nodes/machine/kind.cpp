@@ -240,6 +240,7 @@ void MachineCompiler::prepare_transition(const MachineDesc& machine, const NameI
   }
   Result<Expression> condition = parse_expression(desc.condition, desc_.parameters, c.params());
   if (!condition) fail(path + "/when", condition.error().message);
+  c.map_expression_curves(*condition, path + "/when");
   if (desc.from.empty()) fail(path + "/from", "no source state");
   for (std::size_t f = 0; f < desc.from.size(); ++f) {
     std::uint32_t from = kAnyStateIndex;

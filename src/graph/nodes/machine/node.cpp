@@ -3,6 +3,7 @@
 // rules in short, docs/graph-format.md in full).
 #include <algorithm>
 
+#include "curves_eval.hpp"
 #include "nodes/node_ops.hpp"
 #include "sinew/runtime/inertialization.hpp"
 #include "sinew/runtime/pose_ops.hpp"
@@ -48,29 +49,54 @@ void enter(InstanceState& s, std::uint32_t m) {
 // The machine's output pose as it is now: the current state's, faded from a snapshot or a playing
 // source, or with an inertialization's offset added. Reads the snapshot (a fade from it): `out`
 // must not be the snapshot then.
-void evaluate_output(InstanceState& s, std::uint32_t m, std::span<Transform> out) {
+void evaluate_output(InstanceState& s, std::uint32_t m, std::span<Transform> out, std::span<float> curves) {
   const MachineRuntime& rt = s.machines[m];
-  evaluate_node(s, state_node(s, m, rt.current), out);
+  evaluate_node(s, state_node(s, m, rt.current), out, curves);
   if (rt.transition == kNoIndex) return;
   if (rt.inertializing) {
     const std::uint32_t slot = s.def->machines()[m].inertial_slot;
-    return apply_inertialization(s.inertial_state(slot), static_cast<float>(rt.fade_elapsed_s), out, out);
+    const auto elapsed_s = static_cast<float>(rt.fade_elapsed_s);
+    const std::span<const InertialChannel> decay = s.inertial_curve_state(slot);
+    for (std::size_t k = 0; k < curves.size(); ++k) curves[k] += decay[k].direction.x * decay[k].value(elapsed_s);
+    return apply_inertialization(s.inertial_state(slot), elapsed_s, out, out);
   }
-  if (rt.from_snapshot) return blend_two(s.snapshot(m), out, rt.weight, out);
+  if (rt.from_snapshot) {
+    blend_curves(s.snapshot_curves(m), curves, rt.weight, curves);
+    return blend_two(s.snapshot(m), out, rt.weight, out);
+  }
   const ScratchPose source(s);
-  evaluate_node(s, state_node(s, m, rt.play_source), source.pose());
+  evaluate_node(s, state_node(s, m, rt.play_source), source.pose(), source.curves());
+  blend_curves(source.curves(), curves, rt.weight, curves);
   blend_two(source.pose(), out, rt.weight, out);
+}
+
+// Curves of an inertialized switch: per curve the offset source - target and its velocity from
+// the previous output, decaying by the joints' quintic; direction.x keeps the offset's sign.
+void start_curve_inertialization(std::span<const float> previous, std::span<const float> source, std::span<const float> target,
+                                 float dt_s, float duration_s, std::span<InertialChannel> out) {
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const float offset = source[k] - target[k];
+    out[k] = InertialChannel{};
+    if (!(offset != 0.0f)) continue;
+    const float sign = offset > 0.0f ? 1.0f : -1.0f;
+    const float x0 = sign * offset;
+    const float x_prev = sign * (previous[k] - target[k]);
+    out[k] = make_inertial_channel(x0, (x0 - x_prev) / dt_s, duration_s);
+    out[k].direction.x = sign;
+  }
 }
 
 // Stores the machine's output pose as it is now into its snapshot (before a switch).
 void capture_snapshot(InstanceState& s, std::uint32_t m) {
   const MachineRuntime& rt = s.machines[m];
   const std::span<Transform> snapshot = s.snapshot(m);
-  if (rt.transition == kNoIndex || rt.inertializing) return evaluate_output(s, m, snapshot);
+  const std::span<float> snapshot_curves = s.snapshot_curves(m);
+  if (rt.transition == kNoIndex || rt.inertializing) return evaluate_output(s, m, snapshot, snapshot_curves);
   // Mid-fade: snapshot = blend(source, current, weight), computed in place.
   const ScratchPose scratch(s);
-  if (!rt.from_snapshot) evaluate_node(s, state_node(s, m, rt.play_source), snapshot);
-  evaluate_node(s, state_node(s, m, rt.current), scratch.pose());
+  if (!rt.from_snapshot) evaluate_node(s, state_node(s, m, rt.play_source), snapshot, snapshot_curves);
+  evaluate_node(s, state_node(s, m, rt.current), scratch.pose(), scratch.curves());
+  blend_curves(snapshot_curves, scratch.curves(), rt.weight, snapshot_curves);
   blend_two(snapshot, scratch.pose(), rt.weight, snapshot);
 }
 
@@ -95,10 +121,10 @@ void fire_inertialized(InstanceState& s, std::uint32_t m, std::uint32_t transiti
   const TransitionNode& tr = s.def->transitions()[transition];
   MachineRuntime& rt = s.machines[m];
   const ScratchPose source(s);
-  evaluate_output(s, m, source.pose());  // reads rt as it is now
+  evaluate_output(s, m, source.pose(), source.curves());  // reads rt as it is now
   switch_state(s, m, tr);
   const ScratchPose target(s);
-  evaluate_node(s, state_node(s, m, tr.to), target.pose());
+  evaluate_node(s, state_node(s, m, tr.to), target.pose(), target.curves());
 
   const std::uint32_t slot = machine.inertial_slot;
   const double since_output_s = rt.clock_s - rt.output_clock_s;
@@ -107,6 +133,9 @@ void fire_inertialized(InstanceState& s, std::uint32_t m, std::uint32_t transiti
   start_inertialization(previous, source.pose(), target.pose(), target.pose(),
                         have_previous ? static_cast<float>(since_output_s) : 1.0f, static_cast<float>(tr.duration_s),
                         s.inertial_state(slot));
+  start_curve_inertialization(have_previous ? std::span<const float>(s.last_output_curve(slot)) : std::span<const float>(source.curves()),
+                              source.curves(), target.curves(), have_previous ? static_cast<float>(since_output_s) : 1.0f,
+                              static_cast<float>(tr.duration_s), s.inertial_curve_state(slot));
   rt.transition = transition;
   rt.play_source = kNoIndex;
   rt.from_snapshot = false;
@@ -154,7 +183,7 @@ bool try_transitions(InstanceState& s, std::uint32_t m) {
   for (const std::uint32_t t : candidates) {
     const TransitionNode& tr = def.transitions()[t];
     if (tr.exit_time >= 0.0 && facts.normalized_time < tr.exit_time) continue;
-    if (!graph::evaluate(tr.condition, s.params, facts)) continue;
+    if (!graph::evaluate(tr.condition, s.params, facts, s.curves)) continue;
     for (const std::uint16_t trigger : tr.condition.triggers) s.params[trigger] = 0.0;
     fire_transition(s, m, t);
     return true;
@@ -194,11 +223,12 @@ void update(InstanceState& s, std::uint32_t m, const UpdateContext& ctx) {
 
 // Machines with an inertial slot also keep the output and the clock it was evaluated at: the
 // velocity of the next inertialized switch.
-void evaluate(InstanceState& s, std::uint32_t m, std::span<Transform> out) {
-  evaluate_output(s, m, out);
+void evaluate(InstanceState& s, std::uint32_t m, std::span<Transform> out, std::span<float> curves) {
+  evaluate_output(s, m, out, curves);
   const std::uint32_t slot = s.def->machines()[m].inertial_slot;
   if (slot == kNoInertialSlot) return;
   std::copy(out.begin(), out.end(), s.last_output(slot).begin());
+  std::copy(curves.begin(), curves.end(), s.last_output_curve(slot).begin());
   s.machines[m].output_clock_s = s.machines[m].clock_s;
 }
 

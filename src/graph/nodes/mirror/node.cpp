@@ -3,6 +3,7 @@
 // (docs/graph-format.md, "Mirror").
 #include <algorithm>
 
+#include "curves_eval.hpp"
 #include "ik_support.hpp"
 #include "sinew/graph/nodes/mirror.hpp"
 
@@ -29,8 +30,9 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   update_node(s, input(*s.def, i), inner);
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
-  evaluate_node(s, input(*s.def, i), out);
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
+  evaluate_node(s, input(*s.def, i), out, curves);
+  mirror_curves(curves, s.binding->mirrored_curves());
   const ScratchPose model_in(s);
   const ScratchPose model_out(s);
   mirror_pose(mirror_rigs(*s.binding)[i], s.binding->skeleton().parents(), out, model_in.pose(), model_out.pose(), out);

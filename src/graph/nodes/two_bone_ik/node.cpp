@@ -19,9 +19,9 @@ TwoBoneBend bend_of(IkBend bend) {
   return TwoBoneBend::kPole;
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const TwoBoneIkNode& node = s.def->two_bone_iks()[i];
-  evaluate_node(s, node.input, out);
+  evaluate_node(s, node.input, out, curves);
   const float weight = weight_of(s, node.weight);
   if (weight <= 0.0f) return;
   TwoBoneIkSettings settings;
