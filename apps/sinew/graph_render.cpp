@@ -57,6 +57,8 @@ struct GraphFrameRenderer::State {
   std::vector<std::vector<glm::vec3>> trails;      // per trail joint: world positions per frame
   std::vector<std::vector<glm::vec3>> footprints;  // per trail joint: planted positions
   float planted_height = 0.0f;
+  const graph::Binding* binding = nullptr;  // maps the graph's curves to the meshes' morph weights
+  std::vector<float> morph_weights;         // scratch, one mesh at a time
 };
 
 void GraphFrameRenderer::trail_joints(std::span<const JointIndex> joints, float planted_height) {
@@ -105,13 +107,23 @@ Result<std::unique_ptr<GraphFrameRenderer>> GraphFrameRenderer::open(const rende
                                                 std::move(writer).value(), model,
                                                 render::PoseEvaluator(*model.skeleton),
                                                 render::frame_bounds(bounds, aspect, 30.0f, 15.0f, 1.0f), bounds, {}, spec, out,
-                                                errors_before, {}, {}, {}, 0.0f});
+                                                errors_before, {}, {}, {}, 0.0f, &binding, {}});
   return std::unique_ptr<GraphFrameRenderer>(new GraphFrameRenderer(std::move(state)));
 }
 
-std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local, const glm::mat4& world_from_model) {
+std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local, const glm::mat4& world_from_model,
+                                               std::span<const float> curves) {
   State& s = *state_;
   s.pose.set_local(local);
+  if (!curves.empty()) {
+    // The graph's morph weights (docs/graph-format.md, "Curves"): each target's curve.
+    for (std::size_t m = 0; m < s.desc.meshes.size(); ++m) {
+      if (s.desc.meshes[m].morph_targets.empty()) continue;
+      s.morph_weights.resize(s.desc.meshes[m].morph_targets.size());
+      s.binding->morph_weights(m, curves, s.morph_weights);
+      s.model.set_morph_weights(m, s.morph_weights);
+    }
+  }
   const float aspect = static_cast<float>(s.spec.width_px) / static_cast<float>(s.spec.height_px);
   render::OrbitCamera camera = s.camera;
   camera.target_world += glm::vec3(world_from_model[3]);

@@ -38,9 +38,11 @@ class GraphFrameRenderer {
   GraphFrameRenderer& operator=(const GraphFrameRenderer&) = delete;
 
   // Draws and writes one frame of the character in `local` (parent space, one per joint), placed
-  // by `world_from_model`; the camera and the grid follow its translation.
+  // by `world_from_model`; the camera and the grid follow its translation. `curves` (the
+  // instance's, Binding::curve_names()) give the meshes' morph weights; empty: their defaults.
   [[nodiscard]] std::optional<Error> frame(std::span<const Transform> local,
-                                           const glm::mat4& world_from_model = glm::mat4(1.0f));
+                                           const glm::mat4& world_from_model = glm::mat4(1.0f),
+                                           std::span<const float> curves = {});
   // Joints whose world path is drawn on the ground from then on (foot trails), one colour each,
   // with a footprint cross where the joint was planted (within `planted_height` of the ground
   // and still since the frame before).

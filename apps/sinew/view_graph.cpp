@@ -75,7 +75,7 @@ int render_headless(GraphViewDriver& driver, const render::ModelDesc& model, con
   frame.dt_s = 1.0 / kFps;
   for (int i = 0; i < frames; ++i) {
     driver.update(frame, local, world_from_model);
-    if (auto error = (*renderer)->frame(local, world_from_model)) return fail(kCommand, out + ": " + error->message);
+    if (auto error = (*renderer)->frame(local, world_from_model, driver.robot().animation->instance().curves())) return fail(kCommand, out + ": " + error->message);
   }
   if (auto error = (*renderer)->finish()) return fail(kCommand, error->message);
   print_summary(driver);
@@ -127,6 +127,10 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
   scene.driver.panel = [d] { d->panel(); };
   scene.driver.windows = [d] { d->windows(); };
   scene.driver.right_inset_px = [d] { return d->debugger().window_width_px(); };
+  scene.driver.morph_weights = [d](std::size_t mesh, std::span<float> out) {
+    const graph::Instance& instance = d->robot().animation->instance();
+    instance.binding().morph_weights(mesh, instance.curves(), out);
+  };
 
   if (display_available() || args.fallback_out.empty()) {
     auto result = render::run_viewer(scene, options);

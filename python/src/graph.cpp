@@ -209,7 +209,7 @@ std::unique_ptr<PyGraph> open_graph(const std::filesystem::path& graph_file, con
         if (!imported) return imported.error();
         asset = std::make_shared<const Asset>(std::move(imported).value());
       }
-      auto binding = graph::Binding::bind(shared, asset->skeleton, asset->clips);
+      auto binding = graph::Binding::bind(shared, asset->skeleton, asset->clips, asset->meshes);
       if (!binding) return binding.error();
       return std::make_shared<const graph::Binding>(std::move(binding).value());
     }();
@@ -295,6 +295,23 @@ void bind_graph(py::module_& m) {
     return py::array_t<float>(ssize(w.size()), w.data());
   },
                             "float32 (clip nodes,): each clip node's weight in the pose now.");
+  cls.def_property_readonly("curve_names", [](const PyGraph& g) {
+    const auto names = g.binding->curve_names();
+    return std::vector<std::string>(names.begin(), names.end());
+  }, "The graph's curves (contact feet, authored curves, morph targets; docs/graph-format.md, \"Curves\").");
+  cls.def_property_readonly("curves", [](const PyGraph& g) {
+    std::vector<float> values(g.binding->curve_names().size());
+    g.instance.curves_now(values);
+    return py::array_t<float>(ssize(values.size()), values.data());
+  }, "float32 (curves,): each curve's value in the pose now, in curve_names order (a copy).");
+  cls.def("morph_weights", [](const PyGraph& g, std::size_t mesh) {
+    if (mesh >= g.asset->meshes.size()) throw py::index_error("morph_weights: mesh " + std::to_string(mesh) + " out of range");
+    std::vector<float> values(g.binding->curve_names().size());
+    g.instance.curves_now(values);
+    std::vector<float> w(g.asset->meshes[mesh].morph_targets.size());
+    g.binding->morph_weights(mesh, values, w);
+    return py::array_t<float>(ssize(w.size()), w.data());
+  }, py::arg("mesh"), "float32 (targets,): mesh `mesh`'s morph weights from the curves now.");
   cls.def_property_readonly("frozen_weight", [](const PyGraph& g) { return graph::shortest_double(g.weights().second); },
                             "Weight of blended snapshots (after interruptions) not counted in clip_weights.");
   cls.def_property_readonly("parameters", [](const PyGraph& g) {

@@ -24,7 +24,7 @@ const KindSchema& kind_schema(NodeKind kind) {
     case NodeKind::kBlendSpace: return kBlendSpace;
     case NodeKind::kLayer: return kLayer;
     case NodeKind::kAdditive: return kAdditive;
-    default: return kInput;  // the IK kinds, the mirror and the foot locks: one "input"
+    default: return kInput;  // the IK kinds, the mirror, the foot locks, modify_curves: one "input"
   }
 }
 
@@ -74,6 +74,7 @@ json new_entry(NodeKind kind, const std::string& name) {
       e["pelvis"] = "";
       e["legs"] = json::array();
       break;
+    case NodeKind::kModifyCurves: e["curves"] = json::array(); break;
     default: break;
   }
   return e;

@@ -42,6 +42,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   const NodeId feet = make(d, NodeKind::kFootPlacement, "feet");
   const NodeId mirror = make(d, NodeKind::kMirror, "mirrored");
   const NodeId locks = make(d, NodeKind::kFootLocks, "planted");
+  const NodeId face = make(d, NodeKind::kModifyCurves, "face");
 
   // Before wiring the graph does not load, and validation says where.
   auto issue = validate(d);
@@ -91,7 +92,10 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   ok(d.connect({locks, "/input"}, {NodeKind::kMirror, "mirrored"}));
   ok(d.set_property(locks, "/pelvis", "Hips"));
   ok(d.set_property(locks, "/legs/-", {{"contact", "left"}, {"hip", "UpperLegL"}, {"knee", "LowerLegL"}, {"ankle", "FootL"}}));
-  ok(d.connect(Slot{}, {NodeKind::kFootLocks, "planted"}));
+  // modify_curves last: a curve set from a parameter
+  ok(d.connect({face, "/input"}, {NodeKind::kFootLocks, "planted"}));
+  ok(d.set_property(face, "/curves/-", {{"curve", "smile"}, {"op", "set"}, {"value", "wave"}}));
+  ok(d.connect(Slot{}, {NodeKind::kModifyCurves, "face"}));
 
   issue = validate(d);
   EXPECT_FALSE(issue.has_value()) << issue->pointer << ": " << issue->message;
@@ -109,7 +113,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   auto again = Document::from_text(text, "every-kind.json");
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->text(), text);
-  EXPECT_EQ(again->nodes().size(), 10u);
+  EXPECT_EQ(again->nodes().size(), 11u);
 }
 
 TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {

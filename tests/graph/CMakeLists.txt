@@ -50,6 +50,11 @@ if(TARGET sinew::import)
   sinew_add_test(graph_soak_tests SOURCES soak_test.cpp LIBS sinew::graph sinew::import)
 endif()
 
+# Curves through every node, AnimatedMorphCube's morph weights (needs the importer).
+if(TARGET sinew::import)
+  sinew_add_test(graph_curves_tests SOURCES curves_test.cpp LIBS sinew::graph sinew::import)
+endif()
+
 # The foot lock node on the PAB biped (needs the importer).
 if(TARGET sinew::import)
   sinew_add_test(graph_foot_locks_tests SOURCES foot_locks_test.cpp LIBS sinew::graph sinew::import)

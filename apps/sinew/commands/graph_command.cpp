@@ -382,7 +382,7 @@ int run_graph(const GraphRunArgs& args) {
       // The actor's placement from root motion (identity when the graph extracts none).
       glm::mat4 world_from_model = glm::translate(glm::mat4(1.0f), glm::vec3(actor.position)) *
                                    glm::rotate(glm::mat4(1.0f), static_cast<float>(actor.yaw_rad), glm::vec3(0.0f, 1.0f, 0.0f));
-      if (auto error = renderer->frame(render_local, world_from_model)) return fail(kCommand, args.render + ": " + error->message);
+      if (auto error = renderer->frame(render_local, world_from_model, instance.curves())) return fail(kCommand, args.render + ": " + error->message);
     }
 #endif
     if (std::string state = graph::state_path(instance); state != last_state) {

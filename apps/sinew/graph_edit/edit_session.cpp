@@ -112,7 +112,7 @@ void EditSession::refresh() {
     return;
   }
   auto shared = std::make_shared<const graph::Definition>(std::move(definition).value());
-  auto binding = graph::Binding::bind(shared, asset_->skeleton, asset_->clips);
+  auto binding = graph::Binding::bind(shared, asset_->skeleton, asset_->clips, asset_->meshes);
   if (!binding) {
     issue_ = editor::place_error(document_, binding.error().message, source);
     return;

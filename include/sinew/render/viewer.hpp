@@ -41,6 +41,9 @@ struct ViewerDriver {
   // Optional: the width of a window the driver keeps at the right edge (e.g. a debugger); the 3D
   // view then centres between the viewer's panel and it.
   std::function<float()> right_inset_px;
+  // Optional: the morph weights of mesh `mesh` this frame (one per target, into `out`), e.g. an
+  // animation graph's curves; without it a driven model shows its meshes' default weights.
+  std::function<void(std::size_t mesh, std::span<float> out)> morph_weights;
 };
 
 struct ViewerScene {

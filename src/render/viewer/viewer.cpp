@@ -144,6 +144,7 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
 
   PoseEvaluator pose(*scene.model.skeleton);
   std::vector<Transform> driven_local(pose.local().begin(), pose.local().end());
+  std::vector<float> driven_weights;  // one driven mesh's morph weights (ViewerDriver::morph_weights)
   glm::mat4 world_from_model(1.0f);
   ViewerFrame driver_frame;
   driver_frame.key_down = [window](int key) {
@@ -188,6 +189,14 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
       pose.evaluate_rest();
     }
     set_clip_morph_weights(model, scene.model.meshes, clip, static_cast<float>(state.playback.time_s));
+    if (driven && scene.driver.morph_weights) {
+      for (std::size_t m = 0; m < scene.model.meshes.size(); ++m) {
+        if (scene.model.meshes[m].morph_targets.empty()) continue;
+        driven_weights.resize(scene.model.meshes[m].morph_targets.size());
+        scene.driver.morph_weights(m, driven_weights);
+        model.set_morph_weights(m, driven_weights);
+      }
+    }
 
     target->bind();
     // Shift the projection so the view centres in the part of the window the panel leaves free.
