@@ -53,6 +53,8 @@ endif()
 # Curves through every node, AnimatedMorphCube's morph weights (needs the importer).
 if(TARGET sinew::import)
   sinew_add_test(graph_curves_tests SOURCES curves_test.cpp LIBS sinew::graph sinew::import)
+  # Counts allocations: its own binary.
+  sinew_add_test(graph_curves_alloc_tests SOURCES curves_alloc_test.cpp LIBS sinew::graph sinew::import)
 endif()
 
 # The foot lock node on the PAB biped (needs the importer).

@@ -87,15 +87,16 @@ TEST(Curves, AuthoredKeysFollowTheirInterpolation) {
   Rig rig;
   auto b = bind_ok(graph(R"("root": {"clip": "B"})"), rig);
   ASSERT_TRUE(b);
+  // A clip's curves are read by name (JSON objects sorted): A's blink, A's smile.
   ASSERT_EQ(b->curve_names().size(), 2u);
-  EXPECT_EQ(b->curve_names()[0], "smile");
-  EXPECT_EQ(b->curve_names()[1], "blink");
+  EXPECT_EQ(b->curve_names()[0], "blink");
+  EXPECT_EQ(b->curve_names()[1], "smile");
   Instance instance(b);
   std::vector<Transform> pose(1);
   instance.update(0.25);
   instance.evaluate(pose);
-  EXPECT_NEAR(curve(instance, "smile"), b_smile(0.25f), kTol);  // 0.78125
-  EXPECT_NEAR(curve(instance, "smile"), 0.78125f, kTol);
+  EXPECT_NEAR(curve(instance, "smile"), b_smile(0.25f), kTol);
+  EXPECT_NEAR(curve(instance, "smile"), 0.9375f, kTol);  // (2/64 - 3/16 + 1) + (1/64 - 1/16)(-2)
   EXPECT_EQ(curve(instance, "blink"), 0.0f);  // B lacks it: its default
 }
 
@@ -120,7 +121,7 @@ TEST(Curves, ABlendIsTheWeightedSumAndAMissingCurveCountsAsItsDefault) {
 // base + w (clip(t) - clip(0)): A's smile over B's at weight 2.
 TEST(Curves, AnAdditiveAddsItsWeightTimesTheClipMinusTheReference) {
   Rig rig;
-  auto b = bind_ok(graph(R"("additives": [{"name": "add", "base": {"clip": "B"}, "clip": {"clip": "A"}, "weight": 2}],
+  auto b = bind_ok(graph(R"("additives": [{"name": "add", "base": {"clip": "B"}, "clip": "A", "weight": 2}],
       "root": {"additive": "add"})"), rig);
   ASSERT_TRUE(b);
   Instance instance(b);
@@ -205,7 +206,7 @@ TEST(Curves, AMirrorSwapsCurvesWhoseNamesMirror) {
 // curve("x") reads the last output: the machine leaves A once its blink has reached 1.
 TEST(Curves, ConditionsReadTheLastOutputsCurves) {
   Rig rig;
-  auto b = bind_ok(graph(R"("machines": [{"name": "m", "states": [{"name": "a", "motion": {"clip": "A"}}, {"name": "b", "motion": {"clip": "B"}}],
+  auto b = bind_ok(graph(R"("machines": [{"name": "m", "states": [{"name": "a", "clip": "A"}, {"name": "b", "clip": "B"}],
       "transitions": [{"from": "a", "to": "b", "when": "curve(\"blink\") > 0.5 && curve(\"smile\") >= 0.5"}]}],
       "root": {"machine": "m"})"), rig);
   ASSERT_TRUE(b);
@@ -223,7 +224,7 @@ TEST(Curves, ConditionsReadTheLastOutputsCurves) {
 TEST(Curves, AnInertializedSwitchDecaysEachCurvesOffset) {
   Rig rig;
   auto b = bind_ok(graph(R"("parameters": [{"name": "go", "type": "bool"}],
-      "machines": [{"name": "m", "states": [{"name": "a", "motion": {"clip": "A"}}, {"name": "b", "motion": {"clip": "B"}}],
+      "machines": [{"name": "m", "states": [{"name": "a", "clip": "A"}, {"name": "b", "clip": "B"}],
       "transitions": [{"from": "a", "to": "b", "when": "go", "duration": 0.2, "blend": "inertialize"}]}],
       "root": {"machine": "m"})"), rig);
   ASSERT_TRUE(b);
@@ -262,7 +263,7 @@ TEST(Curves, ErrorsNameTheFileAndThePointer) {
   EXPECT_EQ(load_error(R"({"format": "sinew-graph", "version": 2,
       "clips": [{"clip": "A", "curves": {"x": {"times": [0, 2], "values": [0, 1]}}}], "root": {"clip": "A"}})", rig),
             "curves.json: /clips/0/curves/x/times: the last key is at 2.000000 s, past the end of clip 'A' (1.000000 s)");
-  EXPECT_EQ(load_error(R"({"format": "sinew-graph", "version": 2, "machines": [{"name": "m", "states": [{"name": "a", "motion": {"clip": "A"}}],
+  EXPECT_EQ(load_error(R"({"format": "sinew-graph", "version": 2, "machines": [{"name": "m", "states": [{"name": "a", "clip": "A"}],
       "transitions": [{"from": "a", "to": "a", "when": "curve(smile) > 1"}]}], "root": {"machine": "m"}})", rig),
             "curves.json: /machines/0/transitions/0/when: column 7: expected a quoted curve name: curve(\"name\")");
 }
@@ -275,7 +276,7 @@ TEST(Curves, AnimatedMorphCubesWeightsAreTheLinearRuleOnItsKeys) {
   const Asset asset = std::move(loaded).value();
   Result<Definition> def = load_definition_from_string(R"({"format": "sinew-graph", "version": 2,
       "parameters": [{"name": "w", "type": "float", "default": 0.25}],
-      "additives": [{"name": "add", "base": {"clip": "Square"}, "clip": {"clip": "Square", "start_time": 1.0}, "weight": "w"}],
+      "additives": [{"name": "add", "base": {"clip": "Square"}, "clip": "Square", "start_time": 1.0, "weight": "w"}],
       "root": {"additive": "add"}})", "cube.json");
   ASSERT_TRUE(def.ok()) << def.error().message;
   Result<Binding> bound = Binding::bind(std::make_shared<const Definition>(std::move(def).value()), asset.skeleton, asset.clips, asset.meshes);
@@ -303,7 +304,8 @@ TEST(Curves, AnimatedMorphCubesWeightsAreTheLinearRuleOnItsKeys) {
     instance.reset();
     instance.update(t);
     instance.evaluate(pose);
-    const auto tb = static_cast<float>(t), ta = static_cast<float>(t + 1.0);
+    // The additive's clip started at 1 s and loops over the clip's duration.
+    const auto tb = static_cast<float>(t), ta = static_cast<float>(std::fmod(t + 1.0, static_cast<double>(clip.duration_s())));
     for (std::uint32_t c = 0; c < 2; ++c) {
       // base(t) + w (clip(t + 1) - clip(0)), the clip's first key being its reference.
       const float expected = linear(tb, c) + 0.25f * (linear(ta, c) - linear(0.0f, c));

@@ -169,6 +169,19 @@ void GraphDebugger::window(graph::Instance& live, scene::SceneComponent& actor) 
   }
   ImGui::TextDisabled("%zu frames kept; Play resumes from the shown one", ring_.capacity());
 
+  // The output's curves as of its last evaluate (docs/graph-format.md, "Curves"), live.
+  const auto curve_names = live.binding().curve_names();
+  if (!curve_names.empty() && ImGui::CollapsingHeader("curves", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const auto values = live.curves();
+    for (std::size_t k = 0; k < curve_names.size() && k < values.size(); ++k) {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%.3f", static_cast<double>(values[k]));
+      ImGui::ProgressBar(std::clamp(values[k], 0.0f, 1.0f), ImVec2(0.45f * ImGui::GetContentRegionAvail().x, 0.0f), text);
+      ImGui::SameLine();
+      ImGui::TextUnformatted(curve_names[k].c_str());
+    }
+  }
+
   ImGui::Separator();
   ImGui::Text("event log (%zu)", log_.size());
   log_.draw(std::max(min_log_height, ImGui::GetContentRegionAvail().y));
@@ -214,6 +227,13 @@ void GraphDebugger::write_json(std::ostream& out, const graph::Instance& instanc
       << ",\"bytes\":" << ring_.state_bytes() << ",\"shown\":" << shown_
       << ",\"paused\":" << (paused_ ? "true" : "false");
   if (ring_.size() > 0) out << ",\"first_s\":" << ring_.time_s(0) << ",\"last_s\":" << ring_.time_s(ring_.size() - 1);
+  out << "},\"curves\":{";
+  const auto curve_names = instance.binding().curve_names();
+  for (std::size_t k = 0; k < curve_names.size() && k < instance.curves().size(); ++k) {
+    out << (k ? "," : "");
+    json_string(out, curve_names[k]);
+    out << ":" << instance.curves()[k];
+  }
   out << "},\"events\":[";
   for (std::size_t i = 0; i < log_.size(); ++i) {
     const EventLogEntry& e = log_.entry(i);
