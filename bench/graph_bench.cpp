@@ -211,6 +211,37 @@ void BM_GraphFrame_PunchTransition(benchmark::State& state) {
 }
 BENCHMARK(BM_GraphFrame_PunchTransition)->Arg(0)->Arg(1)->Arg(2);
 
+// The Fox on a graph: its Walk and Run blended 50/50 by a blend node (no curves: the Fox has no
+// morph targets and the graph names none). The same source builds against older libraries, so
+// bench/curves_cost.sh measures it before and after a change.
+void BM_GraphFrame_FoxBlend(benchmark::State& state) {
+  static const sinew::Asset* fox = [] {
+    auto asset = sinew::import_asset(std::string(SINEW_SOURCE_DIR) + "/assets/Fox/Fox.glb");
+    if (!asset) die(asset.error().message);
+    return new sinew::Asset(std::move(asset).value());
+  }();
+  static const std::shared_ptr<const sinew::graph::Binding> binding = [] {
+    auto def = sinew::graph::load_definition_from_string(R"({"format": "sinew-graph", "version": 1,
+        "parameters": [{"name": "w", "type": "float", "default": 0.5}],
+        "blends": [{"name": "walk_run", "parameter": "w", "range": [0, 1], "from": {"clip": "Walk"}, "to": {"clip": "Run"}}],
+        "root": {"blend": "walk_run"}})", "fox.json");
+    if (!def) die(def.error().message);
+    auto shared = std::make_shared<const sinew::graph::Definition>(std::move(def).value());
+    auto bound = sinew::graph::Binding::bind(shared, fox->skeleton, fox->clips);
+    if (!bound) die(bound.error().message);
+    return std::make_shared<const sinew::graph::Binding>(std::move(bound).value());
+  }();
+  sinew::graph::Instance instance(binding);
+  Character character(*fox);
+  for (auto _ : state) {
+    instance.update(kFrame_s);
+    instance.evaluate(character.local);
+    character.pose_to_palettes(*fox);
+    benchmark::DoNotOptimize(character.palettes.front().data());
+  }
+}
+BENCHMARK(BM_GraphFrame_FoxBlend);
+
 }  // namespace
 
 BENCHMARK_MAIN();

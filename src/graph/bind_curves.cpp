@@ -176,6 +176,12 @@ std::optional<Error> BindSteps::curves(Binding& b) {
     }
   }
 
+  const std::size_t joints = b.skeleton_->joint_count();
+  b.mask_moves_joints_.assign(def.masks().size(), 0);
+  for (std::size_t m = 0; m < def.masks().size(); ++m) {
+    const auto w = std::span<const float>(b.mask_weights_).subspan(m * joints, joints);
+    b.mask_moves_joints_[m] = std::any_of(w.begin(), w.end(), [](float x) { return x != 0.0f; }) ? 1 : 0;
+  }
   b.mask_curve_weights_.assign(def.masks().size() * n, 0.0f);
   for (std::size_t m = 0; m < def.masks().size(); ++m) {
     for (const MaskCurveDesc& curve : def.masks()[m].desc.curves) {

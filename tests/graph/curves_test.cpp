@@ -322,3 +322,42 @@ TEST(Curves, AnimatedMorphCubesWeightsAreTheLinearRuleOnItsKeys) {
 }
 
 }  // namespace
+
+namespace {
+
+// examples/robot-face.json: driving the face (parameters, the punch trigger, blinking) changes
+// the face curves and leaves every joint of the body bit-identical (its masks name curves only).
+TEST(Curves, TheRobotsFaceLayerLeavesTheBodyUnchanged) {
+  Result<Asset> loaded = import_asset(std::string(SINEW_ASSETS_DIR) + "/RobotExpressive/RobotExpressive.glb");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const Asset asset = std::move(loaded).value();
+  Result<Definition> def = load_definition(std::string(SINEW_ASSETS_DIR) + "/../examples/robot-face.json");
+  ASSERT_TRUE(def.ok()) << def.error().message;
+  Result<Binding> bound = Binding::bind(std::make_shared<const Definition>(std::move(def).value()), asset.skeleton, asset.clips, asset.meshes);
+  ASSERT_TRUE(bound.ok()) << bound.error().message;
+  auto b = std::make_shared<const Binding>(std::move(bound).value());
+  Instance driven(b), still(b);
+  const Definition& d = b->definition();
+  still.set_number(*d.find_parameter("blink"), 0.0);
+  std::vector<Transform> a(asset.skeleton.joint_count()), c(asset.skeleton.joint_count());
+  int face_frames = 0;
+  for (int frame = 0; frame < 400; ++frame) {
+    const double t = frame / 60.0;
+    driven.set_number(*d.find_parameter("angry"), 0.5 + 0.5 * std::sin(t));
+    driven.set_number(*d.find_parameter("sad"), t > 3.0 ? 1.0 : 0.0);
+    if (frame % 90 == 0) driven.fire(*d.find_parameter("punch"));
+    driven.update(1.0 / 60.0);
+    still.update(1.0 / 60.0);
+    driven.evaluate(a);
+    still.evaluate(c);
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      ASSERT_EQ(a[j].translation, c[j].translation) << "frame " << frame << " joint " << j;
+      ASSERT_EQ(a[j].rotation, c[j].rotation) << "frame " << frame << " joint " << j;
+      ASSERT_EQ(a[j].scale, c[j].scale) << "frame " << frame << " joint " << j;
+    }
+    if (driven.curves()[b->find_curve("Angry")] != still.curves()[b->find_curve("Angry")]) ++face_frames;
+  }
+  EXPECT_GT(face_frames, 300);
+}
+
+}  // namespace

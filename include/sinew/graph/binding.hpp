@@ -142,6 +142,9 @@ class Binding {
   std::span<const float> mask_curve_weights(std::size_t mask) const {
     return std::span<const float>(mask_curve_weights_).subspan(mask * curve_names_.size(), curve_names_.size());
   }
+  // False when mask `mask` gives every joint weight 0 (a mask of curves only): layers and
+  // additives over it then leave the joints exactly as they are.
+  bool mask_moves_joints(std::size_t mask) const { return mask_moves_joints_[mask] != 0; }
   // Per curve, the curve a mirror node moves its value to (itself when its name has no mirror).
   std::span<const std::uint32_t> mirrored_curves() const { return mirrored_curves_; }
   // Per target of mesh `mesh` (the `meshes` given to bind), the curve that drives its weight;
@@ -189,6 +192,7 @@ class Binding {
   std::vector<std::vector<BoundCurveSource>> curve_sources_;  // per clip node
   std::vector<float> additive_reference_curves_;              // additives x curves
   std::vector<float> mask_curve_weights_;                     // masks x curves
+  std::vector<char> mask_moves_joints_;                       // per mask
   std::vector<std::uint32_t> mirrored_curves_;
   std::vector<std::vector<std::uint32_t>> morph_curves_;      // per mesh, per target
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only

@@ -53,6 +53,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
     add_curves(curves, delta.curves(), s.binding->additive_reference_curves(i), w,
                add.mask == kNoMask ? std::span<const float>{} : s.binding->mask_curve_weights(add.mask));
   }
+  if (add.mask != kNoMask && !s.binding->mask_moves_joints(add.mask)) return;  // curves only: joints untouched
   if (add.rotation_space == LayerSpace::kLocal) {
     // The baked clip of deltas (bind_layers.cpp), sampled with identity deltas as its rest.
     sample_clip(s.binding->clip(c), s.binding->identity_pose(), time_s, s.cursors[c], delta.pose());

@@ -72,6 +72,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
     const ScratchPose pose(s);
     evaluate_node(s, entry.motion, pose.pose(), pose.curves());
     layer_curves(curves, pose.curves(), w, entry.mask == kNoMask ? std::span<const float>{} : s.binding->mask_curve_weights(entry.mask));
+    if (entry.mask != kNoMask && !s.binding->mask_moves_joints(entry.mask)) continue;  // curves only: joints untouched
     // One layer at a time over the result so far: the same as layered_blend over the whole list.
     const PoseLayer one{pose.pose(), w, mask_of(s, entry),
                         entry.rotation_space == LayerSpace::kModel ? LayerRotationSpace::kModel
