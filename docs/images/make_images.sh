@@ -37,6 +37,11 @@ ffmpeg -loglevel error -y -framerate 30 -i "$sheet/punch-0/frame_%04d.png" -fram
   -filter_complex "[0]$(label 'crossfade 0.3 s')[a];[1]$(label 'inertialize 0.3 s')[b];[a][b]hstack,split[x][y];[x]palettegen=max_colors=128[p];[y][p]paletteuse=dither=bayer" \
   "$out/robot-inertialize.gif"
 
+# The robot's face following the graph while it walks and waves (examples/robot-face.json: the
+# face layer's curves from parameters, a punch, blinking; README "A face that follows the graph").
+"$sinew" graph run "$root/examples/robot-face.json" --script "$root/examples/scripts/robot-face.json" --duration 5.5 --fps 12 \
+  --render "$out/robot-face.gif" >/dev/null
+
 # The biped's walk on itself, RobotExpressive and CesiumMan (sinew render --clips-from --retarget humanoid).
 pab="$assets/PabLocomotion/locomotions.fbx"
 "$sinew" render "$assets/PabLocomotion/skeleton.fbx" --clips-from "$pab" --clip walk --frames 32 --fps 24 --size 320x360 \
