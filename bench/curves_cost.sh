@@ -1,5 +1,5 @@
 #!/bin/sh
-# Instructions per graph frame (update + evaluate, callgrind inclusive, divided by the calls) of
+# Instructions per call of Instance::update and Instance::evaluate (callgrind inclusive) in
 # graph_bench's benchmarks for two builds, run one after the other: BEFORE and AFTER are
 # graph_bench binaries (e.g. a worktree of the parent commit and this one, both built from this
 # bench/graph_bench.cpp). Usage: bench/curves_cost.sh BEFORE AFTER [FILTER...]
@@ -15,11 +15,10 @@ for filter in "$@"; do
     [ "$which" = after ] && bin=$after
     valgrind --tool=callgrind --callgrind-out-file="$out/cg" "$bin" --benchmark_filter="$filter" \
       --benchmark_min_time=0.05 >/dev/null 2>&1
-    # Inclusive Ir of Instance::update + Instance::evaluate per evaluate call (one per frame).
-    python3 "$(dirname "$0")/callgrind_calls.py" "$out/cg" 'sinew::graph::Instance::update(' 'sinew::graph::Instance::evaluate(' > "$out/calls"
-    ir=$(awk -F'\t' '{sub("Ir=", "", $3); s += $3} END {print s}' "$out/calls")
-    calls=$(awk -F'\t' 'NR == 2 {sub("calls=", "", $2); print $2}' "$out/calls")
-    echo "$filter $which Ir(update+evaluate)=$ir frames=$calls Ir/frame=$(awk -v a="$ir" -v b="$calls" 'BEGIN {printf "%.1f", a / b}')"
+    # Inclusive Ir per call of Instance::update and of Instance::evaluate (a benchmark's set-up
+    # updates count in update's average: the same set-up in both builds).
+    python3 "$(dirname "$0")/callgrind_calls.py" "$out/cg" 'sinew::graph::Instance::update(' 'sinew::graph::Instance::evaluate(' |
+      sed "s/^/$filter $which /"
   done
 done
 rm -rf "$out"
