@@ -91,19 +91,15 @@ TEST(CurvesAllocation, TheRobotsFrameWithFiftyMorphCurvesAllocatesNothing) {
   }
   EXPECT_EQ(g_allocations.load() - before_frames, 0);
 
-  // Walking alone, calm, angry 0.25 at clip time t: m<i> is the LINEAR keys (the face layer's
-  // walk is the loco walk's clip at the same time only when both entered together: here both
-  // states entered at reset and the walk is the loco's current state).
+  // After a reset, walking and calm: the face layer (mask weight 1 on m0..m49) gives the mood's
+  // calm state, whose Walking clip node entered at the reset and is at clip time 0.5: m7 is its
+  // LINEAR keys there, 0.07 + (0.5 / 0.9) (0.93 - 0.07); Angry is set to the parameter.
   instance.reset();
   instance.set_number(speed, 1.0);
   instance.set_number(angry, 0.25);
-  instance.update(0.0);
-  instance.update(0.5);  // loco: idle -> walk fades 0.2 s from t = 0: done; Walking at 0.5 in mood's calm
+  instance.update(0.5);
   instance.evaluate(local);
   const std::uint32_t m7 = binding->find_curve("m7");
-  const float t = static_cast<float>(instance.clip(0).player.time_s());
-  (void)t;
-  // The mood's calm Walking clip node entered at reset: clip time 0.5.
   EXPECT_NEAR(instance.curves()[m7], 0.07f + (0.5f / 0.9f) * (0.93f - 0.07f), 1e-5f);
   EXPECT_NEAR(instance.curves()[binding->find_curve("Angry")], 0.25f, 1e-6f);
 }
