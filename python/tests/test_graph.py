@@ -259,3 +259,18 @@ def test_retargeted_clips_from_play_the_pose_sinew_graph_run_gives():
         np.testing.assert_allclose(pose[joints], want, rtol=0, atol=1e-6)
         states.append(trace["state"])
     assert states == ["walk", "jog", "jog", "run"]
+
+
+def test_curves_are_numpy_arrays_that_follow_the_face_parameters():
+    # examples/robot-face.json: the face layer's curves from parameters (docs/graph-format.md, "Curves").
+    g = sinew.Graph(str(SOURCE_DIR / "examples" / "robot-face.json"))
+    assert g.curve_names == ["Surprised", "Angry", "Sad"]
+    g["blink"] = 0.0
+    g["angry"] = 0.75
+    g["sad"] = 0.25
+    g.update(1 / 30)
+    curves = g.curves
+    assert curves.dtype == np.float32 and curves.shape == (3,)
+    np.testing.assert_allclose(curves, [0.0, 0.75, 0.25], atol=1e-6)
+    # The Head mesh (asset mesh 2) takes its targets' curves, in its target order Angry, Surprised, Sad.
+    np.testing.assert_allclose(g.morph_weights(2), [0.75, 0.0, 0.25], atol=1e-6)
