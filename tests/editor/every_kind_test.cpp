@@ -45,6 +45,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   const NodeId locks = make(d, NodeKind::kFootLocks, "planted");
   const NodeId stride = make(d, NodeKind::kStrideWarps, "strides");
   const NodeId turn = make(d, NodeKind::kOrientationWarps, "strafe");
+  const NodeId face = make(d, NodeKind::kModifyCurves, "face");
 
   // Before wiring the graph does not load, and validation says where.
   auto issue = validate(d);
@@ -103,7 +104,10 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   ok(d.set_property(turn, "/angle", "turn"));
   ok(d.set_property(turn, "/pelvis", "Hips"));
   ok(d.set_property(turn, "/spine/-", "Abdomen"));
-  ok(d.connect(Slot{}, {NodeKind::kOrientationWarps, "strafe"}));
+  // modify_curves last: a curve set from a parameter
+  ok(d.connect({face, "/input"}, {NodeKind::kOrientationWarps, "strafe"}));
+  ok(d.set_property(face, "/curves/-", {{"curve", "smile"}, {"op", "set"}, {"value", "wave"}}));
+  ok(d.connect(Slot{}, {NodeKind::kModifyCurves, "face"}));
 
   issue = validate(d);
   EXPECT_FALSE(issue.has_value()) << issue->pointer << ": " << issue->message;
@@ -121,7 +125,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   auto again = Document::from_text(text, "every-kind.json");
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->text(), text);
-  EXPECT_EQ(again->nodes().size(), 12u);
+  EXPECT_EQ(again->nodes().size(), 13u);
 }
 
 TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {

@@ -24,7 +24,8 @@
   X(Mirror)                       \
   X(FootLocks)                    \
   X(StrideWarps)                  \
-  X(OrientationWarps)
+  X(OrientationWarps)             \
+  X(ModifyCurves)
 
 namespace sinew::graph {
 

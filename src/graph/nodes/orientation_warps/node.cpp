@@ -71,9 +71,9 @@ void turn_joint(std::span<const JointIndex> parents, std::span<const glm::mat4> 
 }
 
 // Step 4: the pelvis turned by the applied angle, each spine joint back by its share.
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const OrientationWarpsNode& n = orientation_warps_nodes(*s.def)[i];
-  evaluate_node(s, n.input, out);
+  evaluate_node(s, n.input, out, curves);
   const float angle = state_of(s, n).applied_rad;
   if (angle == 0.0f) return;
   const BoundOrientationWarps& bound = orientation_warps_bound(*s.binding)[i];

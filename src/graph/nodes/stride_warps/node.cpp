@@ -95,9 +95,9 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
 // Steps 5-7: each ankle target moved so its foot's distance along the direction from the ground
 // origin scales, the pelvis
 // drop, the targets clamped to the reach, the legs' IK.
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const StrideWarpsNode& n = stride_warps_nodes(*s.def)[i];
-  evaluate_node(s, n.input, out);
+  evaluate_node(s, n.input, out, curves);
   const BoundStrideWarps& bound = stride_warps_bound(*s.binding)[i];
   StrideWarpsState& st = state_of(s, n);
   const float scale = st.applied_scale;
