@@ -3,6 +3,9 @@
 #include "sinew/runtime/motion_matcher.hpp"
 
 #include <algorithm>
+#include <cassert>
+#include <cstring>
+#include <new>
 #include <chrono>
 #include <cmath>
 
@@ -49,9 +52,25 @@ const char* motion_search_reason_name(MotionSearchReason reason) {
   return "unknown";
 }
 
-Result<MotionMatcher> MotionMatcher::create(const MotionDatabase& db, const Skeleton& skeleton, std::span<const Clip> clips,
-                                            const MotionMatcherSettings& s, const GroundPlacement& placement,
-                                            std::uint32_t start_frame) {
+namespace {
+constexpr std::size_t kAlign = alignof(std::max_align_t);
+std::size_t aligned(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
+}  // namespace
+
+// The block's buffers, as typed views of one character's bytes.
+struct MotionMatcherRig::Block {
+  MotionMatcherStatus* status = nullptr;
+  std::span<CursorGroup> cursors;  // every clip's groups
+  std::span<Transform> target, out[2], new_prev;
+  std::span<InertialJoint> inertial;
+  std::span<RootHistorySample> history;
+  std::span<float> raw_query, query, channel_costs;
+  std::span<Transform> current() const { return out[status->out_buffer & 1u]; }
+  std::span<Transform> previous() const { return out[(status->out_buffer + 1u) & 1u]; }
+};
+
+Result<MotionMatcherRig> MotionMatcherRig::create(const MotionDatabase& db, const Skeleton& skeleton, std::span<const Clip* const> clips,
+                                                  const MotionMatcherSettings& s) {
   const MotionDatabaseDesc& d = db.desc();
   if (db.frame_count() == 0) return Error{"motion matcher: the database has no frames"};
   if (skeleton.joint_count() != d.skeleton_joint_count || skeleton_fingerprint(skeleton) != d.skeleton_fingerprint) {
@@ -62,9 +81,10 @@ Result<MotionMatcher> MotionMatcher::create(const MotionDatabase& db, const Skel
     return Error{"motion matcher: " + std::to_string(clips.size()) + " clips given, the database has " + std::to_string(d.clips.size())};
   }
   for (std::size_t c = 0; c < clips.size(); ++c) {
-    if (clips[c].name() != d.clips[c].name || !(std::abs(clips[c].duration_s() - d.clips[c].duration_s) <= 1e-4f)) {
-      return Error{"motion matcher: clip " + std::to_string(c) + " is '" + clips[c].name() + "' (" + std::to_string(clips[c].duration_s()) +
-                   " s); the database's is '" + d.clips[c].name + "' (" + std::to_string(d.clips[c].duration_s) + " s)"};
+    if (clips[c] == nullptr || clips[c]->name() != d.clips[c].name || !(std::abs(clips[c]->duration_s() - d.clips[c].duration_s) <= 1e-4f)) {
+      return Error{"motion matcher: clip " + std::to_string(c) + " is '" + (clips[c] ? clips[c]->name() : std::string("none")) + "' (" +
+                   std::to_string(clips[c] ? clips[c]->duration_s() : 0.0f) + " s); the database's is '" + d.clips[c].name + "' (" +
+                   std::to_string(d.clips[c].duration_s) + " s)"};
     }
   }
   for (auto e : {check_range(s.search_interval_s, 0.0f, 60.0f, true, "search_interval_s"),
@@ -78,101 +98,181 @@ Result<MotionMatcher> MotionMatcher::create(const MotionDatabase& db, const Skel
   }
   if (auto e = check_trajectory_springs(s.springs, "motion matcher settings: springs.")) return *e;
   if (s.history_capacity < 1 || s.history_capacity > 1000000) return Error{"motion matcher settings: history_capacity: not in [1, 1000000]"};
-  if (!std::isfinite(placement.position.x) || !std::isfinite(placement.position.y) || !std::isfinite(placement.facing_rad)) {
-    return Error{"motion matcher: the start placement is not finite"};
-  }
-  if (start_frame >= db.frame_count()) {
-    return Error{"motion matcher: start frame " + std::to_string(start_frame) + " is not below the frame count " + std::to_string(db.frame_count())};
-  }
-  MotionMatcher m;
+  MotionMatcherRig m;
   m.db_ = &db;
   m.skeleton_ = &skeleton;
-  m.clips_ = clips;
+  m.clips_.assign(clips.begin(), clips.end());
   m.settings_ = s;
   m.root_ = skeleton.find(d.root_joint);
   if (m.root_ == kNoJoint) return Error{"motion matcher: the skeleton has no joint '" + d.root_joint + "' (the database's root)"};
   for (JointIndex j = skeleton.parents()[static_cast<std::size_t>(m.root_)]; j != kNoJoint; j = skeleton.parents()[static_cast<std::size_t>(j)]) {
     m.root_ancestors_.insert(m.root_ancestors_.begin(), j);
   }
-  m.caches_.resize(clips.size());
-  for (std::size_t c = 0; c < clips.size(); ++c) m.caches_[c].reset(clips[c]);
+  // The layout: the status, each clip's cursor groups, four poses, the inertial joints, the
+  // history samples, the queries and channel costs.
+  std::size_t at = aligned(sizeof(MotionMatcherStatus));
+  for (const Clip* c : clips) {
+    m.cursor_offsets_.push_back(at);
+    at += aligned(SamplingCursors::group_count(*c) * sizeof(CursorGroup));
+  }
+  m.cursor_offsets_.push_back(at);
   const std::size_t joints = skeleton.joint_count();
-  for (auto* v : {&m.target_, &m.out_, &m.prev_out_, &m.new_prev_}) v->assign(joints, Transform{});
-  m.inertial_.assign(joints, InertialJoint{});
-  m.raw_query_.assign(db.dims(), 0.0f);
-  m.query_.assign(db.dims(), 0.0f);
-  m.channel_costs_.assign(db.channels().size(), 0.0f);
-  m.history_ = RootHistory(s.history_capacity, 1.0 / static_cast<double>(d.sample_rate_hz));
-
-  const MotionFrame& f = db.frames()[start_frame];
-  m.clip_ = f.clip;
-  m.clip_time_s_ = static_cast<float>(f.key / static_cast<double>(d.sample_rate_hz));
-  m.last_pose_frame_ = start_frame;
-  m.sample_in_place(m.clip_, m.clip_time_s_, m.target_, m.ground_);
-  m.out_ = m.target_;
-  m.prev_out_ = m.target_;
-  m.placement_ = placement;
-  m.sim_.position = placement.position;
-  m.sim_.facing_rad = placement.facing_rad;
-  m.goal_.facing_rad = placement.facing_rad;
-  m.searched_goal_ = m.goal_;
-  m.history_.reset(0.0, placement);
-  m.since_search_s_ = s.search_interval_s;  // the first update searches
+  m.poses_ = at;
+  at += 4 * aligned(joints * sizeof(Transform));
+  m.inertial_ = at;
+  at += aligned(joints * sizeof(InertialJoint));
+  m.history_ = at;
+  at += aligned(s.history_capacity * sizeof(RootHistorySample));
+  m.raw_query_ = at;
+  at += aligned(db.dims() * sizeof(float));
+  m.query_ = at;
+  at += aligned(db.dims() * sizeof(float));
+  m.channel_costs_ = at;
+  at += aligned(db.channels().size() * sizeof(float));
+  m.bytes_ = at;
   return m;
 }
 
-void MotionMatcher::sample_in_place(std::uint32_t clip, float time_s, std::span<Transform> out, Ground& ground) {
-  sample_clip(clips_[clip], skeleton_->rest_local(), time_s, caches_[clip], out);
+MotionMatcherRig::Block MotionMatcherRig::block(std::span<std::byte> state) const {
+  assert(state.size() >= bytes_);
+  std::byte* base = state.data();
+  const std::size_t joints = skeleton_->joint_count();
+  Block b;
+  b.status = reinterpret_cast<MotionMatcherStatus*>(base);
+  b.cursors = {reinterpret_cast<CursorGroup*>(base + cursor_offsets_.front()), (cursor_offsets_.back() - cursor_offsets_.front()) / sizeof(CursorGroup)};
+  const std::size_t pose_bytes = aligned(joints * sizeof(Transform));
+  const auto pose = [&](int k) { return std::span<Transform>(reinterpret_cast<Transform*>(base + poses_ + k * pose_bytes), joints); };
+  b.target = pose(0);
+  b.out[0] = pose(1);
+  b.out[1] = pose(2);
+  b.new_prev = pose(3);
+  b.inertial = {reinterpret_cast<InertialJoint*>(base + inertial_), joints};
+  b.history = {reinterpret_cast<RootHistorySample*>(base + history_), settings_.history_capacity};
+  b.raw_query = {reinterpret_cast<float*>(base + raw_query_), db_->dims()};
+  b.query = {reinterpret_cast<float*>(base + query_), db_->dims()};
+  b.channel_costs = {reinterpret_cast<float*>(base + channel_costs_), db_->channels().size()};
+  return b;
+}
+
+const MotionMatcherStatus& MotionMatcherRig::status(std::span<const std::byte> state) const {
+  return *reinterpret_cast<const MotionMatcherStatus*>(state.data());
+}
+
+std::span<const Transform> MotionMatcherRig::pose(std::span<const std::byte> state) const {
+  // The block's views are writable; nothing is written through them here.
+  return block(std::span<std::byte>(const_cast<std::byte*>(state.data()), state.size())).current();
+}
+
+std::span<const float> MotionMatcherRig::last_query(std::span<const std::byte> state) const {
+  return block(std::span<std::byte>(const_cast<std::byte*>(state.data()), state.size())).raw_query;
+}
+
+MotionSearchRecord MotionMatcherRig::last_search(std::span<const std::byte> state) const {
+  MotionSearchRecord r = status(state).record;
+  r.channel_costs = block(std::span<std::byte>(const_cast<std::byte*>(state.data()), state.size())).channel_costs;
+  return r;
+}
+
+std::optional<Error> MotionMatcherRig::start(std::span<std::byte> state, const GroundPlacement& placement, std::uint32_t start_frame) const {
+  if (state.size() < bytes_) return Error{"motion matcher: the state block has " + std::to_string(state.size()) + " bytes, not " + std::to_string(bytes_)};
+  if (!std::isfinite(placement.position.x) || !std::isfinite(placement.position.y) || !std::isfinite(placement.facing_rad)) {
+    return Error{"motion matcher: the start placement is not finite"};
+  }
+  if (start_frame >= db_->frame_count()) {
+    return Error{"motion matcher: start frame " + std::to_string(start_frame) + " is not below the frame count " + std::to_string(db_->frame_count())};
+  }
+  std::memset(static_cast<void*>(state.data()), 0, bytes_);
+  new (state.data()) MotionMatcherStatus{};
+  const Block b = block(state);
+  for (std::size_t c = 0; c < clips_.size(); ++c) {
+    const std::size_t first = (cursor_offsets_[c] - cursor_offsets_.front()) / sizeof(CursorGroup);
+    SamplingCursors::bind(*clips_[c], b.cursors.subspan(first, SamplingCursors::group_count(*clips_[c])));
+  }
+  std::fill(b.target.begin(), b.target.end(), Transform{});
+  std::fill(b.inertial.begin(), b.inertial.end(), InertialJoint{});
+  MotionMatcherStatus& st = *b.status;
+  st.history.step_s = 1.0 / static_cast<double>(db_->desc().sample_rate_hz);
+  const MotionFrame& f = db_->frames()[start_frame];
+  st.clip = f.clip;
+  st.clip_time_s = static_cast<float>(f.key / static_cast<double>(db_->desc().sample_rate_hz));
+  st.last_pose_frame = start_frame;
+  sample_in_place(b, st.clip, st.clip_time_s, b.target, st.ground_origin, st.ground_facing_rad);
+  std::copy(b.target.begin(), b.target.end(), b.out[0].begin());
+  std::copy(b.target.begin(), b.target.end(), b.out[1].begin());
+  st.out_buffer = 0;
+  st.placement = placement;
+  st.simulated.position = placement.position;
+  st.simulated.facing_rad = placement.facing_rad;
+  st.goal.facing_rad = placement.facing_rad;
+  st.searched_goal = st.goal;
+  st.history.reset(b.history, 0.0, placement);
+  st.since_search_s = settings_.search_interval_s;  // the first update searches
+  return std::nullopt;
+}
+
+void MotionMatcherRig::sample_in_place(const Block& b, std::uint32_t clip, float time_s, std::span<Transform> out, glm::vec2& origin,
+                                       float& facing_rad) const {
+  const std::size_t first = (cursor_offsets_[clip] - cursor_offsets_.front()) / sizeof(CursorGroup);
+  SamplingCursors cursors{clips_[clip], b.cursors.subspan(first, SamplingCursors::group_count(*clips_[clip]))};
+  sample_clip(*clips_[clip], skeleton_->rest_local(), time_s, cursors, out);
   glm::mat4 above(1.0f);
   for (const JointIndex j : root_ancestors_) above = above * matrix_from_transform(out[static_cast<std::size_t>(j)]);
   Transform& root = out[static_cast<std::size_t>(root_)];
   const glm::mat4 model = above * matrix_from_transform(root);
   const glm::vec3& fwd = db_->desc().root_forward;
   const glm::vec3 f = glm::vec3(model[0]) * fwd.x + glm::vec3(model[1]) * fwd.y + glm::vec3(model[2]) * fwd.z;
-  ground.origin = glm::vec2(model[3].x, model[3].z);
+  origin = glm::vec2(model[3].x, model[3].z);
   // A root pointing straight up or down between keys keeps the facing it had.
-  if (f.x * f.x + f.z * f.z > 1e-12f) ground.facing_rad = std::atan2(f.x, f.z);
+  if (f.x * f.x + f.z * f.z > 1e-12f) facing_rad = std::atan2(f.x, f.z);
   // The root with its ground frame removed: above^-1 G^-1 above root.
-  const glm::mat4 g = ground_matrix(ground.origin, ground.facing_rad);
+  const glm::mat4 g = ground_matrix(origin, facing_rad);
   root = transform_from_matrix(root_ancestors_.empty() ? glm::inverse(g) * model : glm::inverse(above) * glm::inverse(g) * model);
 }
 
-std::uint32_t MotionMatcher::playing_frame() const {
-  const double key = std::round(static_cast<double>(clip_time_s_) * static_cast<double>(db_->desc().sample_rate_hz));
-  return db_->frame_of(clip_, static_cast<std::uint32_t>(key));
+std::uint32_t MotionMatcherRig::playing_frame(std::span<const std::byte> state) const {
+  const MotionMatcherStatus& st = status(state);
+  const double key = std::round(static_cast<double>(st.clip_time_s) * static_cast<double>(db_->desc().sample_rate_hz));
+  return db_->frame_of(st.clip, static_cast<std::uint32_t>(key));
 }
 
-GroundPlacement MotionMatcher::trajectory_at(float offset_s) const {
+GroundPlacement MotionMatcherRig::trajectory_at(std::span<const std::byte> state, float offset_s) const {
+  const MotionMatcherStatus& st = status(state);
   if (offset_s > 0.0f) {
-    const TrajectoryState s = predict_trajectory(sim_, goal_, settings_.springs, static_cast<double>(offset_s));
+    const TrajectoryState s = predict_trajectory(st.simulated, st.goal, settings_.springs, static_cast<double>(offset_s));
     return {s.position, s.facing_rad};
   }
-  return history_.at(now_s_ + static_cast<double>(offset_s));
+  const Block b = block(std::span<std::byte>(const_cast<std::byte*>(state.data()), state.size()));
+  return st.history.at(b.history, st.now_s + static_cast<double>(offset_s));
 }
 
-glm::mat4 MotionMatcher::placement_matrix() const { return ground_matrix(placement_.position, placement_.facing_rad); }
+glm::mat4 ground_placement_matrix(const GroundPlacement& p) { return ground_matrix(p.position, p.facing_rad); }
+glm::mat4 MotionMatcher::placement_matrix() const { return ground_placement_matrix(placement()); }
 
-void MotionMatcher::build_query(std::uint32_t pose_frame) {
+void MotionMatcherRig::build_query(const Block& b, std::uint32_t pose_frame) const {
+  const MotionMatcherStatus& st = *b.status;
   const std::span<const float> raw = db_->raw_features(pose_frame);
-  std::copy(raw.begin(), raw.end(), raw_query_.begin());
-  const glm::vec2 forward(std::sin(placement_.facing_rad), std::cos(placement_.facing_rad));
+  std::copy(raw.begin(), raw.end(), b.raw_query.begin());
+  const glm::vec2 forward(std::sin(st.placement.facing_rad), std::cos(st.placement.facing_rad));
   const glm::vec2 side(forward.y, -forward.x);
+  const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(b.status), bytes_);
   for (const MotionChannel& ch : db_->channels()) {
     if (!is_trajectory(ch.kind)) continue;
     for (std::size_t i = 0; i < ch.offsets_s.size(); ++i) {
-      const GroundPlacement p = trajectory_at(ch.offsets_s[i]);
+      const GroundPlacement p = trajectory_at(bytes, ch.offsets_s[i]);
       const glm::vec2 v = ch.kind == MotionChannelKind::kTrajectoryPosition
-                              ? p.position - placement_.position
+                              ? p.position - st.placement.position
                               : glm::vec2(std::sin(p.facing_rad), std::cos(p.facing_rad));
-      raw_query_[ch.first_dim + 2 * i] = v.x * side.x + v.y * side.y;
-      raw_query_[ch.first_dim + 2 * i + 1] = v.x * forward.x + v.y * forward.y;
+      b.raw_query[ch.first_dim + 2 * i] = v.x * side.x + v.y * side.y;
+      b.raw_query[ch.first_dim + 2 * i + 1] = v.x * forward.x + v.y * forward.y;
     }
   }
 }
 
-bool MotionMatcher::search(MotionSearchReason reason) {
-  const std::uint32_t continuing = playing_frame();
-  build_query(continuing != kNoMotionFrame ? continuing : last_pose_frame_);
+bool MotionMatcherRig::search(const Block& b, MotionSearchReason reason) const {
+  MotionMatcherStatus& st = *b.status;
+  const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(b.status), bytes_);
+  const std::uint32_t continuing = playing_frame(bytes);
+  build_query(b, continuing != kNoMotionFrame ? continuing : st.last_pose_frame);
   const auto start = std::chrono::steady_clock::now();
   MotionMatch m;
   MotionSearchOptions o;
@@ -180,101 +280,126 @@ bool MotionMatcher::search(MotionSearchReason reason) {
   o.transition_cost = settings_.transition_cost;
   o.required_tags = settings_.required_tags;
   o.forbidden_tags = settings_.forbidden_tags;
-  if (!db_->normalise(raw_query_, query_)) m = search_boxes(*db_, query_, o);
+  if (!db_->normalise(b.raw_query, b.query)) m = search_boxes(*db_, b.query, o);
   const auto end = std::chrono::steady_clock::now();
-  ++searches_;
-  record_.time_s = now_s_;
-  record_.reason = reason;
-  record_.frame = m.frame;
-  record_.cost = m.cost;
-  record_.search_us = std::chrono::duration<double, std::micro>(end - start).count();
-  record_.continuing_frame = continuing;
-  record_.continuing_cost = continuing != kNoMotionFrame ? motion_distance(*db_, query_, continuing) : -1.0f;
-  record_.switched = false;
+  ++st.searches;
+  MotionSearchRecord& r = st.record;
+  r.time_s = st.now_s;
+  r.reason = reason;
+  r.frame = m.frame;
+  r.cost = m.cost;
+  r.search_us = std::chrono::duration<double, std::micro>(end - start).count();
+  r.continuing_frame = continuing;
+  r.continuing_cost = continuing != kNoMotionFrame ? motion_distance(*db_, b.query, continuing) : -1.0f;
+  r.switched = false;
   if (m.frame == kNoMotionFrame) {
-    std::fill(channel_costs_.begin(), channel_costs_.end(), 0.0f);
+    std::fill(b.channel_costs.begin(), b.channel_costs.end(), 0.0f);
     return false;
   }
   const MotionFrame& pick = db_->frames()[m.frame];
   const double rate = static_cast<double>(db_->desc().sample_rate_hz);
-  record_.clip = pick.clip;
-  record_.clip_time_s = static_cast<float>(pick.key / rate);
-  motion_channel_costs(*db_, query_, m.frame, channel_costs_);
+  r.clip = pick.clip;
+  r.clip_time_s = static_cast<float>(pick.key / rate);
+  motion_channel_costs(*db_, b.query, m.frame, b.channel_costs);
   if (m.frame == continuing) return false;
-  if (continuing != kNoMotionFrame && pick.clip == clip_) {
+  if (continuing != kNoMotionFrame && pick.clip == st.clip) {
     const double gap = std::abs(static_cast<double>(pick.key) - static_cast<double>(db_->frames()[continuing].key)) / rate;
     if (gap <= static_cast<double>(settings_.same_clip_window_s)) return false;
   }
-  record_.switched = true;
+  r.switched = true;
   return true;
 }
 
-std::optional<Error> MotionMatcher::set_goal(const TrajectoryGoal& goal) {
+std::optional<Error> MotionMatcherRig::set_goal(std::span<std::byte> state, const TrajectoryGoal& goal) const {
   if (auto e = check_trajectory_goal(goal, "motion matcher goal: ")) return e;
-  goal_ = goal;
-  goal_.facing_rad = static_cast<float>(wrap_angle_rad(static_cast<double>(goal.facing_rad)));
+  MotionMatcherStatus& st = *block(state).status;
+  st.goal = goal;
+  st.goal.facing_rad = static_cast<float>(wrap_angle_rad(static_cast<double>(goal.facing_rad)));
   return std::nullopt;
 }
 
-std::optional<Error> MotionMatcher::update(float dt_s) {
+std::optional<Error> MotionMatcherRig::update(std::span<std::byte> state, float dt_s) const {
   if (!(dt_s > 0.0f && dt_s <= 1.0f)) return Error{"motion matcher update: dt " + std::to_string(dt_s) + " s is not in (0, 1]"};
-  now_s_ += static_cast<double>(dt_s);
-  searched_ = false;
+  const Block b = block(state);
+  MotionMatcherStatus& st = *b.status;
+  st.now_s += static_cast<double>(dt_s);
+  st.searched = false;
   // Playback of the clip playing, and its root motion: the ground frame's change, in the
   // character's frame, applied to the placement.
-  const Ground before = ground_;
-  clip_time_s_ = std::min(clip_time_s_ + dt_s, clips_[clip_].duration_s());
-  sample_in_place(clip_, clip_time_s_, target_, ground_);
-  const glm::vec2 step = rotate_ground(ground_.origin - before.origin, -static_cast<double>(before.facing_rad));
-  placement_.position += rotate_ground(step, static_cast<double>(placement_.facing_rad));
-  placement_.facing_rad = static_cast<float>(wrap_angle_rad(static_cast<double>(placement_.facing_rad) +
-                                                            wrap_angle_rad(static_cast<double>(ground_.facing_rad) - static_cast<double>(before.facing_rad))));
-  prev_out_.swap(out_);
-  if (inertializing_) {
-    inertial_elapsed_s_ += dt_s;
-    apply_inertialization(inertial_, inertial_elapsed_s_, target_, out_);
-    inertializing_ = inertial_elapsed_s_ < settings_.blend_time_s;
+  const glm::vec2 before_origin = st.ground_origin;
+  const float before_facing = st.ground_facing_rad;
+  st.clip_time_s = std::min(st.clip_time_s + dt_s, clips_[st.clip]->duration_s());
+  sample_in_place(b, st.clip, st.clip_time_s, b.target, st.ground_origin, st.ground_facing_rad);
+  const glm::vec2 step = rotate_ground(st.ground_origin - before_origin, -static_cast<double>(before_facing));
+  st.placement.position += rotate_ground(step, static_cast<double>(st.placement.facing_rad));
+  st.placement.facing_rad = static_cast<float>(wrap_angle_rad(static_cast<double>(st.placement.facing_rad) +
+                                                               wrap_angle_rad(static_cast<double>(st.ground_facing_rad) - static_cast<double>(before_facing))));
+  st.out_buffer ^= 1u;  // the current output becomes the previous one
+  const std::span<Transform> out = b.current();
+  if (st.inertializing) {
+    st.inertial_elapsed_s += dt_s;
+    apply_inertialization(b.inertial, st.inertial_elapsed_s, b.target, out);
+    st.inertializing = st.inertial_elapsed_s < settings_.blend_time_s;
   } else {
-    std::copy(target_.begin(), target_.end(), out_.begin());
+    std::copy(b.target.begin(), b.target.end(), out.begin());
   }
   // The springs, kept within reach of the character, and the history.
-  sim_ = predict_trajectory(sim_, goal_, settings_.springs, static_cast<double>(dt_s));
-  const glm::vec2 lead = sim_.position - placement_.position;
+  st.simulated = predict_trajectory(st.simulated, st.goal, settings_.springs, static_cast<double>(dt_s));
+  const glm::vec2 lead = st.simulated.position - st.placement.position;
   const float lead_length = std::sqrt(lead.x * lead.x + lead.y * lead.y);
-  if (lead_length > settings_.max_simulation_lead) sim_.position = placement_.position + lead * (settings_.max_simulation_lead / lead_length);
-  history_.record(now_s_, placement_);
+  if (lead_length > settings_.max_simulation_lead) {
+    st.simulated.position = st.placement.position + lead * (settings_.max_simulation_lead / lead_length);
+  }
+  st.history.record(b.history, st.now_s, st.placement);
   // The search, when due.
-  since_search_s_ += dt_s;
-  const std::uint32_t playing = playing_frame();
-  if (playing != kNoMotionFrame) last_pose_frame_ = playing;
-  const glm::vec2 dv = goal_.velocity - searched_goal_.velocity;
+  st.since_search_s += dt_s;
+  const std::uint32_t playing = playing_frame(state);
+  if (playing != kNoMotionFrame) st.last_pose_frame = playing;
+  const glm::vec2 dv = st.goal.velocity - st.searched_goal.velocity;
   const bool input_changed =
       std::sqrt(dv.x * dv.x + dv.y * dv.y) > settings_.input_change_speed ||
-      std::abs(wrap_angle_rad(static_cast<double>(goal_.facing_rad) - static_cast<double>(searched_goal_.facing_rad))) >
+      std::abs(wrap_angle_rad(static_cast<double>(st.goal.facing_rad) - static_cast<double>(st.searched_goal.facing_rad))) >
           static_cast<double>(settings_.input_change_facing_rad);
   MotionSearchReason reason = MotionSearchReason::kInterval;
   if (playing == kNoMotionFrame) reason = MotionSearchReason::kNoContinuation;
   else if (input_changed) reason = MotionSearchReason::kInputChange;
-  else if (!(since_search_s_ >= settings_.search_interval_s - 1e-6f)) return std::nullopt;
-  since_search_s_ = 0.0f;
-  searched_goal_ = goal_;
-  searched_ = true;
-  if (!search(reason)) return std::nullopt;
+  else if (!(st.since_search_s >= settings_.search_interval_s - 1e-6f)) return std::nullopt;
+  st.since_search_s = 0.0f;
+  st.searched_goal = st.goal;
+  st.searched = true;
+  if (!search(b, reason)) return std::nullopt;
   // The switch: the new clip at the pick and dt before it, inertialized from what was shown.
-  const MotionFrame& pick = db_->frames()[record_.frame];
-  const float t = record_.clip_time_s;
-  Ground ignored;
-  sample_in_place(pick.clip, std::max(0.0f, t - dt_s), new_prev_, ignored);
-  clip_ = pick.clip;
-  clip_time_s_ = t;
-  sample_in_place(clip_, t, target_, ground_);
-  start_inertialization(prev_out_, out_, new_prev_, target_, dt_s, settings_.blend_time_s, inertial_);
-  inertial_elapsed_s_ = 0.0f;
-  inertializing_ = true;
-  apply_inertialization(inertial_, 0.0f, target_, out_);
-  last_pose_frame_ = record_.frame;
-  ++transitions_;
+  const MotionFrame& pick = db_->frames()[st.record.frame];
+  const float t = st.record.clip_time_s;
+  glm::vec2 ignored_origin{0.0f};
+  float ignored_facing = st.ground_facing_rad;
+  sample_in_place(b, pick.clip, std::max(0.0f, t - dt_s), b.new_prev, ignored_origin, ignored_facing);
+  st.clip = pick.clip;
+  st.clip_time_s = t;
+  sample_in_place(b, st.clip, t, b.target, st.ground_origin, st.ground_facing_rad);
+  start_inertialization(b.previous(), out, b.new_prev, b.target, dt_s, settings_.blend_time_s, b.inertial);
+  st.inertial_elapsed_s = 0.0f;
+  st.inertializing = true;
+  apply_inertialization(b.inertial, 0.0f, b.target, out);
+  st.last_pose_frame = st.record.frame;
+  ++st.transitions;
   return std::nullopt;
+}
+
+MotionMatcher::MotionMatcher(MotionMatcherRig rig) : rig_(std::move(rig)) {
+  storage_.resize((rig_.state_bytes() + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t));
+}
+
+Result<MotionMatcher> MotionMatcher::create(const MotionDatabase& db, const Skeleton& skeleton, std::span<const Clip> clips,
+                                            const MotionMatcherSettings& s, const GroundPlacement& placement,
+                                            std::uint32_t start_frame) {
+  std::vector<const Clip*> pointers;
+  for (const Clip& c : clips) pointers.push_back(&c);
+  Result<MotionMatcherRig> rig = MotionMatcherRig::create(db, skeleton, pointers, s);
+  if (!rig) return rig.error();
+  MotionMatcher m(std::move(rig).value());
+  if (auto e = m.rig_.start(m.block(), placement, start_frame)) return *e;
+  return m;
 }
 
 }  // namespace sinew

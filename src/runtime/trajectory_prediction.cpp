@@ -75,38 +75,41 @@ std::optional<Error> check_trajectory_springs(const TrajectorySprings& springs, 
   return check_halflife(springs.facing_halflife_s, what + "facing_halflife_s");
 }
 
-RootHistory::RootHistory(std::uint32_t capacity, double step_s)
-    : ring_(capacity < 1 ? 1 : capacity), step_s_(step_s > 0.0 ? step_s : 1.0 / 60.0) {}
-
-void RootHistory::reset(double now_s, const GroundPlacement& placement) {
-  size_ = 0;
-  head_ = 0;
-  now_s_ = now_s;
-  now_ = placement;
-  record(now_s, placement);
+RootHistory::RootHistory(std::uint32_t capacity, double step_s) : samples_(capacity < 1 ? 1 : capacity) {
+  ring_.step_s = step_s > 0.0 ? step_s : 1.0 / 60.0;
 }
 
-void RootHistory::record(double now_s, const GroundPlacement& placement) {
-  now_s_ = now_s;
-  now_ = placement;
-  if (size_ > 0 && now_s - sample(0).time_s < step_s_ - 1e-9) return;
-  ring_[head_] = {now_s, placement};
-  head_ = (head_ + 1) % static_cast<std::uint32_t>(ring_.size());
-  if (size_ < ring_.size()) ++size_;
+void RootHistoryRing::reset(std::span<RootHistorySample> samples, double t_s, const GroundPlacement& placement) {
+  size = 0;
+  head = 0;
+  now_s = t_s;
+  now = placement;
+  record(samples, t_s, placement);
 }
 
-const RootHistory::Sample& RootHistory::sample(std::uint32_t age) const {
-  const auto n = static_cast<std::uint32_t>(ring_.size());
-  return ring_[(head_ + n - 1 - age) % n];
+namespace {
+const RootHistorySample& sample_aged(std::span<const RootHistorySample> ring, std::uint32_t head, std::uint32_t age) {
+  const auto n = static_cast<std::uint32_t>(ring.size());
+  return ring[(head + n - 1 - age) % n];  // age 0 = the newest stored
+}
+}  // namespace
+
+void RootHistoryRing::record(std::span<RootHistorySample> samples, double t_s, const GroundPlacement& placement) {
+  now_s = t_s;
+  now = placement;
+  if (size > 0 && t_s - sample_aged(samples, head, 0).time_s < step_s - 1e-9) return;
+  samples[head] = {t_s, placement};
+  head = (head + 1) % static_cast<std::uint32_t>(samples.size());
+  if (size < samples.size()) ++size;
 }
 
-GroundPlacement RootHistory::at(double t_s) const {
-  if (size_ == 0 || t_s >= now_s_) return now_;
+GroundPlacement RootHistoryRing::at(std::span<const RootHistorySample> samples, double t_s) const {
+  if (size == 0 || t_s >= now_s) return now;
   // Walk from the newest: the current placement, then the stored samples.
-  double later_t = now_s_;
-  GroundPlacement later = now_;
-  for (std::uint32_t age = 0; age < size_; ++age) {
-    const Sample& s = sample(age);
+  double later_t = now_s;
+  GroundPlacement later = now;
+  for (std::uint32_t age = 0; age < size; ++age) {
+    const RootHistorySample& s = sample_aged(samples, head, age);
     if (s.time_s <= t_s) {
       const double span = later_t - s.time_s;
       const double w = span > 0.0 ? (t_s - s.time_s) / span : 0.0;

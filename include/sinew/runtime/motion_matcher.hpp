@@ -9,6 +9,7 @@
 // outlive it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -68,6 +69,80 @@ struct MotionSearchRecord {
   double search_us = 0.0;                // wall time of the query's normalisation and the search
 };
 
+// What a character's controller keeps besides its buffers, at the start of its state block.
+// Trivially copyable (the block is copied bytewise); the record's channel_costs is empty here.
+struct MotionMatcherStatus {
+  std::uint32_t clip = 0;
+  float clip_time_s = 0.0f;
+  glm::vec2 ground_origin{0.0f};  // the ground frame of the pose playing, at clip_time_s
+  float ground_facing_rad = 0.0f;
+  std::uint32_t last_pose_frame = 0;
+  GroundPlacement placement;
+  TrajectoryState simulated;
+  TrajectoryGoal goal, searched_goal;
+  RootHistoryRing history;
+  double now_s = 0.0;
+  float since_search_s = 0.0f;
+  float inertial_elapsed_s = 0.0f;
+  bool inertializing = false;
+  bool searched = false;
+  std::uint32_t out_buffer = 0;  // which of the two output poses is the current one
+  MotionSearchRecord record;
+  std::uint64_t searches = 0, transitions = 0;
+};
+
+// The part of a controller that characters share: the database, skeleton and clips, the settings
+// and where each buffer sits in a character's state block. A character's whole state is one block
+// of state_bytes() bytes (aligned to alignof(std::max_align_t)), laid out by offsets, so it is
+// trivially copyable: a graph node keeps it in its per-character slot. Every call takes the block;
+// none allocates. The database, skeleton and clips must outlive the rig.
+class MotionMatcherRig {
+ public:
+  // Checks that `clips` are the database's clips in order (names and durations within 1e-4 s),
+  // that the skeleton is the database's (joint count and fingerprint) and holds its root joint,
+  // and the settings (each field named).
+  static Result<MotionMatcherRig> create(const MotionDatabase& db, const Skeleton& skeleton, std::span<const Clip* const> clips,
+                                         const MotionMatcherSettings& settings);
+
+  std::size_t state_bytes() const { return bytes_; }
+  // Starts a character in `state` (state_bytes() bytes): at `placement`, playing `start_frame`.
+  std::optional<Error> start(std::span<std::byte> state, const GroundPlacement& placement, std::uint32_t start_frame) const;
+  std::optional<Error> set_goal(std::span<std::byte> state, const TrajectoryGoal& goal) const;
+  std::optional<Error> update(std::span<std::byte> state, float dt_s) const;
+
+  const MotionMatcherStatus& status(std::span<const std::byte> state) const;
+  std::span<const Transform> pose(std::span<const std::byte> state) const;
+  GroundPlacement trajectory_at(std::span<const std::byte> state, float offset_s) const;
+  std::uint32_t playing_frame(std::span<const std::byte> state) const;
+  MotionSearchRecord last_search(std::span<const std::byte> state) const;
+  std::span<const float> last_query(std::span<const std::byte> state) const;  // raw, db.dims()
+
+  const MotionDatabase& database() const { return *db_; }
+  const Skeleton& skeleton() const { return *skeleton_; }
+  const Clip& clip(std::uint32_t c) const { return *clips_[c]; }
+  const MotionMatcherSettings& settings() const { return settings_; }
+
+ private:
+  struct Block;
+  MotionMatcherRig() = default;
+  Block block(std::span<std::byte> state) const;
+  void sample_in_place(const Block& b, std::uint32_t clip, float time_s, std::span<Transform> out, glm::vec2& origin,
+                       float& facing_rad) const;
+  void build_query(const Block& b, std::uint32_t pose_frame) const;
+  bool search(const Block& b, MotionSearchReason reason) const;
+
+  const MotionDatabase* db_ = nullptr;
+  const Skeleton* skeleton_ = nullptr;
+  std::vector<const Clip*> clips_;
+  MotionMatcherSettings settings_;
+  JointIndex root_ = kNoJoint;
+  std::vector<JointIndex> root_ancestors_;  // from the top down
+  // Offsets in the block (bytes): the cursor groups of each clip, the poses, the rest.
+  std::vector<std::size_t> cursor_offsets_;
+  std::size_t poses_ = 0, inertial_ = 0, history_ = 0, raw_query_ = 0, query_ = 0, channel_costs_ = 0, bytes_ = 0;
+};
+
+// One character's controller that owns its block: a rig and its state.
 class MotionMatcher {
  public:
   // Checks that `clips` are the database's clips in order (names and key counts), that the
@@ -79,76 +154,47 @@ class MotionMatcher {
 
   // The desired velocity and facing. A non-finite value is an error naming the field; the goal
   // then stays as it was.
-  std::optional<Error> set_goal(const TrajectoryGoal& goal);
+  std::optional<Error> set_goal(const TrajectoryGoal& goal) { return rig_.set_goal(block(), goal); }
   // Advances by dt_s seconds (finite, in (0, 1]): playback, root motion, the springs, the history,
   // a search when due, the transition. Otherwise an error and nothing changes.
-  std::optional<Error> update(float dt_s);
+  std::optional<Error> update(float dt_s) { return rig_.update(block(), dt_s); }
 
-  std::span<const Transform> pose() const { return out_; }  // local, root in place
-  const GroundPlacement& placement() const { return placement_; }
+  std::span<const Transform> pose() const { return rig_.pose(block()); }  // local, root in place
+  const GroundPlacement& placement() const { return status().placement; }
   // The model-space matrix of the placement: T(x, 0, z) R_y(facing).
   glm::mat4 placement_matrix() const;
-  const TrajectoryState& simulated() const { return sim_; }
-  const TrajectoryGoal& goal() const { return goal_; }
+  const TrajectoryState& simulated() const { return status().simulated; }
+  const TrajectoryGoal& goal() const { return status().goal; }
   // The trajectory the springs predict from now at `offset_s` >= 0 (the simulated position and
   // facing then); <= 0 reads the root history.
-  GroundPlacement trajectory_at(float offset_s) const;
-  double time_s() const { return now_s_; }
+  GroundPlacement trajectory_at(float offset_s) const { return rig_.trajectory_at(block(), offset_s); }
+  double time_s() const { return status().now_s; }
 
-  std::uint32_t clip() const { return clip_; }
-  float clip_time_s() const { return clip_time_s_; }
+  std::uint32_t clip() const { return status().clip; }
+  float clip_time_s() const { return status().clip_time_s; }
   // The database frame of the key playing (lround(clip time x rate)), or kNoMotionFrame when that
   // key is not searchable.
-  std::uint32_t playing_frame() const;
-  bool searched() const { return searched_; }  // during the last update
-  MotionSearchRecord last_search() const {
-    MotionSearchRecord r = record_;
-    r.channel_costs = channel_costs_;
-    return r;
-  }
-  std::uint64_t search_count() const { return searches_; }
-  std::uint64_t transition_count() const { return transitions_; }
+  std::uint32_t playing_frame() const { return rig_.playing_frame(block()); }
+  bool searched() const { return status().searched; }  // during the last update
+  MotionSearchRecord last_search() const { return rig_.last_search(block()); }
+  std::uint64_t search_count() const { return status().searches; }
+  std::uint64_t transition_count() const { return status().transitions; }
 
   // The query of the last search: raw features (db.dims()).
-  std::span<const float> last_query() const { return raw_query_; }
+  std::span<const float> last_query() const { return rig_.last_query(block()); }
+
+  const MotionMatcherRig& rig() const { return rig_; }
 
  private:
-  struct Ground {
-    glm::vec2 origin{0.0f};
-    float facing_rad = 0.0f;
-  };
-  MotionMatcher() = default;
-  void sample_in_place(std::uint32_t clip, float time_s, std::span<Transform> out, Ground& ground);
-  void build_query(std::uint32_t pose_frame);
-  bool search(MotionSearchReason reason);
-
-  const MotionDatabase* db_ = nullptr;
-  const Skeleton* skeleton_ = nullptr;
-  std::span<const Clip> clips_;
-  MotionMatcherSettings settings_;
-  JointIndex root_ = kNoJoint;
-  std::vector<JointIndex> root_ancestors_;  // from the top down
-  std::vector<SamplingCache> caches_;       // one per clip
-  std::vector<Transform> target_, out_, prev_out_, new_prev_;
-  std::vector<InertialJoint> inertial_;
-  float inertial_elapsed_s_ = 0.0f;
-  bool inertializing_ = false;
-  std::vector<float> raw_query_, query_, channel_costs_;
-  std::vector<std::uint32_t> trajectory_dims_;  // per trajectory channel: 0 position, 1 direction
-
-  std::uint32_t clip_ = 0;
-  float clip_time_s_ = 0.0f;
-  Ground ground_;  // of the pose playing, at clip_time_s_
-  std::uint32_t last_pose_frame_ = 0;
-  GroundPlacement placement_;
-  TrajectoryState sim_;
-  TrajectoryGoal goal_, searched_goal_;
-  RootHistory history_;
-  double now_s_ = 0.0;
-  float since_search_s_ = 0.0f;
-  bool searched_ = false;
-  MotionSearchRecord record_;
-  std::uint64_t searches_ = 0, transitions_ = 0;
+  explicit MotionMatcher(MotionMatcherRig rig);
+  const MotionMatcherStatus& status() const { return rig_.status(block()); }
+  std::span<std::byte> block() { return std::as_writable_bytes(std::span<std::max_align_t>(storage_)); }
+  std::span<const std::byte> block() const { return std::as_bytes(std::span<const std::max_align_t>(storage_)); }
+  MotionMatcherRig rig_;
+  std::vector<std::max_align_t> storage_;
 };
+
+// The ground frame matrix T(x, 0, z) R_y(facing) of a placement.
+glm::mat4 ground_placement_matrix(const GroundPlacement& placement);
 
 }  // namespace sinew

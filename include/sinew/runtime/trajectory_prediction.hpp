@@ -66,6 +66,26 @@ struct GroundPlacement {
   float facing_rad = 0.0f;
 };
 
+// One recorded placement of the character.
+struct RootHistorySample {
+  double time_s = 0.0;
+  GroundPlacement placement;
+};
+
+// The bookkeeping of a ring of RootHistorySample, kept apart from the samples so that a
+// per-character block (the graph's motion-matching node) holds both and copies them bytewise:
+// trivially copyable, the samples passed to every call (the same span each time).
+struct RootHistoryRing {
+  std::uint32_t head = 0, size = 0;  // head: where the next sample goes
+  double step_s = 1.0 / 60.0;
+  double now_s = 0.0;
+  GroundPlacement now;
+
+  void reset(std::span<RootHistorySample> samples, double now_s, const GroundPlacement& placement);
+  void record(std::span<RootHistorySample> samples, double now_s, const GroundPlacement& placement);
+  GroundPlacement at(std::span<const RootHistorySample> samples, double t_s) const;
+};
+
 // The character's recorded placements for the past trajectory: a ring of `capacity` samples, one
 // taken whenever `step_s` has passed since the last one (so it reaches capacity * step_s back at
 // any update rate). `at(t)` for t <= now interpolates between the two samples around t (the
@@ -77,25 +97,17 @@ class RootHistory {
   RootHistory(std::uint32_t capacity, double step_s);  // capacity >= 1, step_s > 0
 
   // Forget everything: the character stands at `placement` at time `now_s`.
-  void reset(double now_s, const GroundPlacement& placement);
+  void reset(double now_s, const GroundPlacement& placement) { ring_.reset(samples_, now_s, placement); }
   // The character is at `placement` at time `now_s` (>= the previous call's).
-  void record(double now_s, const GroundPlacement& placement);
+  void record(double now_s, const GroundPlacement& placement) { ring_.record(samples_, now_s, placement); }
   // The placement at `t_s` (<= now; later times read now).
-  GroundPlacement at(double t_s) const;
-  double now_s() const { return now_s_; }
-  std::uint32_t size() const { return size_; }
+  GroundPlacement at(double t_s) const { return ring_.at(samples_, t_s); }
+  double now_s() const { return ring_.now_s; }
+  std::uint32_t size() const { return ring_.size; }
 
  private:
-  struct Sample {
-    double time_s = 0.0;
-    GroundPlacement placement;
-  };
-  const Sample& sample(std::uint32_t age) const;  // 0 = the newest stored
-  std::vector<Sample> ring_;
-  std::uint32_t head_ = 0, size_ = 0;  // head_: where the next sample goes
-  double step_s_ = 1.0 / 60.0;
-  double now_s_ = 0.0;
-  GroundPlacement now_;
+  std::vector<RootHistorySample> samples_{1};
+  RootHistoryRing ring_;
 };
 
 }  // namespace sinew
