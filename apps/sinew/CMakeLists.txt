@@ -11,6 +11,7 @@ if(TARGET sinew::render AND TARGET sinew::graph AND TARGET sinew::scene)
     graph_view/graph_diagram_layout.cpp
     graph_view/event_log.cpp
     graph_view/rewind.cpp
+    graph_view/motion_matcher_panel.cpp
     graph_view/view_graph_driver.cpp)
   # Dear ImGui's headers; its archive comes through sinew::render's link line (in the order the
   # archive needs: imgui, then stb and glfw).

@@ -4,6 +4,10 @@
 #include <vector>
 
 #include "retarget_clips.hpp"
+#include "sinew/graph/nodes/motion_matchers.hpp"
+#include "sinew/import/motion_database_file.hpp"
+#include "sinew/import/motion_schema_file.hpp"
+#include "sinew/offline/motion_database_build.hpp"
 
 namespace sinew::cli {
 
@@ -33,7 +37,30 @@ Result<Asset> import_graph_asset(const std::filesystem::path& graph_file, const 
       return *error;
     }
   }
+  if (auto error = load_motion_databases(graph_file, definition, *asset)) return *error;
   return asset;
+}
+
+std::optional<Error> load_motion_databases(const std::filesystem::path& graph_file, const graph::Definition& definition, Asset& asset) {
+  const std::filesystem::path folder = graph_file.parent_path();
+  for (const graph::MotionMatchersNode& n : graph::motion_matchers_nodes(definition)) {
+    bool loaded = false;
+    for (const NamedMotionDatabase& named : asset.motion_databases) loaded = loaded || named.source == n.source;
+    if (loaded) continue;
+    const std::string at = graph_file.string() + ": " + n.json_path + (n.from_database ? "/database: " : "/schema: ");
+    const std::filesystem::path file = folder / n.source;
+    Result<MotionDatabase> db = Error{};
+    if (n.from_database) {
+      db = read_motion_database(file, &asset.skeleton);
+    } else {
+      auto schema = load_motion_schema(file);
+      if (!schema) return Error{at + schema.error().message};
+      db = build_motion_database(*schema, asset.skeleton, asset.clips);
+    }
+    if (!db) return Error{at + db.error().message};
+    asset.motion_databases.push_back({n.source, std::make_shared<const MotionDatabase>(std::move(db).value())});
+  }
+  return std::nullopt;
 }
 
 }  // namespace sinew::cli

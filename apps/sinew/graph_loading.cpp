@@ -28,7 +28,7 @@ Result<LoadedGraph> load_bound_graph(const std::string& graph_file) {
   if (!asset) return asset.error();
   LoadedGraph loaded;
   loaded.asset = std::make_unique<Asset>(std::move(asset).value());
-  auto binding = graph::Binding::bind(shared, loaded.asset->skeleton, loaded.asset->clips);
+  auto binding = graph::Binding::bind(shared, loaded.asset->skeleton, loaded.asset->clips, loaded.asset->motion_databases);
   if (!binding) return binding.error();
   loaded.definition = std::move(shared);
   loaded.binding = std::make_shared<const graph::Binding>(std::move(binding).value());

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "sinew/graph/nodes/motion_matchers.hpp"
 #include "sinew/render/camera.hpp"
 #include "sinew/render/context.hpp"
 #include "sinew/render/debug_draw.hpp"
@@ -57,7 +58,10 @@ struct GraphFrameRenderer::State {
   std::vector<std::vector<glm::vec3>> trails;      // per trail joint: world positions per frame
   std::vector<std::vector<glm::vec3>> footprints;  // per trail joint: planted positions
   float planted_height = 0.0f;
+  const graph::Instance* motion_matchers = nullptr;  // its trajectories drawn on the ground
 };
+
+void GraphFrameRenderer::motion_matcher_lines(const graph::Instance* instance) { state_->motion_matchers = instance; }
 
 void GraphFrameRenderer::trail_joints(std::span<const JointIndex> joints, float planted_height) {
   state_->trail_joints.assign(joints.begin(), joints.end());
@@ -105,7 +109,7 @@ Result<std::unique_ptr<GraphFrameRenderer>> GraphFrameRenderer::open(const rende
                                                 std::move(writer).value(), model,
                                                 render::PoseEvaluator(*model.skeleton),
                                                 render::frame_bounds(bounds, aspect, 30.0f, 15.0f, 1.0f), bounds, {}, spec, out,
-                                                errors_before, {}, {}, {}, 0.0f});
+                                                errors_before, {}, {}, {}, 0.0f, nullptr});
   return std::unique_ptr<GraphFrameRenderer>(new GraphFrameRenderer(std::move(state)));
 }
 
@@ -142,6 +146,7 @@ std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local,
       s.debug.line({f.x, ground, f.z - cross}, {f.x, ground, f.z + cross}, color);
     }
   }
+  if (s.motion_matchers != nullptr) add_motion_matcher_lines(s.debug, *s.motion_matchers, world_from_model, ground);
   s.renderer.draw_debug(s.debug, false, 1.5f);
   s.renderer.draw_model(s.model, s.pose.model_from_joint(), world_from_model);
   if (!render::has_vertices(s.desc)) {
@@ -162,6 +167,48 @@ std::optional<Error> GraphFrameRenderer::finish() {
                  s.out.string()};
   }
   return std::nullopt;
+}
+
+namespace {
+graph::MotionMatcherView view_of(const graph::Instance& instance, std::size_t i) {
+  const auto nodes = graph::motion_matchers_nodes(instance.definition());
+  const auto bound = graph::motion_matchers_bound(instance.binding());
+  return graph::motion_matcher_view(bound[i], instance.node_state(nodes[i].node));
+}
+}  // namespace
+
+void add_motion_matcher_lines(render::DebugDraw& lines, const graph::Instance& instance, const glm::mat4& world_from_model,
+                              float ground_y) {
+  const std::size_t count = graph::motion_matchers_nodes(instance.definition()).size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const graph::MotionMatcherView v = view_of(instance, i);
+    if (v.rig == nullptr) continue;
+    const MotionMatcherStatus& st = v.rig->status(v.state);
+    // Node frame -> model space (the placement is the model's origin) -> world.
+    const glm::mat4 world_from_node = world_from_model * glm::inverse(ground_placement_matrix(st.placement));
+    const auto at = [&](const GroundPlacement& p) {
+      const glm::vec4 w = world_from_node * glm::vec4(p.position.x, 0.0f, p.position.y, 1.0f);
+      return glm::vec3(w.x, ground_y, w.z);
+    };
+    constexpr int kSteps = 20;
+    const glm::vec4 ahead(0.15f, 0.85f, 0.25f, 1.0f), past(0.6f, 0.6f, 0.6f, 1.0f), facing(0.95f, 0.8f, 0.1f, 1.0f);
+    for (int k = 0; k < kSteps; ++k) {
+      const float a = static_cast<float>(k) / kSteps, b = static_cast<float>(k + 1) / kSteps;
+      lines.line(at(v.rig->trajectory_at(v.state, a > 0.0f ? a : 1e-6f)), at(v.rig->trajectory_at(v.state, b)), ahead);
+      lines.line(at(v.rig->trajectory_at(v.state, -a)), at(v.rig->trajectory_at(v.state, -b)), past);
+    }
+    // At each trajectory offset of the schema: the facing asked there, as a short stroke.
+    const auto stroke = static_cast<float>(0.3 / instance.definition().meters_per_unit());  // 30 cm
+    for (const MotionChannel& ch : v.rig->database().channels()) {
+      if (ch.kind != MotionChannelKind::kTrajectoryDirection) continue;
+      for (const float o : ch.offsets_s) {
+        const GroundPlacement p = v.rig->trajectory_at(v.state, o);
+        GroundPlacement tip = p;
+        tip.position += stroke * glm::vec2(std::sin(p.facing_rad), std::cos(p.facing_rad));
+        lines.line(at(p), at(tip), facing);
+      }
+    }
+  }
 }
 
 }  // namespace sinew::cli

@@ -12,6 +12,8 @@
 #include <glm/mat4x4.hpp>
 
 #include "sinew/graph/binding.hpp"
+#include "sinew/graph/instance.hpp"
+#include "sinew/render/debug_draw.hpp"
 #include "sinew/render/model_desc.hpp"
 #include "sinew/runtime/result.hpp"
 #include "sinew/runtime/transform.hpp"
@@ -45,6 +47,9 @@ class GraphFrameRenderer {
   // with a footprint cross where the joint was planted (within `planted_height` of the ground
   // and still since the frame before).
   void trail_joints(std::span<const JointIndex> joints, float planted_height);
+  // Draws the trajectories of `instance`'s motion-matching nodes on the ground from then on
+  // (add_motion_matcher_lines; nullptr: none). The instance must outlive the renderer's frames.
+  void motion_matcher_lines(const graph::Instance* instance);
   // Finishes the file (waits for ffmpeg); fails on GL errors seen while rendering.
   [[nodiscard]] std::optional<Error> finish();
 
@@ -53,5 +58,13 @@ class GraphFrameRenderer {
   explicit GraphFrameRenderer(std::unique_ptr<State> state);
   std::unique_ptr<State> state_;
 };
+
+// Lines on the ground (y = `ground_y`, world units) for every motion-matching node of `instance`:
+// the desired trajectory 1 s ahead (green, the springs' prediction), the past 1 s (grey, the root
+// history), and at each trajectory offset of the schema a 30 cm stroke along the facing asked there
+// (yellow). `world_from_model` places the character's model space, whose origin is the node's
+// placement (the pose's root is in place).
+void add_motion_matcher_lines(render::DebugDraw& lines, const graph::Instance& instance, const glm::mat4& world_from_model,
+                              float ground_y);
 
 }  // namespace sinew::cli

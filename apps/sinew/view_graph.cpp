@@ -69,6 +69,7 @@ int render_headless(GraphViewDriver& driver, const render::ModelDesc& model, con
   spec.fps = kFps;
   auto renderer = GraphFrameRenderer::open(model, binding, out, spec);
   if (!renderer) return fail(kCommand, "rendering to " + out + " failed too: " + renderer.error().message);
+  (*renderer)->motion_matcher_lines(&driver.robot().animation->instance());
   std::vector<Transform> local(model.skeleton->joint_count());
   glm::mat4 world_from_model(1.0f);
   render::ViewerFrame frame;
@@ -108,8 +109,10 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
   const graph::Definition& def = *loaded->definition;
   if (!has_param(def, character.input.speed_parameter, graph::ParamType::kFloat)) character.input.speed_parameter.clear();
   if (!has_param(def, character.input.jump_trigger, graph::ParamType::kTrigger)) character.input.jump_trigger.clear();
+  // A motion-matching graph's desired velocity (examples/motion-matching.json): WASD move.
+  if (has_param(def, "velocity", graph::ParamType::kVec3)) character.input.velocity_parameter = "velocity";
 
-  scene::CharacterAssets assets{&asset.skeleton, asset.clips, asset.skins, asset.meshes, asset.materials, asset.images};
+  scene::CharacterAssets assets{&asset.skeleton, asset.clips, asset.skins, asset.meshes, asset.materials, asset.images, asset.motion_databases};
   // On the heap: the world's actors point back at it, and the viewer's callbacks at the driver.
   auto driver = std::make_unique<GraphViewDriver>();
   if (auto error = driver->spawn(assets, loaded->definition, character, std::move(key_events).value())) {
@@ -126,6 +129,11 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
   };
   scene.driver.panel = [d] { d->panel(); };
   scene.driver.windows = [d] { d->windows(); };
+  scene.driver.lines = [d](render::DebugDraw& lines) {
+    const graph::Instance& instance = d->robot().animation->instance();
+    const glm::mat4 world_from_model = d->robot().mesh->world_from_model();
+    add_motion_matcher_lines(lines, instance, world_from_model, world_from_model[3].y);
+  };
   scene.driver.right_inset_px = [d] { return d->debugger().window_width_px(); };
 
   if (display_available() || args.fallback_out.empty()) {

@@ -209,7 +209,7 @@ std::unique_ptr<PyGraph> open_graph(const std::filesystem::path& graph_file, con
         if (!imported) return imported.error();
         asset = std::make_shared<const Asset>(std::move(imported).value());
       }
-      auto binding = graph::Binding::bind(shared, asset->skeleton, asset->clips);
+      auto binding = graph::Binding::bind(shared, asset->skeleton, asset->clips, asset->motion_databases);
       if (!binding) return binding.error();
       return std::make_shared<const graph::Binding>(std::move(binding).value());
     }();

@@ -17,6 +17,7 @@ const KindSchema& kind_schema(NodeKind kind) {
   static const KindSchema kLayer{NodeKind::kLayer, {"/base"}, "layers", "/motion", {}, false};
   static const KindSchema kAdditive{NodeKind::kAdditive, {"/base", ""}, "", "", {""}, false};
   static const KindSchema kInput{NodeKind::kTwoBoneIk, {"/input"}, "", "", {}, false};
+  static const KindSchema kMotionMatchers{NodeKind::kMotionMatchers, {}, "", "", {}, false};  // a leaf
   switch (kind) {
     case NodeKind::kClip: return kClip;
     case NodeKind::kMachine: return kMachine;
@@ -24,6 +25,7 @@ const KindSchema& kind_schema(NodeKind kind) {
     case NodeKind::kBlendSpace: return kBlendSpace;
     case NodeKind::kLayer: return kLayer;
     case NodeKind::kAdditive: return kAdditive;
+    case NodeKind::kMotionMatchers: return kMotionMatchers;
     default: return kInput;  // the IK kinds, the mirror and the foot locks: one "input"
   }
 }
@@ -73,6 +75,10 @@ json new_entry(NodeKind kind, const std::string& name) {
     case NodeKind::kFootLocks:
       e["pelvis"] = "";
       e["legs"] = json::array();
+      break;
+    case NodeKind::kMotionMatchers:
+      e["schema"] = "";
+      e["velocity"] = {0.0, 0.0, 0.0};
       break;
     default: break;
   }

@@ -26,6 +26,9 @@ struct BindSteps {
   // The kinds' bound entries, for their bind code (nodes/<kind>/kind.cpp): the generic store,
   // and the fields of the kinds that have their own.
   static std::any& kind_bound(Binding& b, NodeKind kind) { return b.kind_bound_[static_cast<std::size_t>(kind)]; }
+  static bool& extracts_root_motion(Binding& b) { return b.extracts_root_motion_; }
+  static std::span<const Clip> asset_clips(const Binding& b) { return *b.asset_clips_; }
+  static std::span<const NamedMotionDatabase> motion_databases(const Binding& b) { return b.motion_databases_; }
   static std::vector<BoundTwoBoneIk>& two_bone_iks(Binding& b) { return b.two_bone_iks_; }
   static std::vector<BoundAim>& aims(Binding& b) { return b.aims_; }
   static std::vector<BoundFootPlacement>& foot_placements(Binding& b) { return b.foot_placements_; }

@@ -32,6 +32,11 @@ long find_clip_index(std::span<const Clip> clips, std::string_view name) {
 
 Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
                               std::span<const Clip> clips) {
+  return bind(std::move(definition), skeleton, clips, {});
+}
+
+Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
+                              std::span<const Clip> clips, std::span<const NamedMotionDatabase> motion_databases) {
   // Asset clip names hashed once (first of a name wins, as in find_clip_index): binding is
   // linear in clip nodes + asset clips.
   std::unordered_map<std::string_view, long> by_name;
@@ -53,6 +58,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   b.definition_ = std::move(definition);
   b.skeleton_ = &skeleton;
   b.asset_clips_ = &clips;
+  b.motion_databases_ = motion_databases;
   if (auto error = BindSteps::root_motion(b)) return *error;
   if (auto error = BindSteps::events(b)) return *error;
   if (auto error = BindSteps::contacts(b)) return *error;
@@ -61,6 +67,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
     if (auto error = row->bind(b)) return *error;
   }
   b.asset_clips_ = nullptr;
+  b.motion_databases_ = {};
   return b;
 }
 

@@ -70,7 +70,7 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
   for (std::size_t n = 0; n < def.nodes().size(); ++n) {
     const auto bytes = detail::kind_row(def.nodes()[n].kind).state_bytes;
     if (bytes == nullptr) continue;
-    node_state_bytes = (node_state_bytes + kStateAlign - 1) / kStateAlign * kStateAlign + bytes(def, def.nodes()[n].index);
+    node_state_bytes = (node_state_bytes + kStateAlign - 1) / kStateAlign * kStateAlign + bytes(*binding_, def.nodes()[n].index);
   }
   const bool has_node_states = node_state_bytes != 0;
   std::span<std::max_align_t> node_state_storage;
@@ -114,7 +114,7 @@ Instance::Instance(std::shared_ptr<const Binding> binding) : binding_(std::move(
       if (bytes == nullptr) continue;
       offset = (offset + kStateAlign - 1) / kStateAlign * kStateAlign;
       st.node_state_offsets[n] = static_cast<std::uint32_t>(offset);
-      offset += bytes(def, def.nodes()[n].index);
+      offset += bytes(*binding_, def.nodes()[n].index);
     }
   }
   for (std::size_t i = 0; i < st.cursors.size(); ++i) {
@@ -177,7 +177,7 @@ std::span<const std::byte> Instance::node_state(NodeIndex node) const {
   if (state_.node_state_offsets.empty() || state_.node_state_offsets[node] == kNoIndex) return {};
   const Node& n = definition().nodes()[node];
   return std::span<const std::byte>(state_.node_states).subspan(state_.node_state_offsets[node],
-                                                                  detail::kind_row(n.kind).state_bytes(definition(), n.index));
+                                                                  detail::kind_row(n.kind).state_bytes(*binding_, n.index));
 }
 
 void Instance::copy_state_from(const Instance& other) {

@@ -32,7 +32,7 @@ Result<Character> spawn_character(World& world, std::string name, const Characte
   }
   Result<InputBinding> input_binding = bind_input(*definition, map);
   if (!input_binding) return input_binding.error();
-  Result<graph::Binding> binding = graph::Binding::bind(std::move(definition), *assets.skeleton, assets.clips);
+  Result<graph::Binding> binding = graph::Binding::bind(std::move(definition), *assets.skeleton, assets.clips, assets.motion_databases);
   if (!binding) return binding.error();
   auto shared = std::make_shared<const graph::Binding>(std::move(binding).value());
 

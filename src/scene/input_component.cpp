@@ -51,6 +51,9 @@ Result<InputBinding> bind_input(const graph::Definition& definition, const Input
   auto speed = resolve(definition, map.speed_parameter, graph::ParamType::kFloat);
   if (!speed) return speed.error();
   binding.speed = *speed;
+  auto velocity = resolve(definition, map.velocity_parameter, graph::ParamType::kVec3);
+  if (!velocity) return velocity.error();
+  binding.velocity = *velocity;
   auto jump = resolve(definition, map.jump_trigger, graph::ParamType::kTrigger);
   if (!jump) return jump.error();
   binding.jump = *jump;
@@ -101,6 +104,16 @@ void InputComponent::tick(TickPhase phase, double dt_s) {
 
   const double turn = (state_.left ? 1.0 : 0.0) - (state_.right ? 1.0 : 0.0);
   yaw_rate_rad_per_s_ = turn * map_.turn_rate_deg_per_s * std::numbers::pi / 180.0;
+  if (binding_.velocity != kNoParam) {
+    // Keys as directions on the ground (world axes); the graph turns and moves the actor.
+    const double x = (state_.right ? 1.0 : 0.0) - (state_.left ? 1.0 : 0.0);
+    const double z = (state_.back ? 1.0 : 0.0) - (state_.forward ? 1.0 : 0.0);
+    const double length = std::sqrt(x * x + z * z);
+    const double speed = length > 0.0 ? (state_.run ? map_.run_speed_mps : map_.walk_speed_mps) / length : 0.0;
+    instance.set_vec3(binding_.velocity, glm::dvec3(x * speed, 0.0, z * speed));
+    yaw_rate_rad_per_s_ = 0.0;
+    target_mps_ = speed_mps_ = length > 0.0 ? speed * length : 0.0;
+  }
 
   if (binding_.speed != kNoParam) instance.set_number(binding_.speed, speed_mps_);
   if (state_.jump && !previous_.jump) {

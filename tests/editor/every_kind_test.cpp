@@ -42,6 +42,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   const NodeId feet = make(d, NodeKind::kFootPlacement, "feet");
   const NodeId mirror = make(d, NodeKind::kMirror, "mirrored");
   const NodeId locks = make(d, NodeKind::kFootLocks, "planted");
+  const NodeId matcher = make(d, NodeKind::kMotionMatchers, "matched");
 
   // Before wiring the graph does not load, and validation says where.
   auto issue = validate(d);
@@ -62,6 +63,9 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   ok(d.add_state(machine, "idle", Motion{NodeKind::kClip, "Idle"}));
   ok(d.add_state(machine, "walk", Motion{NodeKind::kBlend, "walk_run"}));
   ok(d.add_state(machine, "strafe", std::nullopt));
+  ok(d.add_state(machine, "matched", Motion{NodeKind::kMotionMatchers, "matched"}));
+  ok(d.set_property(matcher, "/schema", "motion-matching-schema.json"));
+  ok(d.set_property(matcher, "/velocity", "look_target"));
   ok(d.connect({machine, "/states/2"}, {NodeKind::kBlendSpace, "move"}));
   ok(d.add_transition(machine, {{"from", "idle"}, {"to", "walk"}, {"when", "speed > 0.1"}, {"duration", 0.2}}));
   ok(d.add_transition(machine, {{"from", "walk"}, {"to", "strafe"}, {"when", "turn > 0.5"}}));
@@ -109,7 +113,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   auto again = Document::from_text(text, "every-kind.json");
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->text(), text);
-  EXPECT_EQ(again->nodes().size(), 10u);
+  EXPECT_EQ(again->nodes().size(), 11u);
 }
 
 TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {
@@ -122,6 +126,10 @@ TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {
     }
     EXPECT_EQ(e["name"], "n") << graph::node_kind_key(kind);
     const KindSchema& s = kind_schema(kind);
+    if (kind == NodeKind::kMotionMatchers) {  // a leaf: it plays a database, no input motion
+      EXPECT_TRUE(s.fixed_slots.empty() && s.list_key.empty());
+      continue;
+    }
     EXPECT_TRUE(!s.fixed_slots.empty() || !s.list_key.empty()) << graph::node_kind_key(kind);
   }
 }

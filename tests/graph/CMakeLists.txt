@@ -53,4 +53,6 @@ endif()
 # The foot lock node on the PAB biped (needs the importer).
 if(TARGET sinew::import)
   sinew_add_test(graph_foot_locks_tests SOURCES foot_locks_test.cpp LIBS sinew::graph sinew::import)
+  # The motion-matching node on the O3DE clips against the runtime controller (builds their database).
+  sinew_add_test(graph_motion_matchers_tests SOURCES motion_matchers_test.cpp LIBS sinew::graph sinew::import sinew::offline)
 endif()

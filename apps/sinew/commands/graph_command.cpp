@@ -336,6 +336,9 @@ int run_graph(const GraphRunArgs& args) {
   }
 
   graph::Instance instance(shared_binding);
+#ifdef SINEW_HAVE_RENDER
+  if (renderer) renderer->motion_matcher_lines(&instance);  // motion matchers' trajectories (none without)
+#endif
   // Inertialized transitions take the source's velocity from the last evaluated output: like a
   // game, the run then evaluates every frame (docs/graph-format.md, "Inertialized transitions").
   // So do foot locks, which step once per evaluated update (docs/graph-format.md, "Foot locks").

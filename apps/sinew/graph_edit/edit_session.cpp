@@ -61,7 +61,7 @@ Result<std::unique_ptr<EditSession>> EditSession::open(const std::filesystem::pa
 std::optional<Error> EditSession::ensure_asset(const graph::Definition& definition) {
   std::string key = definition.asset();
   for (const auto& c : definition.clip_files()) key += "\n" + c.path + "\t" + c.retarget;
-  if (asset_ && key == asset_key_) return std::nullopt;
+  if (asset_ && key == asset_key_) return load_motion_databases(file_, definition, *asset_);
   // The viewer draws the asset loaded at opening: another one needs the editor reopened.
   if (asset_) return Error{file_.string() + ": /asset: the asset or clips_from changed: save and reopen the editor to load it"};
   auto loaded = import_graph_asset(file_, definition);
@@ -112,7 +112,7 @@ void EditSession::refresh() {
     return;
   }
   auto shared = std::make_shared<const graph::Definition>(std::move(definition).value());
-  auto binding = graph::Binding::bind(shared, asset_->skeleton, asset_->clips);
+  auto binding = graph::Binding::bind(shared, asset_->skeleton, asset_->clips, asset_->motion_databases);
   if (!binding) {
     issue_ = editor::place_error(document_, binding.error().message, source);
     return;

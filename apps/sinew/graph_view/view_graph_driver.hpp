@@ -25,6 +25,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "graph_debugger.hpp"
+#include "motion_matcher_panel.hpp"
 #include "sinew/graph/definition.hpp"
 #include "sinew/graph/instance.hpp"
 #include "sinew/render/viewer.hpp"
@@ -48,8 +49,12 @@ inline std::string key_legend(const graph::Definition& def, const scene::InputMa
     return index && def.parameters()[*index].type == type;
   };
   std::string text;
-  if (has(map.speed_parameter, graph::ParamType::kFloat)) text += "W / Up: walk forward (Shift: run)\nS / Down: brake to a stop\n";
-  text += "A D / Left Right: turn\n";
+  if (has(map.velocity_parameter, graph::ParamType::kVec3)) {
+    text += "W A S D / arrows: walk away, left, towards, right (Shift: run)\n";
+  } else {
+    if (has(map.speed_parameter, graph::ParamType::kFloat)) text += "W / Up: walk forward (Shift: run)\nS / Down: brake to a stop\n";
+    text += "A D / Left Right: turn\n";
+  }
   std::string triggers;
   if (has(map.jump_trigger, graph::ParamType::kTrigger)) triggers += "Space: " + map.jump_trigger;
   const std::array<std::string, 2> gestures{"wave", "punch"};
@@ -201,6 +206,7 @@ class GraphViewDriver {
       ImGui::Text("root motion: actor at (%.2f, %.2f, %.2f)", static_cast<double>(at.translation.x),
                   static_cast<double>(at.translation.y), static_cast<double>(at.translation.z));
     }
+    motion_matchers_.draw(robot_.animation->instance());
     ImGui::Separator();
     draw_parameters();
   }
@@ -372,6 +378,7 @@ class GraphViewDriver {
   std::vector<StateChange> log_;  // root machine states entered, capacity reserved up front
   std::unique_ptr<GraphDebugger> debugger_;
   std::string key_help_;  // key_legend(), made at spawn
+  MotionMatcherPanel motion_matchers_;
   double clock_s_ = 0.0;  // viewer seconds (the sum of the frames' dt_s)
   bool pause_key_was_down_ = false;
 };

@@ -16,6 +16,7 @@
 #include "sinew/graph/definition.hpp"
 #include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/clip.hpp"
+#include "sinew/runtime/motion_database.hpp"
 #include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
 
@@ -76,6 +77,10 @@ class Binding {
   // Instance made from it.
   static Result<Binding> bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
                               std::span<const Clip> clips);
+  // The same, with the motion-matching databases the graph's "motion_matchers" entries name
+  // (matched by their source string; shared with the Binding, which keeps them alive).
+  static Result<Binding> bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
+                              std::span<const Clip> clips, std::span<const NamedMotionDatabase> motion_databases);
 
   const Definition& definition() const { return *definition_; }
   const Skeleton& skeleton() const { return *skeleton_; }
@@ -114,7 +119,8 @@ class Binding {
   std::span<const std::array<float, 2>> contact_ranges(std::size_t clip_node, std::size_t foot) const {
     return contact_ranges_[clip_node * definition_->contacts().feet.size() + foot];
   }
-  // True when some clip node extracts root motion (tools then report it).
+  // True when some clip node extracts root motion, or the graph has a motion-matching node (whose
+  // clips' ground motion is root motion): tools then report it and move the actor by it.
   bool extracts_root_motion() const { return extracts_root_motion_; }
   // What a kind that keeps its bound data in the generic store bound, as the kind's type T
   // (each kind's header under sinew/graph/nodes/ names it); nullptr when it bound nothing.
@@ -147,6 +153,7 @@ class Binding {
   std::vector<std::vector<std::array<float, 2>>> contact_ranges_;  // clip nodes x contact feet
   std::array<std::any, kNodeKindCount> kind_bound_;
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
+  std::span<const NamedMotionDatabase> motion_databases_;  // during bind only
 };
 
 // The clip `name` names in `clips`: an exact name match (first one), else "#N". -1 when none.

@@ -22,7 +22,8 @@
   X(Aim)                          \
   X(FootPlacement)                \
   X(Mirror)                       \
-  X(FootLocks)
+  X(FootLocks)                    \
+  X(MotionMatchers)
 
 namespace sinew::graph {
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sinew/runtime/clip.hpp"
+#include "sinew/runtime/motion_database.hpp"
 #include "sinew/runtime/mesh.hpp"
 #include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
@@ -73,6 +74,10 @@ struct Asset {
   std::vector<Material> materials;
   std::vector<Image> images;
   std::vector<std::string> warnings;  // things skipped or repaired, each naming the item
+  // Motion-matching databases a graph's "motion_matchers" entries name, loaded or built for this
+  // asset by the application that imports a graph's asset (apps/sinew/graph_asset.hpp); empty
+  // otherwise. Passed to graph::Binding::bind.
+  std::vector<NamedMotionDatabase> motion_databases;
 
   // The clip the `--clip` contract names: the first clip whose name equals `name`, else "#N" for
   // clip index N. Empty when none matches.

@@ -19,6 +19,8 @@
 
 namespace sinew::render {
 
+class DebugDraw;
+
 // What a driver gets each frame.
 struct ViewerFrame {
   double dt_s = 0.0;  // seconds to advance: the frame's step x speed, 0 while paused
@@ -38,6 +40,9 @@ struct ViewerDriver {
   std::function<void()> panel;
   // Optional: Dear ImGui windows of the driver's own, drawn after the panel every frame.
   std::function<void()> windows;
+  // Optional: world-space lines the driver adds each frame, drawn with the ground grid (a
+  // trajectory on the ground).
+  std::function<void(DebugDraw& lines_world)> lines;
   // Optional: the width of a window the driver keeps at the right edge (e.g. a debugger); the 3D
   // view then centres between the viewer's panel and it.
   std::function<float()> right_inset_px;

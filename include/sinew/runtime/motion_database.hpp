@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -157,6 +158,14 @@ class MotionDatabase {
   std::vector<float> small_lo_, small_hi_, large_lo_, large_hi_;  // in lanes of eight boxes
   std::vector<std::uint32_t> block_tags_any_, block_tags_all_;
   std::vector<std::uint32_t> clip_first_frame_;  // per clip: its first database frame; clip_count + 1
+};
+
+// A database an application loaded or built for an animation graph, under the name the graph file
+// gives it (a "motion_matchers" entry's "database" or "schema" string, as written). Shared: the
+// graph's binding points at it, and copies of the holder share it.
+struct NamedMotionDatabase {
+  std::string source;
+  std::shared_ptr<const MotionDatabase> database;
 };
 
 }  // namespace sinew

@@ -10,6 +10,7 @@
 #include "sinew/graph/definition.hpp"
 #include "sinew/runtime/clip.hpp"
 #include "sinew/runtime/mesh.hpp"
+#include "sinew/runtime/motion_database.hpp"
 #include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
 #include "sinew/runtime/skin.hpp"
@@ -34,6 +35,7 @@ struct CharacterAssets {
   std::span<const Mesh> meshes;
   std::span<const Material> materials;
   std::span<const Image> images;
+  std::span<const NamedMotionDatabase> motion_databases;  // for a graph's "motion_matchers" (Binding::bind)
 };
 
 struct CharacterOptions {

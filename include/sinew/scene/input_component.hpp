@@ -54,6 +54,11 @@ struct InputMap {
   // so about 2.2 keeps its walking feet from sliding (docs/scene.md).
   double travel_per_speed = 1.0;
   std::string speed_parameter = "speed";  // float parameter, m/s; empty = none
+  // vec3 parameter, m/s, world axes (a motion-matching graph's desired velocity); empty = none.
+  // When bound the keys move instead of turning: W = -Z (away from the viewer's default camera),
+  // S = +Z, A = -X, D = +X, diagonals normalised, at walk_speed_mps (run_speed_mps with Shift),
+  // and A/D turn nothing (the graph's root motion turns the actor).
+  std::string velocity_parameter;
   std::string jump_trigger = "jump";      // trigger parameter; empty = none
   std::array<std::string, kActionButtons> action_triggers{};  // trigger names; empty = none
 };
@@ -62,6 +67,7 @@ struct InputMap {
 inline constexpr graph::ParamIndex kNoParam = 0xFFFF;
 struct InputBinding {
   graph::ParamIndex speed = kNoParam;
+  graph::ParamIndex velocity = kNoParam;
   graph::ParamIndex jump = kNoParam;
   std::array<graph::ParamIndex, kActionButtons> action{kNoParam, kNoParam};
 };

@@ -80,7 +80,7 @@ struct KindRow {
   // copies it in copy_state_from, and never allocates for it again. The kind's enter() resets it:
   // enter runs on Instance::reset and whenever a state machine enters the state holding the node.
   // The state must be trivially copyable; the kind reads it with node_state<T>() (node_ops.hpp).
-  std::size_t (*state_bytes)(const Definition& def, std::uint32_t index);
+  std::size_t (*state_bytes)(const Binding& binding, std::uint32_t index);
 };
 
 // Every kind, in table order (the order their entries are read, checked and traced).

@@ -199,6 +199,7 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     const Bounds bounds = posed_bounds(scene.model, pose.model_from_joint()).transformed(world_from_model);
     debug.clear();
     if (state.show_grid) add_ground_grid(debug, state.clip_bounds.transformed(world_from_model));
+    if (scene.driver.lines) scene.driver.lines(debug);
     if (state.show_bounds) add_bounds(debug, bounds);
     renderer->draw_debug(debug, false, 1.5f);
     renderer->draw_model(model, pose.model_from_joint(), world_from_model, {state.skinning, state.wireframe, state.skinning_method});

@@ -257,7 +257,7 @@ void sketch(const Definition& def, std::uint32_t index, NodeSketch& out) {
   out.label = "foot locks " + quoted(foot_locks_nodes(def)[index].name);
 }
 
-std::size_t state_bytes(const Definition&, std::uint32_t) { return sizeof(FootLocksState); }
+std::size_t state_bytes(const Binding&, std::uint32_t) { return sizeof(FootLocksState); }
 
 }  // namespace
 
