@@ -56,6 +56,12 @@ void print_summary(const GraphViewDriver& driver) {
   std::snprintf(speed, sizeof(speed), "%.3f", robot.input->speed_mps());
   std::cout << "speed: " << speed << "\n";
   std::cout << "states: " << driver.states_entered() << "\n";
+  if (robot.animation->instance().binding().extracts_root_motion()) {
+    const glm::vec3 at = robot.scene->transform().translation;
+    char text[96];
+    std::snprintf(text, sizeof(text), "actor: %.3f %.3f %.3f", static_cast<double>(at.x), static_cast<double>(at.y), static_cast<double>(at.z));
+    std::cout << text << "\n";
+  }
 }
 
 // No window: the same driver, ticked at 1/30 s steps with no keys but --keys, rendered headless

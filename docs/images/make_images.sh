@@ -37,6 +37,14 @@ ffmpeg -loglevel error -y -framerate 30 -i "$sheet/punch-0/frame_%04d.png" -fram
   -filter_complex "[0]$(label 'crossfade 0.3 s')[a];[1]$(label 'inertialize 0.3 s')[b];[a][b]hstack,split[x][y];[x]palettegen=max_colors=128[p];[y][p]paletteuse=dither=bayer" \
   "$out/robot-inertialize.gif"
 
+# Motion matching as a graph node (examples/motion-matching.json) on a scripted path: a run, sharp
+# turns, a stop and a restart, a sidestep; the desired trajectory drawn on the ground.
+"$sinew" graph run "$root/examples/motion-matching.json" --script "$root/examples/scripts/mm-path.json" --fps 12 --duration 13.5 \
+  --render "$sheet/mm/" >/dev/null
+ffmpeg -loglevel error -y -framerate 12 -i "$sheet/mm/frame_%04d.png" \
+  -filter_complex "fps=8,scale=400:225:flags=lanczos,split[x][y];[x]palettegen=max_colors=32:stats_mode=diff[p];[y][p]paletteuse=dither=none:diff_mode=rectangle" \
+  "$out/motion-matching.gif"
+
 # The biped's walk on itself, RobotExpressive and CesiumMan (sinew render --clips-from --retarget humanoid).
 pab="$assets/PabLocomotion/locomotions.fbx"
 "$sinew" render "$assets/PabLocomotion/skeleton.fbx" --clips-from "$pab" --clip walk --frames 32 --fps 24 --size 320x360 \

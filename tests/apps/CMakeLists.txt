@@ -66,6 +66,14 @@ if(TARGET sinew_graph_edit)
             ${CMAKE_CURRENT_BINARY_DIR}/editor_real_input)
   set_tests_properties(editor_real_input PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 180)
 endif()
+# The motion-matching demo in `sinew view` driven by real key events (xdotool under Xvfb): W, Shift,
+# D move the actor by root motion; the trajectory is drawn (motion_matching_real_input.sh; 77 = skipped).
+if(TARGET sinew_graph_view)
+  add_test(NAME motion_matching_real_input
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/motion_matching_real_input.sh $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/motion_matching_real_input)
+  set_tests_properties(motion_matching_real_input PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 300)
+endif()
 if(TARGET sinew_graph_edit)
   sinew_add_test(edit_session_test SOURCES edit_session_test.cpp LIBS sinew_graph_edit)
 endif()

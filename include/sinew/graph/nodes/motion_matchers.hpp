@@ -48,6 +48,7 @@ struct MotionMatchersDesc {
   Vec3InputDesc velocity;  // desired ground velocity: (x, z) in m/s in the node's ground frame; y unused
   bool has_facing = false;
   NumberInputDesc facing;  // desired facing in degrees (0 = +Z, 90 = +X); absent: along the velocity
+  NumberInputDesc strafe;  // without "facing": above 0.5 the facing holds (the velocity does not turn it)
   MotionMatcherFileSettings settings;
 };
 
@@ -61,6 +62,7 @@ struct MotionMatchersNode {
   Vec3Input velocity;
   bool has_facing = false;
   NumberInput facing;
+  NumberInput strafe;
   MotionMatcherFileSettings settings;
 };
 

@@ -69,7 +69,7 @@ namespace {
 
 MotionMatchersDesc read_entry(const json& j, const std::string& path) {
   const Object o(j, path,
-                 {"name", "database", "schema", "velocity", "facing", "search_interval", "input_change_speed", "input_change_facing",
+                 {"name", "database", "schema", "velocity", "facing", "strafe", "search_interval", "input_change_speed", "input_change_facing",
                   "transition_cost", "same_clip_window", "blend_time", "max_simulation_lead", "velocity_halflife", "facing_halflife",
                   "facing_min_speed"});
   MotionMatchersDesc d;
@@ -81,6 +81,7 @@ MotionMatchersDesc read_entry(const json& j, const std::string& path) {
   d.velocity = read_vec3_input_or(o, "velocity", {0.0, 0.0, 0.0});
   d.has_facing = o.has("facing");
   d.facing = read_number_input(o, "facing", 0.0);
+  d.strafe = read_number_input(o, "strafe", 0.0);
   MotionMatcherFileSettings& s = d.settings;
   s.search_interval_s = o.number_or("search_interval", s.search_interval_s);
   s.input_change_speed_m_s = o.number_or("input_change_speed", s.input_change_speed_m_s);
@@ -133,6 +134,7 @@ void check_items(Compiler& c) {
     check_entry_name(d.name, c.find(NodeKind::kMotionMatchers, d.name), i, path, "motion matcher");
     check_vec3_input(c.desc(), c.params(), d.velocity, path + "/velocity");
     if (d.has_facing) check_number_input(c.desc(), c.params(), d.facing, path + "/facing", "facing");
+    check_number_input(c.desc(), c.params(), d.strafe, path + "/strafe", "strafe");
     const MotionMatcherFileSettings& s = d.settings;
     check_in(s.search_interval_s, 0.0, 60.0, true, path + "/search_interval", " s");
     check_in(s.input_change_speed_m_s, 0.0, 1e6, false, path + "/input_change_speed", " m/s");
@@ -160,6 +162,7 @@ NodeIndex expand(Compiler& c, const MotionDesc& m, const std::string& path) {
   n.velocity = vec3_input(c.definition(), d.velocity);
   n.has_facing = d.has_facing;
   n.facing = number_input(c.definition(), d.facing);
+  n.strafe = number_input(c.definition(), d.strafe);
   n.settings = d.settings;
   auto& nodes = std::any_cast<MotionMatchersNodes&>(slot);
   const auto index = static_cast<std::uint32_t>(nodes.size());

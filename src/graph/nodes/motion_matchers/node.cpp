@@ -48,8 +48,10 @@ TrajectoryGoal goal_of(const InstanceState& s, const MotionMatchersNode& n, cons
   } else {
     const auto vx = static_cast<double>(v.x), vz = static_cast<double>(v.z);
     const double speed = std::sqrt(vx * vx + vz * vz);
-    g.facing_rad = speed > n.settings.facing_min_speed_m_s ? static_cast<float>(std::atan2(static_cast<double>(v.x), static_cast<double>(v.z)))
-                                                           : last.facing_rad;
+    const double strafe = n.strafe.parameter == kNoParameter ? n.strafe.value : s.params[n.strafe.parameter];
+    g.facing_rad = speed > n.settings.facing_min_speed_m_s && !(strafe > 0.5)
+                       ? static_cast<float>(std::atan2(static_cast<double>(v.x), static_cast<double>(v.z)))
+                       : last.facing_rad;
   }
   return g;
 }
