@@ -27,6 +27,7 @@
 #ifdef SINEW_HAVE_GRAPH
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance.hpp"
+#include "sinew/graph/nodes/motion_matchers.hpp"
 #endif
 
 namespace {
@@ -179,6 +180,67 @@ Timing run_blend_spaces(const sinew::Asset& asset, const Options& o, std::size_t
   }
   return out;
 }
+
+// The same motion-matching crowd as graph instances of one "motion_matchers" node (the controller
+// in the node's state slot; the goal from a vec3 parameter in m/s, the facing along it), update +
+// evaluate.
+std::shared_ptr<const sinew::graph::Binding> matcher_node_binding(const sinew::MotionDatabase& db, const sinew::Asset& asset,
+                                                                  const Options& o) {
+  using namespace sinew::graph;
+  GraphBuilder g;
+  g.vec3_parameter("velocity", {0.0, 0.0, 0.0});
+  GraphDesc desc = std::move(g).take();
+  desc.meters_per_unit = 0.01;
+  MotionMatchersDesc& m = add_motion_matchers(desc, "mm");
+  m.database = "db";
+  m.velocity.parameter = "velocity";
+  m.settings.search_interval_s = o.interval;
+  desc.root = motion_matchers_motion("mm");
+  auto def = compile(desc, "motion_crowd_bench");
+  if (!def) die(def.error().message);
+  static std::vector<sinew::NamedMotionDatabase> dbs;
+  dbs = {{"db", std::make_shared<const sinew::MotionDatabase>(db)}};
+  auto binding = Binding::bind(std::make_shared<const Definition>(std::move(def).value()), asset.skeleton, asset.clips, dbs);
+  if (!binding) die(binding.error().message);
+  return std::make_shared<const Binding>(std::move(binding).value());
+}
+
+[[gnu::noinline]] void step_matcher_nodes(std::vector<sinew::graph::Instance>& crowd, std::size_t begin, std::size_t end, int frame,
+                                          double dt, std::vector<sinew::Transform>& local) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const double t = frame * dt + 2.0 * static_cast<double>(i) / static_cast<double>(crowd.size());
+    const Goal g = goal_of(i, static_cast<long>(t / 2.0));
+    crowd[i].set_vec3(0, glm::dvec3(std::sin(g.heading_rad) * g.speed_m_s, 0.0, std::cos(g.heading_rad) * g.speed_m_s));
+    crowd[i].update(dt);
+    crowd[i].evaluate(local);
+  }
+}
+
+Timing run_matcher_nodes(const sinew::MotionDatabase& db, const sinew::Asset& asset, const Options& o, std::size_t threads) {
+  const auto binding = matcher_node_binding(db, asset, o);
+  std::vector<sinew::graph::Instance> crowd;
+  crowd.reserve(o.characters);
+  for (std::size_t i = 0; i < o.characters; ++i) crowd.emplace_back(binding);
+  sinew::parallel::Pool pool(threads);
+  std::vector<std::vector<sinew::Transform>> poses(pool.threads(), std::vector<sinew::Transform>(asset.skeleton.joint_count()));
+  const double dt = 1.0 / o.fps;
+  const int frames = static_cast<int>(std::lround(o.seconds * o.fps));
+  const int stagger = std::max(1, static_cast<int>(std::lround(o.interval * o.fps)));
+  for (std::size_t i = 0; i < o.characters; ++i) {
+    for (int k = 0; k < static_cast<int>(i % static_cast<std::size_t>(stagger)); ++k) crowd[i].update(dt);
+  }
+  Timing out;
+  int frame = 0;
+  auto body = [&](std::size_t begin, std::size_t end) {
+    step_matcher_nodes(crowd, begin, end, frame, dt, poses[sinew::parallel::Pool::thread_index()]);
+  };
+  for (frame = 0; frame < frames; ++frame) {
+    const auto start = Clock::now();
+    pool.for_ranges(o.characters, 8, body);
+    out.frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  return out;
+}
 #endif
 
 }  // namespace
@@ -228,6 +290,14 @@ int main(int argc, char** argv) {
   std::printf("  blend spaces,    1 thread:  frame median %.3f ms, mean %.3f, p99 %.3f ms\n", percentile(bs_one.frame_ms, 0.5), mean_of(bs_one.frame_ms), percentile(bs_one.frame_ms, 0.99));
   std::printf("  blend spaces,    %zu threads: frame median %.3f ms, mean %.3f, p99 %.3f ms\n", o.threads, percentile(bs_many.frame_ms, 0.5), mean_of(bs_many.frame_ms),
               percentile(bs_many.frame_ms, 0.99));
+  const Timing node_one = run_matcher_nodes(*db, *asset, o, 1);
+  const Timing node_many = run_matcher_nodes(*db, *asset, o, o.threads);
+  std::printf("  graph node,      1 thread:  frame median %.3f ms, mean %.3f, p99 %.3f ms\n", percentile(node_one.frame_ms, 0.5), mean_of(node_one.frame_ms), percentile(node_one.frame_ms, 0.99));
+  std::printf("  graph node,      %zu threads: frame median %.3f ms, mean %.3f, p99 %.3f ms\n", o.threads, percentile(node_many.frame_ms, 0.5), mean_of(node_many.frame_ms),
+              percentile(node_many.frame_ms, 0.99));
+  std::printf("  graph node / blend spaces (medians): %.2f at 1 thread, %.2f at %zu\n",
+              percentile(node_one.frame_ms, 0.5) / percentile(bs_one.frame_ms, 0.5), percentile(node_many.frame_ms, 0.5) / percentile(bs_many.frame_ms, 0.5),
+              o.threads);
   std::printf("  motion matching / blend spaces (medians): %.2f at 1 thread, %.2f at %zu\n",
               percentile(mm_one.frame_ms, 0.5) / percentile(bs_one.frame_ms, 0.5), percentile(mm_many.frame_ms, 0.5) / percentile(bs_many.frame_ms, 0.5),
               o.threads);

@@ -221,7 +221,8 @@ std::optional<Error> bind(Binding& b) {
 }
 
 // "motion_matchers": {"<name>": {"clip", "clip_time_s", "frame", "placement": [x, z, facing_deg],
-// "goal": [vx, vz, facing_deg], "rejected_goals", "search": {...} when it searched in this update}}
+// "goal": [vx, vz, facing_deg], "predicted_1s": [x, z, facing_deg], "rejected_goals", "search":
+// {...} when it searched in this update}}
 // (positions in asset units; the search's fields as `sinew mm run --trace`).
 void trace(const Instance& instance, nlohmann::ordered_json& line) {
   const auto nodes = motion_matchers_nodes(instance.definition());
@@ -243,6 +244,9 @@ void trace(const Instance& instance, nlohmann::ordered_json& line) {
                       shortest_double(static_cast<float>(static_cast<double>(st.placement.facing_rad) * kDeg))};
     e["goal"] = {shortest_double(st.goal.velocity.x), shortest_double(st.goal.velocity.y),
                  shortest_double(static_cast<float>(static_cast<double>(st.goal.facing_rad) * kDeg))};
+    const GroundPlacement ahead = v.rig->trajectory_at(v.state, 1.0f);
+    e["predicted_1s"] = {shortest_double(ahead.position.x), shortest_double(ahead.position.y),
+                         shortest_double(static_cast<float>(static_cast<double>(ahead.facing_rad) * kDeg))};
     if (v.extra->rejected_goals != 0) e["rejected_goals"] = v.extra->rejected_goals;
     if (st.searched && v.extra->stepped) {
       const MotionSearchRecord r = v.rig->last_search(v.state);
