@@ -33,7 +33,7 @@ TEST(ViewGraphDriver, UpdateAndPanelAllocateNothingPerFrame) {
 
   cli::GraphViewDriver driver;
   const scene::CharacterAssets assets{&asset->skeleton, asset->clips,     asset->skins,
-                                      asset->meshes,    asset->materials, asset->images};
+                                      asset->meshes,    asset->materials, asset->images, asset->motion_databases};
   auto error = driver.spawn(assets, definition, {}, std::move(keys).value());
   ASSERT_FALSE(error) << error->message;
 

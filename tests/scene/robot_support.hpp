@@ -18,7 +18,7 @@ struct Robot {
   std::shared_ptr<const graph::Definition> graph;
 
   CharacterAssets assets() const {
-    return {&asset.skeleton, asset.clips, asset.skins, asset.meshes, asset.materials, asset.images};
+    return {&asset.skeleton, asset.clips, asset.skins, asset.meshes, asset.materials, asset.images, asset.motion_databases};
   }
 };
 

@@ -41,7 +41,7 @@ struct Rig {
   std::vector<Skin> skins;
   std::vector<Mesh> meshes;
 
-  CharacterAssets assets() const { return {&skeleton, clips, skins, meshes, {}, {}}; }
+  CharacterAssets assets() const { return {&skeleton, clips, skins, meshes, {}, {}, {}}; }
 };
 
 inline Rig make_rig() {
