@@ -69,6 +69,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   ok(d.connect({machine, "/states/2"}, {NodeKind::kBlendSpace, "move"}));
   ok(d.add_transition(machine, {{"from", "idle"}, {"to", "walk"}, {"when", "speed > 0.1"}, {"duration", 0.2}}));
   ok(d.add_transition(machine, {{"from", "walk"}, {"to", "strafe"}, {"when", "turn > 0.5"}}));
+  ok(d.add_transition(machine, {{"from", "walk"}, {"to", "matched"}, {"when", "speed > 5"}}));
   ok(d.add_transition(machine, {{"from", "*"}, {"to", "idle"}, {"when", "speed <= 0.1"}, {"priority", -1}}));
   // layer over the machine, with a masked wave
   ok(d.connect({layer, "/base"}, {NodeKind::kMachine, "loco"}));
