@@ -31,7 +31,8 @@ long find_clip_index(std::span<const Clip> clips, std::string_view name) {
 }
 
 Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
-                              std::span<const Clip> clips, std::span<const Mesh> meshes) {
+                              std::span<const Clip> clips, std::span<const Mesh> meshes,
+                              std::span<const NamedMotionDatabase> motion_databases) {
   // Asset clip names hashed once (first of a name wins, as in find_clip_index): binding is
   // linear in clip nodes + asset clips.
   std::unordered_map<std::string_view, long> by_name;
@@ -54,6 +55,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   b.skeleton_ = &skeleton;
   b.asset_clips_ = &clips;
   b.meshes_ = meshes;
+  b.motion_databases_ = motion_databases;
   if (auto error = BindSteps::root_motion(b)) return *error;
   if (auto error = BindSteps::events(b)) return *error;
   if (auto error = BindSteps::contacts(b)) return *error;
@@ -64,6 +66,7 @@ Result<Binding> Binding::bind(std::shared_ptr<const Definition> definition, cons
   if (auto error = BindSteps::curves(b)) return *error;
   b.asset_clips_ = nullptr;
   b.meshes_ = {};
+  b.motion_databases_ = {};
   return b;
 }
 

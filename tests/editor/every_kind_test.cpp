@@ -46,6 +46,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   const NodeId stride = make(d, NodeKind::kStrideWarps, "strides");
   const NodeId turn = make(d, NodeKind::kOrientationWarps, "strafe");
   const NodeId face = make(d, NodeKind::kModifyCurves, "face");
+  const NodeId matcher = make(d, NodeKind::kMotionMatchers, "matched");
 
   // Before wiring the graph does not load, and validation says where.
   auto issue = validate(d);
@@ -66,9 +67,13 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   ok(d.add_state(machine, "idle", Motion{NodeKind::kClip, "Idle"}));
   ok(d.add_state(machine, "walk", Motion{NodeKind::kBlend, "walk_run"}));
   ok(d.add_state(machine, "strafe", std::nullopt));
+  ok(d.add_state(machine, "matched", Motion{NodeKind::kMotionMatchers, "matched"}));
+  ok(d.set_property(matcher, "/schema", "motion-matching-schema.json"));
+  ok(d.set_property(matcher, "/velocity", "look_target"));
   ok(d.connect({machine, "/states/2"}, {NodeKind::kBlendSpace, "move"}));
   ok(d.add_transition(machine, {{"from", "idle"}, {"to", "walk"}, {"when", "speed > 0.1"}, {"duration", 0.2}}));
   ok(d.add_transition(machine, {{"from", "walk"}, {"to", "strafe"}, {"when", "turn > 0.5"}}));
+  ok(d.add_transition(machine, {{"from", "walk"}, {"to", "matched"}, {"when", "speed > 5"}}));
   ok(d.add_transition(machine, {{"from", "*"}, {"to", "idle"}, {"when", "speed <= 0.1"}, {"priority", -1}}));
   // layer over the machine, with a masked wave
   ok(d.connect({layer, "/base"}, {NodeKind::kMachine, "loco"}));
@@ -125,7 +130,7 @@ TEST(EditorEveryKind, AGraphOfEveryKindBuiltFromEmptyLoads) {
   auto again = Document::from_text(text, "every-kind.json");
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->text(), text);
-  EXPECT_EQ(again->nodes().size(), 13u);
+  EXPECT_EQ(again->nodes().size(), 14u);
 }
 
 TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {
@@ -138,6 +143,10 @@ TEST(EditorEveryKind, EachKindHasSlotsAndANewEntryNamedAsAsked) {
     }
     EXPECT_EQ(e["name"], "n") << graph::node_kind_key(kind);
     const KindSchema& s = kind_schema(kind);
+    if (kind == NodeKind::kMotionMatchers) {  // a leaf: it plays a database, no input motion
+      EXPECT_TRUE(s.fixed_slots.empty() && s.list_key.empty());
+      continue;
+    }
     EXPECT_TRUE(!s.fixed_slots.empty() || !s.list_key.empty()) << graph::node_kind_key(kind);
   }
 }

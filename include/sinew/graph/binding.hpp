@@ -18,6 +18,7 @@
 #include "sinew/graph/root_motion.hpp"
 #include "sinew/runtime/clip.hpp"
 #include "sinew/runtime/mesh.hpp"
+#include "sinew/runtime/motion_database.hpp"
 #include "sinew/runtime/result.hpp"
 #include "sinew/runtime/skeleton.hpp"
 
@@ -87,7 +88,11 @@ class Binding {
   // `meshes` (optional) give the morph targets whose weights become curves; they must outlive
   // the Binding too.
   static Result<Binding> bind(std::shared_ptr<const Definition> definition, const Skeleton& skeleton,
-                              std::span<const Clip> clips, std::span<const Mesh> meshes = {});
+                              std::span<const Clip> clips, std::span<const Mesh> meshes = {},
+                              std::span<const NamedMotionDatabase> motion_databases = {});
+  // meshes: their morph targets become curves (docs/graph-format.md, "Curves"). motion_databases:
+  // the databases the graph's "motion_matchers" entries name (matched by their source string;
+  // shared with the Binding, which keeps them alive).
 
   const Definition& definition() const { return *definition_; }
   const Skeleton& skeleton() const { return *skeleton_; }
@@ -155,7 +160,8 @@ class Binding {
   // The morph weights of mesh `mesh` from a pose's curves (`curves`: one per curve_names()), one
   // per target into `out`. No allocation.
   void morph_weights(std::size_t mesh, std::span<const float> curves, std::span<float> out) const;
-  // True when some clip node extracts root motion (tools then report it).
+  // True when some clip node extracts root motion, or the graph has a motion-matching node (whose
+  // clips' ground motion is root motion): tools then report it and move the actor by it.
   bool extracts_root_motion() const { return extracts_root_motion_; }
   // What a kind that keeps its bound data in the generic store bound, as the kind's type T
   // (each kind's header under sinew/graph/nodes/ names it); nullptr when it bound nothing.
@@ -197,6 +203,7 @@ class Binding {
   std::vector<std::vector<std::uint32_t>> morph_curves_;      // per mesh, per target
   std::span<const Clip> const* asset_clips_ = nullptr;  // during bind only
   std::span<const Mesh> meshes_;                        // during bind only
+  std::span<const NamedMotionDatabase> motion_databases_;  // during bind only
 };
 
 // The clip `name` names in `clips`: an exact name match (first one), else "#N". -1 when none.

@@ -25,7 +25,8 @@
   X(FootLocks)                    \
   X(StrideWarps)                  \
   X(OrientationWarps)             \
-  X(ModifyCurves)
+  X(ModifyCurves)                 \
+  X(MotionMatchers)
 
 namespace sinew::graph {
 

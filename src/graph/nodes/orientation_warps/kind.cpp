@@ -229,7 +229,7 @@ void sketch(const Definition& def, std::uint32_t index, NodeSketch& out) {
   out.label = "orientation warp " + quoted(orientation_warps_nodes(def)[index].name);
 }
 
-std::size_t state_bytes(const Definition&, std::uint32_t) { return sizeof(OrientationWarpsState); }
+std::size_t state_bytes(const Binding&, std::uint32_t) { return sizeof(OrientationWarpsState); }
 
 }  // namespace
 

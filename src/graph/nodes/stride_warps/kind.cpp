@@ -259,7 +259,7 @@ void sketch(const Definition& def, std::uint32_t index, NodeSketch& out) {
   out.label = "stride warp " + quoted(stride_warps_nodes(def)[index].name);
 }
 
-std::size_t state_bytes(const Definition&, std::uint32_t) { return sizeof(StrideWarpsState); }
+std::size_t state_bytes(const Binding&, std::uint32_t) { return sizeof(StrideWarpsState); }
 
 }  // namespace
 
