@@ -86,10 +86,14 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   add_weighted(ctx.root_motion, ctx.weight, delta, ctx.root_motion_flips);
 }
 
-void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out) {
+// The controller's pose; its curves are the curves' defaults (docs/graph-format.md, "Curves": the
+// database's clips are not clip nodes, so they give no curve, contacts included).
+void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const BoundMotionMatchers& bound = motion_matchers_bound(*s.binding)[i];
   const std::span<const Transform> pose = bound.rig->pose(slot_of(s, i, bound).block);
   std::copy(pose.begin(), pose.end(), out.begin());
+  const auto defaults = s.binding->curve_defaults();
+  std::copy_n(defaults.begin(), std::min(defaults.size(), curves.size()), curves.begin());
 }
 
 StateFacts facts(const InstanceState&, std::uint32_t) { return {0.0, 0.0, false}; }
