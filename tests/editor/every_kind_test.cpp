@@ -175,7 +175,13 @@ TEST(EditorEveryKind, EachKindsEditingDescriptionIsWellFormed) {
     if (!list.empty()) {
       EXPECT_TRUE(keys.contains(list) && keys[list].is_array()) << key << ": starts with an empty " << list;
     }
-    EXPECT_TRUE(!e.fixed_slots.empty() || !list.empty()) << key;
+    // Every kind with entries plays motions through slots, but a leaf: the motion matcher plays its
+    // database's clips.
+    if (kind != NodeKind::kMotionMatchers) {
+      EXPECT_TRUE(!e.fixed_slots.empty() || !list.empty()) << key;
+    } else {
+      EXPECT_TRUE(e.fixed_slots.empty() && list.empty()) << key;
+    }
     EXPECT_EQ(new_entry(kind, "n").size(), keys.size() + 1) << key;
   }
 }
