@@ -7,6 +7,7 @@
 // counted: "allocs" is the allocations per frame after the first (it must read 0).
 // Run: foot_locks_bench --benchmark_repetitions=7 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <cstdlib>
@@ -64,16 +65,11 @@ const Pab& pab() {
     };
     p->locked = bind(text.str());
     // The same graph without the lock and without contacts: the machine at the root.
-    std::string plain = text.str();
-    const std::string lock_root = R"("root": {"foot_locks": "planted"})";
-    plain.replace(plain.find(lock_root), lock_root.size(), R"("root": {"machine": "ground"})");
-    const std::string locks_key = R"("foot_locks": [)";
-    const auto from = plain.find(locks_key);
-    plain.erase(from, plain.find(R"("root":)") - from);
-    const std::string contacts_key = R"("contacts": {)";
-    const auto c = plain.find(contacts_key);
-    plain.erase(c, plain.find(R"("clips": [)") - c);
-    p->unlocked = bind(plain);
+    nlohmann::json plain = nlohmann::json::parse(text.str());
+    plain["root"] = {{"machine", "ground"}};
+    plain.erase("foot_locks");
+    plain.erase("contacts");
+    p->unlocked = bind(plain.dump());
     std::ifstream warped_file(root + "/examples/pab-locomotion-warped.json");
     std::stringstream warped;
     warped << warped_file.rdbuf();
