@@ -18,10 +18,14 @@ inline glm::vec3 vec3_of(const InstanceState& s, const Vec3Input& in) {
   return glm::vec3(s.vec3s[s.def->vec3_slot(in.parameter)]);
 }
 
+// The input's value: its constant or its parameter's.
+inline double number_of(const InstanceState& s, const NumberInput& in) {
+  return in.parameter == kNoParameter ? in.value : s.params[in.parameter];
+}
+
 // The input's value clamped to [0, 1] (an IK node's weight).
 inline float weight_of(const InstanceState& s, const NumberInput& in) {
-  const double w = in.parameter == kNoParameter ? in.value : s.params[in.parameter];
-  return static_cast<float>(std::clamp(w, 0.0, 1.0));
+  return static_cast<float>(std::clamp(number_of(s, in), 0.0, 1.0));
 }
 
 inline glm::vec3 vec3_of(const std::array<double, 3>& v) {

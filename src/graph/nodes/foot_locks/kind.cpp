@@ -8,6 +8,7 @@
 #include "bind_steps.hpp"
 #include "compiler.hpp"
 #include "load_json_support.hpp"
+#include "nodes/kind_storage.hpp"
 #include "nodes/kind_table.hpp"
 #include "number_text.hpp"
 #include "sinew/graph/instance.hpp"
@@ -29,35 +30,16 @@ const char* foot_lock_phase_name(FootLockPhase phase) {
   return "free";
 }
 
-std::span<const FootLocksDesc> foot_locks(const GraphDesc& desc) {
-  const auto* items = std::any_cast<FootLocksDescs>(&desc.kind_items[static_cast<std::size_t>(NodeKind::kFootLocks)]);
-  return items != nullptr ? std::span<const FootLocksDesc>(*items) : std::span<const FootLocksDesc>();
-}
-
+std::span<const FootLocksDesc> foot_locks(const GraphDesc& desc) { return detail::kind_items<FootLocksDesc>(desc, NodeKind::kFootLocks); }
 FootLocksDesc& add_foot_locks(GraphDesc& desc, std::string name, MotionDesc input) {
-  std::any& slot = desc.kind_items[static_cast<std::size_t>(NodeKind::kFootLocks)];
-  if (!slot.has_value()) slot = FootLocksDescs{};
-  FootLocksDesc& m = std::any_cast<FootLocksDescs&>(slot).emplace_back();
-  m.name = std::move(name);
-  m.input.push_back(std::move(input));
-  return m;
+  return detail::add_kind_item<FootLocksDesc>(desc, NodeKind::kFootLocks, std::move(name), std::move(input));
 }
-
-MotionDesc foot_locks_motion(std::string name) {
-  MotionDesc m;
-  m.kind = NodeKind::kFootLocks;
-  m.name = std::move(name);
-  return m;
-}
-
+MotionDesc foot_locks_motion(std::string name) { return detail::kind_motion(NodeKind::kFootLocks, std::move(name)); }
 std::span<const FootLocksNode> foot_locks_nodes(const Definition& definition) {
-  const auto* nodes = definition.kind_entries<FootLocksNodes>(NodeKind::kFootLocks);
-  return nodes != nullptr ? std::span<const FootLocksNode>(*nodes) : std::span<const FootLocksNode>();
+  return detail::kind_nodes<FootLocksNode>(definition, NodeKind::kFootLocks);
 }
-
 std::span<const BoundFootLocks> foot_locks_bound(const Binding& binding) {
-  const auto* b = binding.kind_bound<FootLocksBounds>(NodeKind::kFootLocks);
-  return b != nullptr ? std::span<const BoundFootLocks>(*b) : std::span<const BoundFootLocks>();
+  return detail::kind_bounds<BoundFootLocks>(binding, NodeKind::kFootLocks);
 }
 
 namespace load_detail {

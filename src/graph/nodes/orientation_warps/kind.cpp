@@ -9,6 +9,7 @@
 #include "bind_steps.hpp"
 #include "compiler.hpp"
 #include "load_json_support.hpp"
+#include "nodes/kind_storage.hpp"
 #include "nodes/kind_table.hpp"
 #include "number_text.hpp"
 #include "sinew/graph/instance.hpp"
@@ -21,35 +22,16 @@ using OrientationWarpsDescs = std::vector<OrientationWarpsDesc>;
 using OrientationWarpsNodes = std::vector<OrientationWarpsNode>;
 using OrientationWarpsBounds = std::vector<BoundOrientationWarps>;
 
-std::span<const OrientationWarpsDesc> orientation_warps(const GraphDesc& desc) {
-  const auto* items = std::any_cast<OrientationWarpsDescs>(&desc.kind_items[static_cast<std::size_t>(NodeKind::kOrientationWarps)]);
-  return items != nullptr ? std::span<const OrientationWarpsDesc>(*items) : std::span<const OrientationWarpsDesc>();
-}
-
+std::span<const OrientationWarpsDesc> orientation_warps(const GraphDesc& desc) { return detail::kind_items<OrientationWarpsDesc>(desc, NodeKind::kOrientationWarps); }
 OrientationWarpsDesc& add_orientation_warps(GraphDesc& desc, std::string name, MotionDesc input) {
-  std::any& slot = desc.kind_items[static_cast<std::size_t>(NodeKind::kOrientationWarps)];
-  if (!slot.has_value()) slot = OrientationWarpsDescs{};
-  OrientationWarpsDesc& m = std::any_cast<OrientationWarpsDescs&>(slot).emplace_back();
-  m.name = std::move(name);
-  m.input.push_back(std::move(input));
-  return m;
+  return detail::add_kind_item<OrientationWarpsDesc>(desc, NodeKind::kOrientationWarps, std::move(name), std::move(input));
 }
-
-MotionDesc orientation_warps_motion(std::string name) {
-  MotionDesc m;
-  m.kind = NodeKind::kOrientationWarps;
-  m.name = std::move(name);
-  return m;
-}
-
+MotionDesc orientation_warps_motion(std::string name) { return detail::kind_motion(NodeKind::kOrientationWarps, std::move(name)); }
 std::span<const OrientationWarpsNode> orientation_warps_nodes(const Definition& definition) {
-  const auto* nodes = definition.kind_entries<OrientationWarpsNodes>(NodeKind::kOrientationWarps);
-  return nodes != nullptr ? std::span<const OrientationWarpsNode>(*nodes) : std::span<const OrientationWarpsNode>();
+  return detail::kind_nodes<OrientationWarpsNode>(definition, NodeKind::kOrientationWarps);
 }
-
 std::span<const BoundOrientationWarps> orientation_warps_bound(const Binding& binding) {
-  const auto* b = binding.kind_bound<OrientationWarpsBounds>(NodeKind::kOrientationWarps);
-  return b != nullptr ? std::span<const BoundOrientationWarps>(*b) : std::span<const BoundOrientationWarps>();
+  return detail::kind_bounds<BoundOrientationWarps>(binding, NodeKind::kOrientationWarps);
 }
 
 namespace load_detail {

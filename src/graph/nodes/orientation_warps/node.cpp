@@ -43,7 +43,7 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   sub.root_motion = &own;
   update_node(s, n.input, sub);
 
-  const double asked = n.angle.parameter == kNoParameter ? n.angle.value : s.params[n.angle.parameter];
+  const double asked = number_of(s, n.angle);
   const double target = std::isfinite(asked) ? std::clamp(asked, -n.max_angle, n.max_angle) : 0.0;
   if (st.started == 0 || !(n.smoothing > 0.0)) {
     st.angle_deg = target;

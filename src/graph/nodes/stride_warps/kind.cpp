@@ -8,6 +8,7 @@
 #include "bind_steps.hpp"
 #include "compiler.hpp"
 #include "load_json_support.hpp"
+#include "nodes/kind_storage.hpp"
 #include "nodes/kind_table.hpp"
 #include "number_text.hpp"
 #include "sinew/graph/instance.hpp"
@@ -20,35 +21,16 @@ using StrideWarpsDescs = std::vector<StrideWarpsDesc>;
 using StrideWarpsNodes = std::vector<StrideWarpsNode>;
 using StrideWarpsBounds = std::vector<BoundStrideWarps>;
 
-std::span<const StrideWarpsDesc> stride_warps(const GraphDesc& desc) {
-  const auto* items = std::any_cast<StrideWarpsDescs>(&desc.kind_items[static_cast<std::size_t>(NodeKind::kStrideWarps)]);
-  return items != nullptr ? std::span<const StrideWarpsDesc>(*items) : std::span<const StrideWarpsDesc>();
-}
-
+std::span<const StrideWarpsDesc> stride_warps(const GraphDesc& desc) { return detail::kind_items<StrideWarpsDesc>(desc, NodeKind::kStrideWarps); }
 StrideWarpsDesc& add_stride_warps(GraphDesc& desc, std::string name, MotionDesc input) {
-  std::any& slot = desc.kind_items[static_cast<std::size_t>(NodeKind::kStrideWarps)];
-  if (!slot.has_value()) slot = StrideWarpsDescs{};
-  StrideWarpsDesc& m = std::any_cast<StrideWarpsDescs&>(slot).emplace_back();
-  m.name = std::move(name);
-  m.input.push_back(std::move(input));
-  return m;
+  return detail::add_kind_item<StrideWarpsDesc>(desc, NodeKind::kStrideWarps, std::move(name), std::move(input));
 }
-
-MotionDesc stride_warps_motion(std::string name) {
-  MotionDesc m;
-  m.kind = NodeKind::kStrideWarps;
-  m.name = std::move(name);
-  return m;
-}
-
+MotionDesc stride_warps_motion(std::string name) { return detail::kind_motion(NodeKind::kStrideWarps, std::move(name)); }
 std::span<const StrideWarpsNode> stride_warps_nodes(const Definition& definition) {
-  const auto* nodes = definition.kind_entries<StrideWarpsNodes>(NodeKind::kStrideWarps);
-  return nodes != nullptr ? std::span<const StrideWarpsNode>(*nodes) : std::span<const StrideWarpsNode>();
+  return detail::kind_nodes<StrideWarpsNode>(definition, NodeKind::kStrideWarps);
 }
-
 std::span<const BoundStrideWarps> stride_warps_bound(const Binding& binding) {
-  const auto* b = binding.kind_bound<StrideWarpsBounds>(NodeKind::kStrideWarps);
-  return b != nullptr ? std::span<const BoundStrideWarps>(*b) : std::span<const BoundStrideWarps>();
+  return detail::kind_bounds<BoundStrideWarps>(binding, NodeKind::kStrideWarps);
 }
 
 namespace load_detail {

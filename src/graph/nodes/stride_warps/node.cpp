@@ -34,10 +34,6 @@ void enter(InstanceState& s, std::uint32_t i) {
   enter_node(s, n.input);
 }
 
-double value_of(const InstanceState& s, const NumberInput& in) {
-  return in.parameter == kNoParameter ? in.value : s.params[in.parameter];
-}
-
 // Steps 1-4: the rate from the last natural speed, the input updated on the scaled clock into a
 // root motion of its own, the natural speed and direction measured from it, the stride scale, and
 // the scaled root motion added to the total.
@@ -46,7 +42,7 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   StrideWarpsState& st = state_of(s, n);
   const double to_units = 1.0 / s.def->meters_per_unit();
   const double standing = kStandingSpeedMps * to_units;
-  const double asked = value_of(s, n.speed);
+  const double asked = number_of(s, n.speed);
   const double requested = std::isfinite(asked) ? std::max(asked, 0.0) * to_units : 0.0;
 
   double rate = 1.0;
