@@ -64,7 +64,10 @@ if(TARGET sinew_graph_edit)
   add_test(NAME editor_real_input
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editor_real_input.sh $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR}/assets
             ${CMAKE_CURRENT_BINARY_DIR}/editor_real_input)
-  set_tests_properties(editor_real_input PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 180)
+  # Leak checks off as for the GL gtests (tests/CMakeLists.txt): Mesa's driver is unloaded at exit and
+  # its allocations show as leaks from "<unknown module>", which no suppression can name.
+  set_tests_properties(editor_real_input PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 180
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
 # The motion-matching demo in `sinew view` driven by real key events (xdotool under Xvfb): W, Shift,
 # D move the actor by root motion; the trajectory is drawn (motion_matching_real_input.sh; 77 = skipped).
@@ -72,7 +75,8 @@ if(TARGET sinew_graph_view)
   add_test(NAME motion_matching_real_input
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/motion_matching_real_input.sh $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/motion_matching_real_input)
-  set_tests_properties(motion_matching_real_input PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 300)
+  set_tests_properties(motion_matching_real_input PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 300
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
 if(TARGET sinew_graph_edit)
   sinew_add_test(edit_session_test SOURCES edit_session_test.cpp LIBS sinew_graph_edit)
