@@ -85,6 +85,11 @@ endif()
 if(TARGET sinew::scene)
   target_link_libraries(sinew PRIVATE sinew::scene)
   target_compile_definitions(sinew PRIVATE SINEW_HAVE_SCENE)
+  if(TARGET sinew::render AND TARGET sinew::graph)
+    # --ground FILE for graph run and view: the scene's TerrainGround and a mesh of it.
+    target_sources(sinew PRIVATE terrain.cpp)
+    target_compile_definitions(sinew PRIVATE SINEW_HAVE_TERRAIN)
+  endif()
   if(TARGET sinew_graph_view)
     # `sinew view GRAPH.json`: the viewer driven by a scene actor; its panel uses Dear ImGui
     # (the viewer's copy, src/render) and GLFW key codes.

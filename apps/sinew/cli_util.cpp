@@ -217,4 +217,20 @@ std::string dump_json(const nlohmann::json& doc, int indent) {
   }
 }
 
+Result<CameraSpec> parse_camera(const std::string& text) {
+  CameraSpec spec;
+  if (text.empty()) return spec;
+  auto values = parse_time_list("--camera", text, 3);  // any comma-separated finite decimals
+  if (!values || values->size() < 2 || values->size() > 3) {
+    return Error{"--camera wants yaw,pitch or yaw,pitch,distance (degrees, degrees, world units), got '" + text + "'"};
+  }
+  spec.yaw_deg = static_cast<float>((*values)[0]);
+  spec.pitch_deg = static_cast<float>((*values)[1]);
+  if (values->size() == 3) {
+    if ((*values)[2] <= 0.0) return Error{"--camera distance must be positive"};
+    spec.distance = static_cast<float>((*values)[2]);
+  }
+  return spec;
+}
+
 }  // namespace sinew::cli

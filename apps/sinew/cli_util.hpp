@@ -102,4 +102,13 @@ std::string dump_json(const nlohmann::json& doc, int indent = -1);
 // Prints `message` to stderr prefixed with "sinew <command>: " and returns 1.
 int fail(std::string_view command, std::string_view message);
 
+// --camera yaw,pitch[,distance] of `sinew render` and `sinew graph run --render`: degrees,
+// degrees, world units; empty text gives the defaults.
+struct CameraSpec {
+  float yaw_deg = 30.0f;
+  float pitch_deg = 15.0f;
+  std::optional<float> distance;
+};
+Result<CameraSpec> parse_camera(const std::string& text);
+
 }  // namespace sinew::cli

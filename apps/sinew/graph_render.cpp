@@ -3,6 +3,8 @@
 #include <vector>
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -23,7 +25,7 @@ namespace {
 
 // A grid on the ground under the character that stays put in the world (lines snapped to the
 // spacing), so a character walking away is seen to move over it while the camera follows.
-void add_world_grid(render::DebugDraw& debug, const render::Bounds& model_bounds, const glm::vec3& position) {
+void add_world_grid(render::DebugDraw& debug, const render::Bounds& model_bounds, const glm::vec3& position, bool on_terrain) {
   if (model_bounds.empty()) return;
   const glm::vec3 size = model_bounds.size();
   const float extent = std::max({size.x, size.z, size.y * 0.5f});
@@ -33,7 +35,19 @@ void add_world_grid(render::DebugDraw& debug, const render::Bounds& model_bounds
   const float spacing = decade * (mantissa < 2.0f ? 1.0f : mantissa < 5.0f ? 2.0f : 5.0f);
   const glm::vec3 center = model_bounds.center() + position;
   const glm::vec3 snapped(std::round(center.x / spacing) * spacing, 0.0f, std::round(center.z / spacing) * spacing);
+  // On a terrain the grid lies on its floor (y = 0 in the ground files' frame), a little above to
+  // be seen; the patches hide it where they rise.
+  if (on_terrain) {
+    render::add_grid(debug, snapped, 2.0f * extent, spacing, 0.002f * size.y, {0.36f, 0.37f, 0.39f, 1.0f});
+    return;
+  }
   render::add_grid(debug, snapped, 2.0f * extent, spacing, model_bounds.min.y + position.y);
+}
+
+render::OrbitCamera framed_camera(const render::Bounds& bounds, float aspect, const GraphRenderSpec& spec) {
+  render::OrbitCamera camera = render::frame_bounds(bounds, aspect, spec.yaw_deg, spec.pitch_deg, 1.0f);
+  if (spec.distance) camera.distance = *spec.distance;
+  return camera;
 }
 
 }  // namespace
@@ -61,7 +75,15 @@ struct GraphFrameRenderer::State {
   const graph::Binding* binding = nullptr;  // maps the graph's curves to the meshes' morph weights
   std::vector<float> morph_weights;         // scratch, one mesh at a time
   const graph::Instance* motion_matchers = nullptr;  // its trajectories drawn on the ground
+  std::optional<render::RenderModel> terrain;          // drawn in world space, when set
+  std::function<float(float, float)> ground_height;   // the ground under (x, z), when set
+  std::vector<glm::mat4> terrain_pose{glm::mat4(1.0f)};
 };
+
+void GraphFrameRenderer::terrain(const render::ModelDesc& model, std::function<float(float, float)> height_at) {
+  state_->terrain = state_->renderer.upload(model);
+  state_->ground_height = std::move(height_at);
+}
 
 void GraphFrameRenderer::motion_matcher_lines(const graph::Instance* instance) { state_->motion_matchers = instance; }
 
@@ -110,8 +132,8 @@ Result<std::unique_ptr<GraphFrameRenderer>> GraphFrameRenderer::open(const rende
                                                 std::move(target).value(), std::move(render_model),
                                                 std::move(writer).value(), model,
                                                 render::PoseEvaluator(*model.skeleton),
-                                                render::frame_bounds(bounds, aspect, 30.0f, 15.0f, 1.0f), bounds, {}, spec, out,
-                                                errors_before, {}, {}, {}, 0.0f, &binding, {}, nullptr});
+                                                framed_camera(bounds, aspect, spec), bounds, {}, spec, out,
+                                                errors_before, {}, {}, {}, 0.0f, &binding, {}, nullptr, std::nullopt, {}, {glm::mat4(1.0f)}});
   return std::unique_ptr<GraphFrameRenderer>(new GraphFrameRenderer(std::move(state)));
 }
 
@@ -134,16 +156,21 @@ std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local,
   s.target.bind();
   s.renderer.begin_frame(s.spec.width_px, s.spec.height_px, camera.clip_from_world(aspect));
   s.debug.clear();
-  add_world_grid(s.debug, s.bounds, glm::vec3(world_from_model[3]));
+  add_world_grid(s.debug, s.bounds, glm::vec3(world_from_model[3]), s.ground_height != nullptr);
   // Foot trails on the ground: the path of each joint, and a cross where it stood still.
   const glm::vec4 colors[] = {{0.9f, 0.25f, 0.2f, 1.0f}, {0.2f, 0.5f, 0.95f, 1.0f}};
   const float ground = s.bounds.empty() ? 0.0f : s.bounds.min.y + world_from_model[3].y;
+  // Lines on the ground a little above it, so that they are not lost in the terrain's faces.
+  const float lift = 0.004f * (s.bounds.empty() ? 1.0f : s.bounds.size().y);
+  auto on_ground = [&](const glm::vec3& p) {
+    return glm::vec3(p.x, s.ground_height ? s.ground_height(p.x, p.z) + lift : ground, p.z);
+  };
   const float cross = s.bounds.empty() ? 0.0f : 0.06f * s.bounds.size().y;
   for (std::size_t k = 0; k < s.trail_joints.size(); ++k) {
     const glm::vec3 at(world_from_model * s.pose.model_from_joint()[s.trail_joints[k]][3]);
     auto& trail = s.trails[k];
     const bool still = !trail.empty() && glm::length(glm::vec2(at.x - trail.back().x, at.z - trail.back().z)) < 0.25f * cross;
-    if (still && at.y - ground <= s.planted_height &&
+    if (still && at.y - on_ground(at).y + (s.ground_height ? lift : 0.0f) <= s.planted_height &&
         (s.footprints[k].empty() || glm::length(s.footprints[k].back() - at) > cross)) {
       s.footprints[k].push_back(at);
     }
@@ -151,14 +178,16 @@ std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local,
     const glm::vec4 color = colors[k % 2];
     const glm::vec4 faint(color.x, color.y, color.z, 0.5f);
     for (std::size_t i = 1; i < trail.size(); ++i) {
-      s.debug.line({trail[i - 1].x, ground, trail[i - 1].z}, {trail[i].x, ground, trail[i].z}, faint);
+      s.debug.line(on_ground(trail[i - 1]), on_ground(trail[i]), faint);
     }
     for (const glm::vec3& f : s.footprints[k]) {
-      s.debug.line({f.x - cross, ground, f.z}, {f.x + cross, ground, f.z}, color);
-      s.debug.line({f.x, ground, f.z - cross}, {f.x, ground, f.z + cross}, color);
+      const glm::vec3 g = on_ground(f);
+      s.debug.line({g.x - cross, g.y, g.z}, {g.x + cross, g.y, g.z}, color);
+      s.debug.line({g.x, g.y, g.z - cross}, {g.x, g.y, g.z + cross}, color);
     }
   }
   if (s.motion_matchers != nullptr) add_motion_matcher_lines(s.debug, *s.motion_matchers, world_from_model, ground);
+  if (s.terrain) s.renderer.draw_model(*s.terrain, s.terrain_pose, glm::mat4(1.0f));
   s.renderer.draw_debug(s.debug, false, 1.5f);
   s.renderer.draw_model(s.model, s.pose.model_from_joint(), world_from_model);
   if (!render::has_vertices(s.desc)) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -24,6 +25,9 @@ struct GraphRenderSpec {
   int width_px = 640;
   int height_px = 360;
   double fps = 30.0;
+  float yaw_deg = 30.0f;    // the camera's orbit about the character (render::frame_bounds)
+  float pitch_deg = 15.0f;
+  std::optional<float> distance;  // world units; none: framed on the graph's clips
 };
 
 class GraphFrameRenderer {
@@ -52,6 +56,10 @@ class GraphFrameRenderer {
   // Draws the trajectories of `instance`'s motion-matching nodes on the ground from then on
   // (add_motion_matcher_lines; nullptr: none). The instance must outlive the renderer's frames.
   void motion_matcher_lines(const graph::Instance* instance);
+  // Draws `model` (a terrain: rigid meshes, world space) under the character from then on, and puts
+  // the grid, the trails and the footprints on the ground `height_at(x, z)` gives (world units);
+  // without it they lie at the character's lowest point.
+  void terrain(const render::ModelDesc& model, std::function<float(float, float)> height_at);
   // Finishes the file (waits for ffmpeg); fails on GL errors seen while rendering.
   [[nodiscard]] std::optional<Error> finish();
 

@@ -31,9 +31,11 @@ std::string ffmpeg_command(const std::filesystem::path& out, FrameFormat format,
                         std::to_string(width_px) + "x" + std::to_string(height_px) +
                         " -framerate " + std::to_string(fps) + " -i - ";
   if (format == FrameFormat::kGif) {
-    // One palette for the whole clip, ordered dithering (stable from frame to frame), looping.
+    // One palette for the whole clip, no dithering, looping: an ordered dither speckled the flat
+    // shading of untextured meshes (the PAB biped's grey on a light ground), and error diffusion
+    // crawls from frame to frame; 256 colours of one clip's palette leave no visible bands.
     command += "-filter_complex \"split[a][b];[a]palettegen=stats_mode=full[p];"
-               "[b][p]paletteuse=dither=bayer:bayer_scale=4\" -loop 0 ";
+               "[b][p]paletteuse=dither=none\" -loop 0 ";
   } else {
     command += "-c:v libx264 -pix_fmt yuv420p -crf 18 -movflags +faststart ";
   }

@@ -8,6 +8,8 @@ add_library(sinew_scene STATIC
   input_component.cpp
   animation_component.cpp
   ground.cpp
+  ground_follower.cpp
+  terrain_ground.cpp
   skeletal_mesh_component.cpp
   character.cpp
   draw.cpp)

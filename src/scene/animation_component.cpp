@@ -19,35 +19,31 @@ namespace sinew::scene {
 AnimationComponent::AnimationComponent(std::shared_ptr<const graph::Binding> binding)
     : Component(phase_bit(TickPhase::kAnimationUpdate) | phase_bit(TickPhase::kAnimationEvaluate),
                 phase_bit(TickPhase::kAnimationUpdate) | phase_bit(TickPhase::kAnimationEvaluate)),
-      instance_(std::move(binding)) {
+      instance_(std::move(binding)),
+      ground_(&instance_.binding()) {
   const Skeleton& skel = skeleton();
   local_.assign(skel.rest_local().begin(), skel.rest_local().end());
   model_.resize(skel.joint_count());
   local_to_model(skel.parents(), local_, model_);
-  const auto feet = definition().foot_placements();
-  for (std::size_t f = 0; f < feet.size(); ++f) {
-    for (std::size_t l = 0; l < feet[f].legs.size(); ++l) {
-      const graph::FootLegNode& leg = feet[f].legs[l];
-      if (leg.ground_point.parameter == graph::kNoParameter) continue;
-      ground_legs_.push_back({instance_.binding().foot_placement(f).legs[l].chain.end, leg.ground_point.parameter,
-                              leg.ground_normal.parameter});
-    }
-  }
 }
 
-void AnimationComponent::sample_ground() {
+void AnimationComponent::set_ground_following(GroundSmoothing smoothing, bool actor_height) {
+  ground_ = GroundFollower(&instance_.binding(), smoothing);
+  follow_ground_height_ = actor_height;
+}
+
+void AnimationComponent::sample_ground(double dt_s) {
   const Ground* ground = owner().world().ground();
-  if (ground == nullptr || ground_legs_.empty()) return;
+  if (ground == nullptr || (ground_.legs().empty() && !follow_ground_height_)) return;
   if (scene_ == nullptr) scene_ = owner().find<SceneComponent>();
-  const glm::dmat4 world_from_model = scene_ != nullptr ? glm::dmat4(scene_->world_from_actor()) : glm::dmat4(1.0);
-  const glm::dmat4 model_from_world = glm::inverse(world_from_model);
-  const glm::dmat3 normal_to_model = glm::transpose(glm::dmat3(world_from_model));
-  for (const GroundLeg& leg : ground_legs_) {
-    const glm::dvec3 ankle_world(world_from_model * glm::dvec4(glm::dvec3(model_[leg.ankle][3]), 1.0));
-    const GroundSample below = ground->sample(ankle_world.x, ankle_world.z);
-    instance_.set_vec3(leg.point, glm::dvec3(model_from_world * glm::dvec4(below.point, 1.0)));
-    if (leg.normal != graph::kNoParameter) instance_.set_vec3(leg.normal, glm::normalize(normal_to_model * below.normal));
+  if (follow_ground_height_ && scene_ != nullptr) {
+    Transform placed = scene_->transform();
+    placed.translation.y = static_cast<float>(ground_.actor_height(*ground, placed.translation.x, placed.translation.z, dt_s));
+    scene_->set_transform(placed);
   }
+  if (ground_.legs().empty()) return;
+  const glm::dmat4 world_from_model = scene_ != nullptr ? glm::dmat4(scene_->world_from_actor()) : glm::dmat4(1.0);
+  ground_.write_legs(*ground, model_, world_from_model, dt_s, instance_);
 }
 
 AnimationComponent::~AnimationComponent() = default;
@@ -56,7 +52,7 @@ void AnimationComponent::tick(TickPhase phase, double dt_s) {
   switch (phase) {
     case TickPhase::kAnimationUpdate:
       assert(time_scale_ >= 0.0);
-      sample_ground();
+      sample_ground(dt_s * time_scale_);
       instance_.update(dt_s * time_scale_);
       // Root motion moves the actor (in kTransform, after this phase).
       if (instance_.binding().extracts_root_motion()) {

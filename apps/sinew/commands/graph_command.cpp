@@ -30,6 +30,10 @@
 #include "sinew/graph/script.hpp"
 #include "sinew/graph/trace.hpp"
 #include "sinew/runtime/pose_ops.hpp"
+#ifdef SINEW_HAVE_TERRAIN
+#include "sinew/scene/ground_follower.hpp"
+#include "terrain.hpp"
+#endif
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -52,6 +56,8 @@ struct GraphRunArgs {
   bool contacts = false;  // --foot-skate counts the frames of the output's contacts
   double skate_from_s = 0.0;  // --foot-skate-from: frames before this time are not measured
   std::string drive;  // a float parameter in m/s: the actor also moves forward at it (in-place clips)
+  std::string camera;  // --render's camera: yaw,pitch[,distance]
+  std::string ground;  // a ground file (docs/scene.md, "Terrain"): the actor and the feet stand on it
 };
 
 // sinew graph check GRAPH: validates and binds, then prints the expanded graph as one JSON line.
@@ -288,6 +294,22 @@ int run_graph(const GraphRunArgs& args) {
     script = std::move(parsed).value();
   }
 
+  if (!args.camera.empty() && args.render.empty()) return fail(kCommand, "--camera needs --render");
+#ifdef SINEW_HAVE_TERRAIN
+  // --ground: the ground under the foot-placement legs and the actor's height (docs/scene.md, "Terrain").
+  std::optional<Terrain> terrain;
+  if (!args.ground.empty()) {
+    auto loaded_terrain = load_terrain(args.ground, definition.meters_per_unit());
+    if (!loaded_terrain) return fail(kCommand, "--ground: " + loaded_terrain.error().message);
+    terrain = std::move(loaded_terrain).value();
+  }
+  scene::GroundFollower ground_follower(terrain ? shared_binding.get() : nullptr, {kGroundLegHalfLife_s, kGroundActorHalfLife_s});
+  std::vector<glm::mat4> ground_model(asset.skeleton.joint_count());
+  local_to_model(asset.skeleton.parents(), asset.skeleton.rest_local(), ground_model);
+#else
+  if (!args.ground.empty()) return fail(kCommand, "--ground needs a build with the scene and the renderer");
+#endif
+
 #ifdef SINEW_HAVE_RENDER
   // --render: one picture per frame of the run (up to --duration), the graph's pose each time.
   std::unique_ptr<GraphFrameRenderer> renderer;
@@ -295,10 +317,21 @@ int run_graph(const GraphRunArgs& args) {
   if (!args.render.empty()) {
     GraphRenderSpec spec;
     spec.fps = args.fps;
+    auto camera = parse_camera(args.camera);
+    if (!camera) return fail(kCommand, camera.error().message);
+    spec.yaw_deg = camera->yaw_deg;
+    spec.pitch_deg = camera->pitch_deg;
+    spec.distance = camera->distance;
     auto opened = GraphFrameRenderer::open(
         {&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images}, *shared_binding, args.render, spec);
     if (!opened) return fail(kCommand, "--render " + args.render + ": " + opened.error().message);
     renderer = std::move(opened).value();
+#ifdef SINEW_HAVE_TERRAIN
+    if (terrain) {
+      const scene::TerrainGround* ground = terrain->ground.get();
+      renderer->terrain(terrain->model(), [ground](float x, float z) { return static_cast<float>(ground->sample(x, z).point.y); });
+    }
+#endif
     if (!args.foot_skate.empty()) {
       // The feet measured are the feet drawn: trails and footprints on the ground.
       std::vector<JointIndex> feet;
@@ -342,7 +375,9 @@ int run_graph(const GraphRunArgs& args) {
   // Inertialized transitions take the source's velocity from the last evaluated output: like a
   // game, the run then evaluates every frame (docs/graph-format.md, "Inertialized transitions").
   // So do foot locks, which step once per evaluated update (docs/graph-format.md, "Foot locks").
-  const bool evaluate_every_frame = definition.inertial_machine_count() > 0 || !shared_binding->curve_names().empty();
+  // With a ground, the feet's ground is sampled under the last evaluated pose (docs/scene.md).
+  const bool evaluate_every_frame = definition.inertial_machine_count() > 0 || !shared_binding->curve_names().empty() ||
+                                    !args.ground.empty();
   std::vector<Transform> frame_local(evaluate_every_frame ? asset.skeleton.joint_count() : 0);
   graph::ActorMotion actor;  // the character's placement, moved by root motion
   PoseSampler poses(asset, shared_binding, pose_times);
@@ -365,7 +400,21 @@ int run_graph(const GraphRunArgs& args) {
       driven.translation.z = static_cast<float>(instance.param(*drive) * dt_s / definition.meters_per_unit());
       actor.apply(driven);
     }
+#ifdef SINEW_HAVE_TERRAIN
+    // On a ground the actor stands on it: its height is the ground's under it, smoothed.
+    if (terrain) actor.position.y = ground_follower.actor_height(*terrain->ground, actor.position.x, actor.position.z, dt_s);
+    // The legs' ground under the last evaluated pose's ankles, placed where the actor is now
+    // (foot placement reads its vec3 inputs when it evaluates).
+    if (terrain && !ground_follower.legs().empty()) {
+      const glm::dmat4 world_from_model = glm::translate(glm::dmat4(1.0), actor.position) *
+                                          glm::rotate(glm::dmat4(1.0), actor.yaw_rad, glm::dvec3(0.0, 1.0, 0.0));
+      ground_follower.write_legs(*terrain->ground, ground_model, world_from_model, dt_s, instance);
+    }
+#endif
     if (evaluate_every_frame) instance.evaluate(frame_local);
+#ifdef SINEW_HAVE_TERRAIN
+    if (terrain) local_to_model(asset.skeleton.parents(), frame_local, ground_model);
+#endif
     poses.at_frame(t, instance);
     if (args.trace && t <= args.duration_s + kFrameTimeTolerance_s) {
       const nlohmann::ordered_json line = graph::trace_json(t, instance, &actor);
@@ -447,6 +496,10 @@ void register_graph(CLI::App& app, int& exit_code) {
   run->add_option("--drive", args->drive,
                   "A float parameter in m/s: the actor also moves forward at it each frame (the speed-driven "
                   "movement of in-place clips, to compare with root motion)");
+  run->add_option("--camera", args->camera, "With --render: the camera's yaw,pitch[,distance] (degrees, degrees, world units; default 30,15)");
+  run->add_option("--ground", args->ground,
+                  "A ground file (steps and ramps in metres, docs/scene.md \"Terrain\"): foot placement legs with a "
+                  "vec3 ground_point stand on it, the actor's height follows it, --render draws it");
   run->callback([args, &exit_code] { exit_code = run_graph(*args); });
 }
 

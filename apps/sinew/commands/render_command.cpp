@@ -43,28 +43,6 @@ struct RenderArgs {
   std::string retarget;  // --retarget with --clips-from (docs/retargeting.md)
 };
 
-struct CameraSpec {
-  float yaw_deg = 30.0f;
-  float pitch_deg = 15.0f;
-  std::optional<float> distance;
-};
-
-Result<CameraSpec> parse_camera(const std::string& text) {
-  CameraSpec spec;
-  if (text.empty()) return spec;
-  auto values = parse_time_list("--camera", text, 3);  // any comma-separated finite decimals
-  if (!values || values->size() < 2 || values->size() > 3) {
-    return Error{"--camera wants yaw,pitch or yaw,pitch,distance (degrees, degrees, world units), got '" + text + "'"};
-  }
-  spec.yaw_deg = static_cast<float>((*values)[0]);
-  spec.pitch_deg = static_cast<float>((*values)[1]);
-  if (values->size() == 3) {
-    if ((*values)[2] <= 0.0) return Error{"--camera distance must be positive"};
-    spec.distance = static_cast<float>((*values)[2]);
-  }
-  return spec;
-}
-
 // --skinning: a comma-separated list of where (gpu, the default, or cpu) and how (lbs, the
 // default, or dqs), at most one of each: "dqs", "cpu", "cpu,dqs".
 Result<std::pair<render::SkinningMode, SkinningMethod>> parse_skinning(const std::string& text) {

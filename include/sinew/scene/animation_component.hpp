@@ -17,6 +17,7 @@
 #include "sinew/runtime/skeleton.hpp"
 #include "sinew/runtime/transform.hpp"
 #include "sinew/scene/component.hpp"
+#include "sinew/scene/ground_follower.hpp"
 
 namespace sinew::scene {
 
@@ -88,21 +89,22 @@ class AnimationComponent final : public Component {
   // Foot placement legs whose ground_point is a vec3 parameter: when the World has a ground, each
   // kAnimationUpdate first samples it under the leg's ankle (its world position in the last
   // evaluated pose) and writes the point, and the normal if ground_normal is a parameter, to
-  // those parameters in model space (docs/scene.md, "Ground").
-  struct GroundLeg {
-    JointIndex ankle = kNoJoint;
-    graph::ParamIndex point = 0;
-    std::uint16_t normal = graph::kNoParameter;
-  };
-  std::span<const GroundLeg> ground_legs() const { return ground_legs_; }
+  // those parameters in model space (docs/scene.md, "Ground"), smoothed as set_ground_following says.
+  using GroundLeg = scene::GroundLeg;
+  std::span<const GroundLeg> ground_legs() const { return ground_.legs(); }
+  // How the legs' ground is smoothed, and whether the actor's height follows the ground under its
+  // origin (before each update; its vertical root motion is then not used). Default: no
+  // smoothing, the height left alone.
+  void set_ground_following(GroundSmoothing smoothing, bool actor_height);
 
  private:
-  void sample_ground();
+  void sample_ground(double dt_s);
 
   graph::Instance instance_;
   std::vector<Transform> local_;
   std::vector<glm::mat4> model_;
-  std::vector<GroundLeg> ground_legs_;
+  GroundFollower ground_;
+  bool follow_ground_height_ = false;
   double time_scale_ = 1.0;
   SceneComponent* scene_ = nullptr;  // the owner's, found on the first root motion
   std::vector<AnimationEventListener*> listeners_;
