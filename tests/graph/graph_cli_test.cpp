@@ -428,6 +428,82 @@ TEST(GraphRun, PabFootLocksHoldTheToesDuringContacts) {
   EXPECT_EQ(above.err, "sinew graph run: " + graph + ": --contacts: joint 'LeftLeg' is no contact foot's joint and is below none\n");
 }
 
+
+// examples/pab-locomotion-terrain.json walking over examples/steps-and-slope.ground.json (three
+// 12 cm steps and a ramp back down, docs/scene.md "Terrain"): the actor's height follows the
+// ground, the toes hold during contacts with the locks (measured 0.021 cm/s mean, 0.35 max, drift
+// 1.48 mm, pop 0.02 cm) and slide without them (3.49 cm/s mean); the ground file's errors.
+TEST(GraphRun, PabWalksOverStepsAndARampWithItsFeetOnThem) {
+  const std::string graph = kSource + "/examples/pab-locomotion-terrain.json";
+  const std::string ground = kSource + "/examples/steps-and-slope.ground.json";
+  const std::string locked = write_graph("terrain-locked.json", R"({"events": [{"t": 0, "set": {"speed": 1.2, "requested_speed": 1.2}}]})");
+  const std::string unlocked =
+      write_graph("terrain-unlocked.json", R"({"events": [{"t": 0, "set": {"speed": 1.2, "requested_speed": 1.2, "locks": 0}}]})");
+  const std::string meter = " --fps 60 --duration 8 --foot-skate-from 1 --foot-skate LeftFootThumb1,RightFootThumb1 --contacts";
+  const CliRun with = run_sinew_line("graph run " + graph + " --ground " + ground + " --script " + locked + meter);
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  const json on = json::parse(with.out)["foot_skate"]["contacts"];
+  EXPECT_GE(on["feet"][0]["plants"].get<int>(), 5);
+  EXPECT_LT(on["mean_cm_s"].get<double>(), 0.1);
+  EXPECT_LT(on["max_cm_s"].get<double>(), 1.0);
+  EXPECT_LT(on["drift_max_mm"].get<double>(), 2.0);
+  EXPECT_LT(on["pop_cm"].get<double>(), 0.2);
+  const CliRun without = run_sinew_line("graph run " + graph + " --ground " + ground + " --script " + unlocked + meter);
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  EXPECT_GT(json::parse(without.out)["foot_skate"]["contacts"]["mean_cm_s"].get<double>(), 2.0);
+
+  // The actor's height (cm): on the top step (36 cm, z in [5, 7) m) at 4.5 s, back on the floor at the end.
+  const CliRun trace = run_sinew_line("graph run " + graph + " --ground " + ground + " --script " + locked + " --fps 60 --duration 9.5 --trace");
+  ASSERT_EQ(trace.exit_code, 0) << trace.err;
+  std::istringstream lines(trace.out);
+  double top = 0.0, last_y = 1.0, last_z = 0.0;
+  for (std::string line; std::getline(lines, line);) {
+    const json j = json::parse(line);
+    const json& p = j["actor"]["position"];
+    if (p[2].get<double>() >= 550.0 && p[2].get<double>() < 650.0) top = std::max(top, p[1].get<double>());
+    last_y = p[1].get<double>();
+    last_z = p[2].get<double>();
+  }
+  EXPECT_NEAR(top, 36.0, 0.5);
+  EXPECT_GT(last_z, 1050.0);
+  EXPECT_NEAR(last_y, 0.0, 0.5);
+
+  // Without --ground the same graph stands on its flat default ground: the locks hold exactly.
+  const CliRun flat = run_sinew_line("graph run " + graph + " --script " + locked + meter);
+  ASSERT_EQ(flat.exit_code, 0) << flat.err;
+  EXPECT_LT(json::parse(flat.out)["foot_skate"]["contacts"]["mean_cm_s"].get<double>(), 0.01);
+
+  const auto error_of = [&](const std::string& name, const std::string& text) {
+    const std::string file = write_graph(name, text);
+    const CliRun run = run_sinew_line("graph run " + graph + " --duration 0.1 --ground " + file);
+    EXPECT_EQ(run.exit_code, 1) << text;
+    return std::make_pair(file, run.err);
+  };
+  {
+    const auto [file, err] = error_of("g1.json", R"({"format": "sinew-ground", "version": 1, "patches": [{"x": [1, 0], "z": [0, 1], "height": 0.1}]})");
+    EXPECT_EQ(err, "sinew graph run: --ground: " + file + ": /patches/0/x: expected [min, max], metres, min < max, |value| <= 10000\n");
+  }
+  {
+    const auto [file, err] = error_of("g2.json", R"({"format": "sinew-ground", "version": 1, "patches": [{"x": [0, 1], "z": [0, 1], "height": [0, 1]}]})");
+    EXPECT_EQ(err, "sinew graph run: --ground: " + file + ": /patches/0/along: required with a [start, end] height (\"x\" or \"z\")\n");
+  }
+  {
+    const auto [file, err] = error_of("g3.json", R"({"format": "sinew-ground", "version": 1, "slopes": []})");
+    EXPECT_EQ(err, "sinew graph run: --ground: " + file + ": /slopes: unknown key\n");
+  }
+  {
+    const auto [file, err] = error_of("g4.json", R"({"format": "sinew-ground", "version": 2})");
+    EXPECT_EQ(err, "sinew graph run: --ground: " + file + ": /version: expected 1\n");
+  }
+  {
+    const auto [file, err] = error_of("g5.json", R"({"format": "sinew-ground", "version": 1, "patches": [{"x": [0, 1], "z": [0, 1e9], "height": 0}]})");
+    EXPECT_EQ(err, "sinew graph run: --ground: " + file + ": /patches/0/z: expected [min, max], metres, min < max, |value| <= 10000\n");
+  }
+  const CliRun camera = run_sinew_line("graph run " + graph + " --duration 0.1 --camera 90,10");
+  EXPECT_EQ(camera.exit_code, 1);
+  EXPECT_EQ(camera.err, "sinew graph run: --camera needs --render\n");
+}
+
 }  // namespace
 
 namespace {

@@ -11,7 +11,7 @@ foreach(header ${sinew_scene_headers})
 endforeach()
 
 sinew_add_test(scene_tests
-  SOURCES world_test.cpp input_test.cpp character_test.cpp ground_test.cpp ${sinew_scene_header_units}
+  SOURCES world_test.cpp input_test.cpp character_test.cpp ground_test.cpp terrain_test.cpp ${sinew_scene_header_units}
   LIBS sinew::scene)
 
 # The same suites with the world on two threads (World's default from SINEW_WORLD_THREADS).
