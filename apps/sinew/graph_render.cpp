@@ -23,27 +23,6 @@
 namespace sinew::cli {
 namespace {
 
-// A grid on the ground under the character that stays put in the world (lines snapped to the
-// spacing), so a character walking away is seen to move over it while the camera follows.
-void add_world_grid(render::DebugDraw& debug, const render::Bounds& model_bounds, const glm::vec3& position, bool on_terrain) {
-  if (model_bounds.empty()) return;
-  const glm::vec3 size = model_bounds.size();
-  const float extent = std::max({size.x, size.z, size.y * 0.5f});
-  const float raw = std::max(extent / 5.0f, 1e-6f);  // about a fifth of the character's size
-  const float decade = std::pow(10.0f, std::floor(std::log10(raw)));
-  const float mantissa = raw / decade;
-  const float spacing = decade * (mantissa < 2.0f ? 1.0f : mantissa < 5.0f ? 2.0f : 5.0f);
-  const glm::vec3 center = model_bounds.center() + position;
-  const glm::vec3 snapped(std::round(center.x / spacing) * spacing, 0.0f, std::round(center.z / spacing) * spacing);
-  // On a terrain the grid lies on its floor (y = 0 in the ground files' frame), a little above to
-  // be seen; the patches hide it where they rise.
-  if (on_terrain) {
-    render::add_grid(debug, snapped, 2.0f * extent, spacing, 0.002f * size.y, {0.36f, 0.37f, 0.39f, 1.0f});
-    return;
-  }
-  render::add_grid(debug, snapped, 2.0f * extent, spacing, model_bounds.min.y + position.y);
-}
-
 render::OrbitCamera framed_camera(const render::Bounds& bounds, float aspect, const GraphRenderSpec& spec) {
   render::OrbitCamera camera = render::frame_bounds(bounds, aspect, spec.yaw_deg, spec.pitch_deg, 1.0f);
   if (spec.distance) camera.distance = *spec.distance;
@@ -156,7 +135,13 @@ std::optional<Error> GraphFrameRenderer::frame(std::span<const Transform> local,
   s.target.bind();
   s.renderer.begin_frame(s.spec.width_px, s.spec.height_px, camera.clip_from_world(aspect));
   s.debug.clear();
-  add_world_grid(s.debug, s.bounds, glm::vec3(world_from_model[3]), s.ground_height != nullptr);
+  // On a terrain the grid lies on its floor (y = 0 in the ground files' frame), a little above it
+  // to be seen, and the patches hide it where they rise.
+  if (s.ground_height) {
+    render::add_following_grid(s.debug, s.bounds, glm::vec3(world_from_model[3]), 0.002f * s.bounds.size().y, kTerrainGridColor);
+  } else {
+    render::add_following_grid(s.debug, s.bounds, glm::vec3(world_from_model[3]));
+  }
   // Foot trails on the ground: the path of each joint, and a cross where it stood still.
   const glm::vec4 colors[] = {{0.9f, 0.25f, 0.2f, 1.0f}, {0.2f, 0.5f, 0.95f, 1.0f}};
   const float ground = s.bounds.empty() ? 0.0f : s.bounds.min.y + world_from_model[3].y;

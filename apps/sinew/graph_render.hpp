@@ -30,6 +30,9 @@ struct GraphRenderSpec {
   std::optional<float> distance;  // world units; none: framed on the graph's clips
 };
 
+// The grid's colour on a terrain's floor (lighter than the default, which is drawn on the dark clear colour).
+inline constexpr glm::vec4 kTerrainGridColor{0.36f, 0.37f, 0.39f, 1.0f};
+
 class GraphFrameRenderer {
  public:
   // Makes a headless context and opens `out` (.gif, .mp4, a folder of PNGs; format by

@@ -19,6 +19,9 @@
 #include "cli_util.hpp"
 #include "graph_loading.hpp"
 #include "graph_render.hpp"
+#include "sinew/render/debug_draw.hpp"
+#include "sinew/render/framing.hpp"
+#include "terrain.hpp"
 #include "view_graph_driver.hpp"
 #include "sinew/graph/instance.hpp"
 #include "sinew/graph/trace.hpp"
@@ -68,7 +71,7 @@ void print_summary(const GraphViewDriver& driver) {
 // with the camera following the actor. As many seconds as --frames would have run (1/60 s
 // each), 8 s without it.
 int render_headless(GraphViewDriver& driver, const render::ModelDesc& model, const graph::Binding& binding,
-                    const std::string& out, int viewer_frames) {
+                    const std::string& out, int viewer_frames, const Terrain* terrain) {
   constexpr double kFps = 30.0;
   const int frames = viewer_frames > 0 ? std::max(1, (viewer_frames + 1) / 2) : static_cast<int>(8 * kFps);
   GraphRenderSpec spec;
@@ -76,6 +79,10 @@ int render_headless(GraphViewDriver& driver, const render::ModelDesc& model, con
   auto renderer = GraphFrameRenderer::open(model, binding, out, spec);
   if (!renderer) return fail(kCommand, "rendering to " + out + " failed too: " + renderer.error().message);
   (*renderer)->motion_matcher_lines(&driver.robot().animation->instance());
+  if (terrain != nullptr) {
+    const scene::TerrainGround* ground = terrain->ground.get();
+    (*renderer)->terrain(terrain->model(), [ground](float x, float z) { return static_cast<float>(ground->sample(x, z).point.y); });
+  }
   std::vector<Transform> local(model.skeleton->joint_count());
   glm::mat4 world_from_model(1.0f);
   render::ViewerFrame frame;
@@ -125,6 +132,14 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
     return fail(kCommand, error->message);
   }
 
+  std::optional<Terrain> terrain;
+  if (!args.ground.empty()) {
+    auto loaded_terrain = load_terrain(args.ground, def.meters_per_unit());
+    if (!loaded_terrain) return fail(kCommand, "--ground: " + loaded_terrain.error().message);
+    terrain = std::move(loaded_terrain).value();
+    driver->set_ground(terrain->ground, {kGroundLegHalfLife_s, kGroundActorHalfLife_s});
+  }
+
   render::ViewerScene scene;
   scene.title = std::filesystem::path(args.graph).filename().string();
   scene.model = {&asset.skeleton, asset.skins, asset.meshes, asset.materials, asset.images};
@@ -135,9 +150,17 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
   };
   scene.driver.panel = [d] { d->panel(); };
   scene.driver.windows = [d] { d->windows(); };
-  scene.driver.lines = [d](render::DebugDraw& lines) {
+  if (terrain) scene.environment = terrain->model();
+  const render::Bounds character_bounds = render::animated_bounds(scene.model, nullptr);
+  const bool on_terrain = terrain.has_value();
+  scene.driver.lines = [d, character_bounds, on_terrain](render::DebugDraw& lines) {
     const graph::Instance& instance = d->robot().animation->instance();
     const glm::mat4 world_from_model = d->robot().mesh->world_from_model();
+    // On a terrain the viewer draws no grid: one on its floor, seen to pass under the character.
+    if (on_terrain) {
+      render::add_following_grid(lines, character_bounds, glm::vec3(world_from_model[3]), 0.002f * character_bounds.size().y,
+                                 kTerrainGridColor);
+    }
     add_motion_matcher_lines(lines, instance, world_from_model, world_from_model[3].y);
   };
   scene.driver.right_inset_px = [d] { return d->debugger().window_width_px(); };
@@ -164,7 +187,7 @@ int run_graph_view(const GraphViewArgs& args, const render::ViewerOptions& optio
     std::cerr << "sinew view: no display (DISPLAY and WAYLAND_DISPLAY unset); rendering to " << args.fallback_out
               << " instead\n";
   }
-  return render_headless(*driver, scene.model, *loaded->binding, args.fallback_out, options.frames);
+  return render_headless(*driver, scene.model, *loaded->binding, args.fallback_out, options.frames, terrain ? &*terrain : nullptr);
 }
 
 }  // namespace sinew::cli

@@ -20,6 +20,7 @@ struct GraphViewArgs {
   double walk_speed_mps = 1.5;    // scene::InputMap: the speed W asks for
   double run_speed_mps = 3.0;     // and W with Shift
   std::string debugger_json;      // when set: the graph debugger's state as JSON, written at exit
+  std::string ground;             // a ground file (docs/scene.md, "Terrain") the character walks on
 };
 
 // Loads, spawns and runs the viewer with `options`; prints the final state and the states

@@ -79,4 +79,18 @@ void add_ground_grid(DebugDraw& draw, const Bounds& bounds_world) {
   add_grid(draw, bounds_world.center(), half_extent, spacing, bounds_world.min.y);
 }
 
+void add_following_grid(DebugDraw& draw, const Bounds& model_bounds, const glm::vec3& position_world,
+                        std::optional<float> height_world, const glm::vec4& color_linear) {
+  if (model_bounds.empty()) return;
+  const glm::vec3 size = model_bounds.size();
+  const float extent = std::max({size.x, size.z, size.y * 0.5f});
+  const float raw = std::max(extent / 5.0f, 1e-6f);  // about a fifth of the character's size
+  const float decade = std::pow(10.0f, std::floor(std::log10(raw)));
+  const float mantissa = raw / decade;
+  const float spacing = decade * (mantissa < 2.0f ? 1.0f : mantissa < 5.0f ? 2.0f : 5.0f);
+  const glm::vec3 center = model_bounds.center() + position_world;
+  const glm::vec3 snapped(std::round(center.x / spacing) * spacing, 0.0f, std::round(center.z / spacing) * spacing);
+  add_grid(draw, snapped, 2.0f * extent, spacing, height_world.value_or(model_bounds.min.y + position_world.y), color_linear);
+}
+
 }  // namespace sinew::render

@@ -32,6 +32,10 @@ Result<Character> spawn_character(World& world, std::string name, const Characte
     }
   }
   // A graph with a float "travel_angle" (an orientation warp's angle) strafes by keys.
+  // A stride-warped graph (examples/pab-locomotion-warped.json) is asked for the keys' speed too.
+  if (map.requested_speed_parameter.empty() && has_param(*definition, "requested_speed", graph::ParamType::kFloat)) {
+    map.requested_speed_parameter = "requested_speed";
+  }
   if (map.travel_angle_parameter.empty() && has_param(*definition, "travel_angle", graph::ParamType::kFloat)) {
     map.travel_angle_parameter = "travel_angle";
   }

@@ -51,6 +51,9 @@ Result<InputBinding> bind_input(const graph::Definition& definition, const Input
   auto speed = resolve(definition, map.speed_parameter, graph::ParamType::kFloat);
   if (!speed) return speed.error();
   binding.speed = *speed;
+  auto requested_speed = resolve(definition, map.requested_speed_parameter, graph::ParamType::kFloat);
+  if (!requested_speed) return requested_speed.error();
+  binding.requested_speed = *requested_speed;
   auto velocity = resolve(definition, map.velocity_parameter, graph::ParamType::kVec3);
   if (!velocity) return velocity.error();
   binding.velocity = *velocity;
@@ -123,6 +126,7 @@ void InputComponent::tick(TickPhase phase, double dt_s) {
   }
 
   if (binding_.speed != kNoParam) instance.set_number(binding_.speed, speed_mps_);
+  if (binding_.requested_speed != kNoParam) instance.set_number(binding_.requested_speed, speed_mps_);
   if (state_.jump && !previous_.jump) {
     if (binding_.jump != kNoParam) instance.fire(binding_.jump);
     ++jumps_fired_;

@@ -46,6 +46,7 @@ struct ViewArgs {
   double walk_speed_mps = 1.5;    // graphs only
   double run_speed_mps = 3.0;     // graphs only
   std::string debugger_json;      // graphs only
+  std::string ground;             // graphs only
   bool edit = false;              // graphs only: the editor (sinew edit) instead
   std::vector<std::string> clip_files;  // asset files only
   std::string retarget;  // --retarget with --clips-from (docs/retargeting.md)
@@ -110,7 +111,7 @@ int run_view(const ViewArgs& args) {
     if (args.edit) return run_graph_edit(args.file, "", options);
 #endif
     return run_graph_view({args.file, args.keys, args.travel_per_speed, args.fallback_out, args.walk_speed_mps,
-                           args.run_speed_mps, args.debugger_json},
+                           args.run_speed_mps, args.debugger_json, args.ground},
                           options);
 #else
     return fail(kCommand, args.file + ": viewing a graph needs the graph and scene modules, and this sinew was built without them");
@@ -118,6 +119,7 @@ int run_view(const ViewArgs& args) {
   }
   if (!args.keys.empty()) return fail(kCommand, "--keys is for graph files (.json)");
   if (!args.debugger_json.empty()) return fail(kCommand, "--debugger-json is for graph files (.json)");
+  if (!args.ground.empty()) return fail(kCommand, "--ground is for graph files (.json)");
   auto asset = import_with_clips(args.file, {}, args.clip_files, args.retarget);
   if (!asset) return fail(kCommand, asset.error().message);
   for (const std::string& warning : asset->warnings) std::cerr << "sinew view: warning: " << warning << "\n";
@@ -186,6 +188,8 @@ void register_view(CLI::App& app, int& exit_code) {
   command->add_option("--run-speed", args->run_speed_mps,
                       "graphs: the speed W with Shift asks for, m/s (default 3; 5 runs the PAB biped)");
   command->add_flag("--edit", args->edit, "graphs: open the graph in the editor (sinew edit, docs/editor.md)");
+  command->add_option("--ground", args->ground,
+                      "graphs: a ground file (steps and ramps in metres, docs/scene.md \"Terrain\") to walk on");
   command->add_option("--debugger-json", args->debugger_json,
                       "graphs: when the window closes, write the graph debugger's state (diagram boxes in "
                       "window pixels, active states, rewind, event log) to this JSON file");

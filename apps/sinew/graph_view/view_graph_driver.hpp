@@ -133,6 +133,13 @@ class GraphViewDriver {
     return std::nullopt;
   }
 
+  // Stands the character on `ground` (docs/scene.md, "Terrain"): the world's ground, the actor's
+  // height following it, the foot-placement legs' ground parameters from it.
+  void set_ground(std::shared_ptr<const scene::Ground> ground, scene::GroundSmoothing smoothing) {
+    world_.set_ground(std::move(ground));
+    robot_.animation->set_ground_following(smoothing, true);
+  }
+
   void update(const render::ViewerFrame& frame, std::span<Transform> local, glm::mat4& world_from_model) {
     // Scripted keys run on the viewer's clock, which goes on while the debugger is paused.
     const double now_s = clock_s_;

@@ -1,6 +1,7 @@
 // DebugDraw: lines and points in world space collected on the CPU, drawn by Renderer::draw_debug.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -57,5 +58,13 @@ void add_bounds(DebugDraw& draw, const Bounds& bounds_world,
 
 // A grid under `bounds_world` sized to it, with a spacing of a round number of world units.
 void add_ground_grid(DebugDraw& draw, const Bounds& bounds_world);
+
+// A grid that stays put in the world around a character that moves (lines snapped to the
+// spacing, so it is seen to walk over them while a camera follows it): sized to `model_bounds`
+// (model space), centred under `position_world`, at `height_world` (default: the bounds' lowest
+// point placed at the position).
+void add_following_grid(DebugDraw& draw, const Bounds& model_bounds, const glm::vec3& position_world,
+                        std::optional<float> height_world = std::nullopt,
+                        const glm::vec4& color_linear = {0.09f, 0.095f, 0.11f, 1.0f});
 
 }  // namespace sinew::render

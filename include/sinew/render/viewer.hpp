@@ -54,6 +54,9 @@ struct ViewerDriver {
 struct ViewerScene {
   std::string title;  // window title, e.g. the file name
   ModelDesc model;    // model.skeleton is required
+  // Optional: static geometry in world space (a terrain: rigid meshes on its own skeleton, drawn at
+  // its rest pose). When set, the viewer draws no ground grid of its own (the driver's lines may).
+  ModelDesc environment;
   std::span<const Clip> clips;
   std::vector<std::string> clip_labels;  // one per clip, for the list
   ViewerDriver driver;  // empty update: the viewer plays the clips itself

@@ -60,6 +60,9 @@ struct InputMap {
   // so about 2.2 keeps its walking feet from sliding (docs/scene.md).
   double travel_per_speed = 1.0;
   std::string speed_parameter = "speed";  // float parameter, m/s; empty = none
+  // A second float parameter given the same speed (a stride warp's requested speed, as in
+  // examples/pab-locomotion-warped.json); empty = none.
+  std::string requested_speed_parameter;
   // vec3 parameter, m/s, world axes (a motion-matching graph's desired velocity); empty = none.
   // When bound the keys move instead of turning: W = -Z (away from the viewer's default camera),
   // S = +Z, A = -X, D = +X, diagonals normalised, at walk_speed_mps (run_speed_mps with Shift),
@@ -74,6 +77,7 @@ struct InputMap {
 inline constexpr graph::ParamIndex kNoParam = 0xFFFF;
 struct InputBinding {
   graph::ParamIndex speed = kNoParam;
+  graph::ParamIndex requested_speed = kNoParam;
   graph::ParamIndex velocity = kNoParam;
   graph::ParamIndex jump = kNoParam;
   graph::ParamIndex travel_angle = kNoParam;

@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -20,6 +22,7 @@
 #include "sinew/render/image_file.hpp"
 #include "sinew/render/offscreen_target.hpp"
 #include "sinew/render/pose_evaluator.hpp"
+#include "sinew/runtime/pose_ops.hpp"
 #include "viewer_panel.hpp"
 #include "viewer_state.hpp"
 
@@ -118,6 +121,13 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
   auto renderer = Renderer::create();
   if (!renderer) return renderer.error();
   RenderModel model = renderer->upload(scene.model);
+  std::optional<RenderModel> environment;
+  std::vector<glm::mat4> environment_pose;
+  if (scene.environment.skeleton != nullptr) {
+    environment = renderer->upload(scene.environment);
+    environment_pose.resize(scene.environment.skeleton->joint_count());
+    local_to_model(scene.environment.skeleton->parents(), scene.environment.skeleton->rest_local(), environment_pose);
+  }
   for (const std::string& warning : model.warnings()) std::fprintf(stderr, "sinew view: warning: %s\n", warning.c_str());
 
   ViewerState state;
@@ -207,9 +217,10 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     renderer->begin_frame(width_px, height_px, shift * state.camera.clip_from_world(aspect));
     const Bounds bounds = posed_bounds(scene.model, pose.model_from_joint()).transformed(world_from_model);
     debug.clear();
-    if (state.show_grid) add_ground_grid(debug, state.clip_bounds.transformed(world_from_model));
+    if (state.show_grid && !environment) add_ground_grid(debug, state.clip_bounds.transformed(world_from_model));
     if (scene.driver.lines) scene.driver.lines(debug);
     if (state.show_bounds) add_bounds(debug, bounds);
+    if (environment) renderer->draw_model(*environment, environment_pose, glm::mat4(1.0f));
     renderer->draw_debug(debug, false, 1.5f);
     renderer->draw_model(model, pose.model_from_joint(), world_from_model, {state.skinning, state.wireframe, state.skinning_method});
     if (state.show_skeleton) {
