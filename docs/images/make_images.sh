@@ -58,6 +58,21 @@ pab="$assets/PabLocomotion/locomotions.fbx"
 "$sinew" render "$assets/CesiumMan/CesiumMan.glb" --clips-from "$pab" --retarget humanoid --clip walk --frames 32 --fps 24 \
   --size 320x360 --camera 40,8 --out "$sheet/walk-cesium/" >/dev/null
 walk_label() { echo "drawtext=fontfile=$font:text='$1':x=10:y=10:fontsize=15:fontcolor=white"; }
+# Feet over uneven ground (examples/pab-locomotion-terrain.json on examples/steps-and-slope.ground.json):
+# the whole feet chain with foot locks (left) and with the locks' weight at 0 (right), footprints on.
+terrain_script="$root/examples/scripts/pab-terrain.json"
+echo '{"events": [{"t": 0, "set": {"speed": 1.2, "requested_speed": 1.2, "locks": 0}}]}' >"$sheet/terrain-unlocked.json"
+for run in locked unlocked; do
+  script=$terrain_script
+  [[ $run == unlocked ]] && script="$sheet/terrain-unlocked.json"
+  "$sinew" graph run "$root/examples/pab-locomotion-terrain.json" --ground "$root/examples/steps-and-slope.ground.json" \
+    --script "$script" --duration 9 --fps 30 --camera 70,12 --foot-skate LeftFootThumb1,RightFootThumb1 \
+    --render "$sheet/terrain-$run/" >/dev/null
+done
+ffmpeg -loglevel error -y -framerate 30 -i "$sheet/terrain-locked/frame_%04d.png" -framerate 30 -i "$sheet/terrain-unlocked/frame_%04d.png" \
+  -filter_complex "[0]crop=440:360:100:0,$(walk_label 'foot locks on')[a];[1]crop=440:360:100:0,$(walk_label 'foot locks off')[b];[a][b]hstack,fps=10,scale=586:240:flags=lanczos,split[x][y];[x]palettegen=max_colors=32:stats_mode=diff[p];[y][p]paletteuse=dither=none:diff_mode=rectangle" \
+  "$out/pab-terrain.gif"
+
 ffmpeg -loglevel error -y -framerate 24 -i "$sheet/walk-pab/frame_%04d.png" -framerate 24 -i "$sheet/walk-robot/frame_%04d.png" \
   -framerate 24 -i "$sheet/walk-cesium/frame_%04d.png" \
   -filter_complex "[0]$(walk_label 'PAB biped walk (source)')[a];[1]$(walk_label 'on RobotExpressive')[b];[2]$(walk_label 'on CesiumMan')[c];[a][b][c]hstack=inputs=3,split[x][y];[x]palettegen=max_colors=128[p];[y][p]paletteuse=dither=bayer" \
