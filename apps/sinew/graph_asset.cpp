@@ -32,8 +32,10 @@ Result<Asset> import_graph_asset(const std::filesystem::path& graph_file, const 
     }
     // A profile is relative to the graph file, like the clip files; "humanoid" is the auto map.
     const std::string setting = retarget == "humanoid" ? retarget : (folder / retarget).string();
+    const std::string& source = entries[i].source_profile;
     if (auto error = add_retargeted_clips(*asset, asset_path.string(), *clips, clip_paths[i].string(), setting,
-                                          {at, at + "/retarget"})) {
+                                          {at, at + "/retarget", at + "/source_profile"},
+                                          source.empty() ? std::string() : (folder / source).string())) {
       return *error;
     }
   }

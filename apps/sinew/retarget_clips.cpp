@@ -11,23 +11,41 @@
 
 namespace sinew::cli {
 
+namespace {
+
+// A profile file read and parsed; errors after `label`, `hint` after a file that cannot be opened.
+Result<offline::RetargetProfile> read_profile(const std::string& file, const std::string& label, const std::string& hint) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{label + ": " + file + ": cannot open the retarget profile" + hint};
+  std::stringstream text;
+  text << in.rdbuf();
+  auto parsed = offline::parse_profile(text.str(), file);
+  if (!parsed) return Error{label + ": " + parsed.error().message};
+  return std::move(*parsed);
+}
+
+}  // namespace
+
 std::optional<Error> add_retargeted_clips(Asset& model, const std::string& model_path, const Asset& clip_file,
                                           const std::string& clip_path, const std::string& retarget,
-                                          const RetargetLabels& at) {
+                                          const RetargetLabels& at, const std::string& source_profile) {
   if (retarget.empty()) return Error{at.retarget + ": empty; give humanoid or a profile file"};
   offline::RetargetProfile profile;
   const bool given = retarget != "humanoid";
   if (given) {
-    std::ifstream in(retarget, std::ios::binary);
-    if (!in) return Error{at.retarget + ": " + retarget + ": cannot open the retarget profile (or give humanoid)"};
-    std::stringstream text;
-    text << in.rdbuf();
-    auto parsed = offline::parse_profile(text.str(), retarget);
-    if (!parsed) return Error{at.retarget + ": " + parsed.error().message};
-    profile = std::move(*parsed);
+    auto read = read_profile(retarget, at.retarget, " (or give humanoid)");
+    if (!read) return read.error();
+    profile = std::move(*read);
+  }
+  offline::RetargetProfile source;
+  if (!source_profile.empty()) {
+    auto read = read_profile(source_profile, at.source_profile, "");
+    if (!read) return read.error();
+    source = std::move(*read);
   }
   if (clip_file.clips.empty()) return Error{at.clips + ": " + clip_path + ": no clips to retarget"};
-  auto retargeter = offline::make_retargeter({&clip_file.skeleton, clip_path, nullptr},
+  auto retargeter = offline::make_retargeter({&clip_file.skeleton, clip_path, source_profile.empty() ? nullptr : &source,
+                                              source_profile},
                                              {&model.skeleton, model_path, given ? &profile : nullptr, given ? retarget : std::string()},
                                              offline::ReferencePose::kTPose);
   if (!retargeter) return Error{at.retarget + ": " + retargeter.error().message};

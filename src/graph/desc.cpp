@@ -28,7 +28,7 @@ GraphBuilder& GraphBuilder::asset(std::string path) {
 }
 
 GraphBuilder& GraphBuilder::clips_from(std::string path, std::string retarget) {
-  desc_.clip_files.push_back({std::move(path), std::move(retarget)});
+  desc_.clip_files.push_back({std::move(path), std::move(retarget), {}});
   return *this;
 }
 

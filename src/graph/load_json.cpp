@@ -111,21 +111,26 @@ MotionDesc read_motion_object(const json& j, const std::string& path) {
   return read_motion(Object(j, path, keys));
 }
 
-// A "clips_from" entry: "FILE", or {"file": FILE, "retarget": "humanoid" | PROFILE}.
+// A "clips_from" entry: "FILE", or {"file": FILE, "retarget": "humanoid" | PROFILE, "source_profile": PROFILE}.
 ClipFileDesc read_clip_file(const json& j, const std::string& path) {
   const auto non_empty = [](const json& v) { return v.is_string() && !v.get_ref<const std::string&>().empty(); };
   if (j.is_string()) {
     if (!non_empty(j)) fail(path, "expected a file path (a non-empty string)");
-    return {j.get<std::string>(), {}};
+    return {j.get<std::string>(), {}, {}};
   }
   if (!j.is_object()) fail(path, std::string("expected a file path or {\"file\", \"retarget\"}, got ") + json_type(j));
-  const Object o(j, path, {"file", "retarget"});
+  const Object o(j, path, {"file", "retarget", "source_profile"});
   ClipFileDesc c;
   if (!non_empty(o.get("file"))) fail(o.at("file"), "expected a file path (a non-empty string)");
   c.path = o.string("file");
   if (o.has("retarget")) {
     if (!non_empty(o.get("retarget"))) fail(o.at("retarget"), "expected \"humanoid\" or a retarget profile file (a non-empty string)");
     c.retarget = o.string("retarget");
+  }
+  if (o.has("source_profile")) {
+    if (!non_empty(o.get("source_profile"))) fail(o.at("source_profile"), "expected a retarget profile file (a non-empty string)");
+    if (c.retarget.empty()) fail(o.at("source_profile"), "a source profile needs \"retarget\" (the clips are matched by joint name without it)");
+    c.source_profile = o.string("source_profile");
   }
   return c;
 }

@@ -429,6 +429,48 @@ TEST(GraphRun, PabFootLocksHoldTheToesDuringContacts) {
 }
 
 
+// Motion matching on a mesh (examples/motion-matching-pab.json): the O3DE clips retargeted onto
+// the PAB biped through a profile of the O3DE skeleton ("source_profile", whose names the humanoid
+// auto map does not read), the database built on the retargeted clips; the scripted path moves the
+// actor metres away; the entry's errors.
+TEST(GraphRun, MotionMatchingPlaysRetargetedO3deClipsOnThePab) {
+  const std::string graph = kSource + "/examples/motion-matching-pab.json";
+  const CliRun check = run_sinew_line("graph check " + graph);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  const json entry = json::parse(check.out)["clips_from"][0];
+  EXPECT_EQ(entry["source_profile"], "o3de-retarget-profile.json");
+  EXPECT_EQ(entry["retarget"], "humanoid");
+  const CliRun run = run_sinew_line("graph run " + graph + " --script " + kSource + "/examples/scripts/mm-path.json --duration 13.5");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json actor = json::parse(run.out)["actor"]["position"];
+  EXPECT_GT(std::hypot(actor[0].get<double>(), actor[2].get<double>()), 500.0);  // cm
+
+  const std::string o3de = kSource + "/assets/O3DEMotionMatching/WalkPivotTurn1.fbx";
+  const std::string pab = kSource + "/assets/PabLocomotion/skeleton.fbx";
+  const std::string alone = write_graph("source-alone.json", R"({"format": "sinew-graph", "version": 2, "asset": ")" + pab +
+                                                                 R"(", "clips_from": [{"file": ")" + o3de +
+                                                                 R"(", "source_profile": "p.json"}], "root": {"clip": "x"}})");
+  const CliRun no_retarget = run_sinew_line("graph check " + alone);
+  EXPECT_EQ(no_retarget.exit_code, 1);
+  EXPECT_EQ(no_retarget.err, "sinew graph check: " + alone +
+                                 ": /clips_from/0/source_profile: a source profile needs \"retarget\" (the clips are matched by joint name without it)\n");
+  const std::string missing = write_graph("source-missing.json", R"({"format": "sinew-graph", "version": 2, "asset": ")" + pab +
+                                                                     R"(", "clips_from": [{"file": ")" + o3de +
+                                                                     R"(", "retarget": "humanoid", "source_profile": "nowhere.json"}], "root": {"clip": "x"}})");
+  const CliRun not_found = run_sinew_line("graph check " + missing);
+  EXPECT_EQ(not_found.exit_code, 1);
+  const std::string folder = std::filesystem::path(missing).parent_path().string();
+  EXPECT_EQ(not_found.err, "sinew graph check: " + missing + ": /clips_from/0/source_profile: " + folder +
+                               "/nowhere.json: cannot open the retarget profile\n");
+  // Without the profile, the auto map cannot read O3DE's names.
+  const std::string automap = write_graph("source-automap.json", R"({"format": "sinew-graph", "version": 2, "asset": ")" + pab +
+                                                                     R"(", "clips_from": [{"file": ")" + o3de +
+                                                                     R"(", "retarget": "humanoid"}], "root": {"clip": "x"}})");
+  const CliRun unread = run_sinew_line("graph check " + automap);
+  EXPECT_EQ(unread.exit_code, 1);
+  EXPECT_NE(unread.err.find("not a humanoid"), std::string::npos) << unread.err;
+}
+
 // examples/pab-locomotion-terrain.json walking over examples/steps-and-slope.ground.json (three
 // 12 cm steps and a ramp back down, docs/scene.md "Terrain"): the actor's height follows the
 // ground, the toes hold during contacts with the locks (measured 0.021 cm/s mean, 0.35 max, drift

@@ -75,7 +75,9 @@ int check_graph(const std::string& graph_file) {
       if (f.retarget.empty()) {
         files.push_back(f.path);
       } else {
-        files.push_back({{"file", f.path}, {"retarget", f.retarget}});
+        nlohmann::ordered_json entry{{"file", f.path}, {"retarget", f.retarget}};
+        if (!f.source_profile.empty()) entry["source_profile"] = f.source_profile;
+        files.push_back(std::move(entry));
       }
     }
     doc["clips_from"] = std::move(files);

@@ -243,6 +243,8 @@ struct ClipFileDesc {
   std::string path;      // relative to the graph file
   std::string retarget;  // empty: by joint name; "humanoid": the auto map; else a profile file
                          // of the asset's skeleton, relative to the graph file
+  std::string source_profile;  // with retarget: a profile file of the clip file's skeleton (relative
+                               // to the graph file); empty: its auto map
 };
 
 struct GraphDesc {
