@@ -2,6 +2,7 @@
 // and the kinds' bind code under nodes/). Each returns the first error, naming the graph file and JSON pointer.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -20,6 +21,10 @@ struct BindSteps {
   static std::optional<Error> events(Binding& b);
   // contact_setup.cpp: every clip node's contact ranges, derived or authored.
   static std::optional<Error> contacts(Binding& b);
+  // The contact ranges (clip seconds) of asset clip `asset_index` for each contact foot, as a clip
+  // node playing it gets them (authored in its settings, else derived): the motion matchers' clips.
+  static std::optional<Error> asset_clip_contacts(const Binding& b, std::size_t asset_index,
+                                                  std::vector<std::vector<std::array<float, 2>>>& per_foot);
   // bind_curves.cpp: the curve names, defaults, every clip node's sources, additive references,
   // mask curve weights, mirrored curves and morph targets' curves. After layers().
   static std::optional<Error> curves(Binding& b);

@@ -108,27 +108,75 @@ std::vector<std::string> check_contacts(const GraphDesc& desc) {
 
 }  // namespace detail
 
-std::optional<Error> BindSteps::contacts(Binding& b) {
-  const Definition& def = *b.definition_;
+namespace {
+
+// The contact joints of the graph's feet (an error naming the first unknown one).
+std::optional<Error> contact_joints(const Definition& def, const Skeleton& skeleton, std::vector<JointIndex>& joints) {
   const ContactsDesc& contacts = def.contacts();
-  const std::size_t feet = contacts.feet.size();
-  b.contact_ranges_.assign(def.clips().size() * feet, {});
-  if (feet == 0) return {};
-  const Skeleton& skeleton = *b.skeleton_;
-  std::vector<JointIndex> joints;
-  for (std::size_t f = 0; f < feet; ++f) {
+  for (std::size_t f = 0; f < contacts.feet.size(); ++f) {
     const JointIndex j = skeleton.find(contacts.feet[f].joint);
     if (j == kNoJoint) {
       return Error{def.source() + ": /contacts/feet/" + std::to_string(f) + "/joint: unknown joint " + detail::quoted(contacts.feet[f].joint)};
     }
     joints.push_back(j);
   }
-  std::unordered_map<std::size_t, std::size_t> settings_of;  // asset clip index -> "clips" entry
+  return {};
+}
+
+// Asset clip index -> its "clips" settings entry, for the clips whose settings author contacts.
+std::unordered_map<std::size_t, std::size_t> authored_settings(const Definition& def, std::span<const Clip> asset_clips) {
+  std::unordered_map<std::size_t, std::size_t> settings_of;
   for (std::size_t s = 0; s < def.clip_settings().size(); ++s) {
     if (def.clip_settings()[s].contacts.empty()) continue;
-    const long index = find_clip_index(*b.asset_clips_, def.clip_settings()[s].clip);
+    const long index = find_clip_index(asset_clips, def.clip_settings()[s].clip);
     if (index >= 0) settings_of.emplace(static_cast<std::size_t>(index), s);
   }
+  return settings_of;
+}
+
+// The authored ranges of foot `f` in "clips" entry `s`, or nullptr when that entry gives none.
+const ClipContactDesc* authored_of(const Definition& def, std::size_t s, std::size_t f) {
+  const ClipContactDesc* authored = nullptr;
+  for (const ClipContactDesc& a : def.clip_settings()[s].contacts) {
+    if (a.foot == def.contacts().feet[f].name) authored = &a;
+  }
+  return authored;
+}
+
+// Authored ranges of "clips" entry `s` on `clip`, clamped to its duration (an error past its end).
+std::optional<Error> authored_ranges(const Definition& def, std::size_t s, const ClipContactDesc& authored, const Clip& clip,
+                                     std::vector<std::array<float, 2>>& out) {
+  const double duration = static_cast<double>(clip.duration_s());
+  for (std::size_t r = 0; r < authored.ranges.size(); ++r) {
+    if (authored.ranges[r][1] > duration + 1e-6) {
+      return Error{def.source() + ": /clips/" + std::to_string(s) + "/contacts/" + detail::pointer_token(authored.foot) + "/" +
+                   std::to_string(r) + ": the range ends at " + std::to_string(authored.ranges[r][1]) + " s, past the end of clip " +
+                   detail::quoted(clip.name()) + " (" + std::to_string(duration) + " s)"};
+    }
+    out.push_back({static_cast<float>(authored.ranges[r][0]), static_cast<float>(std::min(authored.ranges[r][1], duration))});
+  }
+  return {};
+}
+
+std::vector<std::array<float, 2>> derived_ranges(const Definition& def, const Skeleton& skeleton, const Clip& clip, JointIndex joint) {
+  std::vector<std::array<float, 2>> ranges;
+  for (const auto& r : derive_contact_ranges(clip, skeleton.rest_local(), skeleton.parents(), joint, def.contacts().rule,
+                                             def.meters_per_unit())) {
+    ranges.push_back({static_cast<float>(r[0]), static_cast<float>(r[1])});
+  }
+  return ranges;
+}
+
+}  // namespace
+
+std::optional<Error> BindSteps::contacts(Binding& b) {
+  const Definition& def = *b.definition_;
+  const std::size_t feet = def.contacts().feet.size();
+  b.contact_ranges_.assign(def.clips().size() * feet, {});
+  if (feet == 0) return {};
+  std::vector<JointIndex> joints;
+  if (auto error = contact_joints(def, *b.skeleton_, joints)) return error;
+  const auto settings_of = authored_settings(def, *b.asset_clips_);
   // Derived once per asset clip and foot, shared by the clip nodes that play it.
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::array<float, 2>>> derived;
   for (std::size_t c = 0; c < def.clips().size(); ++c) {
@@ -137,36 +185,37 @@ std::optional<Error> BindSteps::contacts(Binding& b) {
     const auto settings = settings_of.find(asset_index);
     for (std::size_t f = 0; f < feet; ++f) {
       std::vector<std::array<float, 2>>& out = b.contact_ranges_[c * feet + f];
-      const ClipContactDesc* authored = nullptr;
-      if (settings != settings_of.end()) {
-        for (const ClipContactDesc& a : def.clip_settings()[settings->second].contacts) {
-          if (a.foot == contacts.feet[f].name) authored = &a;
-        }
-      }
+      const ClipContactDesc* authored = settings != settings_of.end() ? authored_of(def, settings->second, f) : nullptr;
       if (authored != nullptr) {
-        const double duration = static_cast<double>(clip.duration_s());
-        for (std::size_t r = 0; r < authored->ranges.size(); ++r) {
-          if (authored->ranges[r][1] > duration + 1e-6) {
-            return Error{def.source() + ": /clips/" + std::to_string(settings->second) + "/contacts/" +
-                         detail::pointer_token(authored->foot) + "/" + std::to_string(r) + ": the range ends at " +
-                         std::to_string(authored->ranges[r][1]) + " s, past the end of clip " + detail::quoted(clip.name()) +
-                         " (" + std::to_string(duration) + " s)"};
-          }
-          out.push_back({static_cast<float>(authored->ranges[r][0]), static_cast<float>(std::min(authored->ranges[r][1], duration))});
-        }
+        if (auto error = authored_ranges(def, settings->second, *authored, clip, out)) return error;
         continue;
       }
       const auto key = std::make_pair(asset_index, f);
       auto found = derived.find(key);
-      if (found == derived.end()) {
-        std::vector<std::array<float, 2>> ranges;
-        for (const auto& r : derive_contact_ranges(clip, skeleton.rest_local(), skeleton.parents(), joints[f], contacts.rule,
-                                                   def.meters_per_unit())) {
-          ranges.push_back({static_cast<float>(r[0]), static_cast<float>(r[1])});
-        }
-        found = derived.emplace(key, std::move(ranges)).first;
-      }
+      if (found == derived.end()) found = derived.emplace(key, derived_ranges(def, *b.skeleton_, clip, joints[f])).first;
       out = found->second;
+    }
+  }
+  return {};
+}
+
+std::optional<Error> BindSteps::asset_clip_contacts(const Binding& b, std::size_t asset_index,
+                                                    std::vector<std::vector<std::array<float, 2>>>& per_foot) {
+  const Definition& def = *b.definition_;
+  const std::size_t feet = def.contacts().feet.size();
+  per_foot.assign(feet, {});
+  if (feet == 0) return {};
+  std::vector<JointIndex> joints;
+  if (auto error = contact_joints(def, *b.skeleton_, joints)) return error;
+  const auto settings_of = authored_settings(def, *b.asset_clips_);
+  const auto settings = settings_of.find(asset_index);
+  const Clip& clip = (*b.asset_clips_)[asset_index];
+  for (std::size_t f = 0; f < feet; ++f) {
+    const ClipContactDesc* authored = settings != settings_of.end() ? authored_of(def, settings->second, f) : nullptr;
+    if (authored != nullptr) {
+      if (auto error = authored_ranges(def, settings->second, *authored, clip, per_foot[f])) return error;
+    } else {
+      per_foot[f] = derived_ranges(def, *b.skeleton_, clip, joints[f]);
     }
   }
   return {};

@@ -36,7 +36,8 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR}/examples/robot-mirror.json ${PROJECT_SOURCE_DIR}/examples/pab-mirror.json
                      ${PROJECT_SOURCE_DIR}/examples/robot-pab-clips.json
                      ${PROJECT_SOURCE_DIR}/examples/pab-foot-locks.json
-                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion-warped.json)
+                     ${PROJECT_SOURCE_DIR}/examples/pab-locomotion-warped.json
+                     ${PROJECT_SOURCE_DIR}/examples/motion-matching-locked.json)
   endif()
 endif()
 
@@ -62,7 +63,7 @@ endif()
 if(TARGET sinew::import)
   sinew_add_test(graph_foot_locks_tests SOURCES foot_locks_test.cpp LIBS sinew::graph sinew::import)
   # The motion-matching node on the O3DE clips against the runtime controller (builds their database).
-  sinew_add_test(graph_motion_matchers_tests SOURCES motion_matchers_test.cpp LIBS sinew::graph sinew::import sinew::offline)
+  sinew_add_test(graph_motion_matchers_tests SOURCES motion_matchers_test.cpp motion_matchers_contacts_test.cpp LIBS sinew::graph sinew::import sinew::offline)
 endif()
 
 # Stride and orientation warps on the PAB biped (needs the importer).

@@ -8,6 +8,7 @@
 // Binding::bind.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -66,11 +67,16 @@ struct MotionMatchersNode {
   MotionMatcherFileSettings settings;
 };
 
-// Bound: the rig over the database and the asset's clips in the database's order.
+// Bound: the rig over the database and the asset's clips in the database's order, and those
+// clips' contact ranges (docs/graph-format.md, "Motion matchers", "Curves").
 struct BoundMotionMatchers {
   std::shared_ptr<const MotionDatabase> database;
   std::shared_ptr<const MotionMatcherRig> rig;
   double units_per_meter = 1.0;
+  std::size_t contact_feet = 0;  // the graph's contact feet (Definition::contacts())
+  // [clip * contact_feet + foot]: clip seconds, sorted and disjoint, as a clip node playing the
+  // database's clip `clip` gets them (authored in the clip's settings, else derived by the rule).
+  std::vector<std::vector<std::array<float, 2>>> contact_ranges;
 };
 
 // Per character, after the controller's block (the node's slot holds both): what the node adds.

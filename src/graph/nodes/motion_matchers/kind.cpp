@@ -204,10 +204,14 @@ std::optional<Error> bind(Binding& b) {
                         "sinew graph, view and Python do; an embedder passes them to Binding::bind)"};
     }
     std::vector<const Clip*> db_clips;
+    bound.contact_feet = b.definition().contacts().feet.size();
+    std::vector<std::vector<std::array<float, 2>>> per_foot;
     for (const MotionClipInfo& info : bound.database->desc().clips) {
       const long c = find_clip_index(clips, info.name);
       if (c < 0) return Error{at + "the database's clip " + quoted(info.name) + " is not among the asset's " + std::to_string(clips.size()) + " clips"};
       db_clips.push_back(&clips[static_cast<std::size_t>(c)]);
+      if (auto error = BindSteps::asset_clip_contacts(b, static_cast<std::size_t>(c), per_foot)) return error;
+      for (auto& ranges : per_foot) bound.contact_ranges.push_back(std::move(ranges));
     }
     auto rig = MotionMatcherRig::create(*bound.database, b.skeleton(), db_clips, controller_settings(n.settings, units_per_meter));
     if (!rig) return Error{at + rig.error().message};

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "ik_support.hpp"
+#include "sinew/graph/contacts.hpp"
 #include "sinew/graph/nodes/motion_matchers.hpp"
 
 namespace sinew::graph::detail {
@@ -86,14 +87,20 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   add_weighted(ctx.root_motion, ctx.weight, delta, ctx.root_motion_flips);
 }
 
-// The controller's pose; its curves are the curves' defaults (docs/graph-format.md, "Curves": the
-// database's clips are not clip nodes, so they give no curve, contacts included).
+// The controller's pose; its curves are the curves' defaults but the contact feet, read from the
+// clip playing at its clip time (docs/graph-format.md, "Motion matchers", "Curves": during a
+// transition the destination's, not inertialized).
 void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::span<float> curves) {
   const BoundMotionMatchers& bound = motion_matchers_bound(*s.binding)[i];
-  const std::span<const Transform> pose = bound.rig->pose(slot_of(s, i, bound).block);
+  const std::span<const std::byte> block = slot_of(s, i, bound).block;
+  const std::span<const Transform> pose = bound.rig->pose(block);
   std::copy(pose.begin(), pose.end(), out.begin());
   const auto defaults = s.binding->curve_defaults();
   std::copy_n(defaults.begin(), std::min(defaults.size(), curves.size()), curves.begin());
+  const MotionMatcherStatus& st = bound.rig->status(block);
+  for (std::size_t f = 0; f < std::min(bound.contact_feet, curves.size()); ++f) {
+    curves[f] = contact_at(bound.contact_ranges[std::size_t{st.clip} * bound.contact_feet + f], static_cast<double>(st.clip_time_s));
+  }
 }
 
 StateFacts facts(const InstanceState&, std::uint32_t) { return {0.0, 0.0, false}; }
