@@ -64,6 +64,8 @@ if(TARGET sinew::import)
   sinew_add_test(graph_foot_locks_tests SOURCES foot_locks_test.cpp LIBS sinew::graph sinew::import)
   # The motion-matching node on the O3DE clips against the runtime controller (builds their database).
   sinew_add_test(graph_motion_matchers_tests SOURCES motion_matchers_test.cpp motion_matchers_contacts_test.cpp LIBS sinew::graph sinew::import sinew::offline)
+  # Counts allocations: its own binary.
+  sinew_add_test(graph_motion_matchers_alloc_tests SOURCES motion_matchers_alloc_test.cpp LIBS sinew::graph sinew::import sinew::offline)
 endif()
 
 # Stride and orientation warps on the PAB biped (needs the importer).
