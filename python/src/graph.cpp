@@ -15,6 +15,7 @@
 #include "sinew/graph/instance.hpp"
 #include "sinew/graph/limits.hpp"
 #include "sinew/graph/load.hpp"
+#include "sinew/graph/nodes/motion_matchers_state.hpp"
 #include "sinew/graph/trace.hpp"
 #include "sinew/runtime/pose_ops.hpp"
 
@@ -272,6 +273,9 @@ void bind_graph(py::module_& m) {
                             "The actor moved by every update's root motion: {position: [x, y, z], yaw_deg}.");
   cls.def_property_readonly("events", [](const PyGraph& g) { return py::module_::import("json").attr("loads")(graph::events_json(g.definition(), g.instance.events()).dump()); },
                             "The last update's events: [{name, clip, time, weight, offset}] (as `graph run --trace`).");
+  cls.def_property_readonly("motion_matchers", [](const PyGraph& g) { return py::module_::import("json").attr("loads")(graph::motion_matchers_state_json(g.instance).dump()); },
+                            "Per motion-matching node: what it plays and chose (clip, clip_time_s, frame, placement, goal, predicted_1s, "
+                            "searches, transitions, since_search_s, last_search with cost and channel_costs; docs/python.md).");
   cls.def_property_readonly("dropped_events", [](const PyGraph& g) { return g.instance.dropped_events(); },
                             "Crossings of the last update past the event buffer's capacity.");
   cls.def_property_readonly("state", [](const PyGraph& g) { return graph::state_path(g.instance); }, "Active state path, e.g. \"ground/walk\".");

@@ -14,6 +14,7 @@
 #include "number_text.hpp"
 #include "sinew/graph/instance.hpp"
 #include "sinew/graph/nodes/motion_matchers.hpp"
+#include "sinew/graph/nodes/motion_matchers_state.hpp"
 #include "sinew/graph/trace.hpp"
 
 namespace sinew::graph {
@@ -224,58 +225,86 @@ std::optional<Error> bind(Binding& b) {
   return std::nullopt;
 }
 
+nlohmann::ordered_json search_json(const MotionDatabase& db, const MotionSearchRecord& r) {
+  nlohmann::ordered_json s;
+  s["reason"] = motion_search_reason_name(r.reason);
+  if (r.frame == kNoMotionFrame) {
+    s["frame"] = nullptr;
+  } else {
+    s["frame"] = r.frame;
+    s["clip"] = db.desc().clips[r.clip].name;
+    s["clip_time_s"] = shortest_double(r.clip_time_s);
+    s["cost"] = shortest_double(r.cost);
+    nlohmann::ordered_json parts = nlohmann::ordered_json::object();
+    for (std::size_t c = 0; c < db.channels().size(); ++c) parts[db.channels()[c].name] = shortest_double(r.channel_costs[c]);
+    s["channel_costs"] = std::move(parts);
+  }
+  s["continuing_frame"] = r.continuing_frame == kNoMotionFrame ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.continuing_frame);
+  s["continuing_cost"] = shortest_double(r.continuing_cost);
+  s["switched"] = r.switched;
+  s["search_us"] = std::round(r.search_us * 10.0) / 10.0;
+  return s;
+}
+
+// One node's entry: the trace's fields; `state` adds the counts and the last search whenever
+// there was one (motion_matchers_state_json), the trace only the search of this update.
+nlohmann::ordered_json entry_json(const MotionMatcherView& v, bool state) {
+  const MotionMatcherStatus& st = v.rig->status(v.state);
+  const MotionDatabase& db = v.rig->database();
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  nlohmann::ordered_json e;
+  e["clip"] = db.desc().clips[st.clip].name;
+  e["clip_time_s"] = shortest_double(st.clip_time_s);
+  const std::uint32_t frame = v.rig->playing_frame(v.state);
+  e["frame"] = frame == kNoMotionFrame ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(frame);
+  e["placement"] = {shortest_double(st.placement.position.x), shortest_double(st.placement.position.y),
+                    shortest_double(static_cast<float>(static_cast<double>(st.placement.facing_rad) * kDeg))};
+  e["goal"] = {shortest_double(st.goal.velocity.x), shortest_double(st.goal.velocity.y),
+               shortest_double(static_cast<float>(static_cast<double>(st.goal.facing_rad) * kDeg))};
+  const GroundPlacement ahead = v.rig->trajectory_at(v.state, 1.0f);
+  e["predicted_1s"] = {shortest_double(ahead.position.x), shortest_double(ahead.position.y),
+                       shortest_double(static_cast<float>(static_cast<double>(ahead.facing_rad) * kDeg))};
+  if (state) {
+    e["rejected_goals"] = v.extra->rejected_goals;
+    e["time_s"] = st.now_s;
+    e["searches"] = st.searches;
+    e["transitions"] = st.transitions;
+    e["searched"] = st.searched && v.extra->stepped;
+    if (st.searches > 0) {
+      const MotionSearchRecord r = v.rig->last_search(v.state);
+      e["since_search_s"] = st.now_s - r.time_s;
+      nlohmann::ordered_json s = search_json(db, r);
+      s["time_s"] = r.time_s;
+      e["last_search"] = std::move(s);
+    } else {
+      e["since_search_s"] = nullptr;
+      e["last_search"] = nullptr;
+    }
+    return e;
+  }
+  if (v.extra->rejected_goals != 0) e["rejected_goals"] = v.extra->rejected_goals;
+  if (st.searched && v.extra->stepped) e["search"] = search_json(db, v.rig->last_search(v.state));
+  return e;
+}
+
+nlohmann::ordered_json all_json(const Instance& instance, bool state) {
+  const auto nodes = motion_matchers_nodes(instance.definition());
+  const auto bounds = motion_matchers_bound(instance.binding());
+  nlohmann::ordered_json all = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const MotionMatcherView v = motion_matcher_view(bounds[i], instance.node_state(nodes[i].node));
+    if (v.rig != nullptr) all[nodes[i].name] = entry_json(v, state);
+  }
+  return all;
+}
+
 // "motion_matchers": {"<name>": {"clip", "clip_time_s", "frame", "placement": [x, z, facing_deg],
 // "goal": [vx, vz, facing_deg], "predicted_1s": [x, z, facing_deg], "rejected_goals", "search":
 // {...} when it searched in this update}}
 // (positions in asset units; the search's fields as `sinew mm run --trace`).
 void trace(const Instance& instance, nlohmann::ordered_json& line) {
-  const auto nodes = motion_matchers_nodes(instance.definition());
-  if (nodes.empty()) return;
-  const auto bounds = motion_matchers_bound(instance.binding());
-  nlohmann::ordered_json all = nlohmann::ordered_json::object();
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const MotionMatcherView v = motion_matcher_view(bounds[i], instance.node_state(nodes[i].node));
-    if (v.rig == nullptr) continue;
-    const MotionMatcherStatus& st = v.rig->status(v.state);
-    const MotionDatabase& db = v.rig->database();
-    nlohmann::ordered_json e;
-    e["clip"] = db.desc().clips[st.clip].name;
-    e["clip_time_s"] = shortest_double(st.clip_time_s);
-    const std::uint32_t frame = v.rig->playing_frame(v.state);
-    e["frame"] = frame == kNoMotionFrame ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(frame);
-    e["placement"] = {shortest_double(st.placement.position.x), shortest_double(st.placement.position.y),
-                      shortest_double(static_cast<float>(static_cast<double>(st.placement.facing_rad) * kDeg))};
-    e["goal"] = {shortest_double(st.goal.velocity.x), shortest_double(st.goal.velocity.y),
-                 shortest_double(static_cast<float>(static_cast<double>(st.goal.facing_rad) * kDeg))};
-    const GroundPlacement ahead = v.rig->trajectory_at(v.state, 1.0f);
-    e["predicted_1s"] = {shortest_double(ahead.position.x), shortest_double(ahead.position.y),
-                         shortest_double(static_cast<float>(static_cast<double>(ahead.facing_rad) * kDeg))};
-    if (v.extra->rejected_goals != 0) e["rejected_goals"] = v.extra->rejected_goals;
-    if (st.searched && v.extra->stepped) {
-      const MotionSearchRecord r = v.rig->last_search(v.state);
-      nlohmann::ordered_json s;
-      s["reason"] = motion_search_reason_name(r.reason);
-      if (r.frame == kNoMotionFrame) {
-        s["frame"] = nullptr;
-      } else {
-        s["frame"] = r.frame;
-        s["clip"] = db.desc().clips[r.clip].name;
-        s["clip_time_s"] = shortest_double(r.clip_time_s);
-        s["cost"] = shortest_double(r.cost);
-        nlohmann::ordered_json parts = nlohmann::ordered_json::object();
-        for (std::size_t c = 0; c < db.channels().size(); ++c) parts[db.channels()[c].name] = shortest_double(r.channel_costs[c]);
-        s["channel_costs"] = std::move(parts);
-      }
-      s["continuing_frame"] = r.continuing_frame == kNoMotionFrame ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.continuing_frame);
-      s["continuing_cost"] = shortest_double(r.continuing_cost);
-      s["switched"] = r.switched;
-      s["search_us"] = std::round(r.search_us * 10.0) / 10.0;
-      e["search"] = std::move(s);
-    }
-    all[nodes[i].name] = std::move(e);
-  }
-  line["motion_matchers"] = std::move(all);
+  if (motion_matchers_nodes(instance.definition()).empty()) return;
+  line["motion_matchers"] = all_json(instance, false);
 }
 
 void sketch(const Definition& def, std::uint32_t index, NodeSketch& out) {
@@ -298,4 +327,7 @@ extern const KindRow kMotionMatchersKind = {
     bind, nullptr, trace, sketch, nullptr, state_bytes};
 
 }  // namespace detail
+
+nlohmann::ordered_json motion_matchers_state_json(const Instance& instance) { return detail::all_json(instance, true); }
+
 }  // namespace sinew::graph
