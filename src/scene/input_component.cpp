@@ -112,10 +112,14 @@ void InputComponent::tick(TickPhase phase, double dt_s) {
   const double turn = (state_.left ? 1.0 : 0.0) - (state_.right ? 1.0 : 0.0);
   yaw_rate_rad_per_s_ = turn * map_.turn_rate_deg_per_s * std::numbers::pi / 180.0;
   if (binding_.velocity != kNoParam) {
-    // Keys as directions on the ground (world axes); the graph turns and moves the actor.
-    const double x = (state_.right ? 1.0 : 0.0) - (state_.left ? 1.0 : 0.0);
-    const double z = (state_.back ? 1.0 : 0.0) - (state_.forward ? 1.0 : 0.0);
-    const double length = std::sqrt(x * x + z * z);
+    // Keys as directions on the ground relative to the view; the graph turns and moves the actor.
+    const double across = (state_.right ? 1.0 : 0.0) - (state_.left ? 1.0 : 0.0);
+    const double ahead = (state_.forward ? 1.0 : 0.0) - (state_.back ? 1.0 : 0.0);
+    const double yaw = state_.view_yaw_deg * std::numbers::pi / 180.0;
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const double x = -ahead * s + across * c;
+    const double z = -ahead * c - across * s;
+    const double length = std::sqrt(across * across + ahead * ahead);
     const double speed = length > 0.0 ? (state_.run ? map_.run_speed_mps : map_.walk_speed_mps) / length : 0.0;
     instance.set_vec3(binding_.velocity, glm::dvec3(x * speed, 0.0, z * speed));
     yaw_rate_rad_per_s_ = 0.0;

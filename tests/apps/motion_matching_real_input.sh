@@ -1,11 +1,15 @@
 #!/bin/bash
 # The motion-matching demo driven by real key events (issue 24): under Xvfb, `sinew view
 # examples/motion-matching.json` runs a fixed number of frames while xdotool holds W (walk away
-# from the camera: -Z), then Shift+W (run), then W+D (to -Z+X) to the end; then:
+# from the camera, at its default yaw of 30 degrees: towards -Z and a little -X), then Shift+W
+# (run), then W+D to the end; then:
 #   - the actor moved by the graph's root motion went towards -Z by more than a metre (the clips
 #     are in centimetres: the summary's "actor:" line is in asset units) and it is not where it began;
 #   - the screenshot has the desired trajectory's green on the ground and the panel's motion
 #     matcher section (its pixels are not the background's).
+# A second run first orbits the camera by a mouse drag (300 px left: yaw 30 + 120 = 150 degrees,
+# the eye on the -Z side), then holds W: the keys are relative to the camera, so the actor goes
+# away from it, towards +Z (world-relative keys would have taken it to -Z).
 #   motion_matching_real_input.sh SINEW_BINARY SOURCE_DIR WORK_DIR [SHOT]   (exit 77: no Xvfb or xdotool)
 set -u
 sinew=$1 source=$2 work=$3 shot=${4:-}
@@ -62,5 +66,23 @@ print("green trajectory pixels:", green)
 sys.exit(0 if green > 20 else 1)
 PY
 [ -n "$shot" ] && cp "$work/view.png" "$shot"
+
+# The orbited run.
+"$sinew" view "$source/examples/motion-matching.json" --frames 420 >"$work/orbit.log" 2>&1 &
+viewer=$!
+sleep 5
+xdotool mousemove 640 400; sleep 0.3
+xdotool mousedown 1; sleep 0.5
+xdotool mousemove 340 400; sleep 0.5
+xdotool mouseup 1; sleep 0.3
+xdotool keydown w
+wait "$viewer"; code=$?
+xdotool keyup w
+cat "$work/orbit.log"
+[ "$code" = 0 ] || { echo "FAIL: sinew view (orbited) exited with $code"; exit 1; }
+read -r x y z < <(sed -n 's/^actor: //p' "$work/orbit.log")
+echo "orbited: actor at x=$x z=$z (asset units, cm)"
+python3 -c 'import sys; x, z = float(sys.argv[1]), float(sys.argv[2]); sys.exit(0 if z > 100 and z > 1.2 * abs(x) else 1)' "$x" "$z" \
+  || { echo "FAIL: after orbiting the camera to yaw 150, W should move the actor away from it: more than 1 m towards +Z"; fail=1; }
 [ "$fail" = 0 ] && echo "PASS"
 exit $fail

@@ -24,10 +24,10 @@ struct Driven {
   World world;
   Character c;
 
-  explicit Driven(const InputMap& map = {}, bool strafes = false) {
+  explicit Driven(const InputMap& map = {}, bool strafes = false, bool velocity = false) {
     CharacterOptions options;
     options.input = map;
-    Result<Character> spawned = spawn_character(world, "driven", rig.assets(), toggle_graph(strafes), options);
+    Result<Character> spawned = spawn_character(world, "driven", rig.assets(), toggle_graph(strafes, velocity), options);
     if (!spawned) throw std::runtime_error(spawned.error().message);
     c = *spawned;
   }
@@ -160,6 +160,48 @@ TEST(InputMapping, StrafeKeysMoveAndSetTheTravelAngleInAGraphThatHasOne) {
   only.strafe_left = true;
   plain.hold(only, 0.5, 60);
   EXPECT_DOUBLE_EQ(plain.speed_param(), 0.0);
+}
+
+// A motion-matching graph's velocity keys are relative to the view: at view yaw y, W is
+// (-sin y, 0, -cos y) (away from the eye), D (cos y, 0, -sin y), diagonals normalised, S and A
+// their opposites, at the walk speed (the run speed with Shift), whatever the key held before.
+TEST(InputMapping, VelocityKeysAreRelativeToTheViewsYaw) {
+  InputMap map;
+  map.velocity_parameter = "velocity";
+  map.walk_speed_mps = 1.5;
+  map.run_speed_mps = 3.5;
+  Driven d(map, false, true);
+  const graph::Instance& instance = d.c.animation->instance();
+  const graph::ParamIndex velocity = *instance.definition().find_parameter("velocity");
+  const double pi = 3.14159265358979323846;
+  for (const double yaw_deg : {0.0, 30.0, 90.0, 180.0, -135.0}) {
+    const double y = yaw_deg * pi / 180.0;
+    const glm::dvec3 f(-std::sin(y), 0.0, -std::cos(y)), r(std::cos(y), 0.0, -std::sin(y));
+    struct Case {
+      bool w, a, s, dk, run;
+      glm::dvec3 want;
+    };
+    const double h = 1.0 / std::sqrt(2.0);
+    const Case cases[] = {{true, false, false, false, false, 1.5 * f},      {false, false, true, false, false, -1.5 * f},
+                          {false, false, false, true, false, 1.5 * r},      {false, true, false, false, false, -1.5 * r},
+                          {true, false, false, true, false, 1.5 * h * (f + r)}, {false, true, true, false, false, -1.5 * h * (f + r)},
+                          {true, false, false, false, true, 3.5 * f},       {false, false, false, false, false, glm::dvec3(0.0)}};
+    for (const Case& k : cases) {
+      InputState keys;
+      keys.forward = k.w;
+      keys.left = k.a;
+      keys.back = k.s;
+      keys.right = k.dk;
+      keys.run = k.run;
+      keys.view_yaw_deg = yaw_deg;
+      d.hold(keys, 1.0 / 60.0, 60);
+      const glm::dvec3 v = instance.vec3(velocity);
+      EXPECT_NEAR(v.x, k.want.x, 1e-12) << "yaw " << yaw_deg << " W" << k.w << " A" << k.a << " S" << k.s << " D" << k.dk;
+      EXPECT_NEAR(v.y, 0.0, 0.0);
+      EXPECT_NEAR(v.z, k.want.z, 1e-12) << "yaw " << yaw_deg << " W" << k.w << " A" << k.a << " S" << k.s << " D" << k.dk;
+      EXPECT_EQ(d.c.input->yaw_rate_rad_per_s(), 0.0);  // A and D move, they do not turn
+    }
+  }
 }
 
 TEST(InputMapping, JumpFiresItsTriggerOncePerPress) {

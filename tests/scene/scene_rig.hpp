@@ -73,10 +73,11 @@ inline std::shared_ptr<const graph::Definition> compile_or_throw(const graph::Gr
 }
 
 // speed (float) and jump (trigger); states "a" (clip A) and "b" (clip B); each jump toggles.
-inline std::shared_ptr<const graph::Definition> toggle_graph(bool strafes = false) {
+inline std::shared_ptr<const graph::Definition> toggle_graph(bool strafes = false, bool velocity = false) {
   graph::GraphBuilder g;
   g.parameter("speed", graph::ParamType::kFloat).parameter("jump", graph::ParamType::kTrigger);
   if (strafes) g.parameter("travel_angle", graph::ParamType::kFloat);
+  if (velocity) g.parameter("velocity", graph::ParamType::kVec3);
   graph::MachineDesc& m = g.machine("m");
   graph::add_state(m, "a", graph::clip_motion("A"));
   graph::add_state(m, "b", graph::clip_motion("B"));

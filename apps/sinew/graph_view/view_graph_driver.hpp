@@ -50,7 +50,7 @@ inline std::string key_legend(const graph::Definition& def, const scene::InputMa
   };
   std::string text;
   if (has(map.velocity_parameter, graph::ParamType::kVec3)) {
-    text += "W A S D / arrows: walk away, left, towards, right (Shift: run)\n";
+    text += "W A S D / arrows: walk away from the camera, left, towards, right (Shift: run)\n";
   } else {
     if (has(map.speed_parameter, graph::ParamType::kFloat)) text += "W / Up: walk forward (Shift: run)\nS / Down: brake to a stop\n";
     if (has(map.travel_angle_parameter, graph::ParamType::kFloat)) {
@@ -163,6 +163,7 @@ class GraphViewDriver {
     keys.jump = held(GLFW_KEY_SPACE);
     keys.action[0] = held(GLFW_KEY_1);
     keys.action[1] = held(GLFW_KEY_2);
+    keys.view_yaw_deg = frame.camera_yaw_deg;  // a motion-matching graph's WASD move relative to the view
     // The debugger: P toggles pause (on the press), [ and ] step a frame per frame held. Paused,
     // the world does not tick and the character shows the recorded frame.
     graph::Instance& instance = robot_.animation->instance();

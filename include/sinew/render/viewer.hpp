@@ -26,6 +26,9 @@ struct ViewerFrame {
   double dt_s = 0.0;  // seconds to advance: the frame's step x speed, 0 while paused
   // Whether a key is held (GLFW key codes, e.g. GLFW_KEY_W); false while the panel has the keyboard.
   std::function<bool(int glfw_key)> key_down;
+  // The orbit camera's yaw this frame (OrbitCamera::yaw_deg: 0 looks from +Z, positive moves the
+  // eye towards +X), for keys that move relative to the view.
+  float camera_yaw_deg = 0.0f;
 };
 
 // Something other than the clip list poses the character: an animation graph, a scene. With a

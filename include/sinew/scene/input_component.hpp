@@ -45,6 +45,9 @@ struct InputState {
   bool run = false;      // Shift: run instead of walk
   bool jump = false;     // Space
   std::array<bool, kActionButtons> action{};  // e.g. 1 and 2: gestures
+  // The view's yaw about +Y in degrees (render::OrbitCamera::yaw_deg: 0 looks from +Z towards -Z,
+  // positive moves the eye towards +X): the velocity keys are relative to it.
+  double view_yaw_deg = 0.0;
 };
 
 // How keys become parameters. Parameter names are resolved once by bind_input.
@@ -61,9 +64,12 @@ struct InputMap {
   double travel_per_speed = 1.0;
   std::string speed_parameter = "speed";  // float parameter, m/s; empty = none
   // vec3 parameter, m/s, world axes (a motion-matching graph's desired velocity); empty = none.
-  // When bound the keys move instead of turning: W = -Z (away from the viewer's default camera),
-  // S = +Z, A = -X, D = +X, diagonals normalised, at walk_speed_mps (run_speed_mps with Shift),
-  // and A/D turn nothing (the graph's root motion turns the actor).
+  // When bound the keys move instead of turning, relative to the view (InputState::view_yaw_deg
+  // = y): W away from the eye, F = (-sin y, 0, -cos y); S towards it, -F; D to the view's right,
+  // R = (cos y, 0, -sin y); A to its left, -R. The velocity is (d F + a R) / |(d, a)| times
+  // walk_speed_mps (run_speed_mps with Shift), with d = W - S and a = D - A (each 1 held, 0 not);
+  // 0 when d = a = 0. A/D turn nothing (the graph's root motion turns the actor). At y = 0: W = -Z,
+  // D = +X.
   std::string velocity_parameter;
   std::string jump_trigger = "jump";      // trigger parameter; empty = none
   std::string travel_angle_parameter;     // float parameter, degrees from the facing; empty = none

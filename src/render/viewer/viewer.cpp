@@ -178,6 +178,7 @@ Result<int> run_viewer(const ViewerScene& scene, const ViewerOptions& options) {
     const Clip* clip = state.clip && !driven ? &scene.clips[*state.clip] : nullptr;
     if (driven) {
       driver_frame.dt_s = state.playback.playing ? dt_s * state.playback.speed : 0.0;
+      driver_frame.camera_yaw_deg = state.camera.yaw_deg;
       scene.driver.update(driver_frame, driven_local, world_from_model);
       pose.set_local(driven_local);
       // Follow the character: the orbit centre moves with its position in the world.
