@@ -63,6 +63,7 @@ def test_motion_matcher_state_matches_the_trace():
         else:
             # Seconds since the last search: the frames since the trace line that showed it.
             assert state["since_search_s"] == pytest.approx((frame - last_search_frame) / FPS, abs=1e-6), frame
+            assert state["updates_since_search"] == frame - last_search_frame, frame
         assert state["searches"] == searches and state["transitions"] == switches, frame
     # The run searched at least every 0.1 s and switched clips.
     assert searches >= 59 and switches >= 5

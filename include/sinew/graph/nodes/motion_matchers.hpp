@@ -83,6 +83,9 @@ struct BoundMotionMatchers {
 struct MotionMatchersExtra {
   std::uint64_t rejected_goals = 0;  // goals the controller refused (non-finite, beyond 1e6 units/s)
   bool stepped = false;              // the last update advanced the controller
+  // Updates with dt > 0 since the last one that searched (0 on a searching update); before the
+  // first search, since the node was entered.
+  std::uint64_t updates_since_search = 0;
 };
 
 std::span<const MotionMatchersDesc> motion_matchers(const GraphDesc& desc);

@@ -270,6 +270,7 @@ nlohmann::ordered_json entry_json(const MotionMatcherView& v, bool state) {
     e["searches"] = st.searches;
     e["transitions"] = st.transitions;
     e["searched"] = st.searched && v.extra->stepped;
+    e["updates_since_search"] = v.extra->updates_since_search;
     if (st.searches > 0) {
       const MotionSearchRecord r = v.rig->last_search(v.state);
       e["since_search_s"] = st.now_s - r.time_s;

@@ -75,6 +75,7 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
     (void)rig.update(slot.block, static_cast<float>(step));
   }
   slot.extra->stepped = true;
+  slot.extra->updates_since_search = st.searched ? 0 : slot.extra->updates_since_search + 1;
   // Step 4: the root motion, the placement's change in the frame it had before.
   const GroundPlacement& after = st.placement;
   const double f0 = static_cast<double>(before.facing_rad);
