@@ -41,9 +41,9 @@ ffmpeg -loglevel error -y -framerate 30 -i "$sheet/punch-0/frame_%04d.png" -fram
 # face layer's curves from parameters, a punch, blinking; README "A face that follows the graph").
 "$sinew" graph run "$root/examples/robot-face.json" --script "$root/examples/scripts/robot-face.json" --duration 5.5 --fps 12 \
   --render "$out/robot-face.gif" >/dev/null
-# Motion matching as a graph node (examples/motion-matching.json) on a scripted path: a run, sharp
+# Motion matching as a graph node on the PAB (examples/motion-matching-pab.json) on a scripted path: a run, sharp
 # turns, a stop and a restart, a sidestep; the desired trajectory drawn on the ground.
-"$sinew" graph run "$root/examples/motion-matching.json" --script "$root/examples/scripts/mm-path.json" --fps 12 --duration 13.5 \
+"$sinew" graph run "$root/examples/motion-matching-pab.json" --script "$root/examples/scripts/mm-path.json" --fps 12 --duration 13.5 \
   --render "$sheet/mm/" >/dev/null
 ffmpeg -loglevel error -y -framerate 12 -i "$sheet/mm/frame_%04d.png" \
   -filter_complex "fps=8,scale=400:225:flags=lanczos,split[x][y];[x]palettegen=max_colors=32:stats_mode=diff[p];[y][p]paletteuse=dither=none:diff_mode=rectangle" \
