@@ -67,5 +67,5 @@ endif()
 
 # Stride and orientation warps on the PAB biped (needs the importer).
 if(TARGET sinew::import)
-  sinew_add_test(graph_warps_tests SOURCES warps_test.cpp LIBS sinew::graph sinew::import)
+  sinew_add_test(graph_warps_tests SOURCES warps_test.cpp warped_chain_poses_test.cpp LIBS sinew::graph sinew::import)
 endif()
