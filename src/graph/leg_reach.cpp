@@ -11,6 +11,39 @@
 
 namespace sinew::graph::detail {
 
+std::vector<JointIndex> with_ancestors(std::span<const JointIndex> parents, std::span<const JointIndex> joints) {
+  std::vector<bool> wanted(parents.size(), false);
+  for (JointIndex joint : joints) {
+    for (JointIndex j = joint; j != kNoJoint && !wanted[static_cast<std::size_t>(j)]; j = parents[static_cast<std::size_t>(j)]) {
+      wanted[static_cast<std::size_t>(j)] = true;
+    }
+  }
+  std::vector<JointIndex> list;
+  for (std::size_t j = 0; j < wanted.size(); ++j) {
+    if (wanted[j]) list.push_back(static_cast<JointIndex>(j));
+  }
+  return list;
+}
+
+std::vector<JointIndex> at_or_below(std::span<const JointIndex> parents, std::span<const JointIndex> list, JointIndex top) {
+  std::vector<JointIndex> below;
+  for (JointIndex joint : list) {
+    JointIndex j = joint;
+    while (j != kNoJoint && j != top) j = parents[static_cast<std::size_t>(j)];
+    if (j == top) below.push_back(joint);
+  }
+  return below;
+}
+
+void list_leg_joints(std::span<const JointIndex> parents, JointIndex pelvis, std::span<const TwoBoneChain> legs,
+                     std::span<const JointIndex> feet, std::vector<JointIndex>& model_joints,
+                     std::vector<JointIndex>& below_pelvis) {
+  std::vector<JointIndex> read{parents[static_cast<std::size_t>(pelvis)], pelvis};
+  for (std::size_t l = 0; l < legs.size(); ++l) read.insert(read.end(), {legs[l].root, legs[l].mid, legs[l].end, feet[l]});
+  model_joints = with_ancestors(parents, read);
+  below_pelvis = at_or_below(parents, model_joints, pelvis);
+}
+
 glm::quat model_rotation(const glm::mat4& m) {
   const glm::mat3 r(glm::normalize(glm::vec3(m[0])), glm::normalize(glm::vec3(m[1])), glm::normalize(glm::vec3(m[2])));
   return glm::normalize(glm::quat_cast(r));
@@ -33,12 +66,12 @@ float pelvis_drop_needed(const glm::vec3& hip, const LegGoal& goal) {
   return horizontal2 < r2 ? -v.y - std::sqrt(r2 - horizontal2) : -v.y;
 }
 
-void lower_pelvis(std::span<const JointIndex> parents, JointIndex pelvis, float drop, std::span<Transform> local,
-                  std::span<glm::mat4> model) {
+void lower_pelvis(std::span<const JointIndex> parents, JointIndex pelvis, float drop, std::span<const JointIndex> moved,
+                  std::span<Transform> local, std::span<glm::mat4> model) {
   const JointIndex parent = parents[pelvis];
   const glm::vec3 down = -drop * kModelUp;
   local[pelvis].translation += parent == kNoJoint ? down : glm::inverse(glm::mat3(model[parent])) * down;
-  local_to_model(parents, local, model);
+  local_to_model_joints(parents, moved, local, model);
 }
 
 float clamp_to_reach(const glm::vec3& hip, LegGoal& goal) {

@@ -1,10 +1,13 @@
 // Shared by the node kinds that move feet (foot locks, stride warps; docs/graph-format.md gives
 // the formulas under "Foot locks", steps 5-6): a leg's reach, the pelvis drop a target needs, the
 // pelvis lowered, a target clamped to the reach, and the leg's two-bone IK in its knee plane with
-// the ankle keeping its animated model rotation. All in model space, asset units, +Y up.
+// the ankle keeping its animated model rotation. All in model space, asset units, +Y up. Also the
+// joint lists (made at bind) through which these kinds and orientation warps compute the model
+// matrices of only the joints they read, with local_to_model_joints.
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
@@ -26,6 +29,20 @@ struct LegGoal {
   float reach = 0.0f;                   // max_extension * length
 };
 
+// `joints` (kNoJoint entries skipped) and every ancestor of them, once each, sorted by index: a
+// list local_to_model_joints computes those joints' model matrices through (parents first).
+std::vector<JointIndex> with_ancestors(std::span<const JointIndex> parents, std::span<const JointIndex> joints);
+
+// The entries of `list` that are `top` or below it, in list order: what a change to `top`'s local
+// transform moves.
+std::vector<JointIndex> at_or_below(std::span<const JointIndex> parents, std::span<const JointIndex> list, JointIndex top);
+
+// A node moving legs (foot locks, stride warps): `model_joints`, with_ancestors of the pelvis's
+// parent and each leg's hip, knee, ankle and foot, and `below_pelvis`, those at or below the pelvis.
+void list_leg_joints(std::span<const JointIndex> parents, JointIndex pelvis, std::span<const TwoBoneChain> legs,
+                     std::span<const JointIndex> feet, std::vector<JointIndex>& model_joints,
+                     std::vector<JointIndex>& below_pelvis);
+
 // The model rotation of a joint's matrix (its scale taken out).
 glm::quat model_rotation(const glm::mat4& m);
 
@@ -38,9 +55,10 @@ LegGoal read_leg(const TwoBoneChain& chain, float max_extension, std::span<const
 float pelvis_drop_needed(const glm::vec3& hip, const LegGoal& goal);
 
 // Moves `pelvis` down by `drop` in model space (its local translation through its parent's model
-// matrix), then recomputes `model` from `local`.
-void lower_pelvis(std::span<const JointIndex> parents, JointIndex pelvis, float drop, std::span<Transform> local,
-                  std::span<glm::mat4> model);
+// matrix), then recomputes the model matrices of `moved` (the joints read below the pelvis, the
+// pelvis first: at_or_below of the node's list) from `local`; `model` holds the others already.
+void lower_pelvis(std::span<const JointIndex> parents, JointIndex pelvis, float drop, std::span<const JointIndex> moved,
+                  std::span<Transform> local, std::span<glm::mat4> model);
 
 // Pulls `goal.target` to within `goal.reach` of `hip` along the line between them; returns the
 // distance |target - hip| before the pull.

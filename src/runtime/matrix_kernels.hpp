@@ -16,6 +16,8 @@ struct MatrixKernels {
   void (*blend_two)(const Transform* a, const Transform* b, float weight_b, Transform* out, std::size_t count);
   void (*local_to_model)(const JointIndex* parents, const Transform* local, glm::mat4* model, std::size_t count,
                          const glm::mat4& model_from_root);
+  void (*local_to_model_listed)(const JointIndex* parents, const JointIndex* joints, std::size_t joint_count,
+                                const Transform* local, glm::mat4* model, const glm::mat4& model_from_root);
   void (*skinning_palette)(const JointIndex* joints, const glm::mat4* inverse_bind, const glm::mat4* model,
                            glm::mat4* palette, std::size_t count);
 };

@@ -190,6 +190,31 @@ void local_to_model(const JointIndex* __restrict parents, const Transform* __res
   }
 }
 
+// local_to_model for the listed joints only, in the list's order, four at a time as above (lane
+// for lane the same arithmetic, so the same bits); a listed joint's parent is listed before it or
+// already holds its model matrix. Entries not listed are not written.
+void local_to_model_listed(const JointIndex* __restrict parents, const JointIndex* __restrict joints, std::size_t count,
+                           const Transform* __restrict local, glm::mat4* __restrict model, const glm::mat4& model_from_root) {
+  float* out = reinterpret_cast<float*>(model);
+  const float* root = reinterpret_cast<const float*>(&model_from_root);
+  const auto parent_of = [&](std::size_t j) {
+    const JointIndex p = parents[j];
+    return p == kNoJoint ? root : out + 16 * static_cast<std::size_t>(p);
+  };
+  for (std::size_t k = 0; k < count; k += 4) {
+    const std::size_t left = std::min<std::size_t>(4, count - k);  // the last one repeated to fill the group
+    std::size_t j[4];
+    for (std::size_t q = 0; q < 4; ++q) j[q] = static_cast<std::size_t>(joints[k + std::min(q, left - 1)]);
+    const float* const group[4] = {&local[j[0]].translation.x, &local[j[1]].translation.x, &local[j[2]].translation.x,
+                                   &local[j[3]].translation.x};
+    const RotationScaleFour m = rotation_scale_four(group);
+    compose_from_four<0>(parent_of(j[0]), m, group[0], out + 16 * j[0]);
+    if (left > 1) compose_from_four<1>(parent_of(j[1]), m, group[1], out + 16 * j[1]);
+    if (left > 2) compose_from_four<2>(parent_of(j[2]), m, group[2], out + 16 * j[2]);
+    if (left > 3) compose_from_four<3>(parent_of(j[3]), m, group[3], out + 16 * j[3]);
+  }
+}
+
 // out = m * ib two columns at a time: [out_c | out_c+1] = sum_r [m_r | m_r] * [ib_c[r] | ib_c+1[r]].
 void skinning_palette(const JointIndex* __restrict joints, const glm::mat4* __restrict inverse_bind,
                       const glm::mat4* __restrict model, glm::mat4* __restrict palette, std::size_t count) {
@@ -211,6 +236,6 @@ void skinning_palette(const JointIndex* __restrict joints, const glm::mat4* __re
   }
 }
 
-extern const MatrixKernels SINEW_KERNELS_TABLE = {&blend_two, &local_to_model, &skinning_palette};
+extern const MatrixKernels SINEW_KERNELS_TABLE = {&blend_two, &local_to_model, &local_to_model_listed, &skinning_palette};
 
 }  // namespace sinew::kernels::SINEW_KERNELS_NS

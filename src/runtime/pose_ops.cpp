@@ -64,4 +64,11 @@ void local_to_model(std::span<const JointIndex> parents, std::span<const Transfo
   kernels::active().local_to_model(parents.data(), local.data(), out_model.data(), local.size(), model_from_root);
 }
 
+void local_to_model_joints(std::span<const JointIndex> parents, std::span<const JointIndex> joints,
+                           std::span<const Transform> local, std::span<glm::mat4> out_model, const glm::mat4& model_from_root) {
+  assert(parents.size() == local.size() && local.size() == out_model.size());
+  kernels::active().local_to_model_listed(parents.data(), joints.data(), joints.size(), local.data(), out_model.data(),
+                                          model_from_root);
+}
+
 }  // namespace sinew

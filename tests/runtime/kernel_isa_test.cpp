@@ -3,6 +3,7 @@
 // AVX2 and FMA, only the build's own copy runs and the comparisons are skipped.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 #include <string_view>
@@ -154,6 +155,66 @@ TEST_F(KernelIsaTest, EveryJointCountMatchesTheReferenceInEachCopy) {
       SCOPED_TRACE(testing::Message() << (isa == KernelIsa::kBuild ? "build" : "x86-64-v3") << ", " << n << " joints");
       const Inputs in = make_inputs(n);
       expect_matches_reference(in, run(in));
+    }
+  }
+}
+
+// local_to_model_joints on a subset closed under parents (every count of groups and tails, listed
+// joints whose parent is in the same group, in an earlier one, or a root) writes exactly the bits
+// the full pass gives those joints, in each copy, and leaves the others untouched; a list whose
+// parents already hold their model matrices (a branch recomputed after a local change) too.
+TEST_F(KernelIsaTest, ListedJointsGetTheFullPassBitsInEachCopy) {
+  for (const KernelIsa isa : {KernelIsa::kBuild, KernelIsa::kX86_64_v3}) {
+    if (!set_kernel_isa(isa)) continue;
+    const std::size_t n = 27;
+    Inputs in = make_inputs(n);
+    std::vector<glm::mat4> full(n);
+    local_to_model(in.parents, in.a, full, in.root);
+    // Joints whose index is not 2 mod 5, with their ancestors: 1 to 4 per group of four.
+    std::vector<bool> wanted(n, false);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i % 5 == 2) continue;
+      for (JointIndex j = static_cast<JointIndex>(i); j != kNoJoint; j = in.parents[static_cast<std::size_t>(j)]) {
+        wanted[static_cast<std::size_t>(j)] = true;
+      }
+    }
+    std::vector<JointIndex> listed;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (wanted[i]) listed.push_back(static_cast<JointIndex>(i));
+    }
+    ASSERT_LT(listed.size(), n);
+    for (std::size_t count = 1; count <= listed.size(); ++count) {
+      SCOPED_TRACE(testing::Message() << (isa == KernelIsa::kBuild ? "build" : "x86-64-v3") << ", " << count << " listed");
+      const glm::mat4 untouched(7.0f);
+      std::vector<glm::mat4> part(n, untouched);
+      local_to_model_joints(in.parents, std::span<const JointIndex>(listed.data(), count), in.a, part, in.root);
+      for (std::size_t k = 0; k < n; ++k) {
+        const bool listed_here = std::find(listed.begin(), listed.begin() + static_cast<std::ptrdiff_t>(count),
+                                           static_cast<JointIndex>(k)) != listed.begin() + static_cast<std::ptrdiff_t>(count);
+        const glm::mat4& want = listed_here ? full[k] : untouched;
+        for (int c = 0; c < 4; ++c) {
+          for (int r = 0; r < 4; ++r) EXPECT_EQ(part[k][c][r], want[c][r]) << "joint " << k << " [" << c << "][" << r << "]";
+        }
+      }
+    }
+    // A branch after its top joint's local transform changed, the joints above it already right.
+    in.a[3].translation += glm::vec3(0.0f, -0.25f, 0.0f);
+    std::vector<glm::mat4> changed(n);
+    local_to_model(in.parents, in.a, changed, in.root);
+    std::vector<JointIndex> branch;
+    for (std::size_t i = 3; i < n; ++i) {
+      for (JointIndex j = static_cast<JointIndex>(i); j != kNoJoint; j = in.parents[static_cast<std::size_t>(j)]) {
+        if (j == 3) {
+          branch.push_back(static_cast<JointIndex>(i));
+          break;
+        }
+      }
+    }
+    local_to_model_joints(in.parents, branch, in.a, full, in.root);
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) EXPECT_EQ(full[k][c][r], changed[k][c][r]) << "branch, joint " << k;
+      }
     }
   }
 }

@@ -33,4 +33,13 @@ void blend_weighted(std::span<const WeightedPose> poses, std::span<Transform> ou
 void local_to_model(std::span<const JointIndex> parents, std::span<const Transform> local,
                     std::span<glm::mat4> out_model, const glm::mat4& model_from_root = glm::mat4(1.0f));
 
+// local_to_model for the joints of `joints` only, in that order: each listed joint's model matrix,
+// the same bits local_to_model gives it, provided every listed joint's parent is listed before it
+// or already holds its model matrix in `out_model` (a list sorted by index, closed under parents,
+// always qualifies). Entries not listed are left as they are. For pose operations that read a few
+// joints' model matrices (a leg, a spine) of a large skeleton.
+void local_to_model_joints(std::span<const JointIndex> parents, std::span<const JointIndex> joints,
+                           std::span<const Transform> local, std::span<glm::mat4> out_model,
+                           const glm::mat4& model_from_root = glm::mat4(1.0f));
+
 }  // namespace sinew

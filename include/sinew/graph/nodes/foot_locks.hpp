@@ -68,6 +68,10 @@ struct BoundFootLocks {
   std::array<TwoBoneChain, kMaxFootLockLegs> legs{};
   std::array<JointIndex, kMaxFootLockLegs> feet{};  // each leg's contact joint: the ankle or below it
   std::size_t leg_count = 0;
+  // The joints whose model matrices evaluate reads (the pelvis's parent, each leg's hip, knee,
+  // ankle and foot) with their ancestors, sorted: computed alone, not the whole skeleton.
+  std::vector<JointIndex> model_joints;
+  std::vector<JointIndex> below_pelvis;  // those at or below the pelvis: what lowering it moves
 };
 
 enum class FootLockPhase : std::uint8_t { kFree, kLocked, kReleasing };

@@ -56,6 +56,9 @@ struct BoundOrientationWarps {
   std::array<JointIndex, kMaxOrientationWarpSpine> spine{};
   std::array<float, kMaxOrientationWarpSpine> share{};
   std::size_t spine_count = 0;
+  // The parents of the pelvis and of each spine joint with their ancestors, sorted: the joints
+  // whose model rotations evaluate reads, computed alone.
+  std::vector<JointIndex> model_joints;
 };
 
 // Per character (the node's state slot): trivially copyable, zero at enter.

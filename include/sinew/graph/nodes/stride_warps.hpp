@@ -66,6 +66,10 @@ struct BoundStrideWarps {
   std::array<TwoBoneChain, kMaxStrideWarpLegs> legs{};
   std::array<JointIndex, kMaxStrideWarpLegs> feet{};  // each leg's foot joint: the ankle or below it
   std::size_t leg_count = 0;
+  // The joints whose model matrices evaluate reads (the pelvis's parent, each leg's hip, knee,
+  // ankle and foot) with their ancestors, sorted: computed alone, not the whole skeleton.
+  std::vector<JointIndex> model_joints;
+  std::vector<JointIndex> below_pelvis;  // those at or below the pelvis: what lowering it moves
 };
 
 // Per character (the node's state slot): trivially copyable, zero at enter.

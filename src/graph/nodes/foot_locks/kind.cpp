@@ -7,6 +7,7 @@
 
 #include "bind_steps.hpp"
 #include "compiler.hpp"
+#include "leg_reach.hpp"
 #include "load_json_support.hpp"
 #include "nodes/kind_storage.hpp"
 #include "nodes/kind_table.hpp"
@@ -192,7 +193,9 @@ std::optional<Error> bind(Binding& b) {
         }
       }
       bound.leg_count = n.legs.size();
-      out.push_back(bound);
+      list_leg_joints(skeleton.parents(), bound.pelvis, std::span(bound.legs).first(bound.leg_count),
+                      std::span(bound.feet).first(bound.leg_count), bound.model_joints, bound.below_pelvis);
+      out.push_back(std::move(bound));
     }
   } catch (const BindError& e) {
     return Error{b.definition().source() + ": " + e.path + ": " + e.message};

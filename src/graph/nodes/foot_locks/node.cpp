@@ -124,7 +124,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
   const BoundFootLocks& bound = foot_locks_bound(*s.binding)[i];
   FootLocksState& st = state_of(s, n);
   const auto parents = s.binding->skeleton().parents();
-  local_to_model(parents, out, s.model);
+  local_to_model_joints(parents, bound.model_joints, out, s.model);  // only the joints read below
   const bool stepping = st.stepped_update != s.update_count;
   if (stepping) step(s, n, bound, st, curves);  // the input's curves: the contact feet first
   const float weight = weight_of(s, n.weight);
@@ -146,7 +146,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
   }
   drop = std::min(drop, static_cast<float>(n.max_pelvis_drop));
   if (stepping) st.pelvis_drop = drop;
-  if (drop > 0.0f) lower_pelvis(parents, bound.pelvis, drop, out, s.model);
+  if (drop > 0.0f) lower_pelvis(parents, bound.pelvis, drop, bound.below_pelvis, out, s.model);
   // Step 6: targets clamped to reach (a locked leg that needs the clamp releases), then the IK.
   for (std::size_t l = 0; l < bound.leg_count; ++l) {
     const TwoBoneChain& chain = bound.legs[l];

@@ -8,6 +8,7 @@
 
 #include "bind_steps.hpp"
 #include "compiler.hpp"
+#include "leg_reach.hpp"
 #include "load_json_support.hpp"
 #include "nodes/kind_storage.hpp"
 #include "nodes/kind_table.hpp"
@@ -178,7 +179,11 @@ std::optional<Error> bind(Binding& b) {
         above = bound.spine[k];
       }
       bound.spine_count = n.spine.size();
-      out.push_back(bound);
+      const auto parents = skeleton.parents();
+      std::vector<JointIndex> read{parents[static_cast<std::size_t>(bound.pelvis)]};
+      for (std::size_t k = 0; k < bound.spine_count; ++k) read.push_back(parents[static_cast<std::size_t>(bound.spine[k])]);
+      bound.model_joints = with_ancestors(parents, read);
+      out.push_back(std::move(bound));
     }
   } catch (const BindError& e) {
     return Error{b.definition().source() + ": " + e.path + ": " + e.message};

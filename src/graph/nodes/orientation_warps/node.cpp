@@ -78,7 +78,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
   if (angle == 0.0f) return;
   const BoundOrientationWarps& bound = orientation_warps_bound(*s.binding)[i];
   const auto parents = s.binding->skeleton().parents();
-  local_to_model(parents, out, s.model);
+  local_to_model_joints(parents, bound.model_joints, out, s.model);  // the turned joints' parents
   turn_joint(parents, s.model, bound.pelvis, glm::angleAxis(angle, kModelUp), out);
   for (std::size_t k = 0; k < bound.spine_count; ++k) {
     turn_joint(parents, s.model, bound.spine[k], glm::angleAxis(-angle * bound.share[k], kModelUp), out);

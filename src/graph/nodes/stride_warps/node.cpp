@@ -102,7 +102,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
     return;
   }
   const auto parents = s.binding->skeleton().parents();
-  local_to_model(parents, out, s.model);
+  local_to_model_joints(parents, bound.model_joints, out, s.model);  // only the joints read below
   const glm::vec3 d = st.direction;
   std::array<LegGoal, kMaxStrideWarpLegs> goal{};
   float drop = 0.0f;
@@ -116,7 +116,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
   }
   drop = std::min(drop, static_cast<float>(n.max_pelvis_drop));
   st.pelvis_drop = drop;
-  if (drop > 0.0f) lower_pelvis(parents, bound.pelvis, drop, out, s.model);
+  if (drop > 0.0f) lower_pelvis(parents, bound.pelvis, drop, bound.below_pelvis, out, s.model);
   float extension = 0.0f;
   for (std::size_t l = 0; l < bound.leg_count; ++l) {
     const TwoBoneChain& chain = bound.legs[l];
