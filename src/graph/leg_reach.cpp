@@ -7,7 +7,6 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
-#include "sinew/runtime/pose_ops.hpp"
 
 namespace sinew::graph::detail {
 
@@ -53,7 +52,6 @@ LegGoal read_leg(const TwoBoneChain& chain, float max_extension, std::span<const
   const glm::vec3 hip(model[chain.root][3]), knee(model[chain.mid][3]), ankle(model[chain.end][3]);
   LegGoal g;
   g.target = ankle;
-  g.animated_rotation = model_rotation(model[chain.end]);
   g.length = glm::length(knee - hip) + glm::length(ankle - knee);
   g.reach = max_extension * g.length;
   return g;
@@ -71,7 +69,11 @@ void lower_pelvis(std::span<const JointIndex> parents, JointIndex pelvis, float 
   const JointIndex parent = parents[pelvis];
   const glm::vec3 down = -drop * kModelUp;
   local[pelvis].translation += parent == kNoJoint ? down : glm::inverse(glm::mat3(model[parent])) * down;
-  local_to_model_joints(parents, moved, local, model);
+  // A change of the pelvis's local translation alone turns nothing: the pelvis and every joint
+  // below it move by `down` in model space, which is what recomputing their matrices gives (to
+  // float rounding) at a fraction of the cost.
+  const glm::vec4 by(down, 0.0f);
+  for (JointIndex j : moved) model[static_cast<std::size_t>(j)][3] += by;
 }
 
 float clamp_to_reach(const glm::vec3& hip, LegGoal& goal) {
@@ -87,7 +89,7 @@ void reach_ankle(const TwoBoneChain& chain, const LegGoal& goal, std::span<const
   settings.bend = TwoBoneBend::kPlane;
   const TwoBoneIkResult solved = solve_two_bone_ik(chain, goal.target, settings, model, local);
   Transform& ankle = local[chain.end];
-  ankle.rotation = glm::normalize(ankle.rotation * glm::conjugate(solved.end_rotation_model) * goal.animated_rotation);
+  ankle.rotation = glm::normalize(ankle.rotation * glm::conjugate(solved.end_rotation_model) * solved.end_rotation_input);
 }
 
 }  // namespace sinew::graph::detail

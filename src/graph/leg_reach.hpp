@@ -24,7 +24,6 @@ inline constexpr glm::vec3 kModelUp(0.0f, 1.0f, 0.0f);
 // One leg as the input animated it, and where its ankle should go.
 struct LegGoal {
   glm::vec3 target{0.0f};               // the ankle's target, model space
-  glm::quat animated_rotation{1.0f, 0.0f, 0.0f, 0.0f};  // the ankle's model rotation in the input
   float length = 0.0f;                  // |knee - hip| + |ankle - knee| in the input
   float reach = 0.0f;                   // max_extension * length
 };
@@ -55,8 +54,8 @@ LegGoal read_leg(const TwoBoneChain& chain, float max_extension, std::span<const
 float pelvis_drop_needed(const glm::vec3& hip, const LegGoal& goal);
 
 // Moves `pelvis` down by `drop` in model space (its local translation through its parent's model
-// matrix), then recomputes the model matrices of `moved` (the joints read below the pelvis, the
-// pelvis first: at_or_below of the node's list) from `local`; `model` holds the others already.
+// matrix), and the model matrices of `moved` (the joints read at or below the pelvis: at_or_below
+// of the node's list) with it: their translations by (0, -drop, 0), the rest unchanged.
 void lower_pelvis(std::span<const JointIndex> parents, JointIndex pelvis, float drop, std::span<const JointIndex> moved,
                   std::span<Transform> local, std::span<glm::mat4> model);
 
@@ -65,8 +64,8 @@ void lower_pelvis(std::span<const JointIndex> parents, JointIndex pelvis, float 
 float clamp_to_reach(const glm::vec3& hip, LegGoal& goal);
 
 // Two-bone IK of `chain` toward `goal.target` in the plane of the leg (TwoBoneBend::kPlane), then
-// the ankle's model rotation set back to `goal.animated_rotation`. Reads `model` (the pose before
-// the IK), writes `local`.
+// the ankle's model rotation set back to the one it has in `model` (the input's: lowering the
+// pelvis turns nothing). Reads `model` (the pose before the IK), writes `local`.
 void reach_ankle(const TwoBoneChain& chain, const LegGoal& goal, std::span<const glm::mat4> model,
                  std::span<Transform> local);
 

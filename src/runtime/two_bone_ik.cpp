@@ -83,6 +83,7 @@ TwoBoneIkResult solve_two_bone_ik(const TwoBoneChain& chain, const glm::vec3& ta
   TwoBoneIkResult result;
   result.end_model = c;
   result.end_rotation_model = end_rot;
+  result.end_rotation_input = end_rot;
   const glm::vec3 to_target = target_model - a;
   result.target_distance = glm::length(to_target);
   // A zero-length bone cannot bend; a non-finite target (or pose) leaves the pose as it is.

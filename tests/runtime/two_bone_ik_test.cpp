@@ -18,6 +18,9 @@ constexpr float kReachTol = 1e-4f;   // metres: end joint to target
 constexpr float kLengthTol = 1e-5f;  // metres: bone lengths kept
 
 glm::vec3 pos(const glm::mat4& m) { return glm::vec3(m[3]); }
+glm::quat rotation_of(const glm::mat4& m) {
+  return glm::quat_cast(glm::mat3(glm::normalize(glm::vec3(m[0])), glm::normalize(glm::vec3(m[1])), glm::normalize(glm::vec3(m[2]))));
+}
 
 // hip(0) at (0,1,0) -> knee(1) 0.5 below -> ankle(2) 0.5 below: a straight leg.
 struct Leg {
@@ -254,9 +257,13 @@ TEST(TwoBoneIk, RandomChainsReachReachableTargetsAndRespectThePole) {
 
     TwoBoneIkSettings s;
     s.pole_model = pole;
+    const glm::quat end_before = rotation_of(model[4]);
     const auto r = solve_two_bone_ik(TwoBoneChain{1, 3, 4}, target, s, model, local);
     local_to_model(parents, local, model);
     const glm::vec3 a2 = pos(model[1]), b2 = pos(model[3]), c2 = pos(model[4]);
+    // The end joint's model rotation before (end_rotation_input) and after (end_rotation_model).
+    ASSERT_GT(std::abs(glm::dot(r.end_rotation_input, end_before)), 1.0f - 1e-6f) << "trial " << trial;
+    ASSERT_GT(std::abs(glm::dot(r.end_rotation_model, rotation_of(model[4]))), 1.0f - 1e-5f) << "trial " << trial;
     ASSERT_NEAR(glm::length(c2 - target), 0.0f, kReachTol) << "trial " << trial;
     ASSERT_NEAR(glm::length(r.end_model - c2), 0.0f, kReachTol) << "trial " << trial;
     ASSERT_NEAR(glm::length(a2 - a), 0.0f, kLengthTol);

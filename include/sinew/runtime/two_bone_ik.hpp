@@ -52,6 +52,7 @@ struct TwoBoneIkSettings {
 struct TwoBoneIkResult {
   glm::vec3 end_model{0.0f};          // where the end joint is now, model space
   glm::quat end_rotation_model{1.0f, 0.0f, 0.0f, 0.0f};  // its model-space rotation now
+  glm::quat end_rotation_input{1.0f, 0.0f, 0.0f, 0.0f};  // its model-space rotation in `model` (before)
   float target_distance = 0.0f;       // |target - root| asked, metres
   float solved_distance = 0.0f;       // |end - root| used after the reach limits, metres
   bool reached = false;               // solved_distance == target_distance (and weight 1)

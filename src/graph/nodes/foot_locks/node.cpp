@@ -42,16 +42,23 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
   update_node(s, n.input, ctx);
 }
 
-// World from the actor's model space: p -> position + R_y(yaw) p (graph/root_motion.hpp).
-glm::dvec3 to_world(const FootLocksState& st, const glm::vec3& p) {
-  const double c = std::cos(st.actor_yaw_rad), sn = std::sin(st.actor_yaw_rad);
-  const double x = p.x, y = p.y, z = p.z;
-  return st.actor_position + glm::dvec3(c * x + sn * z, y, -sn * x + c * z);
+// The actor's placement, its yaw's cosine and sine taken once per step and per evaluate.
+struct Placement {
+  glm::dvec3 position;
+  double c, sn;
+};
+Placement placement_of(const FootLocksState& st) {
+  return {st.actor_position, std::cos(st.actor_yaw_rad), std::sin(st.actor_yaw_rad)};
 }
-glm::vec3 to_model(const FootLocksState& st, const glm::dvec3& w) {
-  const glm::dvec3 d = w - st.actor_position;
-  const double c = std::cos(st.actor_yaw_rad), sn = std::sin(st.actor_yaw_rad);
-  return glm::vec3(glm::dvec3(c * d.x - sn * d.z, d.y, sn * d.x + c * d.z));
+
+// World from the actor's model space: p -> position + R_y(yaw) p (graph/root_motion.hpp).
+glm::dvec3 to_world(const Placement& at, const glm::vec3& p) {
+  const double x = p.x, y = p.y, z = p.z;
+  return at.position + glm::dvec3(at.c * x + at.sn * z, y, -at.sn * x + at.c * z);
+}
+glm::vec3 to_model(const Placement& at, const glm::dvec3& w) {
+  const glm::dvec3 d = w - at.position;
+  return glm::vec3(glm::dvec3(at.c * d.x - at.sn * d.z, d.y, at.sn * d.x + at.c * d.z));
 }
 
 void release(FootLockLegState& leg, std::uint8_t cause, double release_time_s) {
@@ -65,10 +72,10 @@ void release(FootLockLegState& leg, std::uint8_t cause, double release_time_s) {
   }
 }
 
-void plant(FootLocksState& st, FootLockLegState& leg, const glm::vec3& foot) {
+void plant(const Placement& at, FootLockLegState& leg, const glm::vec3& foot) {
   leg.phase = FootLockPhase::kLocked;
   leg.release_cause = 0;
-  leg.planted_world = to_world(st, foot);
+  leg.planted_world = to_world(at, foot);
   leg.alpha = 1.0f;
 }
 
@@ -84,6 +91,7 @@ void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound,
   actor.apply(s.root_motion);
   st.actor_position = actor.position;
   st.actor_yaw_rad = actor.yaw_rad;
+  const Placement at = placement_of(st);
   const double dt = st.pending_dt_s;
   st.pending_dt_s = 0.0;
   for (std::size_t l = 0; l < bound.leg_count; ++l) {
@@ -101,7 +109,7 @@ void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound,
       }
       if (!on) {
         release(leg, 1, n.release_time_s);
-      } else if (static_cast<double>(glm::length(to_model(st, leg.planted_world) - foot)) > n.release_radius) {
+      } else if (static_cast<double>(glm::length(to_model(at, leg.planted_world) - foot)) > n.release_radius) {
         release(leg, 3, n.release_time_s);
       }
     } else if (leg.phase == FootLockPhase::kReleasing) {
@@ -114,7 +122,7 @@ void step(InstanceState& s, const FootLocksNode& n, const BoundFootLocks& bound,
         leg.alpha = leg.release_from * (1.0f - x * x * (3.0f - 2.0f * x));
       }
     }
-    if (leg.phase == FootLockPhase::kFree && on) plant(st, leg, foot);
+    if (leg.phase == FootLockPhase::kFree && on) plant(at, leg, foot);
   }
 }
 
@@ -128,6 +136,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
   const bool stepping = st.stepped_update != s.update_count;
   if (stepping) step(s, n, bound, st, curves);  // the input's curves: the contact feet first
   const float weight = weight_of(s, n.weight);
+  const Placement at = placement_of(st);
 
   // Step 4: each leg's ankle target: the animated ankle moved by alpha * weight of the way from the
   // animated contact joint to its planted point (the foot keeps its animated model rotation).
@@ -139,7 +148,7 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
     const float a = st.legs[l].alpha * weight;
     if (a > 0.0f) {
       const glm::vec3 foot(s.model[bound.feet[l]][3]);
-      goal[l].target += a * (to_model(st, st.legs[l].planted_world) - foot);
+      goal[l].target += a * (to_model(at, st.legs[l].planted_world) - foot);
       // Step 5: the pelvis drop this leg needs to reach its target within its reach.
       drop = std::max(drop, pelvis_drop_needed(glm::vec3(s.model[chain.root][3]), goal[l]));
     }

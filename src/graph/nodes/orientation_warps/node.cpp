@@ -80,8 +80,10 @@ void evaluate(InstanceState& s, std::uint32_t i, std::span<Transform> out, std::
   const auto parents = s.binding->skeleton().parents();
   local_to_model_joints(parents, bound.model_joints, out, s.model);  // the turned joints' parents
   turn_joint(parents, s.model, bound.pelvis, glm::angleAxis(angle, kModelUp), out);
+  glm::quat back{1.0f, 0.0f, 0.0f, 0.0f};
   for (std::size_t k = 0; k < bound.spine_count; ++k) {
-    turn_joint(parents, s.model, bound.spine[k], glm::angleAxis(-angle * bound.share[k], kModelUp), out);
+    if (k == 0 || bound.share[k] != bound.share[k - 1]) back = glm::angleAxis(-angle * bound.share[k], kModelUp);
+    turn_joint(parents, s.model, bound.spine[k], back, out);  // equal shares (the usual case): one turn
   }
 }
 
