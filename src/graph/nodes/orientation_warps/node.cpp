@@ -7,6 +7,7 @@
 #include <cstring>
 #include <type_traits>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "ik_support.hpp"
@@ -62,11 +63,29 @@ void update(InstanceState& s, std::uint32_t i, const UpdateContext& ctx) {
 
 // Turns joint j by `turn` (a rotation about the model's up axis) about its own position: its local
 // rotation becomes P^-1 * turn * P * local, P its parent's model rotation in the input pose (turns
-// about one axis commute, so the input's P serves below joints already turned).
+// about one axis commute, so the input's P serves below joints already turned). P^-1 * turn * P is
+// the same turn about P^-1 up = R^T up = (n0.y, n1.y, n2.y), the normalised columns' heights: so
+// it is built from them, without converting the matrix to a quaternion, when the columns are
+// orthogonal (a parent without shear, which is every rig this handles in practice; otherwise the
+// quaternion path).
 void turn_joint(std::span<const JointIndex> parents, std::span<const glm::mat4> model, JointIndex j, const glm::quat& turn,
                 std::span<Transform> out) {
   const JointIndex parent = parents[j];
-  const glm::quat p = parent == kNoJoint ? glm::quat(1.0f, 0.0f, 0.0f, 0.0f) : model_rotation(model[parent]);
+  if (parent == kNoJoint) {
+    out[j].rotation = glm::normalize(turn * out[j].rotation);
+    return;
+  }
+  const glm::mat4& m = model[parent];
+  const glm::vec3 n0 = glm::normalize(glm::vec3(m[0])), n1 = glm::normalize(glm::vec3(m[1])),
+                  n2 = glm::normalize(glm::vec3(m[2]));
+  constexpr float kOrthogonal = 1e-4f;
+  if (std::abs(glm::dot(n0, n1)) < kOrthogonal && std::abs(glm::dot(n0, n2)) < kOrthogonal &&
+      std::abs(glm::dot(n1, n2)) < kOrthogonal) {
+    const glm::quat local_turn(turn.w, turn.y * n0.y, turn.y * n1.y, turn.y * n2.y);  // turn = (w, 0, y, 0)
+    out[j].rotation = glm::normalize(local_turn * out[j].rotation);
+    return;
+  }
+  const glm::quat p = model_rotation(m);
   out[j].rotation = glm::normalize(glm::conjugate(p) * turn * p * out[j].rotation);
 }
 
