@@ -11,7 +11,7 @@ sinew_add_test(graph_alloc_tests SOURCES alloc_test.cpp LIBS sinew::graph)
 # Runs the sinew program on examples/robot-locomotion.json (needs the importer and the CLI).
 find_package(nlohmann_json REQUIRED)
 if(TARGET sinew AND TARGET sinew::import)
-  sinew_add_test(graph_cli_tests GL SOURCES graph_cli_test.cpp ik_cli_test.cpp
+  sinew_add_test(graph_cli_tests GL SOURCES graph_cli_test.cpp ik_cli_test.cpp feet_cli_test.cpp
                  LIBS sinew::import sinew::runtime nlohmann_json::nlohmann_json sinew_test_run)
   add_dependencies(graph_cli_tests sinew)
   sinew_add_test(graph_layers_cli_tests GL SOURCES graph_layers_cli_test.cpp
