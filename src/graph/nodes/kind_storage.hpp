@@ -1,7 +1,7 @@
 // Where a kind that keeps its own types stores them: its authored entries in
 // GraphDesc::kind_items, its compiled nodes in Definition::kind_entries, its bound data in
 // Binding::kind_bound, each a std::vector<T> in the kind's std::any slot. A kind's public
-// accessors (stride_warps(desc), add_stride_warps, stride_warps_nodes, ...) are one line each over
+// accessors (for a kind X: X(desc), add_X, X_nodes, ...) are one line each over
 // these.
 #pragma once
 
