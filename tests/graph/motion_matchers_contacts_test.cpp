@@ -166,7 +166,7 @@ SkateFigures run_path(const std::shared_ptr<const Binding>& binding, bool locked
       st = reinterpret_cast<const FootLocksState*>(bytes.data());
     }
     for (int f = 0; f < 2; ++f) {
-      const glm::dvec3 p(glm::vec3(model[toes[f]][3]));
+      const glm::dvec3 p{glm::vec3(model[toes[f]][3])};
       const glm::dvec3 w = actor.position + glm::dvec3(c * p.x + s * p.z, p.y, -s * p.x + c * p.z);
       const bool on = graph.curves()[f] >= 0.5f;
       if (on && last_on[f] && i > 60) {
