@@ -14,10 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "run_program.hpp"
+#include "temp_file.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
 using json = nlohmann::json;
 using CliRun = sinew::test::ProgramResult;
 using sinew::test::run_sinew_line;
@@ -26,11 +26,7 @@ const std::string kSource = SINEW_SOURCE_DIR;
 
 // Writes `text` to a temporary file of this suite's own folder.
 std::string write_graph(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "sinew_feet_cli_test";
-  fs::create_directories(dir);
-  const fs::path file = dir / name;
-  std::ofstream(file) << text;
-  return file.string();
+  return sinew::test::write_temp_file("sinew_feet_cli_test", name, text);
 }
 
 // examples/pab-foot-locks.json through the speed changes: the --contacts meter over the output's

@@ -19,6 +19,7 @@
 #include "sinew/runtime/pose_ops.hpp"
 #include "sinew/runtime/sampler.hpp"
 #include "run_program.hpp"
+#include "temp_file.hpp"
 
 namespace {
 
@@ -226,11 +227,7 @@ TEST(GraphRun, InertializedTransitionPosesFollowTheDocumentedRule) {
 
 // Writes `text` to a temporary graph file next to the example (so its asset path resolves).
 std::string write_graph(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "sinew_graph_cli_test";
-  fs::create_directories(dir);
-  const fs::path file = dir / name;
-  std::ofstream(file) << text;
-  return file.string();
+  return sinew::test::write_temp_file("sinew_graph_cli_test", name, text);
 }
 
 TEST(GraphRun, MalformedGraphsFailWithFileAndJsonPath) {

@@ -24,6 +24,7 @@
 
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance.hpp"
+#include "node_state_as.hpp"
 #include "sinew/graph/load.hpp"
 #include "sinew/graph/nodes/foot_locks.hpp"
 #include "sinew/graph/nodes/orientation_warps.hpp"
@@ -59,14 +60,7 @@ double angle_at(double t) { return t < 2.0 ? 0.0 : t < 4.5 ? 45.0 : t < 6.5 ? -9
 
 double rounded(double x) { return std::round(x * 1e4) / 1e4; }
 
-template <typename T>
-T state(const Instance& instance, NodeIndex node) {
-  const auto bytes = instance.node_state(node);
-  T st;
-  EXPECT_EQ(bytes.size(), sizeof(T));
-  std::memcpy(&st, bytes.data(), sizeof st);
-  return st;
-}
+using sinew::graph::test::node_state_as;
 
 TEST(WarpedChainPoses, EqualThoseOfTheWholeSkeletonPath) {
   Result<Asset> asset = import_asset(kSource + "/assets/PabLocomotion/skeleton.fbx");
@@ -108,17 +102,17 @@ TEST(WarpedChainPoses, EqualThoseOfTheWholeSkeletonPath) {
     instance.update(kDt);
     actor.apply(instance.root_motion());
     instance.evaluate(local);
-    const auto l = state<FootLocksState>(instance, lock);
+    const auto l = node_state_as<FootLocksState>(instance, lock);
     for (std::size_t k = 0; k < 2; ++k) {
       locked = locked || l.legs[k].phase == FootLockPhase::kLocked;
       releasing = releasing || l.legs[k].phase == FootLockPhase::kReleasing;
     }
     lock_drop = lock_drop || l.pelvis_drop > 0.0f;
-    const auto s = state<StrideWarpsState>(instance, stride);
+    const auto s = node_state_as<StrideWarpsState>(instance, stride);
     stride_drop = stride_drop || s.pelvis_drop > 0.0f;
     longer = longer || s.applied_scale > 1.01f;
     shorter = shorter || s.applied_scale < 0.99f;
-    turned = turned || std::abs(state<OrientationWarpsState>(instance, turn).applied_rad) > 0.1f;
+    turned = turned || std::abs(node_state_as<OrientationWarpsState>(instance, turn).applied_rad) > 0.1f;
     if (frame % kEvery != 0) continue;
     local_to_model(skeleton.parents(), local, model);
     json positions = json::array();

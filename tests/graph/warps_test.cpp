@@ -20,6 +20,7 @@
 
 #include "sinew/graph/binding.hpp"
 #include "sinew/graph/instance.hpp"
+#include "node_state_as.hpp"
 #include "sinew/graph/load.hpp"
 #include "sinew/graph/nodes/orientation_warps.hpp"
 #include "sinew/graph/nodes/stride_warps.hpp"
@@ -96,14 +97,7 @@ void set(Instance& instance, const char* name, double value) {
   instance.set_number(*instance.definition().find_parameter(name), value);
 }
 
-template <typename T>
-T state(const Instance& instance, NodeIndex node) {
-  const auto bytes = instance.node_state(node);
-  T st;
-  EXPECT_EQ(bytes.size(), sizeof(T));
-  std::memcpy(&st, bytes.data(), sizeof st);
-  return st;
-}
+using sinew::graph::test::node_state_as;
 
 // Mean world speed (cm/s) of the toes between pairs of frames where the output's contact is on, from
 // t = 2 s to 10 s, and the largest leg extension seen.
@@ -228,7 +222,7 @@ TEST_F(Warps, EachToeIsTheInputsWithItsDistanceAlongTheTravelScaled) {
     b.evaluate(lb);
     local_to_model(skeleton.parents(), la, ma);
     local_to_model(skeleton.parents(), lb, mb);
-    const auto st = state<StrideWarpsState>(a, node);
+    const auto st = node_state_as<StrideWarpsState>(a, node);
     if (frame < 60) continue;
     EXPECT_FLOAT_EQ(st.stride_scale, 1.25f);  // 1.5 / 1.07 = 1.4, clamped
     EXPECT_GT(st.root_scale, 1.3f);
