@@ -6,6 +6,7 @@
 #include <memory>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "../graph/ik_rig.hpp"
@@ -107,6 +108,30 @@ TEST(Terrain, TheFollowerWritesTheGroundUnderEachAnkleInModelSpace) {
   // World normal (0, 1, -0.5)/|.|; model = R^-1 world: world -z is model +x.
   const glm::dvec3 normal = instance.vec3(*def.find_parameter("left_normal"));
   EXPECT_NEAR(glm::length(normal - glm::normalize(glm::dvec3(0.5, 1.0, 0.0))), 0.0, 1e-9);
+}
+
+// The legs' smoothing (GroundSmoothing::leg_half_life_s): the kept world height moves half way to a
+// new sample per half-life; the first write takes the sample itself.
+TEST(Terrain, TheLegsGroundHeightIsSmoothedInWorldSpace) {
+  const IkRig rig = graph::test::ikrig::make_ik_rig();
+  auto binding = graph::test::ikrig::load_ik_binding(kFeet, rig);
+  ASSERT_TRUE(binding.ok()) << binding.error().message;
+  GroundFollower follower(binding->get(), {0.1, 0.0});
+  graph::Instance instance(*binding);
+  std::vector<glm::mat4> model(rig.skeleton.joint_count());
+  local_to_model(rig.skeleton.parents(), rig.skeleton.rest_local(), model);
+  const graph::ParamIndex left = *instance.definition().find_parameter("left");
+  const TerrainGround low(0.0, {});
+  const TerrainGround high(0.2, {});
+  follower.write_legs(low, model, glm::dmat4(1.0), 1.0 / 60.0, instance);
+  EXPECT_NEAR(instance.vec3(left).y, 0.0, 1e-12);
+  follower.write_legs(high, model, glm::dmat4(1.0), 0.1, instance);
+  EXPECT_NEAR(instance.vec3(left).y, 0.1, 1e-12);
+  follower.write_legs(high, model, glm::dmat4(1.0), 0.1, instance);
+  EXPECT_NEAR(instance.vec3(left).y, 0.15, 1e-12);
+  // Lifting the actor by 0.05 moves the model-space point down by as much (the world height is kept).
+  follower.write_legs(high, model, glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 0.05, 0.0)), 0.0, instance);
+  EXPECT_NEAR(instance.vec3(left).y, 0.1, 1e-12);
 }
 
 // In the scene: the actor's height follows the ground under its origin over a half-life, and the
